@@ -1,0 +1,1 @@
+hamilton_add_library(core DEPS Eigen3::Eigen opencv_core opencv_calib3d tomlplusplus::tomlplusplus)

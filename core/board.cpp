@@ -1,0 +1,52 @@
+#include "core/board.h"
+
+namespace hamilton {
+
+const char* BoardTypeName(BoardType type) {
+  switch (type) {
+    case BoardType::kCharuco: return "charuco";
+    case BoardType::kAprilTagGrid: return "apriltag_grid";
+    case BoardType::kChessboard: return "chessboard";
+  }
+  return "?";
+}
+
+std::string BoardConfig::Check() const {
+  if (cols < 2 || rows < 2) return "cols and rows must be at least 2";
+  if (!(square_m > 0.0)) return "square_m must be positive";
+  if (type == BoardType::kCharuco && !(marker_m > 0.0 && marker_m < square_m))
+    return "marker_m must be positive and smaller than square_m";
+  if (type == BoardType::kAprilTagGrid && !(marker_m >= 0.0))
+    return "marker_m (the gap between tags) must not be negative";
+  return "";
+}
+
+int BoardConfig::NumCorners() const {
+  if (type == BoardType::kAprilTagGrid) return 4 * cols * rows;
+  return (cols - 1) * (rows - 1);
+}
+
+std::vector<Eigen::Vector3d> BoardConfig::CornersInBoard() const {
+  std::vector<Eigen::Vector3d> corners;
+  corners.reserve(NumCorners());
+  if (type == BoardType::kAprilTagGrid) {
+    const double pitch = square_m + marker_m;
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c) {
+        const double x0 = c * pitch, y0 = r * pitch;
+        // Tag corners in the AprilTag library's order as seen in an image with y down:
+        // bottom-left, bottom-right, top-right, top-left.
+        corners.emplace_back(x0, y0 + square_m, 0.0);
+        corners.emplace_back(x0 + square_m, y0 + square_m, 0.0);
+        corners.emplace_back(x0 + square_m, y0, 0.0);
+        corners.emplace_back(x0, y0, 0.0);
+      }
+    return corners;
+  }
+  for (int r = 0; r < rows - 1; ++r)
+    for (int c = 0; c < cols - 1; ++c)
+      corners.emplace_back((c + 1) * square_m, (r + 1) * square_m, 0.0);
+  return corners;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,34 @@
+#pragma once
+// A rigid transform b_from_a: x_b = rotation * x_a + translation. Unit quaternion, Hamilton convention
+// (Eigen::Quaterniond), metres. Naming rule: `cam_from_world`, `world_from_segment`, `point_in_world`.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace hamilton {
+
+struct Rigid3d {
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+  Rigid3d() = default;
+  Rigid3d(const Eigen::Quaterniond& q, const Eigen::Vector3d& t) : rotation(q), translation(t) {}
+
+  Eigen::Vector3d operator*(const Eigen::Vector3d& point) const {
+    return rotation * point + translation;
+  }
+  // (c_from_b * b_from_a) = c_from_a
+  Rigid3d operator*(const Rigid3d& b_from_a) const {
+    return Rigid3d(rotation * b_from_a.rotation, rotation * b_from_a.translation + translation);
+  }
+  Rigid3d Inverse() const {
+    const Eigen::Quaterniond inv = rotation.conjugate();
+    return Rigid3d(inv, -(inv * translation));
+  }
+  Eigen::Matrix3d RotationMatrix() const { return rotation.toRotationMatrix(); }
+  // The origin of frame `a` expressed in frame `b`'s inverse, i.e. for cam_from_world the camera
+  // centre in world coordinates.
+  Eigen::Vector3d InverseTranslation() const { return -(rotation.conjugate() * translation); }
+};
+
+}  // namespace hamilton

@@ -1,0 +1,40 @@
+#pragma once
+// session.toml: what was recorded, and the layout of a session folder (see docs/formats.md).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/board.h"
+
+namespace hamilton {
+
+struct SessionConfig {
+  std::string name;
+  double rate_hz = 0.0;  // capture frame rate
+  int frames = 0;        // frames in the capture take
+  std::vector<std::string> cameras;
+  BoardConfig board;
+};
+
+// Paths inside a session folder, in one place.
+struct SessionPaths {
+  std::filesystem::path root;
+  explicit SessionPaths(std::filesystem::path dir) : root(std::move(dir)) {}
+  std::filesystem::path session_toml() const { return root / "session.toml"; }
+  std::filesystem::path rig_toml() const { return root / "rig.toml"; }
+  std::filesystem::path skeleton_toml() const { return root / "skeleton.toml"; }
+  std::filesystem::path capture_csv(const std::string& camera) const {
+    return root / "capture" / (camera + ".csv");
+  }
+  std::filesystem::path calibration_corners(const std::string& camera) const {
+    return root / "calibration" / (camera + ".corners.csv");
+  }
+  std::filesystem::path floor_corners(const std::string& camera) const {
+    return root / "calibration" / "floor" / (camera + ".corners.csv");
+  }
+  std::filesystem::path results() const { return root / "results"; }
+  std::filesystem::path truth() const { return root / "truth"; }
+};
+
+}  // namespace hamilton

@@ -1,0 +1,18 @@
+#!/bin/sh
+# Installs the Debian 12 packages Hamilton builds with. Run as root (or with sudo available).
+set -eu
+PACKAGES="ca-certificates cmake ninja-build g++ make pkg-config ccache
+  libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libapriltag-dev libflann-dev
+  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev"
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "Installing:$missing"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO apt-get install -y -qq --no-install-recommends $missing >/dev/null

@@ -1,0 +1,1 @@
+hamilton_add_library(solve DEPS hamilton_core Ceres::ceres)

@@ -1,0 +1,1 @@
+hamilton_add_library(synthetic DEPS hamilton_core opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)

@@ -1,0 +1,1 @@
+hamilton_add_tests(app LIBS hamilton_core)

@@ -1,0 +1,1 @@
+hamilton_add_tests(calib LIBS hamilton_calib hamilton_synthetic)

@@ -1,0 +1,1 @@
+hamilton_add_tests(core LIBS hamilton_core)

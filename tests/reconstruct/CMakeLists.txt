@@ -1,0 +1,1 @@
+hamilton_add_tests(reconstruct LIBS hamilton_reconstruct hamilton_synthetic)

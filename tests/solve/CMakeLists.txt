@@ -1,0 +1,1 @@
+hamilton_add_tests(solve LIBS hamilton_solve hamilton_synthetic)

@@ -1,0 +1,1 @@
+hamilton_add_tests(synthetic LIBS hamilton_synthetic)
