@@ -1,0 +1,13 @@
+// Placeholder registration until the subcommand lands: it refuses to run, clearly.
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace hamilton::app {
+
+void RegisterRun(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("run", "(not available yet in this build)");
+  cmd->allow_extras();
+  cmd->callback([] { throw InputError("", "", "hamilton run is not available yet in this build"); });
+}
+
+}  // namespace hamilton::app
