@@ -2,13 +2,16 @@
 // TRC marker files (Motion Analysis' format, as OpenSim reads and writes it). See docs/trc_bvh.md.
 //
 // Reading follows OpenSim's TRCFileAdapter:
-//  - line 1 `PathFileType ...`; line 2 the header keys, line 3 their values, split on any run of tabs
+//  - line 1 `PathFileType ...`; line 2 the header keys, line 3 their values, split on any run of
+//  tabs
 //    and spaces. The keys are DataRate CameraRate NumFrames NumMarkers Units OrigDataRate
 //    OrigDataStartFrame OrigNumFrames; DataRate and Units are required, the others are optional.
-//  - line 4 `Frame#  Time  name1  <tab> <tab> name2 ...`: the marker names. The names row is trusted
+//  - line 4 `Frame#  Time  name1  <tab> <tab> name2 ...`: the marker names. The names row is
+//  trusted
 //    over NumMarkers (real files get NumMarkers wrong); data columns past the named markers are
 //    ignored.
-//  - line 5 the `X1 Y1 Z1 ...` row, then blank lines, then one row per frame: frame number, time, and
+//  - line 5 the `X1 Y1 Z1 ...` row, then blank lines, then one row per frame: frame number, time,
+//  and
 //    three cells per marker. Rows with tabs are split on single tabs, so empty cells are kept; a
 //    marker with any empty (or NaN) cell is a gap. Short rows leave their last markers as gaps.
 //  - Units mm, cm or m (and their spelled-out forms) are honoured: memory is metres.
