@@ -3,7 +3,7 @@
 set -eu
 PACKAGES="ca-certificates cmake ninja-build g++ make pkg-config ccache
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libapriltag-dev libflann-dev
-  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev"
+  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -1,4 +1,5 @@
 include(GoogleTest)
+find_package(nlohmann_json 3 REQUIRED)  # test vectors (JSON) in tests/core
 
 # Shared test helpers: temporary folders, the shared data path, Eigen matchers.
 add_library(hamilton_testing STATIC testing.cpp)

@@ -1,7 +1,8 @@
 #pragma once
-// Euler angles in all 24 sequences (12 intrinsic, 12 extrinsic), both ways, with gimbal lock handled
-// explicitly and a continuous unwrap for sequences of frames. Euler angles live only at the edges of
-// the program (BVH channels, reports); everything inside uses unit quaternions (docs/rotations.md).
+// Euler angles in all 24 sequences (12 intrinsic, 12 extrinsic), both ways, with gimbal lock
+// handled explicitly and a continuous unwrap for sequences of frames. Euler angles live only at the
+// edges of the program (BVH channels, reports); everything inside uses unit quaternions
+// (docs/rotations.md).
 //
 // Conventions (the same as scipy.spatial.transform.Rotation):
 //  - "XYZ" (upper case) is intrinsic: rotate about x, then about the moved y, then about the twice
@@ -26,7 +27,7 @@ inline constexpr double kEulerGimbalLockTolerance = 1e-9;
 
 struct EulerSequence {
   std::array<int, 3> axes;  // 0 = x, 1 = y, 2 = z
-  bool intrinsic;           // scipy's convention: "ZYX" upper case = intrinsic, "zyx" lower case = extrinsic
+  bool intrinsic;  // scipy's convention: "ZYX" upper case = intrinsic, "zyx" lower case = extrinsic
   // Three letters of one case from {x, y, z}, no two neighbours equal ("XYZ", "zxz", ...).
   // Throws std::invalid_argument on a bad string.
   static EulerSequence Parse(const std::string& text);
