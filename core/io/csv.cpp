@@ -12,7 +12,8 @@ namespace {
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -40,7 +41,8 @@ bool ParseDouble(std::string_view field, double* value) {
   field = Trim(field);
   if (!field.empty() && field.front() == '+') field.remove_prefix(1);
   if (field.empty()) return false;
-  const std::from_chars_result result = std::from_chars(field.data(), field.data() + field.size(), *value);
+  const std::from_chars_result result =
+      std::from_chars(field.data(), field.data() + field.size(), *value);
   // from_chars reports ERANGE for subnormal results too; only overflow is an error here.
   if (result.ec == std::errc::result_out_of_range) return false;
   return result.ec == std::errc() && result.ptr == field.data() + field.size();
@@ -50,11 +52,13 @@ bool ParseInt(std::string_view field, long long* value) {
   field = Trim(field);
   if (!field.empty() && field.front() == '+') field.remove_prefix(1);
   if (field.empty()) return false;
-  const std::from_chars_result result = std::from_chars(field.data(), field.data() + field.size(), *value);
+  const std::from_chars_result result =
+      std::from_chars(field.data(), field.data() + field.size(), *value);
   return result.ec == std::errc() && result.ptr == field.data() + field.size();
 }
 
-CsvReader::CsvReader(std::string file, std::string_view text) : file_(std::move(file)), text_(text) {
+CsvReader::CsvReader(std::string file, std::string_view text)
+    : file_(std::move(file)), text_(text) {
   if (text_.substr(0, 3) == "\xEF\xBB\xBF") position_ = 3;
 }
 
@@ -89,7 +93,8 @@ double CsvReader::Double(size_t i, std::string_view column) const {
   double value = 0.0;
   if (!ParseDouble(fields_[i], &value))
     Fail(std::string(column) + " '" + std::string(fields_[i]) + "' is not a number");
-  if (!std::isfinite(value)) Fail(std::string(column) + " must be finite, got '" + std::string(fields_[i]) + "'");
+  if (!std::isfinite(value))
+    Fail(std::string(column) + " must be finite, got '" + std::string(fields_[i]) + "'");
   return value;
 }
 
@@ -98,8 +103,8 @@ long long CsvReader::Int(size_t i, std::string_view column, long long min, long 
   if (!ParseInt(fields_[i], &value))
     Fail(std::string(column) + " '" + std::string(fields_[i]) + "' is not an integer");
   if (value < min || value > max)
-    Fail(std::string(column) + " " + std::to_string(value) + " is out of range [" + std::to_string(min) +
-         ", " + std::to_string(max) + "]");
+    Fail(std::string(column) + " " + std::to_string(value) + " is out of range [" +
+         std::to_string(min) + ", " + std::to_string(max) + "]");
   return value;
 }
 
@@ -111,10 +116,14 @@ void CsvReader::ExpectFields(size_t count) const {
 
 size_t CsvReader::ReadHeader(const std::vector<std::string_view>& expected, bool optional_last) {
   std::string wanted;
-  for (size_t i = 0; i < expected.size(); ++i) wanted += (i ? "," : "") + std::string(expected[i]);
-  if (!Next()) throw InputError(file_, "line 1", "the file is empty; expected the header '" + wanted + "'");
-  bool ok = fields_.size() == expected.size() ||
-            (optional_last && fields_.size() + 1 == expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    if (i) wanted += ',';
+    wanted += expected[i];
+  }
+  if (!Next())
+    throw InputError(file_, "line 1", "the file is empty; expected the header '" + wanted + "'");
+  bool ok =
+      fields_.size() == expected.size() || (optional_last && fields_.size() + 1 == expected.size());
   for (size_t i = 0; ok && i < fields_.size(); ++i) ok = fields_[i] == expected[i];
   if (!ok) Fail("expected the header '" + wanted + "'");
   return fields_.size();

@@ -1,7 +1,7 @@
 #pragma once
 // Helpers of the CSV readers and writers in core/io/text_io.h: a line splitter that knows its line
-// number, locale-independent number parsing (std::from_chars) and shortest round-trip number printing
-// (std::to_chars). Internal to core/io.
+// number, locale-independent number parsing (std::from_chars) and shortest round-trip number
+// printing (std::to_chars). Internal to core/io.
 
 #include <string>
 #include <string_view>
@@ -21,8 +21,8 @@ void AppendInt(std::string& out, long long value);
 bool ParseDouble(std::string_view field, double* value);
 bool ParseInt(std::string_view field, long long* value);
 
-// Splits a CSV text (no quoting: Hamilton's CSVs hold numbers and plain names) into lines of fields.
-// Blank lines are skipped, "\r\n" line ends and a UTF-8 byte-order mark are accepted.
+// Splits a CSV text (no quoting: Hamilton's CSVs hold numbers and plain names) into lines of
+// fields. Blank lines are skipped, "\r\n" line ends and a UTF-8 byte-order mark are accepted.
 class CsvReader {
  public:
   // `file` names the file in error messages; `text` must outlive the reader.
@@ -43,7 +43,8 @@ class CsvReader {
   // Fails unless the current row has one of the given field counts.
   void ExpectFields(size_t count) const;
   // Reads the header line and fails unless it equals `expected` (blanks around names ignored).
-  // Returns the number of columns of the header; `optional_last` allows the last column to be absent.
+  // Returns the number of columns of the header; `optional_last` allows the last column to be
+  // absent.
   size_t ReadHeader(const std::vector<std::string_view>& expected, bool optional_last = false);
 
  private:

@@ -22,6 +22,8 @@ SessionConfig ReadSessionToml(const std::filesystem::path& path);
 void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& session);
 // A `[board]` table alone (BOARD.toml of `hamilton calibrate-camera`), or the one of a session.toml.
 BoardConfig ReadBoardToml(const std::filesystem::path& path);
+// Writes a file holding the `[board]` table alone.
+void WriteBoardToml(const std::filesystem::path& path, const BoardConfig& board);
 
 Skeleton ReadSkeletonToml(const std::filesystem::path& path);
 void WriteSkeletonToml(const std::filesystem::path& path, const Skeleton& skeleton);

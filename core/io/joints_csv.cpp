@@ -1,0 +1,118 @@
+// results/joints.csv: joint rotations per frame, header `frame,joint,w,x,y,z`, plus one
+// `frame,root,tx,ty,tz` row per frame with the root translation (docs/formats.md).
+
+#include <cmath>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/csv.h"
+#include "core/io/text_io.h"
+
+namespace hamilton {
+
+namespace {
+
+constexpr long long kMaxFrames = 100000000;
+
+struct FrameRows {
+  bool has_translation = false;
+  std::vector<bool> has_rotation;
+  SkeletonPose pose;
+};
+
+}  // namespace
+
+JointsTake ReadJointsCsv(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const std::string text = ReadFileToString(path);
+  csv::CsvReader reader(file, text);
+  reader.ReadHeader({"frame", "joint", "w", "x", "y", "z"});
+  JointsTake take;
+  std::unordered_map<std::string, int> segment_index;  // by name, in order of first appearance
+  std::vector<FrameRows> frames;
+  while (reader.Next()) {
+    if (reader.size() != 5 && reader.size() != 6)
+      reader.Fail("expected 6 fields (frame,joint,w,x,y,z) or 5 (frame,root,tx,ty,tz), got " +
+                  std::to_string(reader.size()));
+    const long long frame = reader.Int(0, "frame", 0, kMaxFrames);
+    if (static_cast<size_t>(frame) >= frames.size()) frames.resize(frame + 1);
+    FrameRows& rows = frames[frame];
+    if (reader.size() == 5) {
+      if (reader.field(1) != "root") reader.Fail("a 5-field row must be 'frame,root,tx,ty,tz'");
+      if (rows.has_translation)
+        reader.Fail("a second root translation for frame " + std::to_string(frame));
+      rows.has_translation = true;
+      rows.pose.root_translation = {reader.Double(2, "tx"), reader.Double(3, "ty"),
+                                    reader.Double(4, "tz")};
+      continue;
+    }
+    const std::string name(reader.field(1));
+    if (name.empty()) reader.Fail("the joint name is empty");
+    auto [it, inserted] = segment_index.emplace(name, static_cast<int>(take.segments.size()));
+    if (inserted) take.segments.push_back(name);
+    const int index = it->second;
+    if (rows.has_rotation.size() <= static_cast<size_t>(index)) {
+      rows.has_rotation.resize(index + 1, false);
+      rows.pose.rotations.resize(index + 1, Eigen::Quaterniond::Identity());
+    }
+    if (rows.has_rotation[index])
+      reader.Fail("a second rotation of '" + name + "' for frame " + std::to_string(frame));
+    Eigen::Quaterniond q(reader.Double(2, "w"), reader.Double(3, "x"), reader.Double(4, "y"),
+                         reader.Double(5, "z"));
+    const double norm = q.norm();
+    if (std::abs(norm - 1.0) > 1e-3)
+      reader.Fail("the quaternion (w,x,y,z) must be a unit quaternion, its norm is " +
+                  std::to_string(norm));
+    if (std::abs(norm - 1.0) > 1e-12) q.normalize();
+    rows.has_rotation[index] = true;
+    rows.pose.rotations[index] = q;
+  }
+  const size_t num_segments = take.segments.size();
+  take.poses.reserve(frames.size());
+  for (size_t frame = 0; frame < frames.size(); ++frame) {
+    FrameRows& rows = frames[frame];
+    const std::string where = "frame " + std::to_string(frame);
+    if (!rows.has_translation)
+      throw InputError(file, where, "no 'frame,root,tx,ty,tz' row (every frame needs one)");
+    rows.has_rotation.resize(num_segments, false);
+    for (size_t s = 0; s < num_segments; ++s)
+      if (!rows.has_rotation[s])
+        throw InputError(file, where, "no rotation of joint '" + take.segments[s] + "'");
+    rows.pose.rotations.resize(num_segments);
+    take.poses.push_back(std::move(rows.pose));
+  }
+  return take;
+}
+
+void WriteJointsCsv(const std::filesystem::path& path, const JointsTake& take) {
+  std::string buffer = "frame,joint,w,x,y,z\n";
+  for (size_t frame = 0; frame < take.poses.size(); ++frame) {
+    const SkeletonPose& pose = take.poses[frame];
+    CheckArgument(pose.rotations.size() == take.segments.size(),
+                  "WriteJointsCsv: frame " + std::to_string(frame) + " has " +
+                      std::to_string(pose.rotations.size()) + " rotations for " +
+                      std::to_string(take.segments.size()) + " segments");
+    csv::AppendInt(buffer, static_cast<long long>(frame));
+    buffer += ",root";
+    for (int i = 0; i < 3; ++i) {
+      buffer += ',';
+      csv::AppendDouble(buffer, pose.root_translation[i]);
+    }
+    buffer += '\n';
+    for (size_t s = 0; s < take.segments.size(); ++s) {
+      const Eigen::Quaterniond& q = pose.rotations[s];
+      csv::AppendInt(buffer, static_cast<long long>(frame));
+      buffer += ',';
+      buffer += take.segments[s];
+      for (double v : {q.w(), q.x(), q.y(), q.z()}) {
+        buffer += ',';
+        csv::AppendDouble(buffer, v);
+      }
+      buffer += '\n';
+    }
+  }
+  WriteFileAtomically(path, [&](std::ostream& out) { out << buffer; });
+}
+
+}  // namespace hamilton

@@ -1,0 +1,161 @@
+// rig.toml: the anipose / Pose2Sim calibration layout (docs/formats.md).
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "core/error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/text_io.h"
+#include "core/io/toml_util.h"
+
+namespace hamilton {
+
+namespace {
+
+using toml_util::Table;
+
+// Rodrigues vector (axis * angle, radians) to a unit quaternion, accurate down to zero angle.
+Eigen::Quaterniond QuaternionFromRodrigues(const Eigen::Vector3d& r) {
+  const double angle = r.norm();
+  // sin(angle / 2) / angle, with its Taylor series where the division would lose digits.
+  const double s = angle < 1e-4 ? 0.5 - angle * angle / 48.0 : std::sin(0.5 * angle) / angle;
+  Eigen::Quaterniond q(std::cos(0.5 * angle), s * r.x(), s * r.y(), s * r.z());
+  q.normalize();
+  return q;
+}
+
+// Unit quaternion to a Rodrigues vector with angle in [0, pi].
+Eigen::Vector3d RodriguesFromQuaternion(Eigen::Quaterniond q) {
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double sin_half = q.vec().norm();
+  // angle / sin(angle / 2) = 2 atan2(s, w) / s, which tends to 2 / w as s -> 0.
+  const double factor =
+      sin_half < 1e-8 ? 2.0 / q.w() : 2.0 * std::atan2(sin_half, q.w()) / sin_half;
+  return factor * q.vec();
+}
+
+Camera ReadCamera(const Table& table, const std::string& key) {
+  Camera camera;
+  camera.name = table.OptionalString("name").value_or(key);
+  if (camera.name.empty()) table.Fail("name", "the camera name must not be empty");
+
+  const std::vector<int64_t> size = table.Ints("size");
+  if (size.size() != 2) table.Fail("size", "expected [width, height]");
+  if (size[0] <= 0 || size[1] <= 0 || size[0] > 1000000 || size[1] > 1000000)
+    table.Fail("size", "width and height must be positive");
+  camera.width = static_cast<int>(size[0]);
+  camera.height = static_cast<int>(size[1]);
+
+  const std::vector<std::vector<double>> rows = table.DoubleRows("matrix");
+  if (rows.size() != 3 || rows[0].size() != 3 || rows[1].size() != 3 || rows[2].size() != 3)
+    table.Fail("matrix", "expected a 3x3 matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]]");
+  if (!(rows[0][0] > 0.0 && rows[1][1] > 0.0))
+    table.Fail("matrix", "the focal lengths fx and fy must be positive");
+  if (rows[0][1] != 0.0 || rows[1][0] != 0.0)
+    table.Fail("matrix", "skew is not supported: matrix[0][1] and matrix[1][0] must be 0");
+  if (rows[2][0] != 0.0 || rows[2][1] != 0.0 || rows[2][2] != 1.0)
+    table.Fail("matrix", "the last row must be [0, 0, 1]");
+  Eigen::Matrix3d K;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) K(r, c) = rows[r][c];
+
+  const std::vector<double> distortion = table.Doubles("distortions");
+  if (distortion.size() != 4 && distortion.size() != 5 && distortion.size() != 8)
+    table.Fail("distortions",
+               "expected 4, 5 or 8 OpenCV coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6]]), got " +
+                   std::to_string(distortion.size()));
+
+  const std::vector<double> rotation = table.Doubles("rotation");
+  if (rotation.size() != 3)
+    table.Fail("rotation", "expected a Rodrigues vector [rx, ry, rz] (cam_from_world, radians)");
+  const std::vector<double> translation = table.Doubles("translation");
+  if (translation.size() != 3)
+    table.Fail("translation", "expected [tx, ty, tz] (cam_from_world, metres)");
+
+  if (table.OptionalBool("fisheye").value_or(false))
+    table.Fail(
+        "fisheye",
+        "fisheye cameras are not supported (only OpenCV's pinhole model with k1..k6, p1, p2)");
+
+  const Rigid3d cam_from_world(
+      QuaternionFromRodrigues(Eigen::Vector3d(rotation[0], rotation[1], rotation[2])),
+      Eigen::Vector3d(translation[0], translation[1], translation[2]));
+  camera = MakeCamera(camera.name, camera.width, camera.height, K, distortion, cam_from_world);
+  return camera;
+}
+
+// The number of coefficients to write: the camera's own, widened so that no non-zero one is lost,
+// and at least 4 (what anipose and Pose2Sim expect).
+int DistortionCountToWrite(const Camera& camera) {
+  int last_nonzero = 0;  // one past the last non-zero coefficient
+  for (int i = 0; i < 8; ++i)
+    if (camera.intrinsics[kK1 + i] != 0.0) last_nonzero = i + 1;
+  const int needed = std::max(camera.num_distortion, last_nonzero);
+  return needed <= 4 ? 4 : needed <= 5 ? 5 : 8;
+}
+
+}  // namespace
+
+Rig ReadRigToml(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const toml::table document = toml_util::ParseFile(path);
+  Rig rig;
+  // toml++ keeps tables in key order; the file's order is the order of the tables' first lines.
+  std::vector<std::tuple<int, std::string, const toml::table*>> camera_tables;
+  for (const auto& [key, node] : document) {
+    const std::string name(key.str());
+    if (name == "metadata") {
+      if (!node.is_table()) throw InputError(file, "metadata", "expected a table [metadata]");
+      const Table metadata(*node.as_table(), file, "[metadata]");
+      rig.adjusted = metadata.OptionalBool("adjusted").value_or(false);
+      rig.error_px = metadata.OptionalDouble("error").value_or(0.0);
+      continue;
+    }
+    if (!node.is_table())
+      throw InputError(file, name,
+                       "expected a camera table [" + name + "] (only tables at the top level)");
+    camera_tables.emplace_back(toml_util::LineOf(node), name, node.as_table());
+  }
+  std::stable_sort(camera_tables.begin(), camera_tables.end(),
+                   [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+  if (camera_tables.empty()) throw InputError(file, "", "no camera tables: the rig has no cameras");
+  std::set<std::string> names;
+  for (const auto& [line, key, table] : camera_tables) {
+    const Table camera_table(*table, file, "[" + key + "]");
+    rig.cameras.push_back(ReadCamera(camera_table, key));
+    if (!names.insert(rig.cameras.back().name).second)
+      camera_table.Fail("name", "camera name '" + rig.cameras.back().name + "' is used twice");
+  }
+  return rig;
+}
+
+void WriteRigToml(const std::filesystem::path& path, const Rig& rig) {
+  using toml_util::Float;
+  using toml_util::FloatArray;
+  std::ostringstream out;
+  for (const Camera& camera : rig.cameras) {
+    CheckArgument(!camera.fisheye, "WriteRigToml: camera " + camera.name + " is fisheye");
+    const double* k = camera.intrinsics.data();
+    out << "[" << toml_util::Key(camera.name) << "]\n";
+    out << "name = " << toml_util::Quote(camera.name) << "\n";
+    out << "size = [" << camera.width << ", " << camera.height << "]\n";
+    out << "matrix = [[" << Float(k[kFx]) << ", 0.0, " << Float(k[kCx]) << "], [0.0, "
+        << Float(k[kFy]) << ", " << Float(k[kCy]) << "], [0.0, 0.0, 1.0]]\n";
+    out << "distortions = " << FloatArray(k + kK1, DistortionCountToWrite(camera)) << "\n";
+    const Eigen::Vector3d rotation = RodriguesFromQuaternion(camera.cam_from_world.rotation);
+    out << "rotation = " << FloatArray(rotation.data(), 3) << "\n";
+    out << "translation = " << FloatArray(camera.cam_from_world.translation.data(), 3) << "\n";
+    out << "fisheye = false\n\n";
+  }
+  out << "[metadata]\n";
+  out << "adjusted = " << (rig.adjusted ? "true" : "false") << "\n";
+  out << "error = " << Float(rig.error_px) << "\n";
+  const std::string text = out.str();
+  WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
+}
+
+}  // namespace hamilton

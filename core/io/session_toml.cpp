@@ -1,0 +1,128 @@
+// session.toml and board tables (docs/formats.md).
+
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/text_io.h"
+#include "core/io/toml_util.h"
+
+namespace hamilton {
+
+namespace {
+
+using toml_util::Table;
+
+int SmallInt(const Table& table, std::string_view key) {
+  const int64_t value = table.Int(key);
+  if (value < 0 || value > 1000000000) table.Fail(key, "must be between 0 and 1e9");
+  return static_cast<int>(value);
+}
+
+BoardConfig ReadBoard(const Table& table) {
+  BoardConfig board;
+  const std::string type = table.String("type");
+  if (type == "charuco") {
+    board.type = BoardType::kCharuco;
+  } else if (type == "apriltag_grid") {
+    board.type = BoardType::kAprilTagGrid;
+  } else if (type == "chessboard") {
+    board.type = BoardType::kChessboard;
+  } else {
+    table.Fail("type", "unknown board type '" + type +
+                           "' (expected \"charuco\", \"apriltag_grid\" or \"chessboard\")");
+  }
+  board.cols = SmallInt(table, "cols");
+  board.rows = SmallInt(table, "rows");
+  board.square_m = table.Double("square_m");
+  if (board.type != BoardType::kChessboard) {
+    board.marker_m = table.Double("marker_m");
+  } else {
+    board.marker_m = table.OptionalDouble("marker_m").value_or(0.0);
+  }
+  if (board.type == BoardType::kCharuco) {
+    board.dictionary = table.OptionalString("dictionary").value_or(board.dictionary);
+  }
+  if (board.type == BoardType::kAprilTagGrid) {
+    board.family = table.OptionalString("family").value_or(board.family);
+  }
+  const std::string problem = board.Check();
+  if (!problem.empty()) throw InputError(table.file(), table.name(), problem);
+  return board;
+}
+
+void WriteBoard(std::ostream& out, const BoardConfig& board) {
+  out << "[board]\n";
+  out << "type = " << toml_util::Quote(BoardTypeName(board.type)) << "\n";
+  out << "cols = " << board.cols << "\n";
+  out << "rows = " << board.rows << "\n";
+  out << "square_m = " << toml_util::Float(board.square_m) << "\n";
+  out << "marker_m = " << toml_util::Float(board.marker_m) << "\n";
+  if (board.type == BoardType::kCharuco)
+    out << "dictionary = " << toml_util::Quote(board.dictionary) << "\n";
+  if (board.type == BoardType::kAprilTagGrid)
+    out << "family = " << toml_util::Quote(board.family) << "\n";
+}
+
+}  // namespace
+
+SessionConfig ReadSessionToml(const std::filesystem::path& path) {
+  const toml::table document = toml_util::ParseFile(path);
+  const Table root(document, path.string(), "");
+  const Table table = root.SubTable("session");
+  SessionConfig session;
+  session.name = table.OptionalString("name").value_or("");
+  session.rate_hz = table.Double("rate_hz");
+  if (!(session.rate_hz > 0.0)) table.Fail("rate_hz", "must be positive");
+  session.frames = SmallInt(table, "frames");
+  session.cameras = table.Strings("cameras");
+  if (session.cameras.empty()) table.Fail("cameras", "the session needs at least one camera");
+  std::set<std::string> names;
+  for (const std::string& camera : session.cameras) {
+    if (camera.empty()) table.Fail("cameras", "camera names must not be empty");
+    if (!names.insert(camera).second)
+      table.Fail("cameras", "camera '" + camera + "' is listed twice");
+  }
+  if (table.Has("image_size")) {
+    const std::vector<int64_t> size = table.Ints("image_size");
+    if (size.size() != 2 || size[0] <= 0 || size[1] <= 0 || size[0] > 1000000 || size[1] > 1000000)
+      table.Fail("image_size", "expected [width, height] in pixels, both positive");
+    session.image_size = {static_cast<int>(size[0]), static_cast<int>(size[1])};
+  }
+  session.board = ReadBoard(root.SubTable("board"));
+  return session;
+}
+
+void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& session) {
+  std::ostringstream out;
+  out << "[session]\n";
+  out << "name = " << toml_util::Quote(session.name) << "\n";
+  out << "rate_hz = " << toml_util::Float(session.rate_hz) << "\n";
+  out << "frames = " << session.frames << "\n";
+  out << "cameras = [";
+  for (size_t i = 0; i < session.cameras.size(); ++i)
+    out << (i ? ", " : "") << toml_util::Quote(session.cameras[i]);
+  out << "]\n";
+  if (session.image_size[0] > 0 || session.image_size[1] > 0)
+    out << "image_size = [" << session.image_size[0] << ", " << session.image_size[1] << "]\n";
+  out << "\n";
+  WriteBoard(out, session.board);
+  const std::string text = out.str();
+  WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
+}
+
+BoardConfig ReadBoardToml(const std::filesystem::path& path) {
+  const toml::table document = toml_util::ParseFile(path);
+  const Table root(document, path.string(), "");
+  return ReadBoard(root.SubTable("board"));
+}
+
+void WriteBoardToml(const std::filesystem::path& path, const BoardConfig& board) {
+  std::ostringstream out;
+  WriteBoard(out, board);
+  const std::string text = out.str();
+  WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
+}
+
+}  // namespace hamilton
