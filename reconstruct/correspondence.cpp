@@ -1,0 +1,238 @@
+#include "reconstruct/correspondence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <set>
+
+namespace hamilton {
+
+std::string CorrespondenceOptions::Check() const {
+  if (!(pair_max_px > 0.0)) return "correspondence.pair_max_px must be positive";
+  if (!(support_radius_px > 0.0)) return "correspondence.support_radius_px must be positive";
+  if (!(max_view_residual_px > 0.0)) return "correspondence.max_view_residual_px must be positive";
+  if (!(max_rms_px > 0.0)) return "correspondence.max_rms_px must be positive";
+  if (!(two_view_max_rms_px > 0.0)) return "correspondence.two_view_max_rms_px must be positive";
+  if (min_views < 2) return "correspondence.min_views must be at least 2";
+  return triangulation.Check();
+}
+
+namespace {
+
+// A candidate point: its views as (camera, centroid) and, once evaluated, its triangulation.
+struct Candidate {
+  std::vector<std::pair<int, int>> views;  // sorted by camera, one centroid per camera
+  TriangulatedPoint point;
+};
+
+class Matcher {
+ public:
+  Matcher(const Rig& rig, const FrameViews& frame, const CorrespondenceOptions& options)
+      : rig_(rig), frame_(frame), options_(options) {
+    const int n = static_cast<int>(rig.cameras.size());
+    centers_.resize(n);
+    for (int c = 0; c < n; ++c) centers_[c] = rig.cameras[c].CenterInWorld();
+  }
+
+  std::vector<FramePoint> Run();
+
+ private:
+  // Closest approach of the rays of (a, i) and (b, j): the midpoint when the rays pass within the
+  // epipolar gate in front of both cameras.
+  std::optional<Eigen::Vector3d> RayPair(int a, int i, int b, int j) const;
+  // The nearest centroid of camera c within the support radius of the point's projection, or -1.
+  int NearestCentroid(int c, const Eigen::Vector3d& point) const;
+  // Views from `seed` (kept) plus the nearest centroid in every other camera.
+  std::vector<std::pair<int, int>> Gather(const std::vector<std::pair<int, int>>& seed,
+                                          const Eigen::Vector3d& point) const;
+  // Triangulates the views, dropping the worst while it is beyond the residual bound. False when
+  // fewer than two views remain or the RMS bound fails.
+  bool Evaluate(Candidate* candidate) const;
+  std::vector<PointView> ToPointViews(const std::vector<std::pair<int, int>>& views) const;
+  FramePoint ToFramePoint(const Candidate& candidate) const;
+
+  const Rig& rig_;
+  const FrameViews& frame_;
+  const CorrespondenceOptions& options_;
+  std::vector<Eigen::Vector3d> centers_;
+};
+
+std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) const {
+  const Eigen::Vector3d& da = frame_.views[a].rays_in_world[i];
+  const Eigen::Vector3d& db = frame_.views[b].rays_in_world[j];
+  const Eigen::Vector3d w = centers_[a] - centers_[b];
+  const double cos_ab = da.dot(db);
+  const double denom = 1.0 - cos_ab * cos_ab;
+  if (!(denom > 1e-8)) return std::nullopt;  // parallel rays (or NaN)
+  const double d = da.dot(w), e = db.dot(w);
+  const double s = (cos_ab * e - d) / denom;  // depth along ray a
+  const double t = e + s * cos_ab;            // depth along ray b
+  const double min_depth = options_.triangulation.min_depth_m;
+  if (!(s > min_depth) || !(t > min_depth)) return std::nullopt;
+  const Eigen::Vector3d pa = centers_[a] + s * da;
+  const Eigen::Vector3d pb = centers_[b] + t * db;
+  const double gap = (pa - pb).norm();
+  const double px = 0.5 * gap * (rig_.cameras[a].fx() / s + rig_.cameras[b].fx() / t);
+  if (!(px <= options_.pair_max_px)) return std::nullopt;
+  return 0.5 * (pa + pb);
+}
+
+int Matcher::NearestCentroid(int c, const Eigen::Vector3d& point) const {
+  const std::optional<Eigen::Vector2d> pixel =
+      rig_.cameras[c].Project(point, options_.triangulation.min_depth_m);
+  if (!pixel) return -1;
+  const std::vector<Eigen::Vector2d>& pixels = frame_.views[c].pixels;
+  double best = options_.support_radius_px * options_.support_radius_px;
+  int best_index = -1;
+  for (int k = 0; k < static_cast<int>(pixels.size()); ++k) {
+    const double d2 = (pixels[k] - *pixel).squaredNorm();
+    if (d2 <= best) {
+      best = d2;
+      best_index = k;
+    }
+  }
+  return best_index;
+}
+
+std::vector<std::pair<int, int>> Matcher::Gather(const std::vector<std::pair<int, int>>& seed,
+                                                 const Eigen::Vector3d& point) const {
+  std::vector<std::pair<int, int>> views;
+  const int n = static_cast<int>(rig_.cameras.size());
+  size_t s = 0;
+  for (int c = 0; c < n; ++c) {
+    while (s < seed.size() && seed[s].first < c) ++s;
+    if (s < seed.size() && seed[s].first == c) {
+      views.push_back(seed[s]);
+      continue;
+    }
+    const int k = NearestCentroid(c, point);
+    if (k >= 0) views.emplace_back(c, k);
+  }
+  return views;
+}
+
+std::vector<PointView> Matcher::ToPointViews(const std::vector<std::pair<int, int>>& views) const {
+  std::vector<PointView> out;
+  out.reserve(views.size());
+  for (const auto& [c, k] : views)
+    out.push_back({c, frame_.views[c].pixels[k], frame_.views[c].normalized[k]});
+  return out;
+}
+
+bool Matcher::Evaluate(Candidate* candidate) const {
+  while (candidate->views.size() >= 2) {
+    const std::optional<TriangulatedPoint> point =
+        Triangulate(rig_, ToPointViews(candidate->views), options_.triangulation);
+    if (!point) return false;
+    const auto worst = std::max_element(point->residuals_px.begin(), point->residuals_px.end());
+    if (*worst > options_.max_view_residual_px) {
+      if (candidate->views.size() == 2) return false;
+      candidate->views.erase(candidate->views.begin() + (worst - point->residuals_px.begin()));
+      continue;
+    }
+    candidate->point = *point;
+    const double bound =
+        candidate->views.size() == 2 ? options_.two_view_max_rms_px : options_.max_rms_px;
+    return static_cast<int>(candidate->views.size()) >= options_.min_views &&
+           point->rms_px <= bound;
+  }
+  return false;
+}
+
+FramePoint Matcher::ToFramePoint(const Candidate& candidate) const {
+  FramePoint out;
+  out.position = candidate.point.point_in_world;
+  out.rms_px = candidate.point.rms_px;
+  out.rms_ray_distance_m = candidate.point.rms_ray_distance_m;
+  out.views = candidate.views;
+  return out;
+}
+
+// Orders candidates for the greedy selection: more views first, then lower RMS.
+struct WorseCandidate {
+  bool operator()(const Candidate& x, const Candidate& y) const {
+    if (x.views.size() != y.views.size()) return x.views.size() < y.views.size();
+    return x.point.rms_px > y.point.rms_px;
+  }
+};
+
+std::vector<FramePoint> Matcher::Run() {
+  const int n = static_cast<int>(rig_.cameras.size());
+  // covered[a][b][i * nb + j]: the pair is already part of a gathered candidate.
+  std::vector<std::vector<std::vector<char>>> covered(n, std::vector<std::vector<char>>(n));
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      covered[a][b].assign(static_cast<size_t>(frame_.views[a].size()) * frame_.views[b].size(), 0);
+  auto cover = [&](const std::vector<std::pair<int, int>>& views) {
+    for (size_t x = 0; x < views.size(); ++x)
+      for (size_t y = x + 1; y < views.size(); ++y) {
+        const auto [a, i] = views[x];
+        const auto [b, j] = views[y];
+        covered[a][b][static_cast<size_t>(i) * frame_.views[b].size() + j] = 1;
+      }
+  };
+
+  std::priority_queue<Candidate, std::vector<Candidate>, WorseCandidate> queue;
+  std::set<std::vector<std::pair<int, int>>> seen;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const int na = frame_.views[a].size(), nb = frame_.views[b].size();
+      for (int i = 0; i < na; ++i) {
+        for (int j = 0; j < nb; ++j) {
+          if (covered[a][b][static_cast<size_t>(i) * nb + j]) continue;
+          const std::optional<Eigen::Vector3d> midpoint = RayPair(a, i, b, j);
+          if (!midpoint) continue;
+          Candidate candidate;
+          candidate.views = Gather({{a, i}, {b, j}}, *midpoint);
+          if (candidate.views.size() > 2 && Evaluate(&candidate)) {
+            // A second gathering from the refined point picks up views the midpoint missed.
+            Candidate again;
+            again.views = Gather({}, candidate.point.point_in_world);
+            if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
+                again.views.size() > candidate.views.size())
+              candidate = again;
+          } else if (candidate.views.size() > 2) {
+            candidate.views = {{a, i}, {b, j}};
+            if (!Evaluate(&candidate)) continue;
+          } else if (!Evaluate(&candidate)) {
+            continue;
+          }
+          cover(candidate.views);
+          covered[a][b][static_cast<size_t>(i) * nb + j] = 1;
+          if (seen.insert(candidate.views).second) queue.push(std::move(candidate));
+        }
+      }
+    }
+  }
+
+  // Greedy selection; a candidate that lost centroids to a better one is re-evaluated without them.
+  std::vector<std::vector<char>> used(n);
+  for (int c = 0; c < n; ++c) used[c].assign(frame_.views[c].size(), 0);
+  std::vector<FramePoint> points;
+  while (!queue.empty()) {
+    Candidate candidate = queue.top();
+    queue.pop();
+    const size_t before = candidate.views.size();
+    std::erase_if(candidate.views,
+                  [&](const std::pair<int, int>& v) { return used[v.first][v.second] != 0; });
+    if (candidate.views.size() != before) {
+      if (candidate.views.size() >= 2 && Evaluate(&candidate)) queue.push(std::move(candidate));
+      continue;
+    }
+    for (const auto& [c, k] : candidate.views) used[c][k] = 1;
+    points.push_back(ToFramePoint(candidate));
+  }
+  return points;
+}
+
+}  // namespace
+
+std::vector<FramePoint> FindCorrespondences(const Rig& rig, const FrameViews& frame,
+                                            const CorrespondenceOptions& options) {
+  Matcher matcher(rig, frame, options);
+  return matcher.Run();
+}
+
+}  // namespace hamilton

@@ -1,0 +1,54 @@
+#pragma once
+// Correspondence across views in one frame, without any prior: which centroids of which cameras
+// are images of the same marker. Every pair of centroids of two cameras whose viewing rays pass
+// close to each other (the epipolar constraint, measured as pixels at the point's depth) seeds a
+// candidate; the candidate is triangulated, verified by reprojection into every other camera (the
+// centroids near its projection join it), refined, and stripped of views that disagree. Candidates
+// are then taken greedily, most views and lowest residual first, so that each centroid serves at
+// most one marker. Ghosts (chance ray crossings) rarely gather a third view, and merged centroids
+// lose their view to the marker that explains them best.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/rig.h"
+#include "reconstruct/triangulation.h"
+#include "reconstruct/undistort.h"
+
+namespace hamilton {
+
+struct CorrespondenceOptions {
+  // Epipolar gate: distance between two viewing rays at their closest approach, converted to pixels
+  // at the point's depth (focal length / depth).
+  double pair_max_px = 2.0;
+  // A camera's centroid joins a candidate when it lies within this of the candidate's projection.
+  double support_radius_px = 3.0;
+  // After refinement, views whose reprojection error exceeds this are dropped (worst first).
+  double max_view_residual_px = 2.0;
+  // Accepted points: RMS reprojection error at most this (pixels).
+  double max_rms_px = 1.5;
+  // Points seen by exactly two cameras have no independent check: a tighter RMS bound (pixels).
+  double two_view_max_rms_px = 1.0;
+  int min_views = 2;  // at least 2
+  TriangulationOptions triangulation;
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+// A marker found in one frame.
+struct FramePoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // metres, world frame
+  double rms_px = 0.0;                                 // RMS reprojection error, pixels
+  double rms_ray_distance_m = 0.0;                     // RMS distance to its rays, metres
+  std::vector<std::pair<int, int>> views;              // (rig camera, centroid index), by camera
+  int num_views() const { return static_cast<int>(views.size()); }
+};
+
+// The markers of one frame. Each centroid of `frame` is used by at most one returned point.
+std::vector<FramePoint> FindCorrespondences(const Rig& rig, const FrameViews& frame,
+                                            const CorrespondenceOptions& options = {});
+
+}  // namespace hamilton

@@ -1,0 +1,60 @@
+#pragma once
+// Triangulation of one 3D point from two or more calibrated views: a linear (DLT) estimate in
+// normalised image coordinates, refined by Gauss-Newton on the pixel reprojection error through the
+// full camera model (distortion included).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/rig.h"
+
+namespace hamilton {
+
+// One view of a point: the camera (index into Rig::cameras), the measured distorted pixel and its
+// undistorted normalised coordinates (Camera::UndistortToNormalized).
+struct PointView {
+  int camera = -1;
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+  Eigen::Vector2d normalized = Eigen::Vector2d::Zero();
+};
+
+struct TriangulationOptions {
+  int max_iterations = 10;         // Gauss-Newton steps
+  double step_tolerance_m = 1e-9;  // stop when a step moves the point less than this
+  double min_depth_m = 0.05;       // the point must lie this far in front of every camera
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+struct TriangulatedPoint {
+  Eigen::Vector3d point_in_world = Eigen::Vector3d::Zero();
+  std::vector<double> residuals_px;  // reprojection error per view, pixels (in the views' order)
+  double rms_px = 0.0;               // RMS of residuals_px
+  // RMS distance of the point to the views' rays, metres (what C3D stores as the residual).
+  double rms_ray_distance_m = 0.0;
+};
+
+// Linear triangulation (DLT, SVD of the 2n x 4 system in normalised coordinates). nullopt when
+// there are fewer than two views or the system is degenerate.
+std::optional<Eigen::Vector3d> TriangulateDlt(const Rig& rig, const std::vector<PointView>& views);
+
+// Gauss-Newton refinement of `point_in_world` on the pixel reprojection error. Returns false (and
+// leaves the point as it was) when the point is behind a camera or the normal equations are
+// singular.
+bool RefineTriangulation(const Rig& rig, const std::vector<PointView>& views,
+                         const TriangulationOptions& options, Eigen::Vector3d* point_in_world);
+
+// Pixel residuals and ray distances of a point in its views. nullopt when it is behind a camera
+// (closer than options.min_depth_m).
+std::optional<TriangulatedPoint> EvaluatePoint(const Rig& rig, const std::vector<PointView>& views,
+                                               const Eigen::Vector3d& point_in_world,
+                                               const TriangulationOptions& options);
+
+// DLT, refinement and evaluation in one call; nullopt on failure.
+std::optional<TriangulatedPoint> Triangulate(const Rig& rig, const std::vector<PointView>& views,
+                                             const TriangulationOptions& options = {});
+
+}  // namespace hamilton
