@@ -47,6 +47,9 @@ Skeleton ReadSkeletonToml(const std::filesystem::path& path) {
   for (const Table& table : TablesOf(root, "segment")) {
     Segment segment;
     segment.name = table.String("name");
+    if (segment.name.empty()) table.Fail("name", "segment names must not be empty");
+    if (skeleton.FindSegment(segment.name))
+      table.Fail("name", "segment name '" + segment.name + "' is used twice");
     const std::string parent = table.OptionalString("parent").value_or("");
     if (parent.empty()) {
       if (!skeleton.segments.empty())

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/io/text_io.h"
+#include "tests/core/text_io_test_util.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -14,28 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// Expects an InputError whose message names the file and contains `place`.
-template <typename F>
-void ExpectInputError(F&& read, const fs::path& file, const std::string& place) {
-  try {
-    read();
-    ADD_FAILURE() << "no InputError for " << file << " (" << place << ")";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.file(), file.string());
-    EXPECT_NE(std::string(error.what()).find(place), std::string::npos)
-        << "message '" << error.what() << "' lacks '" << place << "'";
-  }
-}
+using testing::ExpectInputError;
+using testing::ReadText;
+using testing::Replace;
+using testing::WriteText;
 
 Rig RandomRig(int num_cameras, unsigned seed) {
   std::mt19937 rng(seed);
@@ -177,12 +160,6 @@ translation = [0.2, 1.1, 4.5]
 fisheye = false
 )";
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
 TEST(RigToml, BadInputNamesFileAndPlace) {
   const fs::path dir = testing::TempDir();
   const fs::path path = dir / "rig.toml";
@@ -231,6 +208,11 @@ TEST(RigToml, FailedWriteLeavesOldFileUntouched) {
   Rig bad = RandomRig(2, 4);
   bad.cameras[1].fisheye = true;  // the writer refuses it after having formatted the first camera
   EXPECT_THROW(WriteRigToml(path, bad), std::invalid_argument);
+  EXPECT_EQ(ReadText(path), before);
+  {
+    const testing::FileSizeLimit limit(256);  // the disk fills up half-way through the new rig
+    EXPECT_THROW(WriteRigToml(path, RandomRig(5, 5)), std::runtime_error);
+  }
   EXPECT_EQ(ReadText(path), before);
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename(), "rig.toml") << "left behind: " << entry.path();

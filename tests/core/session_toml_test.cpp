@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/io/text_io.h"
+#include "tests/core/text_io_test_util.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ExpectInputError;
+using testing::Replace;
+using testing::WriteText;
+
+TEST(SessionToml, ReadsTheBalletSession) {
+  HAMILTON_REQUIRE_SHARED(path, "sessions/ballet-8cam/session.toml");
+  const SessionConfig session = ReadSessionToml(path);
+  EXPECT_EQ(session.name, "holdout");
+  EXPECT_EQ(session.rate_hz, 120.0);
+  EXPECT_EQ(session.frames, 397);
+  ASSERT_EQ(session.cameras.size(), 8u);
+  EXPECT_EQ(session.cameras[0], "cam_01");
+  EXPECT_EQ(session.cameras[7], "cam_08");
+  EXPECT_EQ(session.board.type, BoardType::kCharuco);
+  EXPECT_EQ(session.board.cols, 7);
+  EXPECT_EQ(session.board.rows, 5);
+  EXPECT_EQ(session.board.square_m, 0.04);
+  EXPECT_EQ(session.board.marker_m, 0.02);
+  EXPECT_EQ(session.board.dictionary, "DICT_6X6_250");
+  EXPECT_EQ(ReadBoardToml(path).cols, 7);
+}
+
+TEST(SessionToml, RoundTrip) {
+  const fs::path dir = testing::TempDir();
+  SessionConfig session;
+  session.name = "walk \"01\"";
+  session.rate_hz = 239.97;
+  session.frames = 2400;
+  session.cameras = {"cam_b", "cam_a", "cam c"};
+  session.image_size = {1280, 1024};
+  session.board.type = BoardType::kAprilTagGrid;
+  session.board.cols = 6;
+  session.board.rows = 4;
+  session.board.square_m = 0.0881;
+  session.board.marker_m = 0.0264;
+  session.board.family = "tag25h9";
+  WriteSessionToml(dir / "session.toml", session);
+  const SessionConfig back = ReadSessionToml(dir / "session.toml");
+  EXPECT_EQ(back.name, session.name);
+  EXPECT_EQ(back.rate_hz, session.rate_hz);
+  EXPECT_EQ(back.frames, session.frames);
+  EXPECT_EQ(back.cameras, session.cameras);
+  EXPECT_EQ(back.image_size, session.image_size);
+  EXPECT_EQ(back.board.type, session.board.type);
+  EXPECT_EQ(back.board.cols, session.board.cols);
+  EXPECT_EQ(back.board.rows, session.board.rows);
+  EXPECT_EQ(back.board.square_m, session.board.square_m);
+  EXPECT_EQ(back.board.marker_m, session.board.marker_m);
+  EXPECT_EQ(back.board.family, session.board.family);
+}
+
+TEST(SessionToml, BoardFileRoundTrip) {
+  const fs::path dir = testing::TempDir();
+  for (BoardType type : {BoardType::kCharuco, BoardType::kAprilTagGrid, BoardType::kChessboard}) {
+    BoardConfig board;
+    board.type = type;
+    board.cols = 9;
+    board.rows = 6;
+    board.square_m = 0.025;
+    board.marker_m = type == BoardType::kChessboard ? 0.0 : 0.0125;
+    WriteBoardToml(dir / "board.toml", board);
+    const BoardConfig back = ReadBoardToml(dir / "board.toml");
+    EXPECT_EQ(back.type, type);
+    EXPECT_EQ(back.cols, 9);
+    EXPECT_EQ(back.square_m, 0.025);
+    EXPECT_EQ(back.marker_m, board.marker_m);
+  }
+}
+
+const char* kGood = R"([session]
+name = "walk_01"
+rate_hz = 240.0
+frames = 2400
+cameras = ["cam_01", "cam_02"]
+
+[board]
+type = "charuco"
+cols = 7
+rows = 5
+square_m = 0.04
+marker_m = 0.02
+dictionary = "DICT_6X6_250"
+)";
+
+TEST(SessionToml, BadInputNamesFileAndPlace) {
+  const fs::path path = testing::TempDir() / "session.toml";
+  const auto read = [&] { ReadSessionToml(path); };
+  const std::string good = kGood;
+  WriteText(path, good);
+  EXPECT_NO_THROW(ReadSessionToml(path));
+  WriteText(path, good.substr(0, good.find("cameras") + 14));
+  ExpectInputError(read, path, "line 5");
+  WriteText(path, Replace(good, "frames = 2400\n", ""));
+  ExpectInputError(read, path, "[session].frames: missing key");
+  WriteText(path, Replace(good, "frames = 2400", "frames = \"2400\""));
+  ExpectInputError(read, path, "[session].frames");
+  WriteText(path, Replace(good, "frames = 2400", "frames = -3"));
+  ExpectInputError(read, path, "[session].frames");
+  WriteText(path, Replace(good, "rate_hz = 240.0", "rate_hz = 0.0"));
+  ExpectInputError(read, path, "[session].rate_hz");
+  WriteText(path, Replace(good, "\"cam_02\"", "\"cam_01\""));
+  ExpectInputError(read, path, "[session].cameras");
+  WriteText(path, Replace(good, "\"cam_02\"", "2"));
+  ExpectInputError(read, path, "[session].cameras");
+  WriteText(path, Replace(good, "charuco", "circles"));
+  ExpectInputError(read, path, "[board].type");
+  WriteText(path, Replace(good, "marker_m = 0.02", "marker_m = 0.05"));
+  ExpectInputError(read, path, "[board]");
+  WriteText(path, good.substr(0, good.find("[board]")));
+  ExpectInputError(read, path, "board: missing key");
+  WriteText(path, Replace(good, "frames = 2400", "frames = 2400\nimage_size = [1280]"));
+  ExpectInputError(read, path, "[session].image_size");
+}
+
+}  // namespace
+}  // namespace hamilton
