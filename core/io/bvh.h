@@ -1,8 +1,9 @@
 #pragma once
-// BVH motion files: hierarchy (any channel order per joint, end sites) and motion, with every joint's
-// rotation held as a unit quaternion inside. A BVH channel order `Zrotation Yrotation Xrotation`
-// means R = Rz * Ry * Rx (intrinsic, in the order listed). Units are whatever the file uses (BVH
-// declares none); axes are the file's (usually Y up): conversions happen in the caller, explicitly.
+// BVH motion files: hierarchy (any channel order per joint, end sites) and motion, with every
+// joint's rotation held as a unit quaternion inside. A BVH channel order `Zrotation Yrotation
+// Xrotation` means R = Rz * Ry * Rx (intrinsic, in the order listed). Units are whatever the file
+// uses (BVH declares none); axes are the file's (usually Y up): conversions happen in the caller,
+// explicitly.
 
 #include <filesystem>
 #include <string>
@@ -43,5 +44,24 @@ void WriteBvh(const std::filesystem::path& path, const BvhMotion& motion, int pr
 
 // World positions of every joint (end sites included) at `frame`, in the file's units and axes.
 std::vector<Eigen::Vector3d> BvhJointPositions(const BvhMotion& motion, int frame);
+
+// The same as ReadBvh, from the file's contents; `file_name` is used in error messages only.
+BvhMotion ParseBvh(const std::string& text, const std::string& file_name = "<bvh>");
+// The text WriteBvh writes. Throws std::invalid_argument for a motion that cannot be written
+// (parents after children, frame arrays of the wrong size, names with line breaks, ...).
+std::string FormatBvh(const BvhMotion& motion, int precision = 6);
+
+// Changes units: multiplies every OFFSET and every translation by `factor` (> 0), e.g. 0.01 for a
+// file in centimetres to metres. Rotations are unchanged.
+void ScaleBvh(BvhMotion* motion, double factor);
+
+// Changes the world basis of a Y-up file to Hamilton's Z-up by the rotation r of +90 degrees about
+// X: file X -> world X, file Y -> world Z, file Z -> world -Y (right-handed, a proper rotation).
+// Every joint's OFFSET and translation become r * v and every local rotation becomes r q r*, so the
+// skeleton keeps its shape and every world position p becomes r * p. Channel names are renamed with
+// the axes (Y <-> Z; the sign of the angle lives in the quaternion), so that each joint's rotations
+// stay exactly representable by its channels: `Zrotation Yrotation Xrotation` becomes `Yrotation
+// Zrotation Xrotation`.
+void BvhYUpToZUp(BvhMotion* motion);
 
 }  // namespace hamilton
