@@ -1,0 +1,170 @@
+#include "solve/ik_problem.h"
+
+#include <cmath>
+
+#include <ceres/loss_function.h>
+#include <ceres/manifold.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include "core/error.h"
+#include "solve/marker_cost.h"
+
+namespace hamilton {
+
+std::string IkOptions::Check() const {
+  if (!(loss_scale_m > 0.0) || !std::isfinite(loss_scale_m))
+    return "IkOptions::loss_scale_m must be positive (metres)";
+  if (!(rotation_prior_m_per_rad >= 0.0) || !std::isfinite(rotation_prior_m_per_rad))
+    return "IkOptions::rotation_prior_m_per_rad must be >= 0";
+  if (max_iterations < 1) return "IkOptions::max_iterations must be >= 1";
+  if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) || !(parameter_tolerance >= 0.0))
+    return "IkOptions tolerances must be >= 0";
+  if (min_visible_markers < 1) return "IkOptions::min_visible_markers must be >= 1";
+  return "";
+}
+
+namespace {
+
+std::unique_ptr<ceres::LossFunction> MakeLoss(IkLoss loss, double scale) {
+  switch (loss) {
+    case IkLoss::kHuber:
+      return std::make_unique<ceres::HuberLoss>(scale);
+    case IkLoss::kCauchy:
+      return std::make_unique<ceres::CauchyLoss>(scale);
+    case IkLoss::kTrivial:
+      break;
+  }
+  return nullptr;
+}
+
+bool Finite(const Eigen::Vector3d& p) { return p.allFinite(); }
+
+}  // namespace
+
+IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
+    : skeleton_(skeleton), options_(options) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  const std::string skeleton_problem = skeleton.Check();
+  CheckArgument(skeleton_problem.empty(), "IkProblem: " + skeleton_problem);
+
+  const int num_segments = static_cast<int>(skeleton.segments.size());
+  const int num_markers = static_cast<int>(skeleton.markers.size());
+  driven_.assign(num_segments, false);
+  for (const MarkerAttachment& m : skeleton.markers) {
+    if (!(m.weight > 0.0)) continue;
+    for (int s = m.segment; s >= 0; s = skeleton.segments[s].parent) driven_[s] = true;
+  }
+  rotations_.assign(4 * num_segments, 0.0);
+  prior_targets_.assign(4 * num_segments, 0.0);
+  for (int s = 0; s < num_segments; ++s) rotations_[4 * s + 3] = prior_targets_[4 * s + 3] = 1.0;
+  observed_.assign(3 * num_markers, 0.0);
+
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.enable_fast_removal = true;
+  problem_ = std::make_unique<ceres::Problem>(problem_options);
+  loss_ = MakeLoss(options.loss, options.loss_scale_m);
+  quaternion_manifold_ = std::make_unique<ceres::EigenQuaternionManifold>();
+
+  problem_->AddParameterBlock(root_translation_, 3);
+  for (int s = 0; s < num_segments; ++s) {
+    if (!driven_[s]) continue;
+    problem_->AddParameterBlock(&rotations_[4 * s], 4, quaternion_manifold_.get());
+    if (options.rotation_prior_m_per_rad > 0.0) {
+      prior_costs_.push_back(
+          RotationPriorCost::Create(options.rotation_prior_m_per_rad, &prior_targets_[4 * s]));
+      problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
+    }
+  }
+
+  marker_costs_.resize(num_markers);
+  marker_blocks_.resize(num_markers);
+  marker_residuals_.assign(num_markers, nullptr);
+  for (int m = 0; m < num_markers; ++m) {
+    if (!(skeleton.markers[m].weight > 0.0)) continue;
+    marker_costs_[m] = MakeMarkerCost(skeleton, m, &observed_[3 * m]);
+    marker_blocks_[m].push_back(root_translation_);
+    for (const int s : SegmentChain(skeleton, skeleton.markers[m].segment))
+      marker_blocks_[m].push_back(&rotations_[4 * s]);
+  }
+}
+
+IkProblem::~IkProblem() = default;
+
+void IkProblem::SetActive(int marker, bool active) {
+  ceres::ResidualBlockId& id = marker_residuals_[marker];
+  if (active && id == nullptr) {
+    id = problem_->AddResidualBlock(marker_costs_[marker].get(), loss_.get(),
+                                    marker_blocks_[marker]);
+  } else if (!active && id != nullptr) {
+    problem_->RemoveResidualBlock(id);
+    id = nullptr;
+  }
+}
+
+IkFrameSummary IkProblem::Solve(const std::vector<Eigen::Vector3d>& observed_in_world,
+                                SkeletonPose& pose, int max_iterations) {
+  const int num_segments = static_cast<int>(skeleton_.segments.size());
+  const int num_markers = static_cast<int>(skeleton_.markers.size());
+  CheckArgument(static_cast<int>(observed_in_world.size()) == num_markers,
+                "IkProblem::Solve: one observation per skeleton marker expected");
+  CheckArgument(static_cast<int>(pose.rotations.size()) == num_segments,
+                "IkProblem::Solve: one rotation per segment expected");
+
+  IkFrameSummary summary;
+  for (int m = 0; m < num_markers; ++m) {
+    const bool visible = marker_costs_[m] != nullptr && Finite(observed_in_world[m]);
+    if (visible) {
+      Eigen::Map<Eigen::Vector3d> observed(&observed_[3 * m]);
+      observed = observed_in_world[m];
+      ++summary.visible_markers;
+    }
+    SetActive(m, visible);
+  }
+  if (summary.visible_markers < options_.min_visible_markers) return summary;
+
+  Eigen::Map<Eigen::Vector3d> root_translation(root_translation_);
+  root_translation = pose.root_translation;
+  for (int s = 0; s < num_segments; ++s) {
+    const Eigen::Quaterniond q = pose.rotations[s].normalized();
+    Eigen::Map<Eigen::Quaterniond> rotation(&rotations_[4 * s]), target(&prior_targets_[4 * s]);
+    rotation = q;
+    target = q;
+  }
+
+  ceres::Solver::Options solver_options;
+  solver_options.minimizer_type = ceres::TRUST_REGION;
+  solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = max_iterations < 0 ? options_.max_iterations : max_iterations;
+  solver_options.function_tolerance = options_.function_tolerance;
+  solver_options.gradient_tolerance = options_.gradient_tolerance;
+  solver_options.parameter_tolerance = options_.parameter_tolerance;
+  solver_options.num_threads = 1;
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(solver_options, problem_.get(), &ceres_summary);
+
+  pose.root_translation = root_translation;
+  for (int s = 0; s < num_segments; ++s)
+    pose.rotations[s] = Eigen::Map<const Eigen::Quaterniond>(&rotations_[4 * s]).normalized();
+
+  summary.solved = true;
+  summary.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary.converged = ceres_summary.termination_type == ceres::CONVERGENCE;
+  summary.initial_cost = ceres_summary.initial_cost;
+  summary.final_cost = ceres_summary.final_cost;
+  const std::vector<Eigen::Vector3d> solved = MarkerPositions(skeleton_, pose);
+  double sum_sq = 0.0;
+  for (int m = 0; m < num_markers; ++m)
+    if (marker_residuals_[m] != nullptr) sum_sq += (solved[m] - observed_in_world[m]).squaredNorm();
+  summary.marker_rmse_m = std::sqrt(sum_sq / summary.visible_markers);
+  return summary;
+}
+
+}  // namespace hamilton

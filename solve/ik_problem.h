@@ -1,0 +1,124 @@
+#pragma once
+// Per-frame inverse kinematics: the skeleton pose (root translation and one unit quaternion per
+// segment) whose markers best match the observed marker positions of one frame, in the weighted,
+// robust least-squares sense, solved with Ceres (Levenberg-Marquardt, quaternions on
+// ceres::EigenQuaternionManifold).
+//
+// IkProblem is the reusable workspace (Pinocchio's model/data split): it is built once per skeleton
+// and holds one persistent ceres::Problem; each frame only switches marker residuals on and off
+// (missing markers are left out), updates the observations and the rotation priors, and solves
+// from the warm start it is given.
+//
+// What holds the rotations the markers do not determine:
+//  - A segment whose subtree carries no marker (toes or fingers without markers) does not enter the
+//    problem at all: its rotation is left as given, i.e. held at the previous frame's value, which
+//    is the rest pose (identity) from the first frame on. This is the limit of an infinitely stiff
+//    prior toward the previous frame.
+//  - Every other segment has a weak prior toward its warm-start rotation (RotationPriorCost,
+//    IkOptions::rotation_prior_m_per_rad), so that rotations the markers leave undetermined (the
+//    twist of a segment whose markers are collinear with its joint, or the split of a rotation
+//    between a marker-less segment and its child) stay where they were rather than drift, and the
+//    normal equations stay well conditioned. With the default stiffness a one-degree change weighs
+//    like 0.017 mm of marker error: a negligible bias where the markers do determine the rotation.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/skeleton.h"
+
+namespace ceres {
+class CostFunction;
+class LossFunction;
+class Manifold;
+class Problem;
+namespace internal {
+class ResidualBlock;
+}  // namespace internal
+}  // namespace ceres
+
+namespace hamilton {
+
+enum class IkLoss {
+  kTrivial,  // plain least squares
+  kHuber,    // quadratic up to the scale, linear beyond
+  kCauchy,   // log(1 + (r/scale)^2): stronger down-weighting of gross errors (mislabels)
+};
+
+struct IkOptions {
+  IkLoss loss = IkLoss::kHuber;
+  // Scale of the robust loss on the weighted marker residual, metres. Residuals well below it are
+  // plain least squares.
+  double loss_scale_m = 0.015;
+  // Stiffness of the prior toward the warm-start rotation, metres of marker error per radian
+  // (see above). 0 disables it.
+  double rotation_prior_m_per_rad = 1e-3;
+  // Levenberg-Marquardt iterations per frame (warm-started frames converge in a few).
+  int max_iterations = 50;
+  // Ceres's convergence tolerances (relative cost change, max-norm of the gradient, relative step).
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-14;
+  double parameter_tolerance = 1e-10;
+  // Frames with fewer visible, matched markers are not solved: the pose is kept as given.
+  int min_visible_markers = 3;
+
+  // Empty when valid, else what is wrong.
+  std::string Check() const;
+};
+
+struct IkFrameSummary {
+  bool solved = false;  // false: fewer than min_visible_markers markers; pose left unchanged
+  int visible_markers = 0;
+  int iterations = 0;         // Levenberg-Marquardt iterations (successful and not)
+  bool converged = false;     // Ceres reported convergence (not the iteration limit)
+  double initial_cost = 0.0;  // Ceres's cost, 1/2 sum of rho(|r|^2) over all residuals, m^2
+  double final_cost = 0.0;
+  // RMS distance between the solved and the observed markers (unweighted, visible markers only),
+  // metres.
+  double marker_rmse_m = 0.0;
+};
+
+class IkProblem {
+ public:
+  // Throws std::invalid_argument when the options or the skeleton are invalid. The skeleton must
+  // outlive the problem.
+  IkProblem(const Skeleton& skeleton, const IkOptions& options);
+  ~IkProblem();
+  IkProblem(const IkProblem&) = delete;
+  IkProblem& operator=(const IkProblem&) = delete;
+
+  // Solves one frame. `observed_in_world[m]` is the world position (metres) of
+  // skeleton.markers[m], non-finite when the marker is missing. `pose` is the warm start (and the
+  // prior target) on input and the solution on output; its quaternions need not be normalised.
+  // `max_iterations` < 0 uses IkOptions::max_iterations.
+  IkFrameSummary Solve(const std::vector<Eigen::Vector3d>& observed_in_world, SkeletonPose& pose,
+                       int max_iterations = -1);
+
+  // True for segments whose subtree carries at least one marker with a positive weight: the ones
+  // whose rotation the problem estimates.
+  const std::vector<bool>& driven_segments() const { return driven_; }
+
+ private:
+  void SetActive(int marker, bool active);
+
+  const Skeleton& skeleton_;
+  const IkOptions options_;
+  std::vector<bool> driven_;
+  // Parameter blocks and the data the functors read.
+  double root_translation_[3] = {0.0, 0.0, 0.0};
+  std::vector<double> rotations_;      // 4 per segment, x y z w
+  std::vector<double> prior_targets_;  // 4 per segment, x y z w
+  std::vector<double> observed_;       // 3 per marker, metres
+  // Residual blocks, owned here so that markers can leave and re-enter the problem.
+  std::vector<std::unique_ptr<ceres::CostFunction>> marker_costs_;
+  std::vector<std::vector<double*>> marker_blocks_;
+  std::vector<ceres::internal::ResidualBlock*> marker_residuals_;  // nullptr while inactive
+  std::vector<std::unique_ptr<ceres::CostFunction>> prior_costs_;
+  std::unique_ptr<ceres::LossFunction> loss_;
+  std::unique_ptr<ceres::Manifold> quaternion_manifold_;
+  std::unique_ptr<ceres::Problem> problem_;
+};
+
+}  // namespace hamilton
