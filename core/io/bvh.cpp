@@ -194,6 +194,7 @@ class HierarchyParser {
       size_t end = t + 1;
       std::string name;
       while (end < tokens.size() && tokens[end] != "{") {
+        Check(tokens[end] != "}", "unexpected '}' in the name of a " + std::string(word));
         name += (name.empty() ? "" : " ") + std::string(tokens[end++]);
       }
       Check(!name.empty(), std::string(word) + " without a name");
@@ -426,12 +427,14 @@ void CheckWritable(const BvhMotion& motion, int precision) {
     CheckArgument(joint.channels.size() <= 6 && ChannelProblem(joint.channels).empty(),
                   "WriteBvh: bad channel list for '" + joint.name + "'");
     CheckArgument(joint.offset.allFinite(), "WriteBvh: non-finite OFFSET");
-    const bool plain = !joint.name.empty() && joint.name.front() != ' ' &&
-                       joint.name.back() != ' ' && joint.name.find("  ") == std::string::npos &&
-                       joint.name.find_first_of("\t\r\n\v\f{}") == std::string::npos;
+    // The reader must read the name back: one line, not blank, no '{' or '}' standing alone
+    // (runs of whitespace inside come back as single spaces).
+    const std::vector<std::string_view> words = SplitWhitespace(joint.name);
+    bool plain = !words.empty() && joint.name.find_first_of("\r\n") == std::string::npos;
+    for (std::string_view word : words) plain = plain && word != "{" && word != "}";
     CheckArgument(joint.end_site || plain,
                   "WriteBvh: joint name '" + joint.name +
-                      "' must be non-empty, without braces, tabs, line breaks or double spaces");
+                      "' must be one line, not blank, without '{' or '}' standing alone");
   }
   CheckArgument(motion.translations.size() == motion.rotations.size(),
                 "WriteBvh: rotations and translations must have one entry per frame");

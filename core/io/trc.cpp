@@ -187,7 +187,10 @@ MarkerTrajectories ParseTrc(const std::string& text, const std::string& file_nam
   CheckInput(names.size() >= 2 && Lower(names[0]) == "frame#" && Lower(names[1]) == "time",
              file_name, "line 4", "expected the names row to start with 'Frame#' and 'Time'");
   for (size_t i = 2; i < names.size(); ++i) {
-    if (!names[i].empty()) out.labels.emplace_back(names[i]);
+    if (names[i].empty()) continue;
+    CheckInput(names[i].find('\r') == std::string_view::npos, file_name, "line 4",
+               "a marker name holds a carriage return");
+    out.labels.emplace_back(names[i]);
   }
 
   // Line 5 is the X1 Y1 Z1 row; the data start at the first non-blank line after it.
