@@ -32,28 +32,59 @@ bool Camera::InImage(const Eigen::Vector2d& pixel, double margin) const {
          pixel.x() < width - 0.5 - margin && pixel.y() < height - 0.5 - margin;
 }
 
+namespace {
+
+// OpenCV's distortion of normalised coordinates `x` and its 2x2 Jacobian d distorted / d x.
+Eigen::Vector2d DistortWithJacobian(const double* k, const Eigen::Vector2d& x, Eigen::Matrix2d* J) {
+  const double u = x.x(), v = x.y();
+  const double r2 = u * u + v * v;
+  const double num = 1.0 + r2 * (k[kK1] + r2 * (k[kK2] + r2 * k[kK3]));
+  const double den = 1.0 + r2 * (k[kK4] + r2 * (k[kK5] + r2 * k[kK6]));
+  const double d_num = k[kK1] + r2 * (2.0 * k[kK2] + 3.0 * r2 * k[kK3]);  // d num / d r2
+  const double d_den = k[kK4] + r2 * (2.0 * k[kK5] + 3.0 * r2 * k[kK6]);
+  const double radial = num / den;
+  const double d_radial = (d_num * den - num * d_den) / (den * den);  // d radial / d r2
+  const double p1 = k[kP1], p2 = k[kP2];
+  const Eigen::Vector2d distorted(u * radial + 2.0 * p1 * u * v + p2 * (r2 + 2.0 * u * u),
+                                  v * radial + p1 * (r2 + 2.0 * v * v) + 2.0 * p2 * u * v);
+  const double cross = 2.0 * u * v * d_radial + 2.0 * p1 * u + 2.0 * p2 * v;
+  (*J)(0, 0) = radial + 2.0 * u * u * d_radial + 2.0 * p1 * v + 6.0 * p2 * u;
+  (*J)(0, 1) = cross;
+  (*J)(1, 0) = cross;
+  (*J)(1, 1) = radial + 2.0 * v * v * d_radial + 6.0 * p1 * v + 2.0 * p2 * u;
+  return distorted;
+}
+
+}  // namespace
+
 Eigen::Vector2d Camera::UndistortToNormalized(const Eigen::Vector2d& pixel) const {
+  // Newton's method on distort(x) = target with the analytic Jacobian, starting from the
+  // distorted coordinates. A step that does not reduce the residual is halved, which keeps strongly
+  // distorted lenses (|k1| ~ 0.3) converging near the image corners.
   const Eigen::Vector2d target((pixel.x() - cx()) / fx(), (pixel.y() - cy()) / fy());
+  const double* k = intrinsics.data();
   Eigen::Vector2d x = target;
-  for (int iteration = 0; iteration < 20; ++iteration) {
-    // Forward-mode Jacobian by central differences is accurate enough here and avoids a second
-    // hand-written derivative: step 1e-7 on coordinates of order 1 gives ~1e-14 error.
-    Eigen::Vector2d d;
-    DistortNormalized(intrinsics.data(), x.x(), x.y(), &d.x(), &d.y());
-    const Eigen::Vector2d residual = d - target;
-    if (residual.squaredNorm() < 1e-30) break;
-    Eigen::Matrix2d J;
-    const double h = 1e-7;
-    for (int j = 0; j < 2; ++j) {
-      Eigen::Vector2d xp = x, xm = x;
-      xp[j] += h;
-      xm[j] -= h;
-      Eigen::Vector2d dp, dm;
-      DistortNormalized(intrinsics.data(), xp.x(), xp.y(), &dp.x(), &dp.y());
-      DistortNormalized(intrinsics.data(), xm.x(), xm.y(), &dm.x(), &dm.y());
-      J.col(j) = (dp - dm) / (2 * h);
+  Eigen::Matrix2d J;
+  Eigen::Vector2d residual = DistortWithJacobian(k, x, &J) - target;
+  double cost = residual.squaredNorm();
+  for (int iteration = 0; iteration < 50 && cost > 1e-32; ++iteration) {
+    const Eigen::Vector2d step = J.partialPivLu().solve(residual);
+    if (!step.allFinite()) break;
+    bool improved = false;
+    for (double scale = 1.0; scale > 1e-4; scale *= 0.5) {
+      Eigen::Matrix2d J_new;
+      const Eigen::Vector2d x_new = x - scale * step;
+      const Eigen::Vector2d residual_new = DistortWithJacobian(k, x_new, &J_new) - target;
+      if (residual_new.squaredNorm() < cost) {
+        x = x_new;
+        J = J_new;
+        residual = residual_new;
+        cost = residual.squaredNorm();
+        improved = true;
+        break;
+      }
     }
-    x -= J.partialPivLu().solve(residual);
+    if (!improved) break;  // converged to rounding, or stuck where the lens model folds over
   }
   return x;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The camera model shared by every stage: OpenCV's pinhole with OpenCV's distortion coefficients
-// (k1, k2, p1, p2[, k3[, k4, k5, k6]]). Pixel (0, 0) is the centre of the top-left pixel. Extrinsics are
-// cam_from_world: x_cam = R * x_world + t (metres).
+// (k1, k2, p1, p2[, k3[, k4, k5, k6]]). Pixel (0, 0) is the centre of the top-left pixel.
+// Extrinsics are cam_from_world: x_cam = R * x_world + t (metres).
 //
 // The projection is templated so that Ceres can differentiate it. It is tested against
 // cv::projectPoints and cv::undistortPoints directly (tests/core/camera_test.cpp), never against
@@ -49,13 +49,14 @@ void ProjectPointInCamera(const T* intrinsics, const T* point_in_cam, T* pixel) 
 
 struct Camera {
   std::string name;
-  int width = 0;   // pixels
-  int height = 0;  // pixels
+  int width = 0;                                    // pixels
+  int height = 0;                                   // pixels
   std::array<double, kNumIntrinsics> intrinsics{};  // see IntrinsicIndex
   // How many distortion coefficients the model uses (0, 4, 5, 8): what rig.toml writes back and
   // which coefficients calibration may free.
   int num_distortion = 5;
-  bool fisheye = false;  // read and kept; the fisheye model is not implemented (rig readers refuse it)
+  bool fisheye =
+      false;  // read and kept; the fisheye model is not implemented (rig readers refuse it)
   Rigid3d cam_from_world;
 
   double fx() const { return intrinsics[kFx]; }
@@ -70,9 +71,11 @@ struct Camera {
                                          double min_depth = 1e-6) const;
   // True when the pixel lies inside the image (pixel-centre convention: [-0.5, width - 0.5)).
   bool InImage(const Eigen::Vector2d& pixel, double margin = 0.0) const;
-  // Normalised undistorted coordinates (x/z, y/z) of a distorted pixel, by iterative inversion of the
-  // distortion (Gauss-Newton on the 2x2 Jacobian; converges to < 1e-12 in a few steps for realistic
-  // lenses).
+  // Normalised undistorted coordinates (x/z, y/z) of a distorted pixel, by iterative inversion of
+  // the distortion (Newton with the analytic 2x2 Jacobian and step halving). Agrees with
+  // cv::undistortPoints run to convergence to ~1e-12 px over the whole image for realistic lenses,
+  // strongly distorted webcams included (tests/core/camera_test.cpp). Where the lens model folds
+  // over (far outside the calibrated field) it returns the best point found.
   Eigen::Vector2d UndistortToNormalized(const Eigen::Vector2d& pixel) const;
   // The unit viewing ray through a distorted pixel, in the world frame, and the camera centre.
   Eigen::Vector3d RayInWorld(const Eigen::Vector2d& pixel) const;
