@@ -49,3 +49,24 @@ struct MarkerTrajectories {
 };
 
 }  // namespace hamilton
+
+namespace hamilton {
+
+// Gaps of one marker: missing samples and the runs they form.
+struct MarkerGaps {
+  int missing = 0;      // samples
+  int runs = 0;         // maximal runs of missing samples
+  int longest_run = 0;  // samples
+};
+MarkerGaps CountGaps(const MarkerTrajectories& trajectories, int marker);
+
+}  // namespace hamilton
+
+namespace hamilton {
+
+// Change of world axes at a file boundary. Y up -> Z up maps (x, y, z) to (x, -z, y): a +90° turn
+// about X, right-handed, the same mapping BvhYUpToZUp uses. ZUpToYUp is its inverse.
+void TrajectoriesYUpToZUp(MarkerTrajectories* trajectories);
+void TrajectoriesZUpToYUp(MarkerTrajectories* trajectories);
+
+}  // namespace hamilton

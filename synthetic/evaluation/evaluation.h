@@ -1,0 +1,113 @@
+#pragma once
+// Evaluation of a session's results against its truth/ folder (synthetic sessions, or real sessions
+// with reference data such as ballet-8cam). This code reads truth/; no estimator links or calls it.
+// The figures and their definitions are those of `hamilton evaluate` in ../shared/DESIGN.md; the
+// choices DESIGN.md leaves open are written next to each field.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/text_io.h"
+#include "core/rig.h"
+#include "core/skeleton.h"
+#include "core/trajectories.h"
+
+namespace hamilton {
+
+struct EvaluationOptions {
+  // An output sample carries the right label when it lies within this distance of the true marker
+  // of that label in the same frame (metres). 10 mm is well above the reconstruction noise (< 1 mm)
+  // and well below the closest spacing of two markers in the marker sets we use (> 40 mm).
+  double label_gate_m = 0.010;
+
+  std::string Check() const;
+};
+
+struct MeanMax {
+  double mean = 0.0;
+  double max = 0.0;
+};
+
+struct CalibrationEvaluation {
+  double reprojection_rms_px = 0.0;  // [metadata].error of the estimated rig.toml
+  MeanMax camera_position_error_mm;  // camera centres, no alignment: the floor sets the world frame
+  MeanMax camera_rotation_error_deg;
+  MeanMax focal_error_pct;           // |f_est - f_true| / f_true for fx and fy
+  std::vector<std::string> cameras;
+  std::vector<double> position_error_mm;  // per camera, in `cameras` order
+  std::vector<double> rotation_error_deg;
+};
+
+struct ReconstructionEvaluation {
+  double marker_rmse_mm = 0.0;  // measured (not filled) output samples with the right label
+  // Share of truth samples seen by >= 2 cameras that the output has, with the right label. Without
+  // truth/visibility.csv every valid truth sample counts.
+  double coverage = 0.0;
+  double label_accuracy = 0.0;  // share of valid output samples whose label is right
+  // Identity changes counted over the take: an output trajectory whose nearest true marker (within
+  // the gate) changes from one identified sample to the next counts one swap; two labels exchanged
+  // count two.
+  int swaps = 0;
+  // How output trajectories were matched to true markers: by name when every output label is a
+  // truth label, else (unlabelled tracks) each to the true marker it lies nearest to most often.
+  bool matched_by_name = true;
+  long output_samples = 0;
+  long truth_samples = 0;  // truth samples that count for coverage
+};
+
+struct SolveEvaluation {
+  // Geodesic angle 2 acos(|<q_est, q_true>|) over frames and the segments whose rotation the markers
+  // determine (a segment with markers on it or below it); the others are listed as unobserved.
+  double joint_angle_rmse_deg = 0.0;
+  double joint_angle_max_deg = 0.0;
+  // Model markers (forward kinematics of the solved pose) against the reconstructed markers the
+  // solver was given (every valid sample).
+  double marker_residual_rmse_mm = 0.0;
+  std::vector<std::string> segments;
+  std::vector<double> per_segment_rmse_deg;
+  std::vector<std::string> unobserved_segments;
+};
+
+struct TimingEvaluation {
+  std::optional<double> calibrate_s, reconstruct_s, solve_s;
+  int frames = 0;
+  double rate_hz = 0.0;
+  std::optional<double> realtime_factor;  // take duration / (reconstruct_s + solve_s)
+};
+
+struct SessionEvaluation {
+  std::optional<CalibrationEvaluation> calibration;
+  std::optional<ReconstructionEvaluation> reconstruction;
+  std::optional<SolveEvaluation> solve;
+  TimingEvaluation timing;
+};
+
+CalibrationEvaluation EvaluateCalibration(const Rig& estimated, const Rig& truth);
+
+// `truth_views[frame * truth.num_markers() + marker]` is the number of cameras that saw the sample
+// (empty: unknown, every valid truth sample counts).
+ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output,
+                                                const MarkerTrajectories& truth,
+                                                const std::vector<int>& truth_views,
+                                                const EvaluationOptions& options = {});
+
+SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved,
+                              const JointsTake& truth, const MarkerTrajectories& observed);
+
+// Reads DIR's results and DIR/truth and evaluates what both exist for (a stage whose results are
+// missing stays nullopt). Throws InputError when DIR/truth is missing or a file is malformed.
+SessionEvaluation EvaluateSessionDir(const std::filesystem::path& dir,
+                                     const EvaluationOptions& options = {});
+
+// One JSON object with the keys DESIGN.md lists (null where a stage did not run).
+std::string EvaluationToJson(const SessionEvaluation& evaluation);
+// A human-readable table.
+std::string EvaluationToTable(const SessionEvaluation& evaluation);
+
+// results/timing.toml, written by `hamilton run` (and read back here).
+void WriteTiming(const std::filesystem::path& path, const TimingEvaluation& timing);
+TimingEvaluation ReadTiming(const std::filesystem::path& path);
+
+}  // namespace hamilton

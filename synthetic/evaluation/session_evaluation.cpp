@@ -1,0 +1,255 @@
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "core/error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/c3d.h"
+#include "core/io/trc.h"
+#include "synthetic/evaluation/evaluation.h"
+
+namespace hamilton {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// truth/visibility.csv: `frame,marker,cameras`, marker by name (or index), cameras = how many cameras
+// saw the sample after occlusion. Absent rows count as zero cameras.
+std::vector<int> ReadVisibility(const fs::path& path, const MarkerTrajectories& truth) {
+  std::vector<int> views(static_cast<size_t>(truth.num_frames) * truth.labels.size(), 0);
+  std::map<std::string, int> index;
+  for (int m = 0; m < truth.num_markers(); ++m) index[truth.labels[m]] = m;
+  std::ifstream in(path);
+  CheckInput(static_cast<bool>(in), path.string(), "", "cannot open the file");
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line_number == 1 || line.empty()) continue;
+    std::stringstream fields(line);
+    std::string frame_text, marker_text, cameras_text;
+    std::getline(fields, frame_text, ',');
+    std::getline(fields, marker_text, ',');
+    std::getline(fields, cameras_text, ',');
+    const std::string place = "line " + std::to_string(line_number);
+    int frame = -1, cameras = -1, marker = -1;
+    try {
+      frame = std::stoi(frame_text);
+      cameras = std::stoi(cameras_text);
+    } catch (const std::exception&) {
+      throw InputError(path.string(), place, "expected frame,marker,cameras");
+    }
+    auto it = index.find(marker_text);
+    if (it != index.end()) {
+      marker = it->second;
+    } else {
+      auto [end, error] =
+          std::from_chars(marker_text.data(), marker_text.data() + marker_text.size(), marker);
+      CheckInput(error == std::errc() && end == marker_text.data() + marker_text.size(),
+                 path.string(), place, "unknown marker '" + marker_text + "'");
+    }
+    CheckInput(frame >= 0 && frame < truth.num_frames && marker >= 0 &&
+                   marker < truth.num_markers() && cameras >= 0,
+               path.string(), place, "frame, marker or camera count out of range");
+    views[truth.Index(frame, marker)] = cameras;
+  }
+  return views;
+}
+
+MarkerTrajectories ReadResultMarkers(const fs::path& results) {
+  if (fs::exists(results / "markers.c3d")) return ReadC3dTrajectories(results / "markers.c3d");
+  return ReadTrc(results / "markers.trc");
+}
+
+std::string Number(double value, int decimals = 4) {
+  if (!std::isfinite(value)) return "null";
+  std::ostringstream out;
+  out << std::setprecision(decimals) << std::fixed << value;
+  return out.str();
+}
+
+std::string Optional(const std::optional<double>& value, int decimals = 4) {
+  return value ? Number(*value, decimals) : "null";
+}
+
+std::string Stat(const MeanMax& s) {
+  return "{\"mean\": " + Number(s.mean) + ", \"max\": " + Number(s.max) + "}";
+}
+
+}  // namespace
+
+SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOptions& options) {
+  const SessionPaths paths(dir);
+  const fs::path truth = paths.truth();
+  CheckInput(fs::is_directory(truth), truth.string(), "",
+             "no truth/ folder: only sessions with reference data can be evaluated");
+  SessionEvaluation evaluation;
+  if (fs::exists(paths.rig_toml()) && fs::exists(truth / "rig.toml"))
+    evaluation.calibration =
+        EvaluateCalibration(ReadRigToml(paths.rig_toml()), ReadRigToml(truth / "rig.toml"));
+
+  const fs::path results = paths.results();
+  const bool have_markers =
+      fs::exists(results / "markers.c3d") || fs::exists(results / "markers.trc");
+  std::optional<MarkerTrajectories> observed;
+  if (have_markers && fs::exists(truth / "markers.trc")) {
+    observed = ReadResultMarkers(results);
+    const MarkerTrajectories truth_markers = ReadTrc(truth / "markers.trc");
+    std::vector<int> views;
+    if (fs::exists(truth / "visibility.csv"))
+      views = ReadVisibility(truth / "visibility.csv", truth_markers);
+    evaluation.reconstruction = EvaluateReconstruction(*observed, truth_markers, views, options);
+  }
+  const fs::path skeleton_path =
+      fs::exists(truth / "skeleton.toml") ? truth / "skeleton.toml" : paths.skeleton_toml();
+  if (observed && fs::exists(results / "joints.csv") && fs::exists(truth / "joints.csv") &&
+      fs::exists(skeleton_path)) {
+    evaluation.solve = EvaluateSolve(ReadSkeletonToml(skeleton_path),
+                                     ReadJointsCsv(results / "joints.csv"),
+                                     ReadJointsCsv(truth / "joints.csv"), *observed);
+  }
+  if (fs::exists(results / "timing.toml")) evaluation.timing = ReadTiming(results / "timing.toml");
+  return evaluation;
+}
+
+std::string EvaluationToJson(const SessionEvaluation& e) {
+  std::ostringstream out;
+  out << "{\n";
+  if (e.calibration) {
+    const CalibrationEvaluation& c = *e.calibration;
+    out << "  \"calibration\": {\"reprojection_rms_px\": " << Number(c.reprojection_rms_px)
+        << ", \"camera_position_error_mm\": " << Stat(c.camera_position_error_mm)
+        << ", \"camera_rotation_error_deg\": " << Stat(c.camera_rotation_error_deg)
+        << ", \"focal_error_pct\": " << Stat(c.focal_error_pct) << "},\n";
+  } else {
+    out << "  \"calibration\": {\"reprojection_rms_px\": null, \"camera_position_error_mm\": "
+           "{\"mean\": null, \"max\": null}, \"camera_rotation_error_deg\": {\"mean\": null, "
+           "\"max\": null}, \"focal_error_pct\": {\"mean\": null, \"max\": null}},\n";
+  }
+  if (e.reconstruction) {
+    const ReconstructionEvaluation& r = *e.reconstruction;
+    out << "  \"reconstruction\": {\"marker_rmse_mm\": " << Number(r.marker_rmse_mm)
+        << ", \"coverage\": " << Number(r.coverage, 6)
+        << ", \"label_accuracy\": " << Number(r.label_accuracy, 6) << ", \"swaps\": " << r.swaps
+        << ", \"matched_by_name\": " << (r.matched_by_name ? "true" : "false")
+        << ", \"output_samples\": " << r.output_samples
+        << ", \"truth_samples\": " << r.truth_samples << "},\n";
+  } else {
+    out << "  \"reconstruction\": {\"marker_rmse_mm\": null, \"coverage\": null, "
+           "\"label_accuracy\": null, \"swaps\": null},\n";
+  }
+  if (e.solve) {
+    const SolveEvaluation& s = *e.solve;
+    out << "  \"solve\": {\"joint_angle_rmse_deg\": " << Number(s.joint_angle_rmse_deg)
+        << ", \"joint_angle_max_deg\": " << Number(s.joint_angle_max_deg)
+        << ", \"marker_residual_rmse_mm\": " << Number(s.marker_residual_rmse_mm) << "},\n";
+  } else {
+    out << "  \"solve\": {\"joint_angle_rmse_deg\": null, \"joint_angle_max_deg\": null, "
+           "\"marker_residual_rmse_mm\": null},\n";
+  }
+  const TimingEvaluation& t = e.timing;
+  out << "  \"timing\": {\"calibrate_s\": " << Optional(t.calibrate_s)
+      << ", \"reconstruct_s\": " << Optional(t.reconstruct_s)
+      << ", \"solve_s\": " << Optional(t.solve_s) << ", \"frames\": "
+      << (t.frames > 0 ? std::to_string(t.frames) : "null")
+      << ", \"realtime_factor\": " << Optional(t.realtime_factor) << "}\n";
+  out << "}\n";
+  return out.str();
+}
+
+std::string EvaluationToTable(const SessionEvaluation& e) {
+  std::ostringstream out;
+  auto row = [&out](const std::string& name, const std::string& value) {
+    out << "  " << std::left << std::setw(38) << name << value << "\n";
+  };
+  out << "calibration\n";
+  if (e.calibration) {
+    const CalibrationEvaluation& c = *e.calibration;
+    row("reprojection RMS (px)", Number(c.reprojection_rms_px, 3));
+    row("camera position error (mm) mean/max",
+        Number(c.camera_position_error_mm.mean, 3) + " / " +
+            Number(c.camera_position_error_mm.max, 3));
+    row("camera rotation error (deg) mean/max",
+        Number(c.camera_rotation_error_deg.mean, 4) + " / " +
+            Number(c.camera_rotation_error_deg.max, 4));
+    row("focal length error (%) mean/max",
+        Number(c.focal_error_pct.mean, 4) + " / " + Number(c.focal_error_pct.max, 4));
+  } else {
+    row("(not run)", "");
+  }
+  out << "reconstruction\n";
+  if (e.reconstruction) {
+    const ReconstructionEvaluation& r = *e.reconstruction;
+    row("marker RMSE (mm)", Number(r.marker_rmse_mm, 3));
+    row("coverage (seen by >= 2 cameras)", Number(100.0 * r.coverage, 2) + " %");
+    row("label accuracy", Number(100.0 * r.label_accuracy, 3) + " %");
+    row("label swaps", std::to_string(r.swaps));
+    if (!r.matched_by_name) row("(tracks matched to truth by position)", "");
+  } else {
+    row("(not run)", "");
+  }
+  out << "solve\n";
+  if (e.solve) {
+    const SolveEvaluation& s = *e.solve;
+    row("joint angle RMSE (deg)", Number(s.joint_angle_rmse_deg, 3));
+    row("joint angle max (deg)", Number(s.joint_angle_max_deg, 3));
+    row("marker residual RMSE (mm)", Number(s.marker_residual_rmse_mm, 3));
+  } else {
+    row("(not run)", "");
+  }
+  const TimingEvaluation& t = e.timing;
+  if (t.frames > 0) {
+    out << "timing (" << t.frames << " frames at " << Number(t.rate_hz, 1) << " Hz)\n";
+    auto stage = [&](const char* name, const std::optional<double>& seconds) {
+      if (!seconds) return row(name, "not run");
+      const double fps = *seconds > 0 ? t.frames / *seconds : 0.0;
+      row(name, Number(*seconds, 3) + " s" +
+                    (std::string(name) == "calibrate" ? ""
+                                                      : "  (" + Number(fps, 0) + " frames/s)"));
+    };
+    stage("calibrate", t.calibrate_s);
+    stage("reconstruct", t.reconstruct_s);
+    stage("solve", t.solve_s);
+    if (t.realtime_factor) row("real-time factor (reconstruct + solve)", Number(*t.realtime_factor, 2) + " x");
+  }
+  return out.str();
+}
+
+void WriteTiming(const fs::path& path, const TimingEvaluation& timing) {
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << std::setprecision(17) << "[timing]\n";
+    if (timing.calibrate_s) out << "calibrate_s = " << *timing.calibrate_s << "\n";
+    if (timing.reconstruct_s) out << "reconstruct_s = " << *timing.reconstruct_s << "\n";
+    if (timing.solve_s) out << "solve_s = " << *timing.solve_s << "\n";
+    out << "frames = " << timing.frames << "\nrate_hz = " << timing.rate_hz << "\n";
+  });
+}
+
+TimingEvaluation ReadTiming(const fs::path& path) {
+  toml::table table;
+  try {
+    table = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path.string(), "line " + std::to_string(e.source().begin.line),
+                     std::string(e.description()));
+  }
+  TimingEvaluation timing;
+  const toml::node_view<toml::node> t = table["timing"];
+  if (auto v = t["calibrate_s"].value<double>()) timing.calibrate_s = *v;
+  if (auto v = t["reconstruct_s"].value<double>()) timing.reconstruct_s = *v;
+  if (auto v = t["solve_s"].value<double>()) timing.solve_s = *v;
+  timing.frames = t["frames"].value_or(0);
+  timing.rate_hz = t["rate_hz"].value_or(0.0);
+  const double processing = timing.reconstruct_s.value_or(0.0) + timing.solve_s.value_or(0.0);
+  if (timing.frames > 0 && timing.rate_hz > 0 && processing > 0)
+    timing.realtime_factor = (timing.frames / timing.rate_hz) / processing;
+  return timing;
+}
+
+}  // namespace hamilton
