@@ -195,7 +195,8 @@ class HierarchyParser {
       std::string name;
       while (end < tokens.size() && tokens[end] != "{") {
         Check(tokens[end] != "}", "unexpected '}' in the name of a " + std::string(word));
-        name += (name.empty() ? "" : " ") + std::string(tokens[end++]);
+        if (!name.empty()) name += ' ';
+        name.append(tokens[end++]);
       }
       Check(!name.empty(), std::string(word) + " without a name");
       OpenJoint(name, false);
@@ -339,7 +340,8 @@ void ParseMotion(const Lexer& lexer, size_t motion_line, const std::string& file
     const size_t colon = text.find(':');
     std::string label;
     for (std::string_view token : SplitWhitespace(text.substr(0, colon))) {
-      label += (label.empty() ? "" : " ") + std::string(token);
+      if (!label.empty()) label += ' ';
+      label.append(token);
     }
     CheckInput(colon != std::string_view::npos && label == key, file, Place(line + 1),
                "expected '" + std::string(key) + ": ...'");
