@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include <ceres/ceres.h>
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
@@ -213,91 +213,109 @@ TEST(Camera, AgreesWithOpenCv460Vectors) {
   RecordProperty("vectors_undistort_max_abs_diff_px", Sci(max_undistort_px));
 }
 
-// pixel = ProjectPointInCamera(intrinsics, point_in_cam), for Ceres.
-struct ProjectionFunctor {
-  template <typename T>
-  bool operator()(const T* intrinsics, const T* point_in_cam, T* pixel) const {
-    ProjectPointInCamera(intrinsics, point_in_cam, pixel);
-    return true;
-  }
-};
+// The projection and its 2 x 15 Jacobian (12 intrinsics, then the 3 coordinates of the point in the
+// camera frame) by forward-mode automatic differentiation with ceres::Jet, as Ceres' AutoDiff
+// evaluates the templated ProjectPointInCamera.
+using Jet = ceres::Jet<double, kNumIntrinsics + 3>;
+using ProjectionJacobian = Eigen::Matrix<double, 2, kNumIntrinsics + 3>;
 
-// Jacobians of the projection by ceres::Jet against OpenCV's analytic ones from projectPoints
-// (d pixel / d t equals d pixel / d point_in_cam because point_in_cam = R X + t).
-TEST(Camera, AutoDiffJacobiansAgreeWithOpenCv) {
+ProjectionJacobian JetJacobian(const Camera& camera, const Eigen::Vector3d& point_in_cam,
+                               Eigen::Vector2d* pixel) {
+  Jet intrinsics[kNumIntrinsics], point[3], projected[2];
+  for (int i = 0; i < kNumIntrinsics; ++i) intrinsics[i] = Jet(camera.intrinsics[i], i);
+  for (int k = 0; k < 3; ++k) point[k] = Jet(point_in_cam[k], kNumIntrinsics + k);
+  ProjectPointInCamera(intrinsics, point, projected);
+  ProjectionJacobian J;
+  for (int row = 0; row < 2; ++row) {
+    (*pixel)[row] = projected[row].a;
+    J.row(row) = projected[row].v.transpose();
+  }
+  return J;
+}
+
+// The same Jacobian by central differences with one Richardson extrapolation (error O(h^4)).
+ProjectionJacobian NumericJacobian(const Camera& camera, const Eigen::Vector3d& point_in_cam) {
+  Eigen::Matrix<double, kNumIntrinsics + 3, 1> x;
+  for (int i = 0; i < kNumIntrinsics; ++i) x[i] = camera.intrinsics[i];
+  x.tail<3>() = point_in_cam;
+  const auto f = [](const Eigen::Matrix<double, kNumIntrinsics + 3, 1>& v) {
+    Eigen::Vector2d pixel;
+    ProjectPointInCamera(v.data(), v.data() + kNumIntrinsics, pixel.data());
+    return pixel;
+  };
+  ProjectionJacobian J;
+  for (int j = 0; j < kNumIntrinsics + 3; ++j) {
+    const double h = 1e-3 * std::max(1.0, std::abs(x[j]));
+    const auto central = [&](double step) {
+      auto plus = x, minus = x;
+      plus[j] += step;
+      minus[j] -= step;
+      return Eigen::Vector2d((f(plus) - f(minus)) / (2.0 * step));
+    };
+    J.col(j) = (4.0 * central(0.5 * h) - central(h)) / 3.0;
+  }
+  return J;
+}
+
+// Jacobians by ceres::Jet against OpenCV's analytic ones from projectPoints (d pixel / d t equals
+// d pixel / d point_in_cam because point_in_cam = R X + t).
+TEST(Camera, JetJacobiansAgreeWithOpenCv) {
   std::mt19937 rng(3);
   const cv::Vec3d rvec(0.2, -0.3, 0.1), tvec(0.05, -0.1, 3.0);
   for (const Lens& lens : Lenses()) {
-    Camera camera = LensCamera(lens, rvec, tvec);
+    const Camera camera = LensCamera(lens, rvec, tvec);
     const std::vector<cv::Point3d> points = PointsInView(camera, 50, &rng);
     const std::vector<double> dist = CvDistortion(camera);
     std::vector<cv::Point2d> pixels;
     cv::Mat J;  // 2N x (3 + 3 + 2 + 2 + n): rvec, tvec, f, c, distortion
     cv::projectPoints(points, rvec, tvec, CvK(camera), dist, pixels, J);
-    ceres::AutoDiffCostFunction<ProjectionFunctor, 2, kNumIntrinsics, 3> cost(
-        new ProjectionFunctor);
     double max_relative = 0.0;
     for (size_t i = 0; i < points.size(); ++i) {
       const Eigen::Vector3d p =
           camera.cam_from_world * Eigen::Vector3d(points[i].x, points[i].y, points[i].z);
-      const double* parameters[] = {camera.intrinsics.data(), p.data()};
-      double residual[2];
-      Eigen::Matrix<double, 2, kNumIntrinsics, Eigen::RowMajor> d_intrinsics;
-      Eigen::Matrix<double, 2, 3, Eigen::RowMajor> d_point;
-      double* jacobians[] = {d_intrinsics.data(), d_point.data()};
-      ASSERT_TRUE(cost.Evaluate(parameters, residual, jacobians));
-      EXPECT_NEAR(residual[0], pixels[i].x, kPixelTolerance);
-      EXPECT_NEAR(residual[1], pixels[i].y, kPixelTolerance);
+      Eigen::Vector2d pixel;
+      const ProjectionJacobian ours = JetJacobian(camera, p, &pixel);
+      EXPECT_NEAR(pixel.x(), pixels[i].x, kPixelTolerance);
+      EXPECT_NEAR(pixel.y(), pixels[i].y, kPixelTolerance);
       for (int row = 0; row < 2; ++row) {
         const double* cv_row = J.ptr<double>(2 * static_cast<int>(i) + row);
         std::vector<std::pair<double, double>> pairs;  // (ours, OpenCV's)
-        for (int k = 0; k < 3; ++k) pairs.emplace_back(d_point(row, k), cv_row[3 + k]);
-        pairs.emplace_back(d_intrinsics(row, kFx), cv_row[6]);
-        pairs.emplace_back(d_intrinsics(row, kFy), cv_row[7]);
-        pairs.emplace_back(d_intrinsics(row, kCx), cv_row[8]);
-        pairs.emplace_back(d_intrinsics(row, kCy), cv_row[9]);
+        for (int k = 0; k < 3; ++k)
+          pairs.emplace_back(ours(row, kNumIntrinsics + k), cv_row[3 + k]);
+        pairs.emplace_back(ours(row, kFx), cv_row[6]);
+        pairs.emplace_back(ours(row, kFy), cv_row[7]);
+        pairs.emplace_back(ours(row, kCx), cv_row[8]);
+        pairs.emplace_back(ours(row, kCy), cv_row[9]);
         for (size_t k = 0; k < dist.size(); ++k)
-          pairs.emplace_back(d_intrinsics(row, kK1 + k), cv_row[10 + k]);
-        for (const auto& [ours, theirs] : pairs)
-          max_relative = std::max(max_relative, std::abs(ours - theirs) / (1.0 + std::abs(theirs)));
+          pairs.emplace_back(ours(row, kK1 + k), cv_row[10 + k]);
+        for (const auto& [mine, theirs] : pairs)
+          max_relative = std::max(max_relative, std::abs(mine - theirs) / (1.0 + std::abs(theirs)));
       }
     }
     EXPECT_LT(max_relative, 1e-9) << lens.name;
+    RecordProperty(std::string("jacobian_vs_opencv_max_rel_diff_") + lens.name, Sci(max_relative));
   }
 }
 
-// The same Jacobians against Ceres' numeric differentiation (Ridders), for all twelve intrinsics.
-TEST(Camera, AutoDiffJacobiansAgreeWithNumericDiff) {
+// The same Jacobians against numeric differentiation, for all twelve intrinsics.
+TEST(Camera, JetJacobiansAgreeWithNumericDiff) {
   std::mt19937 rng(4);
   for (const Lens& lens : Lenses()) {
     Camera camera = LensCamera(lens, cv::Vec3d(0.1, 0.2, 0.3), cv::Vec3d(0.0, 0.0, 2.0));
     // Make every coefficient non-zero so that each column is exercised.
     for (int k = kK1; k < kNumIntrinsics; ++k)
       if (camera.intrinsics[k] == 0.0) camera.intrinsics[k] = 1e-3 * (k - kK1 + 1);
-    ceres::AutoDiffCostFunction<ProjectionFunctor, 2, kNumIntrinsics, 3> autodiff(
-        new ProjectionFunctor);
-    ceres::NumericDiffOptions options;
-    options.ridders_relative_initial_step_size = 1e-3;  // the default 1e-2 is coarse for a lens
-    ceres::NumericDiffCostFunction<ProjectionFunctor, ceres::RIDDERS, 2, kNumIntrinsics, 3> numeric(
-        new ProjectionFunctor, ceres::TAKE_OWNERSHIP, 2, options);
+    double max_relative = 0.0;
     for (const cv::Point3d& point : PointsInView(camera, 20, &rng)) {
       const Eigen::Vector3d p = camera.cam_from_world * Eigen::Vector3d(point.x, point.y, point.z);
-      const double* parameters[] = {camera.intrinsics.data(), p.data()};
-      double r1[2], r2[2];
-      Eigen::Matrix<double, 2, kNumIntrinsics, Eigen::RowMajor> a_intrinsics, n_intrinsics;
-      Eigen::Matrix<double, 2, 3, Eigen::RowMajor> a_point, n_point;
-      double* a[] = {a_intrinsics.data(), a_point.data()};
-      double* n[] = {n_intrinsics.data(), n_point.data()};
-      ASSERT_TRUE(autodiff.Evaluate(parameters, r1, a));
-      ASSERT_TRUE(numeric.Evaluate(parameters, r2, n));
-      EXPECT_LT(((a_intrinsics - n_intrinsics).array().abs() / (1.0 + n_intrinsics.array().abs()))
-                    .maxCoeff(),
-                1e-7)
-          << lens.name;
-      EXPECT_LT(((a_point - n_point).array().abs() / (1.0 + n_point.array().abs())).maxCoeff(),
-                1e-7)
-          << lens.name;
+      Eigen::Vector2d pixel;
+      const ProjectionJacobian jet = JetJacobian(camera, p, &pixel);
+      const ProjectionJacobian numeric = NumericJacobian(camera, p);
+      max_relative = std::max(
+          max_relative, ((jet - numeric).array().abs() / (1.0 + numeric.array().abs())).maxCoeff());
     }
+    EXPECT_LT(max_relative, 1e-7) << lens.name;
+    RecordProperty(std::string("jacobian_vs_numeric_max_rel_diff_") + lens.name, Sci(max_relative));
   }
 }
 
