@@ -60,7 +60,7 @@ MarkerTrajectories C3dToTrajectories(const C3dFile& file) {
   t.first_frame = std::max(file.first_frame - 1, 0);  // C3D counts frames from 1
   t.labels = file.PointLabels();
   for (size_t m = 0; m < t.labels.size(); ++m)
-    if (t.labels[m].empty()) t.labels[m] = "P" + std::to_string(m + 1);
+    if (t.labels[m].empty()) t.labels[m] = std::string("P").append(std::to_string(m + 1));
   t.Resize(file.num_frames);
   const size_t n = t.positions.size();
   for (size_t i = 0; i < n; ++i) {

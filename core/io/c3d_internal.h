@@ -2,6 +2,7 @@
 // Internals of the C3D reader and writer shared by core/io/c3d_*.cpp: the number codecs of the
 // three processor types and bounds-checked reading from a byte buffer. Not a public interface.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -124,8 +125,8 @@ class ByteReader {
   }
   void Need(size_t position, size_t count, const char* what) const {
     if (position > bytes_.size() || count > bytes_.size() - position)
-      Fail(position, std::string("the file ends inside ") + what + " (" +
-                         std::to_string(bytes_.size()) + " bytes)");
+      Fail(std::min(position, bytes_.size()), std::string("the file ends inside ") + what + " (" +
+                                                  std::to_string(bytes_.size()) + " bytes)");
   }
   uint8_t U8(size_t position, const char* what) const {
     Need(position, 1, what);

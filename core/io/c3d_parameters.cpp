@@ -611,7 +611,7 @@ void WriteHeader(const C3dFile& file, int parameter_block, int data_start_block,
   u16(static_cast<long long>(file.num_analog_channels) * file.analog_samples_per_frame);
   const long long first = file.first_frame;
   u16(first);
-  u16(file.num_frames > 0 ? first + file.num_frames - 1 : first);
+  u16(first + file.num_frames - 1);
   u16(file.max_interpolation_gap);
   out.F32(file.scale);
   u16(data_start_block);
