@@ -1,13 +1,97 @@
-// Placeholder registration until the subcommand lands: it refuses to run, clearly.
+// `hamilton synth`: writes a synthetic session folder with exact ground truth (synthetic/).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
 #include "app/commands.h"
 #include "core/error.h"
+#include "synthetic/synthetic_session.h"
 
 namespace hamilton::app {
 
+namespace {
+
+struct SynthFlags {
+  std::string preset = "small";
+  std::string out;
+  uint64_t seed = 1;
+  std::string motion;
+  bool images = false;
+};
+
+std::string PresetHelp() {
+  std::string text = "Presets:\n";
+  for (const auto& [name, description] : SyntheticPresets())
+    text += "  " + name + ": " + description + "\n";
+  text +=
+      "Every preset: 1280x1024 cameras on a 4 m ring at 2-3 m height aimed at (0, 0, 1) m, "
+      "f 1100-1250 px, 5-coefficient distortion; ChArUco board 8x6 squares of 0.10 m "
+      "(markers 0.075 m, DICT_6X6_250), corner noise 0.1 px; Plug-in Gait markers (+ medial knee, "
+      "medial malleolus, 5th metatarsal) of 14 mm; centroid noise 0.2 px; markers hidden by the "
+      "body and, for 5 % of frames in runs of ~20 frames, by other occluders; blobs closer than "
+      "2 px merged. The motion starts with 0.25 s of T-pose.\n"
+      "Writes session.toml, skeleton.toml (the template equals the truth until subject "
+      "calibration exists), calibration/<cam>.corners.csv, calibration/floor/<cam>.corners.csv, "
+      "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv}.";
+  return text;
+}
+
+void RunSynth(const SynthFlags& flags) {
+  if (flags.images)
+    throw InputError("", "--images",
+                     "rendering images is not implemented yet; synth writes centroid and corner "
+                     "files only (run without --images)");
+  SyntheticSessionOptions options = SyntheticPreset(flags.preset);
+  options.seed = flags.seed;
+  if (!flags.motion.empty()) {
+    CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
+               "no such BVH file (--motion)");
+    options.bvh_path = flags.motion;
+  }
+  const std::filesystem::path out(flags.out);
+  CheckInput(!std::filesystem::exists(out) || std::filesystem::is_directory(out), flags.out, "",
+             "--out exists and is not a folder");
+
+  const auto start = std::chrono::steady_clock::now();
+  const SyntheticSession session = GenerateSyntheticSession(options);
+  const auto generated = std::chrono::steady_clock::now();
+  const SyntheticWriteSummary written = WriteSyntheticSession(session, out);
+  const auto done = std::chrono::steady_clock::now();
+  const double generate_s = std::chrono::duration<double>(generated - start).count();
+  const double write_s = std::chrono::duration<double>(done - generated).count();
+
+  std::printf("synthetic session '%s' (preset %s, seed %llu%s%s) in %s\n", options.name.c_str(),
+              flags.preset.c_str(), static_cast<unsigned long long>(options.seed),
+              flags.motion.empty() ? "" : ", motion ", flags.motion.c_str(), flags.out.c_str());
+  std::printf("  cameras %zu, capture %d frames at %.0f Hz, %zu markers on %zu segments\n",
+              session.rig.cameras.size(), session.config.frames, session.config.rate_hz,
+              session.humanoid.skeleton.markers.size(), session.humanoid.skeleton.segments.size());
+  std::printf("  centroids written %zu; samples seen by >= 2 cameras %.1f %% (>= 3: %.1f %%)\n",
+              written.centroids, 100.0 * session.capture.ShareSeenBy(2),
+              100.0 * session.capture.ShareSeenBy(3));
+  std::printf("  calibration take %d frames, %zu corners; floor board seen by %d cameras\n",
+              options.calibration.num_frames, written.corners, written.floor_cameras);
+  std::printf("  %zu files, %.1f MB, generated in %.2f s, written in %.2f s\n", written.files,
+              written.bytes / 1e6, generate_s, write_s);
+}
+
+}  // namespace
+
 void RegisterSynth(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("synth", "(not available yet in this build)");
-  cmd->allow_extras();
-  cmd->callback([] { throw InputError("", "", "hamilton synth is not available yet in this build"); });
+  auto flags = std::make_shared<SynthFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "synth", "Write a synthetic session (centroids, board corners and exact ground truth)");
+  cmd->footer(PresetHelp());
+  cmd->add_option("--preset", flags->preset, "Preset: tiny or small")->capture_default_str();
+  cmd->add_option("--out", flags->out, "Session folder to write")->required();
+  cmd->add_option("--seed", flags->seed, "Seed of every random choice")->capture_default_str();
+  cmd->add_option("--motion", flags->motion,
+                  "BVH file (CMU joint names, Y up) to drive the subject instead of the procedural "
+                  "walk, after the T-pose");
+  cmd->add_flag("--images", flags->images, "Also render images (not implemented yet)");
+  cmd->callback([flags] { RunSynth(*flags); });
 }
 
 }  // namespace hamilton::app

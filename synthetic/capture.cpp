@@ -1,0 +1,194 @@
+#include "synthetic/capture.h"
+
+#include <cmath>
+#include <numeric>
+
+#include "core/error.h"
+#include "synthetic/random.h"
+#include "synthetic/rig_generator.h"
+
+namespace hamilton {
+
+namespace {
+
+struct Blob {
+  Eigen::Vector2d pixel;
+  double radius;
+  int marker;
+};
+
+// True when the line of sight from `eye` to `point` passes through a capsule (world frame).
+bool Occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& point,
+              const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& axes,
+              const std::vector<double>& radii) {
+  for (size_t i = 0; i < axes.size(); ++i)
+    if (SegmentSegmentDistance(eye, point, axes[i].first, axes[i].second) < radii[i]) return true;
+  return false;
+}
+
+// Merges blobs closer than `distance` (transitively) into one at their mean, marked
+// kMergedCentroid.
+std::vector<Blob> MergeBlobs(std::vector<Blob> blobs, double distance) {
+  const size_t n = blobs.size();
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  bool any = false;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if ((blobs[i].pixel - blobs[j].pixel).squaredNorm() < distance * distance) {
+        parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
+        any = true;
+      }
+  if (!any) return blobs;
+  std::vector<Blob> merged;
+  std::vector<int> count(n, 0);
+  std::vector<Blob> sum(n, Blob{Eigen::Vector2d::Zero(), 0.0, 0});
+  for (size_t i = 0; i < n; ++i) {
+    const int root = find(static_cast<int>(i));
+    sum[root].pixel += blobs[i].pixel;
+    sum[root].radius = std::max(sum[root].radius, blobs[i].radius);
+    sum[root].marker = blobs[i].marker;
+    ++count[root];
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (count[i] == 0) continue;
+    Blob b = sum[i];
+    b.pixel /= count[i];
+    if (count[i] > 1) b.marker = kMergedCentroid;
+    merged.push_back(b);
+  }
+  return merged;
+}
+
+}  // namespace
+
+std::string CaptureOptions::Check() const {
+  if (!(noise_px >= 0.0)) return "noise_px must not be negative";
+  if (!(marker_radius_m > 0.0)) return "marker_radius_m must be positive";
+  if (!(margin_px >= 0.0)) return "margin_px must not be negative";
+  if (!(dropout_share >= 0.0 && dropout_share < 1.0)) return "dropout_share must be in [0, 1)";
+  if (!(dropout_mean_run_frames >= 1.0)) return "dropout_mean_run_frames must be at least 1";
+  if (dropout_share > 0.0 && dropout_share / (1.0 - dropout_share) / dropout_mean_run_frames > 1.0)
+    return "dropout_share too high for dropout_mean_run_frames (visible runs would be shorter than "
+           "one frame)";
+  if (!(merge_distance_px >= 0.0)) return "merge_distance_px must not be negative";
+  if (!(ghosts_per_frame >= 0.0 && ghosts_per_frame < 100.0))
+    return "ghosts_per_frame must be in [0, 100)";
+  return "";
+}
+
+double CaptureTake::ShareSeenBy(int n) const {
+  if (cameras_seeing.empty()) return 0.0;
+  size_t count = 0;
+  for (int c : cameras_seeing) count += c >= n ? 1 : 0;
+  return static_cast<double>(count) / static_cast<double>(cameras_seeing.size());
+}
+
+size_t CaptureTake::NumCentroids() const {
+  size_t n = 0;
+  for (const CameraCentroids& camera : centroids)
+    for (const auto& frame : camera.frames) n += frame.size();
+  return n;
+}
+
+std::vector<std::vector<Eigen::Vector3d>> MarkerPositionsOverTake(
+    const Skeleton& skeleton, const std::vector<SkeletonPose>& poses) {
+  std::vector<std::vector<Eigen::Vector3d>> positions;
+  positions.reserve(poses.size());
+  for (const SkeletonPose& pose : poses) positions.push_back(MarkerPositions(skeleton, pose));
+  return positions;
+}
+
+CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
+                                const std::vector<SkeletonPose>& poses,
+                                const CaptureOptions& options, uint64_t seed) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "CaptureOptions: " + problem);
+  const Skeleton& skeleton = humanoid.skeleton;
+  for (const SkeletonPose& pose : poses)
+    CheckArgument(pose.rotations.size() == skeleton.segments.size(),
+                  "GenerateCaptureTake: a pose does not fit the skeleton");
+  const int num_cameras = static_cast<int>(rig.cameras.size());
+  const int num_markers = static_cast<int>(skeleton.markers.size());
+  const int num_frames = static_cast<int>(poses.size());
+  Rng dropout_rng = Rng::Stream(seed, "capture_dropout");
+  Rng noise_rng = Rng::Stream(seed, "capture_noise");
+  Rng ghost_rng = Rng::Stream(seed, "capture_ghosts");
+  Rng shuffle_rng = Rng::Stream(seed, "capture_shuffle");
+
+  CaptureTake take;
+  take.num_frames = num_frames;
+  take.num_markers = num_markers;
+  take.centroids.resize(num_cameras);
+  take.source.resize(num_cameras);
+  for (int c = 0; c < num_cameras; ++c) {
+    take.centroids[c].frames.resize(num_frames);
+    take.source[c].resize(num_frames);
+  }
+  take.cameras_seeing.assign(static_cast<size_t>(num_frames) * num_markers, 0);
+
+  // Dropout chains: stationary start, P(hidden -> visible) = 1 / run, P(visible -> hidden) chosen
+  // so that the hidden share is dropout_share.
+  const double p_recover = 1.0 / options.dropout_mean_run_frames;
+  const double p_hide = options.dropout_share / (1.0 - options.dropout_share) * p_recover;
+  std::vector<uint8_t> hidden(static_cast<size_t>(num_cameras) * num_markers);
+  for (uint8_t& h : hidden) h = dropout_rng.Bernoulli(options.dropout_share) ? 1 : 0;
+
+  std::vector<Eigen::Vector3d> centers;
+  for (const Camera& camera : rig.cameras) centers.push_back(camera.CenterInWorld());
+  std::vector<double> radii;
+  for (const BodyCapsule& capsule : humanoid.capsules) radii.push_back(capsule.radius_m);
+
+  for (int frame = 0; frame < num_frames; ++frame) {
+    const std::vector<Rigid3d> world_from_segment = ForwardKinematics(skeleton, poses[frame]);
+    std::vector<Eigen::Vector3d> markers;
+    for (const MarkerAttachment& m : skeleton.markers)
+      markers.push_back(world_from_segment[m.segment] * m.offset_in_segment);
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;
+    for (const BodyCapsule& capsule : humanoid.capsules)
+      axes.emplace_back(world_from_segment[capsule.segment] * capsule.a_in_segment,
+                        world_from_segment[capsule.segment] * capsule.b_in_segment);
+    for (int c = 0; c < num_cameras; ++c) {
+      const Camera& camera = rig.cameras[c];
+      std::vector<Blob> blobs;
+      for (int m = 0; m < num_markers; ++m) {
+        uint8_t& h = hidden[static_cast<size_t>(c) * num_markers + m];
+        if (frame > 0)
+          h = h ? (dropout_rng.Bernoulli(p_recover) ? 0 : 1)
+                : (dropout_rng.Bernoulli(p_hide) ? 1 : 0);
+        if (h) continue;
+        const Eigen::Vector3d in_cam = camera.cam_from_world * markers[m];
+        Eigen::Vector2d pixel;
+        if (!ProjectsSafely(camera, in_cam, &pixel, options.margin_px)) continue;
+        if (options.self_occlusion && Occluded(centers[c], markers[m], axes, radii)) continue;
+        blobs.push_back({pixel, camera.fx() * options.marker_radius_m / in_cam.z(), m});
+      }
+      blobs = MergeBlobs(std::move(blobs), options.merge_distance_px);
+      const int ghosts =
+          options.ghosts_per_frame > 0.0 ? ghost_rng.Poisson(options.ghosts_per_frame) : 0;
+      for (int g = 0; g < ghosts; ++g)
+        blobs.push_back({Eigen::Vector2d(ghost_rng.Uniform(0.0, camera.width - 1.0),
+                                         ghost_rng.Uniform(0.0, camera.height - 1.0)),
+                         ghost_rng.Uniform(1.5, 5.0), kGhostCentroid});
+      shuffle_rng.Shuffle(&blobs);
+      std::vector<Centroid>& out = take.centroids[c].frames[frame];
+      std::vector<int>& source = take.source[c][frame];
+      for (const Blob& b : blobs) {
+        Centroid centroid;
+        centroid.pixel = b.pixel + noise_rng.Gaussian2(options.noise_px);
+        centroid.radius = b.radius;
+        out.push_back(centroid);
+        source.push_back(b.marker);
+        if (b.marker >= 0)
+          ++take.cameras_seeing[static_cast<size_t>(frame) * num_markers + b.marker];
+      }
+    }
+  }
+  return take;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,70 @@
+#pragma once
+// The synthetic capture take: the humanoid's markers projected through the true rig into 2D
+// centroids per camera and frame, as a mocap camera would send them: markers behind a camera or
+// outside its image dropped, markers hidden by the body (capsules) or by random occluders (runs of
+// frames per marker and camera), blobs that nearly coincide merged into one, Gaussian centroid
+// noise, optional ghosts, rows shuffled within a frame.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/centroids.h"
+#include "core/rig.h"
+#include "core/skeleton.h"
+#include "synthetic/humanoid.h"
+
+namespace hamilton {
+
+struct CaptureOptions {
+  double noise_px = 0.2;           // standard deviation of the centroid noise per axis, pixels
+  double marker_radius_m = 0.007;  // blob radius in pixels = fx * marker_radius_m / depth
+  double margin_px = 1.0;          // centroids closer than this to the image border are dropped
+  bool self_occlusion = true;      // the body's capsules hide markers behind them
+  // Random occlusion by things the capsules do not model (other limbs, props): a two-state Markov
+  // chain per marker and camera, hidden for this share of frames on average, in runs of
+  // dropout_mean_run_frames frames on average.
+  double dropout_share = 0.05;
+  double dropout_mean_run_frames = 20.0;
+  // Blobs of one camera closer than this (pixels) merge into one centroid at their mean: both
+  // markers count as unseen by that camera.
+  double merge_distance_px = 2.0;
+  double ghosts_per_frame =
+      0.0;  // mean number of spurious centroids per camera and frame (Poisson)
+
+  // Empty when valid, else what is wrong.
+  std::string Check() const;
+};
+
+// Where a centroid came from (truth, for tests and evaluation).
+constexpr int kGhostCentroid = -1;
+constexpr int kMergedCentroid = -2;
+
+struct CaptureTake {
+  int num_frames = 0;
+  int num_markers = 0;
+  std::vector<CameraCentroids> centroids;  // per camera of the rig; rows shuffled within a frame
+  // source[camera][frame][row]: the marker index of that centroid, kGhostCentroid or
+  // kMergedCentroid.
+  std::vector<std::vector<std::vector<int>>> source;
+  // cameras_seeing[frame * num_markers + marker]: how many cameras hold a centroid of that marker
+  // alone (not merged).
+  std::vector<int> cameras_seeing;
+
+  // Share of the (frame, marker) samples seen by at least n cameras.
+  double ShareSeenBy(int n) const;
+  size_t NumCentroids() const;
+};
+
+// Marker positions per frame: positions[frame][marker], world, metres (MarkerPositions of each
+// pose).
+std::vector<std::vector<Eigen::Vector3d>> MarkerPositionsOverTake(
+    const Skeleton& skeleton, const std::vector<SkeletonPose>& poses);
+
+// Throws std::invalid_argument for invalid options or poses that do not fit the skeleton.
+// Deterministic in `seed`.
+CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
+                                const std::vector<SkeletonPose>& poses,
+                                const CaptureOptions& options, uint64_t seed);
+
+}  // namespace hamilton

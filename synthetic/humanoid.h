@@ -1,0 +1,64 @@
+#pragma once
+// A synthetic humanoid: 22 segments (pelvis root, lower and upper spine, thorax, neck, head, and
+// per side clavicle, upper arm, forearm, hand, thigh, shank, foot, toes) carrying the 39 markers of
+// Vicon's full-body Plug-in Gait (plus, optionally, 6 medial and forefoot markers so that thighs,
+// shanks and feet carry three markers each), and a body made of capsules that hides markers from
+// cameras.
+//
+// Rest pose (core/skeleton.h): a T-pose with the palms down, facing world +Y, left towards -X, Z
+// up, every segment frame parallel to the world. Segment names: pelvis, spine_lower, spine_upper,
+// thorax, neck, head, clavicle_l, upperarm_l, forearm_l, hand_l, thigh_l, shank_l, foot_l, toes_l
+// and the same with _r. Joint axes at rest: x flexion (positive: hip flexion, knee extension,
+// ankle dorsiflexion), y ab/adduction, z axial rotation.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/skeleton.h"
+
+namespace hamilton {
+
+struct HumanoidOptions {
+  std::string name = "synthetic_subject";
+  double scale = 1.0;  // scales every length; 1.0 is a subject about 1.78 m tall
+  // Adds LKNM/RKNM (medial knee, on the thigh), LMED/RMED (medial malleolus, on the shank) and
+  // LMT5/RMT5 (fifth metatarsal head, on the foot) to Plug-in Gait's 39 markers.
+  bool medial_markers = true;
+  // The horizontal rest position of the root (the pelvis origin, 0.98 m x scale above the floor,
+  // between the hip joints and the sacrum), metres.
+  Eigen::Vector2d root_xy = Eigen::Vector2d::Zero();
+
+  // Empty when valid, else what is wrong.
+  std::string Check() const;
+};
+
+// A capsule of the body: the points within radius_m of the segment from a to b (segment frame,
+// metres). Markers sit outside every capsule at rest.
+struct BodyCapsule {
+  int segment = 0;
+  Eigen::Vector3d a_in_segment = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b_in_segment = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+};
+
+struct Humanoid {
+  Skeleton skeleton;
+  std::vector<BodyCapsule> capsules;
+  // Points on the soles (segment index, point in segment frame): the lowest of them touches the
+  // floor in procedural motions.
+  std::vector<std::pair<int, Eigen::Vector3d>> contact_points;
+};
+
+// Throws std::invalid_argument when the options are invalid.
+Humanoid MakeHumanoid(const HumanoidOptions& options = {});
+
+// Distance (metres) from point p to the segment [a, b].
+double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b);
+// Smallest distance (metres) between the segments [p0, p1] and [q0, q1].
+double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+
+}  // namespace hamilton

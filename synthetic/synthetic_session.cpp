@@ -1,0 +1,196 @@
+#include "synthetic/synthetic_session.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/text_io.h"
+#include "core/io/trc.h"
+#include "synthetic/bvh_motion.h"
+
+namespace hamilton {
+
+namespace fs = std::filesystem;
+
+BoardConfig SyntheticSessionOptions::DefaultSyntheticBoard() {
+  BoardConfig board;
+  board.type = BoardType::kCharuco;
+  board.cols = 8;
+  board.rows = 6;
+  board.square_m = 0.10;
+  board.marker_m = 0.075;
+  board.dictionary = "DICT_6X6_250";
+  return board;
+}
+
+int SyntheticSessionOptions::NumFrames() const {
+  return static_cast<int>(std::lround(duration_s * rate_hz));
+}
+
+std::string SyntheticSessionOptions::Check() const {
+  if (name.empty()) return "name must not be empty";
+  if (!(rate_hz > 0.0 && rate_hz <= 10000.0)) return "rate_hz must be in (0, 10000]";
+  if (!(duration_s > 0.0) || NumFrames() < 1) return "duration_s must give at least one frame";
+  for (const auto& [what, problem] : {std::pair<const char*, std::string>{"rig", rig.Check()},
+                                      {"humanoid", humanoid.Check()},
+                                      {"walk", walk.Check()},
+                                      {"board", board.Check()},
+                                      {"calibration", calibration.Check()},
+                                      {"capture", capture.Check()}})
+    if (!problem.empty()) return std::string(what) + ": " + problem;
+  return "";
+}
+
+std::vector<std::pair<std::string, std::string>> SyntheticPresets() {
+  return {
+      {"tiny",
+       "6 cameras, 120 Hz, 1 s (120 frames), 45 markers on 22 segments, T-pose then walking; "
+       "calibration take of 80 frames; for unit and end-to-end tests"},
+      {"small",
+       "8 cameras, 240 Hz, 2 s (480 frames), 45 markers on 22 segments, T-pose then walking with "
+       "arm swing; calibration take of 240 frames; the demo"},
+  };
+}
+
+SyntheticSessionOptions SyntheticPreset(const std::string& name) {
+  SyntheticSessionOptions options;
+  options.name = name;
+  if (name == "tiny") {
+    options.rate_hz = 120.0;
+    options.duration_s = 1.0;
+    options.rig.num_cameras = 6;
+    options.rig.azimuth_offset_deg = 30.0;
+    options.calibration.num_frames = 80;
+    options.calibration.frames_per_key = 4;
+    return options;
+  }
+  if (name == "small") {
+    options.rate_hz = 240.0;
+    options.duration_s = 2.0;
+    options.rig.num_cameras = 8;
+    options.calibration.num_frames = 240;
+    options.calibration.frames_per_key = 6;
+    return options;
+  }
+  std::string list;
+  for (const auto& [preset, description] : SyntheticPresets())
+    list += (list.empty() ? "" : ", ") + preset;
+  throw InputError("", "--preset", "unknown preset '" + name + "' (presets: " + list + ")");
+}
+
+SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "SyntheticSessionOptions: " + problem);
+  SyntheticSession session;
+  session.options = options;
+  const int num_frames = options.NumFrames();
+  session.rig = GenerateSyntheticRig(options.rig, options.seed);
+
+  HumanoidOptions humanoid_options = options.humanoid;
+  if (options.bvh_path.empty()) humanoid_options.root_xy = WalkStartXy(options.walk);
+  session.humanoid = MakeHumanoid(humanoid_options);
+  if (options.bvh_path.empty()) {
+    session.poses = GenerateWalk(session.humanoid, options.walk, options.rate_hz, num_frames);
+  } else {
+    BvhMotionOptions bvh;
+    bvh.tpose_s = options.walk.tpose_s;
+    bvh.blend_s = options.walk.blend_s;
+    bvh.volume_center_xy = options.walk.path_center_xy;
+    session.poses =
+        MotionFromBvhFile(options.bvh_path, session.humanoid, bvh, options.rate_hz, num_frames);
+  }
+  // The T-pose frames are the rest pose: the root's rest position is where the motion starts.
+  session.humanoid.skeleton.segments[0].offset_in_parent = session.poses.front().root_translation;
+
+  session.calibration =
+      GenerateBoardTake(session.rig, options.board, options.calibration, options.seed);
+  session.floor = GenerateFloorView(session.rig, options.board, options.calibration, options.seed);
+  session.capture = GenerateCaptureTake(session.rig, session.humanoid, session.poses,
+                                        options.capture, options.seed);
+
+  SessionConfig& config = session.config;
+  config.name = options.name;
+  config.rate_hz = options.rate_hz;
+  config.frames = num_frames;
+  for (const Camera& camera : session.rig.cameras) config.cameras.push_back(camera.name);
+  config.image_size = {options.rig.width, options.rig.height};
+  config.board = options.board;
+
+  const Skeleton& skeleton = session.humanoid.skeleton;
+  MarkerTrajectories& markers = session.markers;
+  markers.rate_hz = options.rate_hz;
+  markers.first_frame = 0;
+  for (const MarkerAttachment& m : skeleton.markers) markers.labels.push_back(m.name);
+  markers.Resize(num_frames);
+  for (int frame = 0; frame < num_frames; ++frame) {
+    const std::vector<Eigen::Vector3d> positions = MarkerPositions(skeleton, session.poses[frame]);
+    std::vector<uint8_t> mask(positions.size(), 0);
+    for (size_t c = 0; c < session.capture.source.size() && c < 7; ++c)
+      for (int source : session.capture.source[c][frame])
+        if (source >= 0) mask[source] |= static_cast<uint8_t>(1u << c);
+    for (size_t m = 0; m < positions.size(); ++m)
+      markers.Set(frame, static_cast<int>(m), positions[m], 0.0f, mask[m]);
+  }
+  return session;
+}
+
+void WriteVisibilityCsv(const fs::path& path, const Skeleton& skeleton,
+                        const CaptureTake& capture) {
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "frame,marker,cameras\n";
+    for (int frame = 0; frame < capture.num_frames; ++frame)
+      for (int m = 0; m < capture.num_markers; ++m)
+        out << frame << ',' << skeleton.markers[m].name << ','
+            << capture.cameras_seeing[static_cast<size_t>(frame) * capture.num_markers + m] << '\n';
+  });
+}
+
+SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, const fs::path& dir) {
+  const SessionPaths paths(dir);
+  fs::create_directories(dir);
+  std::vector<fs::path> written;
+  auto note = [&](const fs::path& path) { written.push_back(path); };
+
+  WriteSessionToml(paths.session_toml(), session.config);
+  note(paths.session_toml());
+  WriteSkeletonToml(paths.skeleton_toml(), session.humanoid.skeleton);
+  note(paths.skeleton_toml());
+
+  SyntheticWriteSummary summary;
+  for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
+    const std::string& name = session.rig.cameras[c].name;
+    WriteCornersCsv(paths.calibration_corners(name), session.calibration.corners[c]);
+    note(paths.calibration_corners(name));
+    for (const auto& frame : session.calibration.corners[c].frames) summary.corners += frame.size();
+    if (!session.floor.corners[c].frames.front().empty()) {
+      WriteCornersCsv(paths.floor_corners(name), session.floor.corners[c]);
+      note(paths.floor_corners(name));
+      ++summary.floor_cameras;
+    }
+    WriteCentroidCsv(paths.capture_csv(name), session.capture.centroids[c]);
+    note(paths.capture_csv(name));
+  }
+  summary.centroids = session.capture.NumCentroids();
+
+  const fs::path truth = paths.truth();
+  WriteRigToml(truth / "rig.toml", session.rig);
+  note(truth / "rig.toml");
+  WriteSkeletonToml(truth / "skeleton.toml", session.humanoid.skeleton);
+  note(truth / "skeleton.toml");
+  WriteTrc(truth / "markers.trc", session.markers);
+  note(truth / "markers.trc");
+  JointsTake joints;
+  for (const Segment& s : session.humanoid.skeleton.segments) joints.segments.push_back(s.name);
+  joints.poses = session.poses;
+  WriteJointsCsv(truth / "joints.csv", joints);
+  note(truth / "joints.csv");
+  WriteVisibilityCsv(truth / "visibility.csv", session.humanoid.skeleton, session.capture);
+  note(truth / "visibility.csv");
+
+  summary.files = written.size();
+  for (const fs::path& path : written) summary.bytes += fs::file_size(path);
+  return summary;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,89 @@
+#pragma once
+// Whole synthetic sessions (the session folder of ../shared/DESIGN.md) with exact ground truth:
+// a rig, a humanoid with Plug-in Gait markers, a motion (T-pose then procedural walking, or a BVH
+// file), the calibration take (moving board and floor view) and the capture take (2D centroids).
+// COLMAP's scene/synthetic.h is the model: options with checked defaults, a generator, a writer.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/board.h"
+#include "core/rig.h"
+#include "core/session.h"
+#include "core/skeleton.h"
+#include "core/trajectories.h"
+#include "synthetic/board_take.h"
+#include "synthetic/capture.h"
+#include "synthetic/humanoid.h"
+#include "synthetic/motion.h"
+#include "synthetic/rig_generator.h"
+
+namespace hamilton {
+
+struct SyntheticSessionOptions {
+  std::string name = "synthetic";
+  double rate_hz = 240.0;   // capture frame rate, Hz
+  double duration_s = 2.0;  // length of the capture take, seconds (frames = round(duration * rate))
+  uint64_t seed = 1;        // every random choice derives from it
+  SyntheticRigOptions rig;
+  HumanoidOptions humanoid;
+  WalkOptions walk;
+  // When set, the motion comes from this BVH file (CMU-style joint names, Y up; see
+  // synthetic/bvh_motion.h) instead of the procedural walk, after walk.tpose_s of T-pose.
+  std::filesystem::path bvh_path;
+  BoardConfig board = DefaultSyntheticBoard();
+  BoardTakeOptions calibration;
+  CaptureOptions capture;
+
+  static BoardConfig DefaultSyntheticBoard();
+  int NumFrames() const;
+  // Empty when valid, else what is wrong (the sub-options' Check included).
+  std::string Check() const;
+};
+
+// Preset names and their one-line descriptions, for --help.
+std::vector<std::pair<std::string, std::string>> SyntheticPresets();
+// The options of a preset ("tiny", "small"). Throws InputError listing the presets for an unknown
+// name.
+SyntheticSessionOptions SyntheticPreset(const std::string& name);
+
+struct SyntheticSession {
+  SyntheticSessionOptions options;
+  SessionConfig config;  // session.toml
+  Rig rig;               // the true rig (truth/rig.toml)
+  Humanoid humanoid;     // skeleton.toml and truth/skeleton.toml (the template is the truth)
+  std::vector<SkeletonPose> poses;  // the true motion, one pose per capture frame
+  MarkerTrajectories markers;       // the true marker positions (truth/markers.trc)
+  BoardTake calibration;            // calibration/<camera>.corners.csv
+  BoardTake floor;                  // calibration/floor/<camera>.corners.csv
+  CaptureTake capture;              // capture/<camera>.csv
+};
+
+// Throws std::invalid_argument for invalid options, InputError for an unreadable BVH file.
+SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options);
+
+struct SyntheticWriteSummary {
+  size_t files = 0;
+  uintmax_t bytes = 0;
+  size_t centroids = 0;   // rows of capture/*.csv
+  size_t corners = 0;     // rows of calibration/*.corners.csv
+  int floor_cameras = 0;  // cameras with a floor view
+};
+
+// Writes the session folder into `dir` (created; existing files of the same names are replaced):
+// session.toml, skeleton.toml, calibration/<camera>.corners.csv,
+// calibration/floor/<camera>.corners.csv (cameras that see the floor board), capture/<camera>.csv,
+// truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv}. Nothing from truth/ is
+// written elsewhere except skeleton.toml, which is the subject template (equal to the truth until
+// subject calibration exists). Throws std::runtime_error on I/O failure.
+SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session,
+                                            const std::filesystem::path& dir);
+
+// truth/visibility.csv: header `frame,marker,cameras`, one row per frame and marker: how many
+// cameras hold that marker's centroid (after occlusion, merging and dropout).
+void WriteVisibilityCsv(const std::filesystem::path& path, const Skeleton& skeleton,
+                        const CaptureTake& capture);
+
+}  // namespace hamilton
