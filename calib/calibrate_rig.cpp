@@ -171,7 +171,7 @@ void Summarize(const std::vector<BoardObservations>& observations,
   for (size_t c = 0; c < state.cameras.size(); ++c) {
     CameraCalibrationSummary& camera = summary->cameras[c];
     camera.rms_px =
-        camera.num_observations ? std::sqrt(sum_squares[c] / camera.num_observations) : 0.0;
+        camera.num_observations ? std::sqrt(sum_squares[c] / (2.0 * camera.num_observations)) : 0.0;
     total += sum_squares[c];
     summary->num_observations += camera.num_observations;
   }

@@ -58,6 +58,9 @@ struct CameraCalibrationSummary {
   int num_views = 0;         // views in the bundle adjustment (the floor counts as one)
   int num_observations = 0;  // corners in the final adjustment
   int num_outliers = 0;      // corners dropped as outliers
+  // RMS reprojection errors are per residual component, sqrt(sum (dx^2 + dy^2) / 2N), pixels: with
+  // Gaussian noise of sigma per axis they tend to sigma * sqrt((2N - p) / 2N). (OpenCV's
+  // calibrateCamera reports sqrt(sum (dx^2 + dy^2) / N), sqrt(2) times larger.)
   double init_rms_px = 0.0;  // cv::calibrateCamera's RMS over its subset of views
   double rms_px = 0.0;       // final RMS reprojection error over num_observations corners
 };

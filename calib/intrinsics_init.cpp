@@ -111,12 +111,14 @@ IntrinsicsInit InitializeIntrinsics(const std::string& name, int width, int heig
   }
   cv::Mat K, distortion;
   std::vector<cv::Mat> rvecs, tvecs;
-  const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12);
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30, 1e-10);
   IntrinsicsInit result;
   result.num_views_calibrated = static_cast<int>(object_points.size());
+  // OpenCV's RMS is per corner (sqrt of the mean squared distance); per component it is 1/sqrt(2).
   result.calibrate_rms_px =
-      cv::calibrateCamera(object_points, image_points, cv::Size(width, height), K, distortion,
-                          rvecs, tvecs, CalibrationFlags(options), criteria);
+      M_SQRT1_2 * cv::calibrateCamera(object_points, image_points, cv::Size(width, height), K,
+                                      distortion, rvecs, tvecs, CalibrationFlags(options),
+                                      criteria);
 
   Eigen::Matrix3d K_eigen;
   cv::cv2eigen(K, K_eigen);

@@ -21,7 +21,7 @@ struct IntrinsicsInitOptions {
   // against the focal length; the bundle adjustment frees them with all views at hand.
   bool fix_higher_order_in_init = true;
   // Views given to cv::calibrateCamera (its cost grows with the cube of the view count).
-  int max_views = 40;
+  int max_views = 25;
   // A camera needs at least this many usable views.
   int min_views = 3;
 
@@ -31,8 +31,8 @@ struct IntrinsicsInitOptions {
 struct IntrinsicsInit {
   Camera camera;                          // name, size, intrinsics; cam_from_world is the identity
   std::map<int, Rigid3d> cam_from_board;  // per usable view, keyed by frame (kFloorFrame for floor)
-  double calibrate_rms_px = 0.0;          // cv::calibrateCamera's RMS over the views it used
-  int num_views_calibrated = 0;           // views given to cv::calibrateCamera
+  double calibrate_rms_px = 0.0;  // cv::calibrateCamera's RMS per residual component, pixels
+  int num_views_calibrated = 0;   // views given to cv::calibrateCamera
 };
 
 // `views` are the camera's usable views (IsUsableView). Throws std::invalid_argument when there are
