@@ -43,13 +43,13 @@ double PermutationSign(int i, int j, int k) {
 //    w - q_j = sqrt2 cos(b'/2) cos D,  q_i - q_k = sqrt2 cos(b'/2) sin D,
 //    w + q_j = sqrt2 sin(b'/2) cos S,  q_i + q_k = sqrt2 sin(b'/2) sin S.
 // So (a, b) = r cos(b'/2) (cos, sin) of one half angle and (c, d) = r sin(b'/2) (cos, sin) of the
-// other, with b' in [0, pi] and both radii non-negative.
+// other, with b' in [0, pi] (b' = b for proper Euler) and both radii non-negative.
 struct Decomposition {
-  double alpha, beta, gamma;
-  // At gimbal lock only one of S (lock_at_zero) or D (lock at pi) is determined.
-  bool locked;
-  bool sum_determined;  // when locked: true if alpha + gamma is determined, false if alpha - gamma
-  double determined;    // when locked: the determined combination (alpha +- gamma), radians
+  double alpha = 0.0, beta = 0.0, gamma = 0.0;
+  // At gimbal lock (b' at 0 or pi) only one of S or D is determined.
+  bool locked = false;
+  bool sum_determined = false;  // when locked: alpha + gamma is determined (else alpha - gamma)
+  double determined = 0.0;      // when locked: the determined combination (alpha +- gamma), radians
 };
 
 Decomposition Decompose(const Eigen::Quaterniond& q_in, const std::array<int, 3>& axes) {
@@ -77,7 +77,6 @@ Decomposition Decompose(const Eigen::Quaterniond& q_in, const std::array<int, 3>
   out.alpha = WrapAngle(0.5 * (sum + diff));
   out.gamma = WrapAngle(0.5 * (sum - diff));
   if (!proper) out.gamma *= eps;  // undo the flip of the third axis
-  out.locked = false;
   if (beta_prime <= kEulerGimbalLockTolerance) {
     // Proper Euler: b = 0, only S known. Tait-Bryan: b = -pi/2, only D known.
     out.locked = true;
@@ -101,10 +100,9 @@ Decomposition Decompose(const Eigen::Quaterniond& q_in, const std::array<int, 3>
   return out;
 }
 
-bool IsIntrinsicOrder(const EulerSequence& seq) { return seq.intrinsic; }
-
+// The axes of the product form q = q_i(alpha) q_j(beta) q_k(gamma) for a sequence.
 std::array<int, 3> ProductAxes(const EulerSequence& seq) {
-  if (IsIntrinsicOrder(seq)) return seq.axes;
+  if (seq.intrinsic) return seq.axes;
   return {seq.axes[2], seq.axes[1], seq.axes[0]};
 }
 

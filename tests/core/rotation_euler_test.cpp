@@ -232,5 +232,45 @@ TEST(Euler, NearAtExactLockSplitsTheChangeEvenly) {
   EXPECT_LT(QuatDistance(QuaternionFromEuler(near, seq), q), 1e-15);
 }
 
+// Inside the lock tolerance the third angle is dropped; the rotation then moves by at most about
+// kEulerGimbalLockTolerance (the dropped part is sin of the distance to the lock).
+TEST(Euler, LockToleranceBoundsTheRotationError) {
+  for (const EulerSequence& seq : AllSequences()) {
+    const double lock = IsProperEuler(seq) ? 0.0 : kPi / 2;
+    const double offset =
+        IsProperEuler(seq) ? 0.5 * kEulerGimbalLockTolerance : -0.5 * kEulerGimbalLockTolerance;
+    const Eigen::Quaterniond q = QuaternionFromEuler({0.3, lock + offset, 1.2}, seq);
+    const Eigen::Vector3d back = EulerFromQuaternion(q, seq);
+    EXPECT_EQ(back[2], 0.0) << seq.ToString();
+    EXPECT_LT(2.0 * QuatDistance(QuaternionFromEuler(back, seq), q), kEulerGimbalLockTolerance);
+  }
+}
+
+// A random walk of small rotations (up to ~1 degree a frame) in every sequence: the unwrapped
+// angles reproduce each frame, and away from gimbal lock they change by little more than the
+// rotation does (the outer angles by at most step / cos(middle), resp. / sin(middle)).
+TEST(Euler, NearFollowsRandomWalks) {
+  std::mt19937 rng(99);
+  std::normal_distribution<double> g(0.0, 0.01);
+  for (const EulerSequence& seq : AllSequences()) {
+    Eigen::Quaterniond q = RandomQuaternion(rng);
+    Eigen::Vector3d previous = EulerFromQuaternion(q, seq);
+    for (int f = 0; f < 2000; ++f) {
+      const Eigen::Quaterniond step = QuaternionFromEuler({g(rng), g(rng), g(rng)}, seq);
+      q = q * step;
+      const Eigen::Vector3d angles = EulerFromQuaternionNear(q, seq, previous);
+      EXPECT_LT(QuatDistance(QuaternionFromEuler(angles, seq), q), 1e-13) << seq.ToString();
+      const double conditioning =
+          IsProperEuler(seq) ? std::abs(std::sin(angles[1])) : std::abs(std::cos(angles[1]));
+      const double step_angle = 2.0 * std::asin(std::min(1.0, step.vec().norm()));
+      if (conditioning > 0.2) {
+        EXPECT_LT((angles - previous).cwiseAbs().maxCoeff(), 3.0 * step_angle / conditioning)
+            << seq.ToString() << " frame " << f;
+      }
+      previous = angles;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hamilton
