@@ -193,10 +193,16 @@ MarkerTrajectories ParseTrc(const std::string& text, const std::string& file_nam
     out.labels.emplace_back(names[i]);
   }
 
-  // Line 5 is the X1 Y1 Z1 row; the data start at the first non-blank line after it.
+  // Line 5 is the X1 Y1 Z1 row (some writers leave it out: then it is data); the data are the
+  // non-blank lines after it.
   std::vector<size_t> rows;
-  for (size_t i = 5; i < lines.lines.size(); ++i) {
-    if (!Blank(lines.lines[i])) rows.push_back(i);
+  for (size_t i = 4; i < lines.lines.size(); ++i) {
+    if (Blank(lines.lines[i])) continue;
+    if (i == 4) {
+      const std::vector<std::string_view> cells = SplitWhitespace(lines.lines[i]);
+      if (!ParseDouble(cells.front()).has_value()) continue;
+    }
+    rows.push_back(i);
   }
   CheckInput(rows.size() < static_cast<size_t>(std::numeric_limits<int>::max()), file_name, "",
              "too many rows");

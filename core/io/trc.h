@@ -3,26 +3,24 @@
 //
 // Reading follows OpenSim's TRCFileAdapter:
 //  - line 1 `PathFileType ...`; line 2 the header keys, line 3 their values, split on any run of
-//  tabs
-//    and spaces. The keys are DataRate CameraRate NumFrames NumMarkers Units OrigDataRate
-//    OrigDataStartFrame OrigNumFrames; DataRate and Units are required, the others are optional.
+//    tabs and spaces. The keys are DataRate CameraRate NumFrames NumMarkers Units OrigDataRate
+//    OrigDataStartFrame OrigNumFrames; DataRate and Units are required, the others optional.
 //  - line 4 `Frame#  Time  name1  <tab> <tab> name2 ...`: the marker names. The names row is
-//  trusted
-//    over NumMarkers (real files get NumMarkers wrong); data columns past the named markers are
-//    ignored.
-//  - line 5 the `X1 Y1 Z1 ...` row, then blank lines, then one row per frame: frame number, time,
-//  and
-//    three cells per marker. Rows with tabs are split on single tabs, so empty cells are kept; a
-//    marker with any empty (or NaN) cell is a gap. Short rows leave their last markers as gaps.
+//    trusted over NumMarkers (real files get NumMarkers wrong); data columns past the named
+//    markers are ignored.
+//  - line 5 the `X1 Y1 Z1 ...` row (data when it is missing), blank lines, then one row per
+//    frame: frame number, time and three cells per marker. Rows with tabs are split on single
+//    tabs, so empty cells are kept; a marker with any empty (or NaN) cell is a gap. Short rows
+//    leave their last markers as gaps.
 //  - Units mm, cm or m (and their spelled-out forms) are honoured: memory is metres.
 //  - Rows are samples in file order; the first row's frame number is `first_frame`. The Time
 //    column and NumFrames are not trusted (the rows are).
-//  - Axes: positions are kept in the file's own axes (OpenSim files are usually Y up). Converting
-//    to Hamilton's Z-up world is the caller's explicit choice.
+//  - Axes: positions are kept in the file's own axes (OpenSim files are usually Y up). Turning
+//    them to Hamilton's Z-up world is the caller's explicit choice (TrajectoriesYUpToZUp).
 //  - Read samples are valid with residual 0 and camera mask 0 (TRC has neither).
 //
-// Writing: millimetres, tab-separated, the eight header keys, `Frame#\tTime` rows with frame number
-// first_frame + f and time f / rate_hz, empty cells for missing samples (residual < 0 or a
+// Writing: millimetres, tab-separated, the eight header keys, `Frame#\tTime` rows with frame
+// number first_frame + f and time f / rate_hz, empty cells for missing samples (residual < 0 or a
 // non-finite position). The file is written atomically.
 
 #include <filesystem>

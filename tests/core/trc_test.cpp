@@ -189,6 +189,12 @@ TEST(Trc, ReadsGapsShortRowsNanCellsCrlfAndSpaces) {
   EXPECT_DOUBLE_EQ(s.rate_hz, 60.0);
   EXPECT_EQ(s.first_frame, 7);
   EXPECT_MATRIX_NEAR(s.At(0, 0), Eigen::Vector3d(1.5, 2.5, 3.5), 1e-15);
+  // Without the X1 Y1 Z1 row, line 5 is data.
+  std::string no_axes = spaced;
+  no_axes.erase(no_axes.find(" X1 Y1 Z1\n"), 10);
+  const MarkerTrajectories n = ParseTrc(no_axes);
+  ASSERT_EQ(n.num_frames, 1);
+  EXPECT_MATRIX_NEAR(n.At(0, 0), Eigen::Vector3d(1.5, 2.5, 3.5), 1e-15);
 }
 
 TEST(Trc, BadInputNamesTheLine) {
