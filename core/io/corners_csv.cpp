@@ -10,7 +10,7 @@
 namespace hamilton {
 
 CameraCorners ReadCornersCsv(const std::filesystem::path& path, int num_frames) {
-  const std::string text = ReadFileToString(path);
+  const std::string text = csv::ReadWholeFile(path);
   csv::CsvReader reader(path.string(), text);
   reader.ReadHeader({"frame", "corner_id", "x", "y"});
   const long long max_frame = num_frames > 0 ? num_frames - 1LL : 100000000LL;

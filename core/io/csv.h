@@ -3,11 +3,17 @@
 // number, locale-independent number parsing (std::from_chars) and shortest round-trip number
 // printing (std::to_chars). Internal to core/io.
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace hamilton::csv {
+
+// The whole file in one read (several times faster than streaming it through an ostringstream,
+// which matters for capture files of 100 MB); throws InputError naming the file when it cannot be
+// read.
+std::string ReadWholeFile(const std::filesystem::path& path);
 
 // The shortest decimal text that reads back to exactly `value` ("nan", "inf", "-inf" when not
 // finite).

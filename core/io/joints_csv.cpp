@@ -25,7 +25,7 @@ struct FrameRows {
 
 JointsTake ReadJointsCsv(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const std::string text = ReadFileToString(path);
+  const std::string text = csv::ReadWholeFile(path);
   csv::CsvReader reader(file, text);
   reader.ReadHeader({"frame", "joint", "w", "x", "y", "z"});
   JointsTake take;

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
 
 #include "core/error.h"
@@ -103,6 +104,50 @@ TEST(RigToml, RotationIsOpenCvRodrigues) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(ours(r, c), R.at<double>(r, c), 1e-15);
 }
 
+// The reader's Rodrigues conversion against OpenCV 4.6's (the vectors of ../shared/data), and the
+// writer's inverse against cv::Rodrigues of the rotation matrix.
+TEST(RigToml, RodriguesAgreesWithOpenCv460Vectors) {
+  HAMILTON_REQUIRE_SHARED(vectors, "vectors/opencv460_camera_vectors.json");
+  std::ifstream in(vectors);
+  const nlohmann::json cases = nlohmann::json::parse(in).at("rodrigues");
+  ASSERT_GE(cases.size(), 10u);
+  const fs::path dir = testing::TempDir();
+  std::string text;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::vector<double> r = cases[i].at("rvec").get<std::vector<double>>();
+    char table[512];
+    std::snprintf(table, sizeof(table),
+                  "[c%zu]\nsize = [640, 480]\nmatrix = [[500, 0, 320], [0, 500, 240], [0, 0, 1]]\n"
+                  "distortions = [0, 0, 0, 0]\nrotation = [%.17g, %.17g, %.17g]\n"
+                  "translation = [0, 0, 0]\n\n",
+                  i, r[0], r[1], r[2]);
+    text += table;
+  }
+  WriteText(dir / "rig.toml", text);
+  const Rig rig = ReadRigToml(dir / "rig.toml");
+  ASSERT_EQ(rig.cameras.size(), cases.size());
+  WriteRigToml(dir / "written.toml", rig);
+  const std::string written = ReadText(dir / "written.toml");
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const Eigen::Matrix3d R = rig.cameras[i].cam_from_world.RotationMatrix();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(R(r, c), cases[i].at("R")[r][c].get<double>(), 1e-15) << i;
+  }
+  // Read back what was written: the same vectors, to rounding.
+  const Rig back = ReadRigToml(dir / "written.toml");
+  for (size_t i = 0; i < cases.size(); ++i) {
+    cv::Matx33d R;
+    const Eigen::Matrix3d m = back.cameras[i].cam_from_world.RotationMatrix();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = m(r, c);
+    cv::Vec3d rvec;
+    cv::Rodrigues(R, rvec);
+    const std::vector<double> expected = cases[i].at("rvec").get<std::vector<double>>();
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(rvec[k], expected[k], 1e-14) << i;
+  }
+}
+
 TEST(RigToml, SmallAndLargeRotationsRoundTrip) {
   const fs::path dir = testing::TempDir();
   Rig rig = RandomRig(4, 2);
@@ -149,6 +194,30 @@ translation = [ -0.5, 0.0, 0.0 ]
   EXPECT_EQ(rig.cameras[1].intrinsics[kK6], 0.01);
   EXPECT_FALSE(rig.adjusted);
   EXPECT_EQ(rig.Find("right"), 1);
+}
+
+// File order is kept whatever the keys, including tables defined by dotted headers and inline.
+TEST(RigToml, KeepsFileOrder) {
+  const fs::path dir = testing::TempDir();
+  const std::string camera =
+      "size = [64, 48]\nmatrix = [[50, 0, 32], [0, 50, 24], [0, 0, 1]]\n"
+      "distortions = [0, 0, 0, 0]\nrotation = [0, 0, 0]\ntranslation = [0, 0, 0]\n";
+  WriteText(dir / "rig.toml", "[metadata]\nadjusted = true\nerror = 1\n\n[zz]\n" + camera +
+                                  "\n[\"b b\"]\n" + camera + "\n[aa]\n" + camera + "\n[m10]\n" +
+                                  camera + "\n[m9]\n" + camera);
+  const Rig rig = ReadRigToml(dir / "rig.toml");
+  ASSERT_EQ(rig.cameras.size(), 5u);
+  EXPECT_EQ(rig.cameras[0].name, "zz");
+  EXPECT_EQ(rig.cameras[1].name, "b b");
+  EXPECT_EQ(rig.cameras[2].name, "aa");
+  EXPECT_EQ(rig.cameras[3].name, "m10");
+  EXPECT_EQ(rig.cameras[4].name, "m9");
+  EXPECT_TRUE(rig.adjusted);
+  EXPECT_EQ(rig.error_px, 1.0);
+  WriteRigToml(dir / "again.toml", rig);
+  const Rig back = ReadRigToml(dir / "again.toml");
+  for (size_t i = 0; i < rig.cameras.size(); ++i)
+    EXPECT_EQ(back.cameras[i].name, rig.cameras[i].name);
 }
 
 const char* kGoodCamera = R"([cam_01]
