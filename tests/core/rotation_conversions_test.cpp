@@ -76,8 +76,13 @@ TEST(Conversions, ScipyLiterals) {
     EXPECT_LT(QuatDistance(q, testing::QuatFromXyzw(item["quat"])), 1.5e-6);
   }
   for (const auto& item : data["rotvec_to_quat"]) {
-    if (!item.contains("quat")) continue;
-    const Eigen::Quaterniond q = QuaternionExp(testing::Vec3(item["rotvec"]));
+    const Eigen::Vector3d rotvec = testing::Vec3(item["rotvec"]);
+    const Eigen::Quaterniond q = QuaternionExp(rotvec);
+    if (!item.contains("quat")) {  // scipy's small-angle case: xyz ~ rotvec / 2, w ~ 1 (rtol 1e-7)
+      EXPECT_MATRIX_NEAR(q.vec(), 0.5 * rotvec, 1e-7 * 0.5 * rotvec.norm());
+      EXPECT_NEAR(q.w(), 1.0, 1e-7);
+      continue;
+    }
     EXPECT_LT(QuatDistance(q, testing::QuatFromXyzw(item["quat"])), 1.5e-6);
   }
   for (const auto& item : data["quat_to_rotvec"]) {

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "tests/core/rotation_testing.h"
 #include "tests/testing.h"
@@ -96,22 +98,40 @@ TEST(Euler, MatchesScipyRandomRotationsAllSequences) {
   EXPECT_EQ(checked, 40 * 24);
 }
 
-TEST(Euler, MatchesScipyLiteralMatrices) {
+// scipy also takes one- and two-axis sequences ("z", "zx"); they are three-axis sequences with
+// zero trailing angles, padded with an axis different from the last one.
+void PadSequence(std::string* name, std::vector<double>* angles) {
+  const bool upper = std::isupper(static_cast<unsigned char>((*name)[0])) != 0;
+  while (name->size() < 3) {
+    const int last = std::tolower(static_cast<unsigned char>(name->back())) - 'x';
+    name->push_back(static_cast<char>((upper ? 'X' : 'x') + (last + 1) % 3));
+    angles->push_back(0.0);
+  }
+}
+
+TEST(Euler, MatchesScipyLiterals) {
   HAMILTON_REQUIRE_SHARED(path, "vectors/scipy_test_rotation_literals.json");
   const nlohmann::json data = testing::LoadJson(path);
   int checked = 0;
-  for (const auto& item : data["euler_to_matrix"]) {
-    const std::string name = item["seq"];
-    if (name.size() != 3) continue;  // scipy also allows 1- and 2-axis sequences; we do not
-    const Eigen::Vector3d angles = testing::Vec3(item["angles_deg"]) * (kPi / 180.0);
-    const Eigen::Matrix3d expected = testing::Mat3(item["matrix"]);
-    const Eigen::Matrix3d got =
-        QuaternionFromEuler(angles, EulerSequence::Parse(name)).toRotationMatrix();
-    // The literals have 7 decimals, some rounded in the last one; scipy checks them at decimal=6.
-    EXPECT_MATRIX_NEAR(got, expected, 1.5e-6) << name;
-    ++checked;
+  for (const char* group : {"euler_to_matrix", "euler_to_quat"}) {
+    for (const auto& item : data[group]) {
+      std::string name = item["seq"];
+      std::vector<double> degrees = item["angles_deg"].get<std::vector<double>>();
+      PadSequence(&name, &degrees);
+      const Eigen::Vector3d angles =
+          Eigen::Vector3d(degrees[0], degrees[1], degrees[2]) * (kPi / 180.0);
+      const Eigen::Quaterniond q = QuaternionFromEuler(angles, EulerSequence::Parse(name));
+      if (item.contains("matrix")) {
+        // The literals have 7 decimals, some rounded in the last one; scipy checks them at
+        // decimal = 6.
+        EXPECT_MATRIX_NEAR(q.toRotationMatrix(), testing::Mat3(item["matrix"]), 1.5e-6) << name;
+      } else {
+        EXPECT_LT(QuatDistance(q, testing::QuatFromXyzw(item["quat"])), 2e-16) << name;
+      }
+      ++checked;
+    }
   }
-  EXPECT_GT(checked, 0);
+  EXPECT_GE(checked, 8);
 }
 
 TEST(Euler, GimbalLockScipyMatricesThirdAngleZero) {
