@@ -13,7 +13,9 @@ CameraCorners ReadCornersCsv(const std::filesystem::path& path, int num_frames) 
   const std::string text = csv::ReadWholeFile(path);
   csv::CsvReader reader(path.string(), text);
   reader.ReadHeader({"frame", "corner_id", "x", "y"});
-  const long long max_frame = num_frames > 0 ? num_frames - 1LL : 100000000LL;
+  // Without a frame count, frames up to 10 million (11 hours at 240 Hz): a corrupt frame number
+  // must not allocate gigabytes.
+  const long long max_frame = num_frames > 0 ? num_frames - 1LL : 10000000LL;
   CameraCorners result;
   if (num_frames > 0) result.frames.resize(num_frames);
   while (reader.Next()) {

@@ -1,6 +1,7 @@
 // results/joints.csv: joint rotations per frame, header `frame,joint,w,x,y,z`, plus one
 // `frame,root,tx,ty,tz` row per frame with the root translation (docs/formats.md).
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -12,8 +13,6 @@
 namespace hamilton {
 
 namespace {
-
-constexpr long long kMaxFrames = 100000000;
 
 struct FrameRows {
   bool has_translation = false;
@@ -28,6 +27,9 @@ JointsTake ReadJointsCsv(const std::filesystem::path& path) {
   const std::string text = csv::ReadWholeFile(path);
   csv::CsvReader reader(file, text);
   reader.ReadHeader({"frame", "joint", "w", "x", "y", "z"});
+  // Every frame has a root row, so a valid file has fewer frames than lines: a bound that keeps a
+  // corrupt frame number from allocating gigabytes.
+  const long long max_frame = std::count(text.begin(), text.end(), '\n');
   JointsTake take;
   std::unordered_map<std::string, int> segment_index;  // by name, in order of first appearance
   std::vector<FrameRows> frames;
@@ -35,7 +37,7 @@ JointsTake ReadJointsCsv(const std::filesystem::path& path) {
     if (reader.size() != 5 && reader.size() != 6)
       reader.Fail("expected 6 fields (frame,joint,w,x,y,z) or 5 (frame,root,tx,ty,tz), got " +
                   std::to_string(reader.size()));
-    const long long frame = reader.Int(0, "frame", 0, kMaxFrames);
+    const long long frame = reader.Int(0, "frame", 0, max_frame);
     if (static_cast<size_t>(frame) >= frames.size()) frames.resize(frame + 1);
     FrameRows& rows = frames[frame];
     if (reader.size() == 5) {

@@ -133,6 +133,19 @@ Rig ReadRigToml(const std::filesystem::path& path) {
   return rig;
 }
 
+Rig ReadRigToml(const std::filesystem::path& path, const std::vector<std::string>& camera_order) {
+  Rig file_rig = ReadRigToml(path);
+  Rig rig = file_rig;
+  rig.cameras.clear();
+  for (const std::string& name : camera_order) {
+    const std::optional<int> index = file_rig.Find(name);
+    if (!index)
+      throw InputError(path.string(), "", "no camera '" + name + "' (the session lists it)");
+    rig.cameras.push_back(file_rig.cameras[*index]);
+  }
+  return rig;
+}
+
 void WriteRigToml(const std::filesystem::path& path, const Rig& rig) {
   using toml_util::Float;
   using toml_util::FloatArray;

@@ -1,8 +1,10 @@
 #pragma once
-// Readers and writers of the small text formats of a session: rig.toml, session.toml, skeleton.toml,
-// capture/<camera>.csv, calibration/<camera>.corners.csv and results/joints.csv. Formats in
+// Readers and writers of the small text formats of a session: rig.toml, session.toml,
+// skeleton.toml, capture/<camera>.csv, calibration/<camera>.corners.csv and results/joints.csv.
+// Formats in
 // ../shared/DESIGN.md and docs/formats.md. Every reader throws InputError naming the file and the
-// place (TOML key or CSV line) on bad input; every writer writes atomically (core/io/atomic_file.h).
+// place (TOML key or CSV line) on bad input; every writer writes atomically
+// (core/io/atomic_file.h).
 
 #include <filesystem>
 #include <string>
@@ -16,11 +18,15 @@
 namespace hamilton {
 
 Rig ReadRigToml(const std::filesystem::path& path);
+// The same, with the cameras in the order of `camera_order` (session.toml's list); a listed camera
+// missing from the rig is an InputError naming the rig file. Cameras not listed are dropped.
+Rig ReadRigToml(const std::filesystem::path& path, const std::vector<std::string>& camera_order);
 void WriteRigToml(const std::filesystem::path& path, const Rig& rig);
 
 SessionConfig ReadSessionToml(const std::filesystem::path& path);
 void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& session);
-// A `[board]` table alone (BOARD.toml of `hamilton calibrate-camera`), or the one of a session.toml.
+// A `[board]` table alone (BOARD.toml of `hamilton calibrate-camera`), or the one of a
+// session.toml.
 BoardConfig ReadBoardToml(const std::filesystem::path& path);
 // Writes a file holding the `[board]` table alone.
 void WriteBoardToml(const std::filesystem::path& path, const BoardConfig& board);

@@ -59,6 +59,24 @@ TEST(CentroidCsv, ReadsTheBalletCapture) {
   ExpectInputError([&] { ReadCentroidCsv(path, 10); }, path, "frame 10 is out of range");
 }
 
+TEST(CentroidCsv, ReadsEveryBalletCamera) {
+  HAMILTON_REQUIRE_SHARED(dir, "sessions/ballet-8cam/capture");
+  for (int camera = 1; camera <= 8; ++camera) {
+    char name[16];
+    std::snprintf(name, sizeof(name), "cam_%02d.csv", camera);
+    const CameraCentroids centroids = ReadCentroidCsv(dir / name, 397);
+    size_t total = 0;
+    for (const auto& frame : centroids.frames) {
+      total += frame.size();
+      for (const Centroid& c : frame) {
+        EXPECT_TRUE(c.pixel.x() > -0.5 && c.pixel.x() < 1279.5) << name;
+        EXPECT_TRUE(c.pixel.y() > -0.5 && c.pixel.y() < 1023.5) << name;
+      }
+    }
+    EXPECT_GT(total, 397u * 20) << name;  // 41 markers, 10 % dropouts, some out of view
+  }
+}
+
 TEST(CentroidCsv, AcceptsUnsortedRowsEmptyRadiusAndCrLf) {
   const fs::path path = testing::TempDir() / "cam.csv";
   WriteText(path, "frame,x,y,radius\r\n2,1.5,2.5,\r\n0,3,4,1.25\r\n\r\n2,+5e2,-6,0\r\n");

@@ -76,6 +76,8 @@ TEST(JointsCsv, BadInputNamesFileAndPlace) {
   ExpectInputError(read, path, "line 4: y must be finite");
   WriteText(path, head + "0,a,1,0,0\n0,a\n");
   ExpectInputError(read, path, "line 4");
+  WriteText(path, head + "99999999999,root,0,0,1\n");
+  ExpectInputError(read, path, "line 4: frame 99999999999 is out of range");
   WriteText(path, "frame,joint,qw,qx,qy,qz\n");
   ExpectInputError(read, path, "line 1");
 }

@@ -77,6 +77,15 @@ TEST(RigToml, RoundTripIsExact) {
             without_rotations(ReadText(dir / "again.toml")));
 }
 
+TEST(RigToml, OrdersCamerasLikeTheSession) {
+  HAMILTON_REQUIRE_SHARED(path, "sessions/ballet-8cam/rig.toml");
+  const Rig rig = ReadRigToml(path, {"cam_03", "cam_01"});
+  ASSERT_EQ(rig.cameras.size(), 2u);
+  EXPECT_EQ(rig.cameras[0].name, "cam_03");
+  EXPECT_EQ(rig.cameras[1].name, "cam_01");
+  ExpectInputError([&] { ReadRigToml(path, {"cam_01", "cam_09"}); }, path, "cam_09");
+}
+
 TEST(RigToml, RotationIsOpenCvRodrigues) {
   HAMILTON_REQUIRE_SHARED(path, "sessions/ballet-8cam/rig.toml");
   const Rig rig = ReadRigToml(path);
