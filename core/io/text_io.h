@@ -1,10 +1,9 @@
 #pragma once
 // Readers and writers of the small text formats of a session: rig.toml, session.toml,
 // skeleton.toml, capture/<camera>.csv, calibration/<camera>.corners.csv and results/joints.csv.
-// Formats in
-// ../shared/DESIGN.md and docs/formats.md. Every reader throws InputError naming the file and the
-// place (TOML key or CSV line) on bad input; every writer writes atomically
-// (core/io/atomic_file.h).
+// Formats in ../shared/DESIGN.md and docs/formats.md. Every reader throws InputError naming the
+// file and the place (TOML key or CSV line) on bad input; every writer writes atomically
+// (core/io/atomic_file.h), printing numbers so that they read back exactly.
 
 #include <filesystem>
 #include <string>
