@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/io/c3d_internal.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -188,6 +189,50 @@ TEST(C3d, OtherEzc3dGoldenValues) {
   // The Optotrak file is shorter than its header says: the whole frames present are read.
   const C3dFile optotrak = ReadC3d(testing::SharedData("c3d/ezc3d/Optotrak.c3d"));
   EXPECT_FALSE(optotrak.warnings.empty());
+}
+
+// Theia3D's ROTATION group: 4x4 matrices (column-major) and a reliability per segment per frame,
+// in blocks after the point data that the reader keeps and the writer moves.
+double RotationSum(const C3dFile& file, double* frame5_rotation2_z) {
+  const int used = static_cast<int>(file.Find("ROTATION", "USED")->Number());
+  const int start = static_cast<int>(file.Find("ROTATION", "DATA_START")->Number());
+  const size_t offset = static_cast<size_t>(start - file.trailing_block) * 512;
+  const size_t count = static_cast<size_t>(file.num_frames) * used * 17;
+  EXPECT_LE(offset + count * 4, file.trailing_data.size());
+  const uint8_t* data = file.trailing_data.data() + offset;
+  const auto element = [&](size_t i) {
+    return c3d_internal::DecodeFloat(data + 4 * i, file.processor);
+  };
+  double sum = 0.0;
+  for (size_t r = 0; r < count / 17; ++r) {
+    if (element(r * 17 + 16) < 0.0f) continue;
+    for (size_t k = 0; k < 16; ++k) sum += element(r * 17 + k);
+  }
+  *frame5_rotation2_z = element((5 * used + 2) * 17 + 3 * 4 + 2);
+  return sum;
+}
+
+TEST(C3d, RotationGroupSurvivesAWrite) {
+  HAMILTON_REQUIRE_SHARED(path, "c3d/ezc3d/C3DRotationExample.c3d");
+  HAMILTON_REQUIRE_SHARED(json_path, "c3d/ezc3d/ezc3d_expected_values.json");
+  const std::string json = ReadAll(json_path);
+  const std::string name = "C3DRotationExample.c3d";
+  const C3dFile file = ReadC3d(path);
+  double z = 0.0;
+  EXPECT_NEAR(RotationSum(file, &z),
+              JsonNumber(json, name, "sum_all_valid_rotation_matrix_elements"), 1e-6);
+  EXPECT_NEAR(z, JsonNumber(json, name, "frame5_rotation2_element_2_3"), 1e-4);
+  // Grow the parameter section by a block so that the data move, then read back.
+  C3dFile bigger = file;
+  bigger.Set("THEIA3D",
+             C3dParameter::Strings(
+                 "PADDING", {std::string(200, 'x'), std::string(200, 'y'), std::string(200, 'z')}));
+  const C3dFile back = ParseC3d(SerializeC3d(bigger), "rewritten");
+  EXPECT_NE(back.Find("ROTATION", "DATA_START")->Number(),
+            file.Find("ROTATION", "DATA_START")->Number());
+  double z2 = 0.0;
+  EXPECT_EQ(RotationSum(back, &z2), RotationSum(file, &z));
+  EXPECT_EQ(z2, z);
 }
 
 TEST(C3d, Eb015piFrame1Point0) {
