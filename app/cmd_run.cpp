@@ -1,13 +1,131 @@
-// Placeholder registration until the subcommand lands: it refuses to run, clearly.
+// hamilton run DIR: calibrate (when the session has a calibration take), reconstruct, solve (when
+// it has a skeleton.toml), each with its default options, and record the time of each stage in
+// DIR/results/timing.toml for `hamilton evaluate`.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
 #include "app/commands.h"
+#include "calib/calibrate_rig.h"
 #include "core/error.h"
+#include "core/io/text_io.h"
+#include "reconstruct/reconstruct_session.h"
+#include "solve/solve_session.h"
+#include "synthetic/evaluation/evaluation.h"
 
 namespace hamilton::app {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunArgs {
+  fs::path dir;
+  bool keep_rig = false;  // use an existing rig.toml instead of calibrating
+};
+
+void ClearProgressLine() {
+  if (ShowProgress()) std::fprintf(stderr, "\r%70s\r", "");
+}
+
+double Calibrate(const fs::path& dir) {
+  RigCalibrationOptions options;
+  if (ShowProgress())
+    options.progress = [](const std::string& stage, int done, int total) {
+      std::fprintf(stderr, "\rcalibrate: %s %d%s   ", stage.c_str(), done,
+                   total > 0 ? ("/" + std::to_string(total)).c_str() : "");
+    };
+  RigCalibrationSummary summary;
+  const Rig rig = CalibrateSession(dir, options, &summary);
+  ClearProgressLine();
+  WriteRigToml(SessionPaths(dir).rig_toml(), rig);
+  std::printf("calibrate    %zu cameras, RMS reprojection error %.4f px, %.2f s -> rig.toml\n",
+              rig.cameras.size(), summary.rms_px, summary.time_s);
+  return summary.time_s;
+}
+
+double Reconstruct(const fs::path& dir) {
+  ReconstructProgress progress;
+  if (ShowProgress())
+    progress = [](const std::string& stage, double fraction) {
+      std::fprintf(stderr, "\rreconstruct: %s %3.0f %%   ", stage.c_str(), 100.0 * fraction);
+    };
+  const auto start = std::chrono::steady_clock::now();
+  const ReconstructSummary summary = ReconstructSession(dir, {}, progress);
+  ClearProgressLine();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "reconstruct  %d frames, %d markers (%s), %.1f %% of samples present, %.2f s (%.0f "
+      "frames/s) -> results/markers.{c3d,trc}\n",
+      summary.frames, summary.markers, summary.labelled ? "labelled" : "unlabelled",
+      100.0 * summary.coverage, seconds, summary.frames / seconds);
+  return seconds;
+}
+
+double Solve(const fs::path& dir) {
+  SolveProgress progress;
+  if (ShowProgress())
+    progress = [](int done, int total) {
+      std::fprintf(stderr, "\rsolve: frame %d/%d   ", done, total);
+    };
+  const auto start = std::chrono::steady_clock::now();
+  const SolveSessionSummary summary = SolveSession(dir, {}, progress);
+  ClearProgressLine();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "solve        %d frames, marker residual %.3f mm RMS, %.2f s (%.0f frames/s) -> "
+      "results/{joints.csv,motion.bvh}\n",
+      summary.solve.frames, summary.solve.marker_rmse_mm, seconds, summary.solve.frames / seconds);
+  return seconds;
+}
+
+void Run(const RunArgs& args) {
+  const SessionPaths paths(args.dir);
+  CheckInput(fs::is_regular_file(paths.session_toml()), paths.session_toml().string(), "",
+             "not a session folder (no session.toml)");
+  const SessionConfig session = ReadSessionToml(paths.session_toml());
+  TimingEvaluation timing;
+  timing.frames = session.frames;
+  timing.rate_hz = session.rate_hz;
+
+  const bool have_take = !session.cameras.empty() &&
+                         fs::exists(paths.calibration_corners(session.cameras.front()));
+  if (have_take && !(args.keep_rig && fs::exists(paths.rig_toml()))) {
+    timing.calibrate_s = Calibrate(args.dir);
+  } else {
+    CheckInput(fs::exists(paths.rig_toml()), paths.rig_toml().string(), "",
+               "no calibration take (calibration/<camera>.corners.csv) and no rig.toml");
+    std::printf("calibrate    skipped: using the existing rig.toml\n");
+  }
+  timing.reconstruct_s = Reconstruct(args.dir);
+  if (fs::exists(paths.skeleton_toml())) {
+    timing.solve_s = Solve(args.dir);
+  } else {
+    std::printf("solve        skipped: no skeleton.toml\n");
+  }
+  WriteTiming(paths.results() / "timing.toml", timing);
+  const double processing = timing.reconstruct_s.value_or(0) + timing.solve_s.value_or(0);
+  std::printf("take %.2f s (%d frames at %.0f Hz); reconstruct + solve %.2f s: %.2f x real time\n",
+              session.frames / session.rate_hz, session.frames, session.rate_hz, processing,
+              processing > 0 ? session.frames / session.rate_hz / processing : 0.0);
+}
+
+}  // namespace
+
 void RegisterRun(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("run", "(not available yet in this build)");
-  cmd->allow_extras();
-  cmd->callback([] { throw InputError("", "", "hamilton run is not available yet in this build"); });
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Run the whole pipeline on a session folder: calibrate (from the calibration take, when\n"
+      "there is one), reconstruct, solve (when there is a skeleton.toml). Stage times go to\n"
+      "results/timing.toml.");
+  cmd->add_option("DIR", args->dir, "session folder")->required();
+  cmd->add_flag("--keep-rig", args->keep_rig,
+                "use the session's rig.toml when there is one instead of calibrating again");
+  cmd->callback([args] { Run(*args); });
 }
 
 }  // namespace hamilton::app
