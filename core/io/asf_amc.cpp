@@ -361,7 +361,7 @@ AmcMotion ParseAmc(const std::string& text, const AsfSkeleton& skeleton,
       if (key == ":radians") degrees = false;
       continue;
     }
-    if (w.size() == 1) {  // a frame number starts a frame
+    if (w.size() == 1 && by_name.count(std::string(w[0])) == 0) {  // a frame number
       long long number = 0;
       const auto [end, error] = std::from_chars(w[0].data(), w[0].data() + w[0].size(), number);
       r.Check(error == std::errc() && end == w[0].data() + w[0].size(), i,
