@@ -152,6 +152,12 @@ void WriteRigToml(const std::filesystem::path& path, const Rig& rig) {
   std::ostringstream out;
   for (const Camera& camera : rig.cameras) {
     CheckArgument(!camera.fisheye, "WriteRigToml: camera " + camera.name + " is fisheye");
+    CheckArgument(!camera.name.empty() && camera.width > 0 && camera.height > 0,
+                  "WriteRigToml: camera '" + camera.name + "' needs a name and a positive size");
+    bool finite = camera.cam_from_world.rotation.coeffs().allFinite() &&
+                  camera.cam_from_world.translation.allFinite();
+    for (double value : camera.intrinsics) finite = finite && std::isfinite(value);
+    CheckArgument(finite, "WriteRigToml: camera " + camera.name + " has non-finite parameters");
     const double* k = camera.intrinsics.data();
     out << "[" << toml_util::Key(camera.name) << "]\n";
     out << "name = " << toml_util::Quote(camera.name) << "\n";
