@@ -5,6 +5,7 @@
 #include <climits>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
@@ -42,19 +43,20 @@ bool TwoWordFrame(const C3dParameter* p, long long& frame) {
   return true;
 }
 
-// The frame count and first frame: the header's, unless its 16-bit fields saturated, then
+// The frame count and first frame: the header's, unless its 16-bit fields saturated (or a
+// parameter counts more than 65535 frames, for writers that let the header wrap around), then
 // TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD or POINT:FRAMES (an unsigned int16 or a float).
 void ResolveFrames(const C3dLayout& layout, C3dFile& file, long long& frames) {
   file.first_frame = layout.header_first_frame;
   frames = layout.header_last_frame >= layout.header_first_frame
                ? layout.header_last_frame - layout.header_first_frame + 1
                : 0;
-  if (layout.header_last_frame != kMaxHeaderFrame && layout.header_first_frame != kMaxHeaderFrame)
-    return;
+  const bool saturated =
+      layout.header_last_frame == kMaxHeaderFrame || layout.header_first_frame == kMaxHeaderFrame;
   long long start = 0, end = 0;
   if (TwoWordFrame(file.Find("TRIAL", "ACTUAL_START_FIELD"), start) &&
       TwoWordFrame(file.Find("TRIAL", "ACTUAL_END_FIELD"), end) && start >= 1 && end >= start &&
-      end <= INT_MAX) {
+      end <= INT_MAX && (saturated || end > kMaxHeaderFrame)) {
     file.first_frame = static_cast<int>(start);
     frames = end - start + 1;
     return;
@@ -62,7 +64,8 @@ void ResolveFrames(const C3dLayout& layout, C3dFile& file, long long& frames) {
   const C3dParameter* point_frames = file.Find("POINT", "FRAMES");
   if (point_frames && point_frames->type != C3dType::kChar && point_frames->NumElements() >= 1) {
     const double n = point_frames->UnsignedNumber(0);
-    if (n >= 0.0 && n <= INT_MAX && n > static_cast<double>(frames))
+    if (n >= 0.0 && n <= INT_MAX && n > static_cast<double>(frames) &&
+        (saturated || n > kMaxHeaderFrame))
       frames = static_cast<long long>(n);
   }
 }
@@ -285,11 +288,12 @@ C3dFile ReadC3d(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string(), "", "cannot open the file");
   const std::streamoff size = in.tellg();
   if (size < 0) throw InputError(path.string(), "", "cannot read the file");
-  std::vector<uint8_t> bytes(static_cast<size_t>(size));
+  // One bulk read into an uninitialised buffer.
+  const auto bytes = std::make_unique_for_overwrite<uint8_t[]>(static_cast<size_t>(size));
   in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), size))
+  if (!in.read(reinterpret_cast<char*>(bytes.get()), size))
     throw InputError(path.string(), "", "cannot read the file");
-  return ParseC3d(bytes, path.string());
+  return ParseC3d(std::span<const uint8_t>(bytes.get(), static_cast<size_t>(size)), path.string());
 }
 
 // ---- Writing ------------------------------------------------------------------------------------

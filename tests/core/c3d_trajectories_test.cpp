@@ -127,6 +127,13 @@ TEST(C3dTrajectories, LongTakeBeyond65535Frames) {
   ExpectSameTrajectories(t, back, std::fabs(file.scale) * 1e-3f);
   EXPECT_NEAR(back.At(frames - 1, 0).x(), (frames - 1) * 1e-5, 1e-7);
 
+  // Writers that let the header's last frame wrap around instead of saturating.
+  std::vector<uint8_t> bytes = SerializeC3d(file);
+  const uint16_t wrapped = static_cast<uint16_t>(frames & 0xFFFF);
+  bytes[8] = static_cast<uint8_t>(wrapped);
+  bytes[9] = static_cast<uint8_t>(wrapped >> 8);
+  EXPECT_EQ(ParseC3d(bytes, "wrapped").num_frames, frames);
+
   // Frame numbers past 65535 too (first frame 70000).
   t.first_frame = 69999;
   WriteC3dTrajectories(path, t);
