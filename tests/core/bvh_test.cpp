@@ -295,6 +295,29 @@ TEST(Bvh, YUpToZUpRotatesEveryPositionAndStaysWritable) {
   }
 }
 
+TEST(Bvh, YUpToZUpKeepsOneChannelJointsRepresentable) {
+  const std::string text =
+      "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
+      " JOINT knee\n {\n  OFFSET 0 -4 1\n  CHANNELS 1 Yrotation\n"
+      "  End Site\n  {\n   OFFSET 2 0 0\n  }\n }\n}\n"
+      "MOTION\nFrames: 3\nFrame Time: 0.5\n1 2 3 0\n1 2 3 45\n0 0 0 170\n";
+  const BvhMotion m = ParseBvh(text);
+  BvhMotion z_up = m;
+  BvhYUpToZUp(&z_up);
+  EXPECT_EQ(z_up.joints[0].channels,
+            (std::vector<BvhChannel>{BvhChannel::kXposition, BvhChannel::kZposition,
+                                     BvhChannel::kYposition}));
+  EXPECT_EQ(z_up.joints[1].channels, std::vector<BvhChannel>{BvhChannel::kZrotation});
+  const BvhMotion back = ParseBvh(FormatBvh(z_up));
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (int f = 0; f < 3; ++f) {
+    const std::vector<Eigen::Vector3d> p = BvhJointPositions(m, f);
+    const std::vector<Eigen::Vector3d> b = BvhJointPositions(back, f);
+    for (size_t j = 0; j < p.size(); ++j) EXPECT_LT((r * p[j] - b[j]).norm(), 1e-5);
+  }
+}
+
 TEST(Bvh, BadInputNamesFileAndLine) {
   const std::string good = kSmall;
   auto replace = [&](const std::string& from, const std::string& to) {
