@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -166,7 +167,7 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
 std::string EvaluationToTable(const SessionEvaluation& e) {
   std::ostringstream out;
   auto row = [&out](const std::string& name, const std::string& value) {
-    out << "  " << std::left << std::setw(38) << name << value << "\n";
+    out << "  " << std::left << std::setw(40) << name << value << "\n";
   };
   out << "calibration\n";
   if (e.calibration) {
@@ -200,6 +201,20 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     row("joint angle RMSE (deg)", Number(s.joint_angle_rmse_deg, 3));
     row("joint angle max (deg)", Number(s.joint_angle_max_deg, 3));
     row("marker residual RMSE (mm)", Number(s.marker_residual_rmse_mm, 3));
+    std::vector<size_t> order(s.segments.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&s](size_t a, size_t b) {
+      return s.per_segment_rmse_deg[a] > s.per_segment_rmse_deg[b];
+    });
+    std::string worst;
+    for (size_t i = 0; i < std::min<size_t>(3, order.size()); ++i)
+      worst += (i ? ", " : "") + s.segments[order[i]] + " " + Number(s.per_segment_rmse_deg[order[i]], 2);
+    if (!worst.empty()) row("worst joints, RMSE (deg)", worst);
+    if (!s.unobserved_segments.empty()) {
+      std::string names;
+      for (const std::string& n : s.unobserved_segments) names += (names.empty() ? "" : ", ") + n;
+      row("not evaluated (no markers on or below)", names);
+    }
   } else {
     row("(not run)", "");
   }
