@@ -1,13 +1,97 @@
-// Placeholder registration until the subcommand lands: it refuses to run, clearly.
+// `hamilton solve DIR`: per-frame quaternion IK of a session's labelled markers (solve/), writing
+// DIR/results/joints.csv and DIR/results/motion.bvh.
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
 #include "app/commands.h"
 #include "core/error.h"
+#include "solve/solve_session.h"
 
 namespace hamilton::app {
 
+namespace {
+
+struct SolveFlags {
+  std::string dir;
+  std::string loss = "huber";
+  double loss_scale_mm = 15.0;
+  double prior_mm_per_rad = 1.0;
+  int max_iterations = 50;
+  int first_frame_iterations = 200;
+  bool no_bvh = false;
+};
+
+IkLoss ParseLoss(const std::string& name) {
+  static const std::map<std::string, IkLoss> kLosses = {
+      {"none", IkLoss::kTrivial}, {"huber", IkLoss::kHuber}, {"cauchy", IkLoss::kCauchy}};
+  const auto it = kLosses.find(name);
+  if (it == kLosses.end())
+    throw InputError("", "--loss", "unknown loss '" + name + "' (none, huber or cauchy)");
+  return it->second;
+}
+
+void RunSolve(const SolveFlags& flags) {
+  const std::filesystem::path dir(flags.dir);
+  CheckInput(std::filesystem::is_directory(dir), flags.dir, "", "no such session folder");
+  SolveSessionOptions options;
+  options.solve.ik.loss = ParseLoss(flags.loss);
+  options.solve.ik.loss_scale_m = flags.loss_scale_mm * 1e-3;
+  options.solve.ik.rotation_prior_m_per_rad = flags.prior_mm_per_rad * 1e-3;
+  options.solve.ik.max_iterations = flags.max_iterations;
+  options.solve.first_frame_max_iterations = flags.first_frame_iterations;
+  options.write_bvh = !flags.no_bvh;
+  const std::string problem = options.Check();
+  if (!problem.empty()) throw InputError("", "", problem);
+
+  SolveProgress progress;
+  int last_percent = -1;
+  if (ShowProgress()) {
+    progress = [&last_percent](int done, int total) {
+      const int percent = total > 0 ? 100 * done / total : 100;
+      if (percent == last_percent) return;
+      last_percent = percent;
+      std::fprintf(stderr, "\rsolve: frame %d / %d (%d %%)", done, total, percent);
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  }
+  const SolveSessionSummary summary = SolveSession(dir, options, progress);
+  std::printf("solved %s\n", summary.markers_path.string().c_str());
+  std::printf("%s", summary.solve.Format().c_str());
+  if (!summary.solve.unmatched_markers.empty()) {
+    std::string names;
+    for (const std::string& n : summary.solve.unmatched_markers) names += " " + n;
+    std::printf("skeleton markers without a trajectory:%s\n", names.c_str());
+  }
+  std::printf("wrote %s\n", summary.joints_path.string().c_str());
+  if (!summary.bvh_path.empty()) std::printf("wrote %s\n", summary.bvh_path.string().c_str());
+}
+
+}  // namespace
+
 void RegisterSolve(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("solve", "(not available yet in this build)");
-  cmd->allow_extras();
-  cmd->callback([] { throw InputError("", "", "hamilton solve is not available yet in this build"); });
+  auto flags = std::make_shared<SolveFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "solve",
+      "Inverse kinematics: reads DIR/skeleton.toml and DIR/results/markers.c3d (or markers.trc),\n"
+      "solves each frame's joint rotations (unit quaternions, Ceres), writes\n"
+      "DIR/results/joints.csv and DIR/results/motion.bvh (centimetres, Y up).");
+  cmd->add_option("dir", flags->dir, "session folder")->required();
+  cmd->add_option("--loss", flags->loss, "robust loss on marker residuals: none, huber, cauchy")
+      ->capture_default_str();
+  cmd->add_option("--loss-scale-mm", flags->loss_scale_mm, "scale of the robust loss, mm")
+      ->capture_default_str();
+  cmd->add_option("--prior-mm-per-rad", flags->prior_mm_per_rad,
+                  "stiffness of the prior toward the previous frame's rotations, mm per radian")
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", flags->max_iterations, "iterations per frame")
+      ->capture_default_str();
+  cmd->add_option("--first-frame-iterations", flags->first_frame_iterations,
+                  "iterations of the first solved frame")
+      ->capture_default_str();
+  cmd->add_flag("--no-bvh", flags->no_bvh, "do not write results/motion.bvh");
+  cmd->callback([flags] { RunSolve(*flags); });
 }
 
 }  // namespace hamilton::app

@@ -139,7 +139,10 @@ IkFrameSummary IkProblem::Solve(const std::vector<Eigen::Vector3d>& observed_in_
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
   solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
+  // A few dozen tangent dimensions and a dense J^T J (every marker depends on the root): dense
+  // Cholesky of the normal equations is about twice as fast as dense QR here, and the prior keeps
+  // J^T J positive definite.
+  solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   solver_options.max_num_iterations = max_iterations < 0 ? options_.max_iterations : max_iterations;
   solver_options.function_tolerance = options_.function_tolerance;
   solver_options.gradient_tolerance = options_.gradient_tolerance;

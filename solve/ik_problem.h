@@ -57,10 +57,14 @@ struct IkOptions {
   double rotation_prior_m_per_rad = 1e-3;
   // Levenberg-Marquardt iterations per frame (warm-started frames converge in a few).
   int max_iterations = 50;
-  // Ceres's convergence tolerances (relative cost change, max-norm of the gradient, relative step).
-  double function_tolerance = 1e-12;
-  double gradient_tolerance = 1e-14;
-  double parameter_tolerance = 1e-10;
+  // Ceres's convergence tolerances: relative cost change, max-norm of the projected gradient
+  // (m^2 per radian or metre), relative step size (the parameter vector's norm is a few units, so
+  // 1e-8 stops at steps of a few 1e-8 rad, i.e. ~1e-6 degrees). Where the markers leave a direction
+  // to the weak prior alone, Gauss-Newton converges only linearly along it; these values stop
+  // there once the remaining change is far below any accuracy that matters.
+  double function_tolerance = 1e-8;
+  double gradient_tolerance = 1e-12;
+  double parameter_tolerance = 1e-8;
   // Frames with fewer visible, matched markers are not solved: the pose is kept as given.
   int min_visible_markers = 3;
 

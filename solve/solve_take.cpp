@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -38,7 +39,8 @@ std::string SolveSummary::Format() const {
       iterations.empty() ? 0 : *std::max_element(iterations.begin(), iterations.end());
   out << "iterations      mean " << mean_iterations << ", max " << max_iterations << "\n";
   out << "time            " << std::setprecision(3) << solve_time_s << " s, "
-      << std::setprecision(1) << fps << " frames/s\n";
+      << std::setprecision(1) << fps << " frames/s (CPU " << std::setprecision(3) << cpu_time_s
+      << " s, " << std::setprecision(1) << cpu_fps << " frames/s on one core)\n";
   return out.str();
 }
 
@@ -60,6 +62,22 @@ void KeepHemisphere(std::vector<SkeletonPose>& poses) {
 }
 
 namespace {
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Constant-velocity extrapolation of two consecutive poses.
+SkeletonPose Extrapolate(const SkeletonPose& before, const SkeletonPose& last) {
+  SkeletonPose next = last;
+  next.root_translation = 2.0 * last.root_translation - before.root_translation;
+  for (size_t s = 0; s < last.rotations.size(); ++s)
+    next.rotations[s] =
+        (last.rotations[s] * (before.rotations[s].conjugate() * last.rotations[s])).normalized();
+  return next;
+}
 
 // The observations of `frame` in skeleton marker order (NaN where missing or unmatched).
 void FrameObservations(const MarkerTrajectories& trajectories, const std::vector<int>& match,
@@ -113,6 +131,7 @@ TakeSolution SolveTake(const Skeleton& skeleton, const MarkerTrajectories& traje
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), problem);
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
 
   const std::vector<int> match = MatchMarkers(skeleton, trajectories);
   IkProblem ik(skeleton, options.ik);
@@ -120,21 +139,29 @@ TakeSolution SolveTake(const Skeleton& skeleton, const MarkerTrajectories& traje
   solution.poses.resize(trajectories.num_frames);
   solution.frames.resize(trajectories.num_frames);
   std::vector<Eigen::Vector3d> observed(skeleton.markers.size());
-  SkeletonPose pose = SkeletonPose::Rest(skeleton);
-  bool tracking = false;  // whether `pose` is a solved previous frame
   int first_solved = -1;
   for (int f = 0; f < trajectories.num_frames; ++f) {
     FrameObservations(trajectories, match, f, observed);
-    if (tracking) {
-      solution.frames[f] = ik.Solve(observed, pose);
+    IkFrameSummary& frame = solution.frames[f];
+    SkeletonPose& pose = solution.poses[f];
+    if (first_solved < 0) {
+      pose = InitialPose(skeleton, observed);
+      frame = ik.Solve(observed, pose, options.first_frame_max_iterations);
+      for (int r = 0; r < options.first_frame_refinements && frame.solved; ++r) {
+        const int iterations = frame.iterations;
+        frame = ik.Solve(observed, pose, options.first_frame_max_iterations);
+        frame.iterations += iterations;
+      }
+      if (frame.solved) first_solved = f;
     } else {
-      SkeletonPose start_pose = InitialPose(skeleton, observed);
-      solution.frames[f] = ik.Solve(observed, start_pose, options.first_frame_max_iterations);
-      if (solution.frames[f].solved) pose = start_pose;
+      const bool two_solved =
+          f >= 2 && solution.frames[f - 1].solved && solution.frames[f - 2].solved;
+      pose = options.extrapolate_warm_start && two_solved
+                 ? Extrapolate(solution.poses[f - 2], solution.poses[f - 1])
+                 : solution.poses[f - 1];
+      frame = ik.Solve(observed, pose);
+      if (!frame.solved) pose = solution.poses[f - 1];  // too few markers: hold the last pose
     }
-    tracking = tracking || solution.frames[f].solved;
-    if (tracking && first_solved < 0) first_solved = f;
-    solution.poses[f] = pose;
     if (progress) progress(f + 1, trajectories.num_frames);
   }
   for (int f = 0; f < first_solved; ++f) solution.poses[f] = solution.poses[first_solved];
@@ -142,9 +169,12 @@ TakeSolution SolveTake(const Skeleton& skeleton, const MarkerTrajectories& traje
 
   solution.summary.solve_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  solution.summary.cpu_time_s = ThreadCpuSeconds() - cpu_start;
   Summarise(skeleton, trajectories, match, solution);
   if (solution.summary.solve_time_s > 0.0)
     solution.summary.fps = trajectories.num_frames / solution.summary.solve_time_s;
+  if (solution.summary.cpu_time_s > 0.0)
+    solution.summary.cpu_fps = trajectories.num_frames / solution.summary.cpu_time_s;
   return solution;
 }
 

@@ -21,6 +21,15 @@ struct SolveOptions {
   // Iterations for the first solved frame, which starts from the rigid-fit initial pose rather
   // than from a solved previous frame.
   int first_frame_max_iterations = 200;
+  // The first frame's warm start is only a rigid-fit guess, and the rotation prior pulls toward
+  // it; re-solving with the prior moved to the solution this many times removes that bias from
+  // every rotation the markers determine (the undetermined ones stay where they are).
+  int first_frame_refinements = 2;
+  // Warm start (and prior target) of a frame whose two predecessors were solved: their constant-
+  // velocity extrapolation, q_t = q_{t-1} (q_{t-2}^* q_{t-1}) per joint and likewise for the root
+  // translation, rather than the previous pose. It starts the solver a frame's acceleration away
+  // from the solution instead of a frame's velocity, so fewer iterations and less prior bias.
+  bool extrapolate_warm_start = true;
 
   // Empty when valid, else what is wrong.
   std::string Check() const;
@@ -43,6 +52,10 @@ struct SolveSummary {
   double mean_iterations = 0.0;
   double solve_time_s = 0.0;  // wall-clock time of the IK, file I/O excluded
   double fps = 0.0;           // frames / solve_time_s
+  // CPU time of the solving thread (the solve is single-threaded): the figure that does not depend
+  // on what else the machine runs.
+  double cpu_time_s = 0.0;
+  double cpu_fps = 0.0;  // frames / cpu_time_s
 
   // A few lines for people (the `hamilton solve` output).
   std::string Format() const;

@@ -1,0 +1,43 @@
+#pragma once
+// `hamilton solve DIR`: reads a session's skeleton and labelled markers, solves the IK of the take
+// and writes the results.
+//
+//   in:  DIR/skeleton.toml; DIR/results/markers.c3d, or DIR/results/markers.trc when there is no
+//   C3D
+//        (positions in Hamilton's Z-up world, read in metres whatever the file's units)
+//   out: DIR/results/joints.csv (core/io/text_io.h WriteJointsCsv), DIR/results/motion.bvh
+//        (solve/bvh_export.h: centimetres, Y up)
+
+#include <filesystem>
+
+#include "solve/bvh_export.h"
+#include "solve/solve_take.h"
+
+namespace hamilton {
+
+struct SolveSessionOptions {
+  SolveOptions solve;
+  BvhExportOptions bvh;
+  bool write_bvh = true;
+
+  std::string Check() const;
+};
+
+struct SolveSessionSummary {
+  std::filesystem::path markers_path;  // the trajectories read
+  std::filesystem::path joints_path;   // written
+  std::filesystem::path bvh_path;      // written (empty when write_bvh is false)
+  SolveSummary solve;
+};
+
+// Throws InputError naming the file for a missing or bad input, std::invalid_argument for invalid
+// options, std::runtime_error when a result cannot be written.
+SolveSessionSummary SolveSession(const std::filesystem::path& dir,
+                                 const SolveSessionOptions& options = {},
+                                 const SolveProgress& progress = {});
+
+// The trajectories file SolveSession reads in `dir` (results/markers.c3d, else
+// results/markers.trc); throws InputError when neither exists.
+std::filesystem::path SessionMarkersPath(const std::filesystem::path& dir);
+
+}  // namespace hamilton
