@@ -211,9 +211,9 @@ MarkerTrajectories ParseTrc(const std::string& text, const std::string& file_nam
     int frame_number = 0;
     ParseRow(lines.lines[rows[r]], rows[r], static_cast<int>(r), header.scale_to_m, file_name, &out,
              &frame_number);
-    if (r == 0) out.first_frame = frame_number;
+    // TRC frame numbers count from 1, Hamilton's from 0 (as the C3D reader does).
+    if (r == 0) out.first_frame = std::max(frame_number - 1, 0);
   }
-  if (rows.empty()) out.first_frame = 1;
   return out;
 }
 
@@ -263,7 +263,7 @@ std::string FormatTrc(const MarkerTrajectories& t, const TrcWriteOptions& option
   for (size_t i = 0; i < std::size(kHeaderKeys); ++i) out << (i ? "\t" : "") << kHeaderKeys[i];
   out << "\n"
       << rate << "\t" << rate << "\t" << frames << "\t" << t.labels.size() << "\tmm\t" << rate
-      << "\t" << t.first_frame << "\t" << frames << "\n";
+      << "\t" << (t.first_frame + 1) << "\t" << frames << "\n";
   out << "Frame#\tTime";
   for (const std::string& label : t.labels) out << "\t" << label << "\t\t";
   out << "\n\t";
@@ -271,7 +271,7 @@ std::string FormatTrc(const MarkerTrajectories& t, const TrcWriteOptions& option
   out << "\n\n";
   const int markers = t.num_markers();
   for (int f = 0; f < t.num_frames; ++f) {
-    out << (t.first_frame + f) << "\t" << FormatNumber(f / t.rate_hz, 6);
+    out << (t.first_frame + f + 1) << "\t" << FormatNumber((t.first_frame + f) / t.rate_hz, 6);
     for (int m = 0; m < markers; ++m) {
       const Eigen::Vector3d& p = t.At(f, m);
       if (!t.Valid(f, m) || !p.allFinite()) {

@@ -13,15 +13,16 @@
 //    tabs, so empty cells are kept; a marker with any empty (or NaN) cell is a gap. Short rows
 //    leave their last markers as gaps.
 //  - Units mm, cm or m (and their spelled-out forms) are honoured: memory is metres.
-//  - Rows are samples in file order; the first row's frame number is `first_frame`. The Time
+//  - Rows are samples in file order. TRC frame numbers count from 1, Hamilton's from 0 (as for
+//    C3D): `first_frame` is the first row's frame number - 1 (0 when that is below 0). The Time
 //    column and NumFrames are not trusted (the rows are).
 //  - Axes: positions are kept in the file's own axes (OpenSim files are usually Y up). Turning
 //    them to Hamilton's Z-up world is the caller's explicit choice (TrajectoriesYUpToZUp).
 //  - Read samples are valid with residual 0 and camera mask 0 (TRC has neither).
 //
-// Writing: millimetres, tab-separated, the eight header keys, `Frame#\tTime` rows with frame
-// number first_frame + f and time f / rate_hz, empty cells for missing samples (residual < 0 or a
-// non-finite position). The file is written atomically.
+// Writing: millimetres, tab-separated, the eight header keys (OrigDataStartFrame first_frame + 1),
+// `Frame#\tTime` rows with frame number first_frame + f + 1 and time (first_frame + f) / rate_hz,
+// empty cells for missing samples (residual < 0 or a non-finite position). Written atomically.
 
 #include <filesystem>
 #include <string>

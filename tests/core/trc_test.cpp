@@ -67,7 +67,7 @@ TEST(Trc, ReadsGaitTrustingTheNamesRowOverNumMarkers) {
   const MarkerTrajectories t = ReadTrc(path);
   EXPECT_EQ(t.num_markers(), 33);  // the header says 66
   EXPECT_EQ(t.num_frames, 487);
-  EXPECT_EQ(t.first_frame, 1);
+  EXPECT_EQ(t.first_frame, 0);  // frame 1 of the file
   EXPECT_DOUBLE_EQ(t.rate_hz, 100.0);
   EXPECT_EQ(t.labels.front(), "R.Shoulder");
   EXPECT_FALSE(t.Valid(0, 0));  // the first rows are all empty cells
@@ -122,7 +122,7 @@ TEST(Trc, WriteReadRoundTripsRealFiles) {
 TEST(Trc, WritesMillimetresTabsAndEmptyCellsForGaps) {
   MarkerTrajectories t;
   t.rate_hz = 120.0;
-  t.first_frame = 1;
+  t.first_frame = 0;
   t.labels = {"LASI", "RASI"};
   t.Resize(3);
   t.Set(0, 0, Eigen::Vector3d(0.1, 0.2, 0.3), 0.001f);
@@ -187,7 +187,15 @@ TEST(Trc, ReadsGapsShortRowsNanCellsCrlfAndSpaces) {
       "  60.0   60.0  1  1  m\nFrame# Time M1\n X1 Y1 Z1\n  7  0.1  1.5 2.5 3.5\n";
   const MarkerTrajectories s = ParseTrc(spaced);
   EXPECT_DOUBLE_EQ(s.rate_hz, 60.0);
-  EXPECT_EQ(s.first_frame, 7);
+  EXPECT_EQ(s.first_frame, 6);  // frame number 7 counted from 1
+
+  // A take that starts later: frame numbers and times follow first_frame.
+  MarkerTrajectories later = s;
+  later.first_frame = 119;
+  const std::string text = FormatTrc(later);
+  EXPECT_NE(text.find("\n60\t60\t1\t1\tmm\t60\t120\t1\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n120\t1.983333\t"), std::string::npos) << text;
+  EXPECT_EQ(ParseTrc(text).first_frame, 119);
   EXPECT_MATRIX_NEAR(s.At(0, 0), Eigen::Vector3d(1.5, 2.5, 3.5), 1e-15);
   // Without the X1 Y1 Z1 row, line 5 is data.
   std::string no_axes = spaced;
