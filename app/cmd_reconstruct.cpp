@@ -1,13 +1,109 @@
-// Placeholder registration until the subcommand lands: it refuses to run, clearly.
+// `hamilton reconstruct DIR`: 3D marker trajectories from the session's 2D centroids
+// (capture/<camera>.csv) and calibrated rig (rig.toml), labelled against skeleton.toml when
+// present; writes DIR/results/markers.c3d and DIR/results/markers.trc and prints a summary.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
 #include "app/commands.h"
 #include "core/error.h"
+#include "reconstruct/reconstruct_session.h"
 
 namespace hamilton::app {
 
+namespace {
+
+struct ReconstructArgs {
+  std::string dir;
+  int threads = 0;
+  double pair_px = 2.0;
+  double support_px = 3.0;
+  int fill_gaps = 0;
+  bool keep_unlabelled = false;
+};
+
+void PrintSummary(const ReconstructSummary& s) {
+  std::printf("frames                 %d (%d cameras, %ld centroids)\n", s.frames, s.cameras,
+              s.centroids);
+  std::printf("points per frame       %.2f (%.2f views each)\n", s.points_per_frame,
+              s.mean_views_per_point);
+  std::printf("mean reprojection      %.3f px\n", s.mean_residual_px);
+  std::printf("tracks                 %d\n", s.tracks);
+  if (s.labelled) {
+    std::printf(
+        "labelled tracks        %d (T-pose at frame %d: %d markers matched, rms %.1f mm, "
+        "heading %.0f deg)\n",
+        s.labelled_tracks, s.labelling.tpose_frame, s.labelling.tpose_matched,
+        1000.0 * s.labelling.tpose_rms_m, s.labelling.tpose_yaw_rad * 180.0 / M_PI);
+    std::printf("labelled share         %.1f %% of the points\n", 100.0 * s.labelled_share);
+  } else {
+    std::printf("unlabelled markers     %d (no skeleton.toml), %.1f %% of the points\n", s.markers,
+                100.0 * s.labelled_share);
+  }
+  std::printf("markers written        %d, %.1f %% of the samples present\n", s.markers,
+              100.0 * s.coverage);
+  if (s.gap_fill.samples_filled > 0)
+    std::printf("gaps filled            %d (%d samples)\n", s.gap_fill.gaps_filled,
+                s.gap_fill.samples_filled);
+  std::printf("time                   %.3f s (%.0f frames per second)\n", s.seconds,
+              s.frames_per_second);
+  std::printf("wrote %s\nwrote %s\n", s.c3d_path.string().c_str(), s.trc_path.string().c_str());
+}
+
+void Run(const ReconstructArgs& args) {
+  const std::filesystem::path dir(args.dir);
+  CheckInput(std::filesystem::is_directory(dir), args.dir, "", "not a folder");
+  ReconstructOptions options;
+  options.num_threads = args.threads;
+  options.correspondence.pair_max_px = args.pair_px;
+  options.correspondence.support_radius_px = args.support_px;
+  options.gap_fill.max_gap_frames = args.fill_gaps;
+  options.drop_unlabelled = !args.keep_unlabelled;
+  const std::string problem = options.Check();
+  CheckInput(problem.empty(), "", "options", problem);
+  ReconstructProgress progress;
+  if (ShowProgress()) {
+    progress = [](const std::string& stage, double fraction) {
+      std::fprintf(stderr, "\r%-16s %5.1f %%   ", stage.c_str(), 100.0 * fraction);
+      std::fflush(stderr);
+    };
+  }
+  const ReconstructSummary summary = ReconstructSession(dir, options, progress);
+  if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
+  PrintSummary(summary);
+}
+
+}  // namespace
+
 void RegisterReconstruct(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("reconstruct", "(not available yet in this build)");
-  cmd->allow_extras();
-  cmd->callback([] { throw InputError("", "", "hamilton reconstruct is not available yet in this build"); });
+  auto args = std::make_shared<ReconstructArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "reconstruct",
+      "Reconstruct 3D marker trajectories from the session's centroids (capture/<camera>.csv) and\n"
+      "rig.toml, labelled against skeleton.toml when present; writes DIR/results/markers.c3d and\n"
+      "DIR/results/markers.trc");
+  cmd->add_option("dir", args->dir, "session folder")->required();
+  cmd->add_option("--threads", args->threads, "threads for the correspondence (0: all)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pair-px", args->pair_px,
+                  "epipolar gate: distance between two rays, pixels at the point's depth")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--support-px", args->support_px,
+                  "centroids this close to a candidate's projection join it, pixels")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--fill-gaps", args->fill_gaps,
+                  "fill gaps up to this many frames by cubic interpolation (0: none); filled "
+                  "samples get residual 0")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--keep-unlabelled", args->keep_unlabelled,
+                "also write tracks that fit no label of the marker set (U001, ...)");
+  cmd->callback([args] { Run(*args); });
 }
 
 }  // namespace hamilton::app

@@ -25,13 +25,13 @@ struct CorrespondenceOptions {
   // at the point's depth (focal length / depth).
   double pair_max_px = 2.0;
   // A camera's centroid joins a candidate when it lies within this of the candidate's projection.
-  double support_radius_px = 3.0;
+  double support_radius_px = 2.5;
   // After refinement, views whose reprojection error exceeds this are dropped (worst first).
-  double max_view_residual_px = 2.0;
+  double max_view_residual_px = 1.0;
   // Accepted points: RMS reprojection error at most this (pixels).
-  double max_rms_px = 1.5;
+  double max_rms_px = 0.8;
   // Points seen by exactly two cameras have no independent check: a tighter RMS bound (pixels).
-  double two_view_max_rms_px = 1.0;
+  double two_view_max_rms_px = 0.6;
   int min_views = 2;  // at least 2
   TriangulationOptions triangulation;
   // Empty when the options are usable, else what is wrong.

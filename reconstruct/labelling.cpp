@@ -1,0 +1,382 @@
+#include "reconstruct/labelling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include <Eigen/Geometry>
+
+#include "core/error.h"
+#include "reconstruct/assignment.h"
+
+namespace hamilton {
+
+std::string LabellingOptions::Check() const {
+  if (tpose_search_frames < 1) return "labelling.tpose_search_frames must be at least 1";
+  if (yaw_hypotheses < 1) return "labelling.yaw_hypotheses must be at least 1";
+  if (icp_iterations < 1) return "labelling.icp_iterations must be at least 1";
+  if (!(tpose_gate_m > 0.0)) return "labelling.tpose_gate_m must be positive";
+  if (!(relabel_gate_m > 0.0)) return "labelling.relabel_gate_m must be positive";
+  if (!(relabel_gate_growth_mps >= 0.0))
+    return "labelling.relabel_gate_growth_mps must not be negative";
+  if (!(relabel_max_gate_m >= relabel_gate_m))
+    return "labelling.relabel_max_gate_m must be at least relabel_gate_m";
+  if (!(ambiguity_factor >= 1.0)) return "labelling.ambiguity_factor must be at least 1";
+  if (!(ambiguity_margin_m >= 0.0)) return "labelling.ambiguity_margin_m must not be negative";
+  if (min_track_frames < 1) return "labelling.min_track_frames must be at least 1";
+  if (!(min_rigid_spread_m >= 0.0)) return "labelling.min_rigid_spread_m must not be negative";
+  return "";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct TemplateFit {
+  std::vector<int> point_of_marker;  // index into the points, -1 unmatched
+  double cost = kInf;
+  double rms_m = 0.0;
+  int matched = 0;
+  double yaw_rad = 0.0;
+};
+
+Eigen::Vector3d Mean(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) sum += p;
+  return points.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(points.size()));
+}
+
+std::vector<int> MatchTemplate(const std::vector<Eigen::Vector3d>& markers,
+                               const std::vector<Eigen::Vector3d>& points,
+                               const Rigid3d& world_from_template, double gate) {
+  Eigen::MatrixXd cost(markers.size(), points.size());
+  for (size_t i = 0; i < markers.size(); ++i) {
+    const Eigen::Vector3d m = world_from_template * markers[i];
+    for (size_t j = 0; j < points.size(); ++j) cost(i, j) = (m - points[j]).squaredNorm();
+  }
+  return SolveAssignment(cost, gate * gate);
+}
+
+// Rigid fit of the rest-pose template to one frame's points (see labelling.h).
+TemplateFit FitTemplate(const std::vector<Eigen::Vector3d>& markers,
+                        const std::vector<Eigen::Vector3d>& points,
+                        const LabellingOptions& options) {
+  const double gate = options.tpose_gate_m;
+  const Eigen::Vector3d template_center = Mean(markers), points_center = Mean(points);
+  TemplateFit best;
+  for (int h = 0; h < options.yaw_hypotheses; ++h) {
+    const double yaw = 2.0 * std::numbers::pi * h / options.yaw_hypotheses;
+    Rigid3d x(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
+              Eigen::Vector3d::Zero());
+    x.translation = points_center - x.rotation * template_center;
+    std::vector<int> match;
+    for (int iteration = 0; iteration < options.icp_iterations; ++iteration) {
+      std::vector<int> next = MatchTemplate(markers, points, x, gate);
+      if (next == match) break;
+      match = std::move(next);
+      std::vector<Eigen::Vector3d> a, b;
+      for (size_t i = 0; i < markers.size(); ++i)
+        if (match[i] >= 0) {
+          a.push_back(markers[i]);
+          b.push_back(points[match[i]]);
+        }
+      const std::optional<Rigid3d> fit = FitRigid(a, b);
+      if (!fit) break;
+      x = *fit;
+    }
+    match = MatchTemplate(markers, points, x, gate);
+    double cost = 0.0, sum_sq = 0.0;
+    int matched = 0;
+    for (size_t i = 0; i < markers.size(); ++i) {
+      if (match[i] < 0) {
+        cost += gate * gate;
+        continue;
+      }
+      const double d2 = (x * markers[i] - points[match[i]]).squaredNorm();
+      cost += d2;
+      sum_sq += d2;
+      ++matched;
+    }
+    cost += gate * gate * static_cast<double>(points.size() - matched);
+    if (cost < best.cost) {
+      best.cost = cost;
+      best.point_of_marker = match;
+      best.matched = matched;
+      best.rms_m = matched > 0 ? std::sqrt(sum_sq / matched) : 0.0;
+      const Eigen::Vector3d forward = x.rotation * Eigen::Vector3d::UnitX();
+      best.yaw_rad = std::atan2(forward.y(), forward.x());
+    }
+  }
+  return best;
+}
+
+// Tree distance (number of joints) between every two segments.
+std::vector<std::vector<int>> SegmentHops(const Skeleton& skeleton) {
+  const int n = static_cast<int>(skeleton.segments.size());
+  std::vector<int> depth(n, 0);
+  for (int i = 1; i < n; ++i) depth[i] = depth[skeleton.segments[i].parent] + 1;
+  std::vector<std::vector<int>> hops(n, std::vector<int>(n, 0));
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      int x = a, y = b, count = 0;
+      while (x != y) {
+        if (depth[x] >= depth[y]) {
+          x = skeleton.segments[x].parent;
+        } else {
+          y = skeleton.segments[y].parent;
+        }
+        ++count;
+      }
+      hops[a][b] = count;
+    }
+  return hops;
+}
+
+class Labeller {
+ public:
+  Labeller(const Skeleton& skeleton, const std::vector<std::vector<FramePoint>>& frames,
+           const std::vector<Track>& tracks, double rate_hz, const LabellingOptions& options)
+      : skeleton_(skeleton),
+        frames_(frames),
+        tracks_(tracks),
+        dt_(1.0 / rate_hz),
+        options_(options),
+        num_labels_(static_cast<int>(skeleton.markers.size())),
+        num_frames_(static_cast<int>(frames.size())),
+        hops_(SegmentHops(skeleton)),
+        label_of_track_(tracks.size(), -1),
+        holder_(num_labels_, std::vector<int>(num_frames_, -1)),
+        anchor_(num_labels_, Eigen::Vector3d::Zero()) {}
+
+  std::vector<int> Run(LabellingSummary* summary);
+
+ private:
+  struct Prediction {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    int frames_unseen = 0;
+  };
+
+  bool Eligible(int t) const {
+    return label_of_track_[t] < 0 && tracks_[t].NumObserved() >= options_.min_track_frames;
+  }
+  const Eigen::Vector3d& TrackPosition(int t, int f) const {
+    return frames_[f][tracks_[t].PointAt(f)].position;
+  }
+  // The position of label l in frame f when a labelled track observes it there.
+  const Eigen::Vector3d* LabelPosition(int l, int f) const {
+    const int t = holder_[l][f];
+    if (t < 0 || !tracks_[t].Has(f)) return nullptr;
+    return &TrackPosition(t, f);
+  }
+  void Assign(int t, int l) {
+    label_of_track_[t] = l;
+    for (int f = tracks_[t].first_frame; f <= tracks_[t].last_frame(); ++f) holder_[l][f] = t;
+  }
+  bool FreeDuring(int l, int t) const {
+    for (int f = tracks_[t].first_frame; f <= tracks_[t].last_frame(); ++f)
+      if (holder_[l][f] >= 0) return false;
+    return true;
+  }
+  int TPoseFrame() const;
+  void LabelTPose(int frame, LabellingSummary* summary);
+  std::optional<Prediction> Predict(int l, int f) const;
+  void LabelFrame(int f);
+
+  const Skeleton& skeleton_;
+  const std::vector<std::vector<FramePoint>>& frames_;
+  const std::vector<Track>& tracks_;
+  const double dt_;
+  const LabellingOptions& options_;
+  const int num_labels_;
+  const int num_frames_;
+  const std::vector<std::vector<int>> hops_;
+  std::vector<int> label_of_track_;
+  std::vector<std::vector<int>> holder_;  // holder_[label][frame]: the track holding it, or -1
+  int tpose_frame_ = -1;
+  std::vector<Eigen::Vector3d> anchor_;  // fitted template position in the T-pose frame
+};
+
+int Labeller::TPoseFrame() const {
+  std::vector<int> count(std::min(num_frames_, options_.tpose_search_frames), 0);
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    if (!Eligible(static_cast<int>(t))) continue;
+    for (int f = 0; f < static_cast<int>(count.size()); ++f)
+      if (tracks_[t].Has(f)) ++count[f];
+  }
+  if (count.empty()) return -1;
+  return static_cast<int>(std::max_element(count.begin(), count.end()) - count.begin());
+}
+
+void Labeller::LabelTPose(int frame, LabellingSummary* summary) {
+  std::vector<int> track_of_point;
+  std::vector<Eigen::Vector3d> points;
+  for (size_t t = 0; t < tracks_.size(); ++t)
+    if (Eligible(static_cast<int>(t)) && tracks_[t].Has(frame)) {
+      track_of_point.push_back(static_cast<int>(t));
+      points.push_back(TrackPosition(static_cast<int>(t), frame));
+    }
+  const std::vector<Eigen::Vector3d> markers =
+      MarkerPositions(skeleton_, SkeletonPose::Rest(skeleton_));
+  if (points.size() < 3) return;
+  const TemplateFit fit = FitTemplate(markers, points, options_);
+  // Anchors: the template where the fit put it, refined by the matched points themselves.
+  std::vector<Eigen::Vector3d> a, b;
+  for (int l = 0; l < num_labels_; ++l)
+    if (fit.point_of_marker[l] >= 0) {
+      a.push_back(markers[l]);
+      b.push_back(points[fit.point_of_marker[l]]);
+    }
+  const std::optional<Rigid3d> world_from_template = FitRigid(a, b);
+  for (int l = 0; l < num_labels_; ++l) {
+    anchor_[l] = world_from_template ? *world_from_template * markers[l] : markers[l];
+    if (fit.point_of_marker[l] >= 0) Assign(track_of_point[fit.point_of_marker[l]], l);
+  }
+  tpose_frame_ = frame;
+  if (summary) {
+    summary->tpose_frame = frame;
+    summary->tpose_matched = fit.matched;
+    summary->tpose_rms_m = fit.rms_m;
+    summary->tpose_yaw_rad = fit.yaw_rad;
+  }
+}
+
+std::optional<Labeller::Prediction> Labeller::Predict(int l, int f) const {
+  // The last frame before f in which the label was seen, or the T-pose anchor.
+  int f0 = f - 1;
+  while (f0 >= 0 && !LabelPosition(l, f0)) --f0;
+  Eigen::Vector3d p0;
+  if (f0 >= 0) {
+    p0 = *LabelPosition(l, f0);
+  } else if (tpose_frame_ >= 0 && tpose_frame_ < f) {
+    f0 = tpose_frame_;
+    p0 = anchor_[l];
+  } else {
+    return std::nullopt;
+  }
+  struct Reference {
+    int hops;
+    double distance;
+    Eigen::Vector3d then, now;
+  };
+  std::vector<Reference> references;
+  const int segment = skeleton_.markers[l].segment;
+  for (int r = 0; r < num_labels_; ++r) {
+    if (r == l) continue;
+    const Eigen::Vector3d* then = LabelPosition(r, f0);
+    const Eigen::Vector3d* now = then ? LabelPosition(r, f) : nullptr;
+    if (!now) continue;
+    references.push_back(
+        {hops_[segment][skeleton_.markers[r].segment], (*then - p0).norm(), *then, *now});
+  }
+  std::sort(references.begin(), references.end(), [](const Reference& x, const Reference& y) {
+    return x.hops != y.hops ? x.hops < y.hops : x.distance < y.distance;
+  });
+  Prediction prediction;
+  prediction.frames_unseen = f - f0;
+  prediction.position = p0;
+  const auto fit_from = [&](size_t count) -> std::optional<Rigid3d> {
+    std::vector<Eigen::Vector3d> a, b;
+    for (size_t i = 0; i < count; ++i) {
+      a.push_back(references[i].then);
+      b.push_back(references[i].now);
+    }
+    return FitRigid(a, b, options_.min_rigid_spread_m);
+  };
+  const size_t same_segment = static_cast<size_t>(std::count_if(
+      references.begin(), references.end(), [](const Reference& r) { return r.hops == 0; }));
+  const size_t near = static_cast<size_t>(std::count_if(
+      references.begin(), references.end(), [](const Reference& r) { return r.hops <= 1; }));
+  std::optional<Rigid3d> motion;
+  if (same_segment >= 3) motion = fit_from(same_segment);
+  if (!motion && near >= 3) motion = fit_from(std::min<size_t>(near, 5));
+  if (motion) {
+    prediction.position = *motion * p0;
+  } else if (!references.empty()) {
+    const size_t count = std::min<size_t>(references.size(), 2);
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < count; ++i) shift += references[i].now - references[i].then;
+    prediction.position = p0 + shift / static_cast<double>(count);
+  }
+  return prediction;
+}
+
+void Labeller::LabelFrame(int f) {
+  std::vector<int> candidates;
+  for (size_t t = 0; t < tracks_.size(); ++t)
+    if (tracks_[t].Has(f) && Eligible(static_cast<int>(t)))
+      candidates.push_back(static_cast<int>(t));
+  if (candidates.empty()) return;
+  std::vector<int> free_labels;
+  for (int l = 0; l < num_labels_; ++l)
+    if (holder_[l][f] < 0) free_labels.push_back(l);
+  if (free_labels.empty()) return;
+  // cost(i, j): distance of candidate i to the prediction of free label j (inf: not allowed).
+  Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(candidates.size(), free_labels.size(), kInf);
+  std::vector<double> gate(free_labels.size(), 0.0);
+  for (size_t j = 0; j < free_labels.size(); ++j) {
+    const std::optional<Prediction> prediction = Predict(free_labels[j], f);
+    if (!prediction) continue;
+    gate[j] = std::min(options_.relabel_max_gate_m,
+                       options_.relabel_gate_m +
+                           options_.relabel_gate_growth_mps * prediction->frames_unseen * dt_);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      if (!FreeDuring(free_labels[j], candidates[i])) continue;
+      cost(i, j) = (TrackPosition(candidates[i], f) - prediction->position).norm();
+    }
+  }
+  const auto clear_of = [&](double alternative, double c) {
+    return alternative >= std::max(options_.ambiguity_factor * c, c + options_.ambiguity_margin_m);
+  };
+  struct Match {
+    int i, j;
+    double cost;
+  };
+  std::vector<Match> matches;
+  for (int i = 0; i < cost.rows(); ++i)
+    for (int j = 0; j < cost.cols(); ++j)
+      if (cost(i, j) <= gate[j]) matches.push_back({i, j, cost(i, j)});
+  std::sort(matches.begin(), matches.end(),
+            [](const Match& x, const Match& y) { return x.cost < y.cost; });
+  std::vector<char> row_done(cost.rows(), 0), col_done(cost.cols(), 0);
+  for (const Match& m : matches) {
+    if (row_done[m.i] || col_done[m.j]) continue;
+    bool clear = true;
+    for (int j = 0; j < cost.cols() && clear; ++j)
+      if (j != m.j && !clear_of(cost(m.i, j), m.cost)) clear = false;
+    for (int i = 0; i < cost.rows() && clear; ++i)
+      if (i != m.i && !clear_of(cost(i, m.j), m.cost)) clear = false;
+    row_done[m.i] = col_done[m.j] = 1;
+    if (clear) Assign(candidates[m.i], free_labels[m.j]);
+  }
+}
+
+std::vector<int> Labeller::Run(LabellingSummary* summary) {
+  const int frame = TPoseFrame();
+  if (frame >= 0) LabelTPose(frame, summary);
+  for (int f = std::max(frame, 0); f < num_frames_; ++f) LabelFrame(f);
+  if (summary) {
+    summary->labelled_tracks = static_cast<int>(std::count_if(
+        label_of_track_.begin(), label_of_track_.end(), [](int l) { return l >= 0; }));
+    summary->unlabelled_tracks = static_cast<int>(tracks_.size()) - summary->labelled_tracks;
+  }
+  return label_of_track_;
+}
+
+}  // namespace
+
+std::vector<int> LabelTracks(const Skeleton& skeleton,
+                             const std::vector<std::vector<FramePoint>>& frames,
+                             const std::vector<Track>& tracks, double rate_hz,
+                             const LabellingOptions& options, LabellingSummary* summary) {
+  CheckArgument(rate_hz > 0.0, "LabelTracks: rate_hz must be positive");
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  if (summary) *summary = LabellingSummary{};
+  if (skeleton.markers.empty()) return std::vector<int>(tracks.size(), -1);
+  Labeller labeller(skeleton, frames, tracks, rate_hz, options);
+  return labeller.Run(summary);
+}
+
+}  // namespace hamilton

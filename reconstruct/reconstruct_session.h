@@ -1,0 +1,76 @@
+#pragma once
+// The reconstruction stage as one call: 2D centroids of every camera -> undistortion ->
+// correspondence and triangulation per frame -> tracking -> labelling against the marker set (or
+// linking into unlabelled trajectories) -> optional gap filling -> MarkerTrajectories, and for a
+// session folder results/markers.c3d and results/markers.trc. See docs/reconstruction.md.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/centroids.h"
+#include "core/rig.h"
+#include "core/skeleton.h"
+#include "core/trajectories.h"
+#include "reconstruct/correspondence.h"
+#include "reconstruct/gap_fill.h"
+#include "reconstruct/labelling.h"
+#include "reconstruct/track_linking.h"
+#include "reconstruct/tracking.h"
+
+namespace hamilton {
+
+struct ReconstructOptions {
+  CorrespondenceOptions correspondence;
+  TrackingOptions tracking;
+  LabellingOptions labelling;
+  TrackLinkingOptions linking;  // without a marker set
+  GapFillOptions gap_fill;
+  // Labelled output keeps only labelled tracks; when false, unlabelled tracks are written too
+  // (after the labelled markers, as "U001", ...).
+  bool drop_unlabelled = true;
+  int num_threads = 0;  // correspondence threads; 0: all hardware threads
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+struct ReconstructSummary {
+  int frames = 0;
+  int cameras = 0;
+  long centroids = 0;
+  double points_per_frame = 0.0;  // triangulated points per frame (mean)
+  double mean_views_per_point = 0.0;
+  double mean_residual_px = 0.0;  // mean RMS reprojection error of the points, pixels
+  int tracks = 0;                 // tracks made by the tracker
+  int labelled_tracks = 0;
+  double labelled_share = 0.0;  // share of triangulated points that ended in an output marker
+  int markers = 0;              // output trajectories
+  double coverage = 0.0;        // share of output samples that hold a position
+  GapFillSummary gap_fill;
+  LabellingSummary labelling;
+  bool labelled = false;  // a marker set labelled the output
+  double seconds = 0.0;   // wall time of the reconstruction (reading and writing excluded)
+  double frames_per_second = 0.0;
+  std::filesystem::path c3d_path, trc_path;  // written files (ReconstructSession)
+};
+
+// Called from the calling thread with the stage name and the fraction of it done (0..1).
+using ReconstructProgress = std::function<void(const std::string& stage, double fraction)>;
+
+// Reconstructs a take. centroids[c] belongs to rig.cameras[c]; every camera needs the same number
+// of frames. skeleton may be null (unlabelled output). Camera mask bit c stands for rig camera c.
+MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                               double rate_hz, const Skeleton* skeleton,
+                               const ReconstructOptions& options = {},
+                               ReconstructSummary* summary = nullptr,
+                               const ReconstructProgress& progress = {});
+
+// Reads DIR/session.toml, DIR/rig.toml, DIR/capture/<camera>.csv and, when present,
+// DIR/skeleton.toml; writes DIR/results/markers.c3d and DIR/results/markers.trc. Cameras come in
+// session.toml's order (camera mask bit c is session camera c). Throws InputError for bad input.
+ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
+                                      const ReconstructOptions& options = {},
+                                      const ReconstructProgress& progress = {});
+
+}  // namespace hamilton

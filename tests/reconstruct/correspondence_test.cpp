@@ -1,0 +1,176 @@
+#include "reconstruct/correspondence.h"
+
+#include <algorithm>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "reconstruct/undistort.h"
+#include "tests/reconstruct/reconstruct_testing.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+// A body-sized cloud of markers at least `spacing` apart.
+std::vector<Eigen::Vector3d> MarkerCloud(int n, double spacing, std::mt19937* rng) {
+  std::uniform_real_distribution<double> x(-0.5, 0.5), z(0.05, 1.8);
+  std::vector<Eigen::Vector3d> points;
+  while (static_cast<int>(points.size()) < n) {
+    const Eigen::Vector3d p(x(*rng), 0.6 * x(*rng), z(*rng));
+    if (std::all_of(points.begin(), points.end(),
+                    [&](const Eigen::Vector3d& q) { return (p - q).norm() >= spacing; }))
+      points.push_back(p);
+  }
+  return points;
+}
+
+FrameViews Undistort(const Rig& rig, const std::vector<std::vector<Centroid>>& centroids) {
+  std::vector<const std::vector<Centroid>*> views;
+  for (const auto& c : centroids) views.push_back(&c);
+  return UndistortFrame(rig, views);
+}
+
+// How many cameras see each point (after dropout), from the centroid truth.
+std::vector<int> ViewCounts(const std::vector<std::vector<int>>& truth, int n) {
+  std::vector<int> counts(n, 0);
+  for (const auto& camera : truth)
+    for (int i : camera)
+      if (i >= 0) ++counts[i];
+  return counts;
+}
+
+struct Outcome {
+  int recovered = 0;         // true points seen by >= 2 cameras found within 3 mm
+  int expected = 0;          // true points seen by >= 2 cameras
+  int false_points = 0;      // returned points farther than 5 mm from every true point
+  int false_multi_view = 0;  // the same, among points seen by three cameras or more
+  int wrong_views = 0;       // views of returned points that belong to another point (or a ghost)
+  double max_error_m = 0.0;  // over points whose views are all right
+};
+
+Outcome Compare(const std::vector<FramePoint>& found, const std::vector<Eigen::Vector3d>& points,
+                const std::vector<std::vector<int>>& truth) {
+  Outcome o;
+  const std::vector<int> counts = ViewCounts(truth, static_cast<int>(points.size()));
+  std::vector<char> hit(points.size(), 0);
+  for (const FramePoint& p : found) {
+    int nearest = -1;
+    double best = 0.005;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double d = (p.position - points[i]).norm();
+      if (d < best) {
+        best = d;
+        nearest = static_cast<int>(i);
+      }
+    }
+    if (nearest < 0) {
+      ++o.false_points;
+      if (p.num_views() >= 3) ++o.false_multi_view;
+      continue;
+    }
+    if (best < 0.003) hit[nearest] = 1;
+    bool clean = true;
+    for (const auto& [c, k] : p.views)
+      if (truth[c][k] != nearest) {
+        ++o.wrong_views;
+        clean = false;
+      }
+    // A merged centroid biases its point by up to half the merge: only clean points count here.
+    if (clean) o.max_error_m = std::max(o.max_error_m, best);
+  }
+  for (size_t i = 0; i < points.size(); ++i)
+    if (counts[i] >= 2) {
+      ++o.expected;
+      o.recovered += hit[i];
+    }
+  return o;
+}
+
+TEST(Correspondence, RecoversEveryPointWithoutFalseOnes) {
+  const Rig rig = testing::RingRig(8);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::vector<Eigen::Vector3d> points = MarkerCloud(40, 0.04, &rng);
+    std::vector<std::vector<int>> truth;
+    std::vector<std::vector<Centroid>> centroids =
+        testing::ProjectPoints(rig, points, 0.2, 0.1, &rng, &truth);
+    const std::vector<FramePoint> found = FindCorrespondences(rig, Undistort(rig, centroids));
+    const Outcome o = Compare(found, points, truth);
+    EXPECT_EQ(o.recovered, o.expected) << "trial " << trial;
+    EXPECT_EQ(o.false_points, 0) << "trial " << trial;
+    EXPECT_EQ(o.wrong_views, 0) << "trial " << trial;
+    EXPECT_LT(o.max_error_m, 0.003) << "trial " << trial;
+    for (const FramePoint& p : found) EXPECT_LT(p.rms_px, 1.0);
+  }
+}
+
+TEST(Correspondence, EachCentroidServesOneMarker) {
+  const Rig rig = testing::RingRig(8);
+  std::mt19937 rng(12);
+  const std::vector<Eigen::Vector3d> points = MarkerCloud(40, 0.03, &rng);
+  std::vector<std::vector<Centroid>> centroids =
+      testing::ProjectPoints(rig, points, 0.2, 0.0, &rng, nullptr);
+  const std::vector<FramePoint> found = FindCorrespondences(rig, Undistort(rig, centroids));
+  std::vector<std::vector<int>> uses(rig.cameras.size());
+  for (size_t c = 0; c < rig.cameras.size(); ++c) uses[c].assign(centroids[c].size(), 0);
+  for (const FramePoint& p : found)
+    for (const auto& [c, k] : p.views) ++uses[c][k];
+  for (const auto& camera : uses)
+    for (int n : camera) EXPECT_LE(n, 1);
+  EXPECT_EQ(found.size(), points.size());
+}
+
+// Ghost centroids (reflections: random pixels) and merged centroids (two markers close in one
+// image reported as one blob at their midpoint) must not produce false points seen by three
+// cameras or more. Two chance rays can always cross: a few two-view ghosts per frame remain, and
+// tracking drops them (they do not persist over frames).
+TEST(Correspondence, GhostsAndMergedCentroids) {
+  const Rig rig = testing::RingRig(8);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> px(0.0, 1279.0), py(0.0, 1023.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<Eigen::Vector3d> points = MarkerCloud(38, 0.04, &rng);
+    // A close pair: merges in the cameras that see them nearly aligned.
+    points.push_back(Eigen::Vector3d(0.1, 0.1, 1.0));
+    points.push_back(Eigen::Vector3d(0.1, 0.125, 1.0));
+    std::vector<std::vector<int>> truth;
+    std::vector<std::vector<Centroid>> centroids =
+        testing::ProjectPoints(rig, points, 0.2, 0.1, &rng, &truth);
+    for (size_t c = 0; c < rig.cameras.size(); ++c) {
+      // Merge centroids closer than 3 px (as a blob detector would).
+      for (size_t i = 0; i < centroids[c].size(); ++i)
+        for (size_t j = i + 1; j < centroids[c].size(); ++j)
+          if ((centroids[c][i].pixel - centroids[c][j].pixel).norm() < 3.0) {
+            centroids[c][i].pixel = 0.5 * (centroids[c][i].pixel + centroids[c][j].pixel);
+            truth[c][i] = -1;
+            centroids[c].erase(centroids[c].begin() + j);
+            truth[c].erase(truth[c].begin() + j);
+            --j;
+          }
+      for (int g = 0; g < 4; ++g) {
+        centroids[c].push_back({Eigen::Vector2d(px(rng), py(rng)), 3.0});
+        truth[c].push_back(-2);
+      }
+    }
+    const std::vector<FramePoint> found = FindCorrespondences(rig, Undistort(rig, centroids));
+    const Outcome o = Compare(found, points, truth);
+    EXPECT_EQ(o.false_multi_view, 0) << "trial " << trial;
+    EXPECT_LE(o.false_points, 4) << "trial " << trial;
+    EXPECT_GE(o.recovered, o.expected - 1) << "trial " << trial;
+    EXPECT_LT(o.max_error_m, 0.003) << "trial " << trial;
+  }
+}
+
+TEST(Correspondence, OptionsAreChecked) {
+  CorrespondenceOptions options;
+  EXPECT_EQ(options.Check(), "");
+  options.min_views = 1;
+  EXPECT_NE(options.Check(), "");
+  options = {};
+  options.pair_max_px = 0.0;
+  EXPECT_NE(options.Check(), "");
+}
+
+}  // namespace
+}  // namespace hamilton
