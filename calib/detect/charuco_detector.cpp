@@ -1,0 +1,214 @@
+#include "calib/detect/charuco_detector.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include <opencv2/aruco.hpp>
+#include <opencv2/aruco/charuco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "calib/detect/refine_corner.h"
+#include "core/error.h"
+
+namespace hamilton {
+
+namespace {
+
+constexpr std::pair<const char*, int> kDictionaries[] = {
+    {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
+    {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
+    {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
+    {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000},
+    {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
+    {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
+    {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
+    {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000},
+    {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
+    {"DICT_6X6_100", cv::aruco::DICT_6X6_100},
+    {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
+    {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000},
+    {"DICT_7X7_50", cv::aruco::DICT_7X7_50},
+    {"DICT_7X7_100", cv::aruco::DICT_7X7_100},
+    {"DICT_7X7_250", cv::aruco::DICT_7X7_250},
+    {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000},
+    {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
+    {"DICT_APRILTAG_16h5", cv::aruco::DICT_APRILTAG_16h5},
+    {"DICT_APRILTAG_25h9", cv::aruco::DICT_APRILTAG_25h9},
+    {"DICT_APRILTAG_36h10", cv::aruco::DICT_APRILTAG_36h10},
+    {"DICT_APRILTAG_36h11", cv::aruco::DICT_APRILTAG_36h11},
+};
+
+Eigen::Vector2d ToEigen(const cv::Point2f& p) { return Eigen::Vector2d(p.x, p.y); }
+
+cv::Point2d Apply(const cv::Matx33d& h, const cv::Point2d& p) {
+  const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
+  return cv::Point2d(q[0] / q[2], q[1] / q[2]);
+}
+
+}  // namespace
+
+std::string CharucoDetectorOptions::Check() const {
+  if (min_markers != 1 && min_markers != 2)
+    return "CharucoDetectorOptions: min_markers must be 1 or 2";
+  if (!(window_ratio > 0.0)) return "CharucoDetectorOptions: window_ratio must be positive";
+  if (min_window_px < 1 || max_window_px < min_window_px)
+    return "CharucoDetectorOptions: need 1 <= min_window_px <= max_window_px";
+  if (max_iterations < 1) return "CharucoDetectorOptions: max_iterations must be positive";
+  if (!(epsilon_px > 0.0)) return "CharucoDetectorOptions: epsilon_px must be positive";
+  if (!(max_shift_ratio > 0.0) || !(min_shift_px >= 0.0))
+    return "CharucoDetectorOptions: max_shift_ratio must be positive, min_shift_px not negative";
+  return "";
+}
+
+int ArucoDictionaryId(const std::string& name) {
+  for (const auto& [dictionary_name, id] : kDictionaries)
+    if (name == dictionary_name) return id;
+  return -1;
+}
+
+struct CharucoDetector::Impl {
+  BoardConfig config;
+  CharucoDetectorOptions options;
+  cv::Ptr<cv::aruco::Dictionary> dictionary;
+  cv::Ptr<cv::aruco::CharucoBoard> board;
+  cv::Ptr<cv::aruco::DetectorParameters> parameters;
+  std::map<int, int> marker_index;  // marker id -> index into board->ids / objPoints
+
+  // The homography board plane (metres) -> image of the detected markers adjacent to corner `id`,
+  // with the margin in pixels; false when no adjacent marker was detected.
+  bool LocalHomography(int id, const std::map<int, int>& detected,
+                       const std::vector<std::vector<cv::Point2f>>& marker_corners,
+                       cv::Matx33d* homography, double* margin_px) const;
+  // Refines one interpolated corner; false when it must be dropped.
+  bool RefineOne(const cv::Mat& grey, int id, const cv::Point2f& interpolated,
+                 const std::map<int, int>& detected,
+                 const std::vector<std::vector<cv::Point2f>>& marker_corners,
+                 Eigen::Vector2d* refined) const;
+};
+
+bool CharucoDetector::Impl::LocalHomography(
+    int id, const std::map<int, int>& detected,
+    const std::vector<std::vector<cv::Point2f>>& marker_corners, cv::Matx33d* homography,
+    double* margin_px) const {
+  std::vector<cv::Point2f> on_board, in_image;
+  for (const int marker : board->nearestMarkerIdx[id]) {
+    const auto it = detected.find(board->ids[marker]);
+    if (it == detected.end()) continue;
+    for (int k = 0; k < 4; ++k) {
+      const cv::Point3f& p = board->objPoints[marker][k];
+      on_board.emplace_back(p.x, p.y);
+      in_image.push_back(marker_corners[it->second][k]);
+    }
+  }
+  if (on_board.size() < 4) return false;
+  const cv::Mat h = on_board.size() == 4 ? cv::getPerspectiveTransform(on_board, in_image)
+                                         : cv::findHomography(on_board, in_image, 0);
+  if (h.empty()) return false;
+  *homography = cv::Matx33d(h);
+  // The margin along one square side, measured in the image around the corner.
+  const cv::Point3f& c = board->chessboardCorners[id];
+  const double gap = 0.5 * (config.square_m - config.marker_m);
+  const cv::Point2d at = Apply(*homography, {c.x, c.y});
+  const cv::Point2d dx = Apply(*homography, {c.x + gap, c.y}) - at;
+  const cv::Point2d dy = Apply(*homography, {c.x, c.y + gap}) - at;
+  *margin_px = std::min(std::hypot(dx.x, dx.y), std::hypot(dy.x, dy.y));
+  return std::isfinite(*margin_px) && *margin_px > 0.0;
+}
+
+bool CharucoDetector::Impl::RefineOne(const cv::Mat& grey, int id, const cv::Point2f& interpolated,
+                                      const std::map<int, int>& detected,
+                                      const std::vector<std::vector<cv::Point2f>>& marker_corners,
+                                      Eigen::Vector2d* refined) const {
+  cv::Matx33d homography;
+  double margin_px = 0.0;
+  if (!LocalHomography(id, detected, marker_corners, &homography, &margin_px)) return false;
+  const cv::Point3f& c = board->chessboardCorners[id];
+  const cv::Point2d predicted = Apply(homography, {c.x, c.y});
+  SaddleRefineOptions refine;
+  refine.half_window_px = std::clamp(static_cast<int>(std::floor(options.window_ratio * margin_px)),
+                                     options.min_window_px, options.max_window_px);
+  refine.max_iterations = options.max_iterations;
+  refine.epsilon_px = options.epsilon_px;
+  const double max_shift = std::max(options.max_shift_ratio * margin_px, options.min_shift_px);
+  const Eigen::Vector2d prediction(predicted.x, predicted.y);
+  for (const Eigen::Vector2d& start : {ToEigen(interpolated), prediction}) {
+    Eigen::Vector2d corner;
+    if (!RefineSaddle(grey, start, refine, &corner)) continue;
+    if ((corner - prediction).norm() <= max_shift) {
+      *refined = corner;
+      return true;
+    }
+  }
+  return false;
+}
+
+CharucoDetector::CharucoDetector(const BoardConfig& board, const CharucoDetectorOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  CheckArgument(board.type == BoardType::kCharuco,
+                "CharucoDetector: the board is not a charuco board");
+  const std::string problem = board.Check();
+  CheckArgument(problem.empty(), "CharucoDetector: " + problem);
+  const std::string options_problem = options.Check();
+  CheckArgument(options_problem.empty(), options_problem);
+  const int dictionary_id = ArucoDictionaryId(board.dictionary);
+  CheckArgument(dictionary_id >= 0, "CharucoDetector: unknown dictionary \"" + board.dictionary +
+                                        "\" (expected DICT_6X6_250 or another cv::aruco name)");
+  impl_->config = board;
+  impl_->options = options;
+  impl_->dictionary = cv::aruco::getPredefinedDictionary(dictionary_id);
+  const int markers_needed = board.cols * board.rows / 2;
+  CheckArgument(impl_->dictionary->bytesList.rows >= markers_needed,
+                "CharucoDetector: dictionary " + board.dictionary + " has fewer than the " +
+                    std::to_string(markers_needed) + " markers the board needs");
+  impl_->board =
+      cv::aruco::CharucoBoard::create(board.cols, board.rows, static_cast<float>(board.square_m),
+                                      static_cast<float>(board.marker_m), impl_->dictionary);
+  impl_->parameters = cv::aruco::DetectorParameters::create();
+  for (size_t i = 0; i < impl_->board->ids.size(); ++i)
+    impl_->marker_index[impl_->board->ids[i]] = static_cast<int>(i);
+}
+
+CharucoDetector::~CharucoDetector() = default;
+
+BoardDetection CharucoDetector::Detect(const cv::Mat& grey) const {
+  CheckArgument(grey.type() == CV_8UC1, "CharucoDetector::Detect: needs an 8-bit grey image");
+  BoardDetection detection;
+  std::vector<std::vector<cv::Point2f>> marker_corners, rejected;
+  std::vector<int> marker_ids;
+  cv::aruco::detectMarkers(grey, impl_->dictionary, marker_corners, marker_ids, impl_->parameters,
+                           rejected);
+  if (impl_->options.refine_markers && !marker_ids.empty())
+    cv::aruco::refineDetectedMarkers(grey, impl_->board, marker_corners, marker_ids, rejected,
+                                     cv::noArray(), cv::noArray(), 10.f, 3.f, true, cv::noArray(),
+                                     impl_->parameters);
+  std::map<int, int> detected;  // board marker id -> index into marker_corners
+  for (size_t i = 0; i < marker_ids.size(); ++i) {
+    std::array<Eigen::Vector2d, 4> corners;
+    for (int k = 0; k < 4; ++k) corners[k] = ToEigen(marker_corners[i][k]);
+    detection.tag_ids.push_back(marker_ids[i]);
+    detection.tag_corners.push_back(corners);
+    if (impl_->marker_index.count(marker_ids[i])) detected[marker_ids[i]] = static_cast<int>(i);
+  }
+  if (detected.empty()) return detection;
+  std::vector<cv::Point2f> interpolated;
+  std::vector<int> ids;
+  cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, grey, impl_->board, interpolated,
+                                       ids, cv::noArray(), cv::noArray(),
+                                       impl_->options.min_markers);
+  for (size_t i = 0; i < ids.size(); ++i) {
+    Eigen::Vector2d refined;
+    if (!impl_->RefineOne(grey, ids[i], interpolated[i], detected, marker_corners, &refined))
+      continue;
+    detection.corner_ids.push_back(ids[i]);
+    detection.pixels.push_back(refined);
+  }
+  SortCornersById(&detection);
+  return detection;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,68 @@
+#pragma once
+// ChArUco boards with OpenCV 4.6's aruco module: ArUco markers (cv::aruco::detectMarkers, then
+// refineDetectedMarkers against the board), chessboard corners interpolated between them
+// (cv::aruco::interpolateCornersCharuco, local homographies), and our own sub-pixel refinement of
+// every corner.
+//
+// Why our own refinement: OpenCV 4.6's interpolateCornersCharuco returns corners shifted by about
+// +0.5 px in x and y against the pixel-centre convention (opencv issue #25539; measured here on
+// rendered boards with exact truth: mean error (+0.49, +0.49) px) and can misplace single corners
+// (opencv_contrib issue #3301). Each corner is therefore refined again with cv::cornerSubPix (which
+// works in the pixel-centre convention) from the interpolated position, in a window kept inside the
+// white margin between the corner and the nearest marker so that no marker edge pulls it; a corner
+// that lands farther than max_shift from where the adjacent markers' homography puts it is refined
+// once more from that prediction, and dropped if it still disagrees. On rendered truth the mean
+// error is then below 0.01 px (tests/calib/detect_charuco_test.cpp, docs/board_detection.md).
+
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "calib/detect/board_detection.h"
+#include "core/board.h"
+
+namespace hamilton {
+
+struct CharucoDetectorOptions {
+  // Recover markers the first pass missed with cv::aruco::refineDetectedMarkers and the board.
+  bool refine_markers = true;
+  // A corner is interpolated from at least this many adjacent markers (1 or 2; OpenCV's
+  // minMarkers).
+  int min_markers = 2;
+  // cornerSubPix window half-size: window_ratio times the corner's margin (the distance in pixels,
+  // along one square side, between the corner and the nearest marker corner), clamped to
+  // [min_window_px, max_window_px]. Below 1 keeps marker edges out of the window.
+  double window_ratio = 0.8;
+  int min_window_px = 2;
+  int max_window_px = 15;
+  int max_iterations = 50;
+  double epsilon_px = 1e-3;  // cornerSubPix stops when a step moves less than this
+  // A refined corner may lie at most max(max_shift_ratio * margin, min_shift_px) pixels from the
+  // position the adjacent markers' homography predicts.
+  double max_shift_ratio = 0.5;
+  double min_shift_px = 1.5;
+
+  std::string Check() const;
+};
+
+// The cv::aruco::PREDEFINED_DICTIONARY_NAME of "DICT_6X6_250" and the like (every predefined
+// dictionary of OpenCV 4.6, DICT_APRILTAG_* included), or -1 when unknown.
+int ArucoDictionaryId(const std::string& name);
+
+class CharucoDetector {
+ public:
+  // Throws std::invalid_argument when the board is not a valid charuco board, the dictionary is
+  // unknown or too small for the board's markers, or the options are invalid.
+  CharucoDetector(const BoardConfig& board, const CharucoDetectorOptions& options = {});
+  ~CharucoDetector();
+
+  // Corners (ids as core/board.h numbers them) and markers in an 8-bit grey image.
+  BoardDetection Detect(const cv::Mat& grey) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,48 @@
+#pragma once
+// Plain chessboards with OpenCV's calib3d: cv::findChessboardCorners (adaptive threshold,
+// normalised image) and cv::cornerSubPix, falling back to cv::findChessboardCornersSB when the
+// first finds nothing. The whole inner-corner grid is found or nothing is.
+//
+// Board frame and ids as core/board.h: a board of cols x rows squares has (cols-1) x (rows-1) inner
+// corners, id = r * (cols-1) + c. The square at the board origin (column 0, row 0) is black, as on
+// OpenCV's ChArUco boards and its pattern generator. OpenCV returns the grid in an order of its own
+// choosing; it is brought to the board's: x then y turn clockwise in the image (the printed face
+// seen from the front, y down) and, when the board's colouring tells the two apart (cols + rows
+// odd), corner 0 is the one whose outer square is black. A board with cols + rows even is symmetric
+// under a half turn: its corner 0 may be either end (harmless for one camera's intrinsics).
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "calib/detect/board_detection.h"
+#include "core/board.h"
+
+namespace hamilton {
+
+struct ChessboardDetectorOptions {
+  // Try cv::findChessboardCornersSB (sector based) when cv::findChessboardCorners fails.
+  bool fallback_sector_based = true;
+  // cornerSubPix window half-size: window_ratio times the smallest distance between neighbouring
+  // corners, clamped to [2, max_half_window_px].
+  double window_ratio = 0.4;
+  int max_half_window_px = 11;
+  int max_iterations = 30;
+  double epsilon_px = 1e-6;
+
+  std::string Check() const;
+};
+
+class ChessboardDetector {
+ public:
+  // Throws std::invalid_argument when the board is not a valid chessboard or the options are bad.
+  ChessboardDetector(const BoardConfig& board, const ChessboardDetectorOptions& options = {});
+
+  BoardDetection Detect(const cv::Mat& grey) const;
+
+ private:
+  BoardConfig board_;
+  ChessboardDetectorOptions options_;
+};
+
+}  // namespace hamilton
