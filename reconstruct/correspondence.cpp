@@ -1,6 +1,7 @@
 #include "reconstruct/correspondence.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -34,6 +35,17 @@ class Matcher {
     const int n = static_cast<int>(rig.cameras.size());
     centers_.resize(n);
     for (int c = 0; c < n; ++c) centers_[c] = rig.cameras[c].CenterInWorld();
+    // Essential matrices between normalised coordinates: x_b^T E_ab x_a = 0.
+    essential_.assign(n, std::vector<Eigen::Matrix3d>(n, Eigen::Matrix3d::Zero()));
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) {
+        const Rigid3d b_from_a =
+            rig.cameras[b].cam_from_world * rig.cameras[a].cam_from_world.Inverse();
+        const Eigen::Vector3d& t = b_from_a.translation;
+        Eigen::Matrix3d cross;
+        cross << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+        essential_[a][b] = cross * b_from_a.RotationMatrix();
+      }
   }
 
   std::vector<FramePoint> Run();
@@ -57,6 +69,7 @@ class Matcher {
   const FrameViews& frame_;
   const CorrespondenceOptions& options_;
   std::vector<Eigen::Vector3d> centers_;
+  std::vector<std::vector<Eigen::Matrix3d>> essential_;  // [a][b] for a < b
 };
 
 std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) const {
@@ -173,19 +186,35 @@ std::vector<FramePoint> Matcher::Run() {
         covered[a][b][static_cast<size_t>(i) * frame_.views[b].size() + j] = 1;
       }
   };
+  // Homogeneous normalised coordinates, for the epipolar prefilter.
+  std::vector<std::vector<Eigen::Vector3d>> homogeneous(n);
+  for (int c = 0; c < n; ++c)
+    for (const Eigen::Vector2d& x : frame_.views[c].normalized)
+      homogeneous[c].emplace_back(x.x(), x.y(), 1.0);
 
   std::priority_queue<Candidate, std::vector<Candidate>, WorseCandidate> queue;
+  // Pairs that no third camera supports: evaluated only if their centroids stay unused.
+  std::vector<std::array<int, 4>> two_view_seeds;
   std::set<std::vector<std::pair<int, int>>> seen;
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
       const int na = frame_.views[a].size(), nb = frame_.views[b].size();
+      const Eigen::Matrix3d& e = essential_[a][b];
+      // Generous: the ray test below is the real gate (its pixels average both views).
+      const double line_gate = 2.0 * options_.pair_max_px / rig_.cameras[b].fx();
       for (int i = 0; i < na; ++i) {
+        const Eigen::Vector3d line = e * homogeneous[a][i];
+        const double line_norm = std::hypot(line.x(), line.y());
+        if (!(line_norm > 0.0)) continue;
+        const double bound = line_gate * line_norm;
         for (int j = 0; j < nb; ++j) {
+          if (!(std::abs(line.dot(homogeneous[b][j])) <= bound)) continue;
           if (covered[a][b][static_cast<size_t>(i) * nb + j]) continue;
           const std::optional<Eigen::Vector3d> midpoint = RayPair(a, i, b, j);
           if (!midpoint) continue;
           Candidate candidate;
           candidate.views = Gather({{a, i}, {b, j}}, *midpoint);
+          bool accepted = false;
           if (candidate.views.size() > 2 && Evaluate(&candidate)) {
             // A second gathering from the refined point picks up views the midpoint missed.
             Candidate again;
@@ -193,14 +222,14 @@ std::vector<FramePoint> Matcher::Run() {
             if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
                 again.views.size() > candidate.views.size())
               candidate = again;
-          } else if (candidate.views.size() > 2) {
-            candidate.views = {{a, i}, {b, j}};
-            if (!Evaluate(&candidate)) continue;
-          } else if (!Evaluate(&candidate)) {
+            accepted = candidate.views.size() > 2;
+          }
+          covered[a][b][static_cast<size_t>(i) * nb + j] = 1;
+          if (!accepted) {
+            two_view_seeds.push_back({a, i, b, j});
             continue;
           }
           cover(candidate.views);
-          covered[a][b][static_cast<size_t>(i) * nb + j] = 1;
           if (seen.insert(candidate.views).second) queue.push(std::move(candidate));
         }
       }
@@ -211,18 +240,30 @@ std::vector<FramePoint> Matcher::Run() {
   std::vector<std::vector<char>> used(n);
   for (int c = 0; c < n; ++c) used[c].assign(frame_.views[c].size(), 0);
   std::vector<FramePoint> points;
-  while (!queue.empty()) {
-    Candidate candidate = queue.top();
-    queue.pop();
-    const size_t before = candidate.views.size();
-    std::erase_if(candidate.views,
-                  [&](const std::pair<int, int>& v) { return used[v.first][v.second] != 0; });
-    if (candidate.views.size() != before) {
-      if (candidate.views.size() >= 2 && Evaluate(&candidate)) queue.push(std::move(candidate));
-      continue;
+  const auto select = [&]() {
+    while (!queue.empty()) {
+      Candidate candidate = queue.top();
+      queue.pop();
+      const size_t before = candidate.views.size();
+      std::erase_if(candidate.views,
+                    [&](const std::pair<int, int>& v) { return used[v.first][v.second] != 0; });
+      if (candidate.views.size() != before) {
+        if (candidate.views.size() >= 2 && Evaluate(&candidate)) queue.push(std::move(candidate));
+        continue;
+      }
+      for (const auto& [c, k] : candidate.views) used[c][k] = 1;
+      points.push_back(ToFramePoint(candidate));
     }
-    for (const auto& [c, k] : candidate.views) used[c][k] = 1;
-    points.push_back(ToFramePoint(candidate));
+  };
+  select();
+  if (options_.min_views <= 2) {
+    for (const auto& [a, i, b, j] : two_view_seeds) {
+      if (used[a][i] || used[b][j]) continue;
+      Candidate candidate;
+      candidate.views = {{a, i}, {b, j}};
+      if (Evaluate(&candidate)) queue.push(std::move(candidate));
+    }
+    select();
   }
   return points;
 }

@@ -16,19 +16,22 @@ std::string TriangulationOptions::Check() const {
 
 std::optional<Eigen::Vector3d> TriangulateDlt(const Rig& rig, const std::vector<PointView>& views) {
   if (views.size() < 2) return std::nullopt;
-  Eigen::MatrixXd a(2 * views.size(), 4);
-  for (size_t i = 0; i < views.size(); ++i) {
-    const Rigid3d& cam_from_world = rig.cameras[views[i].camera].cam_from_world;
+  // The 2n x 4 system A X = 0 solved through its 4 x 4 normal matrix A^T A: the eigenvector of the
+  // smallest eigenvalue (the last right singular vector of A).
+  Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
+  for (const PointView& view : views) {
+    const Rigid3d& cam_from_world = rig.cameras[view.camera].cam_from_world;
     Eigen::Matrix<double, 3, 4> p;
     p.leftCols<3>() = cam_from_world.RotationMatrix();
     p.col(3) = cam_from_world.translation;
-    const Eigen::Vector2d& n = views[i].normalized;
+    const Eigen::Vector2d& n = view.normalized;
     if (!n.allFinite()) return std::nullopt;
-    a.row(2 * i) = n.x() * p.row(2) - p.row(0);
-    a.row(2 * i + 1) = n.y() * p.row(2) - p.row(1);
+    const Eigen::RowVector4d r0 = n.x() * p.row(2) - p.row(0);
+    const Eigen::RowVector4d r1 = n.y() * p.row(2) - p.row(1);
+    ata.noalias() += r0.transpose() * r0 + r1.transpose() * r1;
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-  const Eigen::Vector4d x = svd.matrixV().col(3);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(ata);
+  const Eigen::Vector4d x = eig.eigenvectors().col(0);
   if (!(std::abs(x[3]) > 1e-12)) return std::nullopt;
   const Eigen::Vector3d point = x.head<3>() / x[3];
   if (!point.allFinite()) return std::nullopt;
