@@ -18,6 +18,7 @@ struct SynthFlags {
   std::string out;
   uint64_t seed = 1;
   std::string motion;
+  double motion_start_s = 0.0;
   bool images = false;
 };
 
@@ -49,6 +50,7 @@ void RunSynth(const SynthFlags& flags) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
                "no such BVH file (--motion)");
     options.bvh_path = flags.motion;
+    options.bvh_start_s = flags.motion_start_s;
   }
   const std::filesystem::path out(flags.out);
   CheckInput(!std::filesystem::exists(out) || std::filesystem::is_directory(out), flags.out, "",
@@ -90,6 +92,9 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_option("--motion", flags->motion,
                   "BVH file (CMU joint names, Y up) to drive the subject instead of the procedural "
                   "walk, after the T-pose");
+  cmd->add_option("--motion-start", flags->motion_start_s,
+                  "Seconds of the BVH file to skip (e.g. 4.2 for the walk of CMU 131_01)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--images", flags->images, "Also render images (not implemented yet)");
   cmd->callback([flags] { RunSynth(*flags); });
 }

@@ -59,7 +59,7 @@ Eigen::Quaterniond MinimalRotation(const Eigen::Vector3d& u, const Eigen::Vector
 // Softened minimum height of the sole points (as in the procedural walk).
 double SoleHeight(const Humanoid& humanoid, const SkeletonPose& pose) {
   const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
-  constexpr double kTau = 0.004;
+  constexpr double kTau = 0.002;
   std::vector<double> z;
   double min_z = 1e9;
   for (const auto& [segment, point] : humanoid.contact_points) {
@@ -244,7 +244,7 @@ std::vector<SkeletonPose> MotionFromBvh(const BvhMotion& bvh, const std::string&
       for (int s = 0; s < num_segments; ++s)
         pose.rotations[s] = Slerp(Eigen::Quaterniond::Identity(), target.rotations[s], w);
       pose.root_translation.head<2>() = target.root_translation.head<2>();
-      pose.root_translation.z() -= w * (SoleHeight(humanoid, pose) - rest_sole);
+      pose.root_translation.z() -= SoleHeight(humanoid, pose) - rest_sole;
     }
     poses.push_back(pose);
   }

@@ -64,7 +64,7 @@ int SegmentIndex(const Skeleton& skeleton, const std::string& name) {
 // Softened minimum height (metres) of the sole points: -tau log sum exp(-z / tau).
 double SoleHeight(const Humanoid& humanoid, const SkeletonPose& pose) {
   const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
-  constexpr double kTau = 0.004;
+  constexpr double kTau = 0.002;
   double min_z = 1e9;
   std::vector<double> z;
   for (const auto& [segment, point] : humanoid.contact_points) {
@@ -198,8 +198,7 @@ std::vector<SkeletonPose> GenerateWalk(const Humanoid& humanoid, const WalkOptio
     }
     // The root: along the path, blended in with w (the path starts at the rest position).
     pose.root_translation = Eigen::Vector3d(xy.x(), xy.y(), root_height);
-    if (options.floor_contact)
-      pose.root_translation.z() -= w * (SoleHeight(humanoid, pose) - rest_sole);
+    if (options.floor_contact) pose.root_translation.z() -= SoleHeight(humanoid, pose) - rest_sole;
     poses.push_back(pose);
   }
   EnforceHemisphereContinuity(&poses);

@@ -32,6 +32,7 @@ std::string SyntheticSessionOptions::Check() const {
   if (name.empty()) return "name must not be empty";
   if (!(rate_hz > 0.0 && rate_hz <= 10000.0)) return "rate_hz must be in (0, 10000]";
   if (!(duration_s > 0.0) || NumFrames() < 1) return "duration_s must give at least one frame";
+  if (!(bvh_start_s >= 0.0)) return "bvh_start_s must not be negative";
   for (const auto& [what, problem] : {std::pair<const char*, std::string>{"rig", rig.Check()},
                                       {"humanoid", humanoid.Check()},
                                       {"walk", walk.Check()},
@@ -97,6 +98,7 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
     bvh.tpose_s = options.walk.tpose_s;
     bvh.blend_s = options.walk.blend_s;
     bvh.volume_center_xy = options.walk.path_center_xy;
+    bvh.start_s = options.bvh_start_s;
     session.poses =
         MotionFromBvhFile(options.bvh_path, session.humanoid, bvh, options.rate_hz, num_frames);
   }

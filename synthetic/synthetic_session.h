@@ -33,6 +33,7 @@ struct SyntheticSessionOptions {
   // When set, the motion comes from this BVH file (CMU-style joint names, Y up; see
   // synthetic/bvh_motion.h) instead of the procedural walk, after walk.tpose_s of T-pose.
   std::filesystem::path bvh_path;
+  double bvh_start_s = 0.0;  // seconds of the BVH file skipped at its start
   BoardConfig board = DefaultSyntheticBoard();
   BoardTakeOptions calibration;
   CaptureOptions capture;

@@ -121,9 +121,11 @@ TEST(EvaluateCalibration, ReportsConstructedErrors) {
 
 TEST(EvaluateSolve, GeodesicAngleOfKnownRotationError) {
   Skeleton skeleton;
-  skeleton.segments = {{"root", -1, Eigen::Vector3d(0, 0, 1)}, {"arm", 0, Eigen::Vector3d(0.3, 0, 0)},
+  skeleton.segments = {{"root", -1, Eigen::Vector3d(0, 0, 1)},
+                       {"arm", 0, Eigen::Vector3d(0.3, 0, 0)},
                        {"hand", 1, Eigen::Vector3d(0.3, 0, 0)}};
-  skeleton.markers = {{"A", 0, Eigen::Vector3d(0, 0.1, 0)}, {"B", 1, Eigen::Vector3d(0.1, 0, 0.05)}};
+  skeleton.markers = {{"A", 0, Eigen::Vector3d(0, 0.1, 0)},
+                      {"B", 1, Eigen::Vector3d(0.1, 0, 0.05)}};
   JointsTake truth{{"root", "arm", "hand"}, {}}, solved = truth;
   MarkerTrajectories observed;
   observed.labels = {"A", "B"};

@@ -1,0 +1,191 @@
+// Whole synthetic sessions: the folder reads back through the core readers, and the seed decides
+// every byte.
+#include "synthetic/synthetic_session.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/io/text_io.h"
+#include "core/io/trc.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+// Every file of a folder, by relative path.
+std::map<std::string, std::string> Contents(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file())
+      files[fs::relative(entry.path(), dir).string()] = Slurp(entry.path());
+  return files;
+}
+
+TEST(SyntheticSession, TinyPresetWritesAFolderTheReadersRead) {
+  const fs::path dir = testing::TempDir() / "tiny";
+  const SyntheticSession session = GenerateSyntheticSession(SyntheticPreset("tiny"));
+  const SyntheticWriteSummary summary = WriteSyntheticSession(session, dir);
+  const SessionPaths paths(dir);
+
+  const SessionConfig config = ReadSessionToml(paths.session_toml());
+  EXPECT_EQ(config.name, "tiny");
+  EXPECT_EQ(config.rate_hz, 120.0);
+  EXPECT_EQ(config.frames, 120);
+  ASSERT_EQ(config.cameras.size(), 6u);
+  EXPECT_EQ(config.cameras[0], "cam_01");
+  EXPECT_EQ(config.image_size[0], 1280);
+  EXPECT_EQ(config.image_size[1], 1024);
+  EXPECT_EQ(config.board.type, BoardType::kCharuco);
+  EXPECT_EQ(config.board.cols, 8);
+  EXPECT_EQ(config.board.rows, 6);
+  EXPECT_DOUBLE_EQ(config.board.square_m, 0.10);
+  EXPECT_DOUBLE_EQ(config.board.marker_m, 0.075);
+  EXPECT_FALSE(fs::exists(paths.rig_toml())) << "the true rig must stay in truth/";
+
+  const Rig rig = ReadRigToml(paths.truth() / "rig.toml");
+  ASSERT_EQ(rig.cameras.size(), 6u);
+  for (size_t c = 0; c < rig.cameras.size(); ++c) {
+    EXPECT_EQ(rig.cameras[c].name, session.rig.cameras[c].name);
+    for (int k = 0; k < kNumIntrinsics; ++k)
+      EXPECT_NEAR(rig.cameras[c].intrinsics[k], session.rig.cameras[c].intrinsics[k], 1e-9);
+    EXPECT_LT((rig.cameras[c].CenterInWorld() - session.rig.cameras[c].CenterInWorld()).norm(),
+              1e-9);
+  }
+
+  const Skeleton skeleton = ReadSkeletonToml(paths.skeleton_toml());
+  EXPECT_EQ(skeleton.Check(), "");
+  EXPECT_EQ(skeleton.segments.size(), 22u);
+  EXPECT_EQ(skeleton.markers.size(), 45u);
+  EXPECT_EQ(Slurp(paths.skeleton_toml()), Slurp(paths.truth() / "skeleton.toml"));
+
+  size_t centroids = 0, corners = 0;
+  for (size_t c = 0; c < config.cameras.size(); ++c) {
+    const std::string& name = config.cameras[c];
+    const CameraCentroids read = ReadCentroidCsv(paths.capture_csv(name), config.frames);
+    ASSERT_EQ(read.frames.size(), 120u);
+    for (int f = 0; f < config.frames; ++f) {
+      ASSERT_EQ(read.frames[f].size(), session.capture.centroids[c].frames[f].size());
+      for (size_t r = 0; r < read.frames[f].size(); ++r)
+        EXPECT_LT(
+            (read.frames[f][r].pixel - session.capture.centroids[c].frames[f][r].pixel).norm(),
+            1e-6);
+      centroids += read.frames[f].size();
+    }
+    const CameraCorners calibration = ReadCornersCsv(paths.calibration_corners(name));
+    for (const auto& frame : calibration.frames) corners += frame.size();
+    const CameraCorners floor = ReadCornersCsv(paths.floor_corners(name));
+    ASSERT_EQ(floor.frames.size(), 1u);
+    EXPECT_GE(floor.frames[0].size(), 6u);
+  }
+  EXPECT_EQ(centroids, summary.centroids);
+  EXPECT_EQ(corners, summary.corners);
+
+  const MarkerTrajectories markers = ReadTrc(paths.truth() / "markers.trc");
+  EXPECT_EQ(markers.num_frames, 120);
+  ASSERT_EQ(markers.num_markers(), 45);
+  EXPECT_EQ(markers.labels[0], "LFHD");
+  for (int f = 0; f < markers.num_frames; f += 17)
+    for (int m = 0; m < markers.num_markers(); ++m)
+      EXPECT_LT((markers.At(f, m) - session.markers.At(f, m)).norm(), 1e-8);
+
+  const JointsTake joints = ReadJointsCsv(paths.truth() / "joints.csv");
+  ASSERT_EQ(joints.poses.size(), 120u);
+  ASSERT_EQ(joints.segments.size(), 22u);
+  EXPECT_EQ(joints.segments[0], "pelvis");
+  for (size_t f = 0; f < joints.poses.size(); f += 13) {
+    EXPECT_LT((joints.poses[f].root_translation - session.poses[f].root_translation).norm(), 1e-9);
+    for (size_t s = 0; s < 22; ++s)
+      EXPECT_GT(std::abs(joints.poses[f].rotations[s].dot(session.poses[f].rotations[s])),
+                1.0 - 1e-12);
+  }
+
+  // visibility.csv: one row per frame and marker, matching the capture take.
+  std::istringstream visibility(Slurp(paths.truth() / "visibility.csv"));
+  std::string line;
+  std::getline(visibility, line);
+  EXPECT_EQ(line, "frame,marker,cameras");
+  size_t rows = 0;
+  while (std::getline(visibility, line)) ++rows;
+  EXPECT_EQ(rows, 120u * 45u);
+  std::printf(
+      "tiny: %zu files, %.2f MB, %zu centroids, %zu corners, seen by >= 2 cameras %.2f %%\n",
+      summary.files, summary.bytes / 1e6, summary.centroids, summary.corners,
+      100.0 * session.capture.ShareSeenBy(2));
+  EXPECT_GT(session.capture.ShareSeenBy(2), 0.95);
+}
+
+TEST(SyntheticSession, TPoseFramesAreTheRestPose) {
+  const SyntheticSession session = GenerateSyntheticSession(SyntheticPreset("tiny"));
+  const SkeletonPose rest = SkeletonPose::Rest(session.humanoid.skeleton);
+  const int tpose_frames = static_cast<int>(session.options.walk.tpose_s * session.options.rate_hz);
+  ASSERT_GE(tpose_frames, 25);
+  for (int f = 0; f < tpose_frames; ++f) {
+    EXPECT_EQ(session.poses[f].root_translation, rest.root_translation);
+    for (const Eigen::Quaterniond& q : session.poses[f].rotations)
+      EXPECT_EQ(q.coeffs(), Eigen::Quaterniond::Identity().coeffs());
+  }
+  EXPECT_NE(session.poses.back().root_translation, rest.root_translation);
+}
+
+TEST(SyntheticSession, SameSeedSameBytesOtherSeedOtherBytes) {
+  const fs::path root = testing::TempDir();
+  SyntheticSessionOptions options = SyntheticPreset("tiny");
+  options.duration_s = 0.5;
+  options.calibration.num_frames = 20;
+  WriteSyntheticSession(GenerateSyntheticSession(options), root / "a");
+  WriteSyntheticSession(GenerateSyntheticSession(options), root / "b");
+  options.seed = 2;
+  WriteSyntheticSession(GenerateSyntheticSession(options), root / "c");
+  const auto a = Contents(root / "a"), b = Contents(root / "b"), c = Contents(root / "c");
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a == b);
+  for (const char* file :
+       {"capture/cam_01.csv", "calibration/cam_01.corners.csv", "truth/rig.toml"}) {
+    ASSERT_TRUE(a.count(file) && c.count(file)) << file;
+    EXPECT_NE(a.at(file), c.at(file)) << file;
+  }
+}
+
+TEST(SyntheticSession, PresetsAndOptions) {
+  EXPECT_EQ(SyntheticPreset("small").rig.num_cameras, 8);
+  EXPECT_EQ(SyntheticPreset("small").NumFrames(), 480);
+  EXPECT_EQ(SyntheticPreset("tiny").NumFrames(), 120);
+  for (const auto& [name, description] : SyntheticPresets())
+    EXPECT_EQ(SyntheticPreset(name).Check(), "") << name;
+  try {
+    SyntheticPreset("huge");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tiny, small"), std::string::npos) << e.what();
+  }
+  SyntheticSessionOptions options;
+  options.capture.noise_px = -1.0;
+  EXPECT_NE(options.Check(), "");
+  EXPECT_THROW(GenerateSyntheticSession(options), std::invalid_argument);
+}
+
+TEST(SyntheticSession, SmallPresetIsTheDemo) {
+  const SyntheticSession session = GenerateSyntheticSession(SyntheticPreset("small"));
+  EXPECT_EQ(session.rig.cameras.size(), 8u);
+  EXPECT_EQ(session.config.frames, 480);
+  EXPECT_EQ(session.config.rate_hz, 240.0);
+  std::printf("small: %zu centroids, seen by >= 2 cameras %.2f %%, >= 3 %.2f %%\n",
+              session.capture.NumCentroids(), 100.0 * session.capture.ShareSeenBy(2),
+              100.0 * session.capture.ShareSeenBy(3));
+  EXPECT_GT(session.capture.ShareSeenBy(2), 0.97);
+}
+
+}  // namespace
+}  // namespace hamilton
