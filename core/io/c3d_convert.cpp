@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/io/c3d.h"
@@ -61,14 +62,26 @@ MarkerTrajectories C3dToTrajectories(const C3dFile& file) {
   t.labels = file.PointLabels();
   for (size_t m = 0; m < t.labels.size(); ++m)
     if (t.labels[m].empty()) t.labels[m] = std::string("P").append(std::to_string(m + 1));
-  t.Resize(file.num_frames);
-  const size_t n = t.positions.size();
+  // Filled in one pass over reserved memory (what MarkerTrajectories::Resize would give).
+  t.num_frames = file.num_frames;
+  const size_t n = file.points.size();
+  t.positions.reserve(n);
+  t.residuals.reserve(n);
+  t.camera_masks.reserve(n);
+  c3d_internal::AdviseHugePages(t.positions.data(), n * sizeof(Eigen::Vector3d));
+  c3d_internal::AdviseHugePages(t.residuals.data(), n * sizeof(float));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (size_t i = 0; i < n; ++i) {
     const C3dPoint& p = file.points[i];
-    if (!p.Valid()) continue;
-    t.positions[i] = Eigen::Vector3d(p.x, p.y, p.z) * metres;
-    t.residuals[i] = static_cast<float>(p.residual * metres);
-    t.camera_masks[i] = p.camera_mask;
+    if (p.Valid()) {
+      t.positions.emplace_back(p.x * metres, p.y * metres, p.z * metres);
+      t.residuals.push_back(static_cast<float>(p.residual * metres));
+      t.camera_masks.push_back(p.camera_mask);
+    } else {
+      t.positions.emplace_back(nan, nan, nan);
+      t.residuals.push_back(-1.0f);
+      t.camera_masks.push_back(0);
+    }
   }
   return t;
 }
@@ -79,9 +92,11 @@ C3dFile C3dFromTrajectories(const MarkerTrajectories& t) {
   const size_t n = t.positions.size();
   for (size_t i = 0; i < n; ++i) {
     if (!(t.residuals[i] >= 0.0f)) continue;
-    CheckArgument(t.positions[i].allFinite(),
-                  "C3D: a valid sample (residual >= 0) with a position that is not finite");
-    CheckArgument(std::isfinite(t.residuals[i]), "C3D: a residual that is not finite");
+    if (!t.positions[i].allFinite())
+      throw std::invalid_argument(
+          "C3D: a valid sample (residual >= 0) with a position that is not finite");
+    if (!std::isfinite(t.residuals[i]))
+      throw std::invalid_argument("C3D: a residual that is not finite");
     max_residual_mm = std::max(max_residual_mm, t.residuals[i] * 1000.0f);
   }
   C3dFile file;

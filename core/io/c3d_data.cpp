@@ -184,38 +184,39 @@ void DecodeFrames(const ByteReader& r, const DataLayout& layout, C3dFile& file) 
   const float abs_scale = std::fabs(scale);
   const bool unsigned_analog = layout.unsigned_analog;
   const uint8_t* p = r.data() + layout.data_offset;
-  C3dPoint* point = file.points.data();
-  float* analog = file.analog.data();
+  // Appends to reserved vectors: one pass over fresh memory instead of zeroing it first.
   for (size_t f = 0; f < layout.num_frames; ++f) {
-    for (size_t m = 0; m < num_points; ++m, ++point) {
+    for (size_t m = 0; m < num_points; ++m) {
+      C3dPoint point;
       if constexpr (kFloat) {
-        point->x = c3d_internal::DecodeFloat(p, kProcessor);
-        point->y = c3d_internal::DecodeFloat(p + 4, kProcessor);
-        point->z = c3d_internal::DecodeFloat(p + 8, kProcessor);
+        point.x = c3d_internal::DecodeFloat(p, kProcessor);
+        point.y = c3d_internal::DecodeFloat(p + 4, kProcessor);
+        point.z = c3d_internal::DecodeFloat(p + 8, kProcessor);
         const float w = c3d_internal::DecodeFloat(p + 12, kProcessor);
-        DecodeResidualWord(w >= 0.0f && w < 32768.0f ? static_cast<int>(w) : -1, abs_scale, *point);
-        if (point->Valid() &&
-            !(std::isfinite(point->x) && std::isfinite(point->y) && std::isfinite(point->z)))
+        DecodeResidualWord(w >= 0.0f && w < 32768.0f ? static_cast<int>(w) : -1, abs_scale, point);
+        if (point.Valid() &&
+            !(std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z)))
           r.Fail(static_cast<size_t>(p - r.data()),
                  "frame " + std::to_string(f + 1) + " point " + std::to_string(m + 1) +
                      ": a valid sample with a coordinate that is not a finite number");
         p += 16;
       } else {
-        point->x = c3d_internal::DecodeInt16(p, kProcessor) * scale;
-        point->y = c3d_internal::DecodeInt16(p + 2, kProcessor) * scale;
-        point->z = c3d_internal::DecodeInt16(p + 4, kProcessor) * scale;
-        DecodeResidualWord(c3d_internal::DecodeInt16(p + 6, kProcessor), abs_scale, *point);
+        point.x = c3d_internal::DecodeInt16(p, kProcessor) * scale;
+        point.y = c3d_internal::DecodeInt16(p + 2, kProcessor) * scale;
+        point.z = c3d_internal::DecodeInt16(p + 4, kProcessor) * scale;
+        DecodeResidualWord(c3d_internal::DecodeInt16(p + 6, kProcessor), abs_scale, point);
         p += 8;
       }
+      file.points.push_back(point);
     }
-    for (size_t a = 0; a < analog_per_frame; ++a, ++analog) {
+    for (size_t a = 0; a < analog_per_frame; ++a) {
       if constexpr (kFloat) {
-        *analog = c3d_internal::DecodeFloat(p, kProcessor);
+        file.analog.push_back(c3d_internal::DecodeFloat(p, kProcessor));
         p += 4;
       } else {
         const int16_t v = c3d_internal::DecodeInt16(p, kProcessor);
-        *analog =
-            unsigned_analog ? static_cast<float>(static_cast<uint16_t>(v)) : static_cast<float>(v);
+        file.analog.push_back(unsigned_analog ? static_cast<float>(static_cast<uint16_t>(v))
+                                              : static_cast<float>(v));
         p += 2;
       }
     }
@@ -264,9 +265,11 @@ C3dFile ParseC3d(std::span<const uint8_t> bytes, const std::string& name_for_err
   file.num_frames = static_cast<int>(data.num_frames);
   if (data.frame_bytes > 0) {
     // Sizes are bounded by the file's size (ResolveLayout checked the frames are present).
-    file.points.resize(data.num_frames * static_cast<size_t>(file.num_points));
-    file.analog.resize(data.num_frames * static_cast<size_t>(file.num_analog_channels) *
-                       static_cast<size_t>(file.analog_samples_per_frame));
+    file.points.reserve(data.num_frames * static_cast<size_t>(file.num_points));
+    c3d_internal::AdviseHugePages(file.points.data(), file.points.capacity() * sizeof(C3dPoint));
+    file.analog.reserve(data.num_frames * static_cast<size_t>(file.num_analog_channels) *
+                        static_cast<size_t>(file.analog_samples_per_frame));
+    c3d_internal::AdviseHugePages(file.analog.data(), file.analog.capacity() * sizeof(float));
     switch (file.processor) {
       case C3dProcessor::kIntel:
         DecodeFrames<C3dProcessor::kIntel>(r, data, file);
@@ -290,6 +293,7 @@ C3dFile ReadC3d(const std::filesystem::path& path) {
   if (size < 0) throw InputError(path.string(), "", "cannot read the file");
   // One bulk read into an uninitialised buffer.
   const auto bytes = std::make_unique_for_overwrite<uint8_t[]>(static_cast<size_t>(size));
+  c3d_internal::AdviseHugePages(bytes.get(), static_cast<size_t>(size));
   in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(bytes.get()), size))
     throw InputError(path.string(), "", "cannot read the file");
@@ -385,9 +389,9 @@ void EncodeFrames(const C3dFile& file, uint8_t* p) {
   for (int f = 0; f < file.num_frames; ++f) {
     for (size_t m = 0; m < num_points; ++m, ++point) {
       const bool valid = point->Valid();
-      CheckArgument(
-          !valid || (std::isfinite(point->x) && std::isfinite(point->y) && std::isfinite(point->z)),
-          "C3D: a valid point sample with a coordinate that is not finite");
+      if (valid && !(std::isfinite(point->x) && std::isfinite(point->y) && std::isfinite(point->z)))
+        throw std::invalid_argument(
+            "C3D: a valid point sample with a coordinate that is not finite");
       const int word = ResidualWord(*point, abs_scale);
       if constexpr (kFloat) {
         c3d_internal::EncodeFloat(point->x, kProcessor, p);
@@ -414,7 +418,8 @@ void EncodeFrames(const C3dFile& file, uint8_t* p) {
         const double lo = unsigned_analog ? 0.0 : -32768.0;
         const double hi = unsigned_analog ? 65535.0 : 32767.0;
         const double v = std::nearbyint(*analog);
-        CheckArgument(v >= lo && v <= hi, "C3D: an analog sample does not fit 16 bits");
+        if (!(v >= lo && v <= hi))
+          throw std::invalid_argument("C3D: an analog sample does not fit 16 bits");
         c3d_internal::EncodeInt16(
             static_cast<int16_t>(static_cast<uint16_t>(static_cast<int32_t>(v) & 0xFFFF)),
             kProcessor, p);
@@ -453,6 +458,7 @@ std::vector<uint8_t> SerializeC3d(const C3dFile& file) {
   std::vector<uint8_t> bytes;
   bytes.reserve(kBlockSize + parameter_bytes + data_blocks * kBlockSize +
                 file.trailing_data.size());
+  c3d_internal::AdviseHugePages(bytes.data(), bytes.capacity());
   ByteWriter out(bytes, file.processor);
   c3d_internal::WriteHeader(meta, 2, data_start_block, out);
   c3d_internal::WriteParameters(meta, data_start_block, trailing_shift, out);

@@ -11,12 +11,32 @@
 #include <string>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "core/error.h"
 #include "core/io/c3d.h"
 
 namespace hamilton::c3d_internal {
 
 inline constexpr size_t kBlockSize = 512;
+
+// Large fresh buffers are written once, front to back: on Linux, ask for transparent huge pages so
+// that the first touch costs one page fault per 2 MB rather than per 4 KB (the dominant cost of
+// reading a large file, measured on a virtual machine). A hint only; failures are ignored.
+inline void AdviseHugePages(const void* data, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t kHuge = 2u << 20;
+  if (bytes < 4 * kHuge) return;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
 
 // A DEC F float as 32 bits in IEEE layout (sign, 8-bit exponent biased by 128, 23-bit fraction
 // with a hidden 0.1 bit) -> IEEE: the value is the IEEE reading divided by 4.
