@@ -9,7 +9,7 @@ namespace hamilton {
 
 CameraCentroids ReadCentroidCsv(const std::filesystem::path& path, int num_frames) {
   CheckArgument(num_frames >= 0, "ReadCentroidCsv: num_frames must not be negative");
-  const std::string text = csv::ReadWholeFile(path);
+  const std::string text = ReadFileToString(path);
   csv::CsvReader reader(path.string(), text);
   // The radius column may be absent altogether, or empty in a row.
   const size_t columns = reader.ReadHeader({"frame", "x", "y", "radius"}, /*optional_last=*/true);

@@ -10,7 +10,7 @@
 namespace hamilton {
 
 CameraCorners ReadCornersCsv(const std::filesystem::path& path, int num_frames) {
-  const std::string text = csv::ReadWholeFile(path);
+  const std::string text = ReadFileToString(path);
   csv::CsvReader reader(path.string(), text);
   reader.ReadHeader({"frame", "corner_id", "x", "y"});
   // Without a frame count, frames up to 10 million (11 hours at 240 Hz): a corrupt frame number

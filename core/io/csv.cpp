@@ -21,22 +21,6 @@ std::string_view Trim(std::string_view s) {
 
 }  // namespace
 
-std::string ReadWholeFile(const std::filesystem::path& path) {
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                             &std::fclose);
-  if (!file) throw InputError(path.string(), "", "cannot open the file");
-  std::string text;
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error) text.reserve(static_cast<size_t>(size));
-  char buffer[1 << 16];
-  size_t count;
-  while ((count = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0)
-    text.append(buffer, count);
-  if (std::ferror(file.get())) throw InputError(path.string(), "", "read error");
-  return text;
-}
-
 void AppendDouble(std::string& out, double value) {
   char buffer[32];
   const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);

@@ -10,11 +10,6 @@
 
 namespace hamilton::csv {
 
-// The whole file in one read (several times faster than streaming it through an ostringstream,
-// which matters for capture files of 100 MB); throws InputError naming the file when it cannot be
-// read.
-std::string ReadWholeFile(const std::filesystem::path& path);
-
 // The shortest decimal text that reads back to exactly `value` ("nan", "inf", "-inf" when not
 // finite).
 std::string FormatDouble(double value);

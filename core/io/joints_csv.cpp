@@ -24,7 +24,7 @@ struct FrameRows {
 
 JointsTake ReadJointsCsv(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const std::string text = csv::ReadWholeFile(path);
+  const std::string text = ReadFileToString(path);
   csv::CsvReader reader(file, text);
   reader.ReadHeader({"frame", "joint", "w", "x", "y", "z"});
   // Every frame has a root row, so a valid file has fewer frames than lines: a bound that keeps a

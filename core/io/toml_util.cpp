@@ -23,7 +23,7 @@ toml::table ParseText(std::string_view text, const std::string& file) {
 }
 
 toml::table ParseFile(const std::filesystem::path& path) {
-  return ParseText(csv::ReadWholeFile(path), path.string());
+  return ParseText(ReadFileToString(path), path.string());
 }
 
 std::string Table::Place(std::string_view key) const {
