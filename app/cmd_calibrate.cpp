@@ -34,8 +34,8 @@ void PrintSummary(const RigCalibrationSummary& summary, const std::filesystem::p
       "overall RMS reprojection error %.4f px over %d corners, %d board poses "
       "(noise estimate %.4f px)\n",
       summary.rms_px, summary.num_observations, summary.num_board_poses, summary.sigma_estimate_px);
-  std::printf("bundle adjustment: %s after %d iterations, %.2f s\n", summary.termination.c_str(),
-              summary.iterations, summary.time_s);
+  std::printf("bundle adjustment: %s after %d iterations; calibration took %.2f s\n",
+              summary.termination.c_str(), summary.iterations, summary.time_s);
   if (!summary.floor_used)
     std::printf(
         "warning: no floor view: the world frame is camera %s's frame, not Z-up on the "

@@ -1,10 +1,13 @@
 #include "calib/calibrate_rig.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <stdexcept>
+#include <thread>
 
 #include "calib/camera_graph.h"
 #include "calib/floor.h"
@@ -52,6 +55,37 @@ std::vector<BoardView> UsableViews(const BoardConfig& board, const RigCalibratio
                  " corners spread over the board) but calibration needs at least " +
                  std::to_string(options.intrinsics.min_views));
   return usable;
+}
+
+// InitializeIntrinsics for every camera, on up to bundle_adjustment.num_threads threads (the
+// cameras are independent). Progress is reported from the calling thread only.
+void InitializeAllIntrinsics(const std::vector<RigCalibrationInput>& cameras,
+                             const RigCalibrationOptions& options,
+                             std::vector<CameraViews>* views) {
+  const int n = static_cast<int>(cameras.size());
+  std::atomic<int> next{0}, done{0};
+  std::vector<std::exception_ptr> errors(n);
+  auto work = [&] {
+    for (int c = next++; c < n; c = next++) {
+      try {
+        (*views)[c].init =
+            InitializeIntrinsics(cameras[c].name, cameras[c].width, cameras[c].height,
+                                 (*views)[c].usable, options.intrinsics);
+      } catch (...) {
+        errors[c] = std::current_exception();
+      }
+      ++done;
+    }
+  };
+  const int num_threads = std::clamp(options.bundle_adjustment.num_threads, 1, n);
+  std::vector<std::thread> threads;
+  for (int t = 1; t < num_threads; ++t) threads.emplace_back(work);
+  Report(options, "intrinsics", 0, n);
+  work();
+  for (std::thread& thread : threads) thread.join();
+  Report(options, "intrinsics", done, n);
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
 }
 
 // First extrinsics, cam_from_world, and whether the floor set the world frame.
@@ -216,10 +250,10 @@ Rig CalibrateRig(const BoardConfig& board, const std::vector<RigCalibrationInput
   for (int c = 0; c < n; ++c) {
     CheckInput(cameras[c].width > 0 && cameras[c].height > 0, FileOf(cameras[c]), "",
                "camera " + cameras[c].name + ": the image size must be positive");
-    Report(options, "intrinsics", c, n);
     views[c].usable = UsableViews(board, cameras[c], options);
-    views[c].init = InitializeIntrinsics(cameras[c].name, cameras[c].width, cameras[c].height,
-                                         views[c].usable, options.intrinsics);
+  }
+  InitializeAllIntrinsics(cameras, options, &views);
+  for (int c = 0; c < n; ++c) {
     cam_from_board[c] = views[c].init.cam_from_board;
     state.cameras.push_back(views[c].init.camera);
     summary->cameras.push_back(

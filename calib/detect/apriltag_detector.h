@@ -7,9 +7,13 @@
 // (as apriltag_to_image draws it, y down) bottom-left, bottom-right, top-right, top-left, which is
 // counter-clockwise as seen on the page. They are the corners of the quad the library fits: the
 // outer edge of the black border for the classic families (8 of tag36h11's 10 modules), the border
-// square of width_at_border modules for the tagStandard and tagCircle families. The library's
-// pixels already follow the pixel-centre convention (checked on rendered tags with exact truth,
-// tests/calib/detect_apriltag_test.cpp); no offset is applied.
+// square of width_at_border modules for the tagStandard and tagCircle families.
+//
+// Pixel convention: the library puts pixel (u, v)'s centre at (u + 0.5, v + 0.5) (its decimation
+// code says so, and rendered tags with exact truth show a mean error of (+0.49, +0.49) px against
+// the pixel-centre convention: tests/calib/detect_apriltag_test.cpp). Detect subtracts
+// kAprilTagPixelOffset from every coordinate, so its corners follow ours (pixel (u, v)'s centre at
+// (u, v)). Add it back to compare with the library's own output.
 //
 // Grid boards (core/board.h): tag id t sits at column t % cols, row t / cols; its corner k in the
 // order above is board corner 4 t + k. Tags of other ids are reported in tag_ids only.
@@ -23,6 +27,9 @@
 #include "core/board.h"
 
 namespace hamilton {
+
+// Library pixel = ours + kAprilTagPixelOffset, in x and in y.
+constexpr double kAprilTagPixelOffset = 0.5;
 
 struct AprilTagDetectorOptions {
   // The library's quad_decimate: 1 fits quads at full resolution (slower, most precise); 2 halves.
