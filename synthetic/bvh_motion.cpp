@@ -56,50 +56,13 @@ Eigen::Quaterniond MinimalRotation(const Eigen::Vector3d& u, const Eigen::Vector
   return Eigen::Quaterniond::FromTwoVectors(u, v).normalized();
 }
 
-// Softened minimum height of the sole points (as in the procedural walk).
-double SoleHeight(const Humanoid& humanoid, const SkeletonPose& pose) {
-  const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
-  constexpr double kTau = 0.002;
-  std::vector<double> z;
-  double min_z = 1e9;
-  for (const auto& [segment, point] : humanoid.contact_points) {
-    z.push_back((world_from_segment[segment] * point).z());
-    min_z = std::min(min_z, z.back());
-  }
-  double sum = 0.0;
-  for (double zi : z) sum += std::exp(-(zi - min_z) / kTau);
-  return min_z - kTau * std::log(sum);
-}
-
-}  // namespace
-
-std::string BvhMotionOptions::Check() const {
-  if (!(tpose_s >= 0.0)) return "tpose_s must not be negative";
-  if (!(blend_s > 0.0)) return "blend_s must be positive";
-  if (!(start_s >= 0.0)) return "start_s must not be negative";
-  if (!volume_center_xy.allFinite()) return "volume_center_xy must be finite";
-  return "";
-}
-
-std::vector<SkeletonPose> MotionFromBvh(const BvhMotion& bvh, const std::string& file_name,
-                                        const Humanoid& humanoid, const BvhMotionOptions& options,
-                                        double rate_hz, int num_frames) {
-  const std::string problem = options.Check();
-  CheckArgument(problem.empty(), "BvhMotionOptions: " + problem);
-  CheckArgument(rate_hz > 0.0 && num_frames >= 0,
-                "MotionFromBvh: need rate_hz > 0, num_frames >= 0");
-  CheckInput(bvh.num_frames() >= 1 && bvh.frame_time_s > 0.0 && !bvh.joints.empty(), file_name,
-             "MOTION", "the file has no frames (or no frame time)");
-  const Skeleton& skeleton = humanoid.skeleton;
-  const int num_segments = static_cast<int>(skeleton.segments.size());
-  const int num_joints = static_cast<int>(bvh.joints.size());
-
-  // Segment -> BVH joint.
+// Humanoid segment -> BVH joint index (-1: none), by the names of JointMap().
+std::vector<int> MapJoints(const BvhMotion& bvh, const Skeleton& skeleton) {
   std::map<std::string, int> joint_index;
-  for (int j = 0; j < num_joints; ++j)
-    if (!bvh.joints[j].end_site) joint_index.emplace(bvh.joints[j].name, j);
-  std::vector<int> joint_of(num_segments, -1);
-  std::vector<bool> used(num_joints, false);
+  for (size_t j = 0; j < bvh.joints.size(); ++j)
+    if (!bvh.joints[j].end_site) joint_index.emplace(bvh.joints[j].name, static_cast<int>(j));
+  std::vector<int> joint_of(skeleton.segments.size(), -1);
+  std::vector<bool> used(bvh.joints.size(), false);
   for (const auto& [segment_name, candidates] : JointMap()) {
     const std::optional<int> s = skeleton.FindSegment(segment_name);
     if (!s) continue;
@@ -111,38 +74,48 @@ std::vector<SkeletonPose> MotionFromBvh(const BvhMotion& bvh, const std::string&
       break;
     }
   }
-  CheckInput(joint_of[0] >= 0, file_name, "HIERARCHY",
-             "no root joint named Hips (the joints are mapped onto the humanoid by name)");
+  return joint_of;
+}
 
-  // Rest positions of the BVH joints (all channels zero), in the file's axes and units.
-  std::vector<Eigen::Vector3d> rest(num_joints);
-  for (int j = 0; j < num_joints; ++j)
+// Rest positions of the BVH joints (all channels zero), in the file's axes and units.
+std::vector<Eigen::Vector3d> BvhRestPositions(const BvhMotion& bvh) {
+  std::vector<Eigen::Vector3d> rest(bvh.joints.size());
+  for (size_t j = 0; j < bvh.joints.size(); ++j)
     rest[j] = (bvh.joints[j].parent >= 0 ? rest[bvh.joints[j].parent] : Eigen::Vector3d::Zero()) +
               bvh.joints[j].offset;
-  const Eigen::Matrix3d A = WorldFromBvh();
-  const Eigen::Quaterniond qA(A);
+  return rest;
+}
 
-  // Rest corrections C_s: our rest bone direction onto the BVH rest bone direction (world axes).
-  const SkeletonPose rest_pose = SkeletonPose::Rest(skeleton);
-  const std::vector<Rigid3d> rest_frames = ForwardKinematics(skeleton, rest_pose);
-  std::vector<std::vector<int>> children(num_segments);
-  for (int s = 1; s < num_segments; ++s) children[skeleton.segments[s].parent].push_back(s);
-  auto main_child = [&](int s) -> int {
-    // The child along the body's main chain: the one whose name does not start a side branch of
-    // the thorax (clavicles) or the pelvis (thighs), i.e. the spine or the limb's next segment.
-    for (int c : children[s]) {
-      const std::string& name = skeleton.segments[c].name;
-      if (name.find("clavicle") == 0 || name.find("thigh") == 0) continue;
-      return c;
-    }
-    return -1;
-  };
+// The child of segment s along the body's main chain: not a side branch of the thorax (clavicles)
+// or of the pelvis (thighs), i.e. the spine's or the limb's next segment; -1 for a leaf.
+int MainChild(const Skeleton& skeleton, int s) {
+  for (size_t c = 1; c < skeleton.segments.size(); ++c) {
+    if (skeleton.segments[c].parent != s) continue;
+    const std::string& name = skeleton.segments[c].name;
+    if (name.find("clavicle") == 0 || name.find("thigh") == 0) continue;
+    return static_cast<int>(c);
+  }
+  return -1;
+}
+
+// Rest corrections C_s (world axes): the smallest rotation turning our rest bone direction onto
+// the BVH's rest bone direction of the mapped joint. Identity for the root and unmapped segments.
+std::vector<Eigen::Quaterniond> RestCorrections(const BvhMotion& bvh, const Skeleton& skeleton,
+                                                const std::vector<int>& joint_of) {
+  const std::vector<Eigen::Vector3d> rest = BvhRestPositions(bvh);
+  const Eigen::Matrix3d A = WorldFromBvh();
+  const std::vector<Rigid3d> rest_frames =
+      ForwardKinematics(skeleton, SkeletonPose::Rest(skeleton));
+  const int num_segments = static_cast<int>(skeleton.segments.size());
+  const int num_joints = static_cast<int>(bvh.joints.size());
   std::vector<Eigen::Quaterniond> correction(num_segments, Eigen::Quaterniond::Identity());
   for (int s = 1; s < num_segments; ++s) {
     const int b = joint_of[s];
     if (b < 0) continue;
+    // Down the main chain to the first mapped segment whose BVH joint is apart from b (CMU's
+    // lowerneck sits where Chest2 ends, so the thorax looks through it to the head).
     Eigen::Vector3d ours = Eigen::Vector3d::Zero(), theirs = Eigen::Vector3d::Zero();
-    for (int c = main_child(s); c >= 0; c = main_child(c)) {
+    for (int c = MainChild(skeleton, s); c >= 0; c = MainChild(skeleton, c)) {
       if (joint_of[c] < 0) continue;
       ours = rest_frames[c].translation - rest_frames[s].translation;
       theirs = A * (rest[joint_of[c]] - rest[b]);
@@ -150,7 +123,7 @@ std::vector<SkeletonPose> MotionFromBvh(const BvhMotion& bvh, const std::string&
     }
     if (theirs.norm() <= 1e-9) {
       // A leaf (head, hand, toes): the furthest descendant of the BVH joint, and a fixed direction
-      // of ours (up for the head, along the arm for the hand, forward for the toes).
+      // of ours (along the arm for the hand, forward for the toes, up for the head).
       const std::string& name = skeleton.segments[s].name;
       if (name.find("hand") == 0)
         ours = Eigen::Vector3d(name.back() == 'l' ? -1.0 : 1.0, 0.0, 0.0);
@@ -166,70 +139,139 @@ std::vector<SkeletonPose> MotionFromBvh(const BvhMotion& bvh, const std::string&
     }
     correction[s] = MinimalRotation(ours, theirs);
   }
+  return correction;
+}
 
-  // Scale from the file's units: the humanoid's hip height over the file's.
-  double lowest = rest[0].y();
-  for (const Eigen::Vector3d& p : rest) lowest = std::min(lowest, p.y());
+// One BVH frame as local rotations of the humanoid (root: world rotation).
+std::vector<Eigen::Quaterniond> ConvertFrame(const BvhMotion& bvh, int frame,
+                                             const Skeleton& skeleton,
+                                             const std::vector<int>& joint_of,
+                                             const std::vector<Eigen::Quaterniond>& correction) {
+  const Eigen::Quaterniond qA(WorldFromBvh());
+  std::vector<Eigen::Quaterniond> world(bvh.joints.size());
+  for (size_t j = 0; j < bvh.joints.size(); ++j)
+    world[j] =
+        (bvh.joints[j].parent >= 0 ? world[bvh.joints[j].parent] : Eigen::Quaterniond::Identity()) *
+        bvh.rotations[frame][j];
+  const size_t num_segments = skeleton.segments.size();
+  std::vector<Eigen::Quaterniond> ours(num_segments), local(num_segments);
+  for (size_t s = 0; s < num_segments; ++s) {
+    const int parent = skeleton.segments[s].parent;
+    if (joint_of[s] >= 0)
+      ours[s] = (qA * world[joint_of[s]] * qA.conjugate() * correction[s]).normalized();
+    else
+      ours[s] = parent >= 0 ? ours[parent] : Eigen::Quaterniond::Identity();
+    local[s] = parent >= 0 ? (ours[parent].conjugate() * ours[s]).normalized() : ours[s];
+  }
+  return local;
+}
+
+// The file's motion over its frames [first, last] as splines of the humanoid's local rotations
+// and a polyline of the root translation (metres, world).
+class ConvertedMotion {
+ public:
+  ConvertedMotion(const BvhMotion& bvh, const Skeleton& skeleton, const std::vector<int>& joint_of,
+                  const std::vector<Eigen::Quaterniond>& correction, double scale, int first,
+                  int last, const Eigen::Vector2d& center_xy)
+      : rest_(SkeletonPose::Rest(skeleton)) {
+    const size_t num_segments = skeleton.segments.size();
+    std::vector<std::vector<Eigen::Quaterniond>> keys(num_segments);
+    for (int k = first; k <= last; ++k) {
+      const std::vector<Eigen::Quaterniond> local =
+          ConvertFrame(bvh, k, skeleton, joint_of, correction);
+      for (size_t s = 0; s < num_segments; ++s) keys[s].push_back(local[s]);
+      root_.push_back(scale * (WorldFromBvh() * bvh.translations[k][joint_of[0]]));
+      times_.push_back(k * bvh.frame_time_s);
+    }
+    Eigen::Vector2d mean_xy = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector3d& p : root_) mean_xy += p.head<2>();
+    mean_xy /= static_cast<double>(root_.size());
+    for (Eigen::Vector3d& p : root_) p.head<2>() += center_xy - mean_xy;
+    first_keys_.resize(num_segments);
+    for (size_t s = 0; s < num_segments; ++s) {
+      first_keys_[s] = keys[s].front();
+      if (times_.size() >= 2) splines_.emplace_back(times_, keys[s]);
+    }
+  }
+
+  double start_time() const { return times_.front(); }
+
+  // The pose at file time tau (seconds), clamped to the converted frames.
+  SkeletonPose At(double tau) const {
+    SkeletonPose pose = rest_;
+    if (splines_.empty()) {
+      pose.rotations = first_keys_;
+      pose.root_translation = root_.front();
+      return pose;
+    }
+    tau = std::clamp(tau, times_.front(), times_.back());
+    for (size_t s = 0; s < splines_.size(); ++s)
+      pose.rotations[s] = splines_[s].Evaluate(tau).normalized();
+    const double dt = times_[1] - times_[0];
+    const size_t i = std::min(times_.size() - 2, static_cast<size_t>((tau - times_.front()) / dt));
+    const double u = std::clamp((tau - times_[i]) / (times_[i + 1] - times_[i]), 0.0, 1.0);
+    pose.root_translation = (1.0 - u) * root_[i] + u * root_[i + 1];
+    return pose;
+  }
+
+ private:
+  SkeletonPose rest_;
+  std::vector<double> times_;
+  std::vector<SquadSpline> splines_;
+  std::vector<Eigen::Quaterniond> first_keys_;
+  std::vector<Eigen::Vector3d> root_;
+};
+
+}  // namespace
+
+std::string BvhMotionOptions::Check() const {
+  if (!(tpose_s >= 0.0)) return "tpose_s must not be negative";
+  if (!(blend_s > 0.0)) return "blend_s must be positive";
+  if (!(start_s >= 0.0)) return "start_s must not be negative";
+  if (!(unit_m >= 0.0)) return "unit_m must not be negative (0: automatic)";
+  if (!volume_center_xy.allFinite()) return "volume_center_xy must be finite";
+  return "";
+}
+
+std::vector<SkeletonPose> MotionFromBvh(const BvhMotion& bvh, const std::string& file_name,
+                                        const Humanoid& humanoid, const BvhMotionOptions& options,
+                                        double rate_hz, int num_frames) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "BvhMotionOptions: " + problem);
+  CheckArgument(rate_hz > 0.0 && num_frames >= 0,
+                "MotionFromBvh: need rate_hz > 0, num_frames >= 0");
+  CheckInput(bvh.num_frames() >= 1 && bvh.frame_time_s > 0.0 && !bvh.joints.empty(), file_name,
+             "MOTION", "the file has no frames (or no frame time)");
+  const Skeleton& skeleton = humanoid.skeleton;
+  const std::vector<int> joint_of = MapJoints(bvh, skeleton);
+  CheckInput(joint_of[0] >= 0, file_name, "HIERARCHY",
+             "no root joint named Hips (the joints are mapped onto the humanoid by name)");
+  const std::vector<Eigen::Quaterniond> correction = RestCorrections(bvh, skeleton, joint_of);
+
+  // Scale from the file's units: given, or the humanoid's hip height over the file's.
+  const SkeletonPose rest_pose = SkeletonPose::Rest(skeleton);
   const double rest_sole = SoleHeight(humanoid, rest_pose);
-  const double our_height = rest_pose.root_translation.z() - rest_sole;
-  const double bvh_height = rest[joint_of[0]].y() - lowest;
-  CheckInput(bvh_height > 0.0, file_name, "HIERARCHY", "the root is not above the other joints");
-  const double scale = our_height / bvh_height;
+  double scale = options.unit_m;
+  if (!(scale > 0.0)) {
+    const std::vector<Eigen::Vector3d> rest = BvhRestPositions(bvh);
+    double lowest = rest[0].y();
+    for (const Eigen::Vector3d& p : rest) lowest = std::min(lowest, p.y());
+    const double bvh_height = rest[joint_of[0]].y() - lowest;
+    CheckInput(bvh_height > 0.0, file_name, "HIERARCHY", "the root is not above the other joints");
+    scale = (rest_pose.root_translation.z() - rest_sole) / bvh_height;
+  }
 
-  // The file's frames that the take uses, converted to local rotations of the humanoid.
+  // The file's frames that the take uses.
   const double motion_s = std::max(0.0, num_frames / rate_hz - options.tpose_s - options.blend_s);
   const int first = std::min(bvh.num_frames() - 1,
                              static_cast<int>(std::floor(options.start_s / bvh.frame_time_s)));
   const int last =
       std::min(bvh.num_frames() - 1,
                static_cast<int>(std::ceil((options.start_s + motion_s) / bvh.frame_time_s)) + 1);
-  std::vector<double> key_times;
-  std::vector<std::vector<Eigen::Quaterniond>> keys(num_segments);
-  std::vector<Eigen::Vector3d> root_keys;
-  for (int k = first; k <= last; ++k) {
-    std::vector<Eigen::Quaterniond> world(num_joints);
-    for (int j = 0; j < num_joints; ++j)
-      world[j] = (bvh.joints[j].parent >= 0 ? world[bvh.joints[j].parent]
-                                            : Eigen::Quaterniond::Identity()) *
-                 bvh.rotations[k][j];
-    std::vector<Eigen::Quaterniond> ours(num_segments);
-    for (int s = 0; s < num_segments; ++s) {
-      const int parent = skeleton.segments[s].parent;
-      if (joint_of[s] >= 0)
-        ours[s] = (qA * world[joint_of[s]] * qA.conjugate() * correction[s]).normalized();
-      else
-        ours[s] = parent >= 0 ? ours[parent] : Eigen::Quaterniond::Identity();
-      keys[s].push_back(parent >= 0 ? (ours[parent].conjugate() * ours[s]).normalized() : ours[s]);
-    }
-    root_keys.push_back(scale * (A * bvh.translations[k][joint_of[0]]));
-    key_times.push_back(k * bvh.frame_time_s);
-  }
-  Eigen::Vector2d mean_xy = Eigen::Vector2d::Zero();
-  for (const Eigen::Vector3d& p : root_keys) mean_xy += p.head<2>();
-  mean_xy /= static_cast<double>(root_keys.size());
-  for (Eigen::Vector3d& p : root_keys) p.head<2>() += options.volume_center_xy - mean_xy;
-  std::vector<SquadSpline> splines;
-  if (key_times.size() >= 2)
-    for (int s = 0; s < num_segments; ++s) splines.emplace_back(key_times, keys[s]);
+  const ConvertedMotion motion(bvh, skeleton, joint_of, correction, scale, first, last,
+                               options.volume_center_xy);
 
-  auto file_pose = [&](double tau) {
-    SkeletonPose pose = rest_pose;
-    tau = std::clamp(tau, key_times.front(), key_times.back());
-    if (splines.empty()) {
-      for (int s = 0; s < num_segments; ++s) pose.rotations[s] = keys[s].front();
-      pose.root_translation = root_keys.front();
-      return pose;
-    }
-    for (int s = 0; s < num_segments; ++s)
-      pose.rotations[s] = splines[s].Evaluate(tau).normalized();
-    const size_t i = std::min(key_times.size() - 2,
-                              static_cast<size_t>((tau - key_times.front()) / bvh.frame_time_s));
-    const double u = std::clamp((tau - key_times[i]) / (key_times[i + 1] - key_times[i]), 0.0, 1.0);
-    pose.root_translation = (1.0 - u) * root_keys[i] + u * root_keys[i + 1];
-    return pose;
-  };
-
-  const SkeletonPose start = file_pose(key_times.front());
+  const SkeletonPose start = motion.At(motion.start_time());
   std::vector<SkeletonPose> poses;
   poses.reserve(num_frames);
   for (int frame = 0; frame < num_frames; ++frame) {
@@ -239,12 +281,15 @@ std::vector<SkeletonPose> MotionFromBvh(const BvhMotion& bvh, const std::string&
                                             rest_pose.root_translation.z());
     const double w = Smoothstep((t - options.tpose_s) / options.blend_s);
     if (w > 0.0) {
-      const double tau = key_times.front() + std::max(0.0, t - options.tpose_s - options.blend_s);
-      const SkeletonPose target = w < 1.0 ? start : file_pose(tau);
-      for (int s = 0; s < num_segments; ++s)
+      const double tau = motion.start_time() + std::max(0.0, t - options.tpose_s - options.blend_s);
+      const SkeletonPose target = w < 1.0 ? start : motion.At(tau);
+      for (size_t s = 0; s < pose.rotations.size(); ++s)
         pose.rotations[s] = Slerp(Eigen::Quaterniond::Identity(), target.rotations[s], w);
       pose.root_translation.head<2>() = target.root_translation.head<2>();
-      pose.root_translation.z() -= SoleHeight(humanoid, pose) - rest_sole;
+      if (options.floor_contact)
+        pose.root_translation.z() -= SoleHeight(humanoid, pose) - rest_sole;
+      else
+        pose.root_translation.z() = target.root_translation.z();
     }
     poses.push_back(pose);
   }

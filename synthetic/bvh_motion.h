@@ -15,8 +15,9 @@
 // Time: the file is resampled to the session rate (slerp of the world orientations, linear root
 // translation). The motion starts with tpose_s of exact rest pose and blends (slerp) into the
 // file's first frame over blend_s; the root translation is the file's (scaled from its units to
-// metres by the ratio of the humanoid's hip height to the file's), moved so that the file's mean
-// horizontal position lies at volume_center_xy.
+// metres by unit_m, by default the ratio of the humanoid's hip height to the file's), moved so that
+// the file's mean horizontal position lies at volume_center_xy; its height keeps the soles on the
+// floor (floor_contact).
 
 #include <filesystem>
 #include <string>
@@ -35,6 +36,12 @@ struct BvhMotionOptions {
   double blend_s = 0.5;   // seconds of transition from the rest pose into the file's first frame
   Eigen::Vector2d volume_center_xy = Eigen::Vector2d::Zero();  // where the walk is centred, metres
   double start_s = 0.0;  // seconds of the file skipped at its start
+  // Metres per file unit for the root translation; 0: the humanoid's hip height over the file's
+  // (keeps the stride in proportion to the humanoid's legs; CMU files are 1/17.72 m per unit).
+  double unit_m = 0.0;
+  // Keeps the lowest sole point on the floor (as the procedural walk does); false: the root height
+  // is the file's, scaled.
+  bool floor_contact = true;
 
   std::string Check() const;
 };

@@ -61,7 +61,9 @@ int SegmentIndex(const Skeleton& skeleton, const std::string& name) {
   return *index;
 }
 
-// Softened minimum height (metres) of the sole points: -tau log sum exp(-z / tau).
+}  // namespace
+
+// -tau log sum exp(-z / tau), computed about the minimum for stability.
 double SoleHeight(const Humanoid& humanoid, const SkeletonPose& pose) {
   const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
   constexpr double kTau = 0.002;
@@ -75,8 +77,6 @@ double SoleHeight(const Humanoid& humanoid, const SkeletonPose& pose) {
   for (double zi : z) sum += std::exp(-(zi - min_z) / kTau);
   return min_z - kTau * std::log(sum);
 }
-
-}  // namespace
 
 double Smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);

@@ -49,6 +49,10 @@ std::vector<SkeletonPose> GenerateWalk(const Humanoid& humanoid, const WalkOptio
 // Flips quaternions so that each stays in the hemisphere of its predecessor (q_t . q_{t-1} >= 0).
 void EnforceHemisphereContinuity(std::vector<SkeletonPose>* poses);
 
+// A softened minimum (2 mm soft-min) of the heights of the humanoid's sole points in `pose`
+// (metres): the floor-contact rule keeps it at its rest value, so the root moves smoothly.
+double SoleHeight(const Humanoid& humanoid, const SkeletonPose& pose);
+
 // Smoothstep 3x^2 - 2x^3 of x clamped to [0, 1].
 double Smoothstep(double x);
 
