@@ -64,6 +64,79 @@ std::vector<Blob> MergeBlobs(std::vector<Blob> blobs, double distance) {
   return merged;
 }
 
+// The markers and the body capsules' axes of one frame, world frame, metres.
+struct BodyInWorld {
+  std::vector<Eigen::Vector3d> markers;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;
+  std::vector<double> radii;
+
+  BodyInWorld(const Humanoid& humanoid, const SkeletonPose& pose) {
+    const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
+    for (const MarkerAttachment& m : humanoid.skeleton.markers)
+      markers.push_back(world_from_segment[m.segment] * m.offset_in_segment);
+    for (const BodyCapsule& capsule : humanoid.capsules) {
+      axes.emplace_back(world_from_segment[capsule.segment] * capsule.a_in_segment,
+                        world_from_segment[capsule.segment] * capsule.b_in_segment);
+      radii.push_back(capsule.radius_m);
+    }
+  }
+};
+
+// Random occlusion: a two-state Markov chain per camera and marker with a stationary start;
+// P(hidden -> visible) = 1 / run, P(visible -> hidden) chosen so that the hidden share is `share`.
+class DropoutChains {
+ public:
+  DropoutChains(int num_cameras, int num_markers, double share, double mean_run, Rng* rng)
+      : num_markers_(num_markers),
+        p_recover_(1.0 / mean_run),
+        p_hide_(share / (1.0 - share) / mean_run),
+        rng_(rng),
+        hidden_(static_cast<size_t>(num_cameras) * num_markers) {
+    for (uint8_t& h : hidden_) h = rng_->Bernoulli(share) ? 1 : 0;
+  }
+  // Advances the chain of (camera, marker) to the next frame (unless frame 0) and says whether the
+  // marker is hidden from the camera in that frame.
+  bool Hidden(int camera, int marker, int frame) {
+    uint8_t& h = hidden_[static_cast<size_t>(camera) * num_markers_ + marker];
+    if (frame > 0)
+      h = h ? (rng_->Bernoulli(p_recover_) ? 0 : 1) : (rng_->Bernoulli(p_hide_) ? 1 : 0);
+    return h != 0;
+  }
+
+ private:
+  int num_markers_;
+  double p_recover_, p_hide_;
+  Rng* rng_;
+  std::vector<uint8_t> hidden_;
+};
+
+// The blobs of the markers that camera `c` sees in `frame` (before merging and noise).
+std::vector<Blob> VisibleBlobs(const Camera& camera, int c, int frame, const BodyInWorld& body,
+                               const CaptureOptions& options, DropoutChains* dropout) {
+  const Eigen::Vector3d center = camera.CenterInWorld();
+  std::vector<Blob> blobs;
+  for (int m = 0; m < static_cast<int>(body.markers.size()); ++m) {
+    if (dropout->Hidden(c, m, frame)) continue;
+    const Eigen::Vector3d in_cam = camera.cam_from_world * body.markers[m];
+    Eigen::Vector2d pixel;
+    if (!ProjectsSafely(camera, in_cam, &pixel, options.margin_px)) continue;
+    if (options.self_occlusion && Occluded(center, body.markers[m], body.axes, body.radii))
+      continue;
+    blobs.push_back({pixel, camera.fx() * options.marker_radius_m / in_cam.z(), m});
+  }
+  return blobs;
+}
+
+// Poisson(ghosts_per_frame) spurious blobs uniform over the image.
+void AddGhosts(const Camera& camera, const CaptureOptions& options, Rng* rng,
+               std::vector<Blob>* blobs) {
+  const int ghosts = options.ghosts_per_frame > 0.0 ? rng->Poisson(options.ghosts_per_frame) : 0;
+  for (int g = 0; g < ghosts; ++g)
+    blobs->push_back({Eigen::Vector2d(rng->Uniform(0.0, camera.width - 1.0),
+                                      rng->Uniform(0.0, camera.height - 1.0)),
+                      rng->Uniform(1.5, 5.0), kGhostCentroid});
+}
+
 }  // namespace
 
 std::string CaptureOptions::Check() const {
@@ -131,58 +204,22 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
   }
   take.cameras_seeing.assign(static_cast<size_t>(num_frames) * num_markers, 0);
 
-  // Dropout chains: stationary start, P(hidden -> visible) = 1 / run, P(visible -> hidden) chosen
-  // so that the hidden share is dropout_share.
-  const double p_recover = 1.0 / options.dropout_mean_run_frames;
-  const double p_hide = options.dropout_share / (1.0 - options.dropout_share) * p_recover;
-  std::vector<uint8_t> hidden(static_cast<size_t>(num_cameras) * num_markers);
-  for (uint8_t& h : hidden) h = dropout_rng.Bernoulli(options.dropout_share) ? 1 : 0;
-
-  std::vector<Eigen::Vector3d> centers;
-  for (const Camera& camera : rig.cameras) centers.push_back(camera.CenterInWorld());
-  std::vector<double> radii;
-  for (const BodyCapsule& capsule : humanoid.capsules) radii.push_back(capsule.radius_m);
-
+  DropoutChains dropout(num_cameras, num_markers, options.dropout_share,
+                        options.dropout_mean_run_frames, &dropout_rng);
   for (int frame = 0; frame < num_frames; ++frame) {
-    const std::vector<Rigid3d> world_from_segment = ForwardKinematics(skeleton, poses[frame]);
-    std::vector<Eigen::Vector3d> markers;
-    for (const MarkerAttachment& m : skeleton.markers)
-      markers.push_back(world_from_segment[m.segment] * m.offset_in_segment);
-    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;
-    for (const BodyCapsule& capsule : humanoid.capsules)
-      axes.emplace_back(world_from_segment[capsule.segment] * capsule.a_in_segment,
-                        world_from_segment[capsule.segment] * capsule.b_in_segment);
+    const BodyInWorld body(humanoid, poses[frame]);
     for (int c = 0; c < num_cameras; ++c) {
       const Camera& camera = rig.cameras[c];
-      std::vector<Blob> blobs;
-      for (int m = 0; m < num_markers; ++m) {
-        uint8_t& h = hidden[static_cast<size_t>(c) * num_markers + m];
-        if (frame > 0)
-          h = h ? (dropout_rng.Bernoulli(p_recover) ? 0 : 1)
-                : (dropout_rng.Bernoulli(p_hide) ? 1 : 0);
-        if (h) continue;
-        const Eigen::Vector3d in_cam = camera.cam_from_world * markers[m];
-        Eigen::Vector2d pixel;
-        if (!ProjectsSafely(camera, in_cam, &pixel, options.margin_px)) continue;
-        if (options.self_occlusion && Occluded(centers[c], markers[m], axes, radii)) continue;
-        blobs.push_back({pixel, camera.fx() * options.marker_radius_m / in_cam.z(), m});
-      }
-      blobs = MergeBlobs(std::move(blobs), options.merge_distance_px);
-      const int ghosts =
-          options.ghosts_per_frame > 0.0 ? ghost_rng.Poisson(options.ghosts_per_frame) : 0;
-      for (int g = 0; g < ghosts; ++g)
-        blobs.push_back({Eigen::Vector2d(ghost_rng.Uniform(0.0, camera.width - 1.0),
-                                         ghost_rng.Uniform(0.0, camera.height - 1.0)),
-                         ghost_rng.Uniform(1.5, 5.0), kGhostCentroid});
+      std::vector<Blob> blobs = MergeBlobs(VisibleBlobs(camera, c, frame, body, options, &dropout),
+                                           options.merge_distance_px);
+      AddGhosts(camera, options, &ghost_rng, &blobs);
       shuffle_rng.Shuffle(&blobs);
-      std::vector<Centroid>& out = take.centroids[c].frames[frame];
-      std::vector<int>& source = take.source[c][frame];
       for (const Blob& b : blobs) {
         Centroid centroid;
         centroid.pixel = b.pixel + noise_rng.Gaussian2(options.noise_px);
         centroid.radius = b.radius;
-        out.push_back(centroid);
-        source.push_back(b.marker);
+        take.centroids[c].frames[frame].push_back(centroid);
+        take.source[c][frame].push_back(b.marker);
         if (b.marker >= 0)
           ++take.cameras_seeing[static_cast<size_t>(frame) * num_markers + b.marker];
       }

@@ -106,6 +106,68 @@ Eigen::Vector2d WalkStartXy(const WalkOptions& options) {
   return options.path_center_xy - Eigen::Vector2d(0.0, options.line_back_m);
 }
 
+namespace {
+
+// The joint rotation `q` faded in by w in [0, 1] (slerp from the identity).
+Eigen::Quaterniond Blend(double w, const Eigen::Quaterniond& q) {
+  return Slerp(Eigen::Quaterniond::Identity(), q, w);
+}
+
+// Pelvis (body frame, before the heading), spine, neck and head at gait cycle angle `cycle`
+// (radians, 2 pi per stride), faded in by w.
+void SetTrunk(const Skeleton& skeleton, const WalkOptions& options, double cycle, double w,
+              SkeletonPose* pose) {
+  const double pelvis_yaw = options.pelvis_rotation_deg * kDeg * std::sin(cycle);
+  pose->rotations[SegmentIndex(skeleton, "pelvis")] =
+      Blend(w, Rz(pelvis_yaw) * Ry(3.0 * kDeg * std::sin(2.0 * cycle)) *
+                   Rx(-2.0 * kDeg + 1.5 * kDeg * std::sin(2.0 * cycle)));
+  // Thorax counter-rotation, shared by the three spine joints; the neck keeps the head facing
+  // the walking direction. Small forward lean in the lumbar spine.
+  const double trunk_yaw =
+      -(options.pelvis_rotation_deg + options.trunk_rotation_deg) * kDeg * std::sin(cycle) / 3.0;
+  const double bend = 1.5 * kDeg * std::sin(2.0 * cycle + 0.5);
+  pose->rotations[SegmentIndex(skeleton, "spine_lower")] =
+      Blend(w, Rz(trunk_yaw) * Ry(-bend) * Rx(4.0 * kDeg));
+  pose->rotations[SegmentIndex(skeleton, "spine_upper")] = Blend(w, Rz(trunk_yaw) * Ry(-bend));
+  pose->rotations[SegmentIndex(skeleton, "thorax")] = Blend(w, Rz(trunk_yaw) * Rx(-1.0 * kDeg));
+  pose->rotations[SegmentIndex(skeleton, "neck")] =
+      Blend(w, Rz(options.trunk_rotation_deg * kDeg * std::sin(cycle) * 0.5) *
+                   Rx(-3.0 * kDeg + 2.0 * kDeg * std::sin(2.0 * cycle)));
+  pose->rotations[SegmentIndex(skeleton, "head")] =
+      Blend(w, Rz(options.trunk_rotation_deg * kDeg * std::sin(cycle) * 0.3) *
+                   Rx(2.0 * kDeg * std::sin(cycle)));
+}
+
+// Legs and arms of both sides at gait phase `phase` (strides; the left heel strikes at whole
+// numbers), faded in by w.
+void SetLimbs(const Skeleton& skeleton, const WalkOptions& options, double phase, double w,
+              SkeletonPose* pose) {
+  for (int side = 0; side < 2; ++side) {
+    const std::string suffix = side == 0 ? "_l" : "_r";
+    const double sign = side == 0 ? 1.0 : -1.0;  // mirrors y and z rotations to the right side
+    const double leg_phase = phase + (side == 0 ? 0.0 : 0.5);
+    const LegAngles leg = LegAt(leg_phase - std::floor(leg_phase));
+    auto set = [&](const std::string& segment, const Eigen::Quaterniond& q) {
+      pose->rotations[SegmentIndex(skeleton, segment + suffix)] = Blend(w, q);
+    };
+    set("thigh",
+        Rz(sign * -leg.hip_rotation) * Rx(leg.hip_flexion) * Ry(sign * -leg.hip_adduction));
+    set("shank", Rx(-leg.knee_flexion));
+    set("foot", Rx(leg.ankle_dorsiflexion));
+    set("toes", Rx(leg.toe_extension));
+    // The arm swings with the opposite leg: forward when that leg's hip flexes.
+    const double opposite = 2.0 * M_PI * (leg_phase + 0.5);
+    const double swing = options.arm_swing_deg * kDeg * std::cos(opposite - 0.3) + 3.0 * kDeg;
+    const double elbow = (options.elbow_flexion_deg + 10.0 * std::cos(opposite - 0.6)) * kDeg;
+    set("clavicle", Rz(sign * 3.0 * kDeg * std::cos(opposite)) * Ry(sign * 2.0 * kDeg));
+    set("upperarm", Rx(swing) * Ry(-sign * options.arm_down_deg * kDeg) * Rx(-sign * 5.0 * kDeg));
+    set("forearm", Rz(-sign * elbow));
+    set("hand", Rz(-sign * 5.0 * kDeg * std::cos(opposite)) * Ry(-sign * 10.0 * kDeg));
+  }
+}
+
+}  // namespace
+
 std::vector<SkeletonPose> GenerateWalk(const Humanoid& humanoid, const WalkOptions& options,
                                        double rate_hz, int num_frames) {
   const std::string problem = options.Check();
@@ -114,90 +176,34 @@ std::vector<SkeletonPose> GenerateWalk(const Humanoid& humanoid, const WalkOptio
                 "GenerateWalk: need rate_hz > 0, num_frames >= 0");
   const Skeleton& skeleton = humanoid.skeleton;
   const int pelvis = SegmentIndex(skeleton, "pelvis");
-  const int spine_lower = SegmentIndex(skeleton, "spine_lower");
-  const int spine_upper = SegmentIndex(skeleton, "spine_upper");
-  const int thorax = SegmentIndex(skeleton, "thorax");
-  const int neck = SegmentIndex(skeleton, "neck");
-  const int head = SegmentIndex(skeleton, "head");
   const SkeletonPose rest = SkeletonPose::Rest(skeleton);
   const double rest_sole = SoleHeight(humanoid, rest);
   const Eigen::Vector2d start = WalkStartXy(options);
-  const double root_height = rest.root_translation.z();
 
   std::vector<SkeletonPose> poses;
   poses.reserve(num_frames);
   for (int frame = 0; frame < num_frames; ++frame) {
-    const double t = frame / rate_hz;
-    const double x = (t - options.tpose_s) / options.blend_s;
+    const double x = (frame / rate_hz - options.tpose_s) / options.blend_s;
     const double w = Smoothstep(x);
     SkeletonPose pose = rest;
-    pose.root_translation = Eigen::Vector3d(start.x(), start.y(), root_height);
     if (w <= 0.0) {
-      pose.root_translation = rest.root_translation;
       poses.push_back(pose);
       continue;
     }
     // Gait progress: the cadence ramps up with w, so phase and distance are its integral.
-    const double walk_time = options.blend_s * SmoothstepIntegral(x);
-    const double phase = options.stride_hz * walk_time;       // strides
+    const double phase = options.stride_hz * options.blend_s * SmoothstepIntegral(x);  // strides
     const double distance = options.stride_length_m * phase;  // metres along the path
-    const double cycle = 2.0 * M_PI * phase;
     double heading = 0.0;  // yaw of the walking direction from +Y, radians
-    Eigen::Vector2d xy;
+    Eigen::Vector2d xy = start + Eigen::Vector2d(0.0, distance);
     if (options.path_radius_m > 0.0) {
       heading = distance / options.path_radius_m;
       xy = options.path_center_xy +
            options.path_radius_m * Eigen::Vector2d(std::cos(heading), std::sin(heading));
-    } else {
-      xy = start + Eigen::Vector2d(0.0, distance);
     }
-    // The gait itself, in the body frame, scaled in by w (slerp from the identity).
-    auto blend = [w](const Eigen::Quaterniond& q) {
-      return Slerp(Eigen::Quaterniond::Identity(), q, w);
-    };
-    const double pelvis_yaw = options.pelvis_rotation_deg * kDeg * std::sin(cycle);
-    const Eigen::Quaterniond pelvis_local = Rz(pelvis_yaw) *
-                                            Ry(3.0 * kDeg * std::sin(2.0 * cycle)) *
-                                            Rx(-2.0 * kDeg + 1.5 * kDeg * std::sin(2.0 * cycle));
-    pose.rotations[pelvis] = (Rz(heading) * blend(pelvis_local)).normalized();
-    // Thorax counter-rotation, shared by the three spine joints; the neck keeps the head facing
-    // the walking direction. Small forward lean in the lumbar spine.
-    const double trunk_yaw =
-        -(options.pelvis_rotation_deg + options.trunk_rotation_deg) * kDeg * std::sin(cycle) / 3.0;
-    const double bend = 1.5 * kDeg * std::sin(2.0 * cycle + 0.5);
-    pose.rotations[spine_lower] = blend(Rz(trunk_yaw) * Ry(-bend) * Rx(4.0 * kDeg));
-    pose.rotations[spine_upper] = blend(Rz(trunk_yaw) * Ry(-bend));
-    pose.rotations[thorax] = blend(Rz(trunk_yaw) * Rx(-1.0 * kDeg));
-    pose.rotations[neck] = blend(Rz(options.trunk_rotation_deg * kDeg * std::sin(cycle) * 0.5) *
-                                 Rx(-3.0 * kDeg + 2.0 * kDeg * std::sin(2.0 * cycle)));
-    pose.rotations[head] = blend(Rz(options.trunk_rotation_deg * kDeg * std::sin(cycle) * 0.3) *
-                                 Rx(2.0 * kDeg * std::sin(cycle)));
-
-    for (int side = 0; side < 2; ++side) {
-      const std::string suffix = side == 0 ? "_l" : "_r";
-      const double sign = side == 0 ? 1.0 : -1.0;  // mirrors y and z rotations to the right side
-      const double leg_phase = phase + (side == 0 ? 0.0 : 0.5);
-      const double p = leg_phase - std::floor(leg_phase);
-      const LegAngles leg = LegAt(p);
-      pose.rotations[SegmentIndex(skeleton, "thigh" + suffix)] =
-          blend(Rz(sign * -leg.hip_rotation) * Rx(leg.hip_flexion) * Ry(sign * -leg.hip_adduction));
-      pose.rotations[SegmentIndex(skeleton, "shank" + suffix)] = blend(Rx(-leg.knee_flexion));
-      pose.rotations[SegmentIndex(skeleton, "foot" + suffix)] = blend(Rx(leg.ankle_dorsiflexion));
-      pose.rotations[SegmentIndex(skeleton, "toes" + suffix)] = blend(Rx(leg.toe_extension));
-      // The arm swings with the opposite leg: forward when that leg's hip flexes.
-      const double opposite = 2.0 * M_PI * (leg_phase + 0.5);
-      const double swing = options.arm_swing_deg * kDeg * std::cos(opposite - 0.3) + 3.0 * kDeg;
-      const double elbow = (options.elbow_flexion_deg + 10.0 * std::cos(opposite - 0.6)) * kDeg;
-      pose.rotations[SegmentIndex(skeleton, "clavicle" + suffix)] =
-          blend(Rz(sign * 3.0 * kDeg * std::cos(opposite)) * Ry(sign * 2.0 * kDeg));
-      pose.rotations[SegmentIndex(skeleton, "upperarm" + suffix)] =
-          blend(Rx(swing) * Ry(-sign * options.arm_down_deg * kDeg) * Rx(-sign * 5.0 * kDeg));
-      pose.rotations[SegmentIndex(skeleton, "forearm" + suffix)] = blend(Rz(-sign * elbow));
-      pose.rotations[SegmentIndex(skeleton, "hand" + suffix)] =
-          blend(Rz(-sign * 5.0 * kDeg * std::cos(opposite)) * Ry(-sign * 10.0 * kDeg));
-    }
-    // The root: along the path, blended in with w (the path starts at the rest position).
-    pose.root_translation = Eigen::Vector3d(xy.x(), xy.y(), root_height);
+    SetTrunk(skeleton, options, 2.0 * M_PI * phase, w, &pose);
+    SetLimbs(skeleton, options, phase, w, &pose);
+    pose.rotations[pelvis] = (Rz(heading) * pose.rotations[pelvis]).normalized();
+    pose.root_translation = Eigen::Vector3d(xy.x(), xy.y(), rest.root_translation.z());
     if (options.floor_contact) pose.root_translation.z() -= SoleHeight(humanoid, pose) - rest_sole;
     poses.push_back(pose);
   }
