@@ -6,8 +6,10 @@
 //  - charuco / chessboard: the (cols-1) x (rows-1) inner chessboard corners, id = r * (cols-1) + c,
 //    at ((c+1) * square_m, (r+1) * square_m, 0). This is OpenCV's CharucoBoard::chessboardCorners order.
 //  - apriltag_grid: tag t = r * cols + c has four corners, id = 4 * t + k, k in the AprilTag library's
-//    order (counter-clockwise from bottom-left in the tag's own frame is NOT assumed: see calib/ for the
-//    detector mapping); its top-left corner is at (c * (square_m + marker_m), r * (square_m + marker_m)).
+//    order: bottom-left, bottom-right, top-right, top-left of the printed tag (y down; checked on
+//    rendered tags in tests/calib/detect_apriltag_test.cpp); its top-left corner is at
+//    (c * (square_m + marker_m), r * (square_m + marker_m)); square_m is the side of the library's
+//    quad (the black border's outer edge for tag36h11). See calib/detect/apriltag_detector.h.
 //
 // Floor convention: the board lying face up on the floor sets the world frame. world_from_board is a
 // half turn about the board's x axis: the world origin is the board origin, world X = board x,

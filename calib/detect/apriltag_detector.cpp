@@ -131,7 +131,8 @@ BoardDetection AprilTagDetector::Detect(const cv::Mat& grey) const {
     if (detection->decision_margin < impl_->options.min_decision_margin) continue;
     std::array<Eigen::Vector2d, 4> corners;
     for (int k = 0; k < 4; ++k)
-      corners[k] = Eigen::Vector2d(detection->p[k][0], detection->p[k][1]);
+      corners[k] = Eigen::Vector2d(detection->p[k][0] - kAprilTagPixelOffset,
+                                   detection->p[k][1] - kAprilTagPixelOffset);
     result.tag_ids.push_back(detection->id);
     result.tag_corners.push_back(corners);
     if (detection->id < impl_->num_board_tags)

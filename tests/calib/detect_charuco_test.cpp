@@ -1,0 +1,227 @@
+// ChArUco detection: against rendered boards with exact truth (OpenCV 4.6's +0.5 px bias must be
+// gone), and against OpenCV's own expectations on real photos
+// (../shared/data/images/charuco-opencv).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/aruco.hpp>
+#include <opencv2/aruco/charuco.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "calib/detect/board_detector.h"
+#include "calib/detect/charuco_detector.h"
+#include "tests/calib/detect_testing.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+using testing::ApplyHomography;
+
+constexpr int kSquarePx = 100;  // flat rendering
+constexpr int kMarginPx = 50;
+
+BoardConfig TestBoard() {
+  BoardConfig board;
+  board.type = BoardType::kCharuco;
+  board.cols = 7;
+  board.rows = 5;
+  board.square_m = 0.04;
+  board.marker_m = 0.028;
+  board.dictionary = "DICT_6X6_250";
+  return board;
+}
+
+cv::Mat FlatBoard(const BoardConfig& board) {
+  const auto dictionary = cv::aruco::getPredefinedDictionary(ArucoDictionaryId(board.dictionary));
+  const auto charuco =
+      cv::aruco::CharucoBoard::create(board.cols, board.rows, static_cast<float>(board.square_m),
+                                      static_cast<float>(board.marker_m), dictionary);
+  cv::Mat flat;
+  charuco->draw(
+      cv::Size(board.cols * kSquarePx + 2 * kMarginPx, board.rows * kSquarePx + 2 * kMarginPx),
+      flat, kMarginPx, 1);
+  return flat;
+}
+
+// A board point (metres) in the flat image: squares are kSquarePx pixels wide from the margin on,
+// and pixel edges sit at half-integers in the pixel-centre convention.
+Eigen::Vector2d FlatPixel(const BoardConfig& board, const Eigen::Vector3d& point_in_board) {
+  return Eigen::Vector2d(point_in_board.x() / board.square_m * kSquarePx + kMarginPx - 0.5,
+                         point_in_board.y() / board.square_m * kSquarePx + kMarginPx - 0.5);
+}
+
+struct ErrorStats {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double sum_sq = 0.0;
+  int n = 0;
+  double max = 0.0;
+  void Add(const Eigen::Vector2d& e) {
+    sum += e;
+    sum_sq += e.squaredNorm();
+    max = std::max(max, e.norm());
+    ++n;
+  }
+  Eigen::Vector2d mean() const { return sum / n; }
+  double rms() const { return std::sqrt(sum_sq / n); }  // of the error's length
+};
+
+TEST(CharucoDetector, RemovesOpenCvBiasOnRenderedBoards) {
+  const BoardConfig board = TestBoard();
+  const cv::Mat flat = FlatBoard(board);
+  const std::vector<Eigen::Vector3d> corners = board.CornersInBoard();
+  const CharucoDetector detector(board);
+  const auto dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
+  const auto charuco = cv::aruco::CharucoBoard::create(7, 5, 0.04f, 0.028f, dictionary);
+  ErrorStats ours, opencv;
+  int view = 0;
+  for (const auto& quad : testing::TestQuads()) {
+    const cv::Matx33d h = testing::HomographyTo(flat.size(), quad);
+    const cv::Mat image = testing::RenderWarped(flat, h, cv::Size(800, 600), 4, 0.7, 2.0, view++);
+    const BoardDetection detection = detector.Detect(image);
+    EXPECT_EQ(detection.size(), board.NumCorners()) << "view " << view;
+    for (int i = 0; i < detection.size(); ++i) {
+      const int id = detection.corner_ids[i];
+      ours.Add(detection.pixels[i] - ApplyHomography(h, FlatPixel(board, corners[id])));
+    }
+    // OpenCV 4.6 alone, for the record.
+    std::vector<std::vector<cv::Point2f>> markers;
+    std::vector<int> ids, corner_ids;
+    std::vector<cv::Point2f> interpolated;
+    cv::aruco::detectMarkers(image, dictionary, markers, ids);
+    cv::aruco::interpolateCornersCharuco(markers, ids, image, charuco, interpolated, corner_ids);
+    for (size_t i = 0; i < corner_ids.size(); ++i)
+      opencv.Add(Eigen::Vector2d(interpolated[i].x, interpolated[i].y) -
+                 ApplyHomography(h, FlatPixel(board, corners[corner_ids[i]])));
+  }
+  std::printf("OpenCV 4.6 interpolateCornersCharuco: n=%d mean (%+.4f, %+.4f) px, rms %.4f px\n",
+              opencv.n, opencv.mean().x(), opencv.mean().y(), opencv.rms());
+  std::printf("CharucoDetector: n=%d mean (%+.4f, %+.4f) px, rms %.4f px, max %.4f px\n", ours.n,
+              ours.mean().x(), ours.mean().y(), ours.rms(), ours.max);
+  ASSERT_GT(ours.n, 0);
+  EXPECT_LT(std::abs(ours.mean().x()), 0.05);
+  EXPECT_LT(std::abs(ours.mean().y()), 0.05);
+  EXPECT_LT(ours.rms(), 0.1);
+  EXPECT_LT(ours.max, 0.3);
+}
+
+TEST(CharucoDetector, FindsInvertedBoards) {
+  const BoardConfig board = TestBoard();
+  cv::Mat flat = FlatBoard(board);
+  const cv::Matx33d h = testing::HomographyTo(flat.size(), testing::TestQuads()[1]);
+  const cv::Mat image = testing::RenderWarped(flat, h, cv::Size(800, 600));
+  cv::Mat inverted;
+  cv::bitwise_not(image, inverted);
+  const BoardDetector detector(board);
+  const BoardDetection normal = detector.Detect(image);
+  const BoardDetection found = detector.Detect(inverted);
+  EXPECT_FALSE(normal.inverted);
+  EXPECT_TRUE(found.inverted);
+  ASSERT_EQ(found.corner_ids, normal.corner_ids);
+  for (int i = 0; i < found.size(); ++i)
+    EXPECT_LT((found.pixels[i] - normal.pixels[i]).norm(), 0.05)
+        << "corner " << found.corner_ids[i];
+  BoardDetectorOptions no_retry;
+  no_retry.try_inverted = false;
+  EXPECT_TRUE(BoardDetector(board, no_retry).Detect(inverted).empty());
+}
+
+TEST(CharucoDetector, EmptyOnABlankImage) {
+  const BoardDetector detector(TestBoard());
+  const BoardDetection detection = detector.Detect(cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+  EXPECT_TRUE(detection.empty());
+  EXPECT_TRUE(detection.tag_ids.empty());
+}
+
+TEST(CharucoDetector, RejectsUnknownDictionaries) {
+  BoardConfig board = TestBoard();
+  board.dictionary = "DICT_9X9_1";
+  EXPECT_THROW(CharucoDetector{board}, std::invalid_argument);
+  board.dictionary = "DICT_4X4_50";
+  board.cols = 15;
+  board.rows = 15;  // 112 markers
+  EXPECT_THROW(CharucoDetector{board}, std::invalid_argument);
+  EXPECT_EQ(ArucoDictionaryId("DICT_6X6_250"), cv::aruco::DICT_6X6_250);
+  EXPECT_EQ(ArucoDictionaryId("DICT_APRILTAG_36h11"), cv::aruco::DICT_APRILTAG_36h11);
+}
+
+// The board of OpenCV's tutorial photos: 5 x 7 squares of 40 mm, 20 mm markers, DICT_6X6_250.
+BoardConfig TutorialBoard() {
+  BoardConfig board;
+  board.type = BoardType::kCharuco;
+  board.cols = 5;
+  board.rows = 7;
+  board.square_m = 0.04;
+  board.marker_m = 0.02;
+  board.dictionary = "DICT_6X6_250";
+  return board;
+}
+
+void ExpectGoldMarkers(const std::filesystem::path& image_path, const nlohmann::json& gold) {
+  const cv::Mat image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty()) << image_path;
+  const BoardDetection detection = BoardDetector(TutorialBoard()).Detect(image);
+  std::map<int, std::array<Eigen::Vector2d, 4>> found;
+  for (size_t i = 0; i < detection.tag_ids.size(); ++i)
+    found[detection.tag_ids[i]] = detection.tag_corners[i];
+  const auto& ids = gold["ids"];
+  const auto& corners = gold["corners"];
+  for (size_t m = 0; m < ids.size(); ++m) {
+    const int id = ids[m].get<int>();
+    ASSERT_TRUE(found.count(id)) << image_path.filename() << ": marker " << id << " not found";
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d expected(corners[m][2 * k].get<double>(),
+                                     corners[m][2 * k + 1].get<double>());
+      EXPECT_LE((found[id][k] - expected).cwiseAbs().maxCoeff(), 1.0)
+          << image_path.filename() << ": marker " << id << " corner " << k;
+    }
+  }
+  EXPECT_GE(found.size(), ids.size());
+  // Every chessboard corner between two found markers is found; each lies on a saddle.
+  EXPECT_GE(detection.size(), 6) << image_path.filename();
+  std::printf("%s: %zu markers, %d corners\n", image_path.filename().c_str(), found.size(),
+              detection.size());
+}
+
+TEST(CharucoDetector, MatchesOpenCvGoldMarkersOnRealPhotos) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/charuco-opencv");
+  std::ifstream in(dir / "gold_marker_corners.json");
+  const nlohmann::json gold = nlohmann::json::parse(in);
+  ExpectGoldMarkers(dir / "img_01.jpg", gold["img_01.jpg (== tutorial choriginal.jpg)"]);
+  ExpectGoldMarkers(dir / "chocclusion_original.jpg", gold["chocclusion_original.jpg"]);
+}
+
+TEST(CharucoDetector, AllCornersOfTheUnoccludedPhotosAgreeWithOpenCvUpToItsBias) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/charuco-opencv/img_00.jpg");
+  const BoardConfig board = TutorialBoard();
+  const auto dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
+  const auto charuco = cv::aruco::CharucoBoard::create(5, 7, 0.04f, 0.02f, dictionary);
+  for (const char* name : {"img_00.jpg", "img_01.jpg", "img_02.jpg", "img_03.jpg"}) {
+    const cv::Mat image = cv::imread((dir.parent_path() / name).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(image.empty()) << name;
+    const BoardDetection detection = BoardDetector(board).Detect(image);
+    EXPECT_EQ(detection.size(), board.NumCorners()) << name;
+    std::vector<std::vector<cv::Point2f>> markers;
+    std::vector<int> ids, corner_ids;
+    std::vector<cv::Point2f> interpolated;
+    cv::aruco::detectMarkers(image, dictionary, markers, ids);
+    cv::aruco::interpolateCornersCharuco(markers, ids, image, charuco, interpolated, corner_ids);
+    std::map<int, Eigen::Vector2d> opencv;
+    for (size_t i = 0; i < corner_ids.size(); ++i)
+      opencv[corner_ids[i]] = Eigen::Vector2d(interpolated[i].x, interpolated[i].y);
+    ErrorStats diff;
+    for (int i = 0; i < detection.size(); ++i)
+      if (opencv.count(detection.corner_ids[i]))
+        diff.Add(detection.pixels[i] - opencv[detection.corner_ids[i]]);
+    std::printf("%s: %d corners, ours - OpenCV mean (%+.3f, %+.3f), max %.3f px\n", name, diff.n,
+                diff.mean().x(), diff.mean().y(), diff.max);
+    EXPECT_LT(diff.max, 1.5) << name;  // no corner jumped to another saddle
+  }
+}
+
+}  // namespace
+}  // namespace hamilton

@@ -1,0 +1,69 @@
+#pragma once
+// Rendered boards with exact truth for the detector tests: a flat board image warped by a known
+// homography, supersampled and area-averaged (as a sensor integrates light), in the pixel-centre
+// convention (pixel (u, v)'s centre at (u, v)).
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/imgproc.hpp>
+
+namespace hamilton::testing {
+
+// Maps a pixel through a homography.
+inline Eigen::Vector2d ApplyHomography(const cv::Matx33d& h, const Eigen::Vector2d& p) {
+  const cv::Vec3d q = h * cv::Vec3d(p.x(), p.y(), 1.0);
+  return Eigen::Vector2d(q[0] / q[2], q[1] / q[2]);
+}
+
+// The homography taking the flat image's four outer corners (the pixel edges: (-0.5, -0.5) ...)
+// to `quad` (four output points, same order: top-left, top-right, bottom-right, bottom-left).
+inline cv::Matx33d HomographyTo(const cv::Size& flat_size, const std::vector<cv::Point2f>& quad) {
+  const float w = static_cast<float>(flat_size.width) - 0.5f;
+  const float h = static_cast<float>(flat_size.height) - 0.5f;
+  const std::vector<cv::Point2f> from{{-0.5f, -0.5f}, {w, -0.5f}, {w, h}, {-0.5f, h}};
+  return cv::Matx33d(cv::getPerspectiveTransform(from, quad));
+}
+
+// `flat` warped by `flat_to_out` (flat pixel -> output pixel, both pixel-centre) into an image of
+// `size`: rendered at `supersample` times the resolution with bilinear sampling, then averaged over
+// each output pixel's area, then blurred by a Gaussian of `blur_sigma` output pixels and given
+// Gaussian noise of `noise_sigma` grey levels (fixed seed).
+inline cv::Mat RenderWarped(const cv::Mat& flat, const cv::Matx33d& flat_to_out, cv::Size size,
+                            int supersample = 4, double blur_sigma = 0.7, double noise_sigma = 2.0,
+                            uint64_t seed = 7) {
+  const double f = supersample;
+  // Output pixel x covers high-resolution pixels f x .. f x + f - 1, whose centres average
+  // f x + (f - 1) / 2.
+  const cv::Matx33d out_to_high(f, 0, (f - 1) / 2, 0, f, (f - 1) / 2, 0, 0, 1);
+  cv::Mat high;
+  cv::warpPerspective(flat, high, out_to_high * flat_to_out, size * supersample, cv::INTER_LINEAR,
+                      cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::Mat out;
+  cv::resize(high, out, size, 0, 0, cv::INTER_AREA);
+  if (blur_sigma > 0) cv::GaussianBlur(out, out, cv::Size(0, 0), blur_sigma);
+  if (noise_sigma > 0) {
+    cv::Mat noise(out.size(), CV_32F);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, noise_sigma);
+    cv::Mat as_float;
+    out.convertTo(as_float, CV_32F);
+    as_float += noise;
+    as_float.convertTo(out, CV_8U);
+  }
+  return out;
+}
+
+// Views for the rendered tests: quads in an 800 x 600 image, from frontal to strongly tilted.
+inline std::vector<std::vector<cv::Point2f>> TestQuads() {
+  return {
+      {{150, 80}, {620, 95}, {610, 540}, {140, 520}},
+      {{200, 120}, {560, 60}, {600, 500}, {170, 430}},
+      {{100, 200}, {520, 100}, {700, 420}, {160, 560}},
+      {{300, 50}, {700, 150}, {620, 580}, {80, 480}},
+      {{120, 60}, {480, 140}, {470, 420}, {110, 540}},
+      {{250, 150}, {450, 140}, {470, 330}, {240, 340}},
+  };
+}
+
+}  // namespace hamilton::testing
