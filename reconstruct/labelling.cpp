@@ -27,6 +27,7 @@ std::string LabellingOptions::Check() const {
   if (!(ambiguity_margin_m >= 0.0)) return "labelling.ambiguity_margin_m must not be negative";
   if (min_track_frames < 1) return "labelling.min_track_frames must be at least 1";
   if (!(min_rigid_spread_m >= 0.0)) return "labelling.min_rigid_spread_m must not be negative";
+  if (!(rigid_distance_gate_m > 0.0)) return "labelling.rigid_distance_gate_m must be positive";
   return "";
 }
 
@@ -148,7 +149,16 @@ class Labeller {
         hops_(SegmentHops(skeleton)),
         label_of_track_(tracks.size(), -1),
         holder_(num_labels_, std::vector<int>(num_frames_, -1)),
-        anchor_(num_labels_, Eigen::Vector3d::Zero()) {}
+        anchor_(num_labels_, Eigen::Vector3d::Zero()),
+        rigid_distance_(Eigen::MatrixXd::Constant(num_labels_, num_labels_,
+                                                  std::numeric_limits<double>::quiet_NaN())) {
+    const std::vector<Eigen::Vector3d> markers =
+        MarkerPositions(skeleton_, SkeletonPose::Rest(skeleton_));
+    for (int l = 0; l < num_labels_; ++l)
+      for (int r = 0; r < num_labels_; ++r)
+        if (skeleton_.markers[l].segment == skeleton_.markers[r].segment)
+          rigid_distance_(l, r) = (markers[l] - markers[r]).norm();
+  }
 
   std::vector<int> Run(LabellingSummary* summary);
 
@@ -156,6 +166,8 @@ class Labeller {
   struct Prediction {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     int frames_unseen = 0;
+    // Markers of the same segment seen now: their positions and rigid distances to the label.
+    std::vector<std::pair<Eigen::Vector3d, double>> segment_mates;
   };
 
   bool Eligible(int t) const {
@@ -196,6 +208,9 @@ class Labeller {
   std::vector<std::vector<int>> holder_;  // holder_[label][frame]: the track holding it, or -1
   int tpose_frame_ = -1;
   std::vector<Eigen::Vector3d> anchor_;  // fitted template position in the T-pose frame
+  // Distances between markers of one segment (NaN across segments): measured in the T-pose where
+  // both were seen, else the template's.
+  Eigen::MatrixXd rigid_distance_;
 };
 
 int Labeller::TPoseFrame() const {
@@ -234,6 +249,13 @@ void Labeller::LabelTPose(int frame, LabellingSummary* summary) {
     if (fit.point_of_marker[l] >= 0) Assign(track_of_point[fit.point_of_marker[l]], l);
   }
   tpose_frame_ = frame;
+  for (int l = 0; l < num_labels_; ++l)
+    for (int r = 0; r < num_labels_; ++r) {
+      if (skeleton_.markers[l].segment != skeleton_.markers[r].segment) continue;
+      const int pl = fit.point_of_marker[l], pr = fit.point_of_marker[r];
+      rigid_distance_(l, r) =
+          pl >= 0 && pr >= 0 ? (points[pl] - points[pr]).norm() : (markers[l] - markers[r]).norm();
+    }
   if (summary) {
     summary->tpose_frame = frame;
     summary->tpose_matched = fit.matched;
@@ -256,6 +278,7 @@ std::optional<Labeller::Prediction> Labeller::Predict(int l, int f) const {
     return std::nullopt;
   }
   struct Reference {
+    int label;
     int hops;
     double distance;
     Eigen::Vector3d then, now;
@@ -268,7 +291,7 @@ std::optional<Labeller::Prediction> Labeller::Predict(int l, int f) const {
     const Eigen::Vector3d* now = then ? LabelPosition(r, f) : nullptr;
     if (!now) continue;
     references.push_back(
-        {hops_[segment][skeleton_.markers[r].segment], (*then - p0).norm(), *then, *now});
+        {r, hops_[segment][skeleton_.markers[r].segment], (*then - p0).norm(), *then, *now});
   }
   std::sort(references.begin(), references.end(), [](const Reference& x, const Reference& y) {
     return x.hops != y.hops ? x.hops < y.hops : x.distance < y.distance;
@@ -276,21 +299,28 @@ std::optional<Labeller::Prediction> Labeller::Predict(int l, int f) const {
   Prediction prediction;
   prediction.frames_unseen = f - f0;
   prediction.position = p0;
-  const auto fit_from = [&](size_t count) -> std::optional<Rigid3d> {
-    std::vector<Eigen::Vector3d> a, b;
-    for (size_t i = 0; i < count; ++i) {
-      a.push_back(references[i].then);
-      b.push_back(references[i].now);
-    }
-    return FitRigid(a, b, options_.min_rigid_spread_m);
-  };
   const size_t same_segment = static_cast<size_t>(std::count_if(
       references.begin(), references.end(), [](const Reference& r) { return r.hops == 0; }));
   const size_t near = static_cast<size_t>(std::count_if(
       references.begin(), references.end(), [](const Reference& r) { return r.hops <= 1; }));
+  // Markers of the own segment move rigidly with the label; neighbouring segments nearly so, for a
+  // while: they weigh less and only fill in what the own segment leaves undetermined.
+  const auto fit_from = [&](size_t count) -> std::optional<Rigid3d> {
+    std::vector<Eigen::Vector3d> a, b;
+    std::vector<double> w;
+    for (size_t i = 0; i < count; ++i) {
+      a.push_back(references[i].then);
+      b.push_back(references[i].now);
+      w.push_back(references[i].hops == 0 ? 1.0 : 0.2);
+    }
+    return FitRigid(a, b, options_.min_rigid_spread_m, w);
+  };
   std::optional<Rigid3d> motion;
   if (same_segment >= 3) motion = fit_from(same_segment);
-  if (!motion && near >= 3) motion = fit_from(std::min<size_t>(near, 5));
+  if (!motion && near >= 3) motion = fit_from(std::min<size_t>(near, same_segment + 4));
+  for (size_t i = 0; i < same_segment; ++i)
+    prediction.segment_mates.emplace_back(references[i].now,
+                                          rigid_distance_(l, references[i].label));
   if (motion) {
     prediction.position = *motion * p0;
   } else if (!references.empty()) {
@@ -312,18 +342,32 @@ void Labeller::LabelFrame(int f) {
   for (int l = 0; l < num_labels_; ++l)
     if (holder_[l][f] < 0) free_labels.push_back(l);
   if (free_labels.empty()) return;
-  // cost(i, j): distance of candidate i to the prediction of free label j (inf: not allowed).
+  // cost(i, j): how far candidate i lies from where free label j should be (inf: not allowed):
+  // the distance to the prediction, and, with markers of the label's segment in view, mostly the
+  // mismatch of the rigid distances to them, which does not degrade with the time unseen.
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(candidates.size(), free_labels.size(), kInf);
-  std::vector<double> gate(free_labels.size(), 0.0);
+  Eigen::MatrixXd allowed = Eigen::MatrixXd::Zero(candidates.size(), free_labels.size());
   for (size_t j = 0; j < free_labels.size(); ++j) {
     const std::optional<Prediction> prediction = Predict(free_labels[j], f);
     if (!prediction) continue;
-    gate[j] = std::min(options_.relabel_max_gate_m,
-                       options_.relabel_gate_m +
-                           options_.relabel_gate_growth_mps * prediction->frames_unseen * dt_);
+    const double gate = std::min(options_.relabel_max_gate_m,
+                                 options_.relabel_gate_m + options_.relabel_gate_growth_mps *
+                                                               prediction->frames_unseen * dt_);
     for (size_t i = 0; i < candidates.size(); ++i) {
       if (!FreeDuring(free_labels[j], candidates[i])) continue;
-      cost(i, j) = (TrackPosition(candidates[i], f) - prediction->position).norm();
+      const Eigen::Vector3d& p = TrackPosition(candidates[i], f);
+      const double e_p = (p - prediction->position).norm();
+      if (prediction->segment_mates.empty()) {
+        cost(i, j) = e_p;
+        allowed(i, j) = e_p <= gate;
+        continue;
+      }
+      double sum = 0.0;
+      for (const auto& [mate, distance] : prediction->segment_mates)
+        sum += std::pow((p - mate).norm() - distance, 2);
+      const double e_d = std::sqrt(sum / prediction->segment_mates.size());
+      cost(i, j) = e_d + 0.25 * e_p;
+      allowed(i, j) = e_d <= options_.rigid_distance_gate_m && e_p <= gate;
     }
   }
   const auto clear_of = [&](double alternative, double c) {
@@ -336,7 +380,7 @@ void Labeller::LabelFrame(int f) {
   std::vector<Match> matches;
   for (int i = 0; i < cost.rows(); ++i)
     for (int j = 0; j < cost.cols(); ++j)
-      if (cost(i, j) <= gate[j]) matches.push_back({i, j, cost(i, j)});
+      if (allowed(i, j) != 0.0) matches.push_back({i, j, cost(i, j)});
   std::sort(matches.begin(), matches.end(),
             [](const Match& x, const Match& y) { return x.cost < y.cost; });
   std::vector<char> row_done(cost.rows(), 0), col_done(cost.cols(), 0);

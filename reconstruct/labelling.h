@@ -33,6 +33,9 @@ struct LabellingOptions {
   double relabel_gate_m = 0.025;
   double relabel_gate_growth_mps = 0.5;
   double relabel_max_gate_m = 0.08;
+  // With markers of the label's segment in view, the candidate's distances to them must match the
+  // segment's rigid distances (measured in the T-pose) within this (RMS, metres).
+  double rigid_distance_gate_m = 0.015;
   // A match must beat every alternative (another label for the track, another track for the
   // label) by this factor and by ambiguity_margin_m, or it waits.
   double ambiguity_factor = 2.0;

@@ -1,0 +1,64 @@
+// End to end on synthetic sessions: `hamilton synth`'s generator writes a session with exact truth,
+// the reconstruction runs on the true rig (calibration is tested on its own) and the evaluation of
+// `hamilton evaluate` scores the labelled result against the truth.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/io/c3d.h"
+#include "core/io/trc.h"
+#include "reconstruct/reconstruct_session.h"
+#include "synthetic/evaluation/evaluation.h"
+#include "synthetic/synthetic_session.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+
+ReconstructionEvaluation ReconstructPreset(const std::string& preset, uint64_t seed,
+                                           ReconstructSummary* summary) {
+  SyntheticSessionOptions options = SyntheticPreset(preset);
+  options.seed = seed;
+  const fs::path dir = testing::TempDir() / preset;
+  WriteSyntheticSession(GenerateSyntheticSession(options), dir);
+  fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");
+  *summary = ReconstructSession(dir);
+  const SessionEvaluation evaluation = EvaluateSessionDir(dir);
+  EXPECT_TRUE(evaluation.reconstruction.has_value());
+  // Both files hold the same trajectories.
+  const MarkerTrajectories c3d = ReadC3dTrajectories(dir / "results" / "markers.c3d");
+  const MarkerTrajectories trc = ReadTrc(dir / "results" / "markers.trc");
+  EXPECT_EQ(c3d.labels, trc.labels);
+  EXPECT_EQ(c3d.num_frames, trc.num_frames);
+  return evaluation.reconstruction.value_or(ReconstructionEvaluation{});
+}
+
+TEST(SyntheticSession, TinyPresetLabelled) {
+  ReconstructSummary summary;
+  const ReconstructionEvaluation e = ReconstructPreset("tiny", 3, &summary);
+  EXPECT_TRUE(summary.labelled);
+  EXPECT_EQ(summary.labelling.tpose_frame, 0);
+  EXPECT_TRUE(e.matched_by_name);
+  EXPECT_LT(e.marker_rmse_mm, 1.0);
+  EXPECT_GE(e.coverage, 0.98);
+  EXPECT_GE(e.label_accuracy, 0.995);
+  EXPECT_EQ(e.swaps, 0);
+  std::printf("tiny: RMSE %.3f mm, coverage %.4f, label accuracy %.5f, swaps %d, %.0f fps\n",
+              e.marker_rmse_mm, e.coverage, e.label_accuracy, e.swaps, summary.frames_per_second);
+}
+
+TEST(SyntheticSession, SmallPresetMeetsTheBars) {
+  ReconstructSummary summary;
+  const ReconstructionEvaluation e = ReconstructPreset("small", 7, &summary);
+  EXPECT_LT(e.marker_rmse_mm, 1.0);
+  EXPECT_GE(e.coverage, 0.98);
+  EXPECT_GE(e.label_accuracy, 0.995);
+  EXPECT_EQ(e.swaps, 0);
+  std::printf("small: RMSE %.3f mm, coverage %.4f, label accuracy %.5f, swaps %d, %.0f fps\n",
+              e.marker_rmse_mm, e.coverage, e.label_accuracy, e.swaps, summary.frames_per_second);
+}
+
+}  // namespace
+}  // namespace hamilton
