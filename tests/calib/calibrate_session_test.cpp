@@ -96,6 +96,39 @@ TEST_F(TinySession, CalibratesFromTheWrittenFolderWithinTheBars) {
   EXPECT_LT(Compare(rig, read).max_center_m, 1e-9);
 }
 
+// The bars of the small preset (the demo session), on the seed the lead measures: camera centres
+// within 2 mm, rotations within 0.1 deg, focal lengths within 0.2 %, RMS within 10 % of what the
+// injected noise allows. In memory: the session's corners go straight into CalibrateRig.
+TEST(SmallSession, MeetsTheCalibrationBars) {
+  SyntheticSessionOptions options = SyntheticPreset("small");
+  options.seed = 7;
+  const SyntheticSession session = GenerateSyntheticSession(options);
+  std::vector<RigCalibrationInput> cameras;
+  for (size_t c = 0; c < session.config.cameras.size(); ++c) {
+    RigCalibrationInput& camera = cameras.emplace_back();
+    camera.name = session.config.cameras[c];
+    camera.width = session.config.image_size[0];
+    camera.height = session.config.image_size[1];
+    camera.calibration = session.calibration.corners[c];
+    camera.floor = session.floor.corners[c];
+  }
+  RigCalibrationSummary summary;
+  const Rig rig = CalibrateRig(session.config.board, cameras, RigCalibrationOptions(), &summary);
+  const double sigma = options.calibration.noise_px;
+  const double two_n = 2.0 * summary.num_observations;
+  const double expected_rms = sigma * std::sqrt((two_n - summary.num_free_parameters) / two_n);
+  EXPECT_NEAR(summary.rms_px / expected_rms, 1.0, 0.1);
+  const Errors errors = Compare(session.rig, rig);
+  EXPECT_LT(errors.max_center_m, 0.002);
+  EXPECT_LT(errors.max_rotation_deg, 0.1);
+  EXPECT_LT(errors.max_focal_pct, 0.2);
+  std::printf(
+      "small: max centre %.3f mm, rotation %.4f deg, focal %.4f %%, rms %.4f px (expected %.4f), "
+      "%.2f s\n",
+      1e3 * errors.max_center_m, errors.max_rotation_deg, errors.max_focal_pct, summary.rms_px,
+      expected_rms, summary.time_s);
+}
+
 void WriteText(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path) << text;
