@@ -1,0 +1,247 @@
+#include "synthetic/render/capture_render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "synthetic/humanoid.h"
+#include "synthetic/random.h"
+#include "synthetic/render/raster.h"
+#include "synthetic/render/render_util.h"
+#include "synthetic/rig_generator.h"
+
+namespace hamilton {
+
+namespace {
+
+// The body's capsules in the world frame at one frame.
+struct Capsules {
+  std::vector<Eigen::Vector3d> a, b;
+  std::vector<double> radius;
+};
+
+Capsules CapsulesInWorld(const Humanoid& humanoid, const SkeletonPose& pose) {
+  const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
+  Capsules capsules;
+  for (const BodyCapsule& capsule : humanoid.capsules) {
+    capsules.a.push_back(world_from_segment[capsule.segment] * capsule.a_in_segment);
+    capsules.b.push_back(world_from_segment[capsule.segment] * capsule.b_in_segment);
+    capsules.radius.push_back(capsule.radius_m);
+  }
+  return capsules;
+}
+
+// True when the line of sight from `eye` to the marker centre passes through a capsule. The
+// marker sits outside every capsule (its own segment's included: it is mounted on the skin), so
+// its own capsule hides it only when the line of sight crosses that segment's body first, as for
+// a marker on the far side of a limb. This is the rule of the capture take (synthetic/capture.cpp).
+bool Occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& marker, const Capsules& body) {
+  for (size_t i = 0; i < body.a.size(); ++i)
+    if (SegmentSegmentDistance(eye, marker, body.a[i], body.b[i]) < body.radius[i]) return true;
+  return false;
+}
+
+// The image ellipse of a sphere of `radius_m` centred at `in_cam` (camera frame, metres): the
+// disc through its centre perpendicular to the view ray, mapped by the Jacobian of the full
+// projection (central differences), centred on the projection of the centre.
+PixelEllipse SphereEllipse(const Camera& camera, const Eigen::Vector3d& in_cam,
+                           const Eigen::Vector2d& pixel, double radius_m) {
+  const double h = 1e-6 * in_cam.norm();
+  Eigen::Matrix<double, 2, 3> jacobian;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d plus = in_cam, minus = in_cam;
+    plus[k] += h;
+    minus[k] -= h;
+    Eigen::Vector2d p, m;
+    ProjectPointInCamera(camera.intrinsics.data(), plus.data(), p.data());
+    ProjectPointInCamera(camera.intrinsics.data(), minus.data(), m.data());
+    jacobian.col(k) = (p - m) / (2.0 * h);
+  }
+  const Eigen::Vector3d ray = in_cam.normalized();
+  Eigen::Vector3d e1 = ray.cross(Eigen::Vector3d::UnitY());
+  if (e1.norm() < 1e-6) e1 = ray.cross(Eigen::Vector3d::UnitX());
+  e1.normalize();
+  const Eigen::Vector3d e2 = ray.cross(e1);
+  Eigen::Matrix<double, 3, 2> basis;
+  basis << e1, e2;
+  PixelEllipse ellipse;
+  ellipse.center = pixel;
+  ellipse.shape = jacobian * basis * radius_m;
+  return ellipse;
+}
+
+// The static reflections of camera `c`: elongated glints at fixed random places.
+std::vector<PixelEllipse> Reflections(const Camera& camera, int c,
+                                      const CaptureRenderOptions& options, uint64_t seed) {
+  Rng rng = Rng::Stream(seed, "render_reflections_" + std::to_string(c));
+  std::vector<PixelEllipse> glints;
+  for (int i = 0; i < options.reflections_per_camera; ++i) {
+    PixelEllipse e;
+    e.center = Eigen::Vector2d(rng.Uniform(20.0, camera.width - 20.0),
+                               rng.Uniform(20.0, camera.height - 20.0));
+    const double a = 0.5 * rng.Uniform(4.0, 14.0);
+    const double b = std::max(0.6, a / rng.Uniform(3.0, 6.0));
+    const double angle = rng.Uniform(0.0, M_PI);
+    const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(angle).toRotationMatrix();
+    e.shape = rotation * Eigen::Vector2d(a, b).asDiagonal();
+    glints.push_back(e);
+  }
+  return glints;
+}
+
+// Visibility of every marker of one camera and frame: drawn (with their ellipses), occluded,
+// dropped.
+void VisibleMarkers(const SyntheticSession& session, int c, int frame,
+                    const CaptureRenderOptions& options, RenderTruth* truth,
+                    std::vector<PixelEllipse>* ellipses) {
+  const Camera& camera = session.rig.cameras[c];
+  const Eigen::Vector3d eye = camera.CenterInWorld();
+  const int num_markers = session.markers.num_markers();
+  const Capsules body =
+      options.self_occlusion ? CapsulesInWorld(session.humanoid, session.poses[frame]) : Capsules{};
+  struct Candidate {
+    int marker;
+    Eigen::Vector3d in_cam;
+    Eigen::Vector2d pixel;
+  };
+  std::vector<Candidate> seen;
+  const double radius_m = 0.5 * options.marker_diameter_m;
+  for (int m = 0; m < num_markers; ++m) {
+    const Eigen::Vector3d& point = session.markers.At(frame, m);
+    if (!point.allFinite()) continue;
+    const Eigen::Vector3d in_cam = camera.cam_from_world * point;
+    if (in_cam.z() <= 10.0 * radius_m) continue;
+    // A marker partly inside the image is drawn (and clipped): grow the image by its radius.
+    const double grow = camera.fx() * radius_m / in_cam.z() + 3.0 * options.blur_sigma_px + 1.0;
+    Eigen::Vector2d pixel;
+    if (!ProjectsSafely(camera, in_cam, &pixel, -grow)) continue;
+    if (options.self_occlusion && Occluded(eye, point, body)) {
+      truth->occluded.push_back(m);
+      continue;
+    }
+    seen.push_back({m, in_cam, pixel});
+  }
+  // The capture take's random occluders: a marker in view but absent from its centroids was
+  // hidden, unless it was merged with a neighbour there.
+  std::vector<char> in_capture(num_markers, 0);
+  const bool use_capture = options.capture_dropout &&
+                           c < static_cast<int>(session.capture.source.size()) &&
+                           frame < static_cast<int>(session.capture.source[c].size());
+  if (use_capture)
+    for (int source : session.capture.source[c][frame])
+      if (source >= 0 && source < num_markers) in_capture[source] = 1;
+  const double merge = session.options.capture.merge_distance_px;
+  for (const Candidate& candidate : seen) {
+    if (use_capture && !in_capture[candidate.marker]) {
+      bool merged = false;
+      for (const Candidate& other : seen)
+        if (other.marker != candidate.marker &&
+            (other.pixel - candidate.pixel).squaredNorm() < merge * merge)
+          merged = true;
+      if (!merged) {
+        truth->dropped.push_back(candidate.marker);
+        continue;
+      }
+    }
+    const PixelEllipse ellipse = SphereEllipse(camera, candidate.in_cam, candidate.pixel, radius_m);
+    const cv::Rect box = EllipseBox(ellipse, 3.0 * options.blur_sigma_px);
+    const bool clipped = box.x < 0 || box.y < 0 || box.x + box.width > camera.width ||
+                         box.y + box.height > camera.height;
+    truth->markers.push_back({candidate.marker, candidate.pixel, ellipse.MeanRadius(), clipped});
+    ellipses->push_back(ellipse);
+  }
+}
+
+}  // namespace
+
+std::string CaptureRenderOptions::Check() const {
+  if (!(marker_diameter_m > 0.0)) return "marker_diameter_m must be positive";
+  if (!(marker_level >= 0.0 && marker_level <= 255.0)) return "marker_level must be in [0, 255]";
+  if (!(background_level >= 0.0 && background_level <= 255.0))
+    return "background_level must be in [0, 255]";
+  if (!(blur_sigma_px >= 0.0 && blur_sigma_px <= 10.0)) return "blur_sigma_px must be in [0, 10]";
+  if (!(read_noise >= 0.0)) return "read_noise must not be negative";
+  if (!(shot_noise_gain >= 0.0)) return "shot_noise_gain must not be negative";
+  if (reflections_per_camera < 0) return "reflections_per_camera must not be negative";
+  if (!(reflection_level >= 0.0 && reflection_level <= 255.0))
+    return "reflection_level must be in [0, 255]";
+  if (supersample < 1 || supersample > 64) return "supersample must be in [1, 64]";
+  if (png_compression < 0 || png_compression > 9) return "png_compression must be in [0, 9]";
+  if (num_threads < 0) return "num_threads must not be negative";
+  return "";
+}
+
+cv::Mat RenderCaptureFrame(const SyntheticSession& session, int camera, int frame,
+                           const CaptureRenderOptions& options, RenderTruth* truth) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "CaptureRenderOptions: " + problem);
+  CheckArgument(camera >= 0 && camera < static_cast<int>(session.rig.cameras.size()),
+                "RenderCaptureFrame: no such camera");
+  CheckArgument(frame >= 0 && frame < session.markers.num_frames &&
+                    frame < static_cast<int>(session.poses.size()),
+                "RenderCaptureFrame: no such frame");
+  const Camera& cam = session.rig.cameras[camera];
+  const uint64_t seed = Mix64(options.seed ^ Mix64(session.options.seed));
+  RenderTruth local;
+  RenderTruth* t = truth ? truth : &local;
+  *t = RenderTruth{};
+
+  std::vector<PixelEllipse> markers;
+  VisibleMarkers(session, camera, frame, options, t, &markers);
+  const std::vector<PixelEllipse> glints = Reflections(cam, camera, options, seed);
+  for (const PixelEllipse& glint : glints) t->reflections.push_back(glint.center);
+
+  cv::Mat signal(cam.height, cam.width, CV_32F, cv::Scalar(0));
+  RenderDiscs(markers, options.marker_level, options.blur_sigma_px, options.supersample, &signal);
+  RenderDiscs(glints, options.reflection_level, options.blur_sigma_px, options.supersample,
+              &signal);
+  return AddNoiseAndQuantize(signal, options.background_level, options.read_noise,
+                             options.shot_noise_gain,
+                             Mix64(seed ^ Mix64(1000003ull * camera + frame)));
+}
+
+std::string FrameFileName(int frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d.png", frame);
+  return name;
+}
+
+ImageWriteSummary WriteCaptureImages(const SyntheticSession& session,
+                                     const std::filesystem::path& dir,
+                                     const CaptureRenderOptions& options,
+                                     const RenderProgress& progress) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "CaptureRenderOptions: " + problem);
+  const auto start = std::chrono::steady_clock::now();
+  const int num_cameras = static_cast<int>(session.rig.cameras.size());
+  const int num_frames = session.markers.num_frames;
+  for (const Camera& camera : session.rig.cameras)
+    std::filesystem::create_directories(dir / "capture" / camera.name);
+  const long jobs = static_cast<long>(num_cameras) * num_frames;
+  ImageWriteSummary summary;
+  ParallelFor(
+      jobs, options.num_threads, progress,
+      [&](long job) {
+        const int c = static_cast<int>(job / num_frames);
+        const int f = static_cast<int>(job % num_frames);
+        const cv::Mat image = RenderCaptureFrame(session, c, f, options);
+        const std::filesystem::path path =
+            dir / "capture" / session.rig.cameras[c].name / FrameFileName(f);
+        return WritePng(path, image, options.png_compression);
+      },
+      &summary);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace hamilton

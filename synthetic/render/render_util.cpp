@@ -1,0 +1,98 @@
+#include "synthetic/render/render_util.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace hamilton {
+
+void RenderDiscs(const std::vector<PixelEllipse>& ellipses, double level, double blur_sigma_px,
+                 int supersample, cv::Mat* signal) {
+  const cv::Rect image(0, 0, signal->cols, signal->rows);
+  const double margin = blur_sigma_px > 0.0 ? std::ceil(4.0 * blur_sigma_px) + 1.0 : 1.0;
+  cv::Mat patch;
+  for (const PixelEllipse& ellipse : ellipses) {
+    const cv::Rect box = EllipseBox(ellipse, margin);
+    const cv::Rect inside = box & image;
+    if (inside.empty()) continue;
+    patch.create(box.height, box.width, CV_32F);
+    EllipseCoverage(ellipse, box.tl(), supersample, &patch);
+    if (blur_sigma_px > 0.0)
+      cv::GaussianBlur(patch, patch, cv::Size(0, 0), blur_sigma_px, blur_sigma_px,
+                       cv::BORDER_CONSTANT);
+    patch *= level;
+    const cv::Mat source = patch(cv::Rect(inside.tl() - box.tl(), inside.size()));
+    cv::Mat target = (*signal)(inside);
+    cv::max(target, source, target);
+  }
+}
+
+cv::Mat AddNoiseAndQuantize(const cv::Mat& signal, double background, double read_noise,
+                            double shot_gain, uint64_t seed) {
+  cv::Mat noise(signal.size(), CV_32F);
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat out(signal.size(), CV_8U);
+  const float bg = static_cast<float>(background);
+  const float read2 = static_cast<float>(read_noise * read_noise);
+  const float read = static_cast<float>(read_noise);
+  const float gain = static_cast<float>(shot_gain);
+  for (int row = 0; row < signal.rows; ++row) {
+    const float* s = signal.ptr<float>(row);
+    const float* n = noise.ptr<float>(row);
+    uint8_t* o = out.ptr<uint8_t>(row);
+    for (int col = 0; col < signal.cols; ++col) {
+      const float sigma = s[col] > 0.0f ? std::sqrt(read2 + gain * s[col]) : read;
+      o[col] = cv::saturate_cast<uint8_t>(bg + s[col] + sigma * n[col]);
+    }
+  }
+  return out;
+}
+
+uintmax_t WritePng(const std::filesystem::path& path, const cv::Mat& image, int compression) {
+  if (!cv::imwrite(path.string(), image, {cv::IMWRITE_PNG_COMPRESSION, compression}))
+    throw std::runtime_error("cannot write " + path.string());
+  return std::filesystem::file_size(path);
+}
+
+void ParallelFor(long jobs, int num_threads, const RenderProgress& progress,
+                 const std::function<uintmax_t(long)>& job, ImageWriteSummary* summary) {
+  int threads =
+      num_threads > 0 ? num_threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max(1L, jobs))));
+  std::atomic<long> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex mutex;
+  std::exception_ptr error;
+  long done = 0;
+  auto worker = [&] {
+    for (long i = next++; i < jobs && !failed; i = next++) {
+      try {
+        const uintmax_t bytes = job(i);
+        std::lock_guard<std::mutex> lock(mutex);
+        summary->bytes += bytes;
+        ++summary->files;
+        ++done;
+        if (progress) progress(static_cast<double>(done) / static_cast<double>(jobs));
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace hamilton

@@ -1,0 +1,45 @@
+#pragma once
+// Pieces shared by the capture and calibration renderers: disc compositing, sensor noise, PNG
+// writing and a small parallel loop over the frames to write.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "synthetic/render/capture_render.h"
+#include "synthetic/render/raster.h"
+
+namespace hamilton {
+
+// SplitMix64's finaliser: mixes seeds and indices into a new seed.
+inline uint64_t Mix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// Draws each ellipse's area coverage times `level`, blurred by a Gaussian of `blur_sigma_px`,
+// into `signal` (CV_32F), keeping the brighter value where discs overlap (a nearer marker hides
+// the one behind it). Ellipses partly outside the image are clipped after the blur.
+void RenderDiscs(const std::vector<PixelEllipse>& ellipses, double level, double blur_sigma_px,
+                 int supersample, cv::Mat* signal);
+
+// background + signal + Gaussian noise of variance read_noise^2 + shot_gain * signal, rounded and
+// saturated to CV_8U. Deterministic in `seed`.
+cv::Mat AddNoiseAndQuantize(const cv::Mat& signal, double background, double read_noise,
+                            double shot_gain, uint64_t seed);
+
+// Writes `image` as PNG; returns its size in bytes. Throws std::runtime_error on failure.
+uintmax_t WritePng(const std::filesystem::path& path, const cv::Mat& image, int compression);
+
+// Runs job(0..jobs-1) on `num_threads` threads (0: hardware threads); each job returns the bytes
+// it wrote, summed into summary->bytes (and summary->files counts the jobs). The first exception
+// stops the loop and is rethrown.
+void ParallelFor(long jobs, int num_threads, const RenderProgress& progress,
+                 const std::function<uintmax_t(long)>& job, ImageWriteSummary* summary);
+
+}  // namespace hamilton
