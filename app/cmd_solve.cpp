@@ -17,7 +17,8 @@ struct SolveFlags {
   std::string dir;
   std::string loss = "huber";
   double loss_scale_mm = 15.0;
-  double prior_mm_per_rad = 1.0;
+  double prior_mm_per_rad = 30.0;
+  double rest_prior_mm_per_rad = 3.0;
   int max_iterations = 50;
   int first_frame_iterations = 200;
   bool no_bvh = false;
@@ -39,6 +40,7 @@ void RunSolve(const SolveFlags& flags) {
   options.solve.ik.loss = ParseLoss(flags.loss);
   options.solve.ik.loss_scale_m = flags.loss_scale_mm * 1e-3;
   options.solve.ik.rotation_prior_m_per_rad = flags.prior_mm_per_rad * 1e-3;
+  options.solve.ik.rest_prior_m_per_rad = flags.rest_prior_mm_per_rad * 1e-3;
   options.solve.ik.max_iterations = flags.max_iterations;
   options.solve.first_frame_max_iterations = flags.first_frame_iterations;
   options.write_bvh = !flags.no_bvh;
@@ -82,8 +84,14 @@ void RegisterSolve(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--loss-scale-mm", flags->loss_scale_mm, "scale of the robust loss, mm")
       ->capture_default_str();
-  cmd->add_option("--prior-mm-per-rad", flags->prior_mm_per_rad,
-                  "stiffness of the prior toward the previous frame's rotations, mm per radian")
+  cmd->add_option(
+         "--prior-mm-per-rad", flags->prior_mm_per_rad,
+         "stiffness of the prior toward the rotations predicted from the previous frames, mm per "
+         "radian")
+      ->capture_default_str();
+  cmd->add_option("--rest-prior-mm-per-rad", flags->rest_prior_mm_per_rad,
+                  "stiffness of the prior toward the rest pose (undetermined rotations settle on "
+                  "the smallest), mm per radian")
       ->capture_default_str();
   cmd->add_option("--max-iterations", flags->max_iterations, "iterations per frame")
       ->capture_default_str();

@@ -17,6 +17,8 @@ std::string IkOptions::Check() const {
     return "IkOptions::loss_scale_m must be positive (metres)";
   if (!(rotation_prior_m_per_rad >= 0.0) || !std::isfinite(rotation_prior_m_per_rad))
     return "IkOptions::rotation_prior_m_per_rad must be >= 0";
+  if (!(rest_prior_m_per_rad >= 0.0) || !std::isfinite(rest_prior_m_per_rad))
+    return "IkOptions::rest_prior_m_per_rad must be >= 0";
   if (max_iterations < 1) return "IkOptions::max_iterations must be >= 1";
   if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) || !(parameter_tolerance >= 0.0))
     return "IkOptions tolerances must be >= 0";
@@ -77,6 +79,14 @@ IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
     if (options.rotation_prior_m_per_rad > 0.0) {
       prior_costs_.push_back(
           RotationPriorCost::Create(options.rotation_prior_m_per_rad, &prior_targets_[4 * s]));
+      problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
+    }
+    // The rest prior on every joint but the root, whose rotation relative to the world has no
+    // preferred value. (Restricting it to segments with fewer than 3 markers of their own and
+    // their children was measured worse on the small preset: 0.89 instead of 0.79 degrees RMSE
+    // with 0.5 mm noise, 0.38 either way without.)
+    if (options.rest_prior_m_per_rad > 0.0 && s > 0) {
+      prior_costs_.push_back(RotationPriorCost::Create(options.rest_prior_m_per_rad, identity_));
       problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
     }
   }

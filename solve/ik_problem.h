@@ -14,12 +14,22 @@
 //    problem at all: its rotation is left as given, i.e. held at the previous frame's value, which
 //    is the rest pose (identity) from the first frame on. This is the limit of an infinitely stiff
 //    prior toward the previous frame.
-//  - Every other segment has a weak prior toward its warm-start rotation (RotationPriorCost,
-//    IkOptions::rotation_prior_m_per_rad), so that rotations the markers leave undetermined (the
-//    twist of a segment whose markers are collinear with its joint, or the split of a rotation
-//    between a marker-less segment and its child) stay where they were rather than drift, and the
-//    normal equations stay well conditioned. With the default stiffness a one-degree change weighs
-//    like 0.017 mm of marker error: a negligible bias where the markers do determine the rotation.
+//  - Every other segment has a prior toward its warm-start rotation (RotationPriorCost,
+//    IkOptions::rotation_prior_m_per_rad). SolveTake's warm start is the constant-velocity
+//    prediction from the two previous frames, so this is a temporal regulariser: rotations the
+//    markers leave undetermined (the twist of a segment whose markers are collinear with its
+//    joint, the split of a rotation between a marker-less segment and its child) or weakly
+//    determined (a clavicle with one marker) do not jump with the marker noise, and the normal
+//    equations stay well conditioned. Its bias on a rotation the markers determine is about
+//    s^2 / (s^2 + n L^2) of the prediction error (n markers at lever arm L): ~3 % for the default
+//    s = 30 mm/rad and 3 markers at 10 cm, of a prediction error of a frame's acceleration
+//    (0.05 degrees for walking at 240 Hz).
+//  - Every joint but the root also has a weaker prior toward the rest pose
+//    (IkOptions::rest_prior_m_per_rad): without it the undetermined directions have no restoring
+//    force and random-walk under marker noise; with it they settle on the smallest rotations that
+//    fit the markers (e.g. an even split of the trunk's bend over the marker-less spine segments
+//    and the thorax). Its bias on a rotation the markers determine is about s^2 / (s^2 + n L^2)
+//    of the joint angle: 0.3 % for s = 3 mm/rad and 3 markers at 3 cm (a hand), 0.03 % at 10 cm.
 
 #include <memory>
 #include <string>
@@ -53,8 +63,18 @@ struct IkOptions {
   // plain least squares.
   double loss_scale_m = 0.015;
   // Stiffness of the prior toward the warm-start rotation, metres of marker error per radian
-  // (see above). 0 disables it.
-  double rotation_prior_m_per_rad = 1e-3;
+  // (see above; 0.03 m/rad: one degree weighs like 0.5 mm of marker error). Measured on the small
+  // synthetic preset with 0.5 mm marker noise: joint-angle RMSE 1.11 degrees at 1 mm/rad,
+  // 1.02 at 10, 0.79 at 30, 0.70 at 100 (the last with 25 % of the prediction error as bias on
+  // well-determined joints). 0 disables it.
+  double rotation_prior_m_per_rad = 0.03;
+  // Stiffness of the prior toward the rest pose (identity), metres per radian, on every joint but
+  // the root. Where the markers leave a
+  // direction undetermined, the prior toward the previous frame alone gives it no restoring force,
+  // so marker noise makes it random-walk (the split of a rotation among marker-less spine segments
+  // drifted by 180 degrees in 2 s with 0.5 mm noise); this one pulls such directions toward the
+  // smallest rotation. 0 disables it.
+  double rest_prior_m_per_rad = 3e-3;
   // Levenberg-Marquardt iterations per frame (warm-started frames converge in a few).
   int max_iterations = 50;
   // Ceres's convergence tolerances: relative cost change, max-norm of the projected gradient
@@ -112,9 +132,10 @@ class IkProblem {
   std::vector<bool> driven_;
   // Parameter blocks and the data the functors read.
   double root_translation_[3] = {0.0, 0.0, 0.0};
-  std::vector<double> rotations_;      // 4 per segment, x y z w
-  std::vector<double> prior_targets_;  // 4 per segment, x y z w
-  std::vector<double> observed_;       // 3 per marker, metres
+  std::vector<double> rotations_;                    // 4 per segment, x y z w
+  std::vector<double> prior_targets_;                // 4 per segment, x y z w
+  const double identity_[4] = {0.0, 0.0, 0.0, 1.0};  // the rest prior's target
+  std::vector<double> observed_;                     // 3 per marker, metres
   // Residual blocks, owned here so that markers can leave and re-enter the problem.
   std::vector<std::unique_ptr<ceres::CostFunction>> marker_costs_;
   std::vector<std::vector<double*>> marker_blocks_;

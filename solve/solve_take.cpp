@@ -144,24 +144,24 @@ TakeSolution SolveTake(const Skeleton& skeleton, const MarkerTrajectories& traje
     FrameObservations(trajectories, match, f, observed);
     IkFrameSummary& frame = solution.frames[f];
     SkeletonPose& pose = solution.poses[f];
+    bool predicted = false;
     if (first_solved < 0) {
       pose = InitialPose(skeleton, observed);
       frame = ik.Solve(observed, pose, options.first_frame_max_iterations);
-      for (int r = 0; r < options.first_frame_refinements && frame.solved; ++r) {
-        const int iterations = frame.iterations;
-        frame = ik.Solve(observed, pose, options.first_frame_max_iterations);
-        frame.iterations += iterations;
-      }
-      if (frame.solved) first_solved = f;
     } else {
-      const bool two_solved =
-          f >= 2 && solution.frames[f - 1].solved && solution.frames[f - 2].solved;
-      pose = options.extrapolate_warm_start && two_solved
-                 ? Extrapolate(solution.poses[f - 2], solution.poses[f - 1])
-                 : solution.poses[f - 1];
+      predicted = options.extrapolate_warm_start && f >= 2 && solution.frames[f - 1].solved &&
+                  solution.frames[f - 2].solved;
+      pose = predicted ? Extrapolate(solution.poses[f - 2], solution.poses[f - 1])
+                       : solution.poses[f - 1];
       frame = ik.Solve(observed, pose);
-      if (!frame.solved) pose = solution.poses[f - 1];  // too few markers: hold the last pose
     }
+    for (int r = 0; r < options.restart_refinements && frame.solved && !predicted; ++r) {
+      const int iterations = frame.iterations;
+      frame = ik.Solve(observed, pose, options.first_frame_max_iterations);
+      frame.iterations += iterations;
+    }
+    if (frame.solved && first_solved < 0) first_solved = f;
+    if (!frame.solved && f > 0 && first_solved >= 0) pose = solution.poses[f - 1];  // hold
     if (progress) progress(f + 1, trajectories.num_frames);
   }
   for (int f = 0; f < first_solved; ++f) solution.poses[f] = solution.poses[first_solved];

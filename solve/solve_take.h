@@ -21,10 +21,11 @@ struct SolveOptions {
   // Iterations for the first solved frame, which starts from the rigid-fit initial pose rather
   // than from a solved previous frame.
   int first_frame_max_iterations = 200;
-  // The first frame's warm start is only a rigid-fit guess, and the rotation prior pulls toward
-  // it; re-solving with the prior moved to the solution this many times removes that bias from
-  // every rotation the markers determine (the undetermined ones stay where they are).
-  int first_frame_refinements = 2;
+  // A frame whose warm start is not a prediction (the first frame's rigid-fit guess; the second
+  // frame and the first after a gap, which start from the last solved pose) starts farther from
+  // the solution, and the temporal prior pulls toward that start. Such frames are re-solved this
+  // many times with the prior moved to the last solution, which removes most of that bias.
+  int restart_refinements = 2;
   // Warm start (and prior target) of a frame whose two predecessors were solved: their constant-
   // velocity extrapolation, q_t = q_{t-1} (q_{t-2}^* q_{t-1}) per joint and likewise for the root
   // translation, rather than the previous pose. It starts the solver a frame's acceleration away

@@ -13,9 +13,20 @@ namespace hamilton {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-// From exact markers the solution is exact but for the rotation prior's bias toward the warm start
-// (~1e-5 rad after a gap or at the second frame, ~1e-6 rad while tracking).
+// With the priors weakened (WeakPriors) the solution from exact markers is exact to round-off and
+// convergence tolerance.
 constexpr double kExactTolerance = 0.005 * kDeg;
+// With the default priors the temporal prior lags by a few percent of a frame's acceleration and
+// the rest prior biases by s^2 / (s^2 + n L^2) of the joint angle; the test body's hands carry
+// three markers 3-10 cm from the wrist, the weakest here.
+constexpr double kDefaultBiasTolerance = 0.5 * kDeg;
+
+SolveOptions WeakPriors() {
+  SolveOptions options;
+  options.ik.rotation_prior_m_per_rad = 1e-5;
+  options.ik.rest_prior_m_per_rad = 1e-5;
+  return options;
+}
 
 bool WellDetermined(const std::string& name) {
   return name != "head" && name != "head_top" && name != "hand_r_fingers";
@@ -44,7 +55,7 @@ TEST(SolveTake, TracksASmoothMotionFromExactMarkers) {
   std::mt19937 rng(41);
   const std::vector<SkeletonPose> truth = testing::SmoothMotion(skeleton, 240, rng);
   const MarkerTrajectories trajectories = testing::Trajectories(skeleton, truth, rng);
-  const TakeSolution solution = SolveTake(skeleton, trajectories);
+  const TakeSolution solution = SolveTake(skeleton, trajectories, WeakPriors());
   ASSERT_EQ(solution.poses.size(), truth.size());
   EXPECT_EQ(solution.summary.frames, 240);
   EXPECT_EQ(solution.summary.solved_frames, 240);
@@ -53,9 +64,19 @@ TEST(SolveTake, TracksASmoothMotionFromExactMarkers) {
   EXPECT_LT(MaxJointError(skeleton, solution.poses, truth), kExactTolerance);
   for (size_t f = 0; f < truth.size(); ++f)
     EXPECT_MATRIX_NEAR(solution.poses[f].root_translation, truth[f].root_translation, 1e-7);
-  // Warm starts converge in a few iterations; the first frame may take more.
-  EXPECT_LT(solution.summary.mean_iterations, 10.0);
   EXPECT_GT(solution.summary.fps, 0.0);
+  EXPECT_GT(solution.summary.cpu_fps, 0.0);
+}
+
+TEST(SolveTake, DefaultPriorsBiasLittleAndConvergeFast) {
+  const Skeleton skeleton = testing::TestSkeleton();
+  std::mt19937 rng(41);
+  const std::vector<SkeletonPose> truth = testing::SmoothMotion(skeleton, 240, rng);
+  const TakeSolution solution = SolveTake(skeleton, testing::Trajectories(skeleton, truth, rng));
+  EXPECT_LT(MaxJointError(skeleton, solution.poses, truth), kDefaultBiasTolerance);
+  EXPECT_LT(solution.summary.marker_rmse_mm, 0.1);
+  // Predicted warm starts converge in a couple of iterations.
+  EXPECT_LT(solution.summary.mean_iterations, 4.0);
   std::cerr << solution.summary.Format();
 }
 
@@ -103,7 +124,7 @@ TEST(SolveTake, IgnoresUnknownLabelsAndBridgesFramesWithoutMarkers) {
   for (int f : {0, 1, 2, 3, 4, 30, 31})
     for (int m = 0; m < t.num_markers(); ++m) t.Set(f, m, Eigen::Vector3d::Constant(NAN), -1.0f);
 
-  const TakeSolution solution = SolveTake(skeleton, t);
+  const TakeSolution solution = SolveTake(skeleton, t, WeakPriors());
   EXPECT_EQ(solution.summary.solved_frames, 60 - 7);
   ASSERT_EQ(solution.summary.unmatched_markers.size(), 1u);
   EXPECT_EQ(solution.summary.unmatched_markers[0], skeleton.markers[4].name);
@@ -147,7 +168,8 @@ TEST(SolveTake, JointsCsvKeepsTheHemisphereContinuity) {
   std::mt19937 rng(45);
   // Large root rotations (up to 2 x 2.5 rad) make w change sign along the way.
   const std::vector<SkeletonPose> truth = testing::SmoothMotion(skeleton, 240, rng, 2.5);
-  const TakeSolution solution = SolveTake(skeleton, testing::Trajectories(skeleton, truth, rng));
+  const TakeSolution solution =
+      SolveTake(skeleton, testing::Trajectories(skeleton, truth, rng), WeakPriors());
   JointsTake take;
   for (const Segment& s : skeleton.segments) take.segments.push_back(s.name);
   take.poses = solution.poses;
