@@ -1,0 +1,81 @@
+#include "solve/solve_session.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/io/bvh.h"
+#include "core/io/text_io.h"
+#include "core/io/trc.h"
+#include "tests/solve/solve_testing.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+TEST(SolveSession, ReadsTheSessionAndWritesJointsAndBvh) {
+  const std::filesystem::path dir = testing::TempDir();
+  const Skeleton skeleton = testing::TestSkeleton();
+  std::mt19937 rng(61);
+  const std::vector<SkeletonPose> truth = testing::SmoothMotion(skeleton, 60, rng);
+  WriteSkeletonToml(dir / "skeleton.toml", skeleton);
+  std::filesystem::create_directories(dir / "results");
+  WriteTrc(dir / "results" / "markers.trc", testing::Trajectories(skeleton, truth, rng));
+
+  const SolveSessionSummary summary = SolveSession(dir);
+  EXPECT_EQ(summary.markers_path, dir / "results" / "markers.trc");
+  EXPECT_EQ(summary.solve.solved_frames, 60);
+  EXPECT_LT(summary.solve.marker_rmse_mm, 0.1);
+
+  const JointsTake joints = ReadJointsCsv(dir / "results" / "joints.csv");
+  ASSERT_EQ(joints.poses.size(), 60u);
+  ASSERT_EQ(joints.segments.size(), skeleton.segments.size());
+  for (size_t f = 0; f < 60; ++f) {
+    EXPECT_LT((joints.poses[f].root_translation - truth[f].root_translation).norm(), 1e-4);
+    EXPECT_LT(testing::AngleBetween(joints.poses[f].rotations[0], truth[f].rotations[0]), 1e-3);
+  }
+
+  const BvhMotion bvh = ReadBvh(dir / "results" / "motion.bvh");
+  ASSERT_EQ(bvh.num_frames(), 60);
+  EXPECT_NEAR(bvh.frame_time_s, 1.0 / 240.0, 1e-9);
+  // The pelvis (BVH root) in centimetres, Y up.
+  const Eigen::Vector3d root_cm = BvhJointPositions(bvh, 10)[0];
+  const Eigen::Vector3d expected = 100.0 * (BvhFromWorld() * joints.poses[10].root_translation);
+  EXPECT_LT((root_cm - expected).norm(), 1e-4);
+}
+
+TEST(SolveSession, NamesWhatIsMissing) {
+  const std::filesystem::path dir = testing::TempDir();
+  try {
+    SolveSession(dir);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("skeleton.toml"), std::string::npos) << e.what();
+  }
+  WriteSkeletonToml(dir / "skeleton.toml", testing::TestSkeleton());
+  try {
+    SolveSession(dir);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("markers.c3d"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SolveSession, RefusesMarkersThatMatchNoSkeletonLabel) {
+  const std::filesystem::path dir = testing::TempDir();
+  const Skeleton skeleton = testing::TestSkeleton();
+  WriteSkeletonToml(dir / "skeleton.toml", skeleton);
+  MarkerTrajectories t;
+  t.rate_hz = 100.0;
+  t.labels = {"A", "B", "C", "D"};
+  t.Resize(3);
+  for (int f = 0; f < 3; ++f)
+    for (int m = 0; m < 4; ++m) t.Set(f, m, Eigen::Vector3d(m, f, 1.0), 0.0f);
+  std::filesystem::create_directories(dir / "results");
+  WriteTrc(dir / "results" / "markers.trc", t);
+  EXPECT_THROW(SolveSession(dir), InputError);
+}
+
+}  // namespace
+}  // namespace hamilton
