@@ -70,7 +70,9 @@ void CheckTruncations(const std::vector<uint8_t>& bytes, const std::string& what
     // A tolerant read only drops whole frames at the end (the cut fell on a frame boundary or in
     // the padding after the data), and says so.
     ASSERT_LE(file.num_frames, full.num_frames);
-    if (file.num_frames < full.num_frames) EXPECT_FALSE(file.warnings.empty());
+    if (file.num_frames < full.num_frames) {
+      EXPECT_FALSE(file.warnings.empty());
+    }
     for (size_t i = 0; i < file.points.size(); ++i) {
       ASSERT_EQ(file.points[i].x, full.points[i].x);
       ASSERT_EQ(file.points[i].residual, full.points[i].residual);
