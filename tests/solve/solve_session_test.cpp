@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/io/bvh.h"
+#include "core/io/c3d.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "tests/solve/solve_testing.h"
@@ -43,6 +44,29 @@ TEST(SolveSession, ReadsTheSessionAndWritesJointsAndBvh) {
   const Eigen::Vector3d root_cm = BvhJointPositions(bvh, 10)[0];
   const Eigen::Vector3d expected = 100.0 * (BvhFromWorld() * joints.poses[10].root_translation);
   EXPECT_LT((root_cm - expected).norm(), 1e-4);
+}
+
+TEST(SolveSession, PrefersTheC3d) {
+  const std::filesystem::path dir = testing::TempDir();
+  const Skeleton skeleton = testing::TestSkeleton();
+  std::mt19937 rng(62);
+  const std::vector<SkeletonPose> truth = testing::SmoothMotion(skeleton, 20, rng);
+  WriteSkeletonToml(dir / "skeleton.toml", skeleton);
+  std::filesystem::create_directories(dir / "results");
+  WriteC3dTrajectories(dir / "results" / "markers.c3d",
+                       testing::Trajectories(skeleton, truth, rng));
+  MarkerTrajectories wrong = testing::Trajectories(skeleton, truth, rng);
+  for (Eigen::Vector3d& p : wrong.positions) p += Eigen::Vector3d(1.0, 0.0, 0.0);
+  WriteTrc(dir / "results" / "markers.trc", wrong);
+  SolveSessionOptions options;
+  options.write_bvh = false;
+  const SolveSessionSummary summary = SolveSession(dir, options);
+  EXPECT_EQ(summary.markers_path, dir / "results" / "markers.c3d");
+  EXPECT_TRUE(summary.bvh_path.empty());
+  const JointsTake joints = ReadJointsCsv(dir / "results" / "joints.csv");
+  // C3D stores float millimetres: ~1e-4 mm.
+  for (size_t f = 0; f < truth.size(); ++f)
+    EXPECT_LT((joints.poses[f].root_translation - truth[f].root_translation).norm(), 1e-4);
 }
 
 TEST(SolveSession, NamesWhatIsMissing) {
