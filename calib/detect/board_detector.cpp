@@ -23,9 +23,12 @@ BoardDetector::BoardDetector(const BoardConfig& board, const BoardDetectorOption
     case BoardType::kAprilTagGrid:
       apriltag_ = std::make_unique<AprilTagDetector>(board, options.apriltag);
       break;
-    case BoardType::kChessboard:
-      chessboard_ = std::make_unique<ChessboardDetector>(board, options.chessboard);
+    case BoardType::kChessboard: {
+      ChessboardDetectorOptions chessboard = options.chessboard;
+      chessboard.try_inverted = options.try_inverted;
+      chessboard_ = std::make_unique<ChessboardDetector>(board, chessboard);
       break;
+    }
   }
 }
 
@@ -41,7 +44,8 @@ BoardDetection BoardDetector::Detect(const cv::Mat& image) const {
     return chessboard_->Detect(input);
   };
   BoardDetection detection = detect(grey);
-  if (!detection.empty() || !options_.try_inverted) return detection;
+  // The chessboard detector tries the inverted image itself, before its slow fallback.
+  if (!detection.empty() || !options_.try_inverted || chessboard_) return detection;
   cv::Mat inverted;
   cv::bitwise_not(grey, inverted);
   BoardDetection second = detect(inverted);

@@ -78,31 +78,45 @@ ChessboardDetector::ChessboardDetector(const BoardConfig& board,
   CheckArgument(options_problem.empty(), options_problem);
 }
 
+std::vector<cv::Point2f> ChessboardDetector::FindClassic(const cv::Mat& grey) const {
+  const int nc = board_.cols - 1, nr = board_.rows - 1;
+  std::vector<cv::Point2f> grid;
+  if (!cv::findChessboardCorners(grey, cv::Size(nc, nr), grid,
+                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
+    return {};
+  const int half = std::clamp(
+      static_cast<int>(std::floor(options_.window_ratio * SmallestSpacing(grid, nc, nr))), 2,
+      options_.max_half_window_px);
+  cv::cornerSubPix(grey, grid, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+                                    options_.max_iterations, options_.epsilon_px));
+  return grid;
+}
+
 BoardDetection ChessboardDetector::Detect(const cv::Mat& grey) const {
   CheckArgument(grey.type() == CV_8UC1, "ChessboardDetector::Detect: needs an 8-bit grey image");
   const int nc = board_.cols - 1, nr = board_.rows - 1;
-  const cv::Size pattern(nc, nr);
-  std::vector<cv::Point2f> grid;
-  bool found = cv::findChessboardCorners(
-      grey, pattern, grid, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
-  if (found) {
-    const int half = std::clamp(
-        static_cast<int>(std::floor(options_.window_ratio * SmallestSpacing(grid, nc, nr))), 2,
-        options_.max_half_window_px);
-    cv::cornerSubPix(grey, grid, cv::Size(half, half), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
-                                      options_.max_iterations, options_.epsilon_px));
-  } else if (options_.fallback_sector_based) {
-    grid.clear();
-    found = cv::findChessboardCornersSB(
-        grey, pattern, grid,
-        cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY);
-  }
   BoardDetection detection;
-  if (!found || static_cast<int>(grid.size()) != nc * nr) return detection;
+  // The image whose dark squares are the board's black ones: it decides the grid's order.
+  cv::Mat polarity = grey;
+  std::vector<cv::Point2f> grid = FindClassic(grey);
+  if (grid.empty() && options_.try_inverted) {
+    cv::Mat inverted;
+    cv::bitwise_not(grey, inverted);
+    grid = FindClassic(inverted);
+    if (!grid.empty()) {
+      detection.inverted = true;
+      polarity = inverted;
+    }
+  }
+  if (grid.empty() && options_.fallback_sector_based &&
+      !cv::findChessboardCornersSB(grey, cv::Size(nc, nr), grid,
+                                   cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY))
+    grid.clear();
+  if (static_cast<int>(grid.size()) != nc * nr) return BoardDetection();
   for (const cv::Point2f& p : grid)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return detection;
-  grid = ToBoardOrder(grey, grid, nc, nr);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return BoardDetection();
+  grid = ToBoardOrder(polarity, grid, nc, nr);
   for (int id = 0; id < nc * nr; ++id) {
     detection.corner_ids.push_back(id);
     detection.pixels.emplace_back(grid[id].x, grid[id].y);

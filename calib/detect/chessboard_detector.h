@@ -12,6 +12,7 @@
 // under a half turn: its corner 0 may be either end (harmless for one camera's intrinsics).
 
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -21,6 +22,9 @@
 namespace hamilton {
 
 struct ChessboardDetectorOptions {
+  // Try the inverted image when the normal one shows no board (BoardDetector sets it from
+  // BoardDetectorOptions::try_inverted).
+  bool try_inverted = true;
   // Try cv::findChessboardCornersSB (sector based) when cv::findChessboardCorners fails.
   bool fallback_sector_based = true;
   // cornerSubPix window half-size: window_ratio times the smallest distance between neighbouring
@@ -38,9 +42,13 @@ class ChessboardDetector {
   // Throws std::invalid_argument when the board is not a valid chessboard or the options are bad.
   ChessboardDetector(const BoardConfig& board, const ChessboardDetectorOptions& options = {});
 
+  // Handles both print polarities itself (see try_inverted).
   BoardDetection Detect(const cv::Mat& grey) const;
 
  private:
+  // cv::findChessboardCorners + cornerSubPix in OpenCV's order; empty when not found.
+  std::vector<cv::Point2f> FindClassic(const cv::Mat& grey) const;
+
   BoardConfig board_;
   ChessboardDetectorOptions options_;
 };
