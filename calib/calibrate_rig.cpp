@@ -272,9 +272,12 @@ Rig CalibrateRig(const BoardConfig& board, const std::vector<RigCalibrationInput
   summary->iterations = ba.iterations;
   if (options.outlier_sigmas > 0.0) {
     const std::vector<int> dropped = DropOutliers(options, state, &observations);
-    for (int c = 0; c < n; ++c) summary->cameras[c].num_outliers = dropped[c];
-    ba = Adjust(observations, options, 2, &state);
-    summary->iterations += ba.iterations;
+    int total_dropped = 0;
+    for (int c = 0; c < n; ++c) total_dropped += summary->cameras[c].num_outliers = dropped[c];
+    if (total_dropped > 0) {  // else the first adjustment is already the answer
+      ba = Adjust(observations, options, 2, &state);
+      summary->iterations += ba.iterations;
+    }
   }
   Summarize(observations, state, ba, summary);
 

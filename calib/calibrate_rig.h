@@ -32,7 +32,8 @@ struct RigCalibrationOptions {
   BundleAdjustmentOptions bundle_adjustment;
   // After the first adjustment, corners whose reprojection error exceeds outlier_sigmas times the
   // robust noise estimate (median error / 1.1774, the Rayleigh median) are dropped, but never those
-  // under min_outlier_px; then the adjustment runs again. outlier_sigmas = 0 skips this.
+  // under min_outlier_px; then the adjustment runs again (when any went). outlier_sigmas = 0 skips
+  // this.
   double outlier_sigmas = 5.0;
   double min_outlier_px = 0.5;
   // Optional progress: stage name ("intrinsics", "bundle adjustment", ...), steps done, steps in

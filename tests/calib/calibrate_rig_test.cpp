@@ -152,7 +152,7 @@ TEST(CalibrateRig, ReportsProgress) {
   CalibrateRig(scene.board, scene.inputs, options, nullptr);
   ASSERT_GE(stages.size(), 2u);
   EXPECT_EQ(stages.front(), "intrinsics");
-  EXPECT_EQ(stages.back(), "bundle adjustment 2");
+  EXPECT_EQ(stages.back(), "bundle adjustment 1");  // no outliers: no second adjustment
 }
 
 }  // namespace
