@@ -151,8 +151,12 @@ struct C3dFile {
     return points[static_cast<size_t>(frame) * num_points + point];
   }
   // An analog sample in ANALOG:UNITS: (stored - OFFSET[c]) * SCALE[c] * GEN_SCALE (missing scale
-  // parameters count as 1, a missing offset as 0).
+  // parameters count as 1, a missing offset as 0). Looks the parameters up at each call: use
+  // AnalogChannelValues() for whole channels.
   double AnalogValue(int frame, int sample, int channel) const;
+  // Every sample of one analog channel in ANALOG:UNITS, in time order (num_frames *
+  // analog_samples_per_frame values, at ANALOG:RATE). SCALE2, OFFSET2 … continue past 255 channels.
+  std::vector<double> AnalogChannelValues(int channel) const;
 };
 
 // Parses a C3D file held in memory. `name_for_errors` names it in InputError messages, which give

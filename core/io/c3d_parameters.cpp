@@ -221,12 +221,22 @@ double C3dFile::PointRateHz() const {
 
 namespace {
 
-// Element i of GROUP:NAME, or `fallback` when absent, too short or of char type.
+// Element i of GROUP:NAME (continued in NAME2, NAME3 … past 255 elements), or `fallback` when
+// absent, too short or of char type.
 double NumberOr(const C3dFile& file, std::string_view group, std::string_view name, size_t i,
                 double fallback) {
-  const C3dParameter* p = file.Find(group, name);
-  if (!p || p->type == C3dType::kChar || i >= p->NumElements()) return fallback;
-  return p->Number(i);
+  const C3dGroup* g = file.FindGroup(group);
+  if (!g) return fallback;
+  for (int k = 1; k < 1000; ++k) {
+    const C3dParameter* p =
+        g->Find(k == 1 ? std::string(name) : std::string(name) + std::to_string(k));
+    if (!p || p->type == C3dType::kChar) return fallback;
+    const size_t n = p->NumElements();
+    if (i < n) return p->Number(i);
+    if (n == 0) return fallback;
+    i -= n;
+  }
+  return fallback;
 }
 
 }  // namespace
@@ -239,6 +249,19 @@ double C3dFile::AnalogValue(int frame, int sample, int channel) const {
   const double scale = NumberOr(*this, "ANALOG", "SCALE", channel, 1.0);
   const double gen_scale = NumberOr(*this, "ANALOG", "GEN_SCALE", 0, 1.0);
   return (analog.at(index) - offset) * scale * gen_scale;
+}
+
+std::vector<double> C3dFile::AnalogChannelValues(int channel) const {
+  CheckArgument(channel >= 0 && channel < num_analog_channels,
+                "C3D: no analog channel " + std::to_string(channel));
+  const double offset = NumberOr(*this, "ANALOG", "OFFSET", channel, 0.0);
+  const double factor = NumberOr(*this, "ANALOG", "SCALE", channel, 1.0) *
+                        NumberOr(*this, "ANALOG", "GEN_SCALE", 0, 1.0);
+  const size_t count = static_cast<size_t>(num_frames) * analog_samples_per_frame;
+  std::vector<double> values(count);
+  for (size_t i = 0; i < count; ++i)
+    values[i] = (analog.at(i * num_analog_channels + channel) - offset) * factor;
+  return values;
 }
 
 // ---- Parsing ------------------------------------------------------------------------------------

@@ -393,3 +393,51 @@ TEST(C3d, PointUnitsAreHonoured) {
 
 }  // namespace
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+TEST(C3d, AnalogScalingWithContinuations) {
+  C3dFile file;
+  file.scale = -1.0f;
+  file.frame_rate_hz = 100.0f;
+  file.num_frames = 2;
+  file.num_analog_channels = 300;
+  file.analog_samples_per_frame = 2;
+  file.analog.resize(2 * 2 * 300);
+  for (size_t i = 0; i < file.analog.size(); ++i) file.analog[i] = static_cast<float>(i % 1000);
+  std::vector<float> scale(255, 2.0f), scale2(45, 3.0f);
+  std::vector<int16_t> offset(255, 1), offset2(45, 5);
+  file.Set("ANALOG", C3dParameter::Floats("SCALE", scale));
+  file.Set("ANALOG", C3dParameter::Floats("SCALE2", scale2));
+  file.Set("ANALOG", C3dParameter::Int16s("OFFSET", offset));
+  file.Set("ANALOG", C3dParameter::Int16s("OFFSET2", offset2));
+  file.Set("ANALOG", C3dParameter::Floats("GEN_SCALE", {0.5f}));
+  const C3dFile back = ParseC3d(SerializeC3d(file), "analog");
+  EXPECT_EQ(back.num_analog_channels, 300);
+  // Channel 10, frame 1, sample 1: stored (1 * 2 + 1) * 300 + 10 = 910.
+  EXPECT_DOUBLE_EQ(back.AnalogValue(1, 1, 10), (910 - 1) * 2.0 * 0.5);
+  // Channel 260 is in SCALE2 / OFFSET2: stored (0 * 2 + 1) * 300 + 260 = 560.
+  EXPECT_DOUBLE_EQ(back.AnalogValue(0, 1, 260), (560 - 5) * 3.0 * 0.5);
+  const std::vector<double> channel = back.AnalogChannelValues(260);
+  ASSERT_EQ(channel.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(channel[k], back.AnalogValue(k / 2, k % 2, 260));
+}
+
+TEST(C3d, AnalogChannelsOfARealFile) {
+  HAMILTON_REQUIRE_SHARED(path, "c3d/c3d.org/sample01/Eb015vi.c3d");
+  const C3dFile file = ReadC3d(path);
+  ASSERT_EQ(file.num_analog_channels, 16);
+  for (int c = 0; c < file.num_analog_channels; ++c) {
+    const std::vector<double> values = file.AnalogChannelValues(c);
+    ASSERT_EQ(values.size(), static_cast<size_t>(file.num_frames * file.analog_samples_per_frame));
+    for (size_t k = 0; k < values.size(); k += 37)
+      EXPECT_DOUBLE_EQ(values[k],
+                       file.AnalogValue(static_cast<int>(k) / file.analog_samples_per_frame,
+                                        static_cast<int>(k) % file.analog_samples_per_frame, c));
+  }
+  EXPECT_EQ(file.AnalogLabels().size(), 16u);
+}
+
+}  // namespace
+}  // namespace hamilton
