@@ -21,6 +21,7 @@ struct ReconstructArgs {
   double pair_px = 2.0;
   double support_px = 3.0;
   int fill_gaps = 0;
+  double smooth_s = 0.0125;
   bool keep_unlabelled = false;
 };
 
@@ -60,6 +61,7 @@ void Run(const ReconstructArgs& args) {
   options.correspondence.pair_max_px = args.pair_px;
   options.correspondence.support_radius_px = args.support_px;
   options.gap_fill.max_gap_frames = args.fill_gaps;
+  options.smoothing.half_window_s = args.smooth_s;
   options.drop_unlabelled = !args.keep_unlabelled;
   const std::string problem = options.Check();
   CheckInput(problem.empty(), "", "options", problem);
@@ -96,6 +98,11 @@ void RegisterReconstruct(CLI::App& app) {
                   "centroids this close to a candidate's projection join it, pixels")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--smooth", args->smooth_s,
+                  "Savitzky-Golay smoothing of the measured samples: half window in seconds "
+                  "(at least 2 frames; 0: none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fill-gaps", args->fill_gaps,
                   "fill gaps up to this many frames by cubic interpolation (0: none); filled "
                   "samples get residual 0")

@@ -17,7 +17,7 @@ namespace hamilton {
 
 std::string ReconstructOptions::Check() const {
   for (const std::string& problem : {correspondence.Check(), tracking.Check(), labelling.Check(),
-                                     linking.Check(), gap_fill.Check()})
+                                     linking.Check(), smoothing.Check(), gap_fill.Check()})
     if (!problem.empty()) return problem;
   if (num_threads < 0) return "num_threads must not be negative";
   return "";
@@ -152,6 +152,7 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
     for (size_t m = 0; m < columns.size(); ++m)
       WriteColumn(frames, tracks, columns[m], static_cast<int>(m), &out, &samples);
   }
+  SmoothTrajectories(&out, options.smoothing);
   s.gap_fill = FillGaps(&out, options.gap_fill);
 
   long points = 0, views = 0;

@@ -1,8 +1,8 @@
 #pragma once
 // The reconstruction stage as one call: 2D centroids of every camera -> undistortion ->
 // correspondence and triangulation per frame -> tracking -> labelling against the marker set (or
-// linking into unlabelled trajectories) -> optional gap filling -> MarkerTrajectories, and for a
-// session folder results/markers.c3d and results/markers.trc. See docs/reconstruction.md.
+// linking into unlabelled trajectories) -> smoothing -> optional gap filling -> MarkerTrajectories,
+// and for a session folder results/markers.c3d and results/markers.trc. See docs/reconstruction.md.
 
 #include <filesystem>
 #include <functional>
@@ -16,6 +16,7 @@
 #include "reconstruct/correspondence.h"
 #include "reconstruct/gap_fill.h"
 #include "reconstruct/labelling.h"
+#include "reconstruct/smoothing.h"
 #include "reconstruct/track_linking.h"
 #include "reconstruct/tracking.h"
 
@@ -26,6 +27,7 @@ struct ReconstructOptions {
   TrackingOptions tracking;
   LabellingOptions labelling;
   TrackLinkingOptions linking;  // without a marker set
+  SmoothingOptions smoothing;   // before gap filling
   GapFillOptions gap_fill;
   // Labelled output keeps only labelled tracks; when false, unlabelled tracks are written too
   // (after the labelled markers, as "U001", ...).
