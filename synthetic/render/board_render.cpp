@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <Eigen/LU>
 #include <opencv2/aruco/charuco.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -119,11 +120,42 @@ BoardTexture::BoardTexture(const BoardConfig& board, const BoardRenderOptions& o
 }
 
 cv::Mat UndistortionMap(const Camera& camera) {
+  // Exact inversion (Camera::UndistortToNormalized) on a grid every kStep pixels, bilinear
+  // interpolation in between as the start of two Newton steps on the forward model per pixel.
+  constexpr int kStep = 8;
+  const int gw = (camera.width + kStep - 1) / kStep + 1,
+            gh = (camera.height + kStep - 1) / kStep + 1;
+  std::vector<Eigen::Vector2d> grid(static_cast<size_t>(gw) * gh);
+  for (int j = 0; j < gh; ++j)
+    for (int i = 0; i < gw; ++i)
+      grid[static_cast<size_t>(j) * gw + i] =
+          camera.UndistortToNormalized(Eigen::Vector2d(i * kStep, j * kStep));
+  const double* k = camera.intrinsics.data();
+  auto pixel_of = [&](const Eigen::Vector2d& n) {
+    double xd, yd;
+    DistortNormalized(k, n.x(), n.y(), &xd, &yd);
+    return Eigen::Vector2d(k[kFx] * xd + k[kCx], k[kFy] * yd + k[kCy]);
+  };
   cv::Mat map(camera.height, camera.width, CV_32FC2);
   for (int v = 0; v < camera.height; ++v) {
     cv::Vec2f* row = map.ptr<cv::Vec2f>(v);
+    const int j = v / kStep;
+    const double fy = static_cast<double>(v - j * kStep) / kStep;
     for (int u = 0; u < camera.width; ++u) {
-      const Eigen::Vector2d n = camera.UndistortToNormalized(Eigen::Vector2d(u, v));
+      const int i = u / kStep;
+      const double fx = static_cast<double>(u - i * kStep) / kStep;
+      const size_t g = static_cast<size_t>(j) * gw + i;
+      Eigen::Vector2d n = (1 - fy) * ((1 - fx) * grid[g] + fx * grid[g + 1]) +
+                          fy * ((1 - fx) * grid[g + gw] + fx * grid[g + gw + 1]);
+      const Eigen::Vector2d target(u, v);
+      for (int iteration = 0; iteration < 2; ++iteration) {
+        constexpr double kEps = 1e-7;
+        const Eigen::Vector2d p = pixel_of(n);
+        Eigen::Matrix2d jacobian;
+        jacobian.col(0) = (pixel_of(n + Eigen::Vector2d(kEps, 0)) - p) / kEps;
+        jacobian.col(1) = (pixel_of(n + Eigen::Vector2d(0, kEps)) - p) / kEps;
+        n -= jacobian.inverse() * (p - target);
+      }
       row[u] = cv::Vec2f(static_cast<float>(n.x()), static_cast<float>(n.y()));
     }
   }

@@ -201,7 +201,10 @@ cv::Mat RenderCaptureFrame(const SyntheticSession& session, int camera, int fram
   const std::vector<PixelEllipse> glints = Reflections(cam, camera, options, seed);
   for (const PixelEllipse& glint : glints) t->reflections.push_back(glint.center);
 
-  cv::Mat signal(cam.height, cam.width, CV_32F, cv::Scalar(0));
+  // Reused per thread: fresh 5 MB buffers per frame cost more in page faults than the drawing.
+  thread_local cv::Mat signal;
+  signal.create(cam.height, cam.width, CV_32F);
+  signal.setTo(cv::Scalar(0));
   RenderDiscs(markers, options.marker_level, options.blur_sigma_px, options.supersample, &signal);
   RenderDiscs(glints, options.reflection_level, options.blur_sigma_px, options.supersample,
               &signal);

@@ -27,7 +27,7 @@ void EllipseCoverage(const PixelEllipse& ellipse, cv::Point origin, int supersam
   const Eigen::Matrix2d inv = ellipse.shape.inverse();
   // Outline pixels: those whose square reaches across the outline. In ellipse coordinates s, a
   // pixel's square lies within |s - s_centre| <= 0.7072 * ||inv|| (half its diagonal).
-  const double reach = 0.7072 * inv.operatorNorm();
+  const double reach = 0.7072 * inv.norm();  // Frobenius norm: bounds the operator norm
   const int n = std::max(1, supersample);
   const double step = 1.0 / n;
   for (int row = 0; row < patch->rows; ++row) {

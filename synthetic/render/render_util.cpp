@@ -36,7 +36,8 @@ void RenderDiscs(const std::vector<PixelEllipse>& ellipses, double level, double
 
 cv::Mat AddNoiseAndQuantize(const cv::Mat& signal, double background, double read_noise,
                             double shot_gain, uint64_t seed) {
-  cv::Mat noise(signal.size(), CV_32F);
+  thread_local cv::Mat noise;  // reused: see RenderCaptureFrame
+  noise.create(signal.size(), CV_32F);
   cv::RNG rng(seed);
   rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
   cv::Mat out(signal.size(), CV_8U);
