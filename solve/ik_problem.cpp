@@ -54,8 +54,10 @@ IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
   const int num_segments = static_cast<int>(skeleton.segments.size());
   const int num_markers = static_cast<int>(skeleton.markers.size());
   driven_.assign(num_segments, false);
+  std::vector<int> own_markers(num_segments, 0);
   for (const MarkerAttachment& m : skeleton.markers) {
     if (!(m.weight > 0.0)) continue;
+    ++own_markers[m.segment];
     for (int s = m.segment; s >= 0; s = skeleton.segments[s].parent) driven_[s] = true;
   }
   rotations_.assign(4 * num_segments, 0.0);
@@ -81,11 +83,13 @@ IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
           RotationPriorCost::Create(options.rotation_prior_m_per_rad, &prior_targets_[4 * s]));
       problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
     }
-    // The rest prior on every joint but the root, whose rotation relative to the world has no
-    // preferred value. (Restricting it to segments with fewer than 3 markers of their own and
-    // their children was measured worse on the small preset: 0.89 instead of 0.79 degrees RMSE
-    // with 0.5 mm noise, 0.38 either way without.)
-    if (options.rest_prior_m_per_rad > 0.0 && s > 0) {
+    // The rest prior where the segment's own markers cannot fix its rotation (fewer than 3), and
+    // on the child of such a segment, which shares the undetermined directions (the thorax below
+    // marker-less spine segments: without it the smallest rotation would put the whole bend into
+    // the thorax). The root's rotation relative to the world has no preferred value.
+    const int parent = skeleton.segments[s].parent;
+    if (options.rest_prior_m_per_rad > 0.0 && parent >= 0 &&
+        (own_markers[s] < 3 || own_markers[parent] < 3)) {
       prior_costs_.push_back(RotationPriorCost::Create(options.rest_prior_m_per_rad, identity_));
       problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
     }

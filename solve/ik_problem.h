@@ -24,12 +24,15 @@
 //    s^2 / (s^2 + n L^2) of the prediction error (n markers at lever arm L): ~3 % for the default
 //    s = 30 mm/rad and 3 markers at 10 cm, of a prediction error of a frame's acceleration
 //    (0.05 degrees for walking at 240 Hz).
-//  - Every joint but the root also has a weaker prior toward the rest pose
+//  - Segments with fewer than 3 markers of their own, and the children of such segments (which
+//    share the undetermined directions), also have a weaker prior toward the rest pose
 //    (IkOptions::rest_prior_m_per_rad): without it the undetermined directions have no restoring
 //    force and random-walk under marker noise; with it they settle on the smallest rotations that
 //    fit the markers (e.g. an even split of the trunk's bend over the marker-less spine segments
 //    and the thorax). Its bias on a rotation the markers determine is about s^2 / (s^2 + n L^2)
-//    of the joint angle: 0.3 % for s = 3 mm/rad and 3 markers at 3 cm (a hand), 0.03 % at 10 cm.
+//    of the joint angle: 0.3 % for s = 3 mm/rad and 3 markers at 3 cm, 0.03 % at 10 cm. Other
+//    segments, and the root, get none. (Putting it on every joint measured the same within
+//    0.01 degrees on the small preset, with bias on the well-determined ones.)
 
 #include <memory>
 #include <string>
@@ -64,16 +67,17 @@ struct IkOptions {
   double loss_scale_m = 0.015;
   // Stiffness of the prior toward the warm-start rotation, metres of marker error per radian
   // (see above; 0.03 m/rad: one degree weighs like 0.5 mm of marker error). Measured on the small
-  // synthetic preset with 0.5 mm marker noise: joint-angle RMSE 1.11 degrees at 1 mm/rad,
-  // 1.02 at 10, 0.79 at 30, 0.70 at 100 (the last with 25 % of the prediction error as bias on
-  // well-determined joints). 0 disables it.
+  // synthetic preset (seed 7, rest prior 3 mm/rad), joint-angle RMSE in degrees with 0.5 mm marker
+  // noise / without noise: 1.11 / 0.37 at 1 mm/rad, 1.03 / 0.37 at 10, 0.90 / 0.38 at 30,
+  // 0.70 / 0.43 at 100; at 100 the bias is a quarter of the prediction error on well-determined
+  // joints, too much for faster motions. 0 disables it.
   double rotation_prior_m_per_rad = 0.03;
-  // Stiffness of the prior toward the rest pose (identity), metres per radian, on every joint but
-  // the root. Where the markers leave a
-  // direction undetermined, the prior toward the previous frame alone gives it no restoring force,
-  // so marker noise makes it random-walk (the split of a rotation among marker-less spine segments
-  // drifted by 180 degrees in 2 s with 0.5 mm noise); this one pulls such directions toward the
-  // smallest rotation. 0 disables it.
+  // Stiffness of the prior toward the rest pose (identity), metres per radian, on the non-root
+  // segments with fewer than 3 markers of their own and their children (see above). Where the
+  // markers leave a direction undetermined, the prior toward the previous frame alone gives it no
+  // restoring force, so marker noise makes it random-walk (the split of a rotation among
+  // marker-less spine segments drifted by 180 degrees in 2 s with 0.5 mm noise); this one pulls
+  // such directions toward the smallest rotation. 0 disables it.
   double rest_prior_m_per_rad = 3e-3;
   // Levenberg-Marquardt iterations per frame (warm-started frames converge in a few).
   int max_iterations = 50;
