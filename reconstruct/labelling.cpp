@@ -67,7 +67,25 @@ TemplateFit FitTemplate(const std::vector<Eigen::Vector3d>& markers,
   const double gate = options.tpose_gate_m;
   const Eigen::Vector3d template_center = Mean(markers), points_center = Mean(points);
   TemplateFit best;
+  // Coarse pass: every yaw scored by the nearest-neighbour cost after centring; ICP with optimal
+  // matching refines the best few.
+  std::vector<std::pair<double, int>> coarse;
   for (int h = 0; h < options.yaw_hypotheses; ++h) {
+    const double yaw = 2.0 * std::numbers::pi * h / options.yaw_hypotheses;
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    double cost = 0.0;
+    for (const Eigen::Vector3d& m : markers) {
+      const Eigen::Vector3d p = q * (m - template_center) + points_center;
+      double best_d2 = gate * gate * 4.0;
+      for (const Eigen::Vector3d& point : points)
+        best_d2 = std::min(best_d2, (p - point).squaredNorm());
+      cost += best_d2;
+    }
+    coarse.emplace_back(cost, h);
+  }
+  std::sort(coarse.begin(), coarse.end());
+  coarse.resize(std::min<size_t>(coarse.size(), 4));
+  for (const auto& [coarse_cost, h] : coarse) {
     const double yaw = 2.0 * std::numbers::pi * h / options.yaw_hypotheses;
     Rigid3d x(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
               Eigen::Vector3d::Zero());

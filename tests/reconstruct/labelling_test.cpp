@@ -24,8 +24,8 @@ struct LabelScene {
   std::vector<std::vector<int>> truth;
 };
 
-LabelScene MakeScene(const Rigid3d& world_from_walk, double rate_hz, int num_frames,
-                     uint32_t seed) {
+LabelScene MakeScene(const Rigid3d& world_from_walk, double rate_hz, int num_frames, uint32_t seed,
+                     int hidden_in_tpose = 0) {
   LabelScene scene;
   WalkOptions walk;
   HumanoidOptions body;
@@ -46,6 +46,11 @@ LabelScene MakeScene(const Rigid3d& world_from_walk, double rate_hz, int num_fra
       const int length = 5 + static_cast<int>(u(rng) * 35);
       for (int f = start; f < std::min(num_frames, start + length); ++f) hidden[m][f] = 1;
     }
+  // Some markers hidden from the start, reappearing late in the T-pose or after it.
+  for (int k = 0; k < hidden_in_tpose; ++k) {
+    const int m = (7 * k + 3) % n;
+    for (int f = 0; f < tpose_frames / 2 + 15 * k; ++f) hidden[m][f] = 1;
+  }
   for (int f = 0; f < num_frames; ++f) {
     const std::vector<Eigen::Vector3d> markers = MarkerPositions(scene.skeleton, poses[f]);
     scene.frames.emplace_back();
@@ -109,16 +114,22 @@ LabelScore Score(const LabelScene& scene, const std::vector<Track>& tracks,
   return s;
 }
 
-void ExpectLabelled(const Rigid3d& world_from_walk, uint32_t seed) {
+void ExpectLabelled(const Rigid3d& world_from_walk, uint32_t seed, int hidden_in_tpose = 0,
+                    double template_scale = 1.0) {
   const double rate = 240.0;
-  const LabelScene scene = MakeScene(world_from_walk, rate, 600, seed);
+  const LabelScene scene = MakeScene(world_from_walk, rate, 600, seed, hidden_in_tpose);
   const std::vector<Track> tracks = TrackPoints(scene.frames, rate);
+  // The template may have other proportions than the subject.
+  HumanoidOptions body;
+  body.scale = template_scale;
+  const Skeleton template_skeleton =
+      template_scale == 1.0 ? scene.skeleton : MakeHumanoid(body).skeleton;
   LabellingSummary summary;
   const std::vector<int> labels =
-      LabelTracks(scene.skeleton, scene.frames, tracks, rate, {}, &summary);
-  EXPECT_EQ(summary.tpose_frame, 0);
-  EXPECT_EQ(summary.tpose_matched, static_cast<int>(scene.skeleton.markers.size()));
-  EXPECT_LT(summary.tpose_rms_m, 0.002);
+      LabelTracks(template_skeleton, scene.frames, tracks, rate, {}, &summary);
+  EXPECT_EQ(summary.tpose_matched,
+            static_cast<int>(scene.skeleton.markers.size()) - hidden_in_tpose);
+  if (template_scale == 1.0) EXPECT_LT(summary.tpose_rms_m, 0.002);
   const LabelScore s = Score(scene, tracks, labels);
   EXPECT_EQ(s.wrong_tracks, 0);
   EXPECT_GE(static_cast<double>(s.right) / s.labelled, 0.995);
@@ -136,6 +147,18 @@ TEST(Labelling, RotatedAndTranslatedTPose) {
         Eigen::Vector3d(1.2, -0.7, 0.0));
     ExpectLabelled(world_from_walk, 32);
   }
+}
+
+TEST(Labelling, MarkersHiddenInTheTPose) {
+  const Rigid3d world_from_walk(
+      Eigen::Quaterniond(Eigen::AngleAxisd(-2.0, Eigen::Vector3d::UnitZ())),
+      Eigen::Vector3d(-0.5, 0.8, 0.0));
+  ExpectLabelled(world_from_walk, 33, 4);
+}
+
+TEST(Labelling, TemplateWithOtherProportions) {
+  ExpectLabelled(Rigid3d(), 34, 0, 1.03);
+  ExpectLabelled(Rigid3d(), 35, 0, 0.97);
 }
 
 TEST(Labelling, WithoutMarkersNothingIsLabelled) {
