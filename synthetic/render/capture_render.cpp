@@ -89,7 +89,7 @@ std::vector<PixelEllipse> Reflections(const Camera& camera, int c,
     PixelEllipse e;
     e.center = Eigen::Vector2d(rng.Uniform(20.0, camera.width - 20.0),
                                rng.Uniform(20.0, camera.height - 20.0));
-    const double a = 0.5 * rng.Uniform(4.0, 14.0);
+    const double a = 0.5 * rng.Uniform(6.0, 16.0);
     const double b = std::max(0.6, a / rng.Uniform(3.0, 6.0));
     const double angle = rng.Uniform(0.0, M_PI);
     const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(angle).toRotationMatrix();

@@ -29,7 +29,7 @@ struct CaptureRenderOptions {
   // Shot noise: variance = shot_noise_gain x signal (grey levels above the background).
   double shot_noise_gain = 0.05;
   // Static bright reflections per camera that are not markers: elongated glints (axis ratio
-  // 1:3 to 1:6, 4-14 px long) at fixed random places, the same in every frame.
+  // 1:3 to 1:6, 6-16 px long) at fixed random places, the same in every frame.
   int reflections_per_camera = 3;
   double reflection_level = 180.0;  // grey levels above the background
   bool self_occlusion = true;       // the body's capsules hide markers behind them

@@ -74,7 +74,14 @@ struct Accuracy {
   int matched = 0, missed = 0, extra = 0;
 };
 
-// Matches every drawn marker to the nearest centroid within 1.5 px.
+bool NearReflection(const RenderTruth& truth, const Eigen::Vector2d& p) {
+  for (const Eigen::Vector2d& r : truth.reflections)
+    if ((r - p).norm() < 16.0) return true;
+  return false;
+}
+
+// Matches every drawn marker to the nearest centroid within 1.5 px. Markers that a reflection
+// touches, and centroids near reflections, are left out of the count.
 Accuracy Measure(const SyntheticSession& session, const CaptureRenderOptions& render,
                  const BlobOptions& blobs) {
   Accuracy a;
@@ -85,6 +92,7 @@ Accuracy Measure(const SyntheticSession& session, const CaptureRenderOptions& re
     const std::vector<Centroid> found = DetectBlobs(image, blobs);
     std::vector<char> used(found.size(), 0);
     for (const RenderedMarker& m : truth.markers) {
+      if (NearReflection(truth, m.pixel)) continue;
       int best = -1;
       double best_d = 1.5;
       for (size_t i = 0; i < found.size(); ++i) {
@@ -101,7 +109,8 @@ Accuracy Measure(const SyntheticSession& session, const CaptureRenderOptions& re
       a.max = std::max(a.max, best_d);
       radius_sq += std::pow(found[best].radius / m.radius_px - 1.0, 2);
     }
-    for (char u : used) a.extra += u ? 0 : 1;
+    for (size_t i = 0; i < found.size(); ++i)
+      a.extra += used[i] || NearReflection(truth, found[i].pixel) ? 0 : 1;
   }
   a.rms = std::sqrt(sum_sq / std::max(1, a.matched));
   a.radius_rms_rel = std::sqrt(radius_sq / std::max(1, a.matched));
@@ -225,14 +234,16 @@ TEST(BlobDetector, SessionFrontEndWritesTheCsv) {
   config.frames = 3;
   config.cameras = {"cam_01"};
   WriteSessionToml(dir / "session.toml", config);
-  WriteCaptureImages(session, dir, RenderOptions(true));
+  CaptureRenderOptions render = RenderOptions(true);
+  render.reflections_per_camera = 0;  // the front-end here, the filters above
+  WriteCaptureImages(session, dir, render);
   ImageCentroidSummary summary = DetectSessionCentroids(dir);
   ASSERT_EQ(summary.cameras.size(), 1u);
   EXPECT_EQ(summary.centroids, 3 * static_cast<long>(session.markers.labels.size()));
   const CameraCentroids read = ReadCentroidCsv(dir / "capture" / "cam_01.csv", 3);
   for (int f = 0; f < 3; ++f) {
     RenderTruth truth;
-    RenderCaptureFrame(session, 0, f, RenderOptions(true), &truth);
+    RenderCaptureFrame(session, 0, f, render, &truth);
     ASSERT_EQ(read.frames[f].size(), truth.markers.size());
     for (const RenderedMarker& m : truth.markers) {
       double best = 1e9;
