@@ -14,6 +14,7 @@
 // pointee is only read, and only between frames is it written.
 
 #include <memory>
+#include <tuple>
 #include <utility>
 #include <vector>
 
