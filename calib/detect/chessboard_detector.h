@@ -1,15 +1,19 @@
 #pragma once
 // Plain chessboards with OpenCV's calib3d: cv::findChessboardCorners (adaptive threshold,
-// normalised image) and cv::cornerSubPix, falling back to cv::findChessboardCornersSB when the
-// first finds nothing. The whole inner-corner grid is found or nothing is.
+// normalised image) and cv::cornerSubPix; when that finds nothing, the same on the inverted image
+// (a board printed white on black: findChessboardCorners needs a light surround); optionally then
+// cv::findChessboardCornersSB (sector based; about 1.5 s an 800 x 600 frame even when there is no
+// board, so off by default; its grid is ordered as a normal print's). The whole inner-corner grid
+// is found or nothing is.
 //
 // Board frame and ids as core/board.h: a board of cols x rows squares has (cols-1) x (rows-1) inner
 // corners, id = r * (cols-1) + c. The square at the board origin (column 0, row 0) is black, as on
 // OpenCV's ChArUco boards and its pattern generator. OpenCV returns the grid in an order of its own
 // choosing; it is brought to the board's: x then y turn clockwise in the image (the printed face
 // seen from the front, y down) and, when the board's colouring tells the two apart (cols + rows
-// odd), corner 0 is the one whose outer square is black. A board with cols + rows even is symmetric
-// under a half turn: its corner 0 may be either end (harmless for one camera's intrinsics).
+// odd), corner 0 is the one whose outer square is black (white on an inverted print). A board with
+// cols + rows even is symmetric under a half turn: its corner 0 may be either end (harmless for one
+// camera's intrinsics).
 
 #include <string>
 #include <vector>
@@ -25,8 +29,9 @@ struct ChessboardDetectorOptions {
   // Try the inverted image when the normal one shows no board (BoardDetector sets it from
   // BoardDetectorOptions::try_inverted).
   bool try_inverted = true;
-  // Try cv::findChessboardCornersSB (sector based) when cv::findChessboardCorners fails.
-  bool fallback_sector_based = true;
+  // Try cv::findChessboardCornersSB (sector based) when cv::findChessboardCorners fails on both
+  // polarities (slow: see above).
+  bool fallback_sector_based = false;
   // cornerSubPix window half-size: window_ratio times the smallest distance between neighbouring
   // corners, clamped to [2, max_half_window_px].
   double window_ratio = 0.4;

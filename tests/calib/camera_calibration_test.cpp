@@ -1,0 +1,233 @@
+// Single-camera calibration from images and video: OpenCV's real chessboard and ChArUco photos
+// against OpenCV's own results (../shared/data/images), and bad input.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "calib/camera_calibration.h"
+#include "core/error.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+
+// opencv460_reference_results.json, "left" / "flags0": cv::calibrateCamera on the 13 left photos
+// with cornerSubPix windows of half-size 11.
+constexpr double kLeftFx = 536.0742564017249, kLeftFy = 536.017168423211;
+constexpr double kLeftCx = 342.3700030517329, kLeftCy = 235.53759239656185;
+constexpr double kLeftOpenCvRms = 0.4087781719054728;
+// tutorial_camera_charuco.yml (img_00..img_03, OpenCV's own corners).
+constexpr double kCharucoFx = 452.51072219637672, kCharucoFy = 456.76707935146891;
+constexpr double kCharucoCx = 317.70297317353277, kCharucoCy = 277.75155919135995;
+
+BoardConfig ChessBoard() {
+  BoardConfig board;
+  board.type = BoardType::kChessboard;
+  board.cols = 10;  // 9 x 6 inner corners
+  board.rows = 7;
+  board.square_m = 0.025;
+  return board;
+}
+
+std::vector<fs::path> LeftPhotos(const fs::path& dir) {
+  std::vector<fs::path> images;
+  for (int i = 1; i <= 14; ++i) {
+    if (i == 10) continue;  // left10.jpg is not in OpenCV's sample set
+    char name[16];
+    std::snprintf(name, sizeof(name), "left%02d.jpg", i);
+    images.push_back(dir / name);
+  }
+  return images;
+}
+
+double Percent(double value, double reference) { return 100.0 * (value - reference) / reference; }
+
+void PrintCamera(const char* what, const Camera& camera, const CameraIntrinsicsSummary& summary) {
+  std::printf(
+      "%s: fx %.3f fy %.3f cx %.3f cy %.3f, rms %.4f px (OpenCV convention %.4f px), "
+      "%d views\n",
+      what, camera.fx(), camera.fy(), camera.cx(), camera.cy(), summary.rms_px,
+      summary.opencv_rms_px, summary.num_used);
+}
+
+TEST(CameraCalibration, ReproducesOpenCvOnTheLeftChessboardPhotos) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
+  // The reference's corner settings: cornerSubPix half-window 11 everywhere.
+  CameraIntrinsicsOptions options;
+  options.detector.chessboard.window_ratio = 10.0;
+  options.detector.chessboard.max_half_window_px = 11;
+  CameraIntrinsicsSummary summary;
+  const Camera camera =
+      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), options, &summary);
+  PrintCamera("left, OpenCV's settings", camera, summary);
+  EXPECT_EQ(summary.num_frames, 13);
+  EXPECT_EQ(summary.num_used, 13);
+  EXPECT_EQ(summary.num_corners, 13 * 54);
+  EXPECT_LT(std::abs(Percent(camera.fx(), kLeftFx)), 0.5);
+  EXPECT_LT(std::abs(Percent(camera.fy(), kLeftFy)), 0.5);
+  EXPECT_LT(std::abs(camera.cx() - kLeftCx), 2.0);
+  EXPECT_LT(std::abs(camera.cy() - kLeftCy), 2.0);
+  EXPECT_NEAR(summary.opencv_rms_px, kLeftOpenCvRms, 0.01);
+  EXPECT_NEAR(summary.rms_px, summary.opencv_rms_px / std::sqrt(2.0), 1e-6);  // float pixels
+}
+
+// With the default windows (kept inside 0.4 of the corner spacing) the corners fit the model
+// better, RMS 0.18 px against OpenCV's 0.41 px; half-window 11 reaches past half the corner
+// spacing in the photos with the smallest squares (left02: 21.7 px), which moves fx by 0.5 %.
+TEST(CameraCalibration, DefaultCornersFitBetterThanOpenCvsOnTheLeftPhotos) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
+  CameraIntrinsicsSummary summary;
+  const Camera camera =
+      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), {}, &summary);
+  PrintCamera("left, defaults", camera, summary);
+  std::printf("  against OpenCV: fx %+.3f %%, fy %+.3f %%, cx %+.3f px, cy %+.3f px\n",
+              Percent(camera.fx(), kLeftFx), Percent(camera.fy(), kLeftFy), camera.cx() - kLeftCx,
+              camera.cy() - kLeftCy);
+  EXPECT_EQ(summary.num_used, 13);
+  EXPECT_LT(summary.opencv_rms_px, 0.5 * kLeftOpenCvRms);
+  EXPECT_LT(std::abs(Percent(camera.fx(), kLeftFx)), 0.75);
+  EXPECT_LT(std::abs(Percent(camera.fy(), kLeftFy)), 0.75);
+  EXPECT_LT(std::abs(camera.cx() - kLeftCx), 2.0);
+  EXPECT_LT(std::abs(camera.cy() - kLeftCy), 2.0);
+  ASSERT_EQ(summary.views.size(), 13u);
+  for (const CalibrationViewSummary& view : summary.views) {
+    EXPECT_TRUE(view.used) << view.source;
+    EXPECT_GT(view.rms_px, 0.0) << view.source;
+    EXPECT_LT(view.rms_px, 0.3) << view.source;
+  }
+}
+
+TEST(CameraCalibration, AgreesWithOpenCvsTutorialOnTheCharucoPhotos) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/charuco-opencv/img_00.jpg");
+  BoardConfig board;
+  board.type = BoardType::kCharuco;
+  board.cols = 5;
+  board.rows = 7;
+  board.square_m = 0.04;
+  board.marker_m = 0.02;
+  board.dictionary = "DICT_6X6_250";
+  std::vector<fs::path> images;
+  for (const char* name : {"img_00.jpg", "img_01.jpg", "img_02.jpg", "img_03.jpg"})
+    images.push_back(dir.parent_path() / name);
+  CameraIntrinsicsSummary summary;
+  const Camera camera = CalibrateCameraFromImages(board, images, {}, &summary);
+  PrintCamera("charuco", camera, summary);
+  EXPECT_EQ(summary.num_used, 4);
+  EXPECT_LT(std::abs(Percent(camera.fx(), kCharucoFx)), 2.0);
+  EXPECT_LT(std::abs(Percent(camera.fy(), kCharucoFy)), 2.0);
+  EXPECT_LT(std::abs(Percent(camera.cx(), kCharucoCx)), 2.0);
+  EXPECT_LT(std::abs(Percent(camera.cy(), kCharucoCy)), 2.0);
+}
+
+TEST(CameraCalibration, VideoOfThePhotosGivesTheSameCamera) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
+  const fs::path video = testing::TempDir() / "left.avi";
+  {
+    cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                           cv::Size(640, 480), true);
+    if (!writer.isOpened()) GTEST_SKIP() << "no MJPG video writer in this OpenCV build";
+    for (const fs::path& image : LeftPhotos(dir.parent_path())) {
+      const cv::Mat frame = cv::imread(image.string(), cv::IMREAD_COLOR);
+      writer.write(frame);
+      writer.write(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128)));  // no board
+    }
+  }
+  CameraIntrinsicsSummary from_images, from_video;
+  const Camera reference =
+      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), {}, &from_images);
+  const Camera camera = CalibrateCameraFromVideo(ChessBoard(), video, {}, &from_video);
+  PrintCamera("video", camera, from_video);
+  EXPECT_EQ(from_video.num_frames, 26);
+  EXPECT_EQ(from_video.num_detected, 13);
+  EXPECT_EQ(from_video.views[2].frame, 2);
+  EXPECT_LT(std::abs(Percent(camera.fx(), reference.fx())), 0.3);
+  EXPECT_LT(std::abs(camera.cx() - reference.cx()), 1.0);
+  // Every second frame.
+  CameraIntrinsicsOptions options;
+  options.video_stride = 2;
+  CalibrateCameraFromVideo(ChessBoard(), video, options, &from_video);
+  EXPECT_EQ(from_video.num_frames, 13);
+  EXPECT_EQ(from_video.num_detected, 13);
+}
+
+// Runs `call`, expecting an InputError whose message names `file`.
+template <typename F>
+void ExpectInputErrorNaming(F call, const std::string& file) {
+  try {
+    call();
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+  }
+}
+
+TEST(CameraCalibration, BadInputNamesTheFile) {
+  const fs::path dir = testing::TempDir();
+  const fs::path garbage = dir / "garbage.jpg";
+  std::ofstream(garbage) << "not a jpeg";
+  const fs::path blank = dir / "blank.png";
+  cv::imwrite(blank.string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(200)));
+  const fs::path small = dir / "small.png";
+  cv::imwrite(small.string(), cv::Mat(240, 320, CV_8UC1, cv::Scalar(200)));
+  CameraIntrinsicsSummary summary;
+  ExpectInputErrorNaming(
+      [&] {
+        CalibrateCameraFromImages(ChessBoard(), {blank, garbage}, {}, &summary);
+      },
+      "garbage.jpg");
+  ExpectInputErrorNaming(
+      [&] { CalibrateCameraFromImages(ChessBoard(), {dir / "missing.png"}, {}, &summary); },
+      "missing.png");
+  ExpectInputErrorNaming(
+      [&] {
+        CalibrateCameraFromImages(ChessBoard(), {blank, blank}, {}, &summary);
+      },
+      "blank.png");
+  ExpectInputErrorNaming(
+      [&] {
+        CalibrateCameraFromImages(ChessBoard(), {blank, small}, {}, &summary);
+      },
+      "small.png");
+  ExpectInputErrorNaming([&] { CalibrateCameraFromVideo(ChessBoard(), garbage, {}, &summary); },
+                         "garbage.jpg");
+  // A corner that is not a number.
+  BoardView view;
+  view.corner_ids = {0, 1, 2, 3};
+  view.points_in_board.assign(4, Eigen::Vector3d::Zero());
+  view.pixels.assign(4, Eigen::Vector2d(1.0, std::nan("")));
+  ExpectInputErrorNaming(
+      [&] { CalibrateCameraFromViews({view}, 640, 480, "corners.csv", {}, &summary); },
+      "corners.csv");
+  BoardDetection detection;
+  detection.corner_ids = {5};
+  detection.pixels = {Eigen::Vector2d(std::nan(""), 3.0)};
+  ExpectInputErrorNaming([&] { MakeDetectionView(detection, ChessBoard(), 7, "take.mp4"); },
+                         "take.mp4");
+}
+
+TEST(CameraCalibration, TooFewViewsIsAnInputError) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
+  CameraIntrinsicsSummary summary;
+  ExpectInputErrorNaming(
+      [&] {
+        CalibrateCameraFromImages(ChessBoard(), {dir, dir.parent_path() / "left02.jpg"}, {},
+                                  &summary);
+      },
+      "left01.jpg");
+  EXPECT_EQ(summary.num_detected, 2);
+}
+
+TEST(CameraCalibration, LooksLikeVideo) {
+  EXPECT_TRUE(LooksLikeVideo("take.MP4"));
+  EXPECT_TRUE(LooksLikeVideo("a/b/cam_01.mkv"));
+  EXPECT_FALSE(LooksLikeVideo("000001.png"));
+}
+
+}  // namespace
+}  // namespace hamilton
