@@ -1,7 +1,8 @@
 // The bars of the solve stage on the synthetic humanoid (synthetic/humanoid.h, Plug-in Gait markers
 // plus medial ones, 22 segments) walking for 2 s at 240 Hz, as the `small` preset does: markers
 // from forward kinematics with 0.5 mm noise and some missing samples, joint-angle RMSE < 1 degree
-// over the joints with markers on or below them, marker residual RMSE < 2 mm, >= 240 frames/s.
+// over the joints with markers on or below them, marker residual RMSE < 2 mm. Speed is measured by
+// bench/pipeline_bench.cpp, not asserted here.
 #include <cmath>
 #include <random>
 
@@ -63,9 +64,6 @@ TEST(HumanoidIk, WalkWithNoiseMeetsTheBars) {
   EXPECT_LT(rmse_deg, 1.0);
   EXPECT_LT(solution.summary.marker_rmse_mm, 2.0);
   EXPECT_EQ(solution.summary.solved_frames, 480);
-#ifdef NDEBUG
-  EXPECT_GT(solution.summary.cpu_fps, 240.0);
-#endif
 }
 
 TEST(HumanoidIk, ExactMarkersGiveTheWellDeterminedJointsExactly) {
