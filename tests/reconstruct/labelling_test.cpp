@@ -129,7 +129,9 @@ void ExpectLabelled(const Rigid3d& world_from_walk, uint32_t seed, int hidden_in
       LabelTracks(template_skeleton, scene.frames, tracks, rate, {}, &summary);
   EXPECT_EQ(summary.tpose_matched,
             static_cast<int>(scene.skeleton.markers.size()) - hidden_in_tpose);
-  if (template_scale == 1.0) EXPECT_LT(summary.tpose_rms_m, 0.002);
+  if (template_scale == 1.0) {
+    EXPECT_LT(summary.tpose_rms_m, 0.002);
+  }
   const LabelScore s = Score(scene, tracks, labels);
   EXPECT_EQ(s.wrong_tracks, 0);
   EXPECT_GE(static_cast<double>(s.right) / s.labelled, 0.995);

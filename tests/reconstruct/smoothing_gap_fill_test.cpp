@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -34,8 +35,11 @@ TEST(Smoothing, ExactForCubicsAndReducesNoise) {
   std::vector<Eigen::Vector3d> truth;
   MarkerTrajectories exact = Cubic(200, {50, 51}, 0.0, &truth);
   SmoothTrajectories(&exact, {});
-  for (int f = 0; f < 200; ++f)
-    if (exact.Valid(f, 0)) EXPECT_LT((exact.At(f, 0) - truth[f]).norm(), 1e-9) << f;
+  for (int f = 0; f < 200; ++f) {
+    if (exact.Valid(f, 0)) {
+      EXPECT_LT((exact.At(f, 0) - truth[f]).norm(), 1e-9) << f;
+    }
+  }
 
   MarkerTrajectories noisy = Cubic(2000, {}, 0.001, &truth);
   double before = 0.0, after = 0.0;
