@@ -1,6 +1,8 @@
 // C3D read and write speed on a 40-marker x 100,000-frame float file (64 MB), next to reading the
-// same bytes with fread. Throughput is in bytes of C3D file per second.
-//   build/bench/c3d_bench --benchmark_filter=C3d
+// same bytes with fread. Throughput is in bytes of C3D file per second. Medians of 5 on 2 shared
+// cores: fread 4377 MB/s, ReadC3d 709, ParseC3d 1065, ReadC3dTrajectories 382, WriteC3d 523,
+// SerializeC3d 819 (docs/c3d.md).
+//   build/bench/c3d_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
@@ -27,11 +29,11 @@ struct BenchFile {
   size_t size = 0;
 };
 
-bool file_made = false;
+// Set when the file is made; removed at exit (the static below outlives File()'s own static).
+fs::path* made_path = nullptr;
 
 const BenchFile& File() {
   static const BenchFile bench = [] {
-    file_made = true;
     MarkerTrajectories t;
     t.rate_hz = 240.0;
     for (int m = 0; m < kMarkers; ++m) t.labels.push_back("M" + std::to_string(m));
@@ -48,6 +50,7 @@ const BenchFile& File() {
     b.file = C3dFromTrajectories(t);
     WriteC3d(b.path, b.file);
     b.size = fs::file_size(b.path);
+    made_path = new fs::path(b.path);  // never freed: must outlive every other static
     return b;
   }();
   return bench;
@@ -121,7 +124,7 @@ BENCHMARK(BM_SerializeC3d)->Unit(benchmark::kMillisecond)->UseRealTime();
 struct Cleanup {
   ~Cleanup() {
     std::error_code ignored;
-    if (file_made) fs::remove(File().path, ignored);
+    if (made_path) fs::remove(*made_path, ignored);
   }
 } cleanup;
 

@@ -35,6 +35,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const hamilton::InputError&) {
     return 0;
   }
+  // The accessors on whatever was read.
+  file.PointLabels();
+  file.AnalogLabels();
+  file.PointRateHz();
+  for (int c = 0; c < file.num_analog_channels && c < 4; ++c) file.AnalogChannelValues(c);
+  for (const hamilton::C3dGroup& g : file.groups)
+    for (const hamilton::C3dParameter& p : g.parameters) {
+      p.Strings();
+      if (p.NumElements() > 0) p.UnsignedNumber(p.NumElements() - 1);
+    }
   try {
     hamilton::C3dToTrajectories(file);
   } catch (const hamilton::InputError&) {
