@@ -46,9 +46,9 @@ std::vector<int> SpreadSubset(int count, int limit) {
 }
 
 std::string BoardDescription(const BoardConfig& board) {
-  return std::string(BoardTypeName(board.type)) + " board of " + std::to_string(board.cols) +
+  return std::string("board (") + BoardTypeName(board.type) + ", " + std::to_string(board.cols) +
          " x " + std::to_string(board.rows) +
-         (board.type == BoardType::kAprilTagGrid ? " tags" : " squares");
+         (board.type == BoardType::kAprilTagGrid ? " tags)" : " squares)");
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {

@@ -1,8 +1,11 @@
 // Single-camera calibration from images and video: OpenCV's real chessboard and ChArUco photos
 // against OpenCV's own results (../shared/data/images), and bad input.
+#include <sys/wait.h>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -10,6 +13,7 @@
 
 #include "calib/camera_calibration.h"
 #include "core/error.h"
+#include "core/io/text_io.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -221,6 +225,38 @@ TEST(CameraCalibration, TooFewViewsIsAnInputError) {
       },
       "left01.jpg");
   EXPECT_EQ(summary.num_detected, 2);
+}
+
+// The `hamilton calibrate-camera` program, when it is built: a rig.toml on success, exit status 2
+// naming the file on bad input.
+TEST(CameraCalibration, CommandWritesARigOrExitsWith2) {
+  HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
+  const fs::path program = fs::path(HAMILTON_BINARY_DIR) / "app" / "hamilton";
+  if (!fs::exists(program)) GTEST_SKIP() << "build the hamilton target first";
+  const fs::path tmp = testing::TempDir();
+  std::ofstream(tmp / "board.toml") << "[board]\ntype = \"chessboard\"\ncols = 10\nrows = 7\n"
+                                       "square_m = 0.025\nmarker_m = 0.0\n";
+  std::string command = program.string() + " calibrate-camera --board " +
+                        (tmp / "board.toml").string() + " --out " + (tmp / "rig.toml").string();
+  for (const fs::path& image : LeftPhotos(dir.parent_path())) command += " " + image.string();
+  const std::string quiet = " > " + (tmp / "out.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system((command + quiet).c_str()), 0);
+  const Rig rig = ReadRigToml(tmp / "rig.toml");
+  ASSERT_EQ(rig.cameras.size(), 1u);
+  EXPECT_EQ(rig.cameras[0].width, 640);
+  EXPECT_NEAR(rig.cameras[0].fx(), 533.3, 1.0);
+  EXPECT_GT(rig.error_px, 0.0);
+  std::ofstream(tmp / "bad.jpg") << "garbage";
+  const int status = std::system(
+      (program.string() + " calibrate-camera --board " + (tmp / "board.toml").string() + " --out " +
+       (tmp / "rig2.toml").string() + " " + (tmp / "bad.jpg").string() + quiet)
+          .c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream out(tmp / "out.txt");
+  const std::string message((std::istreambuf_iterator<char>(out)),
+                            std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("bad.jpg"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(tmp / "rig2.toml"));
 }
 
 TEST(CameraCalibration, LooksLikeVideo) {

@@ -259,6 +259,30 @@ INSTANTIATE_TEST_SUITE_P(
                       FamilyCase{"tagCircle21h7", tagCircle21h7_create, tagCircle21h7_destroy}),
     [](const ::testing::TestParamInfo<FamilyCase>& info) { return std::string(info.param.name); });
 
+TEST(AprilTagDetector, FindsInvertedGrids) {
+  const std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create(),
+                                                                 {tag36h11_destroy});
+  BoardConfig board;
+  board.type = BoardType::kAprilTagGrid;
+  board.family = "tag36h11";
+  board.cols = 4;
+  board.rows = 3;
+  board.square_m = 0.04;
+  board.marker_m = 0.02;  // 4 of 8 modules
+  const RenderedGrid grid = RenderGrid(board, family.get(), 12);
+  const cv::Matx33d h = testing::HomographyTo(grid.flat.size(), testing::TestQuads()[0]);
+  cv::Mat image = testing::RenderWarped(grid.flat, h, cv::Size(800, 600));
+  cv::bitwise_not(image, image);
+  const BoardDetection detection = BoardDetector(board).Detect(image);
+  EXPECT_TRUE(detection.inverted);
+  ASSERT_EQ(detection.size(), board.NumCorners());
+  for (int i = 0; i < detection.size(); ++i)
+    EXPECT_LT((detection.pixels[i] -
+               testing::ApplyHomography(h, grid.truth_in_flat[detection.corner_ids[i]]))
+                  .norm(),
+              0.5);
+}
+
 TEST(AprilTagDetector, RejectsUnknownFamiliesAndBadOptions) {
   EXPECT_THROW(AprilTagDetector("tag99h1"), std::invalid_argument);
   AprilTagDetectorOptions options;
