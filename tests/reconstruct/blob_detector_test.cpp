@@ -151,6 +151,43 @@ TEST(BlobDetector, SmallMarkers) {
   EXPECT_LE(noisy.rms, 0.15);
 }
 
+// The small preset's rendered frames (8 cameras, every 40th frame): isolated markers (no other
+// marker or reflection near, not clipped) are all found, to a few hundredths of a pixel.
+TEST(BlobDetector, SmallPresetIsolatedMarkers) {
+  const SyntheticSession session = GenerateSyntheticSession(SyntheticPreset("small"));
+  const CaptureRenderOptions render;  // default noise, occlusion, reflections
+  double sum_sq = 0.0;
+  int matched = 0, missed = 0;
+  for (int c = 0; c < static_cast<int>(session.rig.cameras.size()); ++c)
+    for (int f = 0; f < session.config.frames; f += 40) {
+      RenderTruth truth;
+      const cv::Mat image = RenderCaptureFrame(session, c, f, render, &truth);
+      const std::vector<Centroid> found = DetectBlobs(image);
+      for (const RenderedMarker& m : truth.markers) {
+        bool isolated = !m.clipped && !NearReflection(truth, m.pixel);
+        for (const RenderedMarker& o : truth.markers)
+          if (o.marker != m.marker &&
+              (o.pixel - m.pixel).norm() < 2 * (m.radius_px + o.radius_px) + 4)
+            isolated = false;
+        if (!isolated) continue;
+        double best = 1.5;
+        for (const Centroid& x : found) best = std::min(best, (x.pixel - m.pixel).norm());
+        if (best >= 1.5) {
+          ++missed;
+          continue;
+        }
+        sum_sq += best * best;
+        ++matched;
+      }
+    }
+  const double rms = std::sqrt(sum_sq / matched);
+  std::printf("small preset, default noise: %d isolated markers, %d missed, RMS %.4f px\n", matched,
+              missed, rms);
+  EXPECT_EQ(missed, 0);
+  EXPECT_GT(matched, 2000);
+  EXPECT_LT(rms, 0.05);
+}
+
 TEST(BlobDetector, TouchingMarkersAreSplit) {
   // Two 5 px markers 10.6 px apart (their blurred discs touch), and a lone one.
   const SyntheticSession session =
