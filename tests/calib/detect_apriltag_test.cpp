@@ -14,6 +14,7 @@
 #include <tag36h11.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "calib/camera_calibration.h"
 #include "calib/detect/apriltag_detector.h"
 #include "calib/detect/board_detector.h"
 #include "tests/calib/detect_testing.h"
@@ -119,6 +120,7 @@ struct TagImageDeleter {
 struct RenderedGrid {
   cv::Mat flat;
   std::vector<Eigen::Vector2d> truth_in_flat;  // per board corner id
+  cv::Matx33d flat_to_board;                   // flat pixel -> board metres
 };
 
 // A grid of `board.cols` x `board.rows` tags, each quad (width_at_border modules) `module_px`
@@ -147,6 +149,8 @@ RenderedGrid RenderGrid(const BoardConfig& board, apriltag_family_t* family, int
     }
   // Truth: board corner positions through the same placement (lround above is exact when
   // pitch_m * px_per_m is an integer, which the tests choose).
+  const double s = 1.0 / px_per_m;
+  grid.flat_to_board = cv::Matx33d(s, 0, (0.5 - margin) * s, 0, s, (0.5 - margin) * s, 0, 0, 1);
   for (const Eigen::Vector3d& p : board.CornersInBoard())
     grid.truth_in_flat.emplace_back(margin + p.x() * px_per_m - 0.5,
                                     margin + p.y() * px_per_m - 0.5);
@@ -281,6 +285,47 @@ TEST(AprilTagDetector, FindsInvertedGrids) {
                testing::ApplyHomography(h, grid.truth_in_flat[detection.corner_ids[i]]))
                   .norm(),
               0.5);
+}
+
+// Detection through calibration: a pinhole camera seen through eight rendered grid poses (a wrong
+// corner order would not fit).
+TEST(AprilTagDetector, GridCalibratesARenderedCamera) {
+  const std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create(),
+                                                                 {tag36h11_destroy});
+  BoardConfig board;
+  board.type = BoardType::kAprilTagGrid;
+  board.family = "tag36h11";
+  board.cols = 6;
+  board.rows = 4;
+  board.square_m = 0.032;
+  board.marker_m = 0.012;  // 3 of 8 modules
+  const RenderedGrid grid = RenderGrid(board, family.get(), 10);
+  const cv::Matx33d K(700, 0, 402.3, 0, 705, 297.8, 0, 0, 1);
+  const double pitch = board.square_m + board.marker_m;
+  const cv::Point2d centre(0.5 * (board.cols * pitch - board.marker_m),
+                           0.5 * (board.rows * pitch - board.marker_m));
+  const BoardDetector detector(board);
+  std::vector<BoardView> views;
+  int frame = 0;
+  for (const cv::Matx33d& h : testing::CameraViews(K, grid.flat_to_board, centre)) {
+    const cv::Mat image =
+        testing::RenderWarped(grid.flat, h, cv::Size(800, 600), 4, 0.7, 2.0, frame);
+    const BoardDetection detection = detector.Detect(image);
+    EXPECT_EQ(detection.size(), board.NumCorners()) << "pose " << frame;
+    views.push_back(MakeDetectionView(detection, board, frame++, "rendered"));
+  }
+  CameraIntrinsicsOptions options;
+  options.num_distortion = 0;
+  CameraIntrinsicsSummary summary;
+  const Camera camera = CalibrateCameraFromViews(views, 800, 600, "rendered", options, &summary);
+  std::printf("rendered AprilTag grid camera: fx %.3f fy %.3f cx %.3f cy %.3f, rms %.4f px\n",
+              camera.fx(), camera.fy(), camera.cx(), camera.cy(), summary.rms_px);
+  EXPECT_EQ(summary.num_used, 8);
+  EXPECT_NEAR(camera.fx(), 700.0, 1.4);
+  EXPECT_NEAR(camera.fy(), 705.0, 1.4);
+  EXPECT_NEAR(camera.cx(), 402.3, 1.0);
+  EXPECT_NEAR(camera.cy(), 297.8, 1.0);
+  EXPECT_LT(summary.rms_px, 0.15);
 }
 
 TEST(AprilTagDetector, RejectsUnknownFamiliesAndBadOptions) {

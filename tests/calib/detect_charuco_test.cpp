@@ -12,6 +12,7 @@
 #include <opencv2/aruco/charuco.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "calib/camera_calibration.h"
 #include "calib/detect/board_detector.h"
 #include "calib/detect/charuco_detector.h"
 #include "tests/calib/detect_testing.h"
@@ -107,6 +108,37 @@ TEST(CharucoDetector, RemovesOpenCvBiasOnRenderedBoards) {
   EXPECT_LT(std::abs(ours.mean().y()), 0.05);
   EXPECT_LT(ours.rms(), 0.1);
   EXPECT_LT(ours.max, 0.3);
+}
+
+// Detection through calibration: a pinhole camera seen through eight rendered board poses.
+TEST(CharucoDetector, CalibratesARenderedCamera) {
+  const BoardConfig board = TestBoard();
+  const cv::Mat flat = FlatBoard(board);
+  const double s = board.square_m / kSquarePx;  // metres a flat pixel
+  const cv::Matx33d flat_to_board(s, 0, (0.5 - kMarginPx) * s, 0, s, (0.5 - kMarginPx) * s, 0, 0,
+                                  1);
+  const cv::Matx33d K(700, 0, 402.3, 0, 705, 297.8, 0, 0, 1);
+  const BoardDetector detector(board);
+  std::vector<BoardView> views;
+  int frame = 0;
+  for (const cv::Matx33d& h : testing::CameraViews(K, flat_to_board, {0.14, 0.10})) {
+    const cv::Mat image = testing::RenderWarped(flat, h, cv::Size(800, 600), 4, 0.7, 2.0, frame);
+    const BoardDetection detection = detector.Detect(image);
+    EXPECT_GE(detection.size(), 20) << "pose " << frame;
+    views.push_back(MakeDetectionView(detection, board, frame++, "rendered"));
+  }
+  CameraIntrinsicsOptions options;
+  options.num_distortion = 0;
+  CameraIntrinsicsSummary summary;
+  const Camera camera = CalibrateCameraFromViews(views, 800, 600, "rendered", options, &summary);
+  std::printf("rendered ChArUco camera: fx %.3f fy %.3f cx %.3f cy %.3f, rms %.4f px\n",
+              camera.fx(), camera.fy(), camera.cx(), camera.cy(), summary.rms_px);
+  EXPECT_EQ(summary.num_used, 8);
+  EXPECT_NEAR(camera.fx(), 700.0, 0.7);
+  EXPECT_NEAR(camera.fy(), 705.0, 0.7);
+  EXPECT_NEAR(camera.cx(), 402.3, 0.5);
+  EXPECT_NEAR(camera.cy(), 297.8, 0.5);
+  EXPECT_LT(summary.rms_px, 0.06);
 }
 
 TEST(CharucoDetector, FindsInvertedBoards) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace hamilton::testing {
@@ -64,6 +65,27 @@ inline std::vector<std::vector<cv::Point2f>> TestQuads() {
       {{120, 60}, {480, 140}, {470, 420}, {110, 540}},
       {{250, 150}, {450, 140}, {470, 330}, {240, 340}},
   };
+}
+
+// A pinhole camera without distortion looking at a board from eight poses: per pose the homography
+// from the flat image to an 800 x 600 image. `flat_to_board` maps flat pixels to board metres (z =
+// 0); the board's centre (metres) is put near the optical axis, 0.45 to 0.6 m away.
+inline std::vector<cv::Matx33d> CameraViews(const cv::Matx33d& K, const cv::Matx33d& flat_to_board,
+                                            const cv::Point2d& board_centre) {
+  const double tilts[8][3] = {{0.35, 0.0, 0.0},   {-0.35, 0.1, 0.2}, {0.0, 0.4, -0.1},
+                              {0.1, -0.4, 0.3},   {0.3, 0.3, 1.2},   {-0.25, -0.3, -0.8},
+                              {0.45, -0.15, 2.0}, {-0.1, 0.45, -2.5}};
+  std::vector<cv::Matx33d> views;
+  for (int i = 0; i < 8; ++i) {
+    cv::Matx33d R;
+    cv::Rodrigues(cv::Vec3d(tilts[i][0], tilts[i][1], tilts[i][2]), R);
+    const cv::Vec3d offset(0.02 * (i % 3 - 1), 0.015 * (i % 2 ? 1 : -1), 0.45 + 0.02 * i);
+    const cv::Vec3d t = offset - R * cv::Vec3d(board_centre.x, board_centre.y, 0.0);
+    const cv::Matx33d board_to_image =
+        K * cv::Matx33d(R(0, 0), R(0, 1), t[0], R(1, 0), R(1, 1), t[1], R(2, 0), R(2, 1), t[2]);
+    views.push_back(board_to_image * flat_to_board);
+  }
+  return views;
 }
 
 }  // namespace hamilton::testing
