@@ -27,7 +27,8 @@ std::string Kind(const fs::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".c3d" || ext == ".trc" || ext == ".bvh") return ext.substr(1);
-  throw InputError(path.string(), "", "unknown file type '" + ext + "' (expected .c3d, .trc, .bvh)");
+  throw InputError(path.string(), "",
+                   "unknown file type '" + ext + "' (expected .c3d, .trc, .bvh)");
 }
 
 MarkerTrajectories ReadMarkers(const fs::path& path) {

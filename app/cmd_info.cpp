@@ -20,12 +20,18 @@ namespace {
 
 const char* ChannelName(BvhChannel channel) {
   switch (channel) {
-    case BvhChannel::kXposition: return "Xposition";
-    case BvhChannel::kYposition: return "Yposition";
-    case BvhChannel::kZposition: return "Zposition";
-    case BvhChannel::kXrotation: return "Xrotation";
-    case BvhChannel::kYrotation: return "Yrotation";
-    case BvhChannel::kZrotation: return "Zrotation";
+    case BvhChannel::kXposition:
+      return "Xposition";
+    case BvhChannel::kYposition:
+      return "Yposition";
+    case BvhChannel::kZposition:
+      return "Zposition";
+    case BvhChannel::kXrotation:
+      return "Xrotation";
+    case BvhChannel::kYrotation:
+      return "Yrotation";
+    case BvhChannel::kZrotation:
+      return "Zrotation";
   }
   return "?";
 }
@@ -44,8 +50,8 @@ void PrintGaps(const MarkerTrajectories& t) {
 }
 
 void PrintTrajectories(const MarkerTrajectories& t, const std::string& units) {
-  std::cout << "markers: " << t.num_markers() << "\nframes: " << t.num_frames
-            << " (first frame " << t.first_frame << ")\nrate: " << t.rate_hz
+  std::cout << "markers: " << t.num_markers() << "\nframes: " << t.num_frames << " (first frame "
+            << t.first_frame << ")\nrate: " << t.rate_hz
             << " Hz\nduration: " << (t.rate_hz > 0 ? t.num_frames / t.rate_hz : 0.0)
             << " s\nunits in the file: " << units << "\n";
   PrintGaps(t);
@@ -72,8 +78,8 @@ void InfoBvh(const fs::path& path) {
     joints += joint.end_site ? 0 : 1;
     channels += static_cast<int>(joint.channels.size());
   }
-  std::cout << "BVH: " << joints << " joints (+" << motion.joints.size() - joints
-            << " end sites), " << channels << " channels\nframes: " << motion.num_frames()
+  std::cout << "BVH: " << joints << " joints (+" << motion.joints.size() - joints << " end sites), "
+            << channels << " channels\nframes: " << motion.num_frames()
             << "\nframe time: " << motion.frame_time_s << " s ("
             << (motion.frame_time_s > 0 ? 1.0 / motion.frame_time_s : 0.0) << " Hz)\n";
   for (const BvhJoint& joint : motion.joints) {
@@ -87,16 +93,16 @@ void InfoBvh(const fs::path& path) {
 
 void InfoRig(const fs::path& path) {
   const Rig rig = ReadRigToml(path);
-  std::cout << "rig: " << rig.cameras.size() << " cameras, adjusted = "
-            << (rig.adjusted ? "true" : "false") << ", RMS reprojection error " << rig.error_px
-            << " px\n";
+  std::cout << "rig: " << rig.cameras.size()
+            << " cameras, adjusted = " << (rig.adjusted ? "true" : "false")
+            << ", RMS reprojection error " << rig.error_px << " px\n";
   std::cout << std::fixed << std::setprecision(3);
   for (const Camera& c : rig.cameras) {
     const Eigen::Vector3d centre = c.CenterInWorld();
     std::cout << "  " << c.name << ": " << c.width << "x" << c.height << ", f = (" << c.fx() << ", "
-              << c.fy() << ") px, centre (" << c.cx() << ", " << c.cy() << "), "
-              << c.num_distortion << " distortion coefficients, position (" << centre.x() << ", "
-              << centre.y() << ", " << centre.z() << ") m\n";
+              << c.fy() << ") px, centre (" << c.cx() << ", " << c.cy() << "), " << c.num_distortion
+              << " distortion coefficients, position (" << centre.x() << ", " << centre.y() << ", "
+              << centre.z() << ") m\n";
   }
 }
 
@@ -130,8 +136,9 @@ void Info(const fs::path& path) {
   if (ext == ".bvh") return InfoBvh(path);
   if (path.filename() == "session.toml") return InfoSession(path.parent_path());
   if (ext == ".toml") return InfoRig(path);
-  throw InputError(path.string(), "", "unknown file type (expected .c3d, .trc, .bvh, rig.toml, "
-                                      "session.toml or a session folder)");
+  throw InputError(path.string(), "",
+                   "unknown file type (expected .c3d, .trc, .bvh, rig.toml, "
+                   "session.toml or a session folder)");
 }
 
 }  // namespace

@@ -91,8 +91,8 @@ void Run(const RunArgs& args) {
   timing.frames = session.frames;
   timing.rate_hz = session.rate_hz;
 
-  const bool have_take = !session.cameras.empty() &&
-                         fs::exists(paths.calibration_corners(session.cameras.front()));
+  const bool have_take =
+      !session.cameras.empty() && fs::exists(paths.calibration_corners(session.cameras.front()));
   if (have_take && !(args.keep_rig && fs::exists(paths.rig_toml()))) {
     timing.calibrate_s = Calibrate(args.dir);
   } else {

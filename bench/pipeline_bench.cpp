@@ -2,7 +2,8 @@
 // reconstruction and solve, each reported in frames per second of the capture take and as a
 // real-time factor (take duration / stage time). Run:
 //   cmake --build build --target pipeline_bench && ./build/bench/pipeline_bench
-// The session is generated once into a temporary folder; each stage reads the previous one's output.
+// The session is generated once into a temporary folder; each stage reads the previous one's
+// output.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -18,7 +19,8 @@ namespace {
 
 const std::filesystem::path& SessionDir() {
   static const std::filesystem::path dir = [] {
-    const std::filesystem::path d = std::filesystem::temp_directory_path() / "hamilton_pipeline_bench";
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / "hamilton_pipeline_bench";
     std::filesystem::remove_all(d);
     SyntheticSessionOptions options = SyntheticPreset("small");
     options.seed = 11;
@@ -29,10 +31,10 @@ const std::filesystem::path& SessionDir() {
 }
 
 void SetRates(benchmark::State& state, int frames, double rate_hz) {
-  state.counters["frames/s"] =
-      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["realtime_x"] = benchmark::Counter(frames / rate_hz,
-                                                    benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(frames),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["realtime_x"] =
+      benchmark::Counter(frames / rate_hz, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_Calibrate(benchmark::State& state) {

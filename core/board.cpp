@@ -4,9 +4,12 @@ namespace hamilton {
 
 const char* BoardTypeName(BoardType type) {
   switch (type) {
-    case BoardType::kCharuco: return "charuco";
-    case BoardType::kAprilTagGrid: return "apriltag_grid";
-    case BoardType::kChessboard: return "chessboard";
+    case BoardType::kCharuco:
+      return "charuco";
+    case BoardType::kAprilTagGrid:
+      return "apriltag_grid";
+    case BoardType::kChessboard:
+      return "chessboard";
   }
   return "?";
 }

@@ -4,15 +4,17 @@
 // Board frame (as OpenCV's aruco and calib3d define it): origin at the outer corner of the first
 // square, x along the columns, y along the rows, z = x cross y, into the printed face. Corner ids:
 //  - charuco / chessboard: the (cols-1) x (rows-1) inner chessboard corners, id = r * (cols-1) + c,
-//    at ((c+1) * square_m, (r+1) * square_m, 0). This is OpenCV's CharucoBoard::chessboardCorners order.
-//  - apriltag_grid: tag t = r * cols + c has four corners, id = 4 * t + k, k in the AprilTag library's
+//    at ((c+1) * square_m, (r+1) * square_m, 0). This is OpenCV's CharucoBoard::chessboardCorners
+//    order.
+//  - apriltag_grid: tag t = r * cols + c has four corners, id = 4 * t + k, k in the AprilTag
+//  library's
 //    order: bottom-left, bottom-right, top-right, top-left of the printed tag (y down; checked on
 //    rendered tags in tests/calib/detect_apriltag_test.cpp); its top-left corner is at
 //    (c * (square_m + marker_m), r * (square_m + marker_m)); square_m is the side of the library's
 //    quad (the black border's outer edge for tag36h11). See calib/detect/apriltag_detector.h.
 //
-// Floor convention: the board lying face up on the floor sets the world frame. world_from_board is a
-// half turn about the board's x axis: the world origin is the board origin, world X = board x,
+// Floor convention: the board lying face up on the floor sets the world frame. world_from_board is
+// a half turn about the board's x axis: the world origin is the board origin, world X = board x,
 // world Y = -board y, world Z = -board z (up, out of the printed face).
 
 #include <string>
@@ -28,12 +30,12 @@ enum class BoardType { kCharuco, kAprilTagGrid, kChessboard };
 
 struct BoardConfig {
   BoardType type = BoardType::kCharuco;
-  int cols = 7;             // squares (charuco, chessboard) or tags (apriltag_grid) along x
-  int rows = 5;             // likewise along y
-  double square_m = 0.04;   // square side, or tag side for apriltag_grid, metres
-  double marker_m = 0.02;   // charuco marker side; apriltag_grid: gap between tags, metres
+  int cols = 7;            // squares (charuco, chessboard) or tags (apriltag_grid) along x
+  int rows = 5;            // likewise along y
+  double square_m = 0.04;  // square side, or tag side for apriltag_grid, metres
+  double marker_m = 0.02;  // charuco marker side; apriltag_grid: gap between tags, metres
   std::string dictionary = "DICT_6X6_250";  // charuco
-  std::string family = "tag36h11";         // apriltag_grid
+  std::string family = "tag36h11";          // apriltag_grid
 
   // Empty when valid, else what is wrong.
   std::string Check() const;

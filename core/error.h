@@ -1,7 +1,7 @@
 #pragma once
-// One way to report bad input: an InputError names the file, the place in it (a line, a byte offset,
-// a TOML key) and what is wrong. The `hamilton` program maps it to exit status 2; any other exception
-// is an internal failure (exit status 1).
+// One way to report bad input: an InputError names the file, the place in it (a line, a byte
+// offset, a TOML key) and what is wrong. The `hamilton` program maps it to exit status 2; any other
+// exception is an internal failure (exit status 1).
 
 #include <sstream>
 #include <stdexcept>

@@ -1,6 +1,7 @@
 #pragma once
-// A rigid transform b_from_a: x_b = rotation * x_a + translation. Unit quaternion, Hamilton convention
-// (Eigen::Quaterniond), metres. Naming rule: `cam_from_world`, `world_from_segment`, `point_in_world`.
+// A rigid transform b_from_a: x_b = rotation * x_a + translation. Unit quaternion, Hamilton
+// convention (Eigen::Quaterniond), metres. Naming rule: `cam_from_world`, `world_from_segment`,
+// `point_in_world`.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

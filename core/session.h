@@ -15,8 +15,8 @@ struct SessionConfig {
   double rate_hz = 0.0;  // capture frame rate
   int frames = 0;        // frames in the capture take
   std::vector<std::string> cameras;
-  // Optional `image_size = [width, height]` in [session]: the cameras' sensor size in pixels, needed
-  // by calibration when the session holds only corner files (no images). {0, 0} when absent.
+  // Optional `image_size = [width, height]` in [session]: the cameras' sensor size in pixels,
+  // needed by calibration when the session holds only corner files (no images). {0, 0} when absent.
   std::array<int, 2> image_size{0, 0};
   BoardConfig board;
 };

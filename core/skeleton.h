@@ -1,6 +1,6 @@
 #pragma once
-// The subject model: a tree of rigid segments joined by ball joints, and the markers attached to them.
-// A constant model (Pinocchio's habit): nothing here changes during a solve.
+// The subject model: a tree of rigid segments joined by ball joints, and the markers attached to
+// them. A constant model (Pinocchio's habit): nothing here changes during a solve.
 //
 // Rest pose: every joint rotation is the identity and every segment frame is parallel to the world
 // frame (Z up). Segment i's origin (its joint with the parent) sits at `offset_in_parent` in the
@@ -24,15 +24,15 @@ struct Segment {
 };
 
 struct MarkerAttachment {
-  std::string name;  // e.g. "LASI"
-  int segment = 0;   // index into Skeleton::segments
+  std::string name;                                             // e.g. "LASI"
+  int segment = 0;                                              // index into Skeleton::segments
   Eigen::Vector3d offset_in_segment = Eigen::Vector3d::Zero();  // metres
-  double weight = 1.0;  // relative weight in the IK cost
+  double weight = 1.0;                                          // relative weight in the IK cost
 };
 
 struct Skeleton {
   std::string name;
-  std::vector<Segment> segments;          // segments[0] is the root
+  std::vector<Segment> segments;  // segments[0] is the root
   std::vector<MarkerAttachment> markers;
 
   std::optional<int> FindSegment(const std::string& name) const;
@@ -46,7 +46,7 @@ struct Skeleton {
 // to its parent (the root's relative to the world), identity at rest.
 struct SkeletonPose {
   Eigen::Vector3d root_translation = Eigen::Vector3d::Zero();  // metres, world frame
-  std::vector<Eigen::Quaterniond> rotations;                    // one per segment
+  std::vector<Eigen::Quaterniond> rotations;                   // one per segment
 
   static SkeletonPose Rest(const Skeleton& skeleton);
 };

@@ -18,8 +18,7 @@ void WriteFileAtomically(const fs::path& path, const std::function<void(std::ost
                          bool binary) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   std::random_device device;
-  const fs::path temporary =
-      path.string() + ".tmp-" + std::to_string(device() % 1000000000u);
+  const fs::path temporary = path.string() + ".tmp-" + std::to_string(device() % 1000000000u);
   try {
     {
       std::ofstream out(temporary, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
@@ -48,7 +47,8 @@ std::string ReadFileToString(const fs::path& path) {
   if (!error) text.reserve(static_cast<size_t>(size));
   char buffer[1 << 16];
   size_t count;
-  while ((count = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0) text.append(buffer, count);
+  while ((count = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0)
+    text.append(buffer, count);
   if (std::ferror(file.get())) throw InputError(path.string(), "", "read error");
   return text;
 }

@@ -32,9 +32,9 @@ CalibrationEvaluation EvaluateCalibration(const Rig& estimated, const Rig& truth
     const Camera& camera = estimated.cameras[*index];
     const double position_mm =
         1000.0 * (camera.CenterInWorld() - true_camera.CenterInWorld()).norm();
-    const double rotation_deg = camera.cam_from_world.rotation.angularDistance(
-                                    true_camera.cam_from_world.rotation) *
-                                180.0 / M_PI;
+    const double rotation_deg =
+        camera.cam_from_world.rotation.angularDistance(true_camera.cam_from_world.rotation) *
+        180.0 / M_PI;
     result.cameras.push_back(camera.name);
     result.position_error_mm.push_back(position_mm);
     result.rotation_error_deg.push_back(rotation_deg);

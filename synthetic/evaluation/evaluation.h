@@ -34,7 +34,7 @@ struct CalibrationEvaluation {
   double reprojection_rms_px = 0.0;  // [metadata].error of the estimated rig.toml
   MeanMax camera_position_error_mm;  // camera centres, no alignment: the floor sets the world frame
   MeanMax camera_rotation_error_deg;
-  MeanMax focal_error_pct;           // |f_est - f_true| / f_true for fx and fy
+  MeanMax focal_error_pct;  // |f_est - f_true| / f_true for fx and fy
   std::vector<std::string> cameras;
   std::vector<double> position_error_mm;  // per camera, in `cameras` order
   std::vector<double> rotation_error_deg;
@@ -58,8 +58,9 @@ struct ReconstructionEvaluation {
 };
 
 struct SolveEvaluation {
-  // Geodesic angle 2 acos(|<q_est, q_true>|) over frames and the segments whose rotation the markers
-  // determine (a segment with markers on it or below it); the others are listed as unobserved.
+  // Geodesic angle 2 acos(|<q_est, q_true>|) over frames and the segments whose rotation the
+  // markers determine (a segment with markers on it or below it); the others are listed as
+  // unobserved.
   double joint_angle_rmse_deg = 0.0;
   double joint_angle_max_deg = 0.0;
   // Model markers (forward kinematics of the solved pose) against the reconstructed markers the
@@ -97,7 +98,8 @@ SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved
                               const JointsTake& truth, const MarkerTrajectories& observed);
 
 // Reads DIR's results and DIR/truth and evaluates what both exist for (a stage whose results are
-// missing stays nullopt). Throws InputError when DIR/truth is missing or a file is malformed.
+// missing stays nullopt; so does the calibration when rig.toml says adjusted = false). Throws
+// InputError when DIR/truth is missing or a file is malformed.
 SessionEvaluation EvaluateSessionDir(const std::filesystem::path& dir,
                                      const EvaluationOptions& options = {});
 

@@ -10,8 +10,7 @@ namespace {
 
 // For each output trajectory, the truth marker it stands for (-1: none).
 std::vector<int> MatchTrajectories(const MarkerTrajectories& output,
-                                   const MarkerTrajectories& truth, double gate_m,
-                                   bool* by_name) {
+                                   const MarkerTrajectories& truth, double gate_m, bool* by_name) {
   std::map<std::string, int> truth_index;
   for (int m = 0; m < truth.num_markers(); ++m) truth_index[truth.labels[m]] = m;
   std::vector<int> match(output.num_markers(), -1);
@@ -68,8 +67,8 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
                                                 const std::vector<int>& truth_views,
                                                 const EvaluationOptions& options) {
   CheckArgument(options.Check().empty(), options.Check());
-  CheckArgument(truth_views.empty() ||
-                    truth_views.size() == static_cast<size_t>(truth.num_frames) * truth.labels.size(),
+  CheckArgument(truth_views.empty() || truth_views.size() == static_cast<size_t>(truth.num_frames) *
+                                                                 truth.labels.size(),
                 "truth_views has the wrong size");
   ReconstructionEvaluation result;
   const double gate = options.label_gate_m;

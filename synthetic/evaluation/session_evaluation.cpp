@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// truth/visibility.csv: `frame,marker,cameras`, marker by name (or index), cameras = how many cameras
-// saw the sample after occlusion. Absent rows count as zero cameras.
+// truth/visibility.csv: `frame,marker,cameras`, marker by name (or index), cameras = how many
+// cameras saw the sample after occlusion. Absent rows count as zero cameras.
 std::vector<int> ReadVisibility(const fs::path& path, const MarkerTrajectories& truth) {
   std::vector<int> views(static_cast<size_t>(truth.num_frames) * truth.labels.size(), 0);
   std::map<std::string, int> index;
@@ -91,9 +91,13 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
   CheckInput(fs::is_directory(truth), truth.string(), "",
              "no truth/ folder: only sessions with reference data can be evaluated");
   SessionEvaluation evaluation;
-  if (fs::exists(paths.rig_toml()) && fs::exists(truth / "rig.toml"))
-    evaluation.calibration =
-        EvaluateCalibration(ReadRigToml(paths.rig_toml()), ReadRigToml(truth / "rig.toml"));
+  if (fs::exists(paths.rig_toml()) && fs::exists(truth / "rig.toml")) {
+    // A rig that no bundle adjustment produced ([metadata] adjusted = false, e.g. a rig handed
+    // over with the session) is not a calibration result: the calibration figures stay null.
+    const Rig rig = ReadRigToml(paths.rig_toml());
+    if (rig.adjusted)
+      evaluation.calibration = EvaluateCalibration(rig, ReadRigToml(truth / "rig.toml"));
+  }
 
   const fs::path results = paths.results();
   const bool have_markers =
@@ -111,9 +115,9 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
       fs::exists(truth / "skeleton.toml") ? truth / "skeleton.toml" : paths.skeleton_toml();
   if (observed && fs::exists(results / "joints.csv") && fs::exists(truth / "joints.csv") &&
       fs::exists(skeleton_path)) {
-    evaluation.solve = EvaluateSolve(ReadSkeletonToml(skeleton_path),
-                                     ReadJointsCsv(results / "joints.csv"),
-                                     ReadJointsCsv(truth / "joints.csv"), *observed);
+    evaluation.solve =
+        EvaluateSolve(ReadSkeletonToml(skeleton_path), ReadJointsCsv(results / "joints.csv"),
+                      ReadJointsCsv(truth / "joints.csv"), *observed);
   }
   if (fs::exists(results / "timing.toml")) evaluation.timing = ReadTiming(results / "timing.toml");
   return evaluation;
@@ -157,8 +161,8 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
   const TimingEvaluation& t = e.timing;
   out << "  \"timing\": {\"calibrate_s\": " << Optional(t.calibrate_s)
       << ", \"reconstruct_s\": " << Optional(t.reconstruct_s)
-      << ", \"solve_s\": " << Optional(t.solve_s) << ", \"frames\": "
-      << (t.frames > 0 ? std::to_string(t.frames) : "null")
+      << ", \"solve_s\": " << Optional(t.solve_s)
+      << ", \"frames\": " << (t.frames > 0 ? std::to_string(t.frames) : "null")
       << ", \"realtime_factor\": " << Optional(t.realtime_factor) << "}\n";
   out << "}\n";
   return out.str();
@@ -173,12 +177,11 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
   if (e.calibration) {
     const CalibrationEvaluation& c = *e.calibration;
     row("reprojection RMS (px)", Number(c.reprojection_rms_px, 3));
-    row("camera position error (mm) mean/max",
-        Number(c.camera_position_error_mm.mean, 3) + " / " +
-            Number(c.camera_position_error_mm.max, 3));
-    row("camera rotation error (deg) mean/max",
-        Number(c.camera_rotation_error_deg.mean, 4) + " / " +
-            Number(c.camera_rotation_error_deg.max, 4));
+    row("camera position error (mm) mean/max", Number(c.camera_position_error_mm.mean, 3) + " / " +
+                                                   Number(c.camera_position_error_mm.max, 3));
+    row("camera rotation error (deg) mean/max", Number(c.camera_rotation_error_deg.mean, 4) +
+                                                    " / " +
+                                                    Number(c.camera_rotation_error_deg.max, 4));
     row("focal length error (%) mean/max",
         Number(c.focal_error_pct.mean, 4) + " / " + Number(c.focal_error_pct.max, 4));
   } else {
@@ -208,7 +211,8 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     });
     std::string worst;
     for (size_t i = 0; i < std::min<size_t>(3, order.size()); ++i)
-      worst += (i ? ", " : "") + s.segments[order[i]] + " " + Number(s.per_segment_rmse_deg[order[i]], 2);
+      worst += (i ? ", " : "") + s.segments[order[i]] + " " +
+               Number(s.per_segment_rmse_deg[order[i]], 2);
     if (!worst.empty()) row("worst joints, RMSE (deg)", worst);
     if (!s.unobserved_segments.empty()) {
       std::string names;
@@ -224,14 +228,15 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     auto stage = [&](const char* name, const std::optional<double>& seconds) {
       if (!seconds) return row(name, "not run");
       const double fps = *seconds > 0 ? t.frames / *seconds : 0.0;
-      row(name, Number(*seconds, 3) + " s" +
-                    (std::string(name) == "calibrate" ? ""
-                                                      : "  (" + Number(fps, 0) + " frames/s)"));
+      row(name,
+          Number(*seconds, 3) + " s" +
+              (std::string(name) == "calibrate" ? "" : "  (" + Number(fps, 0) + " frames/s)"));
     };
     stage("calibrate", t.calibrate_s);
     stage("reconstruct", t.reconstruct_s);
     stage("solve", t.solve_s);
-    if (t.realtime_factor) row("real-time factor (reconstruct + solve)", Number(*t.realtime_factor, 2) + " x");
+    if (t.realtime_factor)
+      row("real-time factor (reconstruct + solve)", Number(*t.realtime_factor, 2) + " x");
   }
   return out.str();
 }

@@ -79,8 +79,7 @@ SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved
     const std::vector<Eigen::Vector3d> model = MarkerPositions(skeleton, pose);
     for (size_t k = 0; k < skeleton.markers.size(); ++k) {
       const int m = observed_column[k];
-      if (m < 0 || !observed.Valid(f, m))
-        continue;
+      if (m < 0 || !observed.Valid(f, m)) continue;
       residual_squared += (model[k] - observed.At(f, m)).squaredNorm();
       ++residual_count;
     }

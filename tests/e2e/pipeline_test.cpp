@@ -54,7 +54,8 @@ class TinyPipeline : public ::testing::Test {
 
     RigCalibrationOptions calibration;
     calibration_ = new RigCalibrationSummary;
-    WriteRigToml(SessionPaths(*dir_).rig_toml(), CalibrateSession(*dir_, calibration, calibration_));
+    WriteRigToml(SessionPaths(*dir_).rig_toml(),
+                 CalibrateSession(*dir_, calibration, calibration_));
     reconstruction_ = new ReconstructSummary(ReconstructSession(*dir_));
     solve_ = new SolveSessionSummary(SolveSession(*dir_));
     evaluation_ = new SessionEvaluation(EvaluateSessionDir(*dir_));
