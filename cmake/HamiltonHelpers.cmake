@@ -1,8 +1,9 @@
 # Warnings for our own code only; dependencies come in as imported targets, whose include folders
 # are system headers (OpenCV 4.6 headers warn under C++20 otherwise).
 function(hamilton_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
-                                           -Wno-unused-parameter)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
+                                           $<$<CXX_COMPILER_ID:Clang>:-Wshadow>)
   if(HAMILTON_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
