@@ -27,7 +27,8 @@ const cv::Mat& Frame() {
         MakeCamera("cam_01", 1280, 1024, k, {-0.08, 0.01, 0, 0, 0}, Rigid3d()));
     session.humanoid = MakeHumanoid();
     session.poses.assign(1, SkeletonPose::Rest(session.humanoid.skeleton));
-    for (int m = 0; m < 50; ++m) session.markers.labels.push_back("M" + std::to_string(m));
+    for (int m = 0; m < 50; ++m)
+      session.markers.labels.push_back(std::to_string(m));  // (not "M" + ...: GCC 12 -Wrestrict)
     session.markers.Resize(1);
     for (int m = 0; m < 50; ++m) {
       const double j = std::fmod(std::sin(12.9898 * (m + 1)) * 43758.5453, 1.0);

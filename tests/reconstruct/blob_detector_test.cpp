@@ -31,7 +31,7 @@ SyntheticSession OneCamera(int frames, const std::vector<std::vector<Eigen::Vect
   session.poses.assign(frames, SkeletonPose::Rest(session.humanoid.skeleton));
   const size_t num_markers = pixels[0].size();
   for (size_t m = 0; m < num_markers; ++m)
-    session.markers.labels.push_back("M" + std::to_string(m));
+    session.markers.labels.push_back(std::to_string(m));  // not "M" + ...: GCC 12 -Wrestrict
   session.markers.Resize(frames);
   for (int f = 0; f < frames; ++f)
     for (size_t m = 0; m < num_markers; ++m) {

@@ -29,7 +29,7 @@ SyntheticSession GridSession(int frames = 1, double depth_min = 0.5, double dept
   for (int v = 30; v < 256 - 20; v += 40)
     for (int u = 30; u < 320 - 20; u += 40) pixels.emplace_back(u, v);
   for (size_t m = 0; m < pixels.size(); ++m)
-    session.markers.labels.push_back("M" + std::to_string(m));
+    session.markers.labels.push_back(std::to_string(m));  // not "M" + ...: GCC 12 -Wrestrict
   session.markers.Resize(frames);
   for (int f = 0; f < frames; ++f) {
     for (size_t m = 0; m < pixels.size(); ++m) {
