@@ -1,5 +1,6 @@
 // `hamilton reconstruct DIR`: 3D marker trajectories from the session's 2D centroids
-// (capture/<camera>.csv) and calibrated rig (rig.toml), labelled against skeleton.toml when
+// (capture/<camera>.csv, detected first from capture/<camera>/ images where only those exist) and
+// calibrated rig (rig.toml), labelled against skeleton.toml when
 // present; writes DIR/results/markers.c3d and DIR/results/markers.trc and prints a summary.
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "reconstruct/blobs/image_centroids.h"
 #include "reconstruct/reconstruct_session.h"
 
 namespace hamilton::app {
@@ -72,8 +74,17 @@ void Run(const ReconstructArgs& args) {
       std::fflush(stderr);
     };
   }
+  // Cameras recorded as images (capture/<camera>/NNNNNN.png) without a centroid file: detect the
+  // blobs first and write capture/<camera>.csv.
+  const ImageCentroidSummary detected = DetectSessionCentroids(
+      dir, {},
+      progress ? ImageCentroidProgress([&](double f) { progress("blobs", f); })
+               : ImageCentroidProgress());
   const ReconstructSummary summary = ReconstructSession(dir, options, progress);
   if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
+  if (!detected.cameras.empty())
+    std::printf("blobs detected         %ld centroids in %zu cameras' images (%.2f s)\n",
+                detected.centroids, detected.cameras.size(), detected.seconds);
   PrintSummary(summary);
 }
 
