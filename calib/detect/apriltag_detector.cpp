@@ -1,6 +1,7 @@
 #include "calib/detect/apriltag_detector.h"
 
 #include <array>
+#include <map>
 #include <utility>
 
 #include <apriltag.h>
@@ -125,6 +126,7 @@ BoardDetection AprilTagDetector::Detect(const cv::Mat& grey) const {
       apriltag_detector_detect(impl_->detector.get(), &image));
   CheckArgument(detections != nullptr, "AprilTagDetector::Detect: the library failed");
   BoardDetection result;
+  std::map<int, int> count;  // a board tag seen twice (a reflection, a second board) is ambiguous
   for (int i = 0; i < zarray_size(detections.get()); ++i) {
     apriltag_detection_t* detection = nullptr;
     zarray_get(detections.get(), i, &detection);
@@ -135,11 +137,15 @@ BoardDetection AprilTagDetector::Detect(const cv::Mat& grey) const {
                                    detection->p[k][1] - kAprilTagPixelOffset);
     result.tag_ids.push_back(detection->id);
     result.tag_corners.push_back(corners);
-    if (detection->id < impl_->num_board_tags)
-      for (int k = 0; k < 4; ++k) {
-        result.corner_ids.push_back(4 * detection->id + k);
-        result.pixels.push_back(corners[k]);
-      }
+    ++count[detection->id];
+  }
+  for (size_t i = 0; i < result.tag_ids.size(); ++i) {
+    const int id = result.tag_ids[i];
+    if (id >= impl_->num_board_tags || count[id] > 1) continue;
+    for (int k = 0; k < 4; ++k) {
+      result.corner_ids.push_back(4 * id + k);
+      result.pixels.push_back(result.tag_corners[i][k]);
+    }
   }
   SortCornersById(&result);
   return result;

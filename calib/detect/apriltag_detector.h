@@ -16,7 +16,8 @@
 // (u, v)). Add it back to compare with the library's own output.
 //
 // Grid boards (core/board.h): tag id t sits at column t % cols, row t / cols; its corner k in the
-// order above is board corner 4 t + k. Tags of other ids are reported in tag_ids only.
+// order above is board corner 4 t + k. Tags of other ids, and board tags seen more than once (a
+// reflection, a second board), are reported in tag_ids only.
 
 #include <memory>
 #include <string>

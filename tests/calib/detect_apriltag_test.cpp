@@ -199,9 +199,10 @@ GridErrors MeasureGrid(const FamilyCase& family_case, const AprilTagDetectorOpti
     const cv::Mat image =
         testing::RenderWarped(grid.flat, h, cv::Size(800, 600), 4, 0.7, 2.0, view);
     const BoardDetection detection = detector.Detect(image);
-    if (expected_per_view != 0)
+    if (expected_per_view != 0) {
       EXPECT_EQ(detection.size(), expected_per_view < 0 ? board.NumCorners() : expected_per_view)
           << family_case.name << " view " << view;
+    }
     for (int i = 0; i < detection.size(); ++i) {
       const Eigen::Vector2d e =
           detection.pixels[i] -
@@ -261,7 +262,9 @@ INSTANTIATE_TEST_SUITE_P(
                       FamilyCase{"tagStandard41h12", tagStandard41h12_create,
                                  tagStandard41h12_destroy},
                       FamilyCase{"tagCircle21h7", tagCircle21h7_create, tagCircle21h7_destroy}),
-    [](const ::testing::TestParamInfo<FamilyCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<FamilyCase>& param) {
+      return std::string(param.param.name);
+    });
 
 TEST(AprilTagDetector, FindsInvertedGrids) {
   const std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create(),
