@@ -1,16 +1,9 @@
 #include "synthetic/render/capture_render.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
-#include <stdexcept>
-#include <thread>
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "core/camera.h"
 #include "core/error.h"
