@@ -74,13 +74,9 @@ void Run(const ReconstructArgs& args) {
       std::fflush(stderr);
     };
   }
-  // Cameras recorded as images (capture/<camera>/NNNNNN.png) without a centroid file: detect the
-  // blobs first and write capture/<camera>.csv.
-  const ImageCentroidSummary detected = DetectSessionCentroids(
-      dir, {},
-      progress ? ImageCentroidProgress([&](double f) { progress("blobs", f); })
-               : ImageCentroidProgress());
+  // Cameras recorded as images get their blobs detected first (ReconstructOptions::images).
   const ReconstructSummary summary = ReconstructSession(dir, options, progress);
+  const ImageCentroidSummary& detected = summary.images;
   if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
   if (!detected.cameras.empty())
     std::printf("blobs detected         %ld centroids in %zu cameras' images (%.2f s)\n",

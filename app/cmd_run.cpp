@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "calib/calibrate_rig.h"
+#include "calib/session_corners.h"
 #include "core/error.h"
 #include "core/io/text_io.h"
 #include "reconstruct/reconstruct_session.h"
@@ -92,12 +93,15 @@ void Run(const RunArgs& args) {
   timing.rate_hz = session.rate_hz;
 
   const bool have_take =
-      !session.cameras.empty() && fs::exists(paths.calibration_corners(session.cameras.front()));
+      !session.cameras.empty() && (fs::exists(paths.calibration_corners(session.cameras.front())) ||
+                                   HasCalibrationImages(args.dir, session.cameras.front()));
   if (have_take && !(args.keep_rig && fs::exists(paths.rig_toml()))) {
     timing.calibrate_s = Calibrate(args.dir);
   } else {
-    CheckInput(fs::exists(paths.rig_toml()), paths.rig_toml().string(), "",
-               "no calibration take (calibration/<camera>.corners.csv) and no rig.toml");
+    CheckInput(
+        fs::exists(paths.rig_toml()), paths.rig_toml().string(), "",
+        "no calibration take (calibration/<camera>.corners.csv, calibration/<camera>/ images or "
+        "calibration/<camera>.mp4) and no rig.toml");
     std::printf("calibrate    skipped: using the existing rig.toml\n");
   }
   timing.reconstruct_s = Reconstruct(args.dir);

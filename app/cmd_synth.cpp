@@ -7,6 +7,8 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "synthetic/render/board_render.h"
+#include "synthetic/render/capture_render.h"
 #include "synthetic/synthetic_session.h"
 
 namespace hamilton::app {
@@ -39,11 +41,24 @@ std::string PresetHelp() {
   return text;
 }
 
+// --images: the cameras deliver pixels. Capture frames and the calibration take (moving board and
+// floor view) are rendered as PNG; the centroid and corner files are left for the pipeline to
+// detect.
+void RenderImages(const SyntheticSession& session, const std::filesystem::path& out) {
+  RenderProgress progress;
+  if (ShowProgress())
+    progress = [](double fraction) {
+      std::fprintf(stderr, "\rrendering %3.0f %%   ", 100.0 * fraction);
+    };
+  const ImageWriteSummary calibration = WriteCalibrationImages(session, out, {}, progress);
+  const ImageWriteSummary capture = WriteCaptureImages(session, out, {}, progress);
+  if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
+  std::printf("  images: calibration %zu files (%.1f MB), capture %zu files (%.1f MB), %.1f s\n",
+              calibration.files, calibration.bytes / 1e6, capture.files, capture.bytes / 1e6,
+              calibration.seconds + capture.seconds);
+}
+
 void RunSynth(const SynthFlags& flags) {
-  if (flags.images)
-    throw InputError("", "--images",
-                     "rendering images is not implemented yet; synth writes centroid and corner "
-                     "files only (run without --images)");
   SyntheticSessionOptions options = SyntheticPreset(flags.preset);
   options.seed = flags.seed;
   if (!flags.motion.empty()) {
@@ -59,7 +74,10 @@ void RunSynth(const SynthFlags& flags) {
   const auto start = std::chrono::steady_clock::now();
   const SyntheticSession session = GenerateSyntheticSession(options);
   const auto generated = std::chrono::steady_clock::now();
-  const SyntheticWriteSummary written = WriteSyntheticSession(session, out);
+  SyntheticWriteOptions write_options;
+  write_options.camera_files = !flags.images;
+  const SyntheticWriteSummary written = WriteSyntheticSession(session, out, write_options);
+  if (flags.images) RenderImages(session, out);
   const auto done = std::chrono::steady_clock::now();
   const double generate_s = std::chrono::duration<double>(generated - start).count();
   const double write_s = std::chrono::duration<double>(done - generated).count();
@@ -70,11 +88,12 @@ void RunSynth(const SynthFlags& flags) {
   std::printf("  cameras %zu, capture %d frames at %.0f Hz, %zu markers on %zu segments\n",
               session.rig.cameras.size(), session.config.frames, session.config.rate_hz,
               session.humanoid.skeleton.markers.size(), session.humanoid.skeleton.segments.size());
-  std::printf("  centroids written %zu; samples seen by >= 2 cameras %.1f %% (>= 3: %.1f %%)\n",
-              written.centroids, 100.0 * session.capture.ShareSeenBy(2),
-              100.0 * session.capture.ShareSeenBy(3));
-  std::printf("  calibration take %d frames, %zu corners; floor board seen by %d cameras\n",
-              options.calibration.num_frames, written.corners, written.floor_cameras);
+  std::printf("  centroids %s %zu; samples seen by >= 2 cameras %.1f %% (>= 3: %.1f %%)\n",
+              flags.images ? "in the images" : "written", session.capture.NumCentroids(),
+              100.0 * session.capture.ShareSeenBy(2), 100.0 * session.capture.ShareSeenBy(3));
+  if (!flags.images)
+    std::printf("  calibration take %d frames, %zu corners; floor board seen by %d cameras\n",
+                options.calibration.num_frames, written.corners, written.floor_cameras);
   std::printf("  %zu files, %.1f MB, generated in %.2f s, written in %.2f s\n", written.files,
               written.bytes / 1e6, generate_s, write_s);
 }
@@ -95,7 +114,9 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_option("--motion-start", flags->motion_start_s,
                   "Seconds of the BVH file to skip (e.g. 4.2 for the walk of CMU 131_01)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--images", flags->images, "Also render images (not implemented yet)");
+  cmd->add_flag("--images", flags->images,
+                "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
+                "calibration/floor/<cam>.png) instead of writing centroid and corner files");
   cmd->callback([flags] { RunSynth(*flags); });
 }
 

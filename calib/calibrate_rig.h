@@ -91,7 +91,10 @@ Rig CalibrateRig(const BoardConfig& board, const std::vector<RigCalibrationInput
 
 // Reads `dir`/session.toml ([session] cameras and image_size, [board]),
 // calibration/<camera>.corners.csv and, where present, calibration/floor/<camera>.corners.csv, and
-// calibrates. Does not write rig.toml.
+// calibrates. Cameras whose take is images (calibration/<camera>/NNNNNN.png, floor/<camera>.png)
+// or a video (calibration/<camera>.mp4) and have no corner file get their corners detected and
+// written first (calib/session_corners.h); without [session].image_size the images give the size.
+// Does not write rig.toml.
 Rig CalibrateSession(const std::filesystem::path& dir, const RigCalibrationOptions& options,
                      RigCalibrationSummary* summary);
 

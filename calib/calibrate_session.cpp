@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "calib/calibrate_rig.h"
+#include "calib/session_corners.h"
 #include "core/error.h"
 #include "core/io/text_io.h"
 #include "core/session.h"
@@ -14,22 +15,33 @@ Rig CalibrateSession(const std::filesystem::path& dir, const RigCalibrationOptio
   const SessionPaths paths(dir);
   CheckInput(std::filesystem::exists(paths.session_toml()), paths.session_toml().string(), "",
              "no session.toml: is this a session folder?");
+  // The image front-end: cameras whose calibration take is images or a video (and that have no
+  // corner file yet) get their board corners detected into calibration/<camera>.corners.csv.
+  DetectSessionCorners(dir, SessionCornerOptions{}, [&options](double fraction) {
+    if (options.progress) options.progress("board corners", static_cast<int>(100 * fraction), 100);
+  });
   const SessionConfig session = ReadSessionToml(paths.session_toml());
   const std::string session_file = paths.session_toml().string();
   CheckInput(session.cameras.size() >= 2, session_file, "[session].cameras",
              "rig calibration needs at least 2 cameras, the session lists " +
                  std::to_string(session.cameras.size()));
-  CheckInput(session.image_size[0] > 0 && session.image_size[1] > 0, session_file,
-             "[session].image_size",
-             "calibration from corner files needs the cameras' image size: add "
-             "image_size = [width, height] (pixels) to [session]");
+  // The image size: [session].image_size, else the size of each camera's calibration images.
+  const bool have_size = session.image_size[0] > 0 && session.image_size[1] > 0;
 
   std::vector<RigCalibrationInput> cameras;
   for (const std::string& name : session.cameras) {
     RigCalibrationInput& camera = cameras.emplace_back();
     camera.name = name;
-    camera.width = session.image_size[0];
-    camera.height = session.image_size[1];
+    std::array<int, 2> size = session.image_size;
+    if (!have_size) {
+      const std::optional<std::array<int, 2>> from_images = CalibrationImageSize(dir, name);
+      CheckInput(from_images.has_value(), session_file, "[session].image_size",
+                 "calibration from corner files needs the cameras' image size: add "
+                 "image_size = [width, height] (pixels) to [session]");
+      size = *from_images;
+    }
+    camera.width = size[0];
+    camera.height = size[1];
     const std::filesystem::path corners = paths.calibration_corners(name);
     camera.calibration_file = corners.string();
     CheckInput(std::filesystem::exists(corners), camera.calibration_file, "",

@@ -186,6 +186,10 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
                                       const ReconstructOptions& options,
                                       const ReconstructProgress& progress) {
   const SessionPaths paths(dir);
+  const ImageCentroidSummary images = DetectSessionCentroids(
+      dir, options.images,
+      progress ? ImageCentroidProgress([&](double f) { progress("blobs", f); })
+               : ImageCentroidProgress());
   const SessionConfig session = ReadSessionToml(paths.session_toml());
   const Rig file_rig = ReadRigToml(paths.rig_toml());
   CheckInput(session.rate_hz > 0.0, paths.session_toml().string(), "[session].rate_hz",
@@ -209,6 +213,7 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
     skeleton = ReadSkeletonToml(paths.skeleton_toml());
 
   ReconstructSummary summary;
+  summary.images = images;
   MarkerTrajectories trajectories =
       Reconstruct(rig, centroids, session.rate_hz, skeleton ? &*skeleton : nullptr, options,
                   &summary, progress);

@@ -13,6 +13,7 @@
 #include "core/rig.h"
 #include "core/skeleton.h"
 #include "core/trajectories.h"
+#include "reconstruct/blobs/image_centroids.h"
 #include "reconstruct/correspondence.h"
 #include "reconstruct/gap_fill.h"
 #include "reconstruct/labelling.h"
@@ -33,6 +34,9 @@ struct ReconstructOptions {
   // (after the labelled markers, as "U001", ...).
   bool drop_unlabelled = true;
   int num_threads = 0;  // correspondence threads; 0: all hardware threads
+  // The image front-end of ReconstructSession: cameras recorded as images (capture/<camera>/
+  // NNNNNN.png) without a centroid file get their blobs detected into capture/<camera>.csv first.
+  ImageCentroidOptions images;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
@@ -55,6 +59,7 @@ struct ReconstructSummary {
   double seconds = 0.0;   // wall time of the reconstruction (reading and writing excluded)
   double frames_per_second = 0.0;
   std::filesystem::path c3d_path, trc_path;  // written files (ReconstructSession)
+  ImageCentroidSummary images;  // blob detection of ReconstructSession (no cameras: none ran)
 };
 
 // Called from the calling thread with the stage name and the fraction of it done (0..1).

@@ -148,7 +148,8 @@ void WriteVisibilityCsv(const fs::path& path, const Skeleton& skeleton,
   });
 }
 
-SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, const fs::path& dir) {
+SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, const fs::path& dir,
+                                            const SyntheticWriteOptions& options) {
   const SessionPaths paths(dir);
   fs::create_directories(dir);
   std::vector<fs::path> written;
@@ -162,6 +163,7 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
   SyntheticWriteSummary summary;
   for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
     const std::string& name = session.rig.cameras[c].name;
+    if (!options.camera_files) continue;
     WriteCornersCsv(paths.calibration_corners(name), session.calibration.corners[c]);
     note(paths.calibration_corners(name));
     for (const auto& frame : session.calibration.corners[c].frames) summary.corners += frame.size();

@@ -79,8 +79,14 @@ struct SyntheticWriteSummary {
 // truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv}. Nothing from truth/ is
 // written elsewhere except skeleton.toml, which is the subject template (equal to the truth until
 // subject calibration exists). Throws std::runtime_error on I/O failure.
+struct SyntheticWriteOptions {
+  // Write what the cameras deliver as files: capture/<camera>.csv and the corner files. An image
+  // session (`hamilton synth --images`) leaves them out, so that the pipeline starts from pixels.
+  bool camera_files = true;
+};
 SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session,
-                                            const std::filesystem::path& dir);
+                                            const std::filesystem::path& dir,
+                                            const SyntheticWriteOptions& options = {});
 
 // truth/visibility.csv: header `frame,marker,cameras`, one row per frame and marker: how many
 // cameras hold that marker's centroid (after occlusion, merging and dropout).
