@@ -54,6 +54,7 @@ void AddNoiseAndKeep(std::vector<CornerObservation> seen, int min_corners, doubl
 
 std::string BoardTakeOptions::Check() const {
   if (num_frames < 1) return "num_frames must be at least 1";
+  if (floor_frames < 1) return "floor_frames must be at least 1";
   if (frames_per_key < 1) return "frames_per_key must be at least 1";
   if (!(volume_radius_m >= 0.0)) return "volume_radius_m must not be negative";
   if (!(height_min_m > 0.0 && height_max_m >= height_min_m))
@@ -152,9 +153,12 @@ BoardTake GenerateFloorView(const Rig& rig, const BoardConfig& board,
   take.world_from_board.push_back(WorldFromFloorBoard());
   take.corners.resize(rig.cameras.size());
   for (size_t c = 0; c < rig.cameras.size(); ++c) {
-    take.corners[c].frames.resize(1);
-    AddNoiseAndKeep(VisibleCorners(rig.cameras[c], board, WorldFromFloorBoard(), options),
-                    options.min_corners, options.noise_px, &noise, &take.corners[c].frames[0]);
+    const std::vector<CornerObservation> visible =
+        VisibleCorners(rig.cameras[c], board, WorldFromFloorBoard(), options);
+    take.corners[c].frames.resize(options.floor_frames);
+    for (int f = 0; f < options.floor_frames; ++f)
+      AddNoiseAndKeep(visible, options.min_corners, options.noise_px, &noise,
+                      &take.corners[c].frames[f]);
   }
   return take;
 }

@@ -37,6 +37,10 @@ struct BoardTakeOptions {
   double margin_px = 2.0;
   int min_corners = 6;
   double noise_px = 0.1;  // standard deviation of the Gaussian corner noise per axis, pixels
+  // Frames of the board lying still on the floor (GenerateFloorView), each with its own noise, as
+  // a camera records the static board for a moment: the floor sets the world frame, and one
+  // frame's noise tilts the whole world (~0.015 deg, 1-1.5 mm at the cameras for 0.1 px).
+  int floor_frames = 1;
 
   // Empty when valid, else what is wrong.
   std::string Check() const;
@@ -52,8 +56,9 @@ struct BoardTake {
 BoardTake GenerateBoardTake(const Rig& rig, const BoardConfig& board,
                             const BoardTakeOptions& options, uint64_t seed);
 
-// One frame (frame 0) of the board lying on the floor, world_from_board = WorldFromFloorBoard():
-// corners[camera] has one frame, empty for cameras that do not see the board.
+// options.floor_frames frames of the board lying still on the floor, world_from_board =
+// WorldFromFloorBoard(): corners[camera] has floor_frames frames (independent noise), empty for
+// cameras that do not see the board.
 BoardTake GenerateFloorView(const Rig& rig, const BoardConfig& board,
                             const BoardTakeOptions& options, uint64_t seed);
 

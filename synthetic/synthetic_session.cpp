@@ -64,6 +64,7 @@ SyntheticSessionOptions SyntheticPreset(const std::string& name) {
     options.rig.azimuth_offset_deg = 30.0;
     options.calibration.num_frames = 80;
     options.calibration.frames_per_key = 4;
+    options.calibration.floor_frames = 12;  // 0.1 s of the board on the floor
     return options;
   }
   if (name == "small") {
@@ -72,6 +73,7 @@ SyntheticSessionOptions SyntheticPreset(const std::string& name) {
     options.rig.num_cameras = 8;
     options.calibration.num_frames = 240;
     options.calibration.frames_per_key = 6;
+    options.calibration.floor_frames = 24;  // 0.1 s of the board on the floor
     return options;
   }
   std::string list;

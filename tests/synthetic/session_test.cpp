@@ -86,8 +86,8 @@ TEST(SyntheticSession, TinyPresetWritesAFolderTheReadersRead) {
     const CameraCorners calibration = ReadCornersCsv(paths.calibration_corners(name));
     for (const auto& frame : calibration.frames) corners += frame.size();
     const CameraCorners floor = ReadCornersCsv(paths.floor_corners(name));
-    ASSERT_EQ(floor.frames.size(), 1u);
-    EXPECT_GE(floor.frames[0].size(), 6u);
+    ASSERT_EQ(floor.frames.size(), static_cast<size_t>(session.options.calibration.floor_frames));
+    for (const auto& frame : floor.frames) EXPECT_GE(frame.size(), 6u);
   }
   EXPECT_EQ(centroids, summary.centroids);
   EXPECT_EQ(corners, summary.corners);
