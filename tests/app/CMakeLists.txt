@@ -1,1 +1,8 @@
 hamilton_add_tests(app LIBS hamilton_core)
+# The command-line tests run the real program.
+file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(test_source ${app_tests})
+  get_filename_component(name ${test_source} NAME_WE)
+  add_dependencies(app_${name} hamilton)
+  target_compile_definitions(app_${name} PRIVATE HAMILTON_PROGRAM="$<TARGET_FILE:hamilton>")
+endforeach()
