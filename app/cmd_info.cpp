@@ -18,24 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* ChannelName(BvhChannel channel) {
-  switch (channel) {
-    case BvhChannel::kXposition:
-      return "Xposition";
-    case BvhChannel::kYposition:
-      return "Yposition";
-    case BvhChannel::kZposition:
-      return "Zposition";
-    case BvhChannel::kXrotation:
-      return "Xrotation";
-    case BvhChannel::kYrotation:
-      return "Yrotation";
-    case BvhChannel::kZrotation:
-      return "Zrotation";
-  }
-  return "?";
-}
-
 void PrintGaps(const MarkerTrajectories& t) {
   std::cout << "  " << std::left << std::setw(16) << "marker" << std::right << std::setw(10)
             << "valid %" << std::setw(8) << "gaps" << std::setw(14) << "longest gap\n";
@@ -86,7 +68,7 @@ void InfoBvh(const fs::path& path) {
     int depth = 0;
     for (int p = joint.parent; p >= 0; p = motion.joints[p].parent) ++depth;
     std::cout << "  " << std::string(2 * depth, ' ') << joint.name;
-    for (BvhChannel c : joint.channels) std::cout << " " << ChannelName(c);
+    for (BvhChannel c : joint.channels) std::cout << " " << BvhChannelName(c);
     std::cout << "\n";
   }
 }

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/text_lines.h"
 #include "core/rotation/euler.h"
 
 namespace hamilton {
@@ -29,18 +30,7 @@ struct Token {
 // Splits `text` into lines (LF or CRLF) and whitespace-separated tokens.
 struct Lexer {
   std::vector<std::string_view> lines;
-  explicit Lexer(std::string_view text) {
-    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-    size_t start = 0;
-    while (start < text.size()) {
-      size_t end = text.find('\n', start);
-      if (end == std::string_view::npos) end = text.size();
-      std::string_view line = text.substr(start, end - start);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      lines.push_back(line);
-      start = end + 1;
-    }
-  }
+  explicit Lexer(std::string_view text) : lines(SplitLines(text)) {}
 };
 
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -96,7 +86,9 @@ std::optional<BvhChannel> ParseChannel(std::string_view s) {
   return std::nullopt;
 }
 
-const char* ChannelName(BvhChannel c) {
+}  // namespace
+
+const char* BvhChannelName(BvhChannel c) {
   switch (c) {
     case BvhChannel::kXposition:
       return "Xposition";
@@ -113,6 +105,8 @@ const char* ChannelName(BvhChannel c) {
   }
   return "?";
 }
+
+namespace {
 
 bool IsRotation(BvhChannel c) {
   return c == BvhChannel::kXrotation || c == BvhChannel::kYrotation || c == BvhChannel::kZrotation;
@@ -133,7 +127,7 @@ std::string ChannelProblem(const std::vector<BvhChannel>& channels) {
   bool position_seen[3] = {false, false, false};
   for (BvhChannel c : channels) {
     if (IsRotation(c)) continue;
-    if (position_seen[Axis(c)]) return std::string("repeats ") + ChannelName(c);
+    if (position_seen[Axis(c)]) return std::string("repeats ") + BvhChannelName(c);
     position_seen[Axis(c)] = true;
   }
   const std::vector<int> axes = RotationAxes(channels);
@@ -492,7 +486,7 @@ void WriteHierarchy(const BvhMotion& motion, const std::vector<std::pair<int, in
     out << "\n";
     if (!joint.end_site) {
       out << indent << "\tCHANNELS " << joint.channels.size();
-      for (BvhChannel c : joint.channels) out << " " << ChannelName(c);
+      for (BvhChannel c : joint.channels) out << " " << BvhChannelName(c);
       out << "\n";
     }
     open = depth + 1;

@@ -16,6 +16,9 @@ namespace hamilton {
 
 enum class BvhChannel { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
 
+// The channel's name as BVH files spell it ("Xposition", ..., "Zrotation").
+const char* BvhChannelName(BvhChannel channel);
+
 struct BvhJoint {
   std::string name;  // end sites are named "<parent>_End" (the file gives them no name)
   int parent = -1;   // index into BvhMotion::joints; parents come before children

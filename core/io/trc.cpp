@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/text_lines.h"
 
 namespace hamilton {
 
@@ -81,18 +82,7 @@ std::optional<double> ParseDouble(std::string_view cell) {
 
 struct Lines {
   std::vector<std::string_view> lines;
-  explicit Lines(std::string_view text) {
-    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-    size_t start = 0;
-    while (start < text.size()) {
-      size_t end = text.find('\n', start);
-      if (end == std::string_view::npos) end = text.size();
-      std::string_view line = text.substr(start, end - start);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      lines.push_back(line);
-      start = end + 1;
-    }
-  }
+  explicit Lines(std::string_view text) : lines(SplitLines(text)) {}
 };
 
 std::string LinePlace(size_t index) { return "line " + std::to_string(index + 1); }
