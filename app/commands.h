@@ -1,8 +1,8 @@
 #pragma once
-// Each subcommand lives in its own app/cmd_<name>.cpp and registers itself on the program's CLI11 app.
-// A subcommand binds its flags to the Options struct of a library function, validates paths, calls
-// the function and prints its Summary. Errors: throw hamilton::InputError for bad input or usage
-// (main prints it and exits 2); anything else is an internal failure (exit 1).
+// Each subcommand lives in its own app/cmd_<name>.cpp and registers itself on the program's CLI11
+// app. A subcommand binds its flags to the Options struct of a library function, validates paths,
+// calls the function and prints its Summary. Errors: throw hamilton::InputError for bad input or
+// usage (main prints it and exits 2); anything else is an internal failure (exit 1).
 
 #include <CLI/CLI.hpp>
 

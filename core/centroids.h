@@ -1,6 +1,7 @@
 #pragma once
-// 2D observations as cameras deliver them: marker centroids (capture/<camera>.csv) and board corners
-// (calibration/<camera>.corners.csv). Pixels in the distorted image, pixel-centre convention.
+// 2D observations as cameras deliver them: marker centroids (capture/<camera>.csv) and board
+// corners (calibration/<camera>.corners.csv). Pixels in the distorted image, pixel-centre
+// convention.
 
 #include <vector>
 

@@ -12,17 +12,20 @@ namespace hamilton::testing {
 // A fresh, empty folder for the running test (removed at the start of the next run of that test).
 std::filesystem::path TempDir();
 
-// The absolute path of `relative` inside ../shared/data, or an empty path when that folder is absent.
+// The absolute path of `relative` inside ../shared/data, or an empty path when that folder is
+// absent.
 std::filesystem::path SharedData(const std::string& relative);
 
 }  // namespace hamilton::testing
 
 // Skips the test with a clear message when a file of ../shared/data is missing.
-#define HAMILTON_REQUIRE_SHARED(path_var, relative)                                      \
-  const std::filesystem::path path_var = ::hamilton::testing::SharedData(relative);      \
-  if (path_var.empty() || !std::filesystem::exists(path_var))                            \
+#define HAMILTON_REQUIRE_SHARED(path_var, relative)                                 \
+  const std::filesystem::path path_var = ::hamilton::testing::SharedData(relative); \
+  if (path_var.empty() || !std::filesystem::exists(path_var))                       \
   GTEST_SKIP() << "needs ../shared/data/" << (relative) << " (absent on this machine)"
 
-#define EXPECT_MATRIX_NEAR(a, b, tol)                                                    \
-  EXPECT_TRUE(((a) - (b)).cwiseAbs().maxCoeff() <= (tol))                                \
-      << "expected\n" << (b) << "\ngot\n" << (a) << "\n(tolerance " << (tol) << ")"
+#define EXPECT_MATRIX_NEAR(a, b, tol)                     \
+  EXPECT_TRUE(((a) - (b)).cwiseAbs().maxCoeff() <= (tol)) \
+      << "expected\n"                                     \
+      << (b) << "\ngot\n"                                 \
+      << (a) << "\n(tolerance " << (tol) << ")"

@@ -8,8 +8,9 @@ namespace hamilton {
 namespace {
 
 TEST(Rigid3d, InverseComposesToIdentity) {
-  const Rigid3d b_from_a(Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())),
-                         Eigen::Vector3d(0.1, -0.4, 2.0));
+  const Rigid3d b_from_a(
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())),
+      Eigen::Vector3d(0.1, -0.4, 2.0));
   const Rigid3d identity = b_from_a * b_from_a.Inverse();
   EXPECT_NEAR(identity.rotation.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
   EXPECT_MATRIX_NEAR(identity.translation, Eigen::Vector3d::Zero(), 1e-12);
