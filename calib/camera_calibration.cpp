@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "calib/intrinsics_init.h"
 #include "core/error.h"
 
 namespace hamilton {
@@ -17,20 +18,7 @@ namespace hamilton {
 namespace {
 
 int CalibrationFlags(const CameraIntrinsicsOptions& options) {
-  int flags = 0;
-  switch (options.num_distortion) {
-    case 0:
-      flags |= cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3;
-      break;
-    case 4:
-      flags |= cv::CALIB_FIX_K3;
-      break;
-    case 8:
-      flags |= cv::CALIB_RATIONAL_MODEL;
-      break;
-    default:
-      break;
-  }
+  int flags = OpenCvDistortionFlags(options.num_distortion);
   if (options.fix_aspect_ratio) flags |= cv::CALIB_FIX_ASPECT_RATIO;
   if (options.fix_principal_point) flags |= cv::CALIB_FIX_PRINCIPAL_POINT;
   if (options.zero_tangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;

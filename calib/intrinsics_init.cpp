@@ -9,6 +9,19 @@
 
 namespace hamilton {
 
+int OpenCvDistortionFlags(int num_distortion) {
+  switch (num_distortion) {
+    case 0:
+      return cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3;
+    case 4:
+      return cv::CALIB_FIX_K3;
+    case 8:
+      return cv::CALIB_RATIONAL_MODEL;
+    default:
+      return 0;
+  }
+}
+
 namespace {
 
 std::vector<cv::Point3f> ObjectPoints(const BoardView& view) {
@@ -35,26 +48,11 @@ std::vector<const BoardView*> SpreadSubset(const std::vector<BoardView>& views, 
   return subset;
 }
 
+// The first guess holds k3 (and the rational terms) at zero when fix_higher_order_in_init is set:
+// it is the 4-coefficient model then.
 int CalibrationFlags(const IntrinsicsInitOptions& options) {
-  int flags = 0;
-  switch (options.num_distortion) {
-    case 0:
-      flags |= cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3;
-      break;
-    case 4:
-      flags |= cv::CALIB_FIX_K3;
-      break;
-    case 5:
-      if (options.fix_higher_order_in_init) flags |= cv::CALIB_FIX_K3;
-      break;
-    case 8:
-      if (options.fix_higher_order_in_init)
-        flags |= cv::CALIB_FIX_K3;
-      else
-        flags |= cv::CALIB_RATIONAL_MODEL;
-      break;
-  }
-  return flags;
+  const bool fix_higher = options.fix_higher_order_in_init && options.num_distortion >= 5;
+  return OpenCvDistortionFlags(fix_higher ? 4 : options.num_distortion);
 }
 
 Rigid3d RigidFromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {

@@ -35,6 +35,10 @@ struct IntrinsicsInit {
   int num_views_calibrated = 0;   // views given to cv::calibrateCamera
 };
 
+// cv::calibrateCamera flags for a distortion model of num_distortion coefficients (0, 4, 5, 8):
+// the coefficients the model does not have are held at zero.
+int OpenCvDistortionFlags(int num_distortion);
+
 // `views` are the camera's usable views (IsUsableView). Throws std::invalid_argument when there are
 // fewer than options.min_views, or when `width`/`height` are not positive.
 IntrinsicsInit InitializeIntrinsics(const std::string& name, int width, int height,
