@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/io/bvh.h"
 #include "core/io/c3d.h"
+#include "core/io/text_lines.h"
 #include "core/io/trc.h"
 
 namespace hamilton::app {
@@ -24,8 +25,7 @@ struct ConvertOptions {
 };
 
 std::string Kind(const fs::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = ToLower(path.extension().string());
   if (ext == ".c3d" || ext == ".trc" || ext == ".bvh") return ext.substr(1);
   throw InputError(path.string(), "",
                    "unknown file type '" + ext + "' (expected .c3d, .trc, .bvh)");

@@ -10,6 +10,7 @@
 #include "core/io/bvh.h"
 #include "core/io/c3d.h"
 #include "core/io/text_io.h"
+#include "core/io/text_lines.h"
 #include "core/io/trc.h"
 
 namespace hamilton::app {
@@ -107,8 +108,7 @@ void InfoSession(const fs::path& dir) {
 void Info(const fs::path& path) {
   CheckInput(fs::exists(path), path.string(), "", "no such file or folder");
   if (fs::is_directory(path)) return InfoSession(path);
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = ToLower(path.extension().string());
   if (ext == ".c3d") return InfoC3d(path);
   if (ext == ".trc") {
     const MarkerTrajectories t = ReadTrc(path);

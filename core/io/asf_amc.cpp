@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/text_lines.h"
 #include "core/rotation/euler.h"
 
 namespace hamilton {
@@ -18,40 +19,12 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::vector<std::string_view> Words(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && IsSpace(line[i])) ++i;
-    const size_t start = i;
-    while (i < line.size() && !IsSpace(line[i])) ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
-  }
-  return out;
-}
-
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // The file's lines, each split into words; '#' starts a comment.
 struct Lines {
   std::vector<std::vector<std::string_view>> words;
   explicit Lines(std::string_view text) {
-    size_t start = 0;
-    while (start < text.size()) {
-      size_t end = text.find('\n', start);
-      if (end == std::string_view::npos) end = text.size();
-      std::string_view line = text.substr(start, end - start);
-      const size_t hash = line.find('#');
-      if (hash != std::string_view::npos) line = line.substr(0, hash);
-      words.push_back(Words(line));
-      start = end + 1;
-    }
+    for (std::string_view line : SplitLines(text))
+      words.push_back(SplitWords(line.substr(0, line.find('#'))));
   }
 };
 
@@ -78,7 +51,7 @@ class Reader {
   }
   // A rotation order such as "XYZ": three distinct axes.
   std::array<int, 3> Order(std::string_view s, size_t line) const {
-    const std::string order = Lower(s);
+    const std::string order = ToLower(s);
     Check(order.size() == 3, line, "bad rotation order '" + std::string(s) + "'");
     std::array<int, 3> axes{};
     for (int i = 0; i < 3; ++i) {
@@ -108,7 +81,7 @@ std::optional<AsfDof> ParseDof(std::string_view s) {
   static const std::map<std::string, AsfDof> kDofs = {{"tx", AsfDof::kTx}, {"ty", AsfDof::kTy},
                                                       {"tz", AsfDof::kTz}, {"rx", AsfDof::kRx},
                                                       {"ry", AsfDof::kRy}, {"rz", AsfDof::kRz}};
-  const auto it = kDofs.find(Lower(s));
+  const auto it = kDofs.find(ToLower(s));
   if (it == kDofs.end()) return std::nullopt;
   return it->second;
 }
@@ -128,7 +101,7 @@ RawBone ParseBone(const Lines& lines, size_t* i, const Reader& r) {
   for (++*i; *i < lines.words.size(); ++*i) {
     const std::vector<std::string_view>& w = lines.words[*i];
     if (w.empty()) continue;
-    const std::string key = Lower(w[0]);
+    const std::string key = ToLower(w[0]);
     if (key == "end") return raw;
     r.Check(key[0] != ':', *i, "the bone block has no 'end'");
     if (key == "name") {
@@ -173,7 +146,7 @@ void ParseRoot(const Lines& lines, size_t* i, const Reader& r, AsfSkeleton* s, R
   for (; *i + 1 < lines.words.size(); ++*i) {
     const std::vector<std::string_view>& w = lines.words[*i + 1];
     if (w.empty()) continue;
-    const std::string key = Lower(w[0]);
+    const std::string key = ToLower(w[0]);
     if (key[0] == ':') return;
     const size_t line = *i + 1;
     if (key == "order") {
@@ -203,7 +176,7 @@ void ParseHierarchy(const Lines& lines, size_t* i, const Reader& r,
   for (; *i + 1 < lines.words.size(); ++*i) {
     const std::vector<std::string_view>& w = lines.words[*i + 1];
     if (w.empty()) continue;
-    const std::string key = Lower(w[0]);
+    const std::string key = ToLower(w[0]);
     if (key[0] == ':') return;
     if (key == "begin" || key == "end") continue;
     r.Check(w.size() >= 2, *i + 1, "a hierarchy line names a parent and its children");
@@ -235,7 +208,7 @@ AsfSkeleton ParseAsf(const std::string& text, const std::string& file_name) {
     const std::vector<std::string_view>& w = lines.words[i];
     if (w.empty()) continue;
     if (w[0][0] == ':') {
-      section = Lower(w[0]);
+      section = ToLower(w[0]);
       if (section == ":name" && w.size() >= 2) skeleton.name = std::string(w[1]);
       if (section == ":root") {
         r.Check(!has_root, i, "two :root sections");
@@ -247,13 +220,13 @@ AsfSkeleton ParseAsf(const std::string& text, const std::string& file_name) {
       }
       continue;
     }
-    const std::string key = Lower(w[0]);
+    const std::string key = ToLower(w[0]);
     if (section == ":units" && w.size() >= 2) {
       if (key == "length") {
         skeleton.length_unit = r.Number(w[1], i);
         r.Check(skeleton.length_unit > 0.0, i, "the length unit must be > 0");
       } else if (key == "angle") {
-        const std::string unit = Lower(w[1]);
+        const std::string unit = ToLower(w[1]);
         r.Check(unit == "deg" || unit == "rad", i, "angle units are 'deg' or 'rad'");
         skeleton.degrees = unit == "deg";
       }
@@ -354,7 +327,7 @@ AmcMotion ParseAmc(const std::string& text, const AsfSkeleton& skeleton,
     const std::vector<std::string_view>& w = lines.words[i];
     if (w.empty()) continue;
     if (w[0][0] == ':') {
-      const std::string key = Lower(w[0]);
+      const std::string key = ToLower(w[0]);
       r.Check(motion.num_frames() == 0 || (key != ":degrees" && key != ":radians"), i,
               "angle units after the first frame");
       if (key == ":degrees") degrees = true;

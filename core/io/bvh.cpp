@@ -33,20 +33,6 @@ struct Lexer {
   explicit Lexer(std::string_view text) : lines(SplitLines(text)) {}
 };
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::vector<std::string_view> SplitWhitespace(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && IsSpace(line[i])) ++i;
-    const size_t start = i;
-    while (i < line.size() && !IsSpace(line[i])) ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
-  }
-  return out;
-}
-
 std::optional<double> ParseDouble(std::string_view s) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return std::nullopt;
@@ -68,21 +54,13 @@ std::optional<long long> ParseInteger(std::string_view s) {
 
 std::string Place(size_t line) { return "line " + std::to_string(line); }
 
+// A channel name, case-insensitively (the names BvhChannelName gives).
 std::optional<BvhChannel> ParseChannel(std::string_view s) {
-  static constexpr std::pair<std::string_view, BvhChannel> kNames[] = {
-      {"Xposition", BvhChannel::kXposition}, {"Yposition", BvhChannel::kYposition},
-      {"Zposition", BvhChannel::kZposition}, {"Xrotation", BvhChannel::kXrotation},
-      {"Yrotation", BvhChannel::kYrotation}, {"Zrotation", BvhChannel::kZrotation}};
-  for (const auto& [name, channel] : kNames) {
-    if (s.size() == name.size()) {
-      bool equal = true;
-      for (size_t i = 0; i < s.size(); ++i) {
-        equal = equal && std::tolower(static_cast<unsigned char>(s[i])) ==
-                             std::tolower(static_cast<unsigned char>(name[i]));
-      }
-      if (equal) return channel;
-    }
-  }
+  const std::string lower = ToLower(s);
+  for (BvhChannel channel :
+       {BvhChannel::kXposition, BvhChannel::kYposition, BvhChannel::kZposition,
+        BvhChannel::kXrotation, BvhChannel::kYrotation, BvhChannel::kZrotation})
+    if (lower == ToLower(BvhChannelName(channel))) return channel;
   return std::nullopt;
 }
 
@@ -146,12 +124,11 @@ class HierarchyParser {
   size_t Parse(BvhMotion* motion) {
     motion_ = motion;
     size_t line = 0;
-    while (line < lexer_.lines.size() && SplitWhitespace(lexer_.lines[line]).empty()) ++line;
-    CheckInput(
-        line < lexer_.lines.size() && SplitWhitespace(lexer_.lines[line]).front() == "HIERARCHY",
-        file_, Place(line + 1), "expected HIERARCHY at the start of a BVH file");
+    while (line < lexer_.lines.size() && SplitWords(lexer_.lines[line]).empty()) ++line;
+    CheckInput(line < lexer_.lines.size() && SplitWords(lexer_.lines[line]).front() == "HIERARCHY",
+               file_, Place(line + 1), "expected HIERARCHY at the start of a BVH file");
     for (++line; line < lexer_.lines.size(); ++line) {
-      const std::vector<std::string_view> tokens = SplitWhitespace(lexer_.lines[line]);
+      const std::vector<std::string_view> tokens = SplitWords(lexer_.lines[line]);
       place_ = Place(line + 1);
       for (size_t t = 0; t < tokens.size();) {
         if (tokens[t] == "MOTION") {
@@ -327,19 +304,19 @@ void ParseMotion(const Lexer& lexer, size_t motion_line, const std::string& file
   size_t line = motion_line + 1;
   // "Frames: N" and "Frame Time: t", each on its own line.
   auto header_value = [&](std::string_view key) {
-    while (line < lexer.lines.size() && SplitWhitespace(lexer.lines[line]).empty()) ++line;
+    while (line < lexer.lines.size() && SplitWords(lexer.lines[line]).empty()) ++line;
     CheckInput(line < lexer.lines.size(), file, Place(lexer.lines.size()),
                "the file ends before '" + std::string(key) + "'");
     const std::string_view text = lexer.lines[line];
     const size_t colon = text.find(':');
     std::string label;
-    for (std::string_view token : SplitWhitespace(text.substr(0, colon))) {
+    for (std::string_view token : SplitWords(text.substr(0, colon))) {
       if (!label.empty()) label += ' ';
       label.append(token);
     }
     CheckInput(colon != std::string_view::npos && label == key, file, Place(line + 1),
                "expected '" + std::string(key) + ": ...'");
-    const std::vector<std::string_view> rest = SplitWhitespace(text.substr(colon + 1));
+    const std::vector<std::string_view> rest = SplitWords(text.substr(colon + 1));
     CheckInput(rest.size() == 1, file, Place(line + 1),
                "expected one value after '" + std::string(key) + ":'");
     ++line;
@@ -359,7 +336,7 @@ void ParseMotion(const Lexer& lexer, size_t motion_line, const std::string& file
   for (const BvhJoint& joint : motion->joints) channel_count += joint.channels.size();
   std::vector<double> values(channel_count);
   for (; line < lexer.lines.size(); ++line) {
-    const std::vector<std::string_view> tokens = SplitWhitespace(lexer.lines[line]);
+    const std::vector<std::string_view> tokens = SplitWords(lexer.lines[line]);
     if (tokens.empty()) continue;
     const std::string place = Place(line + 1);
     CheckInput(motion->num_frames() < *frames, file, place,
@@ -425,7 +402,7 @@ void CheckWritable(const BvhMotion& motion, int precision) {
     CheckArgument(joint.offset.allFinite(), "WriteBvh: non-finite OFFSET");
     // The reader must read the name back: one line, not blank, no '{' or '}' standing alone
     // (runs of whitespace inside come back as single spaces).
-    const std::vector<std::string_view> words = SplitWhitespace(joint.name);
+    const std::vector<std::string_view> words = SplitWords(joint.name);
     bool plain = !words.empty() && joint.name.find_first_of("\r\n") == std::string::npos;
     for (std::string_view word : words) plain = plain && word != "{" && word != "}";
     CheckArgument(joint.end_site || plain,

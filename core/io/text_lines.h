@@ -1,12 +1,15 @@
 #pragma once
-// The lines of a text file as views into it: LF or CRLF line ends, a UTF-8 byte-order mark skipped.
-// Shared by the line-oriented readers (TRC, BVH); the views live as long as the text.
+// Small text helpers shared by the line-oriented readers (TRC, BVH, ASF/AMC): lines and words as
+// views into the text (they live as long as the text), and ASCII lower-casing.
 
+#include <cctype>
+#include <string>
 #include <string_view>
 #include <vector>
 
 namespace hamilton {
 
+// The lines of a text: LF or CRLF line ends, a UTF-8 byte-order mark skipped.
 inline std::vector<std::string_view> SplitLines(std::string_view text) {
   std::vector<std::string_view> lines;
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
@@ -20,6 +23,28 @@ inline std::vector<std::string_view> SplitLines(std::string_view text) {
     start = end + 1;
   }
   return lines;
+}
+
+inline bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+// The words of a line: runs of characters between blanks (spaces, tabs, CR, VT, FF).
+inline std::vector<std::string_view> SplitWords(std::string_view line) {
+  std::vector<std::string_view> words;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && IsBlank(line[i])) ++i;
+    const size_t start = i;
+    while (i < line.size() && !IsBlank(line[i])) ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
+// ASCII lower case (keywords, units, channel names).
+inline std::string ToLower(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
 }
 
 }  // namespace hamilton

@@ -33,19 +33,6 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
-// Splits on runs of tabs and spaces (header lines).
-std::vector<std::string_view> SplitWhitespace(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
-  }
-  return out;
-}
-
 // Splits on single tabs, keeping empty cells, each trimmed of spaces.
 std::vector<std::string_view> SplitTabs(std::string_view line) {
   std::vector<std::string_view> out;
@@ -61,13 +48,7 @@ std::vector<std::string_view> SplitTabs(std::string_view line) {
 
 // Data and names rows: tab-separated when they hold a tab, else whitespace-separated.
 std::vector<std::string_view> SplitCells(std::string_view line) {
-  return line.find('\t') != std::string_view::npos ? SplitTabs(line) : SplitWhitespace(line);
-}
-
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
+  return line.find('\t') != std::string_view::npos ? SplitTabs(line) : SplitWords(line);
 }
 
 // Parses a whole cell as a double (NaN allowed, returned as NaN); nullopt when it is not a number.
@@ -88,7 +69,7 @@ struct Lines {
 std::string LinePlace(size_t index) { return "line " + std::to_string(index + 1); }
 
 double UnitScale(std::string_view units, const std::string& file, size_t line) {
-  const std::string u = Lower(units);
+  const std::string u = ToLower(units);
   if (u == "mm" || u == "millimeters" || u == "millimetres") return 1e-3;
   if (u == "cm" || u == "centimeters" || u == "centimetres") return 1e-2;
   if (u == "m" || u == "meters" || u == "metres") return 1.0;
@@ -106,8 +87,8 @@ TrcHeader ParseHeader(const Lines& lines, const std::string& file) {
              "line 1", "not a TRC file: expected 'PathFileType' on the first line");
   CheckInput(lines.lines.size() >= 5, file, LinePlace(lines.lines.size()),
              "truncated header: a TRC file has five header lines before the data");
-  const std::vector<std::string_view> keys = SplitWhitespace(lines.lines[1]);
-  const std::vector<std::string_view> values = SplitWhitespace(lines.lines[2]);
+  const std::vector<std::string_view> keys = SplitWords(lines.lines[1]);
+  const std::vector<std::string_view> values = SplitWords(lines.lines[2]);
   CheckInput(values.size() >= keys.size(), file, "line 3",
              "the header has " + std::to_string(keys.size()) + " keys on line 2 but " +
                  std::to_string(values.size()) + " values");
@@ -174,7 +155,7 @@ MarkerTrajectories ParseTrc(const std::string& text, const std::string& file_nam
   MarkerTrajectories out;
   out.rate_hz = header.rate_hz;
   const std::vector<std::string_view> names = SplitCells(lines.lines[3]);
-  CheckInput(names.size() >= 2 && Lower(names[0]) == "frame#" && Lower(names[1]) == "time",
+  CheckInput(names.size() >= 2 && ToLower(names[0]) == "frame#" && ToLower(names[1]) == "time",
              file_name, "line 4", "expected the names row to start with 'Frame#' and 'Time'");
   for (size_t i = 2; i < names.size(); ++i) {
     if (names[i].empty()) continue;
@@ -189,7 +170,7 @@ MarkerTrajectories ParseTrc(const std::string& text, const std::string& file_nam
   for (size_t i = 4; i < lines.lines.size(); ++i) {
     if (Blank(lines.lines[i])) continue;
     if (i == 4) {
-      const std::vector<std::string_view> cells = SplitWhitespace(lines.lines[i]);
+      const std::vector<std::string_view> cells = SplitWords(lines.lines[i]);
       if (!ParseDouble(cells.front()).has_value()) continue;
     }
     rows.push_back(i);
