@@ -6,18 +6,6 @@
 
 namespace hamilton {
 
-namespace {
-
-double Median(std::vector<double> values) {
-  const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + middle, values.end());
-  const double upper = values[middle];
-  if (values.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + middle));
-}
-
-}  // namespace
-
 CameraGraph BuildCameraGraph(const BoardPosesPerCamera& cam_from_board) {
   const int n = static_cast<int>(cam_from_board.size());
   CameraGraph graph;

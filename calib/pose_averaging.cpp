@@ -9,8 +9,6 @@
 
 namespace hamilton {
 
-namespace {
-
 double Median(std::vector<double> values) {
   const size_t middle = values.size() / 2;
   std::nth_element(values.begin(), values.begin() + middle, values.end());
@@ -18,6 +16,8 @@ double Median(std::vector<double> values) {
   if (values.size() % 2 == 1) return upper;
   return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + middle));
 }
+
+namespace {
 
 // Index of the sample with the smallest summed angular distance to all samples, searched over at
 // most `max_candidates` evenly spaced candidates.

@@ -24,6 +24,9 @@ struct PoseAveragingOptions {
   std::string Check() const;
 };
 
+// The median of `values` (the mean of the two middle ones for an even count); values not empty.
+double Median(std::vector<double> values);
+
 // Geodesic angle between two rotations, radians in [0, pi].
 double RotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
 
