@@ -61,7 +61,7 @@ void Run(const CalibrateCameraArgs& args) {
   const std::string board_problem = board.Check();
   CheckInput(board_problem.empty(), args.board, "[board]", board_problem);
   if (board.type == BoardType::kCharuco)
-    CheckInput(ArucoDictionaryId(board.dictionary) >= 0, args.board, "[board].dictionary",
+    CheckInput(ArucoDictionaryIndex(board.dictionary) >= 0, args.board, "[board].dictionary",
                "unknown dictionary \"" + board.dictionary + "\" (DICT_6X6_250, DICT_5X5_100, ...)");
   if (board.type == BoardType::kAprilTagGrid)
     CheckInput(IsAprilTagFamily(board.family), args.board, "[board].family",

@@ -1,5 +1,7 @@
 #include "core/board.h"
 
+#include <iterator>
+
 namespace hamilton {
 
 const char* BoardTypeName(BoardType type) {
@@ -14,11 +16,27 @@ const char* BoardTypeName(BoardType type) {
   return "?";
 }
 
+int ArucoDictionaryIndex(const std::string& name) {
+  // OpenCV's enum order, 0 .. 20.
+  static const char* const kNames[] = {
+      "DICT_4X4_50",         "DICT_4X4_100",       "DICT_4X4_250",       "DICT_4X4_1000",
+      "DICT_5X5_50",         "DICT_5X5_100",       "DICT_5X5_250",       "DICT_5X5_1000",
+      "DICT_6X6_50",         "DICT_6X6_100",       "DICT_6X6_250",       "DICT_6X6_1000",
+      "DICT_7X7_50",         "DICT_7X7_100",       "DICT_7X7_250",       "DICT_7X7_1000",
+      "DICT_ARUCO_ORIGINAL", "DICT_APRILTAG_16h5", "DICT_APRILTAG_25h9", "DICT_APRILTAG_36h10",
+      "DICT_APRILTAG_36h11"};
+  for (int i = 0; i < static_cast<int>(std::size(kNames)); ++i)
+    if (name == kNames[i]) return i;
+  return -1;
+}
+
 std::string BoardConfig::Check() const {
   if (cols < 2 || rows < 2) return "cols and rows must be at least 2";
   if (!(square_m > 0.0)) return "square_m must be positive";
   if (type == BoardType::kCharuco && !(marker_m > 0.0 && marker_m < square_m))
     return "marker_m must be positive and smaller than square_m";
+  if (type == BoardType::kCharuco && ArucoDictionaryIndex(dictionary) < 0)
+    return "unknown ArUco dictionary '" + dictionary + "' (DICT_4X4_50 ... DICT_APRILTAG_36h11)";
   if (type == BoardType::kAprilTagGrid && !(marker_m >= 0.0))
     return "marker_m (the gap between tags) must not be negative";
   return "";

@@ -51,4 +51,10 @@ inline Rigid3d WorldFromFloorBoard() {
 
 const char* BoardTypeName(BoardType type);
 
+// The index of an ArUco dictionary name ("DICT_6X6_250", ...) in OpenCV's
+// cv::aruco::PREDEFINED_DICTIONARY_NAME, or -1 for an unknown name. Kept here, without the aruco
+// header, so that the board detector (calib/) and the board renderer (synthetic/) share one table
+// and a session's [board] is checked when it is read; tests/calib checks it against OpenCV's enum.
+int ArucoDictionaryIndex(const std::string& name);
+
 }  // namespace hamilton

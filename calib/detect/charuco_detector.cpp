@@ -19,30 +19,6 @@ namespace hamilton {
 
 namespace {
 
-constexpr std::pair<const char*, int> kDictionaries[] = {
-    {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
-    {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
-    {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
-    {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000},
-    {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
-    {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
-    {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
-    {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000},
-    {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
-    {"DICT_6X6_100", cv::aruco::DICT_6X6_100},
-    {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
-    {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000},
-    {"DICT_7X7_50", cv::aruco::DICT_7X7_50},
-    {"DICT_7X7_100", cv::aruco::DICT_7X7_100},
-    {"DICT_7X7_250", cv::aruco::DICT_7X7_250},
-    {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000},
-    {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
-    {"DICT_APRILTAG_16h5", cv::aruco::DICT_APRILTAG_16h5},
-    {"DICT_APRILTAG_25h9", cv::aruco::DICT_APRILTAG_25h9},
-    {"DICT_APRILTAG_36h10", cv::aruco::DICT_APRILTAG_36h10},
-    {"DICT_APRILTAG_36h11", cv::aruco::DICT_APRILTAG_36h11},
-};
-
 Eigen::Vector2d ToEigen(const cv::Point2f& p) { return Eigen::Vector2d(p.x, p.y); }
 
 cv::Point2d Apply(const cv::Matx33d& h, const cv::Point2d& p) {
@@ -63,12 +39,6 @@ std::string CharucoDetectorOptions::Check() const {
   if (!(max_shift_ratio > 0.0) || !(min_shift_px >= 0.0))
     return "CharucoDetectorOptions: max_shift_ratio must be positive, min_shift_px not negative";
   return "";
-}
-
-int ArucoDictionaryId(const std::string& name) {
-  for (const auto& [dictionary_name, id] : kDictionaries)
-    if (name == dictionary_name) return id;
-  return -1;
 }
 
 struct CharucoDetector::Impl {
@@ -155,7 +125,7 @@ CharucoDetector::CharucoDetector(const BoardConfig& board, const CharucoDetector
   CheckArgument(problem.empty(), "CharucoDetector: " + problem);
   const std::string options_problem = options.Check();
   CheckArgument(options_problem.empty(), options_problem);
-  const int dictionary_id = ArucoDictionaryId(board.dictionary);
+  const int dictionary_id = ArucoDictionaryIndex(board.dictionary);
   CheckArgument(dictionary_id >= 0, "CharucoDetector: unknown dictionary \"" + board.dictionary +
                                         "\" (expected DICT_6X6_250 or another cv::aruco name)");
   impl_->config = board;

@@ -46,10 +46,6 @@ struct CharucoDetectorOptions {
   std::string Check() const;
 };
 
-// The cv::aruco::PREDEFINED_DICTIONARY_NAME of "DICT_6X6_250" and the like (every predefined
-// dictionary of OpenCV 4.6, DICT_APRILTAG_* included), or -1 when unknown.
-int ArucoDictionaryId(const std::string& name);
-
 class CharucoDetector {
  public:
   // Throws std::invalid_argument when the board is not a valid charuco board, the dictionary is

@@ -19,28 +19,10 @@ namespace hamilton {
 namespace {
 
 cv::aruco::PREDEFINED_DICTIONARY_NAME DictionaryId(const std::string& name) {
-  static const std::pair<const char*, cv::aruco::PREDEFINED_DICTIONARY_NAME> kNames[] = {
-      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
-      {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
-      {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
-      {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000},
-      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
-      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
-      {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
-      {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000},
-      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
-      {"DICT_6X6_100", cv::aruco::DICT_6X6_100},
-      {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
-      {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000},
-      {"DICT_7X7_50", cv::aruco::DICT_7X7_50},
-      {"DICT_7X7_100", cv::aruco::DICT_7X7_100},
-      {"DICT_7X7_250", cv::aruco::DICT_7X7_250},
-      {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000},
-      {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
-  };
-  for (const auto& [n, id] : kNames)
-    if (name == n) return id;
-  throw std::invalid_argument("BoardTexture: unknown ArUco dictionary '" + name + "'");
+  const int index = ArucoDictionaryIndex(name);
+  if (index < 0)
+    throw std::invalid_argument("BoardTexture: unknown ArUco dictionary '" + name + "'");
+  return static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(index);
 }
 
 // Bilinear sample of `level` at texel coordinates (x, y) (texel centres at integers); false when

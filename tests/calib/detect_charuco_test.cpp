@@ -38,7 +38,8 @@ BoardConfig TestBoard() {
 }
 
 cv::Mat FlatBoard(const BoardConfig& board) {
-  const auto dictionary = cv::aruco::getPredefinedDictionary(ArucoDictionaryId(board.dictionary));
+  const auto dictionary =
+      cv::aruco::getPredefinedDictionary(ArucoDictionaryIndex(board.dictionary));
   const auto charuco =
       cv::aruco::CharucoBoard::create(board.cols, board.rows, static_cast<float>(board.square_m),
                                       static_cast<float>(board.marker_m), dictionary);
@@ -177,8 +178,35 @@ TEST(CharucoDetector, RejectsUnknownDictionaries) {
   board.cols = 15;
   board.rows = 15;  // 112 markers
   EXPECT_THROW(CharucoDetector{board}, std::invalid_argument);
-  EXPECT_EQ(ArucoDictionaryId("DICT_6X6_250"), cv::aruco::DICT_6X6_250);
-  EXPECT_EQ(ArucoDictionaryId("DICT_APRILTAG_36h11"), cv::aruco::DICT_APRILTAG_36h11);
+}
+
+// core/board.h keeps the dictionary names without the aruco header: every one must sit at
+// OpenCV's enum value.
+TEST(CharucoDetector, DictionaryIndicesAreOpenCvsEnum) {
+  const std::pair<const char*, int> kExpected[] = {
+      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
+      {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
+      {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
+      {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000},
+      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
+      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
+      {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
+      {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000},
+      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
+      {"DICT_6X6_100", cv::aruco::DICT_6X6_100},
+      {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
+      {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000},
+      {"DICT_7X7_50", cv::aruco::DICT_7X7_50},
+      {"DICT_7X7_100", cv::aruco::DICT_7X7_100},
+      {"DICT_7X7_250", cv::aruco::DICT_7X7_250},
+      {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000},
+      {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
+      {"DICT_APRILTAG_16h5", cv::aruco::DICT_APRILTAG_16h5},
+      {"DICT_APRILTAG_25h9", cv::aruco::DICT_APRILTAG_25h9},
+      {"DICT_APRILTAG_36h10", cv::aruco::DICT_APRILTAG_36h10},
+      {"DICT_APRILTAG_36h11", cv::aruco::DICT_APRILTAG_36h11}};
+  for (const auto& [name, id] : kExpected) EXPECT_EQ(ArucoDictionaryIndex(name), id) << name;
+  EXPECT_EQ(ArucoDictionaryIndex("DICT_6X6_251"), -1);
 }
 
 // The board of OpenCV's tutorial photos: 5 x 7 squares of 40 mm, 20 mm markers, DICT_6X6_250.

@@ -117,6 +117,8 @@ TEST(SessionToml, BadInputNamesFileAndPlace) {
   ExpectInputError(read, path, "[board].type");
   WriteText(path, Replace(good, "marker_m = 0.02", "marker_m = 0.05"));
   ExpectInputError(read, path, "[board]");
+  WriteText(path, Replace(good, "DICT_6X6_250", "DICT_6X6_251"));
+  ExpectInputError(read, path, "unknown ArUco dictionary");
   WriteText(path, good.substr(0, good.find("[board]")));
   ExpectInputError(read, path, "board: missing key");
   WriteText(path, Replace(good, "frames = 2400", "frames = 2400\nimage_size = [1280]"));
