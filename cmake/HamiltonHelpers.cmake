@@ -4,6 +4,11 @@ function(hamilton_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter
                                            $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                                            $<$<CXX_COMPILER_ID:Clang>:-Wshadow>)
+  # GCC 12 reports a false -Wrestrict inside libstdc++ for "literal" + std::string (GCC bug 105329,
+  # fixed in GCC 13): off for GCC 12 only, so that a real warning still stands out.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(HAMILTON_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

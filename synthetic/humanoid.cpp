@@ -109,8 +109,7 @@ Eigen::Vector3d Mirror(const Eigen::Vector3d& p) { return Eigen::Vector3d(-p.x()
 std::string RightName(const std::string& left) {
   if (left.size() > 2 && left.compare(left.size() - 2, 2, "_l") == 0)
     return left.substr(0, left.size() - 2) + "_r";
-  // Appending (rather than "R" + string) also avoids GCC 12's false -Wrestrict (bug 105329).
-  if (!left.empty() && left[0] == 'L') return std::string("R").append(left, 1);
+  if (!left.empty() && left[0] == 'L') return "R" + left.substr(1);
   return left;
 }
 

@@ -21,7 +21,7 @@ MarkerTrajectories RandomTrajectories(int markers, int frames, uint32_t seed) {
   MarkerTrajectories t;
   t.rate_hz = 240.0;
   t.first_frame = 17;
-  for (int m = 0; m < markers; ++m) t.labels.push_back(std::string("M").append(std::to_string(m)));
+  for (int m = 0; m < markers; ++m) t.labels.push_back("M" + std::to_string(m));
   t.Resize(frames);
   for (int f = 0; f < frames; ++f)
     for (int m = 0; m < markers; ++m) {
