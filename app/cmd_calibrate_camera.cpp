@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "calib/camera_calibration.h"
 #include "core/error.h"
+#include "core/io/frame_source.h"
 #include "core/io/text_io.h"
 
 namespace hamilton::app {

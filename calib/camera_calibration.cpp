@@ -282,14 +282,4 @@ Camera CalibrateCameraFromVideo(const BoardConfig& board, const std::filesystem:
   return camera;
 }
 
-bool LooksLikeVideo(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const char* video : {".mp4", ".mkv", ".avi", ".mov", ".webm", ".m4v", ".mpg", ".mpeg",
-                            ".wmv", ".mjpeg", ".mjpg", ".h264", ".ts"})
-    if (extension == video) return true;
-  return false;
-}
-
 }  // namespace hamilton

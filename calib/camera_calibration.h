@@ -88,7 +88,4 @@ Camera CalibrateCameraFromVideo(const BoardConfig& board, const std::filesystem:
                                 const CameraIntrinsicsOptions& options,
                                 CameraIntrinsicsSummary* summary);
 
-// True for the file extensions calibrate-camera treats as videos (.mp4, .mkv, .avi, .mov, ...).
-bool LooksLikeVideo(const std::filesystem::path& path);
-
 }  // namespace hamilton

@@ -259,11 +259,5 @@ TEST(CameraCalibration, CommandWritesARigOrExitsWith2) {
   EXPECT_FALSE(fs::exists(tmp / "rig2.toml"));
 }
 
-TEST(CameraCalibration, LooksLikeVideo) {
-  EXPECT_TRUE(LooksLikeVideo("take.MP4"));
-  EXPECT_TRUE(LooksLikeVideo("a/b/cam_01.mkv"));
-  EXPECT_FALSE(LooksLikeVideo("000001.png"));
-}
-
 }  // namespace
 }  // namespace hamilton

@@ -1,0 +1,155 @@
+#include "core/io/frame_source.h"
+
+#include <algorithm>
+#include <cctype>
+#include <initializer_list>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/error.h"
+
+namespace hamilton {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::initializer_list<const char*> kVideoExtensions = {
+    ".mkv",  ".mp4", ".avi",   ".mov",  ".webm", ".m4v",  ".mpg",
+    ".mpeg", ".wmv", ".mjpeg", ".mjpg", ".h264", ".h265", ".ts"};
+constexpr std::initializer_list<const char*> kImageExtensions = {".png", ".jpg",  ".jpeg", ".bmp",
+                                                                 ".tif", ".tiff", ".pgm",  ".ppm"};
+
+bool HasExtension(const fs::path& path, std::initializer_list<const char*> extensions) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return std::find(extensions.begin(), extensions.end(), extension) != extensions.end();
+}
+
+bool IsFrameNumber(const std::string& stem) {
+  return !stem.empty() && stem.size() <= 9 &&
+         stem.find_first_not_of("0123456789") == std::string::npos;
+}
+
+cv::Mat ToGrey(const cv::Mat& frame) {
+  cv::Mat grey;
+  if (frame.channels() == 3) {
+    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+  } else if (frame.channels() == 4) {
+    cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
+  } else {
+    grey = frame;
+  }
+  if (grey.depth() != CV_8U) {
+    cv::Mat scaled;
+    grey.convertTo(scaled, CV_8U, grey.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
+    grey = scaled;
+  }
+  return grey;
+}
+
+cv::VideoCapture OpenVideo(const fs::path& video) {
+  cv::VideoCapture capture(video.string());
+  CheckInput(capture.isOpened(), video.string(), "", "cannot open the video");
+  return capture;
+}
+
+}  // namespace
+
+bool LooksLikeVideo(const fs::path& path) { return HasExtension(path, kVideoExtensions); }
+
+bool LooksLikeImage(const fs::path& path) { return HasExtension(path, kImageExtensions); }
+
+std::vector<std::pair<int, fs::path>> NumberedImages(const fs::path& folder) {
+  std::vector<std::pair<int, fs::path>> frames;
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
+    const fs::path& p = entry.path();
+    if (!LooksLikeImage(p) || !IsFrameNumber(p.stem().string())) continue;
+    frames.emplace_back(std::stoi(p.stem().string()), p);
+  }
+  CheckInput(!error, folder.string(), "", "cannot list the folder: " + error.message());
+  std::sort(frames.begin(), frames.end());
+  for (size_t i = 1; i < frames.size(); ++i)
+    CheckInput(frames[i].first != frames[i - 1].first, folder.string(), "",
+               "two images for frame " + std::to_string(frames[i].first) + ": " +
+                   frames[i - 1].second.filename().string() + " and " +
+                   frames[i].second.filename().string());
+  return frames;
+}
+
+std::optional<FrameSource> FindFrameSource(const fs::path& folder, const std::string& camera) {
+  const fs::path images = folder / camera;
+  if (fs::is_directory(images)) {
+    std::vector<std::pair<int, fs::path>> numbered = NumberedImages(images);
+    if (!numbered.empty())
+      return FrameSource{FrameSource::Kind::kImages, images, std::move(numbered)};
+  }
+  std::vector<fs::path> videos;
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, error))
+    if (entry.path().stem() == camera && LooksLikeVideo(entry.path()) && entry.is_regular_file())
+      videos.push_back(entry.path());
+  if (videos.empty()) return std::nullopt;
+  std::sort(videos.begin(), videos.end());
+  if (videos.size() > 1)
+    throw InputError(videos[1].string(), "",
+                     "a second video for camera " + camera + " beside " + videos[0].string());
+  return FrameSource{FrameSource::Kind::kVideo, videos[0], {}};
+}
+
+cv::Mat ReadGreyImage(const fs::path& path) {
+  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  CheckInput(!image.empty(), path.string(), "", "missing or unreadable image");
+  return image;
+}
+
+std::array<int, 2> FrameSize(const FrameSource& source) {
+  if (!source.is_video()) {
+    CheckInput(!source.images.empty(), source.path.string(), "", "no numbered images");
+    const cv::Mat image = ReadGreyImage(source.images.front().second);
+    return {image.cols, image.rows};
+  }
+  cv::VideoCapture capture = OpenVideo(source.path);
+  const int width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
+  const int height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
+  CheckInput(width > 0 && height > 0, source.path.string(), "", "the video has no frame size");
+  return {width, height};
+}
+
+int ForEachFrame(const FrameSource& source, const FrameVisitor& visit, int stride, int max_frames) {
+  CheckArgument(stride >= 1, "ForEachFrame: stride must be at least 1");
+  CheckArgument(max_frames >= 0, "ForEachFrame: max_frames must not be negative");
+  auto wanted = [&](int frame) {
+    return frame % stride == 0 && (max_frames == 0 || frame < max_frames);
+  };
+  int visited = 0;
+  if (!source.is_video()) {
+    for (const auto& [frame, path] : source.images) {
+      if (max_frames > 0 && frame >= max_frames) break;
+      if (!wanted(frame)) continue;
+      ++visited;
+      if (!visit(frame, ReadGreyImage(path))) break;
+    }
+    return visited;
+  }
+  cv::VideoCapture capture = OpenVideo(source.path);
+  cv::Mat frame_image;
+  int frame = 0;
+  for (; max_frames == 0 || frame < max_frames; ++frame) {
+    if (!wanted(frame)) {
+      if (!capture.grab()) break;  // decodes without converting the picture
+      continue;
+    }
+    if (!capture.read(frame_image) || frame_image.empty()) break;
+    ++visited;
+    if (!visit(frame, ToGrey(frame_image))) break;
+  }
+  CheckInput(frame > 0, source.path.string(), "", "the video has no frames");
+  return visited;
+}
+
+}  // namespace hamilton
