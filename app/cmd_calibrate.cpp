@@ -23,7 +23,25 @@ struct CalibrateArgs {
   double outlier_sigmas = 5.0;
   int max_iterations = 200;
   int threads = 2;
+  int stride = 1;
+  bool redetect = false;
 };
+
+// What the image front-end did, one line per camera whose take was detected.
+void PrintDetection(const SessionCornerSummary& detection) {
+  bool any = false;
+  for (const CameraCornerSummary& camera : detection.cameras) any |= !camera.skipped;
+  if (!any) return;
+  std::printf("%-16s %7s %11s %9s %6s  %s\n", "camera", "frames", "with board", "corners", "floor",
+              "take");
+  for (const CameraCornerSummary& camera : detection.cameras) {
+    if (camera.skipped) continue;
+    std::printf("%-16s %7d %11d %9ld %6s  %s\n", camera.name.c_str(), camera.frames,
+                camera.frames_with_board, camera.corners, camera.floor ? "yes" : "no",
+                camera.source.c_str());
+  }
+  std::printf("board corners detected in %.2f s\n", detection.seconds);
+}
 
 void PrintSummary(const RigCalibrationSummary& summary, const std::filesystem::path& rig_path) {
   std::printf("%-16s %7s %9s %9s %10s\n", "camera", "views", "corners", "outliers", "rms_px");
@@ -57,16 +75,24 @@ void Run(const CalibrateArgs& args) {
   CheckInput(problem.empty(), "", "options", problem);
   if (ShowProgress()) {
     options.progress = [](const std::string& stage, int done, int total) {
-      if (total > 0 && stage == "intrinsics")
+      if (stage == "board corners")
+        std::fprintf(stderr, "\r%s: %d %%   ", stage.c_str(), done);
+      else if (total > 0 && stage == "intrinsics")
         std::fprintf(stderr, "\r%s: %d/%d   ", stage.c_str(), done, total);
       else
         std::fprintf(stderr, "\r%s: iteration %d   ", stage.c_str(), done);
       std::fflush(stderr);
     };
   }
+  SessionCornerOptions corners;
+  corners.stride = args.stride;
+  corners.overwrite = args.redetect;
+  CheckInput(corners.Check().empty(), "", "options", corners.Check());
   RigCalibrationSummary summary;
-  const Rig rig = CalibrateSession(dir, options, &summary);
+  SessionCornerSummary detection;
+  const Rig rig = CalibrateSession(dir, options, &summary, corners, &detection);
   if (ShowProgress()) std::fprintf(stderr, "\r%60s\r", "");
+  PrintDetection(detection);
   const std::filesystem::path rig_path = SessionPaths(dir).rig_toml();
   WriteRigToml(rig_path, rig);
   PrintSummary(summary, rig_path);
@@ -78,8 +104,10 @@ void RegisterCalibrate(CLI::App& app) {
   auto args = std::make_shared<CalibrateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "calibrate",
-      "Calibrate the rig from the session's board corners (calibration/<camera>.corners.csv, and\n"
-      "calibration/floor/<camera>.corners.csv for the world frame); writes DIR/rig.toml");
+      "Calibrate the rig from the session's calibration take: board corners detected in\n"
+      "calibration/<camera>/ images or calibration/<camera>.mp4 (.mkv, .avi, ...) videos, or read\n"
+      "from calibration/<camera>.corners.csv; the board on the floor (calibration/floor/) sets\n"
+      "the world frame, else the first camera does. Writes DIR/rig.toml");
   cmd->add_option("dir", args->dir, "session folder")->required();
   cmd->add_option("--distortion", args->num_distortion,
                   "distortion coefficients per camera: 0, 4, 5 or 8")
@@ -94,6 +122,13 @@ void RegisterCalibrate(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "threads for the bundle adjustment")
       ->capture_default_str();
+  cmd->add_option("--stride", args->stride,
+                  "detect the board in every N-th frame of the calibration take (long videos)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag(
+      "--redetect", args->redetect,
+      "detect the board corners again even where calibration/<camera>.corners.csv exists");
   cmd->callback([args] { Run(*args); });
 }
 

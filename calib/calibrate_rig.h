@@ -19,6 +19,7 @@
 #include "calib/bundle_adjustment.h"
 #include "calib/intrinsics_init.h"
 #include "calib/pose_averaging.h"
+#include "calib/session_corners.h"
 #include "core/board.h"
 #include "core/centroids.h"
 #include "core/rig.h"
@@ -92,10 +93,13 @@ Rig CalibrateRig(const BoardConfig& board, const std::vector<RigCalibrationInput
 // Reads `dir`/session.toml ([session] cameras and image_size, [board]),
 // calibration/<camera>.corners.csv and, where present, calibration/floor/<camera>.corners.csv, and
 // calibrates. Cameras whose take is images (calibration/<camera>/NNNNNN.png, floor/<camera>.png)
-// or a video (calibration/<camera>.mp4) and have no corner file get their corners detected and
-// written first (calib/session_corners.h); without [session].image_size the images give the size.
-// Does not write rig.toml.
+// or a video (calibration/<camera>.mp4, .mkv, ...) and have no corner file (or all of them, with
+// `corner_options.overwrite`) get their corners detected and written first
+// (calib/session_corners.h); without [session].image_size the images give the size.
+// `corner_summary` (may be null) tells what the detection did. Does not write rig.toml.
 Rig CalibrateSession(const std::filesystem::path& dir, const RigCalibrationOptions& options,
-                     RigCalibrationSummary* summary);
+                     RigCalibrationSummary* summary,
+                     const SessionCornerOptions& corner_options = {},
+                     SessionCornerSummary* corner_summary = nullptr);
 
 }  // namespace hamilton

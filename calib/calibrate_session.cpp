@@ -11,15 +11,19 @@
 namespace hamilton {
 
 Rig CalibrateSession(const std::filesystem::path& dir, const RigCalibrationOptions& options,
-                     RigCalibrationSummary* summary) {
+                     RigCalibrationSummary* summary, const SessionCornerOptions& corner_options,
+                     SessionCornerSummary* corner_summary) {
   const SessionPaths paths(dir);
   CheckInput(std::filesystem::exists(paths.session_toml()), paths.session_toml().string(), "",
              "no session.toml: is this a session folder?");
   // The image front-end: cameras whose calibration take is images or a video (and that have no
   // corner file yet) get their board corners detected into calibration/<camera>.corners.csv.
-  DetectSessionCorners(dir, SessionCornerOptions{}, [&options](double fraction) {
-    if (options.progress) options.progress("board corners", static_cast<int>(100 * fraction), 100);
-  });
+  SessionCornerSummary detected =
+      DetectSessionCorners(dir, corner_options, [&options](double fraction) {
+        if (options.progress)
+          options.progress("board corners", static_cast<int>(100 * fraction), 100);
+      });
+  if (corner_summary) *corner_summary = std::move(detected);
   const SessionConfig session = ReadSessionToml(paths.session_toml());
   const std::string session_file = paths.session_toml().string();
   CheckInput(session.cameras.size() >= 2, session_file, "[session].cameras",

@@ -8,10 +8,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "calib/intrinsics_init.h"
 #include "core/error.h"
+#include "core/io/frame_source.h"
 
 namespace hamilton {
 
@@ -256,22 +256,19 @@ Camera CalibrateCameraFromVideo(const BoardConfig& board, const std::filesystem:
   CheckInput(std::filesystem::is_regular_file(video), source, "", "no such file");
   const auto start = std::chrono::steady_clock::now();
   *summary = CameraIntrinsicsSummary();
-  cv::VideoCapture capture(source);
-  CheckInput(capture.isOpened(), source, "", "cannot open the video");
-  const int total = std::max(0, static_cast<int>(capture.get(cv::CAP_PROP_FRAME_COUNT)));
+  const FrameSource take_source{FrameSource::Kind::kVideo, video, {}};
+  const int total = ApproximateFrameCount(take_source);
   const BoardDetector detector(board, options.detector);
   DetectionTake take;
   take.video = true;
-  cv::Mat frame_image;
-  for (int frame = 0;; ++frame) {
-    if (frame % options.video_stride != 0) {
-      if (!capture.grab()) break;
-      continue;
-    }
-    if (!capture.read(frame_image) || frame_image.empty()) break;
-    take.Add(detector, frame_image, source, frame, summary);
-    if (options.progress) options.progress(frame + 1, total);
-  }
+  ForEachFrame(
+      take_source,
+      [&](int frame, const cv::Mat& grey) {
+        take.Add(detector, grey, source, frame, summary);
+        if (options.progress) options.progress(frame + 1, total);
+        return true;
+      },
+      options.video_stride);
   CheckInput(summary->num_frames > 0, source, "", "the video holds no frame OpenCV can decode");
   CheckInput(summary->num_detected > 0, source, "",
              "the " + BoardDescription(board) + " was not found in any of the " +

@@ -5,10 +5,8 @@
 #include <mutex>
 #include <thread>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
 #include "core/error.h"
+#include "core/io/frame_source.h"
 #include "core/io/text_io.h"
 #include "core/session.h"
 
@@ -18,28 +16,35 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path ImageFolder(const fs::path& dir, const std::string& camera) {
-  return dir / "calibration" / camera;
-}
-fs::path VideoPath(const fs::path& dir, const std::string& camera) {
-  return dir / "calibration" / (camera + ".mp4");
-}
-fs::path FloorImage(const fs::path& dir, const std::string& camera) {
-  return dir / "calibration" / "floor" / (camera + ".png");
+fs::path CalibrationFolder(const fs::path& dir) { return dir / "calibration"; }
+fs::path FloorFolder(const fs::path& dir) { return dir / "calibration" / "floor"; }
+
+// The floor take: floor/<camera>/ numbered images or floor/<camera>.<video>, else one image
+// floor/<camera>.<image extension> as frame 0.
+std::optional<FrameSource> FindFloorSource(const fs::path& dir, const std::string& camera) {
+  if (!fs::is_directory(FloorFolder(dir))) return std::nullopt;
+  if (std::optional<FrameSource> source = FindFrameSource(FloorFolder(dir), camera)) return source;
+  std::vector<fs::path> images;
+  for (const fs::directory_entry& entry : fs::directory_iterator(FloorFolder(dir)))
+    if (entry.path().stem() == camera && LooksLikeImage(entry.path()))
+      images.push_back(entry.path());
+  if (images.empty()) return std::nullopt;
+  std::sort(images.begin(), images.end());
+  if (images.size() > 1)
+    throw InputError(images[1].string(), "",
+                     "a second floor image for camera " + camera + " beside " + images[0].string());
+  return FrameSource{FrameSource::Kind::kImages, images[0], {{0, images[0]}}};
 }
 
-// NNNNNN.png files of a folder, by frame index; the frame index is the file name.
-std::vector<std::pair<int, fs::path>> FrameImages(const fs::path& folder) {
-  std::vector<std::pair<int, fs::path>> frames;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
-    const fs::path& p = entry.path();
-    if (p.extension() != ".png") continue;
-    const std::string stem = p.stem().string();
-    if (stem.empty() || stem.find_first_not_of("0123456789") != std::string::npos) continue;
-    frames.emplace_back(std::stoi(stem), p);
+// Frames `source` will hand over with `stride` (the video's header count, which may be
+// approximate).
+int ExpectedFrames(const FrameSource& source, int stride) {
+  if (!source.is_video()) {
+    int n = 0;
+    for (const auto& image : source.images) n += image.first % stride == 0 ? 1 : 0;
+    return n;
   }
-  std::sort(frames.begin(), frames.end());
-  return frames;
+  return (ApproximateFrameCount(source) + stride - 1) / stride;
 }
 
 void AddFrame(CameraCorners* corners, int frame, const BoardDetection& detection) {
@@ -47,45 +52,41 @@ void AddFrame(CameraCorners* corners, int frame, const BoardDetection& detection
   corners->frames[frame] = detection.ToCornerObservations();
 }
 
-cv::Mat ReadImage(const fs::path& path) {
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  CheckInput(!image.empty(), path.string(), "", "cannot read the image");
-  return image;
-}
+struct CameraJob {
+  std::string camera;
+  FrameSource take;
+  std::optional<FrameSource> floor;
+};
 
-CameraCornerSummary DetectCamera(const fs::path& dir, const std::string& camera,
+CameraCornerSummary DetectCamera(const fs::path& dir, const CameraJob& job,
                                  const BoardConfig& board, const SessionCornerOptions& options,
                                  const std::function<void()>& frame_done) {
   CameraCornerSummary summary;
-  summary.name = camera;
+  summary.name = job.camera;
+  summary.source = job.take.path.string();
   const BoardDetector detector(board, options.detector);
   CameraCorners corners;
-  auto record = [&](int frame, const cv::Mat& image) {
-    const BoardDetection detection = detector.Detect(image);
-    AddFrame(&corners, frame, detection);
-    ++summary.frames;
-    summary.frames_with_board += detection.empty() ? 0 : 1;
-    summary.corners += detection.size();
-    if (frame_done) frame_done();
-  };
-  if (fs::is_directory(ImageFolder(dir, camera))) {
-    for (const auto& [frame, path] : FrameImages(ImageFolder(dir, camera)))
-      record(frame, ReadImage(path));
-  } else {
-    const fs::path video = VideoPath(dir, camera);
-    cv::VideoCapture capture(video.string());
-    CheckInput(capture.isOpened(), video.string(), "", "cannot open the video");
-    cv::Mat image;
-    for (int frame = 0; capture.read(image); ++frame) record(frame, image);
-    CheckInput(summary.frames > 0, video.string(), "", "the video has no frames");
-  }
-  WriteCornersCsv(SessionPaths(dir).calibration_corners(camera), corners);
-  if (fs::exists(FloorImage(dir, camera))) {
-    const BoardDetection detection = detector.Detect(ReadImage(FloorImage(dir, camera)));
-    if (!detection.empty()) {
-      CameraCorners floor;
-      AddFrame(&floor, 0, detection);
-      WriteCornersCsv(SessionPaths(dir).floor_corners(camera), floor);
+  summary.frames = ForEachFrame(
+      job.take,
+      [&](int frame, const cv::Mat& image) {
+        const BoardDetection detection = detector.Detect(image);
+        AddFrame(&corners, frame, detection);
+        summary.frames_with_board += detection.empty() ? 0 : 1;
+        summary.corners += detection.size();
+        if (frame_done) frame_done();
+        return true;
+      },
+      options.stride);
+  WriteCornersCsv(SessionPaths(dir).calibration_corners(job.camera), corners);
+  if (job.floor) {
+    CameraCorners floor;
+    ForEachFrame(*job.floor, [&](int frame, const cv::Mat& image) {
+      const BoardDetection detection = detector.Detect(image);
+      if (!detection.empty()) AddFrame(&floor, frame, detection);
+      return true;
+    });
+    if (!floor.frames.empty()) {
+      WriteCornersCsv(SessionPaths(dir).floor_corners(job.camera), floor);
       summary.floor = true;
     }
   }
@@ -94,25 +95,21 @@ CameraCornerSummary DetectCamera(const fs::path& dir, const std::string& camera,
 
 }  // namespace
 
+std::string SessionCornerOptions::Check() const {
+  if (stride < 1) return "SessionCornerOptions: stride must be at least 1";
+  if (num_threads < 0) return "SessionCornerOptions: num_threads must not be negative";
+  return detector.Check();
+}
+
 bool HasCalibrationImages(const fs::path& dir, const std::string& camera) {
-  return fs::is_directory(ImageFolder(dir, camera)) || fs::exists(VideoPath(dir, camera));
+  return FindFrameSource(CalibrationFolder(dir), camera).has_value();
 }
 
 std::optional<std::array<int, 2>> CalibrationImageSize(const fs::path& dir,
                                                        const std::string& camera) {
-  if (fs::is_directory(ImageFolder(dir, camera))) {
-    const auto frames = FrameImages(ImageFolder(dir, camera));
-    if (frames.empty()) return std::nullopt;
-    const cv::Mat image = ReadImage(frames.front().second);
-    return std::array<int, 2>{image.cols, image.rows};
-  }
-  if (fs::exists(VideoPath(dir, camera))) {
-    cv::VideoCapture capture(VideoPath(dir, camera).string());
-    CheckInput(capture.isOpened(), VideoPath(dir, camera).string(), "", "cannot open the video");
-    return std::array<int, 2>{static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH)),
-                              static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT))};
-  }
-  return std::nullopt;
+  const std::optional<FrameSource> source = FindFrameSource(CalibrationFolder(dir), camera);
+  if (!source) return std::nullopt;
+  return FrameSize(*source);
 }
 
 SessionCornerSummary DetectSessionCorners(const fs::path& dir, const SessionCornerOptions& options,
@@ -121,19 +118,25 @@ SessionCornerSummary DetectSessionCorners(const fs::path& dir, const SessionCorn
   const auto start = std::chrono::steady_clock::now();
   const SessionPaths paths(dir);
   const SessionConfig session = ReadSessionToml(paths.session_toml());
-  std::vector<std::string> todo;
+  std::vector<CameraJob> todo;
   SessionCornerSummary summary;
   for (const std::string& camera : session.cameras) {
-    if (!HasCalibrationImages(dir, camera)) continue;
+    std::optional<FrameSource> take = FindFrameSource(CalibrationFolder(dir), camera);
+    if (!take) continue;
     if (!options.overwrite && fs::exists(paths.calibration_corners(camera))) {
-      summary.cameras.push_back({camera, 0, 0, 0, false, true});
+      CameraCornerSummary skipped;
+      skipped.name = camera;
+      skipped.source = take->path.string();
+      skipped.skipped = true;
+      summary.cameras.push_back(skipped);
       continue;
     }
-    todo.push_back(camera);
+    todo.push_back({camera, std::move(*take), FindFloorSource(dir, camera)});
   }
   // Cameras run in parallel, one detector each; frames of one camera in order.
-  const int expected_frames =
-      std::max(1, static_cast<int>(todo.size()) * std::max(1, session.frames));
+  int expected_frames = 0;
+  for (const CameraJob& job : todo) expected_frames += ExpectedFrames(job.take, options.stride);
+  expected_frames = std::max(1, expected_frames);
   std::atomic<int> done{0};
   std::mutex mutex;
   std::vector<CameraCornerSummary> results(todo.size());

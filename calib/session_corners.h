@@ -2,13 +2,17 @@
 // The image front-end of `hamilton calibrate`: board corners detected in the calibration take's
 // images, written as the corner files the calibration reads.
 //
-//   in:  DIR/calibration/<camera>/NNNNNN.png (frame index, 6 digits) or
-//   DIR/calibration/<camera>.mp4
-//        (any video cv::VideoCapture reads; frame i of every camera's video is one instant), and
-//        DIR/calibration/floor/<camera>.png, the board lying on the floor
+//   in:  DIR/calibration/<camera>/NNNNNN.png (numbered images, the number is the frame index; any
+//        image format) or DIR/calibration/<camera>.mp4 (or .mkv, .avi, ...: any video
+//        cv::VideoCapture reads; frame i of every camera's video is one instant), as
+//        core/io/frame_source.h finds them, and
+//        DIR/calibration/floor/<camera>.png (one image, any format), floor/<camera>/ numbered
+//        images or floor/<camera>.mp4, the board lying on the floor
 //   out: DIR/calibration/<camera>.corners.csv and DIR/calibration/floor/<camera>.corners.csv
 //
-// Frames are synchronised by index across cameras. Cameras that already have a corners file are
+// Frames are synchronised by index across cameras: cameras whose takes differ in length simply
+// have no corners in the frames they lack. With `stride` N only frames 0, N, 2N, ... are
+// detected (long videos of a slowly moving board). Cameras that already have a corners file are
 // left alone unless `overwrite` is set, so detection runs once per session.
 
 #include <array>
@@ -25,13 +29,15 @@ namespace hamilton {
 struct SessionCornerOptions {
   BoardDetectorOptions detector;
   bool overwrite = false;  // detect again even where a corners file exists
+  int stride = 1;          // detect every stride-th frame of the take (the floor take: all)
   int num_threads = 0;     // cameras detected in parallel; 0: all hardware threads
-  std::string Check() const { return detector.Check(); }
+  std::string Check() const;
 };
 
 struct CameraCornerSummary {
   std::string name;
-  int frames = 0;  // images or video frames read
+  std::string source;  // the image folder or the video
+  int frames = 0;      // images or video frames read
   int frames_with_board = 0;
   long corners = 0;
   bool floor = false;    // a floor view with corners

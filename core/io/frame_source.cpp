@@ -51,8 +51,10 @@ cv::Mat ToGrey(const cv::Mat& frame) {
   return grey;
 }
 
+// FFmpeg only: it reads every format the project writes or meets, and OpenCV's fallback to
+// GStreamer would print its own errors for a file FFmpeg cannot open.
 cv::VideoCapture OpenVideo(const fs::path& video) {
-  cv::VideoCapture capture(video.string());
+  cv::VideoCapture capture(video.string(), cv::CAP_FFMPEG);
   CheckInput(capture.isOpened(), video.string(), "", "cannot open the video");
   return capture;
 }
@@ -118,6 +120,13 @@ std::array<int, 2> FrameSize(const FrameSource& source) {
   const int height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
   CheckInput(width > 0 && height > 0, source.path.string(), "", "the video has no frame size");
   return {width, height};
+}
+
+int ApproximateFrameCount(const FrameSource& source) {
+  if (!source.is_video()) return static_cast<int>(source.images.size());
+  cv::VideoCapture capture(source.path.string(), cv::CAP_FFMPEG);
+  const double count = capture.isOpened() ? capture.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
+  return count > 0 ? static_cast<int>(count) : 0;
 }
 
 int ForEachFrame(const FrameSource& source, const FrameVisitor& visit, int stride, int max_frames) {

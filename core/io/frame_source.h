@@ -58,6 +58,10 @@ cv::Mat ReadGreyImage(const std::filesystem::path& path);
 // InputError naming the file when it cannot be read.
 std::array<int, 2> FrameSize(const FrameSource& source);
 
+// How many frames the source holds: the images, or the frame count in the video's header (which
+// may be approximate, and 0 when the header has none or the video cannot be opened). For progress.
+int ApproximateFrameCount(const FrameSource& source);
+
 // Calls visit(frame index, 8-bit grey image) for every `stride`-th frame in order (frame indices
 // divisible by `stride`), until `visit` returns false or the frames end; `max_frames` > 0 stops
 // before that frame index. Returns the number of frames visited. Throws InputError naming the file
