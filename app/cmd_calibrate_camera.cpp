@@ -28,6 +28,7 @@ struct CalibrateCameraArgs {
   int stride = 1;
   int max_views = 60;
   bool no_inverted = false;
+  int subpix_window = 0;  // chessboards: fixed cornerSubPix half-window, 0: adaptive
   bool verbose = false;
 };
 
@@ -83,6 +84,7 @@ void Run(const CalibrateCameraArgs& args) {
   options.video_stride = args.stride;
   options.max_views = args.max_views;
   options.detector.try_inverted = !args.no_inverted;
+  options.detector.chessboard.fixed_half_window_px = args.subpix_window;
   const std::string problem = options.Check();
   CheckInput(problem.empty(), "", "options", problem);
   if (ShowProgress())
@@ -142,6 +144,11 @@ void RegisterCalibrateCamera(CLI::App& app) {
                   "views given to the calibration, evenly spread over the take")
       ->capture_default_str()
       ->check(CLI::Range(3, 100000));
+  cmd->add_option("--subpix-window", args->subpix_window,
+                  "chessboards: a fixed cornerSubPix half-window of N px in every view (11 gives\n"
+                  "OpenCV's samples' corners); default 0: 0.4 of the corner spacing, at most 11,\n"
+                  "which is more accurate (docs/board_detection.md)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-inverted", args->no_inverted,
                 "do not look for boards printed white on black");
   cmd->add_flag("--verbose", args->verbose, "print every view's corners and error");

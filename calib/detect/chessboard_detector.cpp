@@ -60,6 +60,8 @@ std::vector<cv::Point2f> ToBoardOrder(const cv::Mat& grey, const std::vector<cv:
 std::string ChessboardDetectorOptions::Check() const {
   if (!(window_ratio > 0.0)) return "ChessboardDetectorOptions: window_ratio must be positive";
   if (max_half_window_px < 2) return "ChessboardDetectorOptions: max_half_window_px must be >= 2";
+  if (fixed_half_window_px != 0 && fixed_half_window_px < 1)
+    return "ChessboardDetectorOptions: fixed_half_window_px must be 0 (adaptive) or >= 1";
   if (max_iterations < 1) return "ChessboardDetectorOptions: max_iterations must be positive";
   if (!(epsilon_px > 0.0)) return "ChessboardDetectorOptions: epsilon_px must be positive";
   return "";
@@ -84,9 +86,12 @@ std::vector<cv::Point2f> ChessboardDetector::FindClassic(const cv::Mat& grey) co
   if (!cv::findChessboardCorners(grey, cv::Size(nc, nr), grid,
                                  cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
     return {};
-  const int half = std::clamp(
-      static_cast<int>(std::floor(options_.window_ratio * SmallestSpacing(grid, nc, nr))), 2,
-      options_.max_half_window_px);
+  const int half =
+      options_.fixed_half_window_px > 0
+          ? options_.fixed_half_window_px
+          : std::clamp(
+                static_cast<int>(std::floor(options_.window_ratio * SmallestSpacing(grid, nc, nr))),
+                2, options_.max_half_window_px);
   cv::cornerSubPix(grey, grid, cv::Size(half, half), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
                                     options_.max_iterations, options_.epsilon_px));

@@ -33,9 +33,15 @@ struct ChessboardDetectorOptions {
   // polarities (slow: see above).
   bool fallback_sector_based = false;
   // cornerSubPix window half-size: window_ratio times the smallest distance between neighbouring
-  // corners, clamped to [2, max_half_window_px].
+  // corners, clamped to [2, max_half_window_px]; or, when fixed_half_window_px > 0, that many
+  // pixels in every view (OpenCV's samples and tutorials use 11). The adaptive window is the
+  // default because it is the accurate one: on rendered views of OpenCV's own printed board, whose
+  // outer squares the paper's edge cuts, a fixed 11 px window reaches that edge in the smaller
+  // views and biases fx by +0.5 % against truth, the ratio 0.4 by +0.03 %
+  // (bench/chessboard_window_bench.cpp; docs/board_detection.md).
   double window_ratio = 0.4;
   int max_half_window_px = 11;
+  int fixed_half_window_px = 0;
   int max_iterations = 30;
   double epsilon_px = 1e-6;
 

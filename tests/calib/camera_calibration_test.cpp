@@ -64,8 +64,7 @@ TEST(CameraCalibration, ReproducesOpenCvOnTheLeftChessboardPhotos) {
   HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
   // The reference's corner settings: cornerSubPix half-window 11 everywhere.
   CameraIntrinsicsOptions options;
-  options.detector.chessboard.window_ratio = 10.0;
-  options.detector.chessboard.max_half_window_px = 11;
+  options.detector.chessboard.fixed_half_window_px = 11;
   CameraIntrinsicsSummary summary;
   const Camera camera =
       CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), options, &summary);
@@ -81,10 +80,15 @@ TEST(CameraCalibration, ReproducesOpenCvOnTheLeftChessboardPhotos) {
   EXPECT_NEAR(summary.rms_px, summary.opencv_rms_px / std::sqrt(2.0), 1e-6);  // float pixels
 }
 
-// With the default windows (kept inside 0.4 of the corner spacing) the corners fit the model
-// better, RMS 0.18 px against OpenCV's 0.41 px; half-window 11 reaches past half the corner
-// spacing in the photos with the smallest squares (left02: 21.7 px), which moves fx by 0.5 %.
-TEST(CameraCalibration, DefaultCornersFitBetterThanOpenCvsOnTheLeftPhotos) {
+// The default windows (0.4 of the corner spacing) against OpenCV's fixed 11 px. OpenCV's printed
+// board has its outer squares cut by the paper's edge, and in the smaller views an 11 px window
+// reaches that edge: on rendered copies of the board with known truth that biases fx and fy by
+// +0.5 %, while the default and fixed 5-7 px windows stay within 0.03 % of the truth
+// (bench/chessboard_window_bench.cpp, docs/board_detection.md). So on the real photos the default
+// must agree with a 7 px window, which never reaches the edge, to well under the 0.5 % the edge
+// costs (0.1 %: the windows' spread against truth is 0.03 %), fit better than OpenCV's corners,
+// and keep the principal point within 2 px of OpenCV's.
+TEST(CameraCalibration, DefaultCornersAreTheUnbiasedOnesOnTheLeftPhotos) {
   HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
   CameraIntrinsicsSummary summary;
   const Camera camera =
@@ -93,10 +97,16 @@ TEST(CameraCalibration, DefaultCornersFitBetterThanOpenCvsOnTheLeftPhotos) {
   std::printf("  against OpenCV: fx %+.3f %%, fy %+.3f %%, cx %+.3f px, cy %+.3f px\n",
               Percent(camera.fx(), kLeftFx), Percent(camera.fy(), kLeftFy), camera.cx() - kLeftCx,
               camera.cy() - kLeftCy);
+  CameraIntrinsicsOptions seven;
+  seven.detector.chessboard.fixed_half_window_px = 7;
+  CameraIntrinsicsSummary seven_summary;
+  const Camera reference =
+      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), seven, &seven_summary);
+  PrintCamera("left, half-window 7", reference, seven_summary);
+  EXPECT_LT(std::abs(Percent(camera.fx(), reference.fx())), 0.1);
+  EXPECT_LT(std::abs(Percent(camera.fy(), reference.fy())), 0.1);
   EXPECT_EQ(summary.num_used, 13);
   EXPECT_LT(summary.opencv_rms_px, 0.5 * kLeftOpenCvRms);
-  EXPECT_LT(std::abs(Percent(camera.fx(), kLeftFx)), 0.75);
-  EXPECT_LT(std::abs(Percent(camera.fy(), kLeftFy)), 0.75);
   EXPECT_LT(std::abs(camera.cx() - kLeftCx), 2.0);
   EXPECT_LT(std::abs(camera.cy() - kLeftCy), 2.0);
   ASSERT_EQ(summary.views.size(), 13u);
