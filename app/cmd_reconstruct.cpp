@@ -1,6 +1,6 @@
 // `hamilton reconstruct DIR`: 3D marker trajectories from the session's 2D centroids
-// (capture/<camera>.csv, detected first from capture/<camera>/ images where only those exist) and
-// calibrated rig (rig.toml), labelled against skeleton.toml when
+// (capture/<camera>.csv, detected first from capture/<camera>/ images or a capture/<camera>.mkv
+// video where only those exist) and calibrated rig (rig.toml), labelled against skeleton.toml when
 // present; writes DIR/results/markers.c3d and DIR/results/markers.trc and prints a summary.
 #include <cmath>
 #include <cstdio>
@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/io/frame_source.h"
 #include "reconstruct/blobs/image_centroids.h"
 #include "reconstruct/reconstruct_session.h"
 
@@ -55,6 +56,25 @@ void PrintSummary(const ReconstructSummary& s) {
   std::printf("wrote %s\nwrote %s\n", s.c3d_path.string().c_str(), s.trc_path.string().c_str());
 }
 
+// The blobs detected in the capture take's images or videos, and the cameras cut to the shortest
+// one (session.toml's frames = 0).
+void PrintDetected(const ImageCentroidSummary& detected) {
+  if (detected.cameras.empty()) return;
+  size_t videos = 0;
+  for (const std::string& source : detected.sources) videos += LooksLikeVideo(source) ? 1 : 0;
+  const size_t images = detected.sources.size() - videos;
+  std::printf("blobs detected         %ld centroids in %zu cameras' %s (%.2f s)\n",
+              detected.centroids, detected.cameras.size(),
+              videos == 0   ? "images"
+              : images == 0 ? "videos"
+                            : "images and videos",
+              detected.seconds);
+  for (size_t i = 0; i < detected.cameras.size(); ++i)
+    if (detected.camera_frames[i] > detected.frames)
+      std::printf("  %s holds %d frames, cut to the shortest camera's %d\n",
+                  detected.sources[i].c_str(), detected.camera_frames[i], detected.frames);
+}
+
 void Run(const ReconstructArgs& args) {
   const std::filesystem::path dir(args.dir);
   CheckInput(std::filesystem::is_directory(dir), args.dir, "", "not a folder");
@@ -74,13 +94,16 @@ void Run(const ReconstructArgs& args) {
       std::fflush(stderr);
     };
   }
-  // Cameras recorded as images get their blobs detected first (ReconstructOptions::images).
+  // Cameras recorded as images or videos get their blobs detected first, here rather than inside
+  // ReconstructSession (which then finds the CSV files), so that the summary can be printed:
+  // ReconstructSummary::images comes back empty.
+  const ImageCentroidSummary detected = DetectSessionCentroids(
+      dir, options.images,
+      progress ? ImageCentroidProgress([&](double f) { progress("blobs", f); })
+               : ImageCentroidProgress());
   const ReconstructSummary summary = ReconstructSession(dir, options, progress);
-  const ImageCentroidSummary& detected = summary.images;
   if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
-  if (!detected.cameras.empty())
-    std::printf("blobs detected         %ld centroids in %zu cameras' images (%.2f s)\n",
-                detected.centroids, detected.cameras.size(), detected.seconds);
+  PrintDetected(detected);
   PrintSummary(summary);
 }
 
@@ -90,9 +113,10 @@ void RegisterReconstruct(CLI::App& app) {
   auto args = std::make_shared<ReconstructArgs>();
   CLI::App* cmd = app.add_subcommand(
       "reconstruct",
-      "Reconstruct 3D marker trajectories from the session's centroids (capture/<camera>.csv) and\n"
-      "rig.toml, labelled against skeleton.toml when present; writes DIR/results/markers.c3d and\n"
-      "DIR/results/markers.trc");
+      "Reconstruct 3D marker trajectories from the session's centroids (capture/<camera>.csv,\n"
+      "detected first from capture/<camera>/ images or a capture/<camera>.mkv video where only\n"
+      "those exist) and rig.toml, labelled against skeleton.toml when present; writes\n"
+      "DIR/results/markers.c3d and DIR/results/markers.trc");
   cmd->add_option("dir", args->dir, "session folder")->required();
   cmd->add_option("--threads", args->threads, "threads for the correspondence (0: all)")
       ->capture_default_str()

@@ -22,6 +22,7 @@ struct SynthFlags {
   std::string motion;
   double motion_start_s = 0.0;
   bool images = false;
+  bool capture_video = false;
 };
 
 std::string PresetHelp() {
@@ -42,19 +43,24 @@ std::string PresetHelp() {
 }
 
 // --images: the cameras deliver pixels. Capture frames and the calibration take (moving board and
-// floor view) are rendered as PNG; the centroid and corner files are left for the pipeline to
-// detect.
-void RenderImages(const SyntheticSession& session, const std::filesystem::path& out) {
+// floor view) are rendered as PNG (with --capture-video the capture take as one lossless FFV1
+// video per camera, capture/<cam>.mkv); the centroid and corner files are left for the pipeline
+// to detect.
+void RenderImages(const SyntheticSession& session, const std::filesystem::path& out,
+                  bool capture_video) {
   RenderProgress progress;
   if (ShowProgress())
     progress = [](double fraction) {
       std::fprintf(stderr, "\rrendering %3.0f %%   ", 100.0 * fraction);
     };
   const ImageWriteSummary calibration = WriteCalibrationImages(session, out, {}, progress);
-  const ImageWriteSummary capture = WriteCaptureImages(session, out, {}, progress);
+  const ImageWriteSummary capture = capture_video
+                                        ? WriteCaptureVideos(session, out, {}, {}, progress)
+                                        : WriteCaptureImages(session, out, {}, progress);
   if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
-  std::printf("  images: calibration %zu files (%.1f MB), capture %zu files (%.1f MB), %.1f s\n",
-              calibration.files, calibration.bytes / 1e6, capture.files, capture.bytes / 1e6,
+  std::printf("  images: calibration %zu files (%.1f MB), capture %zu %s (%.1f MB), %.1f s\n",
+              calibration.files, calibration.bytes / 1e6, capture.files,
+              capture_video ? "FFV1 videos" : "files", capture.bytes / 1e6,
               calibration.seconds + capture.seconds);
 }
 
@@ -77,7 +83,7 @@ void RunSynth(const SynthFlags& flags) {
   SyntheticWriteOptions write_options;
   write_options.camera_files = !flags.images;
   const SyntheticWriteSummary written = WriteSyntheticSession(session, out, write_options);
-  if (flags.images) RenderImages(session, out);
+  if (flags.images) RenderImages(session, out, flags.capture_video);
   const auto done = std::chrono::steady_clock::now();
   const double generate_s = std::chrono::duration<double>(generated - start).count();
   const double write_s = std::chrono::duration<double>(done - generated).count();
@@ -117,6 +123,10 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
                 "calibration/floor/<cam>.png) instead of writing centroid and corner files");
+  cmd->add_flag("--capture-video", flags->capture_video,
+                "With --images: write the capture take as one lossless FFV1 video per camera\n"
+                "(capture/<cam>.mkv) instead of PNG folders")
+      ->needs("--images");
   cmd->callback([flags] { RunSynth(*flags); });
 }
 

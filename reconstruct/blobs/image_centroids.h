@@ -1,7 +1,9 @@
 #pragma once
-// The image front-end of reconstruction: marker centroids detected in capture images
-// (capture/<camera>/NNNNNN.png, 6-digit frame index) and written as capture/<camera>.csv, the file
-// ReconstructSession reads.
+// The image front-end of reconstruction: marker centroids detected in the capture take's pixels
+// and written as capture/<camera>.csv, the file ReconstructSession reads. A camera's take is
+// either numbered images, capture/<camera>/NNNNNN.png (any digit count and image format), or one
+// video, capture/<camera>.mkv (any container and codec FFmpeg reads): core/io/frame_source.h.
+// Frames are synchronised across cameras by index. See docs/images.md.
 
 #include <filesystem>
 #include <functional>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "core/centroids.h"
+#include "core/io/frame_source.h"
 #include "reconstruct/blobs/blob_detector.h"
 
 namespace hamilton {
@@ -16,31 +19,45 @@ namespace hamilton {
 struct ImageCentroidOptions {
   BlobOptions blobs;
   bool overwrite = false;  // also when capture/<camera>.csv exists
-  int num_threads = 0;     // over frames; 0: all hardware threads
+  // Images are decoded in parallel over frames, one camera after another; videos are decoded in
+  // order by one thread each, several cameras' videos at once. 0: all hardware threads.
+  int num_threads = 0;
   std::string Check() const;
 };
 
 struct ImageCentroidSummary {
   std::vector<std::string> cameras;  // cameras whose CSV was written
-  int frames = 0;                    // per camera
+  std::vector<std::string> sources;  // their image folders or videos
+  // Frames each of those cameras holds as far as they were read: images up to the highest frame
+  // index; videos as decoded (stopped at `frames` when session.toml sets it).
+  std::vector<int> camera_frames;
+  // Frames per camera written: session.toml's `frames` when > 0, else the shortest camera's.
+  int frames = 0;
   long centroids = 0;
-  BlobSummary blobs;  // summed over every frame and camera
+  BlobSummary blobs;  // summed over every frame read, of every camera
   double seconds = 0.0;
 };
 
 // Called with the fraction done (0..1), from one thread at a time.
 using ImageCentroidProgress = std::function<void(double fraction)>;
 
-// The centroids of folder/NNNNNN.png for frames 0 .. num_frames - 1. A missing or unreadable image
-// is an InputError naming the file. `summary` (summed over frames) may be null.
-CameraCentroids DetectCameraCentroids(const std::filesystem::path& folder, int num_frames,
+// The centroids of frames 0 .. num_frames - 1 of `source`; num_frames = 0: every frame it holds
+// (images: 0 .. the highest index; videos: to the end). Throws InputError naming the file for an
+// unreadable image or video, naming the missing frame's file when an image is missing below the
+// highest index, and naming the folder or video with the frames found against `num_frames` when
+// the source holds fewer. `summary` (summed over frames) may be null. Images are decoded on
+// `num_threads` threads (0: all hardware threads), a video by this thread.
+CameraCentroids DetectCameraCentroids(const FrameSource& source, int num_frames,
                                       const BlobOptions& options, int num_threads = 0,
                                       BlobSummary* summary = nullptr,
                                       const ImageCentroidProgress& progress = {});
 
-// For every camera of session_dir/session.toml that has a capture/<camera>/ folder and no
-// capture/<camera>.csv (or always, with `overwrite`): detects the centroids of its session.frames
-// images and writes capture/<camera>.csv (WriteCentroidCsv). Throws InputError for bad input.
+// For every camera of session_dir/session.toml that has a capture take (FindFrameSource on
+// capture/) and no capture/<camera>.csv (or always, with `overwrite`): detects the centroids of
+// its frames and writes capture/<camera>.csv (WriteCentroidCsv). The frame count is session.toml's
+// `frames` when > 0 (a camera with fewer frames is an InputError), else the shortest camera's (the
+// longer ones are cut to it; see ImageCentroidSummary::camera_frames). Throws InputError for bad
+// input; no CSV is written then.
 ImageCentroidSummary DetectSessionCentroids(const std::filesystem::path& session_dir,
                                             const ImageCentroidOptions& options = {},
                                             const ImageCentroidProgress& progress = {});

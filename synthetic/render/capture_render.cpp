@@ -4,6 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
+#include <stdexcept>
+
+#include <opencv2/videoio.hpp>
 
 #include "core/camera.h"
 #include "core/error.h"
@@ -234,6 +238,83 @@ ImageWriteSummary WriteCaptureImages(const SyntheticSession& session,
         const std::filesystem::path path =
             dir / "capture" / session.rig.cameras[c].name / FrameFileName(f);
         return WritePng(path, image, options.png_compression);
+      },
+      &summary);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+std::string CaptureVideoOptions::Check() const {
+  if (fourcc.size() != 4) return "fourcc must be four characters (e.g. FFV1)";
+  if (extension.size() < 2 || extension[0] != '.') return "extension must start with a dot";
+  if (!(rate_hz >= 0.0)) return "rate_hz must not be negative";
+  return "";
+}
+
+namespace {
+
+// Renders and encodes every frame of camera `c` in order into `path`.
+void WriteCameraVideo(const SyntheticSession& session, int c, const std::filesystem::path& path,
+                      const CaptureRenderOptions& options, const CaptureVideoOptions& video,
+                      const std::function<void()>& frame_done) {
+  const Camera& camera = session.rig.cameras[c];
+  const double rate = video.rate_hz > 0.0            ? video.rate_hz
+                      : session.config.rate_hz > 0.0 ? session.config.rate_hz
+                                                     : 30.0;
+  const std::string& f = video.fourcc;
+  cv::VideoWriter writer(path.string(), cv::CAP_FFMPEG,
+                         cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), rate,
+                         cv::Size(camera.width, camera.height), /*isColor=*/false);
+  if (!writer.isOpened())
+    throw std::runtime_error("cannot write " + path.string() + " with codec " + f +
+                             " (OpenCV's FFmpeg backend)");
+  for (int frame = 0; frame < session.markers.num_frames; ++frame) {
+    writer.write(RenderCaptureFrame(session, c, frame, options));
+    frame_done();
+  }
+  writer.release();
+}
+
+}  // namespace
+
+ImageWriteSummary WriteCaptureVideos(const SyntheticSession& session,
+                                     const std::filesystem::path& dir,
+                                     const CaptureRenderOptions& options,
+                                     const CaptureVideoOptions& video,
+                                     const RenderProgress& progress) {
+  std::string problem = options.Check();
+  CheckArgument(problem.empty(), "CaptureRenderOptions: " + problem);
+  problem = video.Check();
+  CheckArgument(problem.empty(), "CaptureVideoOptions: " + problem);
+  const auto start = std::chrono::steady_clock::now();
+  const int num_cameras = static_cast<int>(session.rig.cameras.size());
+  const long total = static_cast<long>(num_cameras) * session.markers.num_frames;
+  std::filesystem::create_directories(dir / "capture");
+  std::mutex mutex;
+  long done = 0;
+  const std::function<void()> frame_done = [&] {
+    if (!progress) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    progress(static_cast<double>(++done) / static_cast<double>(std::max(1L, total)));
+  };
+  ImageWriteSummary summary;
+  ParallelFor(
+      num_cameras, options.num_threads, {},
+      [&](long c) {
+        const std::string& name = session.rig.cameras[c].name;
+        // Hidden and with another stem, so that a half-written file is never taken for the take.
+        const std::filesystem::path partial =
+            dir / "capture" / ("." + name + ".partial" + video.extension);
+        const std::filesystem::path path = dir / "capture" / (name + video.extension);
+        try {
+          WriteCameraVideo(session, static_cast<int>(c), partial, options, video, frame_done);
+          std::filesystem::rename(partial, path);
+        } catch (...) {
+          std::error_code ignored;
+          std::filesystem::remove(partial, ignored);
+          throw;
+        }
+        return std::filesystem::file_size(path);
       },
       &summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -81,6 +81,28 @@ ImageWriteSummary WriteCaptureImages(const SyntheticSession& session,
                                      const CaptureRenderOptions& options = {},
                                      const RenderProgress& progress = {});
 
+// The capture take as one video per camera instead of numbered images.
+struct CaptureVideoOptions {
+  // Four-character codec code. FFV1 (the default) is lossless: frames decode bit-exactly, and the
+  // blobs detected are those of the PNG images. Lossy codecs (MJPG, ...) move the centroids.
+  std::string fourcc = "FFV1";
+  std::string extension = ".mkv";  // the container, chosen by FFmpeg from the extension
+  double rate_hz = 0.0;            // written frame rate; 0: the session's rate_hz (else 30)
+
+  // Empty when valid, else what is wrong.
+  std::string Check() const;
+};
+
+// Writes dir/capture/<camera><extension> (8-bit grey, FFmpeg backend, frame i = capture frame i)
+// for every camera of the capture take, through a temporary file and a rename. Cameras are
+// rendered and encoded in parallel (one camera per thread, options.num_threads). Throws
+// std::runtime_error when FFmpeg cannot write the codec or the file.
+ImageWriteSummary WriteCaptureVideos(const SyntheticSession& session,
+                                     const std::filesystem::path& dir,
+                                     const CaptureRenderOptions& options = {},
+                                     const CaptureVideoOptions& video = {},
+                                     const RenderProgress& progress = {});
+
 // "000042.png" for frame 42.
 std::string FrameFileName(int frame);
 

@@ -1,11 +1,13 @@
 // Rendered capture frames: disc centroids against the true projections, radius against distance,
-// occlusion and visibility against the capture take, determinism, the written folder.
+// occlusion and visibility against the capture take, determinism, the written folder and videos.
 #include <cmath>
 #include <filesystem>
 #include <set>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "synthetic/render/capture_render.h"
 #include "synthetic/rig_generator.h"
@@ -190,6 +192,45 @@ TEST(RenderCapture, WritesOnePngPerCameraAndFrame) {
           0.0);
     }
   EXPECT_EQ(FrameFileName(42), "000042.png");
+}
+
+// --capture-video: one FFV1 video per camera whose frames decode bit-exactly to the rendered ones.
+TEST(RenderCapture, WritesOneLosslessVideoPerCamera) {
+  SyntheticSession session = GridSession(3);
+  session.rig.cameras.push_back(session.rig.cameras[0]);
+  session.rig.cameras[1].name = "cam_02";
+  const std::filesystem::path dir = testing::TempDir();
+  CaptureRenderOptions options;  // default noise: exactness is not helped by flat images
+  options.self_occlusion = false;
+  options.capture_dropout = false;
+  const ImageWriteSummary summary = WriteCaptureVideos(session, dir, options);
+  EXPECT_EQ(summary.files, 2u);
+  EXPECT_GT(summary.bytes, 0u);
+  for (int c = 0; c < 2; ++c) {
+    const std::filesystem::path path = dir / "capture" / (session.rig.cameras[c].name + ".mkv");
+    cv::VideoCapture video(path.string(), cv::CAP_FFMPEG);
+    ASSERT_TRUE(video.isOpened()) << path;
+    cv::Mat frame, grey;
+    int f = 0;
+    for (; video.read(frame); ++f) {
+      ASSERT_LT(f, 3);
+      cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);  // FFmpeg hands grey video over as BGR
+      EXPECT_EQ(cv::norm(grey, RenderCaptureFrame(session, c, f, options), cv::NORM_INF), 0.0)
+          << path << " frame " << f;
+    }
+    EXPECT_EQ(f, 3);
+  }
+  // Only the finished videos are left, no temporary files.
+  size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "capture")) {
+    EXPECT_EQ(entry.path().extension(), ".mkv");
+    ++files;
+  }
+  EXPECT_EQ(files, 2u);
+  CaptureVideoOptions bad;
+  bad.fourcc = "FFV";
+  EXPECT_FALSE(bad.Check().empty());
+  EXPECT_THROW(WriteCaptureVideos(session, dir, options, bad), std::invalid_argument);
 }
 
 TEST(RenderCapture, RefusesBadOptions) {
