@@ -46,7 +46,8 @@ double Calibrate(const fs::path& dir) {
   return summary.time_s;
 }
 
-double Reconstruct(const fs::path& dir) {
+// Returns the seconds taken; `frames` gets the take's length (session.toml may leave it out).
+double Reconstruct(const fs::path& dir, int* frames) {
   ReconstructProgress progress;
   if (ShowProgress())
     progress = [](const std::string& stage, double fraction) {
@@ -62,6 +63,7 @@ double Reconstruct(const fs::path& dir) {
       "frames/s) -> results/markers.{c3d,trc}\n",
       summary.frames, summary.markers, summary.labelled ? "labelled" : "unlabelled",
       100.0 * summary.coverage, seconds, summary.frames / seconds);
+  *frames = summary.frames;
   return seconds;
 }
 
@@ -104,7 +106,7 @@ void Run(const RunArgs& args) {
         "calibration/<camera>.mp4) and no rig.toml");
     std::printf("calibrate    skipped: using the existing rig.toml\n");
   }
-  timing.reconstruct_s = Reconstruct(args.dir);
+  timing.reconstruct_s = Reconstruct(args.dir, &timing.frames);
   if (fs::exists(paths.skeleton_toml())) {
     timing.solve_s = Solve(args.dir);
   } else {
@@ -113,8 +115,8 @@ void Run(const RunArgs& args) {
   WriteTiming(paths.results() / "timing.toml", timing);
   const double processing = timing.reconstruct_s.value_or(0) + timing.solve_s.value_or(0);
   std::printf("take %.2f s (%d frames at %.0f Hz); reconstruct + solve %.2f s: %.2f x real time\n",
-              session.frames / session.rate_hz, session.frames, session.rate_hz, processing,
-              processing > 0 ? session.frames / session.rate_hz / processing : 0.0);
+              timing.frames / session.rate_hz, timing.frames, session.rate_hz, processing,
+              processing > 0 ? timing.frames / session.rate_hz / processing : 0.0);
 }
 
 }  // namespace

@@ -206,6 +206,15 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
     rig.cameras.push_back(file_rig.cameras[*index]);
     centroids.push_back(ReadCentroidCsv(paths.capture_csv(name), session.frames));
   }
+  // [session].frames = 0: the take is as long as the images detected just now, else as the
+  // longest centroid file (cameras with fewer rows have no centroids in the frames they lack).
+  if (session.frames == 0) {
+    size_t frames = images.cameras.empty() ? 0 : static_cast<size_t>(images.frames);
+    if (frames == 0)
+      for (const CameraCentroids& camera : centroids)
+        frames = std::max(frames, camera.frames.size());
+    for (CameraCentroids& camera : centroids) camera.frames.resize(frames);
+  }
   CheckInput(rig.cameras.size() >= 2, paths.session_toml().string(), "[session].cameras",
              "reconstruction needs at least two cameras");
   std::optional<Skeleton> skeleton;
@@ -213,10 +222,10 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
     skeleton = ReadSkeletonToml(paths.skeleton_toml());
 
   ReconstructSummary summary;
-  summary.images = images;
   MarkerTrajectories trajectories =
       Reconstruct(rig, centroids, session.rate_hz, skeleton ? &*skeleton : nullptr, options,
                   &summary, progress);
+  summary.images = images;  // Reconstruct fills the rest of the summary
   trajectories.first_frame = 0;
   std::filesystem::create_directories(paths.results());
   summary.c3d_path = paths.results() / "markers.c3d";

@@ -15,9 +15,11 @@ CameraCentroids ReadCentroidCsv(const std::filesystem::path& path, int num_frame
   const size_t columns = reader.ReadHeader({"frame", "x", "y", "radius"}, /*optional_last=*/true);
   CameraCentroids result;
   result.frames.resize(num_frames);
+  const long long max_frame = num_frames > 0 ? num_frames - 1LL : 10000000LL;
   while (reader.Next()) {
     reader.ExpectFields(columns);
-    const long long frame = reader.Int(0, "frame", 0, num_frames - 1LL);
+    const long long frame = reader.Int(0, "frame", 0, max_frame);
+    if (frame >= static_cast<long long>(result.frames.size())) result.frames.resize(frame + 1);
     Centroid centroid;
     centroid.pixel.x() = reader.Double(1, "x");
     centroid.pixel.y() = reader.Double(2, "y");

@@ -126,7 +126,7 @@ int ApproximateFrameCount(const FrameSource& source) {
   if (!source.is_video()) return static_cast<int>(source.images.size());
   cv::VideoCapture capture(source.path.string(), cv::CAP_FFMPEG);
   const double count = capture.isOpened() ? capture.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
-  return count > 0 ? static_cast<int>(count) : 0;
+  return count > 0.0 && count < 1e9 ? static_cast<int>(count) : 0;
 }
 
 int ForEachFrame(const FrameSource& source, const FrameVisitor& visit, int stride, int max_frames) {

@@ -75,7 +75,8 @@ SessionConfig ReadSessionToml(const std::filesystem::path& path) {
   session.name = table.OptionalString("name").value_or("");
   session.rate_hz = table.Double("rate_hz");
   if (!(session.rate_hz > 0.0)) table.Fail("rate_hz", "must be positive");
-  session.frames = SmallInt(table, "frames");
+  // Absent or 0: as many frames as the capture take holds (reconstruct counts them).
+  session.frames = table.Has("frames") ? SmallInt(table, "frames") : 0;
   session.cameras = table.Strings("cameras");
   if (session.cameras.empty()) table.Fail("cameras", "the session needs at least one camera");
   std::set<std::string> names;

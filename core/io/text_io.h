@@ -33,7 +33,8 @@ void WriteBoardToml(const std::filesystem::path& path, const BoardConfig& board)
 Skeleton ReadSkeletonToml(const std::filesystem::path& path);
 void WriteSkeletonToml(const std::filesystem::path& path, const Skeleton& skeleton);
 
-// Header `frame,x,y,radius`; `num_frames` sizes the result (rows past it are an error).
+// Header `frame,x,y,radius`; `num_frames` sizes the result (rows past it are an error); 0: one past
+// the largest frame in the file.
 CameraCentroids ReadCentroidCsv(const std::filesystem::path& path, int num_frames);
 void WriteCentroidCsv(const std::filesystem::path& path, const CameraCentroids& centroids);
 

@@ -7,8 +7,6 @@
 #include <mutex>
 #include <thread>
 
-#include <opencv2/videoio.hpp>
-
 #include "core/error.h"
 #include "core/io/text_io.h"
 #include "core/session.h"
@@ -157,16 +155,10 @@ Take DetectTake(const FrameSource& source, int max_frames, int required, const B
 }
 
 // The frames a video's header announces (approximate; 0 when it has none), for progress only.
-int HeaderFrameCount(const fs::path& video) {
-  cv::VideoCapture capture(video.string(), cv::CAP_FFMPEG);
-  const double count = capture.isOpened() ? capture.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
-  return count > 0.0 && count < 1e9 ? static_cast<int>(count) : 0;
-}
-
 // The frames `source` is expected to hand over, for progress.
 int ExpectedFrames(const FrameSource& source, int max_frames) {
   const int held =
-      source.is_video() ? HeaderFrameCount(source.path) : source.images.back().first + 1;
+      source.is_video() ? ApproximateFrameCount(source) : source.images.back().first + 1;
   return std::max(1, max_frames > 0 && (held == 0 || held > max_frames) ? max_frames : held);
 }
 

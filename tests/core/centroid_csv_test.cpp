@@ -57,6 +57,10 @@ TEST(CentroidCsv, ReadsTheBalletCapture) {
   EXPECT_EQ(centroids.frames[0][0].radius, 4.0);
   // Too few frames: the first row past the end is named.
   ExpectInputError([&] { ReadCentroidCsv(path, 10); }, path, "frame 10 is out of range");
+  // 0: as many frames as the file holds (its last row is in frame 396).
+  const CameraCentroids unsized = ReadCentroidCsv(path, 0);
+  EXPECT_EQ(unsized.frames.size(), 397u);
+  EXPECT_EQ(unsized.frames[0][0].pixel, centroids.frames[0][0].pixel);
 }
 
 TEST(CentroidCsv, ReadsEveryBalletCamera) {

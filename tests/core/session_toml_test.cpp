@@ -102,7 +102,7 @@ TEST(SessionToml, BadInputNamesFileAndPlace) {
   WriteText(path, good.substr(0, good.find("cameras") + 14));
   ExpectInputError(read, path, "line 5");
   WriteText(path, Replace(good, "frames = 2400\n", ""));
-  ExpectInputError(read, path, "[session].frames: missing key");
+  EXPECT_EQ(ReadSessionToml(path).frames, 0);  // absent: as many as the capture holds
   WriteText(path, Replace(good, "frames = 2400", "frames = \"2400\""));
   ExpectInputError(read, path, "[session].frames");
   WriteText(path, Replace(good, "frames = 2400", "frames = -3"));

@@ -4,6 +4,9 @@
 // generator injects, propagated as written next to each assertion.
 #include <cmath>
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -47,7 +50,10 @@ double ExpectedTriangulationErrorMm(const SyntheticSession& session) {
 class TinyPipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(HAMILTON_BINARY_DIR "/test_tmp/e2e_tiny");
+    // One folder per process: ctest runs every test of the suite in a process of its own, in
+    // parallel, and each runs the whole chain.
+    dir_ = new std::filesystem::path(std::string(HAMILTON_BINARY_DIR "/test_tmp/e2e_tiny_") +
+                                     std::to_string(::getpid()));
     std::filesystem::remove_all(*dir_);
     session_ = new SyntheticSession(GenerateSyntheticSession(SyntheticPreset("tiny")));
     WriteSyntheticSession(*session_, *dir_);
@@ -61,6 +67,7 @@ class TinyPipeline : public ::testing::Test {
     evaluation_ = new SessionEvaluation(EvaluateSessionDir(*dir_));
   }
   static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
     delete dir_;
     delete session_;
     delete calibration_;
