@@ -37,12 +37,18 @@ Rig CalibrateSession(const std::filesystem::path& dir, const RigCalibrationOptio
     RigCalibrationInput& camera = cameras.emplace_back();
     camera.name = name;
     std::array<int, 2> size = session.image_size;
+    const std::optional<std::array<int, 2>> from_images = CalibrationImageSize(dir, name);
     if (!have_size) {
-      const std::optional<std::array<int, 2>> from_images = CalibrationImageSize(dir, name);
       CheckInput(from_images.has_value(), session_file, "[session].image_size",
                  "calibration from corner files needs the cameras' image size: add "
                  "image_size = [width, height] (pixels) to [session]");
       size = *from_images;
+    } else if (from_images && *from_images != size) {
+      throw InputError(session_file, "[session].image_size",
+                       "says " + std::to_string(size[0]) + " x " + std::to_string(size[1]) +
+                           " pixels, but camera " + name + "'s calibration frames are " +
+                           std::to_string((*from_images)[0]) + " x " +
+                           std::to_string((*from_images)[1]));
     }
     camera.width = size[0];
     camera.height = size[1];

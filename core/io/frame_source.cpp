@@ -115,11 +115,13 @@ std::array<int, 2> FrameSize(const FrameSource& source) {
     const cv::Mat image = ReadGreyImage(source.images.front().second);
     return {image.cols, image.rows};
   }
+  // The first decoded frame, not the header: FFmpeg may turn frames by the container's rotation
+  // tag (phone videos), after which the header's width and height are swapped.
   cv::VideoCapture capture = OpenVideo(source.path);
-  const int width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
-  const int height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
-  CheckInput(width > 0 && height > 0, source.path.string(), "", "the video has no frame size");
-  return {width, height};
+  cv::Mat frame;
+  CheckInput(capture.read(frame) && !frame.empty(), source.path.string(), "",
+             "the video has no frames");
+  return {frame.cols, frame.rows};
 }
 
 int ApproximateFrameCount(const FrameSource& source) {

@@ -54,7 +54,7 @@ std::optional<FrameSource> FindFrameSource(const std::filesystem::path& folder,
 // Reads an image file as 8-bit grey; throws InputError naming the file when it cannot.
 cv::Mat ReadGreyImage(const std::filesystem::path& path);
 
-// The width and height of the source's frames (the first image, or the video's header). Throws
+// The width and height of the source's frames (its first image or decoded video frame). Throws
 // InputError naming the file when it cannot be read.
 std::array<int, 2> FrameSize(const FrameSource& source);
 

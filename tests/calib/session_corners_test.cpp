@@ -3,6 +3,8 @@
 
 #include "calib/session_corners.h"
 
+#include "calib/calibrate_rig.h"
+
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -206,6 +208,20 @@ TEST_F(RenderedTake, BadTakesNameTheFile) {
   SessionCornerOptions options;
   options.stride = 0;
   EXPECT_THROW(DetectSessionCorners(dir, options), std::invalid_argument);
+}
+
+TEST_F(RenderedTake, CalibrationRefusesAnImageSizeTheFramesContradict) {
+  const fs::path dir = Copy("size");
+  SessionConfig session = ReadSessionToml(SessionPaths(dir).session_toml());
+  session.image_size = {640, 480};
+  WriteSessionToml(SessionPaths(dir).session_toml(), session);
+  try {
+    CalibrateSession(dir, RigCalibrationOptions(), nullptr);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "[session].image_size");
+    EXPECT_NE(std::string(e.what()).find("640 x 480"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
