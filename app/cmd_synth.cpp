@@ -23,6 +23,10 @@ struct SynthFlags {
   double motion_start_s = 0.0;
   bool images = false;
   bool capture_video = false;
+  // Overrides of the preset (0: the preset's).
+  int cameras = 0;
+  double duration_s = 0.0;
+  int calibration_frames = 0;
 };
 
 std::string PresetHelp() {
@@ -67,6 +71,11 @@ void RenderImages(const SyntheticSession& session, const std::filesystem::path& 
 void RunSynth(const SynthFlags& flags) {
   SyntheticSessionOptions options = SyntheticPreset(flags.preset);
   options.seed = flags.seed;
+  if (flags.cameras > 0) options.rig.num_cameras = flags.cameras;
+  if (flags.duration_s > 0.0) options.duration_s = flags.duration_s;
+  if (flags.calibration_frames > 0) options.calibration.num_frames = flags.calibration_frames;
+  const std::string problem = options.Check();
+  CheckInput(problem.empty(), "", "options", problem);
   if (!flags.motion.empty()) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
                "no such BVH file (--motion)");
@@ -100,8 +109,9 @@ void RunSynth(const SynthFlags& flags) {
   if (!flags.images)
     std::printf("  calibration take %d frames, %zu corners; floor board seen by %d cameras\n",
                 options.calibration.num_frames, written.corners, written.floor_cameras);
-  std::printf("  %zu files, %.1f MB, generated in %.2f s, written in %.2f s\n", written.files,
-              written.bytes / 1e6, generate_s, write_s);
+  std::printf("  %zu session files%s, %.1f MB, generated in %.2f s, written in %.2f s\n",
+              written.files, flags.images ? " besides the images" : "", written.bytes / 1e6,
+              generate_s, write_s);
 }
 
 }  // namespace
@@ -120,6 +130,13 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_option("--motion-start", flags->motion_start_s,
                   "Seconds of the BVH file to skip (e.g. 4.2 for the walk of CMU 131_01)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--cameras", flags->cameras, "Cameras on the ring (default: the preset's)")
+      ->check(CLI::Range(2, 64));
+  cmd->add_option("--duration", flags->duration_s, "Seconds of capture (default: the preset's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--calibration-frames", flags->calibration_frames,
+                  "Frames of the calibration take (default: the preset's)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
                 "calibration/floor/<cam>.png) instead of writing centroid and corner files");
