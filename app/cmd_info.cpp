@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/io/bvh.h"
 #include "core/io/c3d.h"
+#include "core/io/frame_source.h"
 #include "core/io/text_io.h"
 #include "core/io/text_lines.h"
 #include "core/io/trc.h"
@@ -89,6 +90,23 @@ void InfoRig(const fs::path& path) {
   }
 }
 
+// What one take of one camera is: detected files, images or a video (frames as its header says).
+std::string TakeDescription(const fs::path& folder, const std::string& camera,
+                            const fs::path& detected_file) {
+  std::string text;
+  if (fs::exists(detected_file)) text = detected_file.filename().string();
+  const std::optional<FrameSource> source = FindFrameSource(folder, camera);
+  if (source) {
+    const int frames = ApproximateFrameCount(*source);
+    text += (text.empty() ? "" : ", ") + std::string(source->is_video() ? "video " : "images ") +
+            fs::relative(source->path, folder.parent_path()).string() +
+            (frames > 0 ? " (" + std::string(source->is_video() ? "~" : "") +
+                              std::to_string(frames) + " frames)"
+                        : "");
+  }
+  return text.empty() ? "none" : text;
+}
+
 void InfoSession(const fs::path& dir) {
   const SessionPaths paths(dir);
   const SessionConfig s = ReadSessionToml(paths.session_toml());
@@ -97,6 +115,10 @@ void InfoSession(const fs::path& dir) {
   for (const std::string& c : s.cameras) std::cout << " " << c;
   std::cout << "\nboard: " << BoardTypeName(s.board.type) << " " << s.board.cols << "x"
             << s.board.rows << ", square " << s.board.square_m << " m\n";
+  for (const std::string& c : s.cameras)
+    std::cout << c << ": calibration "
+              << TakeDescription(dir / "calibration", c, paths.calibration_corners(c))
+              << "; capture " << TakeDescription(dir / "capture", c, paths.capture_csv(c)) << "\n";
   auto present = [](const fs::path& p) { return fs::exists(p) ? "yes" : "no"; };
   std::cout << "rig.toml: " << present(paths.rig_toml())
             << "\nskeleton.toml: " << present(paths.skeleton_toml())

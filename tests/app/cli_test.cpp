@@ -124,6 +124,9 @@ TEST(Cli, InfoOnASessionFolder) {
   const Result r = Hamilton("info " + session.string());
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("cameras: cam_01"), std::string::npos) << r.output;
+  // Each camera's takes: the ballet session has centroid files and no calibration take.
+  EXPECT_NE(r.output.find("cam_08: calibration none; capture cam_08.csv"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace
