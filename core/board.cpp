@@ -54,7 +54,8 @@ std::vector<Eigen::Vector3d> BoardConfig::CornersInBoard() const {
     const double pitch = square_m + marker_m;
     for (int r = 0; r < rows; ++r)
       for (int c = 0; c < cols; ++c) {
-        const double x0 = c * pitch, y0 = r * pitch;
+        const int row = tag_order == TagOrder::kBottomLeft ? rows - 1 - r : r;
+        const double x0 = c * pitch, y0 = row * pitch;
         // Tag corners in the AprilTag library's order as seen in an image with y down:
         // bottom-left, bottom-right, top-right, top-left.
         corners.emplace_back(x0, y0 + square_m, 0.0);

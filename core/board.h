@@ -7,11 +7,13 @@
 //    at ((c+1) * square_m, (r+1) * square_m, 0). This is OpenCV's CharucoBoard::chessboardCorners
 //    order.
 //  - apriltag_grid: tag t = r * cols + c has four corners, id = 4 * t + k, k in the AprilTag
-//  library's
-//    order: bottom-left, bottom-right, top-right, top-left of the printed tag (y down; checked on
-//    rendered tags in tests/calib/detect_apriltag_test.cpp); its top-left corner is at
-//    (c * (square_m + marker_m), r * (square_m + marker_m)); square_m is the side of the library's
-//    quad (the black border's outer edge for tag36h11). See calib/detect/apriltag_detector.h.
+//    library's order: bottom-left, bottom-right, top-right, top-left of the printed tag (y down;
+//    checked on rendered tags in tests/calib/detect_apriltag_test.cpp); its top-left corner is at
+//    (c * (square_m + marker_m), r' * (square_m + marker_m)) with r' = r when tag 0 is at the
+//    top-left of the print (tag_order top_left: OpenCV's aruco GridBoard, rows of ids run down the
+//    page) and r' = rows - 1 - r when it is at the bottom-left (bottom_left: Kalibr's aprilgrid,
+//    rows run up); square_m is the side of the library's quad (the black border's outer edge for
+//    tag36h11). See calib/detect/apriltag_detector.h.
 //
 // Floor convention: the board lying face up on the floor sets the world frame. world_from_board is
 // a half turn about the board's x axis: the world origin is the board origin, world X = board x,
@@ -28,6 +30,9 @@ namespace hamilton {
 
 enum class BoardType { kCharuco, kAprilTagGrid, kChessboard };
 
+// apriltag_grid: where tag 0 is on the print, and which way the rows of ids run (see above).
+enum class TagOrder { kTopLeft, kBottomLeft };
+
 struct BoardConfig {
   BoardType type = BoardType::kCharuco;
   int cols = 7;            // squares (charuco, chessboard) or tags (apriltag_grid) along x
@@ -36,6 +41,7 @@ struct BoardConfig {
   double marker_m = 0.02;  // charuco marker side; apriltag_grid: gap between tags, metres
   std::string dictionary = "DICT_6X6_250";  // charuco
   std::string family = "tag36h11";          // apriltag_grid
+  TagOrder tag_order = TagOrder::kTopLeft;  // apriltag_grid
 
   // Empty when valid, else what is wrong.
   std::string Check() const;

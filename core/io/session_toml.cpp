@@ -46,6 +46,16 @@ BoardConfig ReadBoard(const Table& table) {
   }
   if (board.type == BoardType::kAprilTagGrid) {
     board.family = table.OptionalString("family").value_or(board.family);
+    const std::string order = table.OptionalString("tag_order").value_or("top_left");
+    if (order == "top_left") {
+      board.tag_order = TagOrder::kTopLeft;
+    } else if (order == "bottom_left") {
+      board.tag_order = TagOrder::kBottomLeft;
+    } else {
+      table.Fail("tag_order", "unknown tag order '" + order +
+                                  "' (expected \"top_left\", or \"bottom_left\" as Kalibr's "
+                                  "aprilgrid)");
+    }
   }
   const std::string problem = board.Check();
   if (!problem.empty()) throw InputError(table.file(), table.name(), problem);
@@ -61,8 +71,12 @@ void WriteBoard(std::ostream& out, const BoardConfig& board) {
   out << "marker_m = " << toml_util::Float(board.marker_m) << "\n";
   if (board.type == BoardType::kCharuco)
     out << "dictionary = " << toml_util::Quote(board.dictionary) << "\n";
-  if (board.type == BoardType::kAprilTagGrid)
+  if (board.type == BoardType::kAprilTagGrid) {
     out << "family = " << toml_util::Quote(board.family) << "\n";
+    out << "tag_order = "
+        << toml_util::Quote(board.tag_order == TagOrder::kBottomLeft ? "bottom_left" : "top_left")
+        << "\n";
+  }
 }
 
 }  // namespace

@@ -134,6 +134,7 @@ RenderedGrid RenderGrid(const BoardConfig& board, apriltag_family_t* family, int
   const int height = static_cast<int>(std::ceil(board.rows * pitch_m * px_per_m)) + 2 * margin;
   RenderedGrid grid;
   grid.flat = cv::Mat(height, width, CV_8UC1, cv::Scalar(255));
+  const std::vector<Eigen::Vector3d> corners = board.CornersInBoard();
   for (int r = 0; r < board.rows; ++r)
     for (int c = 0; c < board.cols; ++c) {
       const int t = r * board.cols + c;
@@ -141,9 +142,11 @@ RenderedGrid RenderGrid(const BoardConfig& board, apriltag_family_t* family, int
       const cv::Mat small(tag->height, tag->width, CV_8UC1, tag->buf, tag->stride);
       cv::Mat big;
       cv::resize(small, big, cv::Size(), module_px, module_px, cv::INTER_NEAREST);
-      // The quad's top-left pixel edge must sit at an integer pixel edge for exact truth.
-      const int x0 = margin + static_cast<int>(std::lround(c * pitch_m * px_per_m));
-      const int y0 = margin + static_cast<int>(std::lround(r * pitch_m * px_per_m));
+      // The quad's top-left pixel edge must sit at an integer pixel edge for exact truth. Where
+      // tag t goes is the board's tag order (its corner k = 3 is the top-left one).
+      const Eigen::Vector3d& top_left = corners[4 * t + 3];
+      const int x0 = margin + static_cast<int>(std::lround(top_left.x() * px_per_m));
+      const int y0 = margin + static_cast<int>(std::lround(top_left.y() * px_per_m));
       big.copyTo(grid.flat(
           cv::Rect(x0 - border * module_px, y0 - border * module_px, big.cols, big.rows)));
     }
@@ -292,7 +295,9 @@ TEST(AprilTagDetector, FindsInvertedGrids) {
 
 // Detection through calibration: a pinhole camera seen through eight rendered grid poses (a wrong
 // corner order would not fit).
-TEST(AprilTagDetector, GridCalibratesARenderedCamera) {
+// Eight views of a rendered 6 x 4 tag36h11 grid printed in `printed` order, detected and
+// calibrated as a board of `assumed` order.
+CameraIntrinsicsSummary CalibrateRenderedGrid(TagOrder printed, TagOrder assumed, Camera* camera) {
   const std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create(),
                                                                  {tag36h11_destroy});
   BoardConfig board;
@@ -302,7 +307,9 @@ TEST(AprilTagDetector, GridCalibratesARenderedCamera) {
   board.rows = 4;
   board.square_m = 0.032;
   board.marker_m = 0.012;  // 3 of 8 modules
+  board.tag_order = printed;
   const RenderedGrid grid = RenderGrid(board, family.get(), 10);
+  board.tag_order = assumed;
   const cv::Matx33d K(700, 0, 402.3, 0, 705, 297.8, 0, 0, 1);
   const double pitch = board.square_m + board.marker_m;
   const cv::Point2d centre(0.5 * (board.cols * pitch - board.marker_m),
@@ -320,15 +327,33 @@ TEST(AprilTagDetector, GridCalibratesARenderedCamera) {
   CameraIntrinsicsOptions options;
   options.num_distortion = 0;
   CameraIntrinsicsSummary summary;
-  const Camera camera = CalibrateCameraFromViews(views, 800, 600, "rendered", options, &summary);
+  *camera = CalibrateCameraFromViews(views, 800, 600, "rendered", options, &summary);
   std::printf("rendered AprilTag grid camera: fx %.3f fy %.3f cx %.3f cy %.3f, rms %.4f px\n",
-              camera.fx(), camera.fy(), camera.cx(), camera.cy(), summary.rms_px);
-  EXPECT_EQ(summary.num_used, 8);
-  EXPECT_NEAR(camera.fx(), 700.0, 1.4);
-  EXPECT_NEAR(camera.fy(), 705.0, 1.4);
-  EXPECT_NEAR(camera.cx(), 402.3, 1.0);
-  EXPECT_NEAR(camera.cy(), 297.8, 1.0);
-  EXPECT_LT(summary.rms_px, 0.15);
+              camera->fx(), camera->fy(), camera->cx(), camera->cy(), summary.rms_px);
+  return summary;
+}
+
+TEST(AprilTagDetector, GridCalibratesARenderedCameraInEitherTagOrder) {
+  // Top-left (OpenCV's GridBoard) and bottom-left (Kalibr's aprilgrid) prints, each read with its
+  // own order: the camera within 0.2 % and 1 px (8 views, 96 corners each, 2 grey levels of noise).
+  for (const TagOrder order : {TagOrder::kTopLeft, TagOrder::kBottomLeft}) {
+    Camera camera;
+    const CameraIntrinsicsSummary summary = CalibrateRenderedGrid(order, order, &camera);
+    EXPECT_EQ(summary.num_used, 8);
+    EXPECT_NEAR(camera.fx(), 700.0, 1.4);
+    EXPECT_NEAR(camera.fy(), 705.0, 1.4);
+    EXPECT_NEAR(camera.cx(), 402.3, 1.0);
+    EXPECT_NEAR(camera.cy(), 297.8, 1.0);
+    EXPECT_LT(summary.rms_px, 0.15);
+  }
+}
+
+TEST(AprilTagDetector, AKalibrGridReadInTheWrongOrderDoesNotFit) {
+  // The rows of tags flipped but not the tags themselves: no plane fits, the error is pixels.
+  Camera camera;
+  const CameraIntrinsicsSummary summary =
+      CalibrateRenderedGrid(TagOrder::kBottomLeft, TagOrder::kTopLeft, &camera);
+  EXPECT_GT(summary.rms_px, 1.0);
 }
 
 TEST(AprilTagDetector, RejectsUnknownFamiliesAndBadOptions) {

@@ -45,6 +45,7 @@ TEST(SessionToml, RoundTrip) {
   session.board.square_m = 0.0881;
   session.board.marker_m = 0.0264;
   session.board.family = "tag25h9";
+  session.board.tag_order = TagOrder::kBottomLeft;
   WriteSessionToml(dir / "session.toml", session);
   const SessionConfig back = ReadSessionToml(dir / "session.toml");
   EXPECT_EQ(back.name, session.name);
@@ -58,6 +59,24 @@ TEST(SessionToml, RoundTrip) {
   EXPECT_EQ(back.board.square_m, session.board.square_m);
   EXPECT_EQ(back.board.marker_m, session.board.marker_m);
   EXPECT_EQ(back.board.family, session.board.family);
+  EXPECT_EQ(back.board.tag_order, TagOrder::kBottomLeft);
+}
+
+TEST(SessionToml, AprilGridTagOrder) {
+  const fs::path path = testing::TempDir() / "board.toml";
+  const std::string grid =
+      "[board]\ntype = \"apriltag_grid\"\ncols = 6\nrows = 6\nsquare_m = 0.088\n"
+      "marker_m = 0.0264\n";
+  WriteText(path, grid);
+  EXPECT_EQ(ReadBoardToml(path).tag_order, TagOrder::kTopLeft);  // the default
+  WriteText(path, grid + "tag_order = \"bottom_left\"\n");
+  const BoardConfig kalibr = ReadBoardToml(path);
+  EXPECT_EQ(kalibr.tag_order, TagOrder::kBottomLeft);
+  // Tag 0 sits in the bottom row of the print: its top-left corner (k = 3) at y = 5 pitches.
+  EXPECT_NEAR(kalibr.CornersInBoard()[3].y(), 5 * (0.088 + 0.0264), 1e-12);
+  EXPECT_NEAR(kalibr.CornersInBoard()[4 * 35 + 3].y(), 0.0, 1e-12);  // the last tag: top right
+  WriteText(path, grid + "tag_order = \"kalibr\"\n");
+  ExpectInputError([&] { ReadBoardToml(path); }, path, "[board].tag_order");
 }
 
 TEST(SessionToml, BoardFileRoundTrip) {
