@@ -34,6 +34,12 @@ std::string CharucoDetectorOptions::Check() const {
   if (!(window_ratio > 0.0)) return "CharucoDetectorOptions: window_ratio must be positive";
   if (min_window_px < 1 || max_window_px < min_window_px)
     return "CharucoDetectorOptions: need 1 <= min_window_px <= max_window_px";
+  if (!(smoothing_sigma_px >= 0.0 && smoothing_sigma_px <= 5.0))
+    return "CharucoDetectorOptions: smoothing_sigma_px must be in [0, 5]";
+  if (!(saddle_reach_ratio > 0.0) || !(saddle_max_reach_px >= 1.0))
+    return "CharucoDetectorOptions: saddle_reach_ratio must be positive, saddle_max_reach_px >= 1";
+  if (saddle_below_window_px < 0)
+    return "CharucoDetectorOptions: saddle_below_window_px must not be negative";
   if (max_iterations < 1) return "CharucoDetectorOptions: max_iterations must be positive";
   if (!(epsilon_px > 0.0)) return "CharucoDetectorOptions: epsilon_px must be positive";
   if (!(max_shift_ratio > 0.0) || !(min_shift_px >= 0.0))
@@ -54,9 +60,10 @@ struct CharucoDetector::Impl {
   bool LocalHomography(int id, const std::map<int, int>& detected,
                        const std::vector<std::vector<cv::Point2f>>& marker_corners,
                        cv::Matx33d* homography, double* margin_px) const;
-  // Refines one interpolated corner; false when it must be dropped.
-  bool RefineOne(const cv::Mat& grey, int id, const cv::Point2f& interpolated,
-                 const std::map<int, int>& detected,
+  // Refines one interpolated corner in `grey` (cornerSubPix) or `smoothed` (its smoothed float
+  // copy, for the saddle fit; empty when never used); false when it must be dropped.
+  bool RefineOne(const cv::Mat& grey, const cv::Mat& smoothed, int id,
+                 const cv::Point2f& interpolated, const std::map<int, int>& detected,
                  const std::vector<std::vector<cv::Point2f>>& marker_corners,
                  Eigen::Vector2d* refined) const;
 };
@@ -90,7 +97,8 @@ bool CharucoDetector::Impl::LocalHomography(
   return std::isfinite(*margin_px) && *margin_px > 0.0;
 }
 
-bool CharucoDetector::Impl::RefineOne(const cv::Mat& grey, int id, const cv::Point2f& interpolated,
+bool CharucoDetector::Impl::RefineOne(const cv::Mat& grey, const cv::Mat& smoothed, int id,
+                                      const cv::Point2f& interpolated,
                                       const std::map<int, int>& detected,
                                       const std::vector<std::vector<cv::Point2f>>& marker_corners,
                                       Eigen::Vector2d* refined) const {
@@ -99,16 +107,39 @@ bool CharucoDetector::Impl::RefineOne(const cv::Mat& grey, int id, const cv::Poi
   if (!LocalHomography(id, detected, marker_corners, &homography, &margin_px)) return false;
   const cv::Point3f& c = board->chessboardCorners[id];
   const cv::Point2d predicted = Apply(homography, {c.x, c.y});
-  SaddleRefineOptions refine;
-  refine.half_window_px = std::clamp(static_cast<int>(std::floor(options.window_ratio * margin_px)),
+  const int half_window = std::clamp(static_cast<int>(std::floor(options.window_ratio * margin_px)),
                                      options.min_window_px, options.max_window_px);
+  const bool saddle_fit = options.refinement == CornerRefinement::kSaddleFit ||
+                          (options.refinement == CornerRefinement::kAuto &&
+                           half_window < options.saddle_below_window_px);
+  SaddleRefineOptions refine;
+  refine.half_window_px = half_window;
   refine.max_iterations = options.max_iterations;
   refine.epsilon_px = options.epsilon_px;
+  // The saddle fit's window along the board's directions through the corner.
+  const double gap = 0.5 * (config.square_m - config.marker_m);
+  Eigen::Matrix2d axes;
+  double reach_px = 0.0;
+  for (int a = 0; a < 2; ++a) {
+    const cv::Point2d along =
+        Apply(homography, {c.x + (a == 0 ? gap : 0.0), c.y + (a == 1 ? gap : 0.0)}) - predicted;
+    const Eigen::Vector2d direction(along.x, along.y);  // image offset of one margin
+    const double reach =
+        std::min(options.saddle_reach_ratio * direction.norm(), options.saddle_max_reach_px);
+    axes.col(a) = direction.normalized() * reach;
+    reach_px = std::max(reach_px, reach);
+  }
+  SaddleFitOptions fit;
+  fit.half_samples = std::max(2, static_cast<int>(std::ceil(reach_px)));
+  axes /= fit.half_samples;
+  fit.epsilon_px = options.epsilon_px;
   const double max_shift = std::max(options.max_shift_ratio * margin_px, options.min_shift_px);
   const Eigen::Vector2d prediction(predicted.x, predicted.y);
   for (const Eigen::Vector2d& start : {ToEigen(interpolated), prediction}) {
     Eigen::Vector2d corner;
-    if (!RefineSaddle(grey, start, refine, &corner)) continue;
+    const bool ok = saddle_fit ? FitSaddle(smoothed, start, axes, fit, &corner)
+                               : RefineSaddle(grey, start, refine, &corner);
+    if (!ok) continue;
     if ((corner - prediction).norm() <= max_shift) {
       *refined = corner;
       return true;
@@ -165,6 +196,13 @@ BoardDetection CharucoDetector::Detect(const cv::Mat& grey) const {
     if (impl_->marker_index.count(marker_ids[i])) detected[marker_ids[i]] = static_cast<int>(i);
   }
   if (detected.empty()) return detection;
+  cv::Mat smoothed;  // for the saddle fit
+  const double sigma = impl_->options.smoothing_sigma_px;
+  if (impl_->options.refinement != CornerRefinement::kCornerSubPix) {
+    grey.convertTo(smoothed, CV_32F);
+    if (sigma > 0.0)
+      cv::GaussianBlur(smoothed, smoothed, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+  }
   std::vector<cv::Point2f> interpolated;
   std::vector<int> ids;
   cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, grey, impl_->board, interpolated,
@@ -172,7 +210,8 @@ BoardDetection CharucoDetector::Detect(const cv::Mat& grey) const {
                                        impl_->options.min_markers);
   for (size_t i = 0; i < ids.size(); ++i) {
     Eigen::Vector2d refined;
-    if (!impl_->RefineOne(grey, ids[i], interpolated[i], detected, marker_corners, &refined))
+    if (!impl_->RefineOne(grey, smoothed, ids[i], interpolated[i], detected, marker_corners,
+                          &refined))
       continue;
     detection.corner_ids.push_back(ids[i]);
     detection.pixels.push_back(refined);

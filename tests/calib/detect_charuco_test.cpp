@@ -7,6 +7,7 @@
 #include <map>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 #include <opencv2/aruco.hpp>
 #include <opencv2/aruco/charuco.hpp>
@@ -15,6 +16,7 @@
 #include "calib/camera_calibration.h"
 #include "calib/detect/board_detector.h"
 #include "calib/detect/charuco_detector.h"
+#include "synthetic/render/board_render.h"
 #include "tests/calib/detect_testing.h"
 #include "tests/testing.h"
 
@@ -140,6 +142,79 @@ TEST(CharucoDetector, CalibratesARenderedCamera) {
   EXPECT_NEAR(camera.cx(), 402.3, 0.5);
   EXPECT_NEAR(camera.cy(), 297.8, 0.5);
   EXPECT_LT(summary.rms_px, 0.06);
+}
+
+// Small, oblique squares: the synthetic presets' board (8 x 6 squares of 0.10 m, markers 0.075 m)
+// rendered through a distorted 1280 x 1024 camera (synthetic/render/board_render.h: blur 0.6 px,
+// read noise 1.5 + shot noise), squares of 15-18 px (their shorter side) seen frontally and
+// tilted by 45 and 60 degrees; truth is Camera::Project of the corners (pixel-centre convention, as
+// the renderer). The bounds come from bench/charuco_corner_bench (200 random views, seeds 1 and 2):
+// the saddle fit's RMS is 0.03-0.05 px for squares of 10-30 px, its largest error there 0.2-0.3 px,
+// where the earlier cornerSubPix refinement gave 0.11-0.15 px RMS and errors up to 1.6 px. These 6
+// views
+// (~200 corners) measure 0.037 px RMS, max 0.13 px (earlier: 0.10 px, max 0.44 px). RMS < 0.08 px
+// is twice the measurement: the RMS of 200 corners scatters by ~5 % with the noise, the rest is
+// room for other noise seeds; max < 0.3 px (about 7 sigma of a 0.04 px per-axis error) fails on
+// a corner pulled off its saddle.
+TEST(CharucoDetector, IsAccurateOnSmallObliqueSquares) {
+  BoardConfig board;
+  board.type = BoardType::kCharuco;
+  board.cols = 8;
+  board.rows = 6;
+  board.square_m = 0.10;
+  board.marker_m = 0.075;
+  board.dictionary = "DICT_6X6_250";
+  Eigen::Matrix3d k;
+  k << 1175.0, 0, 643.1, 0, 1175.0, 507.3, 0, 0, 1;
+  Camera camera =
+      MakeCamera("cam", 1280, 1024, k, {-0.075, 0.012, 1.3e-4, -0.8e-4, 0.0}, Rigid3d());
+  camera.num_distortion = 5;
+  const BoardRenderOptions render;
+  const BoardTexture texture(board, render);
+  const cv::Mat map = UndistortionMap(camera);
+  const CharucoDetector detector(board);
+  CharucoDetectorOptions before_options;  // the earlier refinement, for the record
+  before_options.refinement = CornerRefinement::kCornerSubPix;
+  before_options.smoothing_sigma_px = 0.0;
+  const CharucoDetector before(board, before_options);
+  const std::vector<Eigen::Vector3d> corners = board.CornersInBoard();
+  const Eigen::Vector3d middle(0.4, 0.3, 0.0);
+  struct Pose {
+    double square_px, tilt_deg, azimuth_deg, spin_deg;
+  };
+  ErrorStats ours, earlier;
+  int view = 0;
+  // Frontal square sizes; the tilted views' foreshortened sides are 15-18 px.
+  for (const Pose& pose : {Pose{15, 0, 0, 10}, Pose{22, 45, 30, -20}, Pose{30, 60, 100, 35},
+                           Pose{18, 0, 0, 40}, Pose{36, 60, -60, 5}, Pose{25, 45, 150, -30}}) {
+    const double azimuth = pose.azimuth_deg * M_PI / 180.0;
+    const Eigen::Quaterniond rotation =
+        Eigen::AngleAxisd(pose.tilt_deg * M_PI / 180.0,
+                          Eigen::Vector3d(std::cos(azimuth), std::sin(azimuth), 0.0)) *
+        Eigen::AngleAxisd(pose.spin_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+    const double depth = camera.fx() * board.square_m / pose.square_px;
+    const Rigid3d cam_from_board(rotation, Eigen::Vector3d(0.03, -0.02, depth) - rotation * middle);
+    const cv::Mat image = RenderBoardView(camera, map, texture, cam_from_board, 0.8, 15.0, render,
+                                          100 + static_cast<uint64_t>(view));
+    const BoardDetection detection = detector.Detect(image);
+    // Small squares still give corners (OpenCV misses some of the smallest markers).
+    EXPECT_GE(detection.size(), board.NumCorners() / 2) << "view " << view;
+    for (int i = 0; i < detection.size(); ++i)
+      ours.Add(detection.pixels[i] -
+               *camera.Project(cam_from_board * corners[detection.corner_ids[i]]));
+    const BoardDetection old = before.Detect(image);
+    for (int i = 0; i < old.size(); ++i)
+      earlier.Add(old.pixels[i] - *camera.Project(cam_from_board * corners[old.corner_ids[i]]));
+    ++view;
+  }
+  std::printf("small squares, earlier cornerSubPix: n=%d rms %.4f px, max %.4f px\n", earlier.n,
+              earlier.rms(), earlier.max);
+  std::printf(
+      "small squares, CharucoDetector: n=%d mean (%+.4f, %+.4f) px, rms %.4f px, max %.4f px\n",
+      ours.n, ours.mean().x(), ours.mean().y(), ours.rms(), ours.max);
+  ASSERT_GT(ours.n, 0);
+  EXPECT_LT(ours.rms(), 0.08);
+  EXPECT_LT(ours.max, 0.3);
 }
 
 TEST(CharucoDetector, FindsInvertedBoards) {
