@@ -113,19 +113,22 @@ TEST_F(RenderedTake, PngCornersMatchTheTruth) {
     found += Count(corners);
     const auto [worst, shared] = Compare(corners, session_->calibration.corners[c]);
     EXPECT_EQ(shared, Count(corners));  // every detected corner is a true one
-    // The detector keeps a refined corner only within max(0.5 margin, 1.5 px) of where the
-    // neighbouring markers put it (docs/board_detection.md); on this take's small, oblique views
-    // (20 px squares) single corners are 1 px off (measured: 1.03 px).
-    EXPECT_LT(worst, 1.5) << Camera(c);
+    // The detector's own bounds on rendered views (tests/calib/detect_charuco_test.cpp: max 0.3
+    // px on 15-18 px squares tilted up to 60 degrees); this take's views have 20-60 px squares
+    // (measured: 0.088 px at worst, 1.03 px before the saddle fit).
+    std::printf("%s: %d corners, worst %.3f px\n", Camera(c).c_str(), shared, worst);
+    EXPECT_LT(worst, 0.3) << Camera(c);
     for (size_t f = 0; f < corners.frames.size(); ++f)
       for (const CornerObservation& p : corners.frames[f])
         for (const CornerObservation& q : session_->calibration.corners[c].frames[f])
           if (p.corner_id == q.corner_id) sum_squares += (p.pixel - q.pixel).squaredNorm();
   }
   ASSERT_GT(found, 100);
-  // Per component, 0.046 px on large rendered boards (tests/calib/detect_charuco_test.cpp), 0.051
-  // px measured here over 210 corners.
-  EXPECT_LT(std::sqrt(sum_squares / (2.0 * found)), 0.1);
+  // Per component: the detector's tests bound it by 0.08 px on small oblique squares and 0.1 px on
+  // large ones (tests/calib/detect_charuco_test.cpp); measured 0.022 px over 210 corners.
+  const double rms = std::sqrt(sum_squares / (2.0 * found));
+  std::printf("%ld corners, RMS %.4f px per component\n", found, rms);
+  EXPECT_LT(rms, 0.08);
 }
 
 TEST_F(RenderedTake, LosslessVideoJpegImagesAndAJpegFloorGiveTheSameCorners) {
