@@ -40,6 +40,8 @@ std::string CharucoDetectorOptions::Check() const {
     return "CharucoDetectorOptions: saddle_reach_ratio must be positive, saddle_max_reach_px >= 1";
   if (saddle_below_window_px < 0)
     return "CharucoDetectorOptions: saddle_below_window_px must not be negative";
+  if (!(auto_max_disagreement_px > 0.0))
+    return "CharucoDetectorOptions: auto_max_disagreement_px must be positive";
   if (max_iterations < 1) return "CharucoDetectorOptions: max_iterations must be positive";
   if (!(epsilon_px > 0.0)) return "CharucoDetectorOptions: epsilon_px must be positive";
   if (!(max_shift_ratio > 0.0) || !(min_shift_px >= 0.0))
@@ -140,6 +142,12 @@ bool CharucoDetector::Impl::RefineOne(const cv::Mat& grey, const cv::Mat& smooth
     const bool ok = saddle_fit ? FitSaddle(smoothed, start, axes, fit, &corner)
                                : RefineSaddle(grey, start, refine, &corner);
     if (!ok) continue;
+    if (!saddle_fit && options.refinement == CornerRefinement::kAuto) {
+      Eigen::Vector2d check;
+      if (FitSaddle(smoothed, start, axes, fit, &check) &&
+          (check - corner).norm() > options.auto_max_disagreement_px)
+        corner = check;
+    }
     if ((corner - prediction).norm() <= max_shift) {
       *refined = corner;
       return true;

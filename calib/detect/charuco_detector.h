@@ -32,7 +32,9 @@ enum class CornerRefinement {
   kCornerSubPix,  // cv::cornerSubPix (RefineSaddle) everywhere
   kSaddleFit,     // the saddle point of a quadratic surface (FitSaddle) everywhere
   // kSaddleFit where cornerSubPix's half-window would be below saddle_below_window_px (small or
-  // oblique squares), kCornerSubPix elsewhere (its wide window averages more image noise).
+  // oblique squares), kCornerSubPix elsewhere (its wide window averages more image noise), checked
+  // by the saddle fit: where the two disagree by more than auto_max_disagreement_px, the saddle
+  // fit's corner is kept (cornerSubPix's rare outliers; see docs/board_detection.md).
   kAuto,
 };
 
@@ -44,6 +46,7 @@ struct CharucoDetectorOptions {
   int min_markers = 2;
   CornerRefinement refinement = CornerRefinement::kAuto;
   int saddle_below_window_px = 5;
+  double auto_max_disagreement_px = 0.5;
   // The saddle fit reads the image smoothed by a Gaussian of this sigma, pixels (0: unsmoothed);
   // cornerSubPix reads it as it is.
   double smoothing_sigma_px = 0.7;
