@@ -26,6 +26,9 @@ struct ReconstructArgs {
   int fill_gaps = 0;
   double smooth_s = 0.0125;
   bool keep_unlabelled = false;
+  // Blob detection in the capture take's images or videos.
+  BlobOptions blobs;
+  bool redetect = false;
 };
 
 void PrintSummary(const ReconstructSummary& s) {
@@ -85,6 +88,8 @@ void Run(const ReconstructArgs& args) {
   options.gap_fill.max_gap_frames = args.fill_gaps;
   options.smoothing.half_window_s = args.smooth_s;
   options.drop_unlabelled = !args.keep_unlabelled;
+  options.images.blobs = args.blobs;
+  options.images.overwrite = args.redetect;
   const std::string problem = options.Check();
   CheckInput(problem.empty(), "", "options", problem);
   ReconstructProgress progress;
@@ -141,6 +146,24 @@ void RegisterReconstruct(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--keep-unlabelled", args->keep_unlabelled,
                 "also write tracks that fit no label of the marker set (U001, ...)");
+  cmd->add_option("--threshold", args->blobs.threshold,
+                  "blobs: grey level (1-255) from which pixels belong to a marker")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 255));
+  cmd->add_option("--min-radius", args->blobs.min_radius_px, "blobs: smallest marker radius, px")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-radius", args->blobs.max_radius_px, "blobs: largest marker radius, px")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--min-axis-ratio", args->blobs.min_axis_ratio,
+                  "blobs: least minor/major axis ratio of a round marker (0-1)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--keep-border-blobs", args->blobs.keep_border_blobs,
+                "blobs: keep markers cut by the image border (their centroids are biased)");
+  cmd->add_flag("--redetect", args->redetect,
+                "detect the blobs again even where capture/<camera>.csv exists");
   cmd->callback([args] { Run(*args); });
 }
 

@@ -16,8 +16,9 @@
 namespace hamilton {
 
 std::string ReconstructOptions::Check() const {
-  for (const std::string& problem : {correspondence.Check(), tracking.Check(), labelling.Check(),
-                                     linking.Check(), smoothing.Check(), gap_fill.Check()})
+  for (const std::string& problem :
+       {correspondence.Check(), tracking.Check(), labelling.Check(), linking.Check(),
+        smoothing.Check(), gap_fill.Check(), images.Check()})
     if (!problem.empty()) return problem;
   if (num_threads < 0) return "num_threads must not be negative";
   return "";
