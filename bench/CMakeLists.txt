@@ -4,6 +4,7 @@ foreach(bench_source ${benches})
   get_filename_component(name ${bench_source} NAME_WE)
   add_executable(${name} ${bench_source})
   target_link_libraries(${name} PRIVATE hamilton_core hamilton_synthetic hamilton_calib
-                                        hamilton_reconstruct hamilton_solve benchmark::benchmark)
+                                        hamilton_reconstruct hamilton_solve benchmark::benchmark
+                                        CLI11::CLI11)
   hamilton_set_warnings(${name})
 endforeach()

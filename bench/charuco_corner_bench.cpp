@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
 
 #include "calib/camera_calibration.h"
@@ -29,22 +30,14 @@
 #include "synthetic/random.h"
 #include "synthetic/render/board_render.h"
 #include "synthetic/render/render_util.h"
+#include "synthetic/synthetic_session.h"
 
 namespace hamilton {
 namespace {
 
 constexpr int kWidth = 1280, kHeight = 1024;
 
-BoardConfig PresetBoard() {
-  BoardConfig board;
-  board.type = BoardType::kCharuco;
-  board.cols = 8;
-  board.rows = 6;
-  board.square_m = 0.10;
-  board.marker_m = 0.075;
-  board.dictionary = "DICT_6X6_250";
-  return board;
-}
+BoardConfig PresetBoard() { return SyntheticSessionOptions::DefaultSyntheticBoard(); }
 
 // A camera like GenerateSyntheticRig's defaults (focal 1100-1250 px, k1 -0.10..-0.05, k2 0..0.02,
 // tangential up to 2e-4), at the world origin.
@@ -234,28 +227,6 @@ struct Args {
   bool calibrate = false;
 };
 
-[[noreturn]] void Usage(const char* program) {
-  std::fprintf(stderr, "usage: %s [--views N] [--seed S] [--calibrate 0|1]\n", program);
-  std::exit(2);
-}
-
-Args ParseArgs(int argc, char** argv) {
-  Args args;
-  if (argc % 2 == 0) Usage(argv[0]);
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--views")
-      args.views = std::stoi(value);
-    else if (flag == "--seed")
-      args.seed = std::stoull(value);
-    else if (flag == "--calibrate")
-      args.calibrate = std::stoi(value) != 0;
-    else
-      Usage(argv[0]);
-  }
-  return args;
-}
-
 // Calibrates from the detections' corners whose square is at least `min_square_px`; prints the
 // intrinsics' errors against the truth.
 void CalibrateAndPrint(const std::vector<View>& views, const std::vector<BoardDetection>& found,
@@ -335,6 +306,15 @@ void Run(const Args& args) {
 }  // namespace hamilton
 
 int main(int argc, char** argv) {
-  hamilton::Run(hamilton::ParseArgs(argc, argv));
+  hamilton::Args args;
+  CLI::App app("ChArUco corner refinements against rendered truth, by square size");
+  app.add_option("--views", args.views, "rendered views")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", args.seed, "seed of the poses and the noise")->capture_default_str();
+  app.add_option("--calibrate", args.calibrate, "also calibrate with each refinement (0 or 1)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  hamilton::Run(args);
   return 0;
 }

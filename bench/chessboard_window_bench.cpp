@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -566,37 +567,6 @@ void RunPhotos(const std::vector<Setting>& settings, const std::filesystem::path
   }
 }
 
-[[noreturn]] void Usage(const char* program) {
-  std::fprintf(stderr,
-               "usage: %s [--seeds N] [--jpeg QUALITY|0] [--supersample N] "
-               "[--print full|opencv] [--photos DIR] [--dump DIR]\n",
-               program);
-  std::exit(2);
-}
-
-Args ParseArgs(int argc, char** argv) {
-  Args args;
-  if (argc % 2 == 0) Usage(argv[0]);
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--seeds")
-      args.seeds = std::stoi(value);
-    else if (flag == "--jpeg")
-      args.jpeg_quality = std::stoi(value);
-    else if (flag == "--supersample")
-      args.supersample = std::stoi(value);
-    else if (flag == "--print" && (value == "full" || value == "opencv"))
-      args.print = value;
-    else if (flag == "--dump")
-      args.dump = value;
-    else if (flag == "--photos")
-      args.photos = value;
-    else
-      Usage(argv[0]);
-  }
-  return args;
-}
-
 void Run(const Args& args) {
   const std::vector<Setting> settings = Settings();
   const Camera camera = TrueCamera();
@@ -621,6 +591,23 @@ void Run(const Args& args) {
 }  // namespace hamilton
 
 int main(int argc, char** argv) {
-  hamilton::Run(hamilton::ParseArgs(argc, argv));
+  hamilton::Args args;
+  CLI::App app("cornerSubPix windows against rendered truth and on OpenCV's left photos");
+  app.add_option("--seeds", args.seeds, "seeds 1..N")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--jpeg", args.jpeg_quality, "JPEG quality of the renders (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100));
+  app.add_option("--supersample", args.supersample, "samples per pixel and axis")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--print", args.print, "the printed board: full or opencv (outer squares cut)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"full", "opencv"}));
+  app.add_option("--photos", args.photos, "folder of OpenCV's left*.jpg, to calibrate them too");
+  app.add_option("--dump", args.dump, "write the rendered views there as PNG");
+  CLI11_PARSE(app, argc, argv);
+  hamilton::Run(args);
   return 0;
 }

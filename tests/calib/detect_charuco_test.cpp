@@ -17,6 +17,7 @@
 #include "calib/detect/board_detector.h"
 #include "calib/detect/charuco_detector.h"
 #include "synthetic/render/board_render.h"
+#include "synthetic/synthetic_session.h"
 #include "tests/calib/detect_testing.h"
 #include "tests/testing.h"
 
@@ -157,13 +158,7 @@ TEST(CharucoDetector, CalibratesARenderedCamera) {
 // room for other noise seeds; max < 0.3 px (about 7 sigma of a 0.04 px per-axis error) fails on
 // a corner pulled off its saddle.
 TEST(CharucoDetector, IsAccurateOnSmallObliqueSquares) {
-  BoardConfig board;
-  board.type = BoardType::kCharuco;
-  board.cols = 8;
-  board.rows = 6;
-  board.square_m = 0.10;
-  board.marker_m = 0.075;
-  board.dictionary = "DICT_6X6_250";
+  const BoardConfig board = SyntheticSessionOptions::DefaultSyntheticBoard();
   Eigen::Matrix3d k;
   k << 1175.0, 0, 643.1, 0, 1175.0, 507.3, 0, 0, 1;
   Camera camera =
