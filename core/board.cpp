@@ -42,6 +42,25 @@ std::string BoardConfig::Check() const {
   return "";
 }
 
+bool BoardConfig::IsBlackSquare(int x, int y) const {
+  const bool legacy = legacy_pattern && rows % 2 == 0;
+  return legacy ? x % 2 != y % 2 : x % 2 == y % 2;
+}
+
+std::vector<std::array<Eigen::Vector3d, 4>> BoardConfig::CharucoMarkers() const {
+  std::vector<std::array<Eigen::Vector3d, 4>> markers;
+  const double inset = 0.5 * (square_m - marker_m);
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < cols; ++x) {
+      if (IsBlackSquare(x, y)) continue;
+      const Eigen::Vector3d top_left(x * square_m + inset, y * square_m + inset, 0.0);
+      markers.push_back({top_left, top_left + Eigen::Vector3d(marker_m, 0, 0),
+                         top_left + Eigen::Vector3d(marker_m, marker_m, 0),
+                         top_left + Eigen::Vector3d(0, marker_m, 0)});
+    }
+  return markers;
+}
+
 int BoardConfig::NumCorners() const {
   if (type == BoardType::kAprilTagGrid) return 4 * cols * rows;
   return (cols - 1) * (rows - 1);

@@ -19,6 +19,7 @@
 // a half turn about the board's x axis: the world origin is the board origin, world X = board x,
 // world Y = -board y, world Z = -board z (up, out of the printed face).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -42,12 +43,22 @@ struct BoardConfig {
   std::string dictionary = "DICT_6X6_250";  // charuco
   std::string family = "tag36h11";          // apriltag_grid
   TagOrder tag_order = TagOrder::kTopLeft;  // apriltag_grid
+  // charuco: the layout of OpenCV before 4.6 (and of boards sold for it, e.g. calib.io's). It
+  // differs only on boards with an even number of rows: there square (0, 0) is white and holds
+  // marker 0 (OpenCV 4.6+: black, marker 0 in square (1, 0)). Corner ids and the frame are the
+  // same.
+  bool legacy_pattern = false;
 
   // Empty when valid, else what is wrong.
   std::string Check() const;
   int NumCorners() const;
   // Corner positions in the board frame (metres, z = 0), indexed by corner id.
   std::vector<Eigen::Vector3d> CornersInBoard() const;
+  // charuco: whether square (x, y) (column, row) is black; the markers sit in the white ones.
+  bool IsBlackSquare(int x, int y) const;
+  // charuco: marker i's four corners in the board frame (clockwise from its top-left, as OpenCV's
+  // Board::objPoints), markers numbered row by row through the white squares.
+  std::vector<std::array<Eigen::Vector3d, 4>> CharucoMarkers() const;
 };
 
 // world_from_board for a board lying on the floor (see the floor convention above).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 #include <vector>
@@ -18,6 +19,48 @@
 namespace hamilton {
 
 namespace {
+
+// OpenCV 4.6's CharucoBoard puts the markers of boards with an even number of rows one square over
+// from the boards made before 4.6 (opencv_contrib issue #3291). For such a legacy board, the
+// markers go where BoardConfig::CharucoMarkers puts them, and each chessboard corner's nearest
+// markers and their nearest corners (what interpolateCornersCharuco reads) are found again as
+// OpenCV finds them: the markers whose centres are closest to the corner (ties within 1 % of a
+// square), and of each the corner closest to it.
+void UseLegacyLayout(const BoardConfig& config, cv::aruco::CharucoBoard* board) {
+  board->objPoints.clear();
+  for (const std::array<Eigen::Vector3d, 4>& marker : config.CharucoMarkers()) {
+    std::vector<cv::Point3f> corners;
+    for (const Eigen::Vector3d& p : marker)
+      corners.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
+    board->objPoints.push_back(corners);
+  }
+  const double tie = std::pow(0.01 * config.square_m, 2);
+  board->nearestMarkerIdx.assign(board->chessboardCorners.size(), {});
+  board->nearestMarkerCorners.assign(board->chessboardCorners.size(), {});
+  for (size_t i = 0; i < board->chessboardCorners.size(); ++i) {
+    const cv::Point3f& corner = board->chessboardCorners[i];
+    auto squared = [&](const cv::Point3f& p) {
+      return std::pow(p.x - corner.x, 2.0) + std::pow(p.y - corner.y, 2.0);
+    };
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t m = 0; m < board->objPoints.size(); ++m) {
+      cv::Point3f centre(0, 0, 0);
+      for (const cv::Point3f& p : board->objPoints[m]) centre += 0.25f * p;
+      const double d = squared(centre);
+      if (d < best - tie) {
+        best = d;
+        board->nearestMarkerIdx[i].clear();
+      }
+      if (std::abs(d - best) <= tie) board->nearestMarkerIdx[i].push_back(static_cast<int>(m));
+    }
+    for (const int m : board->nearestMarkerIdx[i]) {
+      int nearest = 0;
+      for (int k = 1; k < 4; ++k)
+        if (squared(board->objPoints[m][k]) < squared(board->objPoints[m][nearest])) nearest = k;
+      board->nearestMarkerCorners[i].push_back(nearest);
+    }
+  }
+}
 
 Eigen::Vector2d ToEigen(const cv::Point2f& p) { return Eigen::Vector2d(p.x, p.y); }
 
@@ -177,6 +220,7 @@ CharucoDetector::CharucoDetector(const BoardConfig& board, const CharucoDetector
   impl_->board =
       cv::aruco::CharucoBoard::create(board.cols, board.rows, static_cast<float>(board.square_m),
                                       static_cast<float>(board.marker_m), impl_->dictionary);
+  if (board.legacy_pattern && board.rows % 2 == 0) UseLegacyLayout(board, impl_->board.get());
   impl_->parameters = cv::aruco::DetectorParameters::create();
   for (size_t i = 0; i < impl_->board->ids.size(); ++i)
     impl_->marker_index[impl_->board->ids[i]] = static_cast<int>(i);

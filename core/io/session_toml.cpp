@@ -43,6 +43,7 @@ BoardConfig ReadBoard(const Table& table) {
   }
   if (board.type == BoardType::kCharuco) {
     board.dictionary = table.OptionalString("dictionary").value_or(board.dictionary);
+    board.legacy_pattern = table.OptionalBool("legacy_pattern").value_or(false);
   }
   if (board.type == BoardType::kAprilTagGrid) {
     board.family = table.OptionalString("family").value_or(board.family);
@@ -69,8 +70,10 @@ void WriteBoard(std::ostream& out, const BoardConfig& board) {
   out << "rows = " << board.rows << "\n";
   out << "square_m = " << toml_util::Float(board.square_m) << "\n";
   out << "marker_m = " << toml_util::Float(board.marker_m) << "\n";
-  if (board.type == BoardType::kCharuco)
+  if (board.type == BoardType::kCharuco) {
     out << "dictionary = " << toml_util::Quote(board.dictionary) << "\n";
+    if (board.legacy_pattern) out << "legacy_pattern = true\n";
+  }
   if (board.type == BoardType::kAprilTagGrid) {
     out << "family = " << toml_util::Quote(board.family) << "\n";
     out << "tag_order = "

@@ -1,6 +1,7 @@
 #include "synthetic/render/board_render.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -54,6 +55,28 @@ struct RayToBoard {
   }
 };
 
+// A legacy-pattern ChArUco board (BoardConfig::legacy_pattern, even rows), which OpenCV 4.6's
+// CharucoBoard::draw cannot draw: the squares BoardConfig::IsBlackSquare says, and marker i (one
+// bit of black border, as draw's) in the i-th white square, at `s` texels a square.
+cv::Mat DrawLegacyCharuco(const BoardConfig& board, const cv::aruco::Dictionary& dictionary, int s,
+                          int border) {
+  cv::Mat drawn(board.rows * s + 2 * border, board.cols * s + 2 * border, CV_8UC1, cv::Scalar(255));
+  for (int y = 0; y < board.rows; ++y)
+    for (int x = 0; x < board.cols; ++x)
+      if (board.IsBlackSquare(x, y)) drawn(cv::Rect(border + x * s, border + y * s, s, s)) = 0;
+  const double texels_per_metre = s / board.square_m;
+  const int side = static_cast<int>(std::lround(board.marker_m * texels_per_metre));
+  const std::vector<std::array<Eigen::Vector3d, 4>> markers = board.CharucoMarkers();
+  for (size_t i = 0; i < markers.size(); ++i) {
+    cv::Mat marker;
+    dictionary.drawMarker(static_cast<int>(i), side, marker, 1);
+    const int x0 = border + static_cast<int>(std::lround(markers[i][0].x() * texels_per_metre));
+    const int y0 = border + static_cast<int>(std::lround(markers[i][0].y() * texels_per_metre));
+    marker.copyTo(drawn(cv::Rect(x0, y0, side, side)));
+  }
+  return drawn;
+}
+
 }  // namespace
 
 std::string BoardRenderOptions::Check() const {
@@ -85,8 +108,12 @@ BoardTexture::BoardTexture(const BoardConfig& board, const BoardRenderOptions& o
       cv::aruco::CharucoBoard::create(board.cols, board.rows, static_cast<float>(board.square_m),
                                       static_cast<float>(board.marker_m), dictionary);
   cv::Mat drawn;
-  charuco->draw(cv::Size(board.cols * s + 2 * border, board.rows * s + 2 * border), drawn, border,
-                1);
+  if (board.legacy_pattern && board.rows % 2 == 0) {
+    drawn = DrawLegacyCharuco(board, *dictionary, s, border);
+  } else {
+    charuco->draw(cv::Size(board.cols * s + 2 * border, board.rows * s + 2 * border), drawn, border,
+                  1);
+  }
   cv::Mat level;
   drawn.convertTo(level, CV_32F, 1.0 / 255.0);
   levels_.push_back(level);

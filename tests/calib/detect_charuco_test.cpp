@@ -212,6 +212,64 @@ TEST(CharucoDetector, IsAccurateOnSmallObliqueSquares) {
   EXPECT_LT(ours.max, 0.3);
 }
 
+// A frontal view (40 px squares) of `printed` rendered through the presets' camera, detected as
+// `assumed`: how many corners, and the largest error against the truth.
+std::pair<int, double> DetectRenderedBoard(const BoardConfig& printed, const BoardConfig& assumed) {
+  Eigen::Matrix3d k;
+  k << 1175.0, 0, 643.1, 0, 1175.0, 507.3, 0, 0, 1;
+  Camera camera = MakeCamera("cam", 1280, 1024, k, {-0.075, 0.012, 0, 0, 0.0}, Rigid3d());
+  camera.num_distortion = 5;
+  const BoardRenderOptions render;
+  const BoardTexture texture(printed, render);
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()));
+  const Rigid3d cam_from_board(
+      tilt, Eigen::Vector3d(0, 0, camera.fx() * printed.square_m / 40.0) -
+                tilt * Eigen::Vector3d(0.5 * printed.cols * printed.square_m,
+                                       0.5 * printed.rows * printed.square_m, 0.0));
+  const cv::Mat image = RenderBoardView(camera, UndistortionMap(camera), texture, cam_from_board,
+                                        0.9, 15.0, render, 7);
+  const BoardDetection detection = CharucoDetector(assumed).Detect(image);
+  const std::vector<Eigen::Vector3d> corners = assumed.CornersInBoard();
+  double worst = 0.0;
+  for (int i = 0; i < detection.size(); ++i)
+    worst = std::max(worst, (detection.pixels[i] -
+                             *camera.Project(cam_from_board * corners[detection.corner_ids[i]]))
+                                .norm());
+  return {detection.size(), worst};
+}
+
+TEST(CharucoDetector, ReadsBoardsOfTheLegacyLayout) {
+  // An 8 x 6 board (even rows) as OpenCV drew it before 4.6: square (0, 0) white, marker 0 in it.
+  BoardConfig legacy = SyntheticSessionOptions::DefaultSyntheticBoard();
+  legacy.legacy_pattern = true;
+  EXPECT_FALSE(legacy.IsBlackSquare(0, 0));
+  EXPECT_NEAR(legacy.CharucoMarkers()[0][0].x(), 0.0125, 1e-12);  // inset (0.1 - 0.075) / 2
+  const BoardConfig current = SyntheticSessionOptions::DefaultSyntheticBoard();
+  EXPECT_TRUE(current.IsBlackSquare(0, 0));
+  EXPECT_NEAR(current.CharucoMarkers()[0][0].x(), 0.1125, 1e-12);  // marker 0 in square (1, 0)
+  // Each read in its own layout: every corner, within the detector's bounds (0.3 px).
+  for (const BoardConfig& board : {legacy, current}) {
+    const auto [found, worst] = DetectRenderedBoard(board, board);
+    EXPECT_EQ(found, board.NumCorners()) << board.legacy_pattern;
+    EXPECT_LT(worst, 0.3) << board.legacy_pattern;
+  }
+  // Read in the other layout, the markers sit in the other white squares around each corner, yet
+  // with two markers around every corner OpenCV 4.6's interpolation is symmetric about the corner
+  // and lands on it: measured 35 of 35 corners within 0.11 px either way. The layout matters for
+  // the markers themselves (their board poses) and for corners next to a lone marker.
+  for (const auto& [printed, assumed] : {std::pair{legacy, current}, std::pair{current, legacy}}) {
+    const auto [found, worst] = DetectRenderedBoard(printed, assumed);
+    std::printf("legacy %d read as legacy %d: %d corners, worst %.2f px\n", printed.legacy_pattern,
+                assumed.legacy_pattern, found, worst);
+  }
+  // With an odd number of rows both layouts are the same board.
+  BoardConfig odd = current;
+  odd.rows = 5;
+  BoardConfig odd_legacy = odd;
+  odd_legacy.legacy_pattern = true;
+  EXPECT_EQ(odd.CharucoMarkers(), odd_legacy.CharucoMarkers());
+}
+
 TEST(CharucoDetector, FindsInvertedBoards) {
   const BoardConfig board = TestBoard();
   cv::Mat flat = FlatBoard(board);

@@ -75,6 +75,13 @@ TEST(SessionToml, AprilGridTagOrder) {
   // Tag 0 sits in the bottom row of the print: its top-left corner (k = 3) at y = 5 pitches.
   EXPECT_NEAR(kalibr.CornersInBoard()[3].y(), 5 * (0.088 + 0.0264), 1e-12);
   EXPECT_NEAR(kalibr.CornersInBoard()[4 * 35 + 3].y(), 0.0, 1e-12);  // the last tag: top right
+  const fs::path charuco = testing::TempDir() / "charuco.toml";
+  BoardConfig legacy;
+  legacy.legacy_pattern = true;
+  WriteBoardToml(charuco, legacy);
+  EXPECT_TRUE(ReadBoardToml(charuco).legacy_pattern);
+  WriteBoardToml(charuco, BoardConfig());
+  EXPECT_FALSE(ReadBoardToml(charuco).legacy_pattern);
   WriteText(path, grid + "tag_order = \"kalibr\"\n");
   ExpectInputError([&] { ReadBoardToml(path); }, path, "[board].tag_order");
 }
