@@ -7,11 +7,11 @@
 #include <exception>
 #include <map>
 #include <stdexcept>
-#include <thread>
 
 #include "calib/camera_graph.h"
 #include "calib/floor.h"
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace hamilton {
 
@@ -63,26 +63,19 @@ void InitializeAllIntrinsics(const std::vector<RigCalibrationInput>& cameras,
                              const RigCalibrationOptions& options,
                              std::vector<CameraViews>* views) {
   const int n = static_cast<int>(cameras.size());
-  std::atomic<int> next{0}, done{0};
+  std::atomic<int> done{0};
+  // Every camera runs; the first camera's error (by index, not by time) is the one reported.
   std::vector<std::exception_ptr> errors(n);
-  auto work = [&] {
-    for (int c = next++; c < n; c = next++) {
-      try {
-        (*views)[c].init =
-            InitializeIntrinsics(cameras[c].name, cameras[c].width, cameras[c].height,
-                                 (*views)[c].usable, options.intrinsics);
-      } catch (...) {
-        errors[c] = std::current_exception();
-      }
-      ++done;
-    }
-  };
-  const int num_threads = std::clamp(options.bundle_adjustment.num_threads, 1, n);
-  std::vector<std::thread> threads;
-  for (int t = 1; t < num_threads; ++t) threads.emplace_back(work);
   Report(options, "intrinsics", 0, n);
-  work();
-  for (std::thread& thread : threads) thread.join();
+  ParallelFor(n, std::max(1, options.bundle_adjustment.num_threads), [&](long c, int) {
+    try {
+      (*views)[c].init = InitializeIntrinsics(cameras[c].name, cameras[c].width, cameras[c].height,
+                                              (*views)[c].usable, options.intrinsics);
+    } catch (...) {
+      errors[c] = std::current_exception();
+    }
+    ++done;
+  });
   Report(options, "intrinsics", done, n);
   for (const std::exception_ptr& error : errors)
     if (error) std::rethrow_exception(error);

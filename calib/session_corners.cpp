@@ -1,13 +1,12 @@
 #include "calib/session_corners.h"
 
-#include <atomic>
 #include <chrono>
 #include <mutex>
-#include <thread>
 
 #include "core/error.h"
 #include "core/io/frame_source.h"
 #include "core/io/text_io.h"
+#include "core/parallel.h"
 #include "core/session.h"
 
 namespace hamilton {
@@ -18,23 +17,6 @@ namespace {
 
 fs::path CalibrationFolder(const fs::path& dir) { return dir / "calibration"; }
 fs::path FloorFolder(const fs::path& dir) { return dir / "calibration" / "floor"; }
-
-// The floor take: floor/<camera>/ numbered images or floor/<camera>.<video>, else one image
-// floor/<camera>.<image extension> as frame 0.
-std::optional<FrameSource> FindFloorSource(const fs::path& dir, const std::string& camera) {
-  if (!fs::is_directory(FloorFolder(dir))) return std::nullopt;
-  if (std::optional<FrameSource> source = FindFrameSource(FloorFolder(dir), camera)) return source;
-  std::vector<fs::path> images;
-  for (const fs::directory_entry& entry : fs::directory_iterator(FloorFolder(dir)))
-    if (entry.path().stem() == camera && LooksLikeImage(entry.path()))
-      images.push_back(entry.path());
-  if (images.empty()) return std::nullopt;
-  std::sort(images.begin(), images.end());
-  if (images.size() > 1)
-    throw InputError(images[1].string(), "",
-                     "a second floor image for camera " + camera + " beside " + images[0].string());
-  return FrameSource{FrameSource::Kind::kImages, images[0], {{0, images[0]}}};
-}
 
 // Frames `source` will hand over with `stride` (the video's header count, which may be
 // approximate).
@@ -131,43 +113,22 @@ SessionCornerSummary DetectSessionCorners(const fs::path& dir, const SessionCorn
       summary.cameras.push_back(skipped);
       continue;
     }
-    todo.push_back({camera, std::move(*take), FindFloorSource(dir, camera)});
+    todo.push_back({camera, std::move(*take), FindFrameSource(FloorFolder(dir), camera)});
   }
   // Cameras run in parallel, one detector each; frames of one camera in order.
   int expected_frames = 0;
   for (const CameraJob& job : todo) expected_frames += ExpectedFrames(job.take, options.stride);
   expected_frames = std::max(1, expected_frames);
-  std::atomic<int> done{0};
   std::mutex mutex;
+  int done = 0;
   std::vector<CameraCornerSummary> results(todo.size());
-  std::exception_ptr failure;
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i; (i = next++) < todo.size();) {
-      try {
-        results[i] = DetectCamera(dir, todo[i], session.board, options, [&] {
-          const int n = ++done;
-          if (progress) {
-            std::lock_guard<std::mutex> lock(mutex);
-            progress(std::min(1.0, static_cast<double>(n) / expected_frames));
-          }
-        });
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  const int threads =
-      std::max(1, std::min<int>(options.num_threads > 0
-                                    ? options.num_threads
-                                    : static_cast<int>(std::thread::hardware_concurrency()),
-                                static_cast<int>(todo.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  ParallelFor(static_cast<long>(todo.size()), options.num_threads, [&](long i, int) {
+    results[i] = DetectCamera(dir, todo[i], session.board, options, [&] {
+      if (!progress) return;
+      std::lock_guard<std::mutex> lock(mutex);
+      progress(std::min(1.0, static_cast<double>(++done) / expected_frames));
+    });
+  });
   summary.cameras.insert(summary.cameras.end(), results.begin(), results.end());
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

@@ -4,12 +4,12 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
 #include "core/error.h"
 #include "core/io/c3d.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
+#include "core/parallel.h"
 #include "core/session.h"
 #include "reconstruct/undistort.h"
 
@@ -33,28 +33,21 @@ std::vector<std::vector<FramePoint>> FindAllPoints(const Rig& rig,
                                                    const ReconstructOptions& options,
                                                    const ReconstructProgress& progress) {
   std::vector<std::vector<FramePoint>> frames(num_frames);
-  std::atomic<int> next{0};
   std::atomic<int> done{0};
-  const auto work = [&](bool report) {
-    int last_reported = 0;
-    for (int f = next++; f < num_frames; f = next++) {
-      std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
-      for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
-      frames[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
-      const int count = ++done;
-      if (report && progress && count - last_reported >= std::max(1, num_frames / 100)) {
-        last_reported = count;
-        progress("correspondence", static_cast<double>(count) / num_frames);
-      }
+  int last_reported = 0;
+  // At least 16 frames a thread: fewer do not pay for starting one.
+  const int threads = ThreadCount(options.num_threads, num_frames / 16);
+  ParallelFor(num_frames, threads, [&](long f, int thread) {
+    std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
+    for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
+    frames[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
+    const int count = ++done;
+    // Progress from the calling thread (thread 0) alone, about every 1 %.
+    if (thread == 0 && progress && count - last_reported >= std::max(1, num_frames / 100)) {
+      last_reported = count;
+      progress("correspondence", static_cast<double>(count) / num_frames);
     }
-  };
-  int threads = options.num_threads > 0 ? options.num_threads
-                                        : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, num_frames / 16));
-  std::vector<std::thread> workers;
-  for (int i = 1; i < threads; ++i) workers.emplace_back(work, false);
-  work(true);
-  for (std::thread& worker : workers) worker.join();
+  });
   if (progress) progress("correspondence", 1.0);
   return frames;
 }

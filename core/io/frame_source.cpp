@@ -90,17 +90,20 @@ std::optional<FrameSource> FindFrameSource(const fs::path& folder, const std::st
     if (!numbered.empty())
       return FrameSource{FrameSource::Kind::kImages, images, std::move(numbered)};
   }
-  std::vector<fs::path> videos;
+  // Else one file named after the camera: a video, or a single image as frame 0.
+  std::vector<fs::path> files;
   std::error_code error;
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, error))
-    if (entry.path().stem() == camera && LooksLikeVideo(entry.path()) && entry.is_regular_file())
-      videos.push_back(entry.path());
-  if (videos.empty()) return std::nullopt;
-  std::sort(videos.begin(), videos.end());
-  if (videos.size() > 1)
-    throw InputError(videos[1].string(), "",
-                     "a second video for camera " + camera + " beside " + videos[0].string());
-  return FrameSource{FrameSource::Kind::kVideo, videos[0], {}};
+    if (entry.path().stem() == camera && entry.is_regular_file() &&
+        (LooksLikeVideo(entry.path()) || LooksLikeImage(entry.path())))
+      files.push_back(entry.path());
+  if (files.empty()) return std::nullopt;
+  std::sort(files.begin(), files.end());
+  if (files.size() > 1)
+    throw InputError(files[1].string(), "",
+                     "a second take for camera " + camera + " beside " + files[0].string());
+  if (LooksLikeVideo(files[0])) return FrameSource{FrameSource::Kind::kVideo, files[0], {}};
+  return FrameSource{FrameSource::Kind::kImages, files[0], {{0, files[0]}}};
 }
 
 cv::Mat ReadGreyImage(const fs::path& path) {

@@ -9,7 +9,7 @@
 //                                  is the i-th decoded frame
 //
 // Frames are synchronised across cameras by index. When both an image folder and a video exist the
-// images are used (they are never lossy-recompressed); two videos of one camera are refused.
+// images are used (they are never lossy-recompressed); two files of one camera are refused.
 // Frames are handed over as 8-bit single-channel images (colour is converted with OpenCV's BGR
 // weights, 16-bit images are scaled by 1/257).
 
@@ -46,8 +46,9 @@ bool LooksLikeImage(const std::filesystem::path& path);
 std::vector<std::pair<int, std::filesystem::path>> NumberedImages(
     const std::filesystem::path& folder);
 
-// `folder`/`camera`/ with numbered images, else `folder`/`camera`.<video extension>, else nullopt.
-// Throws InputError when `camera` has two videos, naming both.
+// `folder`/`camera`/ with numbered images, else `folder`/`camera`.<video extension>, else one image
+// `folder`/`camera`.<image extension> as frame 0 (a floor view), else nullopt. Throws InputError
+// when `camera` has two such files (two videos, a video and an image), naming both.
 std::optional<FrameSource> FindFrameSource(const std::filesystem::path& folder,
                                            const std::string& camera);
 

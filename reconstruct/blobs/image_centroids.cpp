@@ -1,14 +1,12 @@
 #include "reconstruct/blobs/image_centroids.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "core/error.h"
 #include "core/io/text_io.h"
+#include "core/parallel.h"
 #include "core/session.h"
 
 namespace hamilton {
@@ -24,37 +22,6 @@ void Add(BlobSummary* total, const BlobSummary& s) {
   total->rejected_border += s.rejected_border;
   total->rejected_shape += s.rejected_shape;
   total->split += s.split;
-}
-
-int Threads(int requested, int jobs) {
-  const int threads =
-      requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
-  return std::clamp(threads, 1, std::max(1, jobs));
-}
-
-// Runs job(0 .. jobs - 1) on `threads` threads; the first exception stops the others (at their
-// next job) and is rethrown.
-void ParallelFor(int jobs, int threads, const std::function<void(int)>& job) {
-  std::atomic<int> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex mutex;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (int i = next++; i < jobs && !failed; i = next++) {
-      try {
-        job(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, jobs); ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
 }
 
 // One camera's detections, before they are cut to the session's frame count.
@@ -108,7 +75,7 @@ Take DetectImages(const FrameSource& source, int max_frames, int required,
   take.centroids.frames.resize(n);
   std::vector<cv::Size> sizes(n);
   std::vector<BlobSummary> blobs(n);
-  ParallelFor(n, Threads(num_threads, n), [&](int f) {
+  ParallelFor(n, num_threads, [&](long f, int) {
     const cv::Mat image = ReadGreyImage(files[f]);
     sizes[f] = image.size();
     take.centroids.frames[f] = DetectBlobs(image, options, &blobs[f]);
@@ -231,7 +198,7 @@ void DetectJobs(std::vector<CameraJob>* jobs, int required, const BlobOptions& o
     }
     job.take = DetectTake(job.source, max_frames, required, options, threads, frame_done);
   }
-  ParallelFor(static_cast<int>(videos.size()), threads, [&](int i) {
+  ParallelFor(static_cast<long>(videos.size()), threads, [&](long i, int) {
     videos[i]->take = DetectTake(videos[i]->source, max_frames, required, options, 1, frame_done);
   });
 }
@@ -265,7 +232,7 @@ ImageCentroidSummary DetectSessionCentroids(const fs::path& session_dir,
   const SessionPaths paths(session_dir);
   const SessionConfig config = ReadSessionToml(paths.session_toml());
   std::vector<CameraJob> jobs = FindJobs(paths, config, options.overwrite);
-  DetectJobs(&jobs, config.frames, options.blobs, Threads(options.num_threads, 1 << 20), progress);
+  DetectJobs(&jobs, config.frames, options.blobs, options.num_threads, progress);
   ImageCentroidSummary summary;
   summary.frames = config.frames;
   if (summary.frames == 0 && !jobs.empty()) {

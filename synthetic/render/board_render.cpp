@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "synthetic/random.h"
 #include "synthetic/render/render_util.h"
 
@@ -246,14 +247,8 @@ ImageWriteSummary WriteCalibrationImages(const SyntheticSession& session,
   const int num_cameras = static_cast<int>(session.rig.cameras.size());
   const int num_frames = static_cast<int>(session.calibration.world_from_board.size());
   std::vector<cv::Mat> maps(num_cameras);
-  ImageWriteSummary ignored;
-  ParallelFor(
-      num_cameras, options.num_threads, {},
-      [&](long c) {
-        maps[c] = UndistortionMap(session.rig.cameras[c]);
-        return uintmax_t{0};
-      },
-      &ignored);
+  ParallelFor(num_cameras, options.num_threads,
+              [&](long c, int) { maps[c] = UndistortionMap(session.rig.cameras[c]); });
   std::vector<int> floor_cameras;
   for (int c = 0; c < num_cameras; ++c) {
     std::filesystem::create_directories(dir / "calibration" / session.rig.cameras[c].name);
@@ -266,7 +261,7 @@ ImageWriteSummary WriteCalibrationImages(const SyntheticSession& session,
   const long take_jobs = static_cast<long>(num_cameras) * num_frames;
   const long jobs = take_jobs + static_cast<long>(floor_cameras.size());
   ImageWriteSummary summary;
-  ParallelFor(
+  ParallelWrite(
       jobs, options.num_threads, progress,
       [&](long job) {
         if (job >= take_jobs) {

@@ -229,7 +229,7 @@ ImageWriteSummary WriteCaptureImages(const SyntheticSession& session,
     std::filesystem::create_directories(dir / "capture" / camera.name);
   const long jobs = static_cast<long>(num_cameras) * num_frames;
   ImageWriteSummary summary;
-  ParallelFor(
+  ParallelWrite(
       jobs, options.num_threads, progress,
       [&](long job) {
         const int c = static_cast<int>(job / num_frames);
@@ -298,7 +298,7 @@ ImageWriteSummary WriteCaptureVideos(const SyntheticSession& session,
     progress(static_cast<double>(++done) / static_cast<double>(std::max(1L, total)));
   };
   ImageWriteSummary summary;
-  ParallelFor(
+  ParallelWrite(
       num_cameras, options.num_threads, {},
       [&](long c) {
         const std::string& name = session.rig.cameras[c].name;

@@ -1,15 +1,14 @@
 #include "synthetic/render/render_util.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/parallel.h"
 
 namespace hamilton {
 
@@ -63,37 +62,18 @@ uintmax_t WritePng(const std::filesystem::path& path, const cv::Mat& image, int 
   return std::filesystem::file_size(path);
 }
 
-void ParallelFor(long jobs, int num_threads, const RenderProgress& progress,
-                 const std::function<uintmax_t(long)>& job, ImageWriteSummary* summary) {
-  int threads =
-      num_threads > 0 ? num_threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max(1L, jobs))));
-  std::atomic<long> next{0};
-  std::atomic<bool> failed{false};
+void ParallelWrite(long jobs, int num_threads, const RenderProgress& progress,
+                   const std::function<uintmax_t(long)>& job, ImageWriteSummary* summary) {
   std::mutex mutex;
-  std::exception_ptr error;
   long done = 0;
-  auto worker = [&] {
-    for (long i = next++; i < jobs && !failed; i = next++) {
-      try {
-        const uintmax_t bytes = job(i);
-        std::lock_guard<std::mutex> lock(mutex);
-        summary->bytes += bytes;
-        ++summary->files;
-        ++done;
-        if (progress) progress(static_cast<double>(done) / static_cast<double>(jobs));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  ParallelFor(jobs, num_threads, [&](long i, int) {
+    const uintmax_t bytes = job(i);
+    std::lock_guard<std::mutex> lock(mutex);
+    summary->bytes += bytes;
+    ++summary->files;
+    ++done;
+    if (progress) progress(static_cast<double>(done) / static_cast<double>(jobs));
+  });
 }
 
 }  // namespace hamilton

@@ -36,10 +36,9 @@ cv::Mat AddNoiseAndQuantize(const cv::Mat& signal, double background, double rea
 // Writes `image` as PNG; returns its size in bytes. Throws std::runtime_error on failure.
 uintmax_t WritePng(const std::filesystem::path& path, const cv::Mat& image, int compression);
 
-// Runs job(0..jobs-1) on `num_threads` threads (0: hardware threads); each job returns the bytes
-// it wrote, summed into summary->bytes (and summary->files counts the jobs). The first exception
-// stops the loop and is rethrown.
-void ParallelFor(long jobs, int num_threads, const RenderProgress& progress,
-                 const std::function<uintmax_t(long)>& job, ImageWriteSummary* summary);
+// ParallelFor (core/parallel.h) over file-writing jobs: each returns the bytes it wrote, summed
+// into summary->bytes (summary->files counts the jobs); progress from one thread at a time.
+void ParallelWrite(long jobs, int num_threads, const RenderProgress& progress,
+                   const std::function<uintmax_t(long)>& job, ImageWriteSummary* summary);
 
 }  // namespace hamilton

@@ -101,6 +101,18 @@ TEST(FrameSource, FindsImagesBeforeVideoAndRefusesTwoVideos) {
   EXPECT_NE(error.find("cam_02.avi"), std::string::npos) << error;
   EXPECT_NE(error.find("cam_02.mkv"), std::string::npos) << error;
   EXPECT_FALSE(FindFrameSource(dir, "cam_0").has_value());  // a prefix is not a camera
+
+  // One image named after the camera is a take of one frame (a floor view); with a video beside
+  // it the camera has two takes.
+  cv::imwrite((dir / "cam_03.jpg").string(), Frame(0));
+  source = FindFrameSource(dir, "cam_03");
+  ASSERT_TRUE(source.has_value());
+  EXPECT_FALSE(source->is_video());
+  ASSERT_EQ(source->images.size(), 1u);
+  EXPECT_EQ(source->images[0], std::make_pair(0, dir / "cam_03.jpg"));
+  WriteVideo(dir / "cam_03.mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 3, false);
+  const std::string both = InputErrorOf([&] { FindFrameSource(dir, "cam_03"); });
+  EXPECT_NE(both.find("cam_03.mkv"), std::string::npos) << both;
 }
 
 TEST(FrameSource, LosslessVideoGivesTheFramesBackExactlyWithStrideAndLimit) {

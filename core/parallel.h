@@ -1,0 +1,21 @@
+#pragma once
+// The project's one thread pool: a loop over job indices on a few threads, the calling thread
+// among them, with the first exception carried back to the caller. The stages use it for
+// cameras, frames and rendered images alike.
+
+#include <functional>
+
+namespace hamilton {
+
+// Threads for `requested` (0: all hardware threads), at least 1 and at most max(1, jobs).
+int ThreadCount(int requested, long jobs);
+
+// Runs job(index, thread) for every index in [0, jobs) on ThreadCount(num_threads, jobs)
+// threads; thread 0 is the calling thread (so a job may report progress from there alone), and
+// indices are handed out in increasing order. Jobs run concurrently: they must synchronise what
+// they share. The first exception a job throws stops the other threads before their next index
+// and is rethrown here once all have stopped.
+void ParallelFor(long jobs, int num_threads,
+                 const std::function<void(long index, int thread)>& job);
+
+}  // namespace hamilton
