@@ -52,8 +52,8 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(Hamilton("no-such-command").status, 2);
   EXPECT_EQ(Hamilton("convert only-one-argument.c3d").status, 2);
   // Options that contradict each other are bad input too, named, not an internal error.
-  const Result radii = Hamilton("reconstruct " + testing::TempDir().string() +
-                                " --min-radius 3 --max-radius 2");
+  const Result radii =
+      Hamilton("reconstruct " + testing::TempDir().string() + " --min-radius 3 --max-radius 2");
   EXPECT_EQ(radii.status, 2) << radii.output;
   EXPECT_NE(radii.output.find("max_radius_px"), std::string::npos) << radii.output;
   EXPECT_EQ(Hamilton("calibrate " + testing::TempDir().string() + " --stride 0").status, 2);
