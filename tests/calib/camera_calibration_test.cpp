@@ -14,6 +14,7 @@
 #include "calib/camera_calibration.h"
 #include "core/error.h"
 #include "core/io/text_io.h"
+#include "tests/calib/detect_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -30,25 +31,8 @@ constexpr double kLeftOpenCvRms = 0.4087781719054728;
 constexpr double kCharucoFx = 452.51072219637672, kCharucoFy = 456.76707935146891;
 constexpr double kCharucoCx = 317.70297317353277, kCharucoCy = 277.75155919135995;
 
-BoardConfig ChessBoard() {
-  BoardConfig board;
-  board.type = BoardType::kChessboard;
-  board.cols = 10;  // 9 x 6 inner corners
-  board.rows = 7;
-  board.square_m = 0.025;
-  return board;
-}
-
-std::vector<fs::path> LeftPhotos(const fs::path& dir) {
-  std::vector<fs::path> images;
-  for (int i = 1; i <= 14; ++i) {
-    if (i == 10) continue;  // left10.jpg is not in OpenCV's sample set
-    char name[16];
-    std::snprintf(name, sizeof(name), "left%02d.jpg", i);
-    images.push_back(dir / name);
-  }
-  return images;
-}
+using testing::OpenCvChessboard;
+using testing::OpenCvChessboardPhotos;
 
 double Percent(double value, double reference) { return 100.0 * (value - reference) / reference; }
 
@@ -60,15 +44,24 @@ void PrintCamera(const char* what, const Camera& camera, const CameraIntrinsicsS
       summary.opencv_rms_px, summary.num_used);
 }
 
+// The 13 left photos in `dir` calibrated with cornerSubPix half-windows of
+// `fixed_half_window_px` (0: the default windows), printed as `what`.
+Camera CalibrateLeftPhotos(const fs::path& dir, int fixed_half_window_px, const char* what,
+                           CameraIntrinsicsSummary* summary) {
+  CameraIntrinsicsOptions options;
+  options.detector.chessboard.fixed_half_window_px = fixed_half_window_px;
+  const Camera camera =
+      CalibrateCameraFromImages(OpenCvChessboard(), OpenCvChessboardPhotos(dir), options, summary);
+  PrintCamera(what, camera, *summary);
+  return camera;
+}
+
 TEST(CameraCalibration, ReproducesOpenCvOnTheLeftChessboardPhotos) {
   HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
   // The reference's corner settings: cornerSubPix half-window 11 everywhere.
-  CameraIntrinsicsOptions options;
-  options.detector.chessboard.fixed_half_window_px = 11;
   CameraIntrinsicsSummary summary;
   const Camera camera =
-      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), options, &summary);
-  PrintCamera("left, OpenCV's settings", camera, summary);
+      CalibrateLeftPhotos(dir.parent_path(), 11, "left, OpenCV's settings", &summary);
   EXPECT_EQ(summary.num_frames, 13);
   EXPECT_EQ(summary.num_used, 13);
   EXPECT_EQ(summary.num_corners, 13 * 54);
@@ -91,18 +84,13 @@ TEST(CameraCalibration, ReproducesOpenCvOnTheLeftChessboardPhotos) {
 TEST(CameraCalibration, DefaultCornersAreTheUnbiasedOnesOnTheLeftPhotos) {
   HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
   CameraIntrinsicsSummary summary;
-  const Camera camera =
-      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), {}, &summary);
-  PrintCamera("left, defaults", camera, summary);
+  const Camera camera = CalibrateLeftPhotos(dir.parent_path(), 0, "left, defaults", &summary);
   std::printf("  against OpenCV: fx %+.3f %%, fy %+.3f %%, cx %+.3f px, cy %+.3f px\n",
               Percent(camera.fx(), kLeftFx), Percent(camera.fy(), kLeftFy), camera.cx() - kLeftCx,
               camera.cy() - kLeftCy);
-  CameraIntrinsicsOptions seven;
-  seven.detector.chessboard.fixed_half_window_px = 7;
   CameraIntrinsicsSummary seven_summary;
   const Camera reference =
-      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), seven, &seven_summary);
-  PrintCamera("left, half-window 7", reference, seven_summary);
+      CalibrateLeftPhotos(dir.parent_path(), 7, "left, half-window 7", &seven_summary);
   EXPECT_LT(std::abs(Percent(camera.fx(), reference.fx())), 0.1);
   EXPECT_LT(std::abs(Percent(camera.fy(), reference.fy())), 0.1);
   EXPECT_EQ(summary.num_used, 13);
@@ -119,13 +107,7 @@ TEST(CameraCalibration, DefaultCornersAreTheUnbiasedOnesOnTheLeftPhotos) {
 
 TEST(CameraCalibration, AgreesWithOpenCvsTutorialOnTheCharucoPhotos) {
   HAMILTON_REQUIRE_SHARED(dir, "images/charuco-opencv/img_00.jpg");
-  BoardConfig board;
-  board.type = BoardType::kCharuco;
-  board.cols = 5;
-  board.rows = 7;
-  board.square_m = 0.04;
-  board.marker_m = 0.02;
-  board.dictionary = "DICT_6X6_250";
+  const BoardConfig board = testing::OpenCvCharucoTutorialBoard();
   std::vector<fs::path> images;
   for (const char* name : {"img_00.jpg", "img_01.jpg", "img_02.jpg", "img_03.jpg"})
     images.push_back(dir.parent_path() / name);
@@ -146,16 +128,16 @@ TEST(CameraCalibration, VideoOfThePhotosGivesTheSameCamera) {
     cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
                            cv::Size(640, 480), true);
     if (!writer.isOpened()) GTEST_SKIP() << "no MJPG video writer in this OpenCV build";
-    for (const fs::path& image : LeftPhotos(dir.parent_path())) {
+    for (const fs::path& image : OpenCvChessboardPhotos(dir.parent_path())) {
       const cv::Mat frame = cv::imread(image.string(), cv::IMREAD_COLOR);
       writer.write(frame);
       writer.write(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128)));  // no board
     }
   }
   CameraIntrinsicsSummary from_images, from_video;
-  const Camera reference =
-      CalibrateCameraFromImages(ChessBoard(), LeftPhotos(dir.parent_path()), {}, &from_images);
-  const Camera camera = CalibrateCameraFromVideo(ChessBoard(), video, {}, &from_video);
+  const Camera reference = CalibrateCameraFromImages(
+      OpenCvChessboard(), OpenCvChessboardPhotos(dir.parent_path()), {}, &from_images);
+  const Camera camera = CalibrateCameraFromVideo(OpenCvChessboard(), video, {}, &from_video);
   PrintCamera("video", camera, from_video);
   EXPECT_EQ(from_video.num_frames, 26);
   EXPECT_EQ(from_video.num_detected, 13);
@@ -165,7 +147,7 @@ TEST(CameraCalibration, VideoOfThePhotosGivesTheSameCamera) {
   // Every second frame.
   CameraIntrinsicsOptions options;
   options.video_stride = 2;
-  CalibrateCameraFromVideo(ChessBoard(), video, options, &from_video);
+  CalibrateCameraFromVideo(OpenCvChessboard(), video, options, &from_video);
   EXPECT_EQ(from_video.num_frames, 13);
   EXPECT_EQ(from_video.num_detected, 13);
 }
@@ -192,24 +174,24 @@ TEST(CameraCalibration, BadInputNamesTheFile) {
   CameraIntrinsicsSummary summary;
   ExpectInputErrorNaming(
       [&] {
-        CalibrateCameraFromImages(ChessBoard(), {blank, garbage}, {}, &summary);
+        CalibrateCameraFromImages(OpenCvChessboard(), {blank, garbage}, {}, &summary);
       },
       "garbage.jpg");
   ExpectInputErrorNaming(
-      [&] { CalibrateCameraFromImages(ChessBoard(), {dir / "missing.png"}, {}, &summary); },
+      [&] { CalibrateCameraFromImages(OpenCvChessboard(), {dir / "missing.png"}, {}, &summary); },
       "missing.png");
   ExpectInputErrorNaming(
       [&] {
-        CalibrateCameraFromImages(ChessBoard(), {blank, blank}, {}, &summary);
+        CalibrateCameraFromImages(OpenCvChessboard(), {blank, blank}, {}, &summary);
       },
       "blank.png");
   ExpectInputErrorNaming(
       [&] {
-        CalibrateCameraFromImages(ChessBoard(), {blank, small}, {}, &summary);
+        CalibrateCameraFromImages(OpenCvChessboard(), {blank, small}, {}, &summary);
       },
       "small.png");
-  ExpectInputErrorNaming([&] { CalibrateCameraFromVideo(ChessBoard(), garbage, {}, &summary); },
-                         "garbage.jpg");
+  ExpectInputErrorNaming(
+      [&] { CalibrateCameraFromVideo(OpenCvChessboard(), garbage, {}, &summary); }, "garbage.jpg");
   // A corner that is not a number.
   BoardView view;
   view.corner_ids = {0, 1, 2, 3};
@@ -221,7 +203,7 @@ TEST(CameraCalibration, BadInputNamesTheFile) {
   BoardDetection detection;
   detection.corner_ids = {5};
   detection.pixels = {Eigen::Vector2d(std::nan(""), 3.0)};
-  ExpectInputErrorNaming([&] { MakeDetectionView(detection, ChessBoard(), 7, "take.mp4"); },
+  ExpectInputErrorNaming([&] { MakeDetectionView(detection, OpenCvChessboard(), 7, "take.mp4"); },
                          "take.mp4");
 }
 
@@ -230,7 +212,7 @@ TEST(CameraCalibration, TooFewViewsIsAnInputError) {
   CameraIntrinsicsSummary summary;
   ExpectInputErrorNaming(
       [&] {
-        CalibrateCameraFromImages(ChessBoard(), {dir, dir.parent_path() / "left02.jpg"}, {},
+        CalibrateCameraFromImages(OpenCvChessboard(), {dir, dir.parent_path() / "left02.jpg"}, {},
                                   &summary);
       },
       "left01.jpg");
@@ -248,7 +230,8 @@ TEST(CameraCalibration, CommandWritesARigOrExitsWith2) {
                                        "square_m = 0.025\nmarker_m = 0.0\n";
   std::string command = program.string() + " calibrate-camera --board " +
                         (tmp / "board.toml").string() + " --out " + (tmp / "rig.toml").string();
-  for (const fs::path& image : LeftPhotos(dir.parent_path())) command += " " + image.string();
+  for (const fs::path& image : OpenCvChessboardPhotos(dir.parent_path()))
+    command += " " + image.string();
   const std::string quiet = " > " + (tmp / "out.txt").string() + " 2>&1";
   ASSERT_EQ(std::system((command + quiet).c_str()), 0);
   const Rig rig = ReadRigToml(tmp / "rig.toml");

@@ -172,22 +172,31 @@ struct GridErrors {
   int n = 0;
 };
 
+// A grid of `cols` x `rows` tags of `family`, tag side `square_m`, gaps `gap_m`, tag 0 at the
+// top-left.
+BoardConfig AprilGrid(const char* family, int cols, int rows, double square_m, double gap_m) {
+  BoardConfig board;
+  board.type = BoardType::kAprilTagGrid;
+  board.family = family;
+  board.cols = cols;
+  board.rows = rows;
+  board.square_m = square_m;
+  board.marker_m = gap_m;
+  return board;
+}
+
 // Detects a rendered 4 x 3 grid of `family_case` in the six test views; expects
 // `expected_per_view` corners a view (-1: all; 0: any number).
 GridErrors MeasureGrid(const FamilyCase& family_case, const AprilTagDetectorOptions& options,
                        int expected_per_view) {
   const std::unique_ptr<apriltag_family_t, FamilyDeleter> family(family_case.create(),
                                                                  {family_case.destroy});
-  BoardConfig board;
-  board.type = BoardType::kAprilTagGrid;
-  board.family = family_case.name;
-  board.cols = 4;
-  board.rows = 3;
   // Tag side = width_at_border modules; gap = 2 * total_width / width_at_border... chosen as an
   // integer number of modules so that the layout is pixel exact.
   const int gap_modules = family->total_width - family->width_at_border + 2;
-  board.square_m = 0.04;
-  board.marker_m = board.square_m * gap_modules / family->width_at_border;
+  const double square_m = 0.04;
+  const BoardConfig board =
+      AprilGrid(family_case.name, 4, 3, square_m, square_m * gap_modules / family->width_at_border);
   const int module_px = 12;
   const RenderedGrid grid = RenderGrid(board, family.get(), module_px);
   BoardDetectorOptions detector_options;
@@ -272,13 +281,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(AprilTagDetector, FindsInvertedGrids) {
   const std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create(),
                                                                  {tag36h11_destroy});
-  BoardConfig board;
-  board.type = BoardType::kAprilTagGrid;
-  board.family = "tag36h11";
-  board.cols = 4;
-  board.rows = 3;
-  board.square_m = 0.04;
-  board.marker_m = 0.02;  // 4 of 8 modules
+  const BoardConfig board = AprilGrid("tag36h11", 4, 3, 0.04, 0.02);  // gap: 4 of 8 modules
   const RenderedGrid grid = RenderGrid(board, family.get(), 12);
   const cv::Matx33d h = testing::HomographyTo(grid.flat.size(), testing::TestQuads()[0]);
   cv::Mat image = testing::RenderWarped(grid.flat, h, cv::Size(800, 600));
@@ -300,37 +303,19 @@ TEST(AprilTagDetector, FindsInvertedGrids) {
 CameraIntrinsicsSummary CalibrateRenderedGrid(TagOrder printed, TagOrder assumed, Camera* camera) {
   const std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create(),
                                                                  {tag36h11_destroy});
-  BoardConfig board;
-  board.type = BoardType::kAprilTagGrid;
-  board.family = "tag36h11";
-  board.cols = 6;
-  board.rows = 4;
-  board.square_m = 0.032;
-  board.marker_m = 0.012;  // 3 of 8 modules
+  BoardConfig board = AprilGrid("tag36h11", 6, 4, 0.032, 0.012);  // gap: 3 of 8 modules
   board.tag_order = printed;
   const RenderedGrid grid = RenderGrid(board, family.get(), 10);
   board.tag_order = assumed;
-  const cv::Matx33d K(700, 0, 402.3, 0, 705, 297.8, 0, 0, 1);
   const double pitch = board.square_m + board.marker_m;
   const cv::Point2d centre(0.5 * (board.cols * pitch - board.marker_m),
                            0.5 * (board.rows * pitch - board.marker_m));
-  const BoardDetector detector(board);
-  std::vector<BoardView> views;
-  int frame = 0;
-  for (const cv::Matx33d& h : testing::CameraViews(K, grid.flat_to_board, centre)) {
-    const cv::Mat image =
-        testing::RenderWarped(grid.flat, h, cv::Size(800, 600), 4, 0.7, 2.0, frame);
-    const BoardDetection detection = detector.Detect(image);
-    EXPECT_EQ(detection.size(), board.NumCorners()) << "pose " << frame;
-    views.push_back(MakeDetectionView(detection, board, frame++, "rendered"));
-  }
-  CameraIntrinsicsOptions options;
-  options.num_distortion = 0;
-  CameraIntrinsicsSummary summary;
-  *camera = CalibrateCameraFromViews(views, 800, 600, "rendered", options, &summary);
-  std::printf("rendered AprilTag grid camera: fx %.3f fy %.3f cx %.3f cy %.3f, rms %.4f px\n",
-              camera->fx(), camera->fy(), camera->cx(), camera->cy(), summary.rms_px);
-  return summary;
+  const testing::RenderedCalibration rendered = testing::CalibrateRenderedCamera(
+      board, grid.flat, grid.flat_to_board, centre, "AprilTag grid");
+  for (size_t frame = 0; frame < rendered.corners_per_view.size(); ++frame)
+    EXPECT_EQ(rendered.corners_per_view[frame], board.NumCorners()) << "pose " << frame;
+  *camera = rendered.camera;
+  return rendered.summary;
 }
 
 TEST(AprilTagDetector, GridCalibratesARenderedCameraInEitherTagOrder) {

@@ -29,16 +29,8 @@ using testing::ApplyHomography;
 constexpr int kSquarePx = 100;  // flat rendering
 constexpr int kMarginPx = 50;
 
-BoardConfig TestBoard() {
-  BoardConfig board;
-  board.type = BoardType::kCharuco;
-  board.cols = 7;
-  board.rows = 5;
-  board.square_m = 0.04;
-  board.marker_m = 0.028;
-  board.dictionary = "DICT_6X6_250";
-  return board;
-}
+// 7 x 5 squares of 40 mm, 28 mm markers (OpenCV's CharucoBoard::create(7, 5, 0.04f, 0.028f) below).
+BoardConfig TestBoard() { return testing::MakeCharucoBoard(7, 5, 0.04, 0.028); }
 
 cv::Mat FlatBoard(const BoardConfig& board) {
   const auto dictionary =
@@ -121,22 +113,12 @@ TEST(CharucoDetector, CalibratesARenderedCamera) {
   const double s = board.square_m / kSquarePx;  // metres a flat pixel
   const cv::Matx33d flat_to_board(s, 0, (0.5 - kMarginPx) * s, 0, s, (0.5 - kMarginPx) * s, 0, 0,
                                   1);
-  const cv::Matx33d K(700, 0, 402.3, 0, 705, 297.8, 0, 0, 1);
-  const BoardDetector detector(board);
-  std::vector<BoardView> views;
-  int frame = 0;
-  for (const cv::Matx33d& h : testing::CameraViews(K, flat_to_board, {0.14, 0.10})) {
-    const cv::Mat image = testing::RenderWarped(flat, h, cv::Size(800, 600), 4, 0.7, 2.0, frame);
-    const BoardDetection detection = detector.Detect(image);
-    EXPECT_GE(detection.size(), 20) << "pose " << frame;
-    views.push_back(MakeDetectionView(detection, board, frame++, "rendered"));
-  }
-  CameraIntrinsicsOptions options;
-  options.num_distortion = 0;
-  CameraIntrinsicsSummary summary;
-  const Camera camera = CalibrateCameraFromViews(views, 800, 600, "rendered", options, &summary);
-  std::printf("rendered ChArUco camera: fx %.3f fy %.3f cx %.3f cy %.3f, rms %.4f px\n",
-              camera.fx(), camera.fy(), camera.cx(), camera.cy(), summary.rms_px);
+  const testing::RenderedCalibration rendered =
+      testing::CalibrateRenderedCamera(board, flat, flat_to_board, {0.14, 0.10}, "ChArUco");
+  const Camera& camera = rendered.camera;
+  const CameraIntrinsicsSummary& summary = rendered.summary;
+  for (size_t frame = 0; frame < rendered.corners_per_view.size(); ++frame)
+    EXPECT_GE(rendered.corners_per_view[frame], 20) << "pose " << frame;
   EXPECT_EQ(summary.num_used, 8);
   EXPECT_NEAR(camera.fx(), 700.0, 0.7);
   EXPECT_NEAR(camera.fy(), 705.0, 0.7);
@@ -337,22 +319,11 @@ TEST(CharucoDetector, DictionaryIndicesAreOpenCvsEnum) {
   EXPECT_EQ(ArucoDictionaryIndex("DICT_6X6_251"), -1);
 }
 
-// The board of OpenCV's tutorial photos: 5 x 7 squares of 40 mm, 20 mm markers, DICT_6X6_250.
-BoardConfig TutorialBoard() {
-  BoardConfig board;
-  board.type = BoardType::kCharuco;
-  board.cols = 5;
-  board.rows = 7;
-  board.square_m = 0.04;
-  board.marker_m = 0.02;
-  board.dictionary = "DICT_6X6_250";
-  return board;
-}
-
 void ExpectGoldMarkers(const std::filesystem::path& image_path, const nlohmann::json& gold) {
   const cv::Mat image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(image.empty()) << image_path;
-  const BoardDetection detection = BoardDetector(TutorialBoard()).Detect(image);
+  const BoardDetection detection =
+      BoardDetector(testing::OpenCvCharucoTutorialBoard()).Detect(image);
   std::map<int, std::array<Eigen::Vector2d, 4>> found;
   for (size_t i = 0; i < detection.tag_ids.size(); ++i)
     found[detection.tag_ids[i]] = detection.tag_corners[i];
@@ -385,7 +356,7 @@ TEST(CharucoDetector, MatchesOpenCvGoldMarkersOnRealPhotos) {
 
 TEST(CharucoDetector, AllCornersOfTheUnoccludedPhotosAgreeWithOpenCvUpToItsBias) {
   HAMILTON_REQUIRE_SHARED(dir, "images/charuco-opencv/img_00.jpg");
-  const BoardConfig board = TutorialBoard();
+  const BoardConfig board = testing::OpenCvCharucoTutorialBoard();
   const auto dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
   const auto charuco = cv::aruco::CharucoBoard::create(5, 7, 0.04f, 0.02f, dictionary);
   for (const char* name : {"img_00.jpg", "img_01.jpg", "img_02.jpg", "img_03.jpg"}) {

@@ -18,16 +18,6 @@ namespace {
 constexpr int kSquarePx = 80;
 constexpr int kMarginPx = 60;
 
-// 9 x 6 inner corners: 10 x 7 squares, as OpenCV's sample board.
-BoardConfig OpenCvSampleBoard() {
-  BoardConfig board;
-  board.type = BoardType::kChessboard;
-  board.cols = 10;
-  board.rows = 7;
-  board.square_m = 0.025;
-  return board;
-}
-
 // Square (0, 0) black, white margin.
 cv::Mat FlatChessboard(const BoardConfig& board) {
   cv::Mat flat(board.rows * kSquarePx + 2 * kMarginPx, board.cols * kSquarePx + 2 * kMarginPx,
@@ -88,25 +78,23 @@ void MeasureRendered(const BoardConfig& board, bool invert, int num_views) {
 }
 
 TEST(ChessboardDetector, RenderedBoardsInBoardOrderWithoutBias) {
-  MeasureRendered(OpenCvSampleBoard(), false, 6);
+  MeasureRendered(testing::OpenCvChessboard(), false, 6);
 }
 
 TEST(ChessboardDetector, FindsInvertedBoards) {
   // Each inverted view costs findChessboardCorners about 2.5 s on the normal image first: 2 views.
-  MeasureRendered(OpenCvSampleBoard(), true, 2);
+  MeasureRendered(testing::OpenCvChessboard(), true, 2);
 }
 
 TEST(ChessboardDetector, FindsAllInnerCornersInAll26Photos) {
   HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv");
-  const BoardConfig board = OpenCvSampleBoard();
+  const BoardConfig board = testing::OpenCvChessboard();
   const BoardDetector detector(board);
   int photos = 0;
   for (const char* side : {"left", "right"})
-    for (int i = 1; i <= 14; ++i) {
-      if (i == 10) continue;  // not in OpenCV's sample set
-      char name[32];
-      std::snprintf(name, sizeof(name), "%s%02d.jpg", side, i);
-      const cv::Mat image = cv::imread((dir / name).string(), cv::IMREAD_GRAYSCALE);
+    for (const std::filesystem::path& path : testing::OpenCvChessboardPhotos(dir, side)) {
+      const std::string name = path.filename().string();
+      const cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
       ASSERT_FALSE(image.empty()) << name;
       const BoardDetection detection = detector.Detect(image);
       EXPECT_EQ(detection.size(), 54) << name;
@@ -119,7 +107,7 @@ TEST(ChessboardDetector, FindsAllInnerCornersInAll26Photos) {
 TEST(ChessboardDetector, FirstCornerMatchesOpenCvReferenceUpToOrder) {
   HAMILTON_REQUIRE_SHARED(dir, "images/chessboard-opencv/left01.jpg");
   const cv::Mat image = cv::imread(dir.string(), cv::IMREAD_GRAYSCALE);
-  const BoardDetection detection = BoardDetector(OpenCvSampleBoard()).Detect(image);
+  const BoardDetection detection = BoardDetector(testing::OpenCvChessboard()).Detect(image);
   ASSERT_EQ(detection.size(), 54);
   // opencv460_reference_results.json: corner 0 of left01 at (244.405, 94.137), in OpenCV's order,
   // which may start at another end of the grid: the point must be one of the four grid ends.
@@ -131,7 +119,7 @@ TEST(ChessboardDetector, FirstCornerMatchesOpenCvReferenceUpToOrder) {
 }
 
 TEST(ChessboardDetector, EmptyWhenTheBoardIsNotThere) {
-  const BoardDetector detector(OpenCvSampleBoard());
+  const BoardDetector detector(testing::OpenCvChessboard());
   EXPECT_TRUE(detector.Detect(cv::Mat(480, 640, CV_8UC1, cv::Scalar(90))).empty());
 }
 

@@ -1,15 +1,64 @@
 #pragma once
 // Rendered boards with exact truth for the detector tests: a flat board image warped by a known
 // homography, supersampled and area-averaged (as a sensor integrates light), in the pixel-centre
-// convention (pixel (u, v)'s centre at (u, v)).
+// convention (pixel (u, v)'s centre at (u, v)); the boards of OpenCV's sample photos
+// (../shared/data/images); a pinhole camera calibrated through rendered views.
 
+#include <cstdio>
+#include <filesystem>
 #include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "calib/camera_calibration.h"
+#include "calib/detect/board_detector.h"
+#include "core/board.h"
+
 namespace hamilton::testing {
+
+// OpenCV's sample chessboard (images/chessboard-opencv): 10 x 7 squares of 25 mm, 9 x 6 inner
+// corners.
+inline BoardConfig OpenCvChessboard() {
+  BoardConfig board;
+  board.type = BoardType::kChessboard;
+  board.cols = 10;
+  board.rows = 7;
+  board.square_m = 0.025;
+  return board;
+}
+
+// The 13 photos of one side ("left" or "right") of OpenCV's chessboard set in `dir`: <side>01.jpg
+// to <side>14.jpg without <side>10.jpg, which is not in OpenCV's sample set.
+inline std::vector<std::filesystem::path> OpenCvChessboardPhotos(const std::filesystem::path& dir,
+                                                                 const char* side = "left") {
+  std::vector<std::filesystem::path> images;
+  for (int i = 1; i <= 14; ++i) {
+    if (i == 10) continue;
+    char name[32];
+    std::snprintf(name, sizeof(name), "%s%02d.jpg", side, i);
+    images.push_back(dir / name);
+  }
+  return images;
+}
+
+// A ChArUco board of `cols` x `rows` squares of side `square_m`, markers of side `marker_m`
+// (metres), DICT_6X6_250.
+inline BoardConfig MakeCharucoBoard(int cols, int rows, double square_m, double marker_m) {
+  BoardConfig board;
+  board.type = BoardType::kCharuco;
+  board.cols = cols;
+  board.rows = rows;
+  board.square_m = square_m;
+  board.marker_m = marker_m;
+  board.dictionary = "DICT_6X6_250";
+  return board;
+}
+
+// The board of OpenCV's ChArUco tutorial photos (images/charuco-opencv): 5 x 7 squares of 40 mm,
+// 20 mm markers, DICT_6X6_250.
+inline BoardConfig OpenCvCharucoTutorialBoard() { return MakeCharucoBoard(5, 7, 0.04, 0.02); }
 
 // Maps a pixel through a homography.
 inline Eigen::Vector2d ApplyHomography(const cv::Matx33d& h, const Eigen::Vector2d& p) {
@@ -86,6 +135,41 @@ inline std::vector<cv::Matx33d> CameraViews(const cv::Matx33d& K, const cv::Matx
     views.push_back(board_to_image * flat_to_board);
   }
   return views;
+}
+
+struct RenderedCalibration {
+  Camera camera;
+  CameraIntrinsicsSummary summary;
+  std::vector<int> corners_per_view;  // corners detected in each of the eight views
+};
+
+// Detection through calibration: `flat` (a flat image of `board`, see CameraViews for
+// `flat_to_board` and `board_centre`) rendered through the eight CameraViews of the pinhole
+// camera fx 700, fy 705, cx 402.3, cy 297.8 (view i with noise seed i), detected as `board`, and
+// an 800 x 600 camera without distortion calibrated from all eight views; the camera is printed as
+// "rendered <what> camera".
+inline RenderedCalibration CalibrateRenderedCamera(const BoardConfig& board, const cv::Mat& flat,
+                                                   const cv::Matx33d& flat_to_board,
+                                                   const cv::Point2d& board_centre,
+                                                   const char* what) {
+  const cv::Matx33d K(700, 0, 402.3, 0, 705, 297.8, 0, 0, 1);
+  const BoardDetector detector(board);
+  RenderedCalibration result;
+  std::vector<BoardView> views;
+  int frame = 0;
+  for (const cv::Matx33d& h : CameraViews(K, flat_to_board, board_centre)) {
+    const cv::Mat image = RenderWarped(flat, h, cv::Size(800, 600), 4, 0.7, 2.0, frame);
+    const BoardDetection detection = detector.Detect(image);
+    result.corners_per_view.push_back(detection.size());
+    views.push_back(MakeDetectionView(detection, board, frame++, "rendered"));
+  }
+  CameraIntrinsicsOptions options;
+  options.num_distortion = 0;
+  result.camera = CalibrateCameraFromViews(views, 800, 600, "rendered", options, &result.summary);
+  std::printf("rendered %s camera: fx %.3f fy %.3f cx %.3f cy %.3f, rms %.4f px\n", what,
+              result.camera.fx(), result.camera.fy(), result.camera.cx(), result.camera.cy(),
+              result.summary.rms_px);
+  return result;
 }
 
 }  // namespace hamilton::testing

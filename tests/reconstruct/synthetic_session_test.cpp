@@ -35,29 +35,32 @@ ReconstructionEvaluation ReconstructPreset(const std::string& preset, uint64_t s
   return evaluation.reconstruction.value_or(ReconstructionEvaluation{});
 }
 
+// The bars every preset meets: sub-millimetre RMSE, 98 % coverage, 99.5 % labels right, no swaps;
+// printed under `preset`.
+void ExpectTheBars(const char* preset, const ReconstructionEvaluation& e,
+                   const ReconstructSummary& summary) {
+  SCOPED_TRACE(preset);
+  EXPECT_LT(e.marker_rmse_mm, 1.0);
+  EXPECT_GE(e.coverage, 0.98);
+  EXPECT_GE(e.label_accuracy, 0.995);
+  EXPECT_EQ(e.swaps, 0);
+  std::printf("%s: RMSE %.3f mm, coverage %.4f, label accuracy %.5f, swaps %d, %.0f fps\n", preset,
+              e.marker_rmse_mm, e.coverage, e.label_accuracy, e.swaps, summary.frames_per_second);
+}
+
 TEST(SyntheticSession, TinyPresetLabelled) {
   ReconstructSummary summary;
   const ReconstructionEvaluation e = ReconstructPreset("tiny", 3, &summary);
   EXPECT_TRUE(summary.labelled);
   EXPECT_EQ(summary.labelling.tpose_frame, 0);
   EXPECT_TRUE(e.matched_by_name);
-  EXPECT_LT(e.marker_rmse_mm, 1.0);
-  EXPECT_GE(e.coverage, 0.98);
-  EXPECT_GE(e.label_accuracy, 0.995);
-  EXPECT_EQ(e.swaps, 0);
-  std::printf("tiny: RMSE %.3f mm, coverage %.4f, label accuracy %.5f, swaps %d, %.0f fps\n",
-              e.marker_rmse_mm, e.coverage, e.label_accuracy, e.swaps, summary.frames_per_second);
+  ExpectTheBars("tiny", e, summary);
 }
 
 TEST(SyntheticSession, SmallPresetMeetsTheBars) {
   ReconstructSummary summary;
   const ReconstructionEvaluation e = ReconstructPreset("small", 7, &summary);
-  EXPECT_LT(e.marker_rmse_mm, 1.0);
-  EXPECT_GE(e.coverage, 0.98);
-  EXPECT_GE(e.label_accuracy, 0.995);
-  EXPECT_EQ(e.swaps, 0);
-  std::printf("small: RMSE %.3f mm, coverage %.4f, label accuracy %.5f, swaps %d, %.0f fps\n",
-              e.marker_rmse_mm, e.coverage, e.label_accuracy, e.swaps, summary.frames_per_second);
+  ExpectTheBars("small", e, summary);
 }
 
 }  // namespace
