@@ -64,21 +64,14 @@ void InitializeAllIntrinsics(const std::vector<RigCalibrationInput>& cameras,
                              std::vector<CameraViews>* views) {
   const int n = static_cast<int>(cameras.size());
   std::atomic<int> done{0};
-  // Every camera runs; the first camera's error (by index, not by time) is the one reported.
-  std::vector<std::exception_ptr> errors(n);
   Report(options, "intrinsics", 0, n);
+  // A camera that fails stops the others; the error is the first camera's (by index).
   ParallelFor(n, std::max(1, options.bundle_adjustment.num_threads), [&](long c, int) {
-    try {
-      (*views)[c].init = InitializeIntrinsics(cameras[c].name, cameras[c].width, cameras[c].height,
-                                              (*views)[c].usable, options.intrinsics);
-    } catch (...) {
-      errors[c] = std::current_exception();
-    }
+    (*views)[c].init = InitializeIntrinsics(cameras[c].name, cameras[c].width, cameras[c].height,
+                                            (*views)[c].usable, options.intrinsics);
     ++done;
   });
   Report(options, "intrinsics", done, n);
-  for (const std::exception_ptr& error : errors)
-    if (error) std::rethrow_exception(error);
 }
 
 // First extrinsics, cam_from_world, and whether the floor set the world frame.

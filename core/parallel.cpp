@@ -21,13 +21,17 @@ void ParallelFor(long jobs, int num_threads,
   std::atomic<bool> failed{false};
   std::mutex mutex;
   std::exception_ptr error;
+  long error_index = jobs;
   auto worker = [&](int thread) {
     for (long i = next++; i < jobs && !failed; i = next++) {
       try {
         job(i, thread);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
+        if (i < error_index) {
+          error = std::current_exception();
+          error_index = i;
+        }
         failed = true;
       }
     }

@@ -13,8 +13,9 @@ int ThreadCount(int requested, long jobs);
 // Runs job(index, thread) for every index in [0, jobs) on ThreadCount(num_threads, jobs)
 // threads; thread 0 is the calling thread (so a job may report progress from there alone), and
 // indices are handed out in increasing order. Jobs run concurrently: they must synchronise what
-// they share. The first exception a job throws stops the other threads before their next index
-// and is rethrown here once all have stopped.
+// they share. An exception stops the other threads before their next index; once all have
+// stopped, the exception of the lowest failing index is rethrown: the one a plain loop would
+// have thrown (every lower index had been handed out and ran to its end), whatever the timing.
 void ParallelFor(long jobs, int num_threads,
                  const std::function<void(long index, int thread)>& job);
 

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -43,6 +44,24 @@ TEST(Parallel, EveryIndexOnceAndThreadZeroIsTheCaller) {
   ASSERT_EQ(zero_ids.size(), 1u);
   EXPECT_EQ(*zero_ids.begin(), std::this_thread::get_id());
   ParallelFor(0, 2, [&](long, int) { ADD_FAILURE() << "no job expected"; });
+}
+
+TEST(Parallel, TheLowestFailingIndexIsTheErrorWhateverTheTiming) {
+  // Index 3 fails late, index 40 at once: a plain loop would throw 3's, and so does ParallelFor.
+  for (int repeat = 0; repeat < 20; ++repeat) {
+    try {
+      ParallelFor(100, 4, [&](long i, int) {
+        if (i == 3) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          throw std::runtime_error("3");
+        }
+        if (i >= 40) throw std::runtime_error(std::to_string(i));
+      });
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "3");
+    }
+  }
 }
 
 TEST(Parallel, TheFirstExceptionStopsTheLoopAndReachesTheCaller) {
