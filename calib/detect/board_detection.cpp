@@ -16,32 +16,6 @@ std::vector<CornerObservation> BoardDetection::ToCornerObservations() const {
   return corners;
 }
 
-cv::Mat ToGrey8(const cv::Mat& image) {
-  CheckArgument(!image.empty(), "ToGrey8: empty image");
-  CheckArgument(image.depth() == CV_8U || image.depth() == CV_16U,
-                "ToGrey8: needs an 8- or 16-bit image");
-  cv::Mat grey;
-  switch (image.channels()) {
-    case 1:
-      grey = image;
-      break;
-    case 3:
-      cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-      break;
-    case 4:
-      cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-      break;
-    default:
-      CheckArgument(false, "ToGrey8: needs 1, 3 or 4 channels");
-  }
-  if (grey.depth() == CV_16U) {
-    cv::Mat scaled;
-    grey.convertTo(scaled, CV_8U, 1.0 / 257.0);
-    grey = scaled;
-  }
-  return grey;
-}
-
 void SortCornersById(BoardDetection* detection) {
   std::vector<size_t> order(detection->corner_ids.size());
   std::iota(order.begin(), order.end(), 0);

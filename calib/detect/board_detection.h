@@ -40,10 +40,6 @@ struct BoardDetection {
   std::vector<CornerObservation> ToCornerObservations() const;
 };
 
-// A grey 8-bit image of `image` (8- or 16-bit, 1, 3 or 4 channels; BGR order as cv::imread gives):
-// a shallow copy when it is one already.
-cv::Mat ToGrey8(const cv::Mat& image);
-
 // Sorts a detection's corners by id (tags keep their order). Helper for the detectors.
 void SortCornersById(BoardDetection* detection);
 

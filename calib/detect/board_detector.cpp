@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error.h"
+#include "core/io/frame_source.h"
 
 namespace hamilton {
 

@@ -37,7 +37,8 @@ class BoardDetector {
   BoardDetector(BoardDetector&&) noexcept;
   BoardDetector& operator=(BoardDetector&&) noexcept;
 
-  // The board's corners in `image` (formats as ToGrey8 accepts); empty when not found.
+  // The board's corners in `image` (formats as ToGrey8 of core/io/frame_source.h accepts); empty
+  // when not found.
   BoardDetection Detect(const cv::Mat& image) const;
 
   const BoardConfig& board() const { return board_; }

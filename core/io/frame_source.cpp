@@ -34,23 +34,6 @@ bool IsFrameNumber(const std::string& stem) {
          stem.find_first_not_of("0123456789") == std::string::npos;
 }
 
-cv::Mat ToGrey(const cv::Mat& frame) {
-  cv::Mat grey;
-  if (frame.channels() == 3) {
-    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-  } else if (frame.channels() == 4) {
-    cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
-  } else {
-    grey = frame;
-  }
-  if (grey.depth() != CV_8U) {
-    cv::Mat scaled;
-    grey.convertTo(scaled, CV_8U, grey.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
-    grey = scaled;
-  }
-  return grey;
-}
-
 // FFmpeg only: it reads every format the project writes or meets, and OpenCV's fallback to
 // GStreamer would print its own errors for a file FFmpeg cannot open.
 cv::VideoCapture OpenVideo(const fs::path& video) {
@@ -104,6 +87,23 @@ std::optional<FrameSource> FindFrameSource(const fs::path& folder, const std::st
                      "a second take for camera " + camera + " beside " + files[0].string());
   if (LooksLikeVideo(files[0])) return FrameSource{FrameSource::Kind::kVideo, files[0], {}};
   return FrameSource{FrameSource::Kind::kImages, files[0], {{0, files[0]}}};
+}
+
+cv::Mat ToGrey8(const cv::Mat& image) {
+  CheckArgument(!image.empty(), "ToGrey8: empty image");
+  CheckArgument(image.depth() == CV_8U || image.depth() == CV_16U,
+                "ToGrey8: needs an 8- or 16-bit image");
+  CheckArgument(image.channels() == 1 || image.channels() == 3 || image.channels() == 4,
+                "ToGrey8: needs 1, 3 or 4 channels");
+  cv::Mat grey = image;
+  if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  if (image.channels() == 4) cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  if (grey.depth() == CV_16U) {
+    cv::Mat scaled;
+    grey.convertTo(scaled, CV_8U, 1.0 / 257.0);
+    grey = scaled;
+  }
+  return grey;
 }
 
 cv::Mat ReadGreyImage(const fs::path& path) {
@@ -160,7 +160,7 @@ int ForEachFrame(const FrameSource& source, const FrameVisitor& visit, int strid
     }
     if (!capture.read(frame_image) || frame_image.empty()) break;
     ++visited;
-    if (!visit(frame, ToGrey(frame_image))) break;
+    if (!visit(frame, ToGrey8(frame_image))) break;
   }
   CheckInput(frame > 0, source.path.string(), "", "the video has no frames");
   return visited;

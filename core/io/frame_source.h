@@ -52,6 +52,11 @@ std::vector<std::pair<int, std::filesystem::path>> NumberedImages(
 std::optional<FrameSource> FindFrameSource(const std::filesystem::path& folder,
                                            const std::string& camera);
 
+// A grey 8-bit image of `image` (8- or 16-bit, 1, 3 or 4 channels; BGR order as cv::imread and
+// cv::VideoCapture give): a shallow copy when it is one already. Throws std::invalid_argument for
+// anything else. Colour uses OpenCV's BGR weights, 16 bits are scaled by 1/257.
+cv::Mat ToGrey8(const cv::Mat& image);
+
 // Reads an image file as 8-bit grey; throws InputError naming the file when it cannot.
 cv::Mat ReadGreyImage(const std::filesystem::path& path);
 
