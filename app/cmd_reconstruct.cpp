@@ -99,16 +99,11 @@ void Run(const ReconstructArgs& args) {
       std::fflush(stderr);
     };
   }
-  // Cameras recorded as images or videos get their blobs detected first, here rather than inside
-  // ReconstructSession (which then finds the CSV files), so that the summary can be printed:
-  // ReconstructSummary::images comes back empty.
-  const ImageCentroidSummary detected = DetectSessionCentroids(
-      dir, options.images,
-      progress ? ImageCentroidProgress([&](double f) { progress("blobs", f); })
-               : ImageCentroidProgress());
+  // Cameras recorded as images or videos get their blobs detected first (ReconstructSession:
+  // ReconstructSummary::images says what was detected).
   const ReconstructSummary summary = ReconstructSession(dir, options, progress);
   if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
-  PrintDetected(detected);
+  PrintDetected(summary.images);
   PrintSummary(summary);
 }
 

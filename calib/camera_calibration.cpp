@@ -7,7 +7,6 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "calib/intrinsics_init.h"
 #include "core/error.h"
@@ -228,9 +227,7 @@ Camera CalibrateCameraFromImages(const BoardConfig& board,
   for (size_t i = 0; i < images.size(); ++i) {
     const std::string source = images[i].string();
     CheckInput(std::filesystem::is_regular_file(images[i]), source, "", "no such file");
-    const cv::Mat image = cv::imread(source, cv::IMREAD_GRAYSCALE);
-    CheckInput(!image.empty(), source, "", "cannot read the image (not an image OpenCV decodes)");
-    take.Add(detector, image, source, 0, summary);
+    take.Add(detector, ReadGreyImage(images[i]), source, 0, summary);
     if (options.progress)
       options.progress(static_cast<int>(i) + 1, static_cast<int>(images.size()));
   }
@@ -269,7 +266,6 @@ Camera CalibrateCameraFromVideo(const BoardConfig& board, const std::filesystem:
         return true;
       },
       options.video_stride);
-  CheckInput(summary->num_frames > 0, source, "", "the video holds no frame OpenCV can decode");
   CheckInput(summary->num_detected > 0, source, "",
              "the " + BoardDescription(board) + " was not found in any of the " +
                  std::to_string(summary->num_frames) + " frames read");

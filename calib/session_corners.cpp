@@ -18,17 +18,6 @@ namespace {
 fs::path CalibrationFolder(const fs::path& dir) { return dir / "calibration"; }
 fs::path FloorFolder(const fs::path& dir) { return dir / "calibration" / "floor"; }
 
-// Frames `source` will hand over with `stride` (the video's header count, which may be
-// approximate).
-int ExpectedFrames(const FrameSource& source, int stride) {
-  if (!source.is_video()) {
-    int n = 0;
-    for (const auto& image : source.images) n += image.first % stride == 0 ? 1 : 0;
-    return n;
-  }
-  return (ApproximateFrameCount(source) + stride - 1) / stride;
-}
-
 void AddFrame(CameraCorners* corners, int frame, const BoardDetection& detection) {
   if (static_cast<int>(corners->frames.size()) <= frame) corners->frames.resize(frame + 1);
   corners->frames[frame] = detection.ToCornerObservations();
@@ -117,7 +106,8 @@ SessionCornerSummary DetectSessionCorners(const fs::path& dir, const SessionCorn
   }
   // Cameras run in parallel, one detector each; frames of one camera in order.
   int expected_frames = 0;
-  for (const CameraJob& job : todo) expected_frames += ExpectedFrames(job.take, options.stride);
+  for (const CameraJob& job : todo)
+    expected_frames += ApproximateFrameCount(job.take, options.stride);
   expected_frames = std::max(1, expected_frames);
   std::mutex mutex;
   int done = 0;

@@ -127,11 +127,19 @@ std::array<int, 2> FrameSize(const FrameSource& source) {
   return {frame.cols, frame.rows};
 }
 
-int ApproximateFrameCount(const FrameSource& source) {
-  if (!source.is_video()) return static_cast<int>(source.images.size());
+int ApproximateFrameCount(const FrameSource& source, int stride, int max_frames) {
+  CheckArgument(stride >= 1 && max_frames >= 0, "ApproximateFrameCount: bad stride or limit");
+  if (!source.is_video()) {
+    int n = 0;
+    for (const auto& image : source.images)
+      n += image.first % stride == 0 && (max_frames == 0 || image.first < max_frames) ? 1 : 0;
+    return n;
+  }
   cv::VideoCapture capture(source.path.string(), cv::CAP_FFMPEG);
-  const double count = capture.isOpened() ? capture.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
-  return count > 0.0 && count < 1e9 ? static_cast<int>(count) : 0;
+  const double header = capture.isOpened() ? capture.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
+  int frames = header > 0.0 && header < 1e9 ? static_cast<int>(header) : 0;
+  if (max_frames > 0) frames = frames > 0 ? std::min(frames, max_frames) : max_frames;
+  return (frames + stride - 1) / stride;
 }
 
 int ForEachFrame(const FrameSource& source, const FrameVisitor& visit, int stride, int max_frames) {

@@ -64,9 +64,10 @@ cv::Mat ReadGreyImage(const std::filesystem::path& path);
 // InputError naming the file when it cannot be read.
 std::array<int, 2> FrameSize(const FrameSource& source);
 
-// How many frames the source holds: the images, or the frame count in the video's header (which
-// may be approximate, and 0 when the header has none or the video cannot be opened). For progress.
-int ApproximateFrameCount(const FrameSource& source);
+// How many frames ForEachFrame(source, ..., stride, max_frames) will visit, for progress: exact
+// for images; for a video from its header's frame count, which may be approximate (or absent: then
+// max_frames, or 0).
+int ApproximateFrameCount(const FrameSource& source, int stride = 1, int max_frames = 0);
 
 // Calls visit(frame index, 8-bit grey image) for every `stride`-th frame in order (frame indices
 // divisible by `stride`), until `visit` returns false or the frames end; `max_frames` > 0 stops

@@ -121,14 +121,6 @@ Take DetectTake(const FrameSource& source, int max_frames, int required, const B
              : DetectImages(source, max_frames, required, options, num_threads, frame_done);
 }
 
-// The frames a video's header announces (approximate; 0 when it has none), for progress only.
-// The frames `source` is expected to hand over, for progress.
-int ExpectedFrames(const FrameSource& source, int max_frames) {
-  const int held =
-      source.is_video() ? ApproximateFrameCount(source) : source.images.back().first + 1;
-  return std::max(1, max_frames > 0 && (held == 0 || held > max_frames) ? max_frames : held);
-}
-
 // Counts frames done over `total` and reports the fraction, from one thread at a time.
 class FrameCounter {
  public:
@@ -187,7 +179,7 @@ void DetectJobs(std::vector<CameraJob>* jobs, int required, const BlobOptions& o
       ImageFrames(job.source, max_frames, required);
   }
   long total = 0;
-  for (const CameraJob& job : *jobs) total += ExpectedFrames(job.source, max_frames);
+  for (const CameraJob& job : *jobs) total += ApproximateFrameCount(job.source, 1, max_frames);
   FrameCounter counter(total, progress);
   const std::function<void()> frame_done = counter.Callback();
   std::vector<CameraJob*> videos;
@@ -217,7 +209,7 @@ CameraCentroids DetectCameraCentroids(const FrameSource& source, int num_frames,
   CheckArgument(problem.empty(), "BlobOptions: " + problem);
   CheckArgument(num_frames >= 0, "DetectCameraCentroids: negative frame count");
   CheckArgument(num_threads >= 0, "DetectCameraCentroids: negative thread count");
-  FrameCounter counter(progress ? ExpectedFrames(source, num_frames) : 1, progress);
+  FrameCounter counter(progress ? ApproximateFrameCount(source, 1, num_frames) : 1, progress);
   Take take = DetectTake(source, num_frames, num_frames, options, num_threads, counter.Callback());
   if (summary) *summary = take.blobs;
   return std::move(take.centroids);
