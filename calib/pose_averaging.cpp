@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-
 #include "core/error.h"
+#include "core/rotation/averaging.h"
+#include "core/rotation/conversions.h"
 
 namespace hamilton {
 
@@ -28,7 +28,7 @@ size_t Medoid(const std::vector<Eigen::Quaterniond>& rotations, int max_candidat
   double best_sum = INFINITY;
   for (size_t i = 0; i < n; i += stride) {
     double sum = 0.0;
-    for (size_t j = 0; j < n; j += stride) sum += RotationAngle(rotations[i], rotations[j]);
+    for (size_t j = 0; j < n; j += stride) sum += AngularDistance(rotations[i], rotations[j]);
     if (sum < best_sum) {
       best_sum = sum;
       best = i;
@@ -47,12 +47,6 @@ std::string PoseAveragingOptions::Check() const {
   return "";
 }
 
-double RotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  // 2 atan2(|vec|, |w|) of a^-1 b is accurate at small angles, unlike 2 acos(dot).
-  const Eigen::Quaterniond d = a.normalized().conjugate() * b.normalized();
-  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
-}
-
 Eigen::Quaterniond RobustMeanRotation(const std::vector<Eigen::Quaterniond>& rotations,
                                       const PoseAveragingOptions& options,
                                       std::vector<bool>* inliers) {
@@ -61,24 +55,19 @@ Eigen::Quaterniond RobustMeanRotation(const std::vector<Eigen::Quaterniond>& rot
       rotations[Medoid(rotations, options.max_medoid_candidates)].normalized();
   std::vector<double> distances;
   distances.reserve(rotations.size());
-  for (const Eigen::Quaterniond& q : rotations) distances.push_back(RotationAngle(medoid, q));
+  for (const Eigen::Quaterniond& q : rotations) distances.push_back(AngularDistance(medoid, q));
   const double threshold =
       std::max(options.outlier_factor * Median(distances), options.min_outlier_angle_rad);
 
-  // Chordal L2 mean: the dominant eigenvector of sum q q^T over the inliers (sign-free).
-  Eigen::Matrix4d scatter = Eigen::Matrix4d::Zero();
+  // The chordal L2 mean of the inliers (core/rotation/averaging.h), on the medoid's side.
+  std::vector<Eigen::Quaterniond> kept;
   if (inliers) inliers->assign(rotations.size(), false);
   for (size_t i = 0; i < rotations.size(); ++i) {
     if (distances[i] > threshold) continue;
-    const Eigen::Vector4d q = rotations[i].normalized().coeffs();
-    scatter += q * q.transpose();
+    kept.push_back(rotations[i]);
     if (inliers) (*inliers)[i] = true;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> solver(scatter);
-  Eigen::Quaterniond mean;
-  mean.coeffs() = solver.eigenvectors().col(3);
-  if (mean.coeffs().dot(medoid.coeffs()) < 0.0) mean.coeffs() = -mean.coeffs();
-  return mean.normalized();
+  return InHemisphereOf(AverageRotations(kept).mean, medoid).normalized();
 }
 
 Rigid3d RobustMeanPose(const std::vector<Rigid3d>& poses, const PoseAveragingOptions& options) {

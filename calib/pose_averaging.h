@@ -27,9 +27,6 @@ struct PoseAveragingOptions {
 // The median of `values` (the mean of the two middle ones for an even count); values not empty.
 double Median(std::vector<double> values);
 
-// Geodesic angle between two rotations, radians in [0, pi].
-double RotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
-
 // The chordal L2 mean of the inliers around the medoid (the sample with the smallest summed angular
 // distance to the others). `inliers`, when given, receives one flag per sample. Requires at least
 // one sample.

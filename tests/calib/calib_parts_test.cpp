@@ -15,6 +15,7 @@
 #include "calib/pose_averaging.h"
 #include "calib/reprojection_error.h"
 #include "core/error.h"
+#include "core/rotation/conversions.h"
 #include "tests/calib/rig_fixture.h"
 #include "tests/testing.h"
 
@@ -78,7 +79,7 @@ TEST(PoseAveraging, RelativePoseIgnoresAFlippedView) {
     b_from_board[f] = b;
   }
   const Rigid3d estimate = RelativePose(a_from_board, b_from_board, PoseAveragingOptions());
-  EXPECT_LT(RotationAngle(estimate.rotation, b_from_a.rotation), 1e-3);
+  EXPECT_LT(AngularDistance(estimate.rotation, b_from_a.rotation), 1e-3);
   EXPECT_LT((estimate.translation - b_from_a.translation).norm(), 0.02);
 }
 
@@ -86,9 +87,9 @@ TEST(PoseAveraging, MeanOfAgreeingRotationsIsExact) {
   std::mt19937 rng(2);
   const Eigen::Quaterniond q = RandomRotation(rng);
   std::vector<Eigen::Quaterniond> samples = {q, Eigen::Quaterniond(-q.coeffs()), q};
-  EXPECT_LT(RotationAngle(RobustMeanRotation(samples, PoseAveragingOptions()), q), 1e-12);
-  EXPECT_NEAR(RotationAngle(Eigen::Quaterniond::Identity(),
-                            Eigen::Quaterniond(Eigen::AngleAxisd(1e-9, Eigen::Vector3d::UnitY()))),
+  EXPECT_LT(AngularDistance(RobustMeanRotation(samples, PoseAveragingOptions()), q), 1e-12);
+  EXPECT_NEAR(AngularDistance(Eigen::Quaterniond::Identity(), Eigen::Quaterniond(Eigen::AngleAxisd(
+                                                                  1e-9, Eigen::Vector3d::UnitY()))),
               1e-9, 1e-18);
 }
 

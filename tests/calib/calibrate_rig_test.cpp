@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "calib/pose_averaging.h"
+#include "core/rotation/conversions.h"
 #include "tests/calib/rig_fixture.h"
 #include "tests/testing.h"
 
@@ -37,7 +38,7 @@ RigErrors CompareRigs(const std::vector<Camera>& truth, const Rig& rig) {
         std::max(errors.max_center_m, (e.CenterInWorld() - t.CenterInWorld()).norm());
     errors.max_rotation_rad =
         std::max(errors.max_rotation_rad,
-                 RotationAngle(e.cam_from_world.rotation, t.cam_from_world.rotation));
+                 AngularDistance(e.cam_from_world.rotation, t.cam_from_world.rotation));
     errors.max_focal_rel = std::max(
         {errors.max_focal_rel, std::abs(e.fx() / t.fx() - 1.0), std::abs(e.fy() / t.fy() - 1.0)});
     errors.max_principal_px =
@@ -104,14 +105,14 @@ TEST(CalibrateRig, WithoutFloorTheFirstCameraIsTheWorld) {
   RigCalibrationSummary summary;
   const Rig rig = CalibrateRig(scene.board, scene.inputs, RigCalibrationOptions(), &summary);
   EXPECT_FALSE(summary.floor_used);
-  EXPECT_LT(RotationAngle(rig.cameras[0].cam_from_world.rotation, Eigen::Quaterniond::Identity()),
+  EXPECT_LT(AngularDistance(rig.cameras[0].cam_from_world.rotation, Eigen::Quaterniond::Identity()),
             1e-12);
   EXPECT_LT(rig.cameras[0].cam_from_world.translation.norm(), 1e-12);
   const Rigid3d truth_world_from_cam0 = scene.truth[0].cam_from_world.Inverse();
   for (size_t c = 1; c < scene.truth.size(); ++c) {
     const Rigid3d truth = scene.truth[c].cam_from_world * truth_world_from_cam0;
     const Rigid3d& estimate = rig.cameras[c].cam_from_world;
-    EXPECT_LT(RotationAngle(estimate.rotation, truth.rotation), 1e-6);
+    EXPECT_LT(AngularDistance(estimate.rotation, truth.rotation), 1e-6);
     EXPECT_LT((estimate.translation - truth.translation).norm(), 1e-6);
   }
 }

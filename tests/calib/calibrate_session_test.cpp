@@ -11,6 +11,7 @@
 #include "calib/pose_averaging.h"
 #include "core/error.h"
 #include "core/io/text_io.h"
+#include "core/rotation/conversions.h"
 #include "synthetic/synthetic_session.h"
 #include "tests/testing.h"
 
@@ -34,9 +35,9 @@ Errors Compare(const Rig& truth, const Rig& rig) {
     const Camera& e = rig.cameras[*index];
     errors.max_center_m =
         std::max(errors.max_center_m, (e.CenterInWorld() - t.CenterInWorld()).norm());
-    errors.max_rotation_deg =
-        std::max(errors.max_rotation_deg,
-                 RotationAngle(e.cam_from_world.rotation, t.cam_from_world.rotation) * 180 / M_PI);
+    errors.max_rotation_deg = std::max(
+        errors.max_rotation_deg,
+        AngularDistance(e.cam_from_world.rotation, t.cam_from_world.rotation) * 180 / M_PI);
     errors.max_focal_pct = std::max(errors.max_focal_pct, 100.0 * std::abs(e.fx() / t.fx() - 1.0));
   }
   return errors;
