@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/text_lines.h"
+#include "core/rotation/conversions.h"
 #include "core/rotation/euler.h"
 
 namespace hamilton {
@@ -365,7 +366,7 @@ AmcMotion ParseAmc(const std::string& text, const AsfSkeleton& skeleton,
   for (int f = 1; f < motion.num_frames(); ++f) {
     for (size_t b = 0; b < skeleton.bones.size(); ++b) {
       Eigen::Quaterniond& q = motion.rotations[static_cast<size_t>(f)][b];
-      if (q.dot(motion.rotations[static_cast<size_t>(f) - 1][b]) < 0.0) q.coeffs() = -q.coeffs();
+      q = InHemisphereOf(q, motion.rotations[static_cast<size_t>(f) - 1][b]);
     }
   }
   return motion;
@@ -432,9 +433,8 @@ BvhMotion AsfAmcToBvh(const AsfSkeleton& skeleton, const AmcMotion& motion, doub
       if (b < 0) continue;
       const Eigen::Quaterniond& c = skeleton.bones[static_cast<size_t>(b)].axis;
       rotations[j] = (c * m[static_cast<size_t>(b)] * c.conjugate()).normalized();
-      if (f > 0 && rotations[j].dot(bvh.rotations[static_cast<size_t>(f) - 1][j]) < 0.0) {
-        rotations[j].coeffs() = -rotations[j].coeffs();
-      }
+      if (f > 0)
+        rotations[j] = InHemisphereOf(rotations[j], bvh.rotations[static_cast<size_t>(f) - 1][j]);
     }
     translations[0] = motion.root_positions[static_cast<size_t>(f)];
   }

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/text_lines.h"
+#include "core/rotation/conversions.h"
 #include "core/rotation/euler.h"
 
 namespace hamilton {
@@ -359,9 +360,8 @@ void ParseMotion(const Lexer& lexer, size_t motion_line, const std::string& file
     if (motion->num_frames() > 1) {
       const auto& previous = motion->rotations[motion->rotations.size() - 2];
       auto& current = motion->rotations.back();
-      for (size_t j = 0; j < current.size(); ++j) {
-        if (current[j].dot(previous[j]) < 0.0) current[j].coeffs() = -current[j].coeffs();
-      }
+      for (size_t j = 0; j < current.size(); ++j)
+        current[j] = InHemisphereOf(current[j], previous[j]);
     }
   }
   CheckInput(motion->num_frames() == *frames, file, Place(lexer.lines.size()),

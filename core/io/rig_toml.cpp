@@ -10,33 +10,13 @@
 #include "core/io/atomic_file.h"
 #include "core/io/text_io.h"
 #include "core/io/toml_util.h"
+#include "core/rotation/conversions.h"
 
 namespace hamilton {
 
 namespace {
 
 using toml_util::Table;
-
-// Rodrigues vector (axis * angle, radians) to a unit quaternion, accurate down to zero angle.
-Eigen::Quaterniond QuaternionFromRodrigues(const Eigen::Vector3d& r) {
-  const double angle = r.norm();
-  // sin(angle / 2) / angle, with its Taylor series where the division would lose digits.
-  const double s = angle < 1e-4 ? 0.5 - angle * angle / 48.0 : std::sin(0.5 * angle) / angle;
-  Eigen::Quaterniond q(std::cos(0.5 * angle), s * r.x(), s * r.y(), s * r.z());
-  q.normalize();
-  return q;
-}
-
-// Unit quaternion to a Rodrigues vector with angle in [0, pi].
-Eigen::Vector3d RodriguesFromQuaternion(Eigen::Quaterniond q) {
-  q.normalize();
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  const double sin_half = q.vec().norm();
-  // angle / sin(angle / 2) = 2 atan2(s, w) / s, which tends to 2 / w as s -> 0.
-  const double factor =
-      sin_half < 1e-8 ? 2.0 / q.w() : 2.0 * std::atan2(sin_half, q.w()) / sin_half;
-  return factor * q.vec();
-}
 
 Camera ReadCamera(const Table& table, const std::string& key) {
   Camera camera;
@@ -82,7 +62,7 @@ Camera ReadCamera(const Table& table, const std::string& key) {
         "fisheye cameras are not supported (only OpenCV's pinhole model with k1..k6, p1, p2)");
 
   const Rigid3d cam_from_world(
-      QuaternionFromRodrigues(Eigen::Vector3d(rotation[0], rotation[1], rotation[2])),
+      QuaternionExp(Eigen::Vector3d(rotation[0], rotation[1], rotation[2])),
       Eigen::Vector3d(translation[0], translation[1], translation[2]));
   camera = MakeCamera(camera.name, camera.width, camera.height, K, distortion, cam_from_world);
   return camera;
@@ -165,7 +145,7 @@ void WriteRigToml(const std::filesystem::path& path, const Rig& rig) {
     out << "matrix = [[" << Float(k[kFx]) << ", 0.0, " << Float(k[kCx]) << "], [0.0, "
         << Float(k[kFy]) << ", " << Float(k[kCy]) << "], [0.0, 0.0, 1.0]]\n";
     out << "distortions = " << FloatArray(k + kK1, DistortionCountToWrite(camera)) << "\n";
-    const Eigen::Vector3d rotation = RodriguesFromQuaternion(camera.cam_from_world.rotation);
+    const Eigen::Vector3d rotation = QuaternionLog(camera.cam_from_world.rotation);
     out << "rotation = " << FloatArray(rotation.data(), 3) << "\n";
     out << "translation = " << FloatArray(camera.cam_from_world.translation.data(), 3) << "\n";
     out << "fisheye = false\n\n";
