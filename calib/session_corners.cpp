@@ -104,6 +104,10 @@ SessionCornerSummary DetectSessionCorners(const fs::path& dir, const SessionCorn
     }
     todo.push_back({camera, std::move(*take), FindFrameSource(FloorFolder(dir), camera)});
   }
+  if (!todo.empty()) {
+    const std::string problem = BoardDetectorProblem(session.board);
+    CheckInput(problem.empty(), paths.session_toml().string(), "[board]", problem);
+  }
   // Cameras run in parallel, one detector each; frames of one camera in order.
   int expected_frames = 0;
   for (const CameraJob& job : todo)

@@ -1,5 +1,7 @@
 #include "calib/detect/board_detector.h"
 
+#include <stdexcept>
+
 #include <opencv2/core.hpp>
 
 #include "core/error.h"
@@ -10,6 +12,15 @@ namespace hamilton {
 std::string BoardDetectorOptions::Check() const {
   for (const std::string& problem : {charuco.Check(), apriltag.Check(), chessboard.Check()})
     if (!problem.empty()) return problem;
+  return "";
+}
+
+std::string BoardDetectorProblem(const BoardConfig& board) {
+  try {
+    const BoardDetector detector(board);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
   return "";
 }
 

@@ -28,6 +28,12 @@ struct BoardDetectorOptions {
 
 // Build once per camera and call Detect per frame: the dictionary, the ArUco board and the AprilTag
 // detector are made once. Detect is not safe to call concurrently on one object.
+// What keeps the detectors from reading `board` (board.Check(), an unknown AprilTag family or
+// ArUco dictionary, one with fewer codes than the board needs, a chessboard under 3 x 3), or ""
+// when nothing does: the detectors' own checks, so that a session's or a BOARD.toml's [board] is
+// refused as bad input before any frame is read.
+std::string BoardDetectorProblem(const BoardConfig& board);
+
 class BoardDetector {
  public:
   // Throws std::invalid_argument when board.Check() or options.Check() fails, or the dictionary or

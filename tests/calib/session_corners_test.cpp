@@ -213,6 +213,22 @@ TEST_F(RenderedTake, BadTakesNameTheFile) {
   EXPECT_THROW(DetectSessionCorners(dir, options), std::invalid_argument);
 }
 
+TEST_F(RenderedTake, ABoardTheDetectorsCannotReadIsBadInputBeforeAnyFrame) {
+  const fs::path dir = Copy("board");
+  SessionConfig session = ReadSessionToml(SessionPaths(dir).session_toml());
+  session.board.type = BoardType::kAprilTagGrid;
+  session.board.family = "tag99h1";  // not a family of the AprilTag library
+  WriteSessionToml(SessionPaths(dir).session_toml(), session);
+  try {
+    DetectSessionCorners(dir);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "[board]");
+    EXPECT_NE(std::string(e.what()).find("tag99h1"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(SessionPaths(dir).calibration_corners(Camera(0))));
+}
+
 TEST_F(RenderedTake, CalibrationRefusesAnImageSizeTheFramesContradict) {
   const fs::path dir = Copy("size");
   SessionConfig session = ReadSessionToml(SessionPaths(dir).session_toml());
