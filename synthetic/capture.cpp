@@ -17,15 +17,6 @@ struct Blob {
   int marker;
 };
 
-// True when the line of sight from `eye` to `point` passes through a capsule (world frame).
-bool Occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& point,
-              const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& axes,
-              const std::vector<double>& radii) {
-  for (size_t i = 0; i < axes.size(); ++i)
-    if (SegmentSegmentDistance(eye, point, axes[i].first, axes[i].second) < radii[i]) return true;
-  return false;
-}
-
 // Merges blobs closer than `distance` (transitively) into one at their mean, marked
 // kMergedCentroid.
 std::vector<Blob> MergeBlobs(std::vector<Blob> blobs, double distance) {
@@ -64,21 +55,16 @@ std::vector<Blob> MergeBlobs(std::vector<Blob> blobs, double distance) {
   return merged;
 }
 
-// The markers and the body capsules' axes of one frame, world frame, metres.
+// The markers and the body capsules of one frame, world frame, metres.
 struct BodyInWorld {
   std::vector<Eigen::Vector3d> markers;
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;
-  std::vector<double> radii;
+  std::vector<WorldCapsule> capsules;
 
   BodyInWorld(const Humanoid& humanoid, const SkeletonPose& pose) {
     const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
     for (const MarkerAttachment& m : humanoid.skeleton.markers)
       markers.push_back(world_from_segment[m.segment] * m.offset_in_segment);
-    for (const BodyCapsule& capsule : humanoid.capsules) {
-      axes.emplace_back(world_from_segment[capsule.segment] * capsule.a_in_segment,
-                        world_from_segment[capsule.segment] * capsule.b_in_segment);
-      radii.push_back(capsule.radius_m);
-    }
+    capsules = CapsulesInWorld(humanoid, world_from_segment);
   }
 };
 
@@ -120,8 +106,7 @@ std::vector<Blob> VisibleBlobs(const Camera& camera, int c, int frame, const Bod
     const Eigen::Vector3d in_cam = camera.cam_from_world * body.markers[m];
     Eigen::Vector2d pixel;
     if (!ProjectsSafely(camera, in_cam, &pixel, options.margin_px)) continue;
-    if (options.self_occlusion && Occluded(center, body.markers[m], body.axes, body.radii))
-      continue;
+    if (options.self_occlusion && Occluded(center, body.markers[m], body.capsules)) continue;
     blobs.push_back({pixel, camera.fx() * options.marker_radius_m / in_cam.z(), m});
   }
   return blobs;

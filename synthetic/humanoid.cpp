@@ -258,4 +258,24 @@ double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
   return ((p0 + s * d1) - (q0 + t * d2)).norm();
 }
 
+std::vector<WorldCapsule> CapsulesInWorld(const Humanoid& humanoid,
+                                          const std::vector<Rigid3d>& world_from_segment) {
+  CheckArgument(world_from_segment.size() == humanoid.skeleton.segments.size(),
+                "CapsulesInWorld: one pose per segment expected");
+  std::vector<WorldCapsule> body;
+  body.reserve(humanoid.capsules.size());
+  for (const BodyCapsule& capsule : humanoid.capsules) {
+    const Rigid3d& pose = world_from_segment[capsule.segment];
+    body.push_back({pose * capsule.a_in_segment, pose * capsule.b_in_segment, capsule.radius_m});
+  }
+  return body;
+}
+
+bool Occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& point,
+              const std::vector<WorldCapsule>& body) {
+  for (const WorldCapsule& capsule : body)
+    if (SegmentSegmentDistance(eye, point, capsule.a, capsule.b) < capsule.radius_m) return true;
+  return false;
+}
+
 }  // namespace hamilton

@@ -61,4 +61,28 @@ double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
 double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                               const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
 
+// The body's occlusion rule, the one of the capture take (synthetic/capture.cpp) and of its
+// images (synthetic/render/capture_render.cpp): a marker is hidden from a camera when the line of
+// sight from the camera centre to the marker centre passes within a capsule's radius of its axis.
+// Markers sit outside every capsule (their own segment's included: they are mounted on the skin),
+// so a marker's own capsule hides it only when the line of sight crosses that segment's body
+// first, as for a marker on the far side of a limb.
+
+// A body capsule in the world frame: the points within radius_m of the segment [a, b], metres.
+struct WorldCapsule {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+};
+
+// humanoid.capsules in the world frame, in their order, given every segment's pose
+// (ForwardKinematics(humanoid.skeleton, pose)).
+std::vector<WorldCapsule> CapsulesInWorld(const Humanoid& humanoid,
+                                          const std::vector<Rigid3d>& world_from_segment);
+
+// True when the line of sight from `eye` to `point` (world frame) passes through a capsule of
+// `body` (from CapsulesInWorld).
+bool Occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& point,
+              const std::vector<WorldCapsule>& body);
+
 }  // namespace hamilton

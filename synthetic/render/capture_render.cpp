@@ -21,31 +21,24 @@ namespace hamilton {
 
 namespace {
 
-// The body's capsules in the world frame at one frame.
-struct Capsules {
-  std::vector<Eigen::Vector3d> a, b;
-  std::vector<double> radius;
-};
-
-Capsules CapsulesInWorld(const Humanoid& humanoid, const SkeletonPose& pose) {
-  const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
-  Capsules capsules;
-  for (const BodyCapsule& capsule : humanoid.capsules) {
-    capsules.a.push_back(world_from_segment[capsule.segment] * capsule.a_in_segment);
-    capsules.b.push_back(world_from_segment[capsule.segment] * capsule.b_in_segment);
-    capsules.radius.push_back(capsule.radius_m);
-  }
-  return capsules;
+// The body's capsules in the world frame at `frame` (synthetic/humanoid.h), empty without
+// self-occlusion.
+std::vector<WorldCapsule> BodyAt(const SyntheticSession& session, int frame,
+                                 const CaptureRenderOptions& options) {
+  if (!options.self_occlusion) return {};
+  return CapsulesInWorld(session.humanoid,
+                         ForwardKinematics(session.humanoid.skeleton, session.poses[frame]));
 }
 
-// True when the line of sight from `eye` to the marker centre passes through a capsule. The
-// marker sits outside every capsule (its own segment's included: it is mounted on the skin), so
-// its own capsule hides it only when the line of sight crosses that segment's body first, as for
-// a marker on the far side of a limb. This is the rule of the capture take (synthetic/capture.cpp).
-bool Occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& marker, const Capsules& body) {
-  for (size_t i = 0; i < body.a.size(); ++i)
-    if (SegmentSegmentDistance(eye, marker, body.a[i], body.b[i]) < body.radius[i]) return true;
-  return false;
+// The body of every frame, so that the cameras of one frame share one forward kinematics.
+std::vector<std::vector<WorldCapsule>> BodyPerFrame(const SyntheticSession& session,
+                                                    const CaptureRenderOptions& options) {
+  std::vector<std::vector<WorldCapsule>> body(session.markers.num_frames);
+  // Frames without a pose are left empty: RenderFrame rejects them.
+  const int num_posed =
+      std::min(session.markers.num_frames, static_cast<int>(session.poses.size()));
+  for (int frame = 0; frame < num_posed; ++frame) body[frame] = BodyAt(session, frame, options);
+  return body;
 }
 
 // The image ellipse of a sphere of `radius_m` centred at `in_cam` (camera frame, metres): the
@@ -99,13 +92,11 @@ std::vector<PixelEllipse> Reflections(const Camera& camera, int c,
 // Visibility of every marker of one camera and frame: drawn (with their ellipses), occluded,
 // dropped.
 void VisibleMarkers(const SyntheticSession& session, int c, int frame,
-                    const CaptureRenderOptions& options, RenderTruth* truth,
-                    std::vector<PixelEllipse>* ellipses) {
+                    const CaptureRenderOptions& options, const std::vector<WorldCapsule>& body,
+                    RenderTruth* truth, std::vector<PixelEllipse>* ellipses) {
   const Camera& camera = session.rig.cameras[c];
   const Eigen::Vector3d eye = camera.CenterInWorld();
   const int num_markers = session.markers.num_markers();
-  const Capsules body =
-      options.self_occlusion ? CapsulesInWorld(session.humanoid, session.poses[frame]) : Capsules{};
   struct Candidate {
     int marker;
     Eigen::Vector3d in_cam;
@@ -178,8 +169,12 @@ std::string CaptureRenderOptions::Check() const {
   return "";
 }
 
-cv::Mat RenderCaptureFrame(const SyntheticSession& session, int camera, int frame,
-                           const CaptureRenderOptions& options, RenderTruth* truth) {
+namespace {
+
+// RenderCaptureFrame, with the body of the frame (BodyAt) given when `body` is not null.
+cv::Mat RenderFrame(const SyntheticSession& session, int camera, int frame,
+                    const CaptureRenderOptions& options, const std::vector<WorldCapsule>* body,
+                    RenderTruth* truth) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), "CaptureRenderOptions: " + problem);
   CheckArgument(camera >= 0 && camera < static_cast<int>(session.rig.cameras.size()),
@@ -194,7 +189,9 @@ cv::Mat RenderCaptureFrame(const SyntheticSession& session, int camera, int fram
   *t = RenderTruth{};
 
   std::vector<PixelEllipse> markers;
-  VisibleMarkers(session, camera, frame, options, t, &markers);
+  const std::vector<WorldCapsule> own =
+      body ? std::vector<WorldCapsule>{} : BodyAt(session, frame, options);
+  VisibleMarkers(session, camera, frame, options, body ? *body : own, t, &markers);
   const std::vector<PixelEllipse> glints = Reflections(cam, camera, options, seed);
   for (const PixelEllipse& glint : glints) t->reflections.push_back(glint.center);
 
@@ -208,6 +205,13 @@ cv::Mat RenderCaptureFrame(const SyntheticSession& session, int camera, int fram
   return AddNoiseAndQuantize(signal, options.background_level, options.read_noise,
                              options.shot_noise_gain,
                              Mix64(seed ^ Mix64(1000003ull * camera + frame)));
+}
+
+}  // namespace
+
+cv::Mat RenderCaptureFrame(const SyntheticSession& session, int camera, int frame,
+                           const CaptureRenderOptions& options, RenderTruth* truth) {
+  return RenderFrame(session, camera, frame, options, nullptr, truth);
 }
 
 std::string FrameFileName(int frame) {
@@ -228,13 +232,14 @@ ImageWriteSummary WriteCaptureImages(const SyntheticSession& session,
   for (const Camera& camera : session.rig.cameras)
     std::filesystem::create_directories(dir / "capture" / camera.name);
   const long jobs = static_cast<long>(num_cameras) * num_frames;
+  const std::vector<std::vector<WorldCapsule>> body = BodyPerFrame(session, options);
   ImageWriteSummary summary;
   ParallelWrite(
       jobs, options.num_threads, progress,
       [&](long job) {
         const int c = static_cast<int>(job / num_frames);
         const int f = static_cast<int>(job % num_frames);
-        const cv::Mat image = RenderCaptureFrame(session, c, f, options);
+        const cv::Mat image = RenderFrame(session, c, f, options, &body[f], nullptr);
         const std::filesystem::path path =
             dir / "capture" / session.rig.cameras[c].name / FrameFileName(f);
         return WritePng(path, image, options.png_compression);
@@ -256,6 +261,7 @@ namespace {
 // Renders and encodes every frame of camera `c` in order into `path`.
 void WriteCameraVideo(const SyntheticSession& session, int c, const std::filesystem::path& path,
                       const CaptureRenderOptions& options, const CaptureVideoOptions& video,
+                      const std::vector<std::vector<WorldCapsule>>& body,
                       const std::function<void()>& frame_done) {
   const Camera& camera = session.rig.cameras[c];
   const double rate = video.rate_hz > 0.0            ? video.rate_hz
@@ -269,7 +275,7 @@ void WriteCameraVideo(const SyntheticSession& session, int c, const std::filesys
     throw std::runtime_error("cannot write " + path.string() + " with codec " + f +
                              " (OpenCV's FFmpeg backend)");
   for (int frame = 0; frame < session.markers.num_frames; ++frame) {
-    writer.write(RenderCaptureFrame(session, c, frame, options));
+    writer.write(RenderFrame(session, c, frame, options, &body[frame], nullptr));
     frame_done();
   }
   writer.release();
@@ -290,6 +296,7 @@ ImageWriteSummary WriteCaptureVideos(const SyntheticSession& session,
   const int num_cameras = static_cast<int>(session.rig.cameras.size());
   const long total = static_cast<long>(num_cameras) * session.markers.num_frames;
   std::filesystem::create_directories(dir / "capture");
+  const std::vector<std::vector<WorldCapsule>> body = BodyPerFrame(session, options);
   std::mutex mutex;
   long done = 0;
   const std::function<void()> frame_done = [&] {
@@ -307,7 +314,7 @@ ImageWriteSummary WriteCaptureVideos(const SyntheticSession& session,
             dir / "capture" / ("." + name + ".partial" + video.extension);
         const std::filesystem::path path = dir / "capture" / (name + video.extension);
         try {
-          WriteCameraVideo(session, static_cast<int>(c), partial, options, video, frame_done);
+          WriteCameraVideo(session, static_cast<int>(c), partial, options, video, body, frame_done);
           std::filesystem::rename(partial, path);
         } catch (...) {
           std::error_code ignored;
