@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/io/bvh.h"
 #include "core/io/c3d.h"
+#include "core/io/markers_io.h"
 #include "core/io/text_lines.h"
 #include "core/io/trc.h"
 
@@ -31,10 +32,6 @@ std::string Kind(const fs::path& path) {
                    "unknown file type '" + ext + "' (expected .c3d, .trc, .bvh)");
 }
 
-MarkerTrajectories ReadMarkers(const fs::path& path) {
-  return Kind(path) == "c3d" ? ReadC3dTrajectories(path) : ReadTrc(path);
-}
-
 void ConvertMarkers(const ConvertOptions& options) {
   const std::string in = Kind(options.input), out = Kind(options.output);
   const bool change_axes = options.y_up_to_z_up || options.z_up_to_y_up;
@@ -43,7 +40,7 @@ void ConvertMarkers(const ConvertOptions& options) {
     WriteC3d(options.output, ReadC3d(options.input));
     return;
   }
-  MarkerTrajectories trajectories = ReadMarkers(options.input);
+  MarkerTrajectories trajectories = ReadMarkerTrajectories(options.input);
   if (options.y_up_to_z_up) TrajectoriesYUpToZUp(&trajectories);
   if (options.z_up_to_y_up) TrajectoriesZUpToYUp(&trajectories);
   if (out == "c3d") {

@@ -122,7 +122,7 @@ void InfoSession(const fs::path& dir) {
   auto present = [](const fs::path& p) { return fs::exists(p) ? "yes" : "no"; };
   std::cout << "rig.toml: " << present(paths.rig_toml())
             << "\nskeleton.toml: " << present(paths.skeleton_toml())
-            << "\nresults/markers.c3d: " << present(paths.results() / "markers.c3d")
+            << "\nresults/markers.c3d: " << present(paths.markers_c3d())
             << "\nresults/joints.csv: " << present(paths.results() / "joints.csv")
             << "\ntruth/: " << present(paths.truth()) << "\n";
 }

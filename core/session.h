@@ -38,6 +38,13 @@ struct SessionPaths {
     return root / "calibration" / "floor" / (camera + ".corners.csv");
   }
   std::filesystem::path results() const { return root / "results"; }
+  std::filesystem::path markers_c3d() const { return results() / "markers.c3d"; }
+  std::filesystem::path markers_trc() const { return results() / "markers.trc"; }
+  // The labelled markers a later step reads: results/markers.c3d when it exists, else
+  // results/markers.trc (which may not exist either).
+  std::filesystem::path markers() const {
+    return std::filesystem::exists(markers_c3d()) ? markers_c3d() : markers_trc();
+  }
   std::filesystem::path truth() const { return root / "truth"; }
 };
 

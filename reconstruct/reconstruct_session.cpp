@@ -222,8 +222,8 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   summary.images = images;  // Reconstruct fills the rest of the summary
   trajectories.first_frame = 0;
   std::filesystem::create_directories(paths.results());
-  summary.c3d_path = paths.results() / "markers.c3d";
-  summary.trc_path = paths.results() / "markers.trc";
+  summary.c3d_path = paths.markers_c3d();
+  summary.trc_path = paths.markers_trc();
   WriteC3dTrajectories(summary.c3d_path, trajectories);
   WriteTrc(summary.trc_path, trajectories);
   return summary;

@@ -2,9 +2,9 @@
 
 #include "core/error.h"
 #include "core/io/bvh.h"
-#include "core/io/c3d.h"
+#include "core/io/markers_io.h"
 #include "core/io/text_io.h"
-#include "core/io/trc.h"
+#include "core/session.h"
 
 namespace hamilton {
 
@@ -15,11 +15,10 @@ std::string SolveSessionOptions::Check() const {
 }
 
 std::filesystem::path SessionMarkersPath(const std::filesystem::path& dir) {
-  const std::filesystem::path c3d = dir / "results" / "markers.c3d";
-  const std::filesystem::path trc = dir / "results" / "markers.trc";
-  if (std::filesystem::exists(c3d)) return c3d;
-  if (std::filesystem::exists(trc)) return trc;
-  throw InputError(c3d.string(), "",
+  const SessionPaths paths(dir);
+  const std::filesystem::path markers = paths.markers();
+  if (std::filesystem::exists(markers)) return markers;
+  throw InputError(paths.markers_c3d().string(), "",
                    "no labelled markers to solve (neither results/markers.c3d nor "
                    "results/markers.trc exists; run `hamilton reconstruct` first)");
 }
@@ -29,16 +28,15 @@ SolveSessionSummary SolveSession(const std::filesystem::path& dir,
                                  const SolveProgress& progress) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), problem);
-  const std::filesystem::path skeleton_path = dir / "skeleton.toml";
+  const SessionPaths paths(dir);
+  const std::filesystem::path skeleton_path = paths.skeleton_toml();
   CheckInput(std::filesystem::exists(skeleton_path), skeleton_path.string(), "",
              "the session has no skeleton.toml");
   const Skeleton skeleton = ReadSkeletonToml(skeleton_path);
 
   SolveSessionSummary summary;
   summary.markers_path = SessionMarkersPath(dir);
-  const MarkerTrajectories trajectories = summary.markers_path.extension() == ".c3d"
-                                              ? ReadC3dTrajectories(summary.markers_path)
-                                              : ReadTrc(summary.markers_path);
+  const MarkerTrajectories trajectories = ReadMarkerTrajectories(summary.markers_path);
   CheckInput(trajectories.num_frames > 0, summary.markers_path.string(), "", "no frames");
   CheckInput(trajectories.rate_hz > 0.0, summary.markers_path.string(), "",
              "the frame rate must be positive");
@@ -50,14 +48,14 @@ SolveSessionSummary SolveSession(const std::filesystem::path& dir,
                  std::to_string(summary.solve.unmatched_markers.size()) + " of " +
                  std::to_string(skeleton.markers.size()) + " skeleton markers have no trajectory)");
 
-  std::filesystem::create_directories(dir / "results");
+  std::filesystem::create_directories(paths.results());
   JointsTake take;
   for (const Segment& s : skeleton.segments) take.segments.push_back(s.name);
   take.poses = solution.poses;
-  summary.joints_path = dir / "results" / "joints.csv";
+  summary.joints_path = paths.results() / "joints.csv";
   WriteJointsCsv(summary.joints_path, take);
   if (options.write_bvh) {
-    summary.bvh_path = dir / "results" / "motion.bvh";
+    summary.bvh_path = paths.results() / "motion.bvh";
     WriteBvh(summary.bvh_path,
              MakeBvhMotion(skeleton, solution.poses, trajectories.rate_hz, options.bvh));
   }

@@ -10,8 +10,9 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
-#include "core/io/c3d.h"
+#include "core/io/markers_io.h"
 #include "core/io/trc.h"
+#include "core/session.h"
 #include "synthetic/evaluation/evaluation.h"
 
 namespace hamilton {
@@ -63,11 +64,6 @@ std::vector<int> ReadVisibility(const fs::path& path, const MarkerTrajectories& 
   return views;
 }
 
-MarkerTrajectories ReadResultMarkers(const fs::path& results) {
-  if (fs::exists(results / "markers.c3d")) return ReadC3dTrajectories(results / "markers.c3d");
-  return ReadTrc(results / "markers.trc");
-}
-
 std::string Number(double value, int decimals = 4) {
   if (!std::isfinite(value)) return "null";
   std::ostringstream out;
@@ -100,11 +96,10 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
   }
 
   const fs::path results = paths.results();
-  const bool have_markers =
-      fs::exists(results / "markers.c3d") || fs::exists(results / "markers.trc");
+  const fs::path markers = paths.markers();
   std::optional<MarkerTrajectories> observed;
-  if (have_markers && fs::exists(truth / "markers.trc")) {
-    observed = ReadResultMarkers(results);
+  if (fs::exists(markers) && fs::exists(truth / "markers.trc")) {
+    observed = ReadMarkerTrajectories(markers);
     const MarkerTrajectories truth_markers = ReadTrc(truth / "markers.trc");
     std::vector<int> views;
     if (fs::exists(truth / "visibility.csv"))

@@ -1,0 +1,14 @@
+#pragma once
+// Marker trajectories from a file whose kind comes from its extension: .c3d (core/io/c3d.h
+// ReadC3dTrajectories) or .trc (core/io/trc.h ReadTrc), in any letter case.
+
+#include <filesystem>
+
+#include "core/trajectories.h"
+
+namespace hamilton {
+
+// Throws InputError naming the file for another extension, and whatever the reader throws.
+MarkerTrajectories ReadMarkerTrajectories(const std::filesystem::path& path);
+
+}  // namespace hamilton
