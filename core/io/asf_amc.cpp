@@ -35,15 +35,20 @@ class Reader {
  public:
   Reader(const std::string& file) : file_(file) {}
   void Check(bool condition, size_t line, const std::string& what) const {
-    CheckInput(condition, file_, Place(line), what);
+    if (!condition) Fail(line, what);
+  }
+  // For the checks that run per frame or per value: `if (!ok) Fail(...)` builds the message only
+  // on failure, where Check builds it every time.
+  [[noreturn]] void Fail(size_t line, const std::string& what) const {
+    throw InputError(file_, Place(line), what);
   }
   double Number(std::string_view s, size_t line) const {
     std::string_view t = s;
     if (!t.empty() && t.front() == '+') t.remove_prefix(1);
     double value = 0.0;
     const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
-    Check(!t.empty() && error == std::errc() && end == t.data() + t.size() && std::isfinite(value),
-          line, "bad number '" + std::string(s) + "'");
+    if (t.empty() || error != std::errc() || end != t.data() + t.size() || !std::isfinite(value))
+      Fail(line, "bad number '" + std::string(s) + "'");
     return value;
   }
   Eigen::Vector3d Vector(const std::vector<std::string_view>& w, size_t first, size_t line) const {
@@ -338,12 +343,13 @@ AmcMotion ParseAmc(const std::string& text, const AsfSkeleton& skeleton,
     if (w.size() == 1 && by_name.count(std::string(w[0])) == 0) {  // a frame number
       long long number = 0;
       const auto [end, error] = std::from_chars(w[0].data(), w[0].data() + w[0].size(), number);
-      r.Check(error == std::errc() && end == w[0].data() + w[0].size(), i,
-              "expected a frame number, got '" + std::string(w[0]) + "'");
+      if (error != std::errc() || end != w[0].data() + w[0].size())
+        r.Fail(i, "expected a frame number, got '" + std::string(w[0]) + "'");
       r.Check(std::abs(number) < (1LL << 30), i, "frame number out of range");
-      r.Check(!previous_number || number == *previous_number + 1, i,
-              "frame " + std::to_string(number) + " does not follow frame " +
-                  std::to_string(previous_number.value_or(0)));
+      if (previous_number && number != *previous_number + 1) {
+        r.Fail(i, "frame " + std::to_string(number) + " does not follow frame " +
+                      std::to_string(*previous_number));
+      }
       if (!previous_number) motion.first_frame = static_cast<int>(number);
       previous_number = number;
       motion.root_positions.push_back(skeleton.root_position);
@@ -352,11 +358,12 @@ AmcMotion ParseAmc(const std::string& text, const AsfSkeleton& skeleton,
     }
     r.Check(motion.num_frames() > 0, i, "bone values before the first frame number");
     const auto it = by_name.find(std::string(w[0]));
-    r.Check(it != by_name.end(), i, "unknown bone '" + std::string(w[0]) + "'");
+    if (it == by_name.end()) r.Fail(i, "unknown bone '" + std::string(w[0]) + "'");
     const AsfBone& bone = skeleton.bones[it->second];
-    r.Check(w.size() == bone.dofs.size() + 1, i,
-            "bone '" + bone.name + "' has " + std::to_string(bone.dofs.size()) +
-                " dofs, the line " + std::to_string(w.size() - 1) + " values");
+    if (w.size() != bone.dofs.size() + 1) {
+      r.Fail(i, "bone '" + bone.name + "' has " + std::to_string(bone.dofs.size()) +
+                    " dofs, the line " + std::to_string(w.size() - 1) + " values");
+    }
     values.resize(bone.dofs.size());
     for (size_t k = 0; k < values.size(); ++k) values[k] = r.Number(w[k + 1], i);
     ApplyAmcValues(skeleton, it->second, values, degrees ? kDegToRad : 1.0,

@@ -55,6 +55,12 @@ std::optional<long long> ParseInteger(std::string_view s) {
 
 std::string Place(size_t line) { return "line " + std::to_string(line); }
 
+// Throws the InputError for `line`: the motion checks call it on failure so that they build their
+// messages only then (they run for every frame and value).
+[[noreturn]] void FailLine(const std::string& file, size_t line, const std::string& what) {
+  throw InputError(file, Place(line), what);
+}
+
 // A channel name, case-insensitively (the names BvhChannelName gives).
 std::optional<BvhChannel> ParseChannel(std::string_view s) {
   const std::string lower = ToLower(s);
@@ -339,18 +345,21 @@ void ParseMotion(const Lexer& lexer, size_t motion_line, const std::string& file
   for (; line < lexer.lines.size(); ++line) {
     const std::vector<std::string_view> tokens = SplitWords(lexer.lines[line]);
     if (tokens.empty()) continue;
-    const std::string place = Place(line + 1);
-    CheckInput(motion->num_frames() < *frames, file, place,
-               "more frame lines than 'Frames: " + std::to_string(*frames) + "'");
-    CheckInput(tokens.size() == channel_count, file, place,
+    if (motion->num_frames() >= *frames)
+      FailLine(file, line + 1, "more frame lines than 'Frames: " + std::to_string(*frames) + "'");
+    if (tokens.size() != channel_count) {
+      FailLine(file, line + 1,
                "frame " + std::to_string(motion->num_frames()) + " has " +
                    std::to_string(tokens.size()) + " values, the hierarchy declares " +
                    std::to_string(channel_count) + " channels");
+    }
     for (size_t i = 0; i < tokens.size(); ++i) {
       const std::optional<double> value = ParseDouble(tokens[i]);
-      CheckInput(value.has_value(), file, place,
+      if (!value) {
+        FailLine(file, line + 1,
                  "bad number '" + std::string(tokens[i]) + "' (value " + std::to_string(i + 1) +
                      " of frame " + std::to_string(motion->num_frames()) + ")");
+      }
       values[i] = *value;
     }
     motion->rotations.emplace_back();

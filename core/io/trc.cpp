@@ -109,21 +109,25 @@ TrcHeader ParseHeader(const Lines& lines, const std::string& file) {
 
 bool Blank(std::string_view line) { return Trim(line).empty(); }
 
+// Throws the InputError for data row `line_index`. The row checks below build their messages only
+// when they fail (a row holds thousands of cells).
+[[noreturn]] void FailRow(const std::string& file, size_t line_index, const std::string& what) {
+  throw InputError(file, LinePlace(line_index), what);
+}
+
 // Reads one data row into frame `frame` of `out`.
 void ParseRow(std::string_view line, size_t line_index, int frame, double scale_to_m,
               const std::string& file, MarkerTrajectories* out, int* frame_number) {
   const std::vector<std::string_view> cells = SplitCells(line);
-  const std::string place = LinePlace(line_index);
-  CheckInput(!cells.empty() && !cells[0].empty(), file, place, "the row has no frame number");
+  if (cells.empty() || cells[0].empty()) FailRow(file, line_index, "the row has no frame number");
   const std::optional<double> number = ParseDouble(cells[0]);
-  CheckInput(
-      number && std::isfinite(*number) && std::floor(*number) == *number && std::abs(*number) < 1e9,
-      file, place, "bad frame number '" + std::string(cells[0]) + "'");
-  *frame_number = static_cast<int>(*number);
-  if (cells.size() > 1 && !cells[1].empty()) {
-    const std::optional<double> time = ParseDouble(cells[1]);
-    CheckInput(time.has_value(), file, place, "bad time '" + std::string(cells[1]) + "'");
+  if (!(number && std::isfinite(*number) && std::floor(*number) == *number &&
+        std::abs(*number) < 1e9)) {
+    FailRow(file, line_index, "bad frame number '" + std::string(cells[0]) + "'");
   }
+  *frame_number = static_cast<int>(*number);
+  if (cells.size() > 1 && !cells[1].empty() && !ParseDouble(cells[1]).has_value())
+    FailRow(file, line_index, "bad time '" + std::string(cells[1]) + "'");
   const int markers = out->num_markers();
   for (int m = 0; m < markers; ++m) {
     Eigen::Vector3d p;
@@ -135,10 +139,12 @@ void ParseRow(std::string_view line, size_t line_index, int frame, double scale_
         continue;
       }
       const std::optional<double> value = ParseDouble(cells[column]);
-      CheckInput(value.has_value() && !std::isinf(*value), file, place,
-                 "bad number '" + std::string(cells[column]) + "' in column " +
-                     std::to_string(column + 1) + " (" + "XYZ"[axis] + " of marker '" +
-                     out->labels[static_cast<size_t>(m)] + "')");
+      if (!value || std::isinf(*value)) {
+        FailRow(file, line_index,
+                "bad number '" + std::string(cells[column]) + "' in column " +
+                    std::to_string(column + 1) + " (" + "XYZ"[axis] + " of marker '" +
+                    out->labels[static_cast<size_t>(m)] + "')");
+      }
       if (std::isnan(*value)) present = false;
       p[axis] = *value * scale_to_m;
     }
