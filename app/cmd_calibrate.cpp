@@ -71,27 +71,25 @@ void Run(const CalibrateArgs& args) {
   options.bundle_adjustment.max_iterations = args.max_iterations;
   options.bundle_adjustment.num_threads = args.threads;
   options.outlier_sigmas = args.outlier_sigmas;
-  const std::string problem = options.Check();
-  CheckInput(problem.empty(), "", "options", problem);
+  CheckOptions(options);
   if (ShowProgress()) {
     options.progress = [](const std::string& stage, int done, int total) {
       if (stage == "board corners")
-        std::fprintf(stderr, "\r%s: %d %%   ", stage.c_str(), done);
+        ProgressLine("%s: %d %%", stage.c_str(), done);
       else if (total > 0 && stage == "intrinsics")
-        std::fprintf(stderr, "\r%s: %d/%d   ", stage.c_str(), done, total);
+        ProgressLine("%s: %d/%d", stage.c_str(), done, total);
       else
-        std::fprintf(stderr, "\r%s: iteration %d   ", stage.c_str(), done);
-      std::fflush(stderr);
+        ProgressLine("%s: iteration %d", stage.c_str(), done);
     };
   }
   SessionCornerOptions corners;
   corners.stride = args.stride;
   corners.overwrite = args.redetect;
-  CheckInput(corners.Check().empty(), "", "options", corners.Check());
+  CheckOptions(corners);
   RigCalibrationSummary summary;
   SessionCornerSummary detection;
   const Rig rig = CalibrateSession(dir, options, &summary, corners, &detection);
-  if (ShowProgress()) std::fprintf(stderr, "\r%60s\r", "");
+  ClearProgressLine();
   PrintDetection(detection);
   const std::filesystem::path rig_path = SessionPaths(dir).rig_toml();
   WriteRigToml(rig_path, rig);
@@ -109,10 +107,7 @@ void RegisterCalibrate(CLI::App& app) {
       "from calibration/<camera>.corners.csv; the board on the floor (calibration/floor/) sets\n"
       "the world frame, else the first camera does. Writes DIR/rig.toml");
   cmd->add_option("dir", args->dir, "session folder")->required();
-  cmd->add_option("--distortion", args->num_distortion,
-                  "distortion coefficients per camera: 0, 4, 5 or 8")
-      ->capture_default_str()
-      ->check(CLI::IsMember({0, 4, 5, 8}));
+  AddDistortionOption(cmd, &args->num_distortion);
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: none)")
       ->capture_default_str();
   cmd->add_option("--outlier-sigmas", args->outlier_sigmas,

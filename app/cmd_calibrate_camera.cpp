@@ -85,15 +85,13 @@ void Run(const CalibrateCameraArgs& args) {
   options.max_views = args.max_views;
   options.detector.try_inverted = !args.no_inverted;
   options.detector.chessboard.fixed_half_window_px = args.subpix_window;
-  const std::string problem = options.Check();
-  CheckInput(problem.empty(), "", "options", problem);
+  CheckOptions(options);
   if (ShowProgress())
     options.progress = [](int done, int total) {
       if (total > 0)
-        std::fprintf(stderr, "\rdetecting the board: %d/%d   ", done, total);
+        ProgressLine("detecting the board: %d/%d", done, total);
       else
-        std::fprintf(stderr, "\rdetecting the board: frame %d   ", done);
-      std::fflush(stderr);
+        ProgressLine("detecting the board: frame %d", done);
     };
 
   CameraIntrinsicsSummary summary;
@@ -107,7 +105,7 @@ void Run(const CalibrateCameraArgs& args) {
     const std::vector<std::filesystem::path> images(args.inputs.begin(), args.inputs.end());
     camera = CalibrateCameraFromImages(board, images, options, &summary);
   }
-  if (ShowProgress()) std::fprintf(stderr, "\r%60s\r", "");
+  ClearProgressLine();
   Rig rig;
   rig.cameras.push_back(camera);
   rig.adjusted = false;
@@ -132,9 +130,7 @@ void RegisterCalibrateCamera(CLI::App& app) {
   cmd->add_option("inputs", args->inputs, "images, or one video (.mp4, .mkv, .avi, ...)")
       ->required();
   cmd->add_option("--name", args->name, "the camera's name in the rig")->capture_default_str();
-  cmd->add_option("--distortion", args->num_distortion, "distortion coefficients: 0, 4, 5 or 8")
-      ->capture_default_str()
-      ->check(CLI::IsMember({0, 4, 5, 8}));
+  AddDistortionOption(cmd, &args->num_distortion, "distortion coefficients");
   cmd->add_flag("--fix-aspect", args->fix_aspect, "keep fx = fy");
   cmd->add_flag("--zero-tangential", args->zero_tangential, "keep p1 = p2 = 0");
   cmd->add_option("--stride", args->stride, "videos: detect in every N-th frame")

@@ -90,19 +90,17 @@ void Run(const ReconstructArgs& args) {
   options.drop_unlabelled = !args.keep_unlabelled;
   options.images.blobs = args.blobs;
   options.images.overwrite = args.redetect;
-  const std::string problem = options.Check();
-  CheckInput(problem.empty(), "", "options", problem);
+  CheckOptions(options);
   ReconstructProgress progress;
   if (ShowProgress()) {
     progress = [](const std::string& stage, double fraction) {
-      std::fprintf(stderr, "\r%-16s %5.1f %%   ", stage.c_str(), 100.0 * fraction);
-      std::fflush(stderr);
+      ProgressLine("%-16s %5.1f %%", stage.c_str(), 100.0 * fraction);
     };
   }
   // Cameras recorded as images or videos get their blobs detected first (ReconstructSession:
   // ReconstructSummary::images says what was detected).
   const ReconstructSummary summary = ReconstructSession(dir, options, progress);
-  if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
+  ClearProgressLine();
   PrintDetected(summary.images);
   PrintSummary(summary);
 }

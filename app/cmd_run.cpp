@@ -26,15 +26,11 @@ struct RunArgs {
   bool keep_rig = false;  // use an existing rig.toml instead of calibrating
 };
 
-void ClearProgressLine() {
-  if (ShowProgress()) std::fprintf(stderr, "\r%70s\r", "");
-}
-
 double Calibrate(const fs::path& dir) {
   RigCalibrationOptions options;
   if (ShowProgress())
     options.progress = [](const std::string& stage, int done, int total) {
-      std::fprintf(stderr, "\rcalibrate: %s %d%s   ", stage.c_str(), done,
+      ProgressLine("calibrate: %s %d%s", stage.c_str(), done,
                    total > 0 ? ("/" + std::to_string(total)).c_str() : "");
     };
   RigCalibrationSummary summary;
@@ -51,7 +47,7 @@ double Reconstruct(const fs::path& dir, int* frames) {
   ReconstructProgress progress;
   if (ShowProgress())
     progress = [](const std::string& stage, double fraction) {
-      std::fprintf(stderr, "\rreconstruct: %s %3.0f %%   ", stage.c_str(), 100.0 * fraction);
+      ProgressLine("reconstruct: %s %3.0f %%", stage.c_str(), 100.0 * fraction);
     };
   const auto start = std::chrono::steady_clock::now();
   const ReconstructSummary summary = ReconstructSession(dir, {}, progress);
@@ -70,9 +66,7 @@ double Reconstruct(const fs::path& dir, int* frames) {
 double Solve(const fs::path& dir) {
   SolveProgress progress;
   if (ShowProgress())
-    progress = [](int done, int total) {
-      std::fprintf(stderr, "\rsolve: frame %d/%d   ", done, total);
-    };
+    progress = [](int done, int total) { ProgressLine("solve: frame %d/%d", done, total); };
   const auto start = std::chrono::steady_clock::now();
   const SolveSessionSummary summary = SolveSession(dir, {}, progress);
   ClearProgressLine();

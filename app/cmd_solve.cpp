@@ -44,8 +44,7 @@ void RunSolve(const SolveFlags& flags) {
   options.solve.ik.max_iterations = flags.max_iterations;
   options.solve.first_frame_max_iterations = flags.first_frame_iterations;
   options.write_bvh = !flags.no_bvh;
-  const std::string problem = options.Check();
-  if (!problem.empty()) throw InputError("", "", problem);
+  CheckOptions(options);
 
   SolveProgress progress;
   int last_percent = -1;
@@ -54,11 +53,11 @@ void RunSolve(const SolveFlags& flags) {
       const int percent = total > 0 ? 100 * done / total : 100;
       if (percent == last_percent) return;
       last_percent = percent;
-      std::fprintf(stderr, "\rsolve: frame %d / %d (%d %%)", done, total, percent);
-      if (done == total) std::fprintf(stderr, "\n");
+      ProgressLine("solve: frame %d / %d (%d %%)", done, total, percent);
     };
   }
   const SolveSessionSummary summary = SolveSession(dir, options, progress);
+  ClearProgressLine();
   std::printf("solved %s\n", summary.markers_path.string().c_str());
   std::printf("%s", summary.solve.Format().c_str());
   if (!summary.solve.unmatched_markers.empty()) {

@@ -54,14 +54,12 @@ void RenderImages(const SyntheticSession& session, const std::filesystem::path& 
                   bool capture_video) {
   RenderProgress progress;
   if (ShowProgress())
-    progress = [](double fraction) {
-      std::fprintf(stderr, "\rrendering %3.0f %%   ", 100.0 * fraction);
-    };
+    progress = [](double fraction) { ProgressLine("rendering %3.0f %%", 100.0 * fraction); };
   const ImageWriteSummary calibration = WriteCalibrationImages(session, out, {}, progress);
   const ImageWriteSummary capture = capture_video
                                         ? WriteCaptureVideos(session, out, {}, {}, progress)
                                         : WriteCaptureImages(session, out, {}, progress);
-  if (ShowProgress()) std::fprintf(stderr, "\r%40s\r", "");
+  ClearProgressLine();
   std::printf("  images: calibration %zu files (%.1f MB), capture %zu %s (%.1f MB), %.1f s\n",
               calibration.files, calibration.bytes / 1e6, capture.files,
               capture_video ? "FFV1 videos" : "files", capture.bytes / 1e6,
@@ -74,8 +72,7 @@ void RunSynth(const SynthFlags& flags) {
   if (flags.cameras > 0) options.rig.num_cameras = flags.cameras;
   if (flags.duration_s > 0.0) options.duration_s = flags.duration_s;
   if (flags.calibration_frames > 0) options.calibration.num_frames = flags.calibration_frames;
-  const std::string problem = options.Check();
-  CheckInput(problem.empty(), "", "options", problem);
+  CheckOptions(options);
   if (!flags.motion.empty()) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
                "no such BVH file (--motion)");

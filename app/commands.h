@@ -4,7 +4,11 @@
 // calls the function and prints its Summary. Errors: throw hamilton::InputError for bad input or
 // usage (main prints it and exits 2); anything else is an internal failure (exit 1).
 
+#include <string>
+
 #include <CLI/CLI.hpp>
+
+#include "core/error.h"
 
 namespace hamilton::app {
 
@@ -20,5 +24,25 @@ void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();
+
+// When ShowProgress(): rewrites the progress line on stderr with the printf-style text (padded
+// to blank out a longer previous line) and flushes. Nothing otherwise. Safe from any thread.
+void ProgressLine(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+// When ShowProgress() and a progress line is shown: blanks it and returns to its start.
+void ClearProgressLine();
+
+// Throws InputError("", "options", problem) when `options.Check()` names a problem.
+template <class O>
+void CheckOptions(const O& options) {
+  const std::string problem = options.Check();
+  CheckInput(problem.empty(), "", "options", problem);
+}
+
+// --distortion N, N one of 0, 4, 5 or 8, into *value (its value the default shown); the help says
+// "<description>: 0, 4, 5 or 8".
+CLI::Option* AddDistortionOption(
+    CLI::App* cmd, int* value,
+    const std::string& description = "distortion coefficients per camera");
 
 }  // namespace hamilton::app

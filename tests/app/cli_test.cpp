@@ -60,6 +60,18 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(Hamilton("reconstruct " + testing::TempDir().string() + " --threshold 300").status, 2);
 }
 
+TEST(Cli, InvalidOptionsAreBadInputNamedOptions) {
+  // Every command reports an Options struct's Check() the same way: "options: <problem>".
+  const Result solve = Hamilton("solve " + testing::TempDir().string() + " --max-iterations 0");
+  EXPECT_EQ(solve.status, 2) << solve.output;
+  EXPECT_NE(solve.output.find("options: IkOptions::max_iterations must be >= 1"), std::string::npos)
+      << solve.output;
+  const Result radii =
+      Hamilton("reconstruct " + testing::TempDir().string() + " --min-radius 3 --max-radius 2");
+  EXPECT_EQ(radii.status, 2) << radii.output;
+  EXPECT_NE(radii.output.find("options: "), std::string::npos) << radii.output;
+}
+
 TEST(Cli, TruncatedC3dIsBadInputNamingTheFileAndByte) {
   HAMILTON_REQUIRE_SHARED(source, "c3d/c3d.org/sample01/Eb015pi.c3d");
   const fs::path dir = testing::TempDir();
