@@ -60,20 +60,10 @@ void Run(const CalibrateCameraArgs& args) {
   const std::filesystem::path board_path(args.board);
   CheckInput(std::filesystem::is_regular_file(board_path), args.board, "", "no such file");
   const BoardConfig board = ReadBoardToml(board_path);
-  const std::string board_problem = board.Check();
+  // ReadBoardToml ran board.Check(); what the detectors need besides (a known AprilTag family, a
+  // dictionary with enough markers) is the same check as `hamilton calibrate`'s.
+  const std::string board_problem = BoardDetectorProblem(board);
   CheckInput(board_problem.empty(), args.board, "[board]", board_problem);
-  if (board.type == BoardType::kCharuco)
-    CheckInput(ArucoDictionaryIndex(board.dictionary) >= 0, args.board, "[board].dictionary",
-               "unknown dictionary \"" + board.dictionary + "\" (DICT_6X6_250, DICT_5X5_100, ...)");
-  if (board.type == BoardType::kAprilTagGrid)
-    CheckInput(IsAprilTagFamily(board.family), args.board, "[board].family",
-               "unknown AprilTag family \"" + board.family +
-                   "\" (tag36h11, tag25h9, tag16h5, tagStandard41h12, tagCircle21h7, ...)");
-  try {
-    BoardDetector check(board);  // e.g. a dictionary too small for the board
-  } catch (const std::invalid_argument& e) {
-    throw InputError(args.board, "[board]", e.what());
-  }
   CheckInput(!args.inputs.empty(), "", "arguments", "give images or one video");
 
   CameraIntrinsicsOptions options;
