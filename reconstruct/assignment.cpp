@@ -1,11 +1,7 @@
 #include "reconstruct/assignment.h"
 
-#include <cmath>
+#include <algorithm>
 #include <limits>
-
-#include <Eigen/Dense>
-
-#include "core/error.h"
 
 namespace hamilton {
 
@@ -67,44 +63,6 @@ std::vector<int> SolveAssignment(const Eigen::MatrixXd& cost, double unassigned_
     if (i < rows && j - 1 < cols && cost(i, j - 1) <= 2.0 * unassigned_cost) row_to_col[i] = j - 1;
   }
   return row_to_col;
-}
-
-std::optional<Rigid3d> FitRigid(const std::vector<Eigen::Vector3d>& a,
-                                const std::vector<Eigen::Vector3d>& b, double min_spread_m,
-                                const std::vector<double>& weights) {
-  CheckArgument(a.size() == b.size(), "FitRigid: the point sets differ in size");
-  CheckArgument(weights.empty() || weights.size() == a.size(),
-                "FitRigid: one weight per point is needed");
-  const size_t n = a.size();
-  if (n < 3) return std::nullopt;
-  const auto w = [&](size_t i) { return weights.empty() ? 1.0 : weights[i]; };
-  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
-  double total = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    ca += w(i) * a[i];
-    cb += w(i) * b[i];
-    total += w(i);
-  }
-  if (!(total > 0.0)) return std::nullopt;
-  ca /= total;
-  cb /= total;
-  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < n; ++i) {
-    h += w(i) * (a[i] - ca) * (b[i] - cb).transpose();
-    spread += w(i) * (a[i] - ca) * (a[i] - ca).transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(spread);
-  // Eigenvalues ascending: the middle one is the spread in the second direction.
-  if (!(std::sqrt(std::max(0.0, eig.eigenvalues()[1]) / total) >= min_spread_m))
-    return std::nullopt;
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) d(2, 2) = -1.0;
-  const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
-  Eigen::Quaterniond q(r);
-  q.normalize();
-  return Rigid3d(q, cb - r * ca);
 }
 
 }  // namespace hamilton

@@ -5,10 +5,12 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "core/rigid_fit.h"
 #include "reconstruct/assignment.h"
 
 namespace hamilton {
@@ -34,6 +36,10 @@ std::string LabellingOptions::Check() const {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The template fits (ICP steps and the T-pose anchors) take whatever the matched points give, near
+// collinear or not: no spread check.
+const RigidFitOptions kNoSpreadCheck{.min_spread_ratio = 0.0};
 
 struct TemplateFit {
   std::vector<int> point_of_marker;  // index into the points, -1 unmatched
@@ -101,7 +107,7 @@ TemplateFit FitTemplate(const std::vector<Eigen::Vector3d>& markers,
           a.push_back(markers[i]);
           b.push_back(points[match[i]]);
         }
-      const std::optional<Rigid3d> fit = FitRigid(a, b);
+      const std::optional<Rigid3d> fit = FitRigid(a, b, kNoSpreadCheck);
       if (!fit) break;
       x = *fit;
     }
@@ -261,7 +267,7 @@ void Labeller::LabelTPose(int frame, LabellingSummary* summary) {
       a.push_back(markers[l]);
       b.push_back(points[fit.point_of_marker[l]]);
     }
-  const std::optional<Rigid3d> world_from_template = FitRigid(a, b);
+  const std::optional<Rigid3d> world_from_template = FitRigid(a, b, kNoSpreadCheck);
   for (int l = 0; l < num_labels_; ++l) {
     anchor_[l] = world_from_template ? *world_from_template * markers[l] : markers[l];
     if (fit.point_of_marker[l] >= 0) Assign(track_of_point[fit.point_of_marker[l]], l);
@@ -331,7 +337,10 @@ std::optional<Labeller::Prediction> Labeller::Predict(int l, int f) const {
       b.push_back(references[i].now);
       w.push_back(references[i].hops == 0 ? 1.0 : 0.2);
     }
-    return FitRigid(a, b, options_.min_rigid_spread_m, w);
+    return FitRigid(a, b,
+                    {.weights = std::move(w),
+                     .min_spread_m = options_.min_rigid_spread_m,
+                     .min_spread_ratio = 0.0});
   };
   std::optional<Rigid3d> motion;
   if (same_segment >= 3) motion = fit_from(same_segment);

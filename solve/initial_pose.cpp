@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "core/error.h"
-#include "solve/rigid_fit.h"
+#include "core/rigid_fit.h"
 
 namespace hamilton {
 
@@ -49,7 +49,8 @@ Matches WholeBodyMatches(const Skeleton& skeleton, const std::vector<Eigen::Vect
 
 std::optional<Rigid3d> Fit(const Matches& matches) {
   if (matches.in_frame.size() < 3) return std::nullopt;
-  return FitRigid(matches.in_frame, matches.in_world, matches.weights, 1e-3);
+  return FitRigid(matches.in_frame, matches.in_world,
+                  {.weights = matches.weights, .min_spread_ratio = 1e-3});
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 namespace hamilton {
 
 // For each segment, root first, with at least 3 visible, non-collinear markers of its own: the
-// world_from_segment rotation from a weighted Kabsch fit (solve/rigid_fit.h), turned into the
+// world_from_segment rotation from a weighted Kabsch fit (core/rigid_fit.h), turned into the
 // rotation relative to the parent's already initialised frame; the root's fit also gives the root
 // translation. Segments without such markers keep the rest rotation (identity). When the root has
 // too few markers of its own, every visible marker of the skeleton is fitted in the rest pose

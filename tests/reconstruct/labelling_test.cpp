@@ -182,25 +182,5 @@ TEST(Assignment, HungarianIsOptimal) {
   EXPECT_EQ(SolveAssignment(far, 10.0), (std::vector<int>{0, -1}));
 }
 
-TEST(Assignment, RigidFitRecoversTransform) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const Rigid3d truth(
-      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())),
-      Eigen::Vector3d(0.3, -1.0, 2.0));
-  std::vector<Eigen::Vector3d> a, b;
-  for (int i = 0; i < 5; ++i) {
-    a.emplace_back(u(rng), u(rng), u(rng));
-    b.push_back(truth * a.back());
-  }
-  const std::optional<Rigid3d> fit = FitRigid(a, b);
-  ASSERT_TRUE(fit.has_value());
-  EXPECT_LT((fit->translation - truth.translation).norm(), 1e-12);
-  EXPECT_LT(fit->rotation.angularDistance(truth.rotation), 1e-12);
-  // Collinear points: no rotation.
-  const std::vector<Eigen::Vector3d> line = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
-  EXPECT_FALSE(FitRigid(line, line, 0.01).has_value());
-}
-
 }  // namespace
 }  // namespace hamilton
