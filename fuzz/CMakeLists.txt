@@ -1,7 +1,7 @@
 # libFuzzer targets: one executable per *_fuzz.cpp, linking hamilton_core. Needs clang:
-#   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
-#         -DHAMILTON_BUILD_FUZZ=ON -DHAMILTON_BUILD_TESTS=OFF -DHAMILTON_BUILD_BENCH=OFF
-#   ninja -C build-fuzz c3d_fuzz && build-fuzz/fuzz/c3d_fuzz -max_total_time=300 CORPUS_DIR
+#   sh scripts/fuzz.sh [SECONDS]   (the recipe: configure, build, run each target on real seeds), or
+#   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DHAMILTON_BUILD_FUZZ=ON
+#   cmake --build build-fuzz && build-fuzz/fuzz/c3d_fuzz -max_total_time=300 CORPUS_DIR
 # The library itself is instrumented too (coverage, ASan, UBSan), or the fuzzer would be blind.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HAMILTON_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
