@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/io/bvh.h"
 #include "core/io/c3d.h"
+#include "core/io/c3d_point_kinds.h"
 #include "core/io/markers_io.h"
 #include "core/io/text_lines.h"
 #include "core/io/trc.h"
@@ -23,6 +24,7 @@ struct ConvertOptions {
   bool y_up_to_z_up = false;  // the input is Y up (OpenSim TRC, BVH): turn it to Hamilton's Z up
   bool z_up_to_y_up = false;  // the reverse, for tools that expect Y up
   double scale = 0.0;         // BVH only: multiply offsets and translations (0: keep the numbers)
+  bool all_points = false;    // C3D -> TRC: also the model outputs (angles, forces, ...)
 };
 
 std::string Kind(const fs::path& path) {
@@ -41,6 +43,16 @@ void ConvertMarkers(const ConvertOptions& options) {
     return;
   }
   MarkerTrajectories trajectories = ReadMarkerTrajectories(options.input);
+  if (in == "c3d" && out == "trc" && !options.all_points) {
+    // OpenSim reads every TRC column as a marker: Plug-in Gait's angles, forces, ... stay out.
+    const C3dFile file = ReadC3d(options.input);
+    const std::vector<int> markers = C3dMarkerIndices(file);
+    const size_t dropped = trajectories.labels.size() - markers.size();
+    trajectories = SelectMarkers(trajectories, markers);
+    if (dropped > 0)
+      std::cerr << "note: " << dropped
+                << " model outputs (angles, forces, ...) left out; --all-points keeps them\n";
+  }
   if (options.y_up_to_z_up) TrajectoriesYUpToZUp(&trajectories);
   if (options.z_up_to_y_up) TrajectoriesZUpToYUp(&trajectories);
   if (out == "c3d") {
@@ -99,6 +111,9 @@ void RegisterConvert(CLI::App& app) {
                 "the input is Z up (C3D, TRC only): map (x, y, z) -> (x, z, -y)");
   cmd->add_option("--scale", options->scale,
                   "BVH only: multiply offsets and translations, e.g. 0.01 for cm -> m");
+  cmd->add_flag("--all-points", options->all_points,
+                "C3D -> TRC: keep the model outputs too (angles, forces, moments, powers, segment "
+                "frames, centre of mass); by default only markers, as OpenSim expects");
   cmd->callback([options] { Convert(*options); });
 }
 

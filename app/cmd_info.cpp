@@ -3,12 +3,14 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <string>
 
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/io/bvh.h"
 #include "core/io/c3d.h"
+#include "core/io/c3d_point_kinds.h"
 #include "core/io/frame_source.h"
 #include "core/io/text_io.h"
 #include "core/io/text_lines.h"
@@ -41,6 +43,28 @@ void PrintTrajectories(const MarkerTrajectories& t, const std::string& units) {
   PrintGaps(t);
 }
 
+// Points that are not markers (Plug-in Gait's angles, forces, ..., docs/c3d.md): counted per kind
+// and listed apart, so that "markers:" counts markers only.
+void PrintModelOutputs(const C3dFile& file, const MarkerTrajectories& all) {
+  const std::vector<C3dPointKind> kinds = ClassifyC3dPoints(file);
+  std::map<C3dPointKind, std::vector<std::string>> outputs;
+  for (size_t i = 0; i < kinds.size(); ++i)
+    if (kinds[i] != C3dPointKind::kMarker) outputs[kinds[i]].push_back(all.labels[i]);
+  if (outputs.empty()) return;
+  std::cout << "points: " << kinds.size() << " (model outputs besides the markers:";
+  const char* separator = " ";
+  for (const auto& [kind, labels] : outputs) {
+    std::cout << separator << labels.size() << " " << C3dPointKindName(kind);
+    separator = ", ";
+  }
+  std::cout << ")\n";
+  for (const auto& [kind, labels] : outputs) {
+    std::cout << "  " << C3dPointKindName(kind) << ":";
+    for (const std::string& label : labels) std::cout << " " << label;
+    std::cout << "\n";
+  }
+}
+
 void InfoC3d(const fs::path& path) {
   const C3dFile file = ReadC3d(path);
   const char* processor = file.processor == C3dProcessor::kIntel ? "Intel"
@@ -52,7 +76,9 @@ void InfoC3d(const fs::path& path) {
   for (const C3dGroup& group : file.groups) std::cout << " " << group.name;
   std::cout << "\n";
   for (const std::string& warning : file.warnings) std::cout << "warning: " << warning << "\n";
-  PrintTrajectories(C3dToTrajectories(file), file.PointUnits());
+  const MarkerTrajectories all = C3dToTrajectories(file);
+  PrintModelOutputs(file, all);
+  PrintTrajectories(SelectMarkers(all, C3dMarkerIndices(file)), file.PointUnits());
 }
 
 void InfoBvh(const fs::path& path) {

@@ -60,6 +60,10 @@ struct MarkerGaps {
 };
 MarkerGaps CountGaps(const MarkerTrajectories& trajectories, int marker);
 
+// The markers `keep` (indices into trajectories.labels, in that order), every frame of them.
+MarkerTrajectories SelectMarkers(const MarkerTrajectories& trajectories,
+                                 const std::vector<int>& keep);
+
 }  // namespace hamilton
 
 namespace hamilton {

@@ -138,6 +138,34 @@ TEST(Cli, ConvertC3dToTrcAndBackKeepsThePoints) {
   EXPECT_EQ(line(info.output, "frames:"), line(original.output, "frames:"));
 }
 
+TEST(Cli, InfoCountsMarkersApartFromPlugInGaitOutputs) {
+  HAMILTON_REQUIRE_SHARED(source, "c3d/btk-pig/PiG_Motion-FlatFoot-Full.c3d");
+  const Result r = Hamilton("info " + source.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("\nmarkers: 35\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("points: 193 (model outputs besides the markers: 26 angles, 20 forces, "
+                          "18 moments, 16 powers, 76 segment-frame points, 2 centre of mass)"),
+            std::string::npos)
+      << r.output;
+  // The gap table lists markers only.
+  EXPECT_EQ(r.output.find("  LKneeAngles "), std::string::npos) << r.output;
+}
+
+TEST(Cli, ConvertC3dToTrcKeepsMarkersUnlessAskedForAllPoints) {
+  HAMILTON_REQUIRE_SHARED(source, "c3d/btk-pig/PiG_Motion-FlatFoot-Full.c3d");
+  const fs::path dir = testing::TempDir();
+  const Result markers = Hamilton("convert " + source.string() + " " + (dir / "m.trc").string());
+  ASSERT_EQ(markers.status, 0) << markers.output;
+  EXPECT_NE(markers.output.find("158 model outputs"), std::string::npos) << markers.output;
+  EXPECT_NE(Hamilton("info " + (dir / "m.trc").string()).output.find("markers: 35\n"),
+            std::string::npos);
+  ASSERT_EQ(
+      Hamilton("convert --all-points " + source.string() + " " + (dir / "a.trc").string()).status,
+      0);
+  EXPECT_NE(Hamilton("info " + (dir / "a.trc").string()).output.find("markers: 193\n"),
+            std::string::npos);
+}
+
 TEST(Cli, InfoOnASessionFolder) {
   HAMILTON_REQUIRE_SHARED(session, "sessions/ballet-8cam");
   const Result r = Hamilton("info " + session.string());
