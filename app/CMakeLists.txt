@@ -1,6 +1,16 @@
 # The `hamilton` program: main.cpp dispatches to one thin file per subcommand.
+# `hamilton batch`'s runner and Slurm script writer are a library of their own, which the tests
+# call directly.
+add_library(hamilton_batch STATIC batch.cpp slurm_script.cpp)
+target_include_directories(hamilton_batch PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hamilton_batch PUBLIC hamilton_core)
+hamilton_set_warnings(hamilton_batch)
+
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script.cpp)
 add_executable(hamilton ${app_sources})
 target_link_libraries(hamilton PRIVATE hamilton_core hamilton_synthetic hamilton_calib
-                                       hamilton_reconstruct hamilton_solve CLI11::CLI11 Threads::Threads)
+                                       hamilton_reconstruct hamilton_solve hamilton_batch
+                                       CLI11::CLI11 Threads::Threads)
 hamilton_set_warnings(hamilton)

@@ -21,6 +21,7 @@ void RegisterRun(CLI::App& app);              // app/cmd_run.cpp
 void RegisterEvaluate(CLI::App& app);         // app/cmd_evaluate.cpp
 void RegisterConvert(CLI::App& app);          // app/cmd_convert.cpp
 void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
+void RegisterBatch(CLI::App& app);            // app/cmd_batch.cpp
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

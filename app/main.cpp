@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   RegisterEvaluate(app);
   RegisterConvert(app);
   RegisterInfo(app);
+  RegisterBatch(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

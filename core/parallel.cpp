@@ -2,16 +2,26 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
 namespace hamilton {
 
+int DefaultThreadCount() {
+  if (const char* text = std::getenv("HAMILTON_THREADS")) {
+    char* end = nullptr;
+    const long n = std::strtol(text, &end, 10);
+    if (end != text && *end == '\0' && n > 0) return static_cast<int>(std::min(n, 4096L));
+  }
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
 int ThreadCount(int requested, long jobs) {
-  const long threads =
-      requested > 0 ? requested : static_cast<long>(std::thread::hardware_concurrency());
+  const long threads = requested > 0 ? requested : DefaultThreadCount();
   return static_cast<int>(std::clamp(threads, 1L, std::max(1L, jobs)));
 }
 

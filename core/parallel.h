@@ -7,7 +7,12 @@
 
 namespace hamilton {
 
-// Threads for `requested` (0: all hardware threads), at least 1 and at most max(1, jobs).
+// The threads a stage uses when asked for 0: the environment's HAMILTON_THREADS when it is a
+// positive integer (`hamilton batch` gives each of its sessions a fair share this way), else all
+// hardware threads.
+int DefaultThreadCount();
+
+// Threads for `requested` (0: DefaultThreadCount()), at least 1 and at most max(1, jobs).
 int ThreadCount(int requested, long jobs);
 
 // Runs job(index, thread) for every index in [0, jobs) on ThreadCount(num_threads, jobs)

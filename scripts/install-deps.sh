@@ -3,7 +3,7 @@
 set -eu
 PACKAGES="ca-certificates cmake ninja-build g++ make pkg-config ccache
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libapriltag-dev libflann-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev slurm-wlm munge
   libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev"
 missing=""
 for p in $PACKAGES; do

@@ -1,4 +1,4 @@
-hamilton_add_tests(app LIBS hamilton_core)
+hamilton_add_tests(app LIBS hamilton_core hamilton_batch)
 # The command-line tests run the real program.
 file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(test_source ${app_tests})
