@@ -43,7 +43,7 @@ TEST(Cli, HelpExitsZeroAndListsEverySubcommand) {
   const Result r = Hamilton("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* sub : {"synth", "calibrate", "calibrate-camera", "reconstruct", "solve", "run",
-                          "evaluate", "convert", "info"})
+                          "evaluate", "convert", "info", "batch"})
     EXPECT_NE(r.output.find(sub), std::string::npos) << sub;
 }
 
