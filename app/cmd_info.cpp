@@ -113,8 +113,15 @@ void InfoSession(const fs::path& dir) {
   std::cout << "session: " << s.name << "\nrate: " << s.rate_hz << " Hz\nframes: " << s.frames
             << " (" << (s.rate_hz > 0 ? s.frames / s.rate_hz : 0.0) << " s)\ncameras:";
   for (const std::string& c : s.cameras) std::cout << " " << c;
-  std::cout << "\nboard: " << BoardTypeName(s.board.type) << " " << s.board.cols << "x"
-            << s.board.rows << ", square " << s.board.square_m << " m\n";
+  if (s.board)
+    std::cout << "\nboard: " << BoardTypeName(s.board->type) << " " << s.board->cols << "x"
+              << s.board->rows << ", square " << s.board->square_m << " m\n";
+  if (!s.wand_markers_m.empty()) {
+    std::cout << "wand: " << s.wand_markers_m.size() << " markers over "
+              << s.wand_markers_m.back() - s.wand_markers_m.front() << " m\n";
+  }
+  if (!s.lframe_markers_m.empty())
+    std::cout << "L-frame: " << s.lframe_markers_m.size() << " markers\n";
   for (const std::string& c : s.cameras)
     std::cout << c << ": calibration "
               << TakeDescription(dir / "calibration", c, paths.calibration_corners(c))

@@ -61,7 +61,10 @@ Rig CalibrateSession(const std::filesystem::path& dir, const RigCalibrationOptio
     camera.floor_file = floor.string();
     if (std::filesystem::exists(floor)) camera.floor = ReadCornersCsv(floor);
   }
-  return CalibrateRig(session.board, cameras, options, summary);
+  CheckInput(session.board.has_value(), session_file, "[board]",
+             "missing: the board take (calibration/<camera>.corners.csv) needs the board's "
+             "description (type, cols, rows, square_m, marker_m)");
+  return CalibrateRig(*session.board, cameras, options, summary);
 }
 
 }  // namespace hamilton

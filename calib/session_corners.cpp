@@ -105,7 +105,9 @@ SessionCornerSummary DetectSessionCorners(const fs::path& dir, const SessionCorn
     todo.push_back({camera, std::move(*take), FindFrameSource(FloorFolder(dir), camera)});
   }
   if (!todo.empty()) {
-    const std::string problem = BoardDetectorProblem(session.board);
+    CheckInput(session.board.has_value(), paths.session_toml().string(), "[board]",
+               "missing: detecting the board take needs the board's description");
+    const std::string problem = BoardDetectorProblem(*session.board);
     CheckInput(problem.empty(), paths.session_toml().string(), "[board]", problem);
   }
   // Cameras run in parallel, one detector each; frames of one camera in order.
@@ -117,7 +119,7 @@ SessionCornerSummary DetectSessionCorners(const fs::path& dir, const SessionCorn
   int done = 0;
   std::vector<CameraCornerSummary> results(todo.size());
   ParallelFor(static_cast<long>(todo.size()), options.num_threads, [&](long i, int) {
-    results[i] = DetectCamera(dir, todo[i], session.board, options, [&] {
+    results[i] = DetectCamera(dir, todo[i], *session.board, options, [&] {
       if (!progress) return;
       std::lock_guard<std::mutex> lock(mutex);
       progress(std::min(1.0, static_cast<double>(++done) / expected_frames));

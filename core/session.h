@@ -3,8 +3,11 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/board.h"
 
@@ -18,7 +21,17 @@ struct SessionConfig {
   // Optional `image_size = [width, height]` in [session]: the cameras' sensor size in pixels,
   // needed by calibration when the session holds only corner files (no images). {0, 0} when absent.
   std::array<int, 2> image_size{0, 0};
-  BoardConfig board;
+  // [board]: the calibration target; needed only when the session has a board take.
+  std::optional<BoardConfig> board;
+  // [wand] markers_m: the markers' positions along a straight wand, metres from its first marker,
+  // strictly increasing. Empty when the table is absent.
+  std::vector<double> wand_markers_m;
+  // [lframe] markers_m: the L-frame's marker centres in the world frame it defines (Z up,
+  // metres). Empty when the table is absent.
+  std::vector<Eigen::Vector3d> lframe_markers_m;
+  // [intrinsics] focal_px: the first focal length guess of every camera (pixels) when
+  // calibration/intrinsics.toml is absent.
+  std::optional<double> focal_px;
 };
 
 // Paths inside a session folder, in one place.
@@ -37,6 +50,15 @@ struct SessionPaths {
   std::filesystem::path floor_corners(const std::string& camera) const {
     return root / "calibration" / "floor" / (camera + ".corners.csv");
   }
+  std::filesystem::path wand_dir() const { return root / "calibration" / "wand"; }
+  std::filesystem::path wand_csv(const std::string& camera) const {
+    return wand_dir() / (camera + ".csv");
+  }
+  std::filesystem::path lframe_dir() const { return root / "calibration" / "lframe"; }
+  std::filesystem::path lframe_csv(const std::string& camera) const {
+    return lframe_dir() / (camera + ".csv");
+  }
+  std::filesystem::path intrinsics_toml() const { return root / "calibration" / "intrinsics.toml"; }
   std::filesystem::path results() const { return root / "results"; }
   std::filesystem::path markers_c3d() const { return results() / "markers.c3d"; }
   std::filesystem::path markers_trc() const { return results() / "markers.trc"; }

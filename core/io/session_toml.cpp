@@ -63,6 +63,35 @@ BoardConfig ReadBoard(const Table& table) {
   return board;
 }
 
+// [wand] markers_m: at least one position, strictly increasing.
+std::vector<double> ReadWand(const Table& table) {
+  std::vector<double> markers = table.Doubles("markers_m");
+  if (markers.empty()) table.Fail("markers_m", "the wand needs at least one marker");
+  for (size_t i = 1; i < markers.size(); ++i)
+    if (!(markers[i] > markers[i - 1]))
+      table.Fail("markers_m", "must be strictly increasing (entry " + std::to_string(i + 1) +
+                                  " is not greater than entry " + std::to_string(i) + ")");
+  return markers;
+}
+
+// [lframe] markers_m: three or more [x, y, z] rows, no two closer than 1 mm.
+std::vector<Eigen::Vector3d> ReadLFrame(const Table& table) {
+  const std::vector<std::vector<double>> rows = table.DoubleRows("markers_m");
+  if (rows.size() < 3) table.Fail("markers_m", "the L-frame needs at least three markers");
+  std::vector<Eigen::Vector3d> markers;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].size() != 3)
+      table.Fail("markers_m", "entry " + std::to_string(i + 1) + " is not [x, y, z] (metres)");
+    const Eigen::Vector3d point(rows[i][0], rows[i][1], rows[i][2]);
+    for (size_t j = 0; j < markers.size(); ++j)
+      if ((markers[j] - point).norm() < 1e-3)
+        table.Fail("markers_m", "entries " + std::to_string(j + 1) + " and " +
+                                    std::to_string(i + 1) + " are closer than 1 mm");
+    markers.push_back(point);
+  }
+  return markers;
+}
+
 void WriteBoard(std::ostream& out, const BoardConfig& board) {
   out << "[board]\n";
   out << "type = " << toml_util::Quote(BoardTypeName(board.type)) << "\n";
@@ -108,7 +137,13 @@ SessionConfig ReadSessionToml(const std::filesystem::path& path) {
       table.Fail("image_size", "expected [width, height] in pixels, both positive");
     session.image_size = {static_cast<int>(size[0]), static_cast<int>(size[1])};
   }
-  session.board = ReadBoard(root.SubTable("board"));
+  if (root.Has("board")) session.board = ReadBoard(root.SubTable("board"));
+  if (root.Has("wand")) session.wand_markers_m = ReadWand(root.SubTable("wand"));
+  if (root.Has("lframe")) session.lframe_markers_m = ReadLFrame(root.SubTable("lframe"));
+  if (const std::optional<Table> intrinsics = root.OptionalSubTable("intrinsics")) {
+    session.focal_px = intrinsics->Double("focal_px");
+    if (!(*session.focal_px > 0.0)) intrinsics->Fail("focal_px", "must be positive (pixels)");
+  }
   return session;
 }
 
@@ -124,8 +159,22 @@ void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& se
   out << "]\n";
   if (session.image_size[0] > 0 || session.image_size[1] > 0)
     out << "image_size = [" << session.image_size[0] << ", " << session.image_size[1] << "]\n";
-  out << "\n";
-  WriteBoard(out, session.board);
+  if (session.board) {
+    out << "\n";
+    WriteBoard(out, *session.board);
+  }
+  if (!session.wand_markers_m.empty())
+    out << "\n[wand]\nmarkers_m = "
+        << toml_util::FloatArray(session.wand_markers_m.data(), session.wand_markers_m.size())
+        << "\n";
+  if (!session.lframe_markers_m.empty()) {
+    out << "\n[lframe]\nmarkers_m = [";
+    for (size_t i = 0; i < session.lframe_markers_m.size(); ++i)
+      out << (i ? ", " : "") << toml_util::FloatArray(session.lframe_markers_m[i].data(), 3);
+    out << "]\n";
+  }
+  if (session.focal_px)
+    out << "\n[intrinsics]\nfocal_px = " << toml_util::Float(*session.focal_px) << "\n";
   const std::string text = out.str();
   WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
 }

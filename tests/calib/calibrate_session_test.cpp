@@ -114,7 +114,7 @@ TEST(SmallSession, MeetsTheCalibrationBars) {
     camera.floor = session.floor.corners[c];
   }
   RigCalibrationSummary summary;
-  const Rig rig = CalibrateRig(session.config.board, cameras, RigCalibrationOptions(), &summary);
+  const Rig rig = CalibrateRig(*session.config.board, cameras, RigCalibrationOptions(), &summary);
   const double sigma = options.calibration.noise_px;
   const double two_n = 2.0 * summary.num_observations;
   const double expected_rms = sigma * std::sqrt((two_n - summary.num_free_parameters) / two_n);

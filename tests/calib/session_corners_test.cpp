@@ -216,8 +216,9 @@ TEST_F(RenderedTake, BadTakesNameTheFile) {
 TEST_F(RenderedTake, ABoardTheDetectorsCannotReadIsBadInputBeforeAnyFrame) {
   const fs::path dir = Copy("board");
   SessionConfig session = ReadSessionToml(SessionPaths(dir).session_toml());
-  session.board.type = BoardType::kAprilTagGrid;
-  session.board.family = "tag99h1";  // not a family of the AprilTag library
+  ASSERT_TRUE(session.board.has_value());
+  session.board->type = BoardType::kAprilTagGrid;
+  session.board->family = "tag99h1";  // not a family of the AprilTag library
   WriteSessionToml(SessionPaths(dir).session_toml(), session);
   try {
     DetectSessionCorners(dir);

@@ -22,12 +22,12 @@ TEST(SessionToml, ReadsTheBalletSession) {
   ASSERT_EQ(session.cameras.size(), 8u);
   EXPECT_EQ(session.cameras[0], "cam_01");
   EXPECT_EQ(session.cameras[7], "cam_08");
-  EXPECT_EQ(session.board.type, BoardType::kCharuco);
-  EXPECT_EQ(session.board.cols, 7);
-  EXPECT_EQ(session.board.rows, 5);
-  EXPECT_EQ(session.board.square_m, 0.04);
-  EXPECT_EQ(session.board.marker_m, 0.02);
-  EXPECT_EQ(session.board.dictionary, "DICT_6X6_250");
+  EXPECT_EQ(session.board->type, BoardType::kCharuco);
+  EXPECT_EQ(session.board->cols, 7);
+  EXPECT_EQ(session.board->rows, 5);
+  EXPECT_EQ(session.board->square_m, 0.04);
+  EXPECT_EQ(session.board->marker_m, 0.02);
+  EXPECT_EQ(session.board->dictionary, "DICT_6X6_250");
   EXPECT_EQ(ReadBoardToml(path).cols, 7);
 }
 
@@ -39,13 +39,14 @@ TEST(SessionToml, RoundTrip) {
   session.frames = 2400;
   session.cameras = {"cam_b", "cam_a", "cam c"};
   session.image_size = {1280, 1024};
-  session.board.type = BoardType::kAprilTagGrid;
-  session.board.cols = 6;
-  session.board.rows = 4;
-  session.board.square_m = 0.0881;
-  session.board.marker_m = 0.0264;
-  session.board.family = "tag25h9";
-  session.board.tag_order = TagOrder::kBottomLeft;
+  session.board.emplace();
+  session.board->type = BoardType::kAprilTagGrid;
+  session.board->cols = 6;
+  session.board->rows = 4;
+  session.board->square_m = 0.0881;
+  session.board->marker_m = 0.0264;
+  session.board->family = "tag25h9";
+  session.board->tag_order = TagOrder::kBottomLeft;
   WriteSessionToml(dir / "session.toml", session);
   const SessionConfig back = ReadSessionToml(dir / "session.toml");
   EXPECT_EQ(back.name, session.name);
@@ -53,13 +54,35 @@ TEST(SessionToml, RoundTrip) {
   EXPECT_EQ(back.frames, session.frames);
   EXPECT_EQ(back.cameras, session.cameras);
   EXPECT_EQ(back.image_size, session.image_size);
-  EXPECT_EQ(back.board.type, session.board.type);
-  EXPECT_EQ(back.board.cols, session.board.cols);
-  EXPECT_EQ(back.board.rows, session.board.rows);
-  EXPECT_EQ(back.board.square_m, session.board.square_m);
-  EXPECT_EQ(back.board.marker_m, session.board.marker_m);
-  EXPECT_EQ(back.board.family, session.board.family);
-  EXPECT_EQ(back.board.tag_order, TagOrder::kBottomLeft);
+  EXPECT_EQ(back.board->type, session.board->type);
+  EXPECT_EQ(back.board->cols, session.board->cols);
+  EXPECT_EQ(back.board->rows, session.board->rows);
+  EXPECT_EQ(back.board->square_m, session.board->square_m);
+  EXPECT_EQ(back.board->marker_m, session.board->marker_m);
+  EXPECT_EQ(back.board->family, session.board->family);
+  EXPECT_EQ(back.board->tag_order, TagOrder::kBottomLeft);
+  EXPECT_TRUE(back.wand_markers_m.empty());
+  EXPECT_TRUE(back.lframe_markers_m.empty());
+  EXPECT_FALSE(back.focal_px.has_value());
+}
+
+TEST(SessionToml, WandLFrameAndIntrinsicsRoundTrip) {
+  const fs::path dir = testing::TempDir();
+  SessionConfig session;
+  session.name = "wand";
+  session.rate_hz = 120.0;
+  session.cameras = {"cam_01", "cam_02"};
+  session.wand_markers_m = {0.0, 0.12, 0.5};
+  session.lframe_markers_m = {
+      {0.0, 0.0, 0.012}, {0.2, 0.0, 0.012}, {0.45, 0.0, 0.012}, {0.0, 0.3, 0.012}};
+  session.focal_px = 1187.5;
+  WriteSessionToml(dir / "session.toml", session);
+  const SessionConfig back = ReadSessionToml(dir / "session.toml");
+  EXPECT_FALSE(back.board.has_value());
+  EXPECT_EQ(back.wand_markers_m, session.wand_markers_m);
+  EXPECT_EQ(back.lframe_markers_m, session.lframe_markers_m);
+  ASSERT_TRUE(back.focal_px.has_value());
+  EXPECT_EQ(*back.focal_px, 1187.5);
 }
 
 TEST(SessionToml, AprilGridTagOrder) {
@@ -145,8 +168,23 @@ TEST(SessionToml, BadInputNamesFileAndPlace) {
   ExpectInputError(read, path, "[board]");
   WriteText(path, Replace(good, "DICT_6X6_250", "DICT_6X6_251"));
   ExpectInputError(read, path, "unknown ArUco dictionary");
+  // [board] is optional: a session with only rig.toml and capture/ needs none.
   WriteText(path, good.substr(0, good.find("[board]")));
-  ExpectInputError(read, path, "board: missing key");
+  EXPECT_FALSE(ReadSessionToml(path).board.has_value());
+  WriteText(path, Replace(good, "cols = 7\n", ""));
+  ExpectInputError(read, path, "[board].cols");
+  WriteText(path, good + "[wand]\nmarkers_m = [0.0, 0.5, 0.12]\n");
+  ExpectInputError(read, path, "[wand].markers_m");
+  WriteText(path, good + "[wand]\nmarkers_m = [0.0, 0.0]\n");
+  ExpectInputError(read, path, "[wand].markers_m");
+  WriteText(path, good + "[wand]\nmarkers_m = []\n");
+  ExpectInputError(read, path, "[wand].markers_m");
+  WriteText(path, good + "[lframe]\nmarkers_m = [[0, 0, 0], [0.2, 0, 0]]\n");
+  ExpectInputError(read, path, "[lframe].markers_m");
+  WriteText(path, good + "[lframe]\nmarkers_m = [[0, 0, 0], [0.2, 0, 0], [0.3, 0]]\n");
+  ExpectInputError(read, path, "[lframe].markers_m");
+  WriteText(path, good + "[intrinsics]\nfocal_px = -5.0\n");
+  ExpectInputError(read, path, "[intrinsics].focal_px");
   WriteText(path, Replace(good, "frames = 2400", "frames = 2400\nimage_size = [1280]"));
   ExpectInputError(read, path, "[session].image_size");
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/c3d.h"
+#include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "reconstruct/reconstruct_session.h"
 #include "synthetic/evaluation/evaluation.h"
@@ -55,6 +56,23 @@ TEST(SyntheticSession, TinyPresetLabelled) {
   EXPECT_EQ(summary.labelling.tpose_frame, 0);
   EXPECT_TRUE(e.matched_by_name);
   ExpectTheBars("tiny", e, summary);
+}
+
+// A session of rig.toml, session.toml without [board] and capture/ alone reconstructs (the board
+// describes a calibration take, which this session does not have).
+TEST(SyntheticSession, ReconstructsWithoutBoardOrCalibrationTake) {
+  SyntheticSessionOptions options = SyntheticPreset("tiny");
+  options.seed = 4;
+  const fs::path dir = testing::TempDir() / "no_board";
+  SyntheticSession session = GenerateSyntheticSession(options);
+  session.config.board.reset();
+  WriteSyntheticSession(session, dir);
+  fs::remove_all(dir / "calibration");
+  fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");
+  ASSERT_FALSE(ReadSessionToml(dir / "session.toml").board.has_value());
+  const ReconstructSummary summary = ReconstructSession(dir);
+  EXPECT_TRUE(summary.labelled);
+  EXPECT_TRUE(fs::exists(dir / "results" / "markers.c3d"));
 }
 
 TEST(SyntheticSession, SmallPresetMeetsTheBars) {

@@ -47,11 +47,12 @@ TEST(SyntheticSession, TinyPresetWritesAFolderTheReadersRead) {
   EXPECT_EQ(config.cameras[0], "cam_01");
   EXPECT_EQ(config.image_size[0], 1280);
   EXPECT_EQ(config.image_size[1], 1024);
-  EXPECT_EQ(config.board.type, BoardType::kCharuco);
-  EXPECT_EQ(config.board.cols, 8);
-  EXPECT_EQ(config.board.rows, 6);
-  EXPECT_DOUBLE_EQ(config.board.square_m, 0.10);
-  EXPECT_DOUBLE_EQ(config.board.marker_m, 0.075);
+  ASSERT_TRUE(config.board.has_value());
+  EXPECT_EQ(config.board->type, BoardType::kCharuco);
+  EXPECT_EQ(config.board->cols, 8);
+  EXPECT_EQ(config.board->rows, 6);
+  EXPECT_DOUBLE_EQ(config.board->square_m, 0.10);
+  EXPECT_DOUBLE_EQ(config.board->marker_m, 0.075);
   EXPECT_FALSE(fs::exists(paths.rig_toml())) << "the true rig must stay in truth/";
 
   const Rig rig = ReadRigToml(paths.truth() / "rig.toml");
