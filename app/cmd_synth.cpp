@@ -27,6 +27,8 @@ struct SynthFlags {
   int cameras = 0;
   double duration_s = 0.0;
   int calibration_frames = 0;
+  std::string calibration = "board";
+  int wand_frames = 0;
 };
 
 std::string PresetHelp() {
@@ -40,6 +42,11 @@ std::string PresetHelp() {
       "medial malleolus, 5th metatarsal) of 14 mm; centroid noise 0.2 px; markers hidden by the "
       "body and, for 5 % of frames in runs of ~20 frames, by other occluders; blobs closer than "
       "2 px merged. The motion starts with 0.25 s of T-pose.\n"
+      "Wand take (--calibration wand|both): a straight wand with markers at 0, 0.12, 0.50 m "
+      "waved through the volume (tiny 600 frames, small 2400), 7.5 mm markers, centroid noise "
+      "0.2 px, 2 % of markers lost, overlapping blobs merged, 3 static reflections per camera "
+      "(in 90 % of frames), 0.3 spurious blobs per frame; an L-frame of 4 markers at the origin "
+      "seen for 60 frames; [intrinsics] focal_px 7.5 % above the rig's mean focal length.\n"
       "Writes session.toml, skeleton.toml (the template equals the truth until subject "
       "calibration exists), calibration/<cam>.corners.csv, calibration/floor/<cam>.corners.csv, "
       "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv}.";
@@ -72,6 +79,12 @@ void RunSynth(const SynthFlags& flags) {
   if (flags.cameras > 0) options.rig.num_cameras = flags.cameras;
   if (flags.duration_s > 0.0) options.duration_s = flags.duration_s;
   if (flags.calibration_frames > 0) options.calibration.num_frames = flags.calibration_frames;
+  if (flags.wand_frames > 0) options.wand.num_frames = flags.wand_frames;
+  options.board_take = flags.calibration != "wand";
+  options.wand_take = flags.calibration != "board";
+  CheckInput(!(flags.images && options.wand_take), "", "--calibration",
+             "--images renders board takes only: rendered wand and L-frame frames are not "
+             "implemented yet (write their centroids without --images)");
   CheckOptions(options);
   if (!flags.motion.empty()) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
@@ -103,9 +116,14 @@ void RunSynth(const SynthFlags& flags) {
   std::printf("  centroids %s %zu; samples seen by >= 2 cameras %.1f %% (>= 3: %.1f %%)\n",
               flags.images ? "in the images" : "written", session.capture.NumCentroids(),
               100.0 * session.capture.ShareSeenBy(2), 100.0 * session.capture.ShareSeenBy(3));
-  if (!flags.images)
+  if (!flags.images && options.board_take)
     std::printf("  calibration take %d frames, %zu corners; floor board seen by %d cameras\n",
                 options.calibration.num_frames, written.corners, written.floor_cameras);
+  if (options.wand_take)
+    std::printf(
+        "  wand take %d frames, %zu centroids; L-frame %d frames; first focal guess %.1f px\n",
+        options.wand.num_frames, written.wand_centroids, options.lframe_frames,
+        session.config.focal_px.value_or(0.0));
   std::printf("  %zu session files%s, %.1f MB, generated in %.2f s, written in %.2f s\n",
               written.files, flags.images ? " besides the images" : "", written.bytes / 1e6,
               generate_s, write_s);
@@ -133,6 +151,15 @@ void RegisterSynth(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--calibration-frames", flags->calibration_frames,
                   "Frames of the calibration take (default: the preset's)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--calibration", flags->calibration,
+                  "Calibration takes: board (moving board + floor view), wand (wand take\n"
+                  "calibration/wand/<cam>.csv + L-frame calibration/lframe/<cam>.csv, with\n"
+                  "[wand], [lframe] and [intrinsics] focal_px in session.toml), or both")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"board", "wand", "both"}));
+  cmd->add_option("--wand-frames", flags->wand_frames,
+                  "Frames of the wand take (default: the preset's)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"

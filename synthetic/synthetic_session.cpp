@@ -33,12 +33,17 @@ std::string SyntheticSessionOptions::Check() const {
   if (!(rate_hz > 0.0 && rate_hz <= 10000.0)) return "rate_hz must be in (0, 10000]";
   if (!(duration_s > 0.0) || NumFrames() < 1) return "duration_s must give at least one frame";
   if (!(bvh_start_s >= 0.0)) return "bvh_start_s must not be negative";
+  if (!board_take && !wand_take) return "the session needs a board take or a wand take";
+  if (lframe_markers_m.size() < 3) return "lframe_markers_m needs at least three markers";
+  if (lframe_frames < 1) return "lframe_frames must be at least 1";
+  if (!(focal_guess_factor > 0.0)) return "focal_guess_factor must be positive";
   for (const auto& [what, problem] : {std::pair<const char*, std::string>{"rig", rig.Check()},
                                       {"humanoid", humanoid.Check()},
                                       {"walk", walk.Check()},
                                       {"board", board.Check()},
                                       {"calibration", calibration.Check()},
-                                      {"capture", capture.Check()}})
+                                      {"capture", capture.Check()},
+                                      {"wand", wand.Check()}})
     if (!problem.empty()) return std::string(what) + ": " + problem;
   return "";
 }
@@ -65,6 +70,8 @@ SyntheticSessionOptions SyntheticPreset(const std::string& name) {
     options.calibration.num_frames = 80;
     options.calibration.frames_per_key = 4;
     options.calibration.floor_frames = 12;  // 0.1 s of the board on the floor
+    options.wand.num_frames = 600;          // 5 s at 120 Hz
+    options.wand.frames_per_key = 20;
     return options;
   }
   if (name == "small") {
@@ -74,6 +81,7 @@ SyntheticSessionOptions SyntheticPreset(const std::string& name) {
     options.calibration.num_frames = 240;
     options.calibration.frames_per_key = 6;
     options.calibration.floor_frames = 24;  // 0.1 s of the board on the floor
+    options.wand.num_frames = 2400;         // 20 s at 120 Hz
     return options;
   }
   std::string list;
@@ -107,9 +115,18 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   // The T-pose frames are the rest pose: the root's rest position is where the motion starts.
   session.humanoid.skeleton.segments[0].offset_in_parent = session.poses.front().root_translation;
 
-  session.calibration =
-      GenerateBoardTake(session.rig, options.board, options.calibration, options.seed);
-  session.floor = GenerateFloorView(session.rig, options.board, options.calibration, options.seed);
+  if (options.board_take) {
+    session.calibration =
+        GenerateBoardTake(session.rig, options.board, options.calibration, options.seed);
+    session.floor =
+        GenerateFloorView(session.rig, options.board, options.calibration, options.seed);
+  }
+  if (options.wand_take) {
+    session.wand = GenerateWandTake(session.rig, options.wand, options.seed);
+    session.lframe =
+        GenerateLFrameTake(session.rig, options.lframe_markers_m, options.lframe_frames,
+                           session.wand.reflections, options.wand.blobs, options.seed);
+  }
   session.capture = GenerateCaptureTake(session.rig, session.humanoid, session.poses,
                                         options.capture, options.seed);
 
@@ -119,7 +136,14 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   config.frames = num_frames;
   for (const Camera& camera : session.rig.cameras) config.cameras.push_back(camera.name);
   config.image_size = {options.rig.width, options.rig.height};
-  config.board = options.board;
+  if (options.board_take) config.board = options.board;
+  if (options.wand_take) {
+    config.wand_markers_m = options.wand.markers_m;
+    config.lframe_markers_m = options.lframe_markers_m;
+    double focal_sum = 0.0;
+    for (const Camera& camera : session.rig.cameras) focal_sum += camera.fx();
+    config.focal_px = focal_sum / session.rig.cameras.size() * options.focal_guess_factor;
+  }
 
   const Skeleton& skeleton = session.humanoid.skeleton;
   MarkerTrajectories& markers = session.markers;
@@ -166,13 +190,24 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
   for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
     const std::string& name = session.rig.cameras[c].name;
     if (!options.camera_files) continue;
-    WriteCornersCsv(paths.calibration_corners(name), session.calibration.corners[c]);
-    note(paths.calibration_corners(name));
-    for (const auto& frame : session.calibration.corners[c].frames) summary.corners += frame.size();
-    if (!session.floor.corners[c].frames.front().empty()) {
-      WriteCornersCsv(paths.floor_corners(name), session.floor.corners[c]);
-      note(paths.floor_corners(name));
-      ++summary.floor_cameras;
+    if (session.options.board_take) {
+      WriteCornersCsv(paths.calibration_corners(name), session.calibration.corners[c]);
+      note(paths.calibration_corners(name));
+      for (const auto& frame : session.calibration.corners[c].frames)
+        summary.corners += frame.size();
+      if (!session.floor.corners[c].frames.front().empty()) {
+        WriteCornersCsv(paths.floor_corners(name), session.floor.corners[c]);
+        note(paths.floor_corners(name));
+        ++summary.floor_cameras;
+      }
+    }
+    if (session.options.wand_take) {
+      WriteCentroidCsv(paths.wand_csv(name), session.wand.centroids[c]);
+      note(paths.wand_csv(name));
+      WriteCentroidCsv(paths.lframe_csv(name), session.lframe[c]);
+      note(paths.lframe_csv(name));
+      for (const auto& frame : session.wand.centroids[c].frames)
+        summary.wand_centroids += frame.size();
     }
     WriteCentroidCsv(paths.capture_csv(name), session.capture.centroids[c]);
     note(paths.capture_csv(name));

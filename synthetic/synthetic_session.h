@@ -19,6 +19,7 @@
 #include "synthetic/humanoid.h"
 #include "synthetic/motion.h"
 #include "synthetic/rig_generator.h"
+#include "synthetic/wand_take.h"
 
 namespace hamilton {
 
@@ -37,6 +38,18 @@ struct SyntheticSessionOptions {
   BoardConfig board = DefaultSyntheticBoard();
   BoardTakeOptions calibration;
   CaptureOptions capture;
+  // Which calibration takes the session holds: the moving board and its floor view, a wand take
+  // and an L-frame on the floor, or both.
+  bool board_take = true;
+  bool wand_take = false;
+  WandTakeOptions wand;  // its blob noise is the capture's centroid noise in the presets
+  // The L-frame ([lframe] markers_m: it defines the world frame) and how long it lies still.
+  std::vector<Eigen::Vector3d> lframe_markers_m = {
+      {0.0, 0.0, 0.012}, {0.20, 0.0, 0.012}, {0.45, 0.0, 0.012}, {0.0, 0.30, 0.012}};
+  int lframe_frames = 60;
+  // [intrinsics] focal_px, the first guess of a wand calibration: the rig's mean focal length
+  // times this.
+  double focal_guess_factor = 1.075;
 
   static BoardConfig DefaultSyntheticBoard();
   int NumFrames() const;
@@ -55,11 +68,13 @@ struct SyntheticSession {
   SessionConfig config;  // session.toml
   Rig rig;               // the true rig (truth/rig.toml)
   Humanoid humanoid;     // skeleton.toml and truth/skeleton.toml (the template is the truth)
-  std::vector<SkeletonPose> poses;  // the true motion, one pose per capture frame
-  MarkerTrajectories markers;       // the true marker positions (truth/markers.trc)
-  BoardTake calibration;            // calibration/<camera>.corners.csv
-  BoardTake floor;                  // calibration/floor/<camera>.corners.csv
-  CaptureTake capture;              // capture/<camera>.csv
+  std::vector<SkeletonPose> poses;      // the true motion, one pose per capture frame
+  MarkerTrajectories markers;           // the true marker positions (truth/markers.trc)
+  BoardTake calibration;                // calibration/<camera>.corners.csv
+  BoardTake floor;                      // calibration/floor/<camera>.corners.csv
+  WandTake wand;                        // calibration/wand/<camera>.csv (when options.wand_take)
+  std::vector<CameraCentroids> lframe;  // calibration/lframe/<camera>.csv (likewise)
+  CaptureTake capture;                  // capture/<camera>.csv
 };
 
 // Throws std::invalid_argument for invalid options, InputError for an unreadable BVH file.
@@ -68,9 +83,10 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
 struct SyntheticWriteSummary {
   size_t files = 0;
   uintmax_t bytes = 0;
-  size_t centroids = 0;   // rows of capture/*.csv
-  size_t corners = 0;     // rows of calibration/*.corners.csv
-  int floor_cameras = 0;  // cameras with a floor view
+  size_t centroids = 0;       // rows of capture/*.csv
+  size_t corners = 0;         // rows of calibration/*.corners.csv
+  int floor_cameras = 0;      // cameras with a floor view
+  size_t wand_centroids = 0;  // rows of calibration/wand/*.csv
 };
 
 // Writes the session folder into `dir` (created; existing files of the same names are replaced):
