@@ -1,6 +1,7 @@
 // `hamilton calibrate DIR`: multi-camera calibration from the session's board corners
-// (calibration/<camera>.corners.csv and calibration/floor/<camera>.corners.csv); writes
-// DIR/rig.toml and prints each camera's RMS reprojection error.
+// (calibration/<camera>.corners.csv and calibration/floor/<camera>.corners.csv) or, when the
+// session has a wand take (calibration/wand/), from the wand and the L-frame (board intrinsics
+// first when there is a board take too); writes DIR/rig.toml and prints each camera's errors.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -8,6 +9,8 @@
 
 #include "app/commands.h"
 #include "calib/calibrate_rig.h"
+#include "calib/session_corners.h"
+#include "calib/wand/calibrate_wand.h"
 #include "core/error.h"
 #include "core/io/text_io.h"
 #include "core/session.h"
@@ -62,9 +65,105 @@ void PrintSummary(const RigCalibrationSummary& summary, const std::filesystem::p
   std::printf("wrote %s\n", rig_path.string().c_str());
 }
 
+void PrintWandSummary(const WandCalibrationSummary& summary, const Rig& rig) {
+  std::printf("%-16s %6s %7s %8s %9s %8s %10s\n", "camera", "refl", "frames", "points", "outliers",
+              "rms_px", "ray_mm");
+  for (const WandCameraSummary& camera : summary.cameras) {
+    if (!camera.calibrated) {
+      std::printf("%-16s %6d %7d %8s\n", camera.name.c_str(), camera.reflections,
+                  camera.frames_identified, "(left out)");
+      continue;
+    }
+    std::printf("%-16s %6d %7d %8d %9d %8.4f %10.3f\n", camera.name.c_str(), camera.reflections,
+                camera.frames_identified, camera.points_used, camera.outliers, camera.rms_px,
+                camera.mean_ray_error_mm);
+  }
+  std::printf(
+      "overall RMS reprojection error %.4f px over %d centroids of %d wand poses (noise estimate "
+      "%.4f px), mean ray error %.3f mm\n",
+      summary.rms_px, summary.points_used, summary.frames_used, summary.sigma_estimate_px,
+      summary.mean_ray_error_mm);
+  std::printf("wand length %.3f mm mean, %.3f mm sd over %d frames (triangulated as free points)\n",
+              summary.wand_length_mean_mm, summary.wand_length_sd_mm, summary.wand_length_frames);
+  std::printf("bundle adjustment: %s after %d iterations; calibration took %.2f s\n",
+              summary.termination.c_str(), summary.iterations, summary.time_s);
+  if (summary.lframe_used) {
+    std::printf("L-frame: %zu markers matched (max distance error %.2f mm, fit RMS %.2f mm)\n",
+                summary.lframe.cameras_per_marker.size(),
+                1000.0 * summary.lframe.max_distance_error_m, 1000.0 * summary.lframe.rms_fit_m);
+  } else if (!rig.cameras.empty()) {
+    std::printf(
+        "warning: no L-frame take: the world frame is camera %s's frame, not Z-up on the floor\n",
+        summary.root_camera.c_str());
+  }
+  for (const std::string& warning : summary.warnings)
+    std::fprintf(stderr, "warning: %s\n", warning.c_str());
+}
+
+}  // namespace
+
+double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool quiet) {
+  const SessionPaths paths(dir);
+  std::optional<Rig> board_intrinsics;
+  const SessionConfig session = ReadSessionToml(paths.session_toml());
+  const std::string& first = session.cameras.front();
+  if (!std::filesystem::exists(paths.intrinsics_toml()) &&
+      (std::filesystem::exists(paths.calibration_corners(first)) ||
+       HasCalibrationImages(dir, first))) {
+    RigCalibrationOptions board;
+    board.bundle_adjustment.num_threads = threads;
+    RigCalibrationSummary board_summary;
+    board_intrinsics = CalibrateSession(dir, board, &board_summary);
+    if (!quiet)
+      std::printf("board take: intrinsics of %zu cameras, RMS %.4f px\n",
+                  board_intrinsics->cameras.size(), board_summary.rms_px);
+  }
+  WandCalibrationOptions options;
+  options.bundle_adjustment.num_threads = threads;
+  if (ShowProgress())
+    options.progress = [](const std::string& stage, int done, int total) {
+      if (total > 0)
+        ProgressLine("%s: %d/%d", stage.c_str(), done, total);
+      else
+        ProgressLine("%s: %d", stage.c_str(), done);
+    };
+  WandCalibrationSummary summary;
+  const Rig rig =
+      CalibrateWandSession(dir, options, &summary, board_intrinsics ? &*board_intrinsics : nullptr);
+  ClearProgressLine();
+  WriteRigToml(paths.rig_toml(), rig);
+  for (const WandCameraSummary& camera : summary.cameras) {
+    const std::optional<int> index = rig.Find(camera.name);
+    if (index)
+      WriteWandCoveragePng(paths.results() / ("wand_coverage_" + camera.name + ".png"),
+                           rig.cameras[*index], camera.pixels);
+  }
+  if (quiet) {
+    std::printf(
+        "calibrate    %zu cameras from the wand, RMS reprojection error %.4f px, %.2f s -> "
+        "rig.toml\n",
+        rig.cameras.size(), summary.rms_px, summary.time_s);
+    for (const std::string& warning : summary.warnings)
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  } else {
+    PrintWandSummary(summary, rig);
+    std::printf("wrote %s and results/wand_coverage_<camera>.png\n", paths.rig_toml().c_str());
+  }
+  return summary.time_s;
+}
+
+namespace {
+
 void Run(const CalibrateArgs& args) {
   const std::filesystem::path dir(args.dir);
   CheckInput(std::filesystem::is_directory(dir), args.dir, "", "not a folder");
+  if (std::filesystem::is_directory(SessionPaths(dir).wand_dir())) {
+    CheckInput(std::filesystem::exists(SessionPaths(dir).session_toml()),
+               SessionPaths(dir).session_toml().string(), "",
+               "no session.toml: is this a session folder?");
+    CalibrateWandTake(dir, args.threads, false);
+    return;
+  }
   RigCalibrationOptions options;
   options.intrinsics.num_distortion = args.num_distortion;
   options.bundle_adjustment.huber_px = args.huber_px;
@@ -105,7 +204,13 @@ void RegisterCalibrate(CLI::App& app) {
       "Calibrate the rig from the session's calibration take: board corners detected in\n"
       "calibration/<camera>/ images or calibration/<camera>.mp4 (.mkv, .avi, ...) videos, or read\n"
       "from calibration/<camera>.corners.csv; the board on the floor (calibration/floor/) sets\n"
-      "the world frame, else the first camera does. Writes DIR/rig.toml");
+      "the world frame, else the first camera does. With a wand take "
+      "(calibration/wand/<camera>.csv\n"
+      "and [wand] markers_m) the wand calibrates the rig and the L-frame (calibration/lframe/,\n"
+      "[lframe] markers_m) sets the world frame; first intrinsics from "
+      "calibration/intrinsics.toml,\n"
+      "else the board take, else [intrinsics] focal_px. Writes DIR/rig.toml (and, for a wand,\n"
+      "results/wand_coverage_<camera>.png)");
   cmd->add_option("dir", args->dir, "session folder")->required();
   AddDistortionOption(cmd, &args->num_distortion);
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: none)")

@@ -88,11 +88,13 @@ void Run(const RunArgs& args) {
   timing.frames = session.frames;
   timing.rate_hz = session.rate_hz;
 
-  const bool have_take =
-      !session.cameras.empty() && (fs::exists(paths.calibration_corners(session.cameras.front())) ||
-                                   HasCalibrationImages(args.dir, session.cameras.front()));
+  const bool have_take = fs::is_directory(paths.wand_dir()) ||
+                         (!session.cameras.empty() &&
+                          (fs::exists(paths.calibration_corners(session.cameras.front())) ||
+                           HasCalibrationImages(args.dir, session.cameras.front())));
   if (have_take && !(args.keep_rig && fs::exists(paths.rig_toml()))) {
-    timing.calibrate_s = Calibrate(args.dir);
+    timing.calibrate_s = fs::is_directory(paths.wand_dir()) ? CalibrateWandTake(args.dir, 2, true)
+                                                            : Calibrate(args.dir);
   } else {
     CheckInput(
         fs::exists(paths.rig_toml()), paths.rig_toml().string(), "",

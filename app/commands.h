@@ -4,6 +4,7 @@
 // calls the function and prints its Summary. Errors: throw hamilton::InputError for bad input or
 // usage (main prints it and exits 2); anything else is an internal failure (exit 1).
 
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,11 @@ void RegisterRun(CLI::App& app);              // app/cmd_run.cpp
 void RegisterEvaluate(CLI::App& app);         // app/cmd_evaluate.cpp
 void RegisterConvert(CLI::App& app);          // app/cmd_convert.cpp
 void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
+
+// Calibrates DIR's rig from its wand take (app/cmd_calibrate.cpp), with board intrinsics first
+// when the session also has a board take; writes rig.toml and the coverage pictures; prints the
+// summary (one line when `quiet`). Returns the calibration's seconds.
+double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool quiet);
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

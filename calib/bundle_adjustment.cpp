@@ -7,6 +7,7 @@
 
 #include <ceres/ceres.h>
 
+#include "calib/ceres_helpers.h"
 #include "calib/reprojection_error.h"
 #include "core/error.h"
 
@@ -15,21 +16,6 @@ namespace hamilton {
 namespace {
 
 using PoseBlock = std::array<double, kPoseBlockSize>;
-using PoseManifold =
-    ceres::ProductManifold<ceres::EigenQuaternionManifold, ceres::EuclideanManifold<3>>;
-
-class ProgressCallback : public ceres::IterationCallback {
- public:
-  explicit ProgressCallback(const std::function<void(int, double)>& progress)
-      : progress_(progress) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    progress_(summary.iteration, summary.cost);
-    return ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  const std::function<void(int, double)>& progress_;
-};
 
 void CheckIndices(const std::vector<BoardObservations>& observations,
                   const BundleAdjustmentState& state) {
@@ -47,18 +33,6 @@ void CheckIndices(const std::vector<BoardObservations>& observations,
       "BundleAdjust: board_fixed must be empty or have one flag per board pose");
   CheckArgument(state.fixed_camera >= -1 && state.fixed_camera < num_cameras,
                 "BundleAdjust: fixed_camera out of range");
-}
-
-// Holds fx..cy and the first num_distortion coefficients free, the rest at zero.
-void ConfigureIntrinsics(ceres::Problem* problem, double* block, int num_distortion, bool refine) {
-  if (!refine) {
-    problem->SetParameterBlockConstant(block);
-    return;
-  }
-  std::vector<int> constant;
-  for (int i = kK1 + num_distortion; i < kNumIntrinsics; ++i) constant.push_back(i);
-  if (!constant.empty())
-    problem->SetManifold(block, new ceres::SubsetManifold(kNumIntrinsics, constant));
 }
 
 const char* TerminationName(ceres::TerminationType type) {

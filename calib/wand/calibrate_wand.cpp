@@ -1,0 +1,354 @@
+#include "calib/wand/calibrate_wand.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "calib/pose_averaging.h"
+#include "calib/wand/ray_triangulation.h"
+#include "calib/wand/wand_bundle_adjustment.h"
+#include "core/error.h"
+
+namespace hamilton {
+
+namespace {
+
+// Median of the Rayleigh distribution over sigma: the median pixel error of isotropic Gaussian
+// noise.
+constexpr double kRayleighMedian = 1.1774100225154747;  // sqrt(2 ln 2)
+
+void Report(const WandCalibrationOptions& options, const std::string& stage, int done, int total) {
+  if (options.progress) options.progress(stage, done, total);
+}
+
+std::string FileOf(const WandCalibrationInput& input) {
+  return input.wand_file.empty() ? "camera " + input.name : input.wand_file;
+}
+
+// The frames in which the wand was identified, after the reflections are masked.
+std::map<int, std::vector<Eigen::Vector2d>> IdentifyInTake(
+    const CameraCentroids& take, const ReflectionMask& mask, const std::vector<double>& fractions,
+    const WandIdentificationOptions& options) {
+  std::map<int, std::vector<Eigen::Vector2d>> sightings;
+  for (size_t f = 0; f < take.frames.size(); ++f) {
+    std::optional<std::vector<Eigen::Vector2d>> wand =
+        IdentifyWand(mask.Apply(take.frames[f]), fractions, options);
+    if (wand) sightings.emplace(static_cast<int>(f), std::move(*wand));
+  }
+  return sightings;
+}
+
+Ray RayOf(const Camera& camera, const Eigen::Vector2d& pixel) {
+  return {camera.CenterInWorld(), camera.RayInWorld(pixel)};
+}
+
+// The point nearest to the rays of marker `m` in frame `frame` from the cameras that saw it.
+std::optional<Eigen::Vector3d> TriangulateMarker(const std::vector<Camera>& cameras,
+                                                 const std::vector<bool>& active,
+                                                 const WandSightings& sightings, int frame, int m) {
+  std::vector<Ray> rays;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    if (!active[c]) continue;
+    const auto it = sightings[c].find(frame);
+    if (it != sightings[c].end()) rays.push_back(RayOf(cameras[c], it->second[m]));
+  }
+  return NearestPointToRays(rays);
+}
+
+// First wand poses for the frames seen by two or more active cameras, and their observations.
+void FirstWands(const std::vector<bool>& active, const WandSightings& sightings,
+                const std::vector<double>& markers_m, double max_length_error, int num_frames,
+                WandAdjustmentState* state, std::vector<WandObservation>* observations) {
+  const double length = markers_m.back() - markers_m.front();
+  const int last = static_cast<int>(markers_m.size()) - 1;
+  for (int frame = 0; frame < num_frames; ++frame) {
+    const std::optional<Eigen::Vector3d> first =
+        TriangulateMarker(state->cameras, active, sightings, frame, 0);
+    const std::optional<Eigen::Vector3d> end =
+        TriangulateMarker(state->cameras, active, sightings, frame, last);
+    if (!first || !end) continue;
+    const double seen = (*end - *first).norm();
+    if (!(std::abs(seen - length) <= max_length_error * length)) continue;
+    const int wand = static_cast<int>(state->wands.size());
+    state->wands.push_back({*first, (*end - *first) / seen});
+    for (size_t c = 0; c < state->cameras.size(); ++c) {
+      if (!active[c]) continue;
+      const auto it = sightings[c].find(frame);
+      if (it == sightings[c].end()) continue;
+      for (int m = 0; m <= last; ++m)
+        observations->push_back({static_cast<int>(c), wand, m, it->second[m]});
+    }
+  }
+}
+
+// Drops observations beyond the outlier threshold; returns how many went, per camera in `dropped`.
+int DropOutliers(const std::vector<double>& markers_m, const WandAdjustmentState& state,
+                 const WandCalibrationOptions& options, std::vector<WandObservation>* observations,
+                 std::vector<int>* dropped) {
+  if (options.outlier_sigmas <= 0.0 || observations->empty()) return 0;
+  const std::vector<double> errors = WandReprojectionErrors(*observations, markers_m, state);
+  const double sigma = Median(errors) / kRayleighMedian;
+  const double threshold = std::max(options.min_outlier_px, options.outlier_sigmas * sigma);
+  std::vector<WandObservation> kept;
+  for (size_t i = 0; i < observations->size(); ++i) {
+    if (errors[i] <= threshold) {
+      kept.push_back((*observations)[i]);
+    } else {
+      ++(*dropped)[(*observations)[i].camera];
+    }
+  }
+  const int count = static_cast<int>(observations->size() - kept.size());
+  *observations = std::move(kept);
+  return count;
+}
+
+double DistanceToCentroidRay(const Camera& camera, const Eigen::Vector2d& pixel,
+                             const Eigen::Vector3d& point) {
+  return DistanceToRay(RayOf(camera, pixel), point);
+}
+
+// Per camera and overall: points, RMS error, mean ray error.
+void SummariseResiduals(const std::vector<WandObservation>& observations,
+                        const std::vector<double>& markers_m, const WandAdjustmentState& state,
+                        int num_free_parameters, WandCalibrationSummary* summary) {
+  const std::vector<double> errors = WandReprojectionErrors(observations, markers_m, state);
+  std::vector<double> sum2(state.cameras.size(), 0.0), ray_sum(state.cameras.size(), 0.0);
+  double total2 = 0.0, total_ray = 0.0;
+  for (size_t i = 0; i < observations.size(); ++i) {
+    const WandObservation& o = observations[i];
+    WandCameraSummary& camera = summary->cameras[o.camera];
+    const Eigen::Vector3d point = state.wands[o.wand].Marker(markers_m[o.marker] - markers_m[0]);
+    const double ray = DistanceToCentroidRay(state.cameras[o.camera], o.pixel, point);
+    ++camera.points_used;
+    camera.pixels.push_back(o.pixel);
+    sum2[o.camera] += errors[i] * errors[i];
+    ray_sum[o.camera] += ray;
+    total2 += errors[i] * errors[i];
+    total_ray += ray;
+  }
+  for (size_t c = 0; c < state.cameras.size(); ++c) {
+    WandCameraSummary& camera = summary->cameras[c];
+    if (camera.points_used == 0) continue;
+    camera.rms_px = std::sqrt(sum2[c] / (2.0 * camera.points_used));
+    camera.mean_ray_error_mm = 1000.0 * ray_sum[c] / camera.points_used;
+  }
+  const double n = static_cast<double>(observations.size());
+  summary->points_used = static_cast<int>(observations.size());
+  summary->rms_px = n > 0 ? std::sqrt(total2 / (2.0 * n)) : 0.0;
+  summary->mean_ray_error_mm = n > 0 ? 1000.0 * total_ray / n : 0.0;
+  const double dof = 2.0 * n - num_free_parameters;
+  summary->sigma_estimate_px = dof > 0 ? std::sqrt(total2 / dof) : 0.0;
+}
+
+// The wand's length triangulated as free points, frame by frame, through the calibrated rig.
+void SummariseWandLength(const std::vector<Camera>& cameras, const std::vector<bool>& active,
+                         const WandSightings& sightings, int last, int num_frames,
+                         WandCalibrationSummary* summary) {
+  std::vector<double> lengths;
+  for (int frame = 0; frame < num_frames; ++frame) {
+    const std::optional<Eigen::Vector3d> first =
+        TriangulateMarker(cameras, active, sightings, frame, 0);
+    const std::optional<Eigen::Vector3d> end =
+        TriangulateMarker(cameras, active, sightings, frame, last);
+    if (first && end) lengths.push_back(1000.0 * (*end - *first).norm());
+  }
+  if (lengths.empty()) return;
+  // Misidentified frames would dominate a plain mean: the statistics use the frames within 5 %
+  // of the median.
+  const double median = Median(lengths);
+  double sum = 0.0, sum2 = 0.0;
+  int count = 0;
+  for (double l : lengths) {
+    if (std::abs(l - median) > 0.05 * median) continue;
+    sum += l;
+    sum2 += l * l;
+    ++count;
+  }
+  summary->wand_length_frames = count;
+  summary->wand_length_mean_mm = sum / count;
+  summary->wand_length_sd_mm = std::sqrt(std::max(0.0, sum2 / count - std::pow(sum / count, 2)));
+}
+
+int NumFrames(const std::vector<WandCalibrationInput>& cameras) {
+  size_t frames = 0;
+  for (const WandCalibrationInput& c : cameras) frames = std::max(frames, c.wand.frames.size());
+  return static_cast<int>(frames);
+}
+
+// Masks and identification per camera; cameras with too few frames are inactive (a warning).
+WandSightings IdentifyAll(const std::vector<WandCalibrationInput>& cameras,
+                          const std::vector<double>& markers_m,
+                          const WandCalibrationOptions& options, std::vector<ReflectionMask>* masks,
+                          std::vector<bool>* active, WandCalibrationSummary* summary) {
+  const std::vector<double> fractions = WandFractions(markers_m);
+  WandSightings sightings(cameras.size());
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    Report(options, "wand identification", static_cast<int>(c), static_cast<int>(cameras.size()));
+    masks->push_back(FindStaticReflections(cameras[c].wand, options.reflections));
+    sightings[c] =
+        IdentifyInTake(cameras[c].wand, masks->back(), fractions, options.identification);
+    WandCameraSummary& camera = summary->cameras[c];
+    camera.reflections = static_cast<int>(masks->back().centers.size());
+    camera.frames_identified = static_cast<int>(sightings[c].size());
+    (*active)[c] = camera.frames_identified >= options.min_frames_per_camera;
+    if (!(*active)[c])
+      summary->warnings.push_back(
+          "camera " + cameras[c].name + " (" + FileOf(cameras[c]) + ") identified the wand in " +
+          std::to_string(camera.frames_identified) + " frames (at least " +
+          std::to_string(options.min_frames_per_camera) + " needed): left out of the rig");
+  }
+  return sightings;
+}
+
+// Throws InputError naming the first camera left out when fewer than two remain.
+void CheckEnoughCameras(const std::vector<WandCalibrationInput>& cameras,
+                        const std::vector<bool>& active, const WandCalibrationSummary& summary) {
+  int count = 0;
+  for (bool a : active) count += a ? 1 : 0;
+  if (count >= 2) return;
+  for (size_t c = 0; c < cameras.size(); ++c)
+    if (!active[c])
+      throw InputError(
+          FileOf(cameras[c]), "",
+          "only " + std::to_string(count) +
+              " camera(s) can be calibrated from the wand take: " + summary.warnings.front());
+  throw InputError("", "", "a wand calibration needs at least two cameras");
+}
+
+// Places the active cameras by the pair poses; unplaced cameras become inactive (a warning).
+void PlaceCameras(const std::vector<WandCalibrationInput>& inputs,
+                  const std::vector<double>& markers_m, const WandCalibrationOptions& options,
+                  const WandSightings& sightings, std::vector<bool>* active,
+                  WandAdjustmentState* state, WandCalibrationSummary* summary) {
+  WandSightings used(sightings.size());
+  for (size_t c = 0; c < sightings.size(); ++c)
+    if ((*active)[c]) used[c] = sightings[c];
+  const WandInitialPoses poses =
+      EstimateWandInitialPoses(state->cameras, used, markers_m, options.pairs);
+  state->fixed_camera = poses.root;
+  summary->root_camera = inputs[poses.root].name;
+  for (size_t c = 0; c < inputs.size(); ++c) {
+    state->cameras[c].cam_from_world = poses.cam_from_root[c];
+    if (!(*active)[c] || poses.placed[c]) continue;
+    (*active)[c] = false;
+    summary->warnings.push_back("camera " + inputs[c].name + " (" + FileOf(inputs[c]) +
+                                ") shares too few wand frames with the others for a relative "
+                                "pose: left out of the rig");
+  }
+}
+
+// The first adjustment, outlier rejection, the second.
+BundleAdjustmentSummary Adjust(const std::vector<double>& markers_m,
+                               const WandCalibrationOptions& options,
+                               std::vector<WandObservation>* observations,
+                               WandAdjustmentState* state, WandCalibrationSummary* summary) {
+  BundleAdjustmentOptions ba = options.bundle_adjustment;
+  const auto progress = options.progress;
+  if (progress) ba.progress = [&progress](int i, double) { progress("bundle adjustment", i, 0); };
+  BundleAdjustmentSummary result = WandBundleAdjust(*observations, markers_m, ba, state);
+  if (!result.usable) throw std::runtime_error("wand bundle adjustment failed: " + result.message);
+  int iterations = result.iterations;
+  std::vector<int> dropped(state->cameras.size(), 0);
+  if (DropOutliers(markers_m, *state, options, observations, &dropped) > 0) {
+    result = WandBundleAdjust(*observations, markers_m, ba, state);
+    if (!result.usable)
+      throw std::runtime_error("wand bundle adjustment failed: " + result.message);
+    iterations += result.iterations;
+  }
+  for (size_t c = 0; c < dropped.size(); ++c) summary->cameras[c].outliers = dropped[c];
+  summary->iterations = iterations;
+  summary->termination = result.termination;
+  summary->num_free_parameters = result.num_free_parameters;
+  return result;
+}
+
+// Moves the rig into the L-frame's world when there is an L-frame take.
+void SetWorldByLFrame(const std::vector<WandCalibrationInput>& inputs,
+                      const std::vector<Eigen::Vector3d>& layout,
+                      const std::vector<ReflectionMask>& masks, const std::vector<bool>& active,
+                      const WandCalibrationOptions& options, WandAdjustmentState* state,
+                      WandCalibrationSummary* summary) {
+  std::vector<CameraCentroids> takes;
+  std::string file;
+  for (const WandCalibrationInput& input : inputs) {
+    takes.push_back(input.lframe);
+    if (file.empty() && !input.lframe.frames.empty()) file = input.lframe_file;
+  }
+  if (layout.empty() || file.empty()) return;
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  const Rigid3d root_from_world = RigFromWorldByLFrame(state->cameras, active, takes, masks, layout,
+                                                       folder.empty() ? file : folder.string(),
+                                                       options.lframe, &summary->lframe);
+  for (Camera& camera : state->cameras)
+    camera.cam_from_world = camera.cam_from_world * root_from_world;
+  summary->lframe_used = true;
+}
+
+}  // namespace
+
+std::string WandCalibrationOptions::Check() const {
+  for (const std::string& problem : {reflections.Check(), identification.Check(), pairs.Check(),
+                                     bundle_adjustment.Check(), lframe.Check()})
+    if (!problem.empty()) return problem;
+  if (num_distortion < 0 || num_distortion > 8)
+    return "WandCalibrationOptions: num_distortion must be in [0, 8]";
+  if (min_frames_per_camera < 5)
+    return "WandCalibrationOptions: min_frames_per_camera must be at least 5";
+  if (!(max_length_error > 0.0 && max_length_error < 1.0))
+    return "WandCalibrationOptions: max_length_error must be in (0, 1)";
+  if (!(outlier_sigmas >= 0.0 && min_outlier_px >= 0.0))
+    return "WandCalibrationOptions: outlier thresholds must not be negative";
+  return "";
+}
+
+Rig CalibrateWand(const std::vector<double>& markers_m,
+                  const std::vector<Eigen::Vector3d>& lframe_layout,
+                  const std::vector<WandCalibrationInput>& cameras,
+                  const WandCalibrationOptions& options, WandCalibrationSummary* summary) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  WandCalibrationSummary local;
+  WandCalibrationSummary& s = summary ? *summary : local;
+  s = WandCalibrationSummary();
+  for (const WandCalibrationInput& input : cameras) s.cameras.emplace_back().name = input.name;
+
+  std::vector<ReflectionMask> masks;
+  std::vector<bool> active(cameras.size(), false);
+  const WandSightings sightings = IdentifyAll(cameras, markers_m, options, &masks, &active, &s);
+  CheckEnoughCameras(cameras, active, s);
+
+  WandAdjustmentState state;
+  for (const WandCalibrationInput& input : cameras) {
+    Camera& camera = state.cameras.emplace_back(input.first);
+    camera.name = input.name;
+    camera.num_distortion = options.num_distortion;
+    for (int k = kK1 + options.num_distortion; k < kNumIntrinsics; ++k) camera.intrinsics[k] = 0.0;
+  }
+  Report(options, "relative poses", 0, 0);
+  PlaceCameras(cameras, markers_m, options, sightings, &active, &state, &s);
+  CheckEnoughCameras(cameras, active, s);
+
+  std::vector<WandObservation> observations;
+  FirstWands(active, sightings, markers_m, options.max_length_error, NumFrames(cameras), &state,
+             &observations);
+  s.frames_used = static_cast<int>(state.wands.size());
+  Adjust(markers_m, options, &observations, &state, &s);
+  SummariseResiduals(observations, markers_m, state, s.num_free_parameters, &s);
+  SetWorldByLFrame(cameras, lframe_layout, masks, active, options, &state, &s);
+  SummariseWandLength(state.cameras, active, sightings, static_cast<int>(markers_m.size()) - 1,
+                      NumFrames(cameras), &s);
+
+  Rig rig;
+  rig.adjusted = true;
+  rig.error_px = s.rms_px;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    s.cameras[c].calibrated = active[c];
+    if (active[c]) rig.cameras.push_back(state.cameras[c]);
+  }
+  s.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return rig;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,186 @@
+#include "calib/wand/lframe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "calib/wand/ray_triangulation.h"
+#include "core/error.h"
+#include "core/rigid_fit.h"
+
+namespace hamilton {
+
+namespace {
+
+struct SteadyBlob {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int frames = 0;
+  Eigen::Vector2d Mean() const { return sum / frames; }
+};
+
+// The blobs of one camera that stay put over the take (their mean pixel).
+std::vector<Eigen::Vector2d> SteadyBlobs(const CameraCentroids& take, const ReflectionMask& mask,
+                                         const LFrameOptions& options) {
+  std::vector<SteadyBlob> blobs;
+  for (const std::vector<Centroid>& frame : take.frames)
+    for (const Centroid& c : mask.Apply(frame)) {
+      SteadyBlob* match = nullptr;
+      for (SteadyBlob& b : blobs)
+        if ((b.Mean() - c.pixel).norm() < options.cluster_px) match = &b;
+      if (!match) match = &blobs.emplace_back();
+      match->sum += c.pixel;
+      ++match->frames;
+    }
+  std::vector<Eigen::Vector2d> steady;
+  for (const SteadyBlob& b : blobs)
+    if (b.frames >= options.min_share * static_cast<double>(take.frames.size()))
+      steady.push_back(b.Mean());
+  return steady;
+}
+
+struct Marker3d {
+  Eigen::Vector3d point;
+  std::vector<Ray> rays;
+  std::vector<int> cameras;
+};
+
+// Pairs of rays from two cameras that pass close to each other, merged into markers.
+std::vector<Marker3d> TriangulateSteadyBlobs(const std::vector<std::vector<Ray>>& rays,
+                                             const LFrameOptions& options) {
+  std::vector<Marker3d> markers;
+  for (size_t a = 0; a < rays.size(); ++a)
+    for (size_t b = a + 1; b < rays.size(); ++b)
+      for (const Ray& ra : rays[a])
+        for (const Ray& rb : rays[b]) {
+          const std::optional<Eigen::Vector3d> p = NearestPointToRays({ra, rb});
+          if (!p || DistanceToRay(ra, *p) > 0.5 * options.max_ray_distance_m) continue;
+          Marker3d* match = nullptr;
+          for (Marker3d& m : markers)
+            if ((m.point - *p).norm() < options.merge_m) match = &m;
+          if (!match) {
+            markers.push_back({*p, {}, {}});
+            match = &markers.back();
+          }
+          for (const auto& [camera, ray] : {std::pair{a, ra}, std::pair{b, rb}}) {
+            bool known = false;
+            for (const Ray& r : match->rays) known = known || r.direction == ray.direction;
+            if (known) continue;
+            match->rays.push_back(ray);
+            match->cameras.push_back(static_cast<int>(camera));
+          }
+          match->point = NearestPointToRays(match->rays).value_or(match->point);
+        }
+  return markers;
+}
+
+// The largest error between the layout's distances and those of points[assignment].
+double DistanceError(const std::vector<Eigen::Vector3d>& layout,
+                     const std::vector<Marker3d>& points, const std::vector<int>& assignment) {
+  double worst = 0.0;
+  for (size_t i = 0; i < layout.size(); ++i)
+    for (size_t j = i + 1; j < layout.size(); ++j)
+      worst = std::max(
+          worst, std::abs((layout[i] - layout[j]).norm() -
+                          (points[assignment[i]].point - points[assignment[j]].point).norm()));
+  return worst;
+}
+
+// Every injective assignment of layout markers to points within the distance tolerance.
+std::vector<std::pair<double, std::vector<int>>> MatchingAssignments(
+    const std::vector<Eigen::Vector3d>& layout, const std::vector<Marker3d>& points,
+    double tolerance) {
+  std::vector<std::pair<double, std::vector<int>>> found;
+  std::vector<int> assignment;
+  std::vector<bool> used(points.size(), false);
+  std::function<void()> extend = [&] {
+    if (assignment.size() == layout.size()) {
+      found.emplace_back(DistanceError(layout, points, assignment), assignment);
+      return;
+    }
+    for (size_t p = 0; p < points.size(); ++p) {
+      if (used[p]) continue;
+      assignment.push_back(static_cast<int>(p));
+      // Prune as soon as one distance is off.
+      if (DistanceError({layout.begin(), layout.begin() + assignment.size()}, points, assignment) <=
+          tolerance) {
+        used[p] = true;
+        extend();
+        used[p] = false;
+      }
+      assignment.pop_back();
+    }
+  };
+  extend();
+  return found;
+}
+
+}  // namespace
+
+std::string LFrameOptions::Check() const {
+  if (!(min_share > 0.0 && min_share <= 1.0)) return "LFrameOptions: min_share must be in (0, 1]";
+  if (min_cameras < 2) return "LFrameOptions: min_cameras must be at least 2";
+  if (!(cluster_px > 0.0 && max_ray_distance_m > 0.0 && merge_m > 0.0 &&
+        max_distance_error_m > 0.0))
+    return "LFrameOptions: distances must be positive";
+  return "";
+}
+
+Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vector<bool>& placed,
+                             const std::vector<CameraCentroids>& lframe,
+                             const std::vector<ReflectionMask>& masks,
+                             const std::vector<Eigen::Vector3d>& layout, const std::string& file,
+                             const LFrameOptions& options, LFrameSummary* summary) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  CheckArgument(cameras.size() == lframe.size() && cameras.size() == masks.size() &&
+                    cameras.size() == placed.size(),
+                "RigFromWorldByLFrame: one take, mask and flag per camera");
+  std::vector<std::vector<Ray>> rays(cameras.size());
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    if (!placed[c]) continue;
+    const Rigid3d rig_from_cam = cameras[c].cam_from_world.Inverse();
+    for (const Eigen::Vector2d& pixel : SteadyBlobs(lframe[c], masks[c], options)) {
+      const Eigen::Vector2d n = cameras[c].UndistortToNormalized(pixel);
+      rays[c].push_back(
+          {rig_from_cam.translation,
+           (rig_from_cam.rotation * Eigen::Vector3d(n.x(), n.y(), 1.0)).normalized()});
+    }
+  }
+  int num_placed = 0;
+  for (bool p : placed) num_placed += p ? 1 : 0;
+  const int min_cameras = std::min(options.min_cameras, std::max(2, num_placed));
+  std::vector<Marker3d> points;
+  for (Marker3d& m : TriangulateSteadyBlobs(rays, options))
+    if (static_cast<int>(m.cameras.size()) >= min_cameras) points.push_back(std::move(m));
+  const auto matches = MatchingAssignments(layout, points, options.max_distance_error_m);
+  CheckInput(!matches.empty(), file, "",
+             "L-frame not found: no " + std::to_string(layout.size()) + " of the " +
+                 std::to_string(points.size()) +
+                 " markers triangulated from the L-frame take match the distances of [lframe] "
+                 "markers_m within " +
+                 std::to_string(options.max_distance_error_m * 1000.0) + " mm");
+  CheckInput(matches.size() == 1, file, "",
+             "the L-frame is ambiguous: " + std::to_string(matches.size()) +
+                 " assignments of the triangulated markers match the distances of [lframe] "
+                 "markers_m (a symmetric layout, or stray markers near the frame)");
+  const std::vector<int>& assignment = matches.front().second;
+  std::vector<Eigen::Vector3d> observed;
+  for (int p : assignment) observed.push_back(points[p].point);
+  const std::optional<Rigid3d> rig_from_world = FitRigid(layout, observed);
+  CheckInput(rig_from_world.has_value(), file, "",
+             "the L-frame's markers are collinear: its frame is undetermined");
+  if (summary) {
+    summary->num_points = static_cast<int>(points.size());
+    summary->cameras_per_marker.clear();
+    for (int p : assignment)
+      summary->cameras_per_marker.push_back(static_cast<int>(points[p].cameras.size()));
+    summary->max_distance_error_m = matches.front().first;
+    double sum2 = 0.0;
+    for (size_t i = 0; i < layout.size(); ++i)
+      sum2 += (*rig_from_world * layout[i] - observed[i]).squaredNorm();
+    summary->rms_fit_m = std::sqrt(sum2 / layout.size());
+  }
+  return *rig_from_world;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,48 @@
+#pragma once
+// The world frame from an L-frame lying on the floor: each camera's steady blobs (present in most
+// frames of the L-frame take, static reflections masked), triangulated across the calibrated
+// cameras, matched to the layout of [lframe] markers_m by their distances, and the rigid fit of the
+// layout onto them.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/wand/reflection_mask.h"
+#include "core/camera.h"
+#include "core/centroids.h"
+#include "core/rigid3.h"
+
+namespace hamilton {
+
+struct LFrameOptions {
+  double min_share = 0.5;               // a steady blob shows in at least this share of frames
+  double cluster_px = 2.0;              // blobs of one camera this close over frames are one blob
+  double max_ray_distance_m = 0.01;     // two cameras' rays through one marker pass this close
+  double merge_m = 0.01;                // triangulations this close are one marker
+  double max_distance_error_m = 0.006;  // layout distances must match within this
+  // Markers seen by fewer cameras are not matched (two rays of different markers may pass close
+  // by chance; a third camera rarely agrees), unless fewer cameras are calibrated.
+  int min_cameras = 3;
+  std::string Check() const;  // empty when valid
+};
+
+struct LFrameSummary {
+  int num_points = 0;                   // markers triangulated (before matching)
+  std::vector<int> cameras_per_marker;  // how many cameras saw each layout marker
+  double max_distance_error_m = 0.0;    // of the matched layout
+  double rms_fit_m = 0.0;               // of the rigid fit
+};
+
+// rig_from_world: the L-frame's frame (the world) in the frame the `cameras` are given in
+// (cam_from_rig). lframe[c] is camera c's take, masks[c] its reflections; `placed[c]` whether
+// camera c is calibrated. Throws InputError naming `file` when the L-frame is not found or its
+// layout is ambiguous among the triangulated markers.
+Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vector<bool>& placed,
+                             const std::vector<CameraCentroids>& lframe,
+                             const std::vector<ReflectionMask>& masks,
+                             const std::vector<Eigen::Vector3d>& layout, const std::string& file,
+                             const LFrameOptions& options, LFrameSummary* summary = nullptr);
+
+}  // namespace hamilton

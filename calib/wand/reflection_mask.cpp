@@ -1,0 +1,90 @@
+#include "calib/wand/reflection_mask.h"
+
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace hamilton {
+
+namespace {
+
+struct Cell {
+  int frames = 0;  // frames with a blob in the cell
+  int last_frame = -1;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int blobs = 0;
+};
+
+int64_t Key(int64_t x, int64_t y) { return (x << 32) ^ (y & 0xffffffff); }
+
+}  // namespace
+
+std::string ReflectionMaskOptions::Check() const {
+  if (!(cell_px > 0.0)) return "ReflectionMaskOptions: cell_px must be positive";
+  if (!(min_share > 0.0 && min_share <= 1.0))
+    return "ReflectionMaskOptions: min_share must be in (0, 1]";
+  if (!(mask_radius_px >= 0.0)) return "ReflectionMaskOptions: mask_radius_px must not be negative";
+  return "";
+}
+
+bool ReflectionMask::Masks(const Eigen::Vector2d& pixel) const {
+  for (const Eigen::Vector2d& c : centers)
+    if ((c - pixel).squaredNorm() < radius_px * radius_px) return true;
+  return false;
+}
+
+std::vector<Centroid> ReflectionMask::Apply(const std::vector<Centroid>& frame) const {
+  std::vector<Centroid> kept;
+  for (const Centroid& c : frame)
+    if (!Masks(c.pixel)) kept.push_back(c);
+  return kept;
+}
+
+ReflectionMask FindStaticReflections(const CameraCentroids& take,
+                                     const ReflectionMaskOptions& options) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  std::unordered_map<int64_t, Cell> cells;
+  for (size_t f = 0; f < take.frames.size(); ++f)
+    for (const Centroid& c : take.frames[f]) {
+      const int64_t x = static_cast<int64_t>(std::floor(c.pixel.x() / options.cell_px));
+      const int64_t y = static_cast<int64_t>(std::floor(c.pixel.y() / options.cell_px));
+      Cell& cell = cells[Key(x, y)];
+      if (cell.last_frame != static_cast<int>(f)) ++cell.frames;
+      cell.last_frame = static_cast<int>(f);
+      cell.sum += c.pixel;
+      ++cell.blobs;
+    }
+  ReflectionMask mask;
+  mask.radius_px = options.mask_radius_px;
+  const double min_frames = options.min_share * static_cast<double>(take.frames.size());
+  for (const auto& [key, cell] : cells) {
+    if (cell.blobs == 0) continue;
+    const Eigen::Vector2d center = cell.sum / cell.blobs;
+    const int64_t x = static_cast<int64_t>(std::floor(center.x() / options.cell_px));
+    const int64_t y = static_cast<int64_t>(std::floor(center.y() / options.cell_px));
+    // The 3 x 3 block around the cell: a reflection's noise may spread it over a cell border.
+    int frames = 0;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int blobs = 0;
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(Key(x + dx, y + dy));
+        if (it == cells.end()) continue;
+        frames += it->second.frames;
+        sum += it->second.sum;
+        blobs += it->second.blobs;
+      }
+    if (frames < min_frames) continue;
+    const Eigen::Vector2d mean = sum / blobs;
+    bool known = false;
+    for (const Eigen::Vector2d& c : mask.centers)
+      known = known || (c - mean).norm() < options.cell_px;
+    if (!known) mask.centers.push_back(mean);
+  }
+  return mask;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,153 @@
+#include "calib/wand/wand_bundle_adjustment.h"
+
+#include <array>
+#include <limits>
+#include <memory>
+
+#include <ceres/ceres.h>
+
+#include "calib/ceres_helpers.h"
+#include "calib/reprojection_error.h"
+#include "calib/wand/wand_reprojection_error.h"
+#include "core/error.h"
+
+namespace hamilton {
+
+namespace {
+
+using WandManifold = ceres::ProductManifold<ceres::EuclideanManifold<3>, ceres::SphereManifold<3>>;
+using WandBlock = std::array<double, kWandBlockSize>;
+
+void CheckIndices(const std::vector<WandObservation>& observations, size_t num_markers,
+                  const WandAdjustmentState& state) {
+  const int num_cameras = static_cast<int>(state.cameras.size());
+  const int num_wands = static_cast<int>(state.wands.size());
+  for (const WandObservation& o : observations) {
+    CheckArgument(o.camera >= 0 && o.camera < num_cameras,
+                  "WandBundleAdjust: camera index out of range");
+    CheckArgument(o.wand >= 0 && o.wand < num_wands, "WandBundleAdjust: wand index out of range");
+    CheckArgument(o.marker >= 0 && o.marker < static_cast<int>(num_markers),
+                  "WandBundleAdjust: marker index out of range");
+  }
+  CheckArgument(state.fixed_camera >= 0 && state.fixed_camera < num_cameras,
+                "WandBundleAdjust: fixed_camera out of range");
+}
+
+ceres::Solver::Options SolverOptions(const BundleAdjustmentOptions& options) {
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_SCHUR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.gradient_tolerance = options.gradient_tolerance;
+  solver.parameter_tolerance = options.parameter_tolerance;
+  solver.num_threads = options.num_threads;
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  return solver;
+}
+
+}  // namespace
+
+BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& observations,
+                                         const std::vector<double>& markers_m,
+                                         const BundleAdjustmentOptions& options,
+                                         WandAdjustmentState* state) {
+  const std::string problem_text = options.Check();
+  CheckArgument(problem_text.empty(), problem_text);
+  CheckIndices(observations, markers_m.size(), *state);
+  const size_t num_cameras = state->cameras.size();
+  const size_t num_wands = state->wands.size();
+  // Ceres works on copies: `state` changes only when the solution is usable.
+  std::vector<std::array<double, kNumIntrinsics>> intrinsics(num_cameras);
+  std::vector<std::array<double, kPoseBlockSize>> poses(num_cameras);
+  std::vector<WandBlock> wands(num_wands);
+  for (size_t c = 0; c < num_cameras; ++c) {
+    intrinsics[c] = state->cameras[c].intrinsics;
+    poses[c] = PoseBlockFromRigid(state->cameras[c].cam_from_world);
+  }
+  for (size_t w = 0; w < num_wands; ++w) {
+    const Eigen::Vector3d u = state->wands[w].direction.normalized();
+    const Eigen::Vector3d& o = state->wands[w].origin;
+    wands[w] = {o.x(), o.y(), o.z(), u.x(), u.y(), u.z()};
+  }
+
+  ceres::Problem problem;
+  ceres::LossFunction* loss =
+      options.huber_px > 0.0 ? new ceres::HuberLoss(options.huber_px) : nullptr;
+  std::vector<bool> camera_used(num_cameras, false), wand_used(num_wands, false);
+  for (const WandObservation& o : observations) {
+    problem.AddResidualBlock(
+        WandMarkerReprojectionError::Create(markers_m[o.marker] - markers_m.front(), o.pixel), loss,
+        intrinsics[o.camera].data(), poses[o.camera].data(), wands[o.wand].data());
+    camera_used[o.camera] = true;
+    wand_used[o.wand] = true;
+  }
+  BundleAdjustmentSummary result;
+  if (problem.NumResidualBlocks() == 0) {
+    result.termination = "NO_RESIDUALS";
+    result.message = "no observations";
+    return result;
+  }
+  auto* ordering = new ceres::ParameterBlockOrdering;
+  for (size_t c = 0; c < num_cameras; ++c) {
+    if (!camera_used[c]) continue;
+    ConfigureIntrinsics(&problem, intrinsics[c].data(), state->cameras[c].num_distortion,
+                        options.refine_intrinsics);
+    problem.SetManifold(poses[c].data(), new PoseManifold());
+    if (static_cast<int>(c) == state->fixed_camera)
+      problem.SetParameterBlockConstant(poses[c].data());
+    ordering->AddElementToGroup(intrinsics[c].data(), 1);
+    ordering->AddElementToGroup(poses[c].data(), 1);
+  }
+  for (size_t w = 0; w < num_wands; ++w) {
+    if (!wand_used[w]) continue;
+    problem.SetManifold(wands[w].data(), new WandManifold());
+    ordering->AddElementToGroup(wands[w].data(), 0);
+  }
+
+  ceres::Solver::Options solver = SolverOptions(options);
+  solver.linear_solver_ordering.reset(ordering);
+  std::unique_ptr<ProgressCallback> callback;
+  if (options.progress) {
+    callback = std::make_unique<ProgressCallback>(options.progress);
+    solver.callbacks.push_back(callback.get());
+  }
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+
+  result.usable = summary.IsSolutionUsable();
+  result.termination = ceres::TerminationTypeToString(summary.termination_type);
+  result.message = summary.message;
+  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  result.initial_cost = summary.initial_cost;
+  result.final_cost = summary.final_cost;
+  result.num_residuals = summary.num_residuals_reduced;
+  result.num_free_parameters = summary.num_effective_parameters_reduced;
+  result.time_s = summary.total_time_in_seconds;
+  if (!result.usable) return result;
+  for (size_t c = 0; c < num_cameras; ++c) {
+    state->cameras[c].intrinsics = intrinsics[c];
+    state->cameras[c].cam_from_world = RigidFromPoseBlock(poses[c]);
+  }
+  for (size_t w = 0; w < num_wands; ++w) {
+    state->wands[w].origin = Eigen::Vector3d(wands[w][0], wands[w][1], wands[w][2]);
+    state->wands[w].direction = Eigen::Vector3d(wands[w][3], wands[w][4], wands[w][5]).normalized();
+  }
+  return result;
+}
+
+std::vector<double> WandReprojectionErrors(const std::vector<WandObservation>& observations,
+                                           const std::vector<double>& markers_m,
+                                           const WandAdjustmentState& state) {
+  std::vector<double> errors;
+  errors.reserve(observations.size());
+  for (const WandObservation& o : observations) {
+    const Eigen::Vector3d point =
+        state.wands.at(o.wand).Marker(markers_m.at(o.marker) - markers_m.front());
+    const std::optional<Eigen::Vector2d> pixel = state.cameras.at(o.camera).Project(point);
+    errors.push_back(pixel ? (*pixel - o.pixel).norm() : std::numeric_limits<double>::infinity());
+  }
+  return errors;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,50 @@
+#pragma once
+// One Ceres bundle adjustment of a wand take: every camera's intrinsics and pose and every frame's
+// wand (a rigid 5-DoF body of the known geometry, calib/wand/wand_reprojection_error.h), from the
+// identified marker centroids, with the robust loss and solver settings of
+// BundleAdjustmentOptions. One camera's pose is held (the gauge); the wand's length fixes the
+// scale.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/bundle_adjustment.h"
+#include "core/camera.h"
+
+namespace hamilton {
+
+// One identified marker centroid.
+struct WandObservation {
+  int camera = 0;  // index into WandAdjustmentState::cameras
+  int wand = 0;    // index into WandAdjustmentState::wands
+  int marker = 0;  // index into markers_m
+  Eigen::Vector2d pixel;
+};
+
+// A frame's wand: the first marker and the unit direction towards the last, world, metres.
+struct WandPose {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d Marker(double distance_m) const { return origin + distance_m * direction; }
+};
+
+struct WandAdjustmentState {
+  std::vector<Camera> cameras;  // in/out
+  std::vector<WandPose> wands;  // in/out
+  int fixed_camera = 0;         // its pose is held constant
+};
+
+// Refines `state` in place (only when Ceres returns a usable solution). `markers_m` as in
+// session.toml. Throws std::invalid_argument on bad options or indices.
+BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& observations,
+                                         const std::vector<double>& markers_m,
+                                         const BundleAdjustmentOptions& options,
+                                         WandAdjustmentState* state);
+
+// The pixel error of every observation under `state` (+infinity behind the camera).
+std::vector<double> WandReprojectionErrors(const std::vector<WandObservation>& observations,
+                                           const std::vector<double>& markers_m,
+                                           const WandAdjustmentState& state);
+
+}  // namespace hamilton

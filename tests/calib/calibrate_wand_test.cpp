@@ -1,0 +1,242 @@
+// CalibrateWandSession on wand sessions of the synthetic generator (synthetic/, which shares no
+// estimation code with calib/): the calibrated rig against the truth and against an oracle bundle
+// adjustment started at the truth and told every correspondence; and bad wand sessions.
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "calib/wand/calibrate_wand.h"
+#include "calib/wand/wand_bundle_adjustment.h"
+#include "core/error.h"
+#include "core/io/text_io.h"
+#include "core/rigid_fit.h"
+#include "synthetic/synthetic_session.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+
+SyntheticSessionOptions TinyWandOptions(int wand_frames) {
+  SyntheticSessionOptions options = SyntheticPreset("tiny");
+  options.seed = 7;
+  options.board_take = false;
+  options.wand_take = true;
+  options.wand.num_frames = wand_frames;
+  return options;
+}
+
+// Mean camera centre error after the rigid fit of the centres onto the truth's, metres.
+double AlignedCenterError(const Rig& rig, const Rig& truth) {
+  std::vector<Eigen::Vector3d> estimated, expected;
+  for (const Camera& camera : rig.cameras) {
+    estimated.push_back(camera.CenterInWorld());
+    expected.push_back(truth.cameras[*truth.Find(camera.name)].CenterInWorld());
+  }
+  const Rigid3d truth_from_rig = *FitRigid(estimated, expected);
+  double sum = 0.0;
+  for (size_t i = 0; i < estimated.size(); ++i)
+    sum += (truth_from_rig * estimated[i] - expected[i]).norm();
+  return sum / estimated.size();
+}
+
+// The oracle: the wand bundle adjustment started at the true rig and wands, with every centroid of
+// a single marker (the generator's truth) as an observation.
+Rig OracleRig(const SyntheticSession& session) {
+  WandAdjustmentState state;
+  state.cameras = session.rig.cameras;
+  for (Camera& camera : state.cameras) camera.num_distortion = 4;
+  for (const std::vector<Eigen::Vector3d>& markers : session.wand.markers_in_world)
+    state.wands.push_back({markers.front(), (markers.back() - markers.front()).normalized()});
+  std::vector<WandObservation> observations;
+  for (size_t c = 0; c < state.cameras.size(); ++c)
+    for (size_t f = 0; f < session.wand.source[c].size(); ++f)
+      for (size_t i = 0; i < session.wand.source[c][f].size(); ++i) {
+        const int marker = session.wand.source[c][f][i];
+        if (marker >= 0)
+          observations.push_back({static_cast<int>(c), static_cast<int>(f), marker,
+                                  session.wand.centroids[c].frames[f][i].pixel});
+      }
+  BundleAdjustmentOptions options;
+  EXPECT_TRUE(
+      WandBundleAdjust(observations, session.options.wand.markers_m, options, &state).usable);
+  Rig rig;
+  rig.cameras = state.cameras;
+  return rig;
+}
+
+class TinyWandSession : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    session_ = new SyntheticSession(GenerateSyntheticSession(TinyWandOptions(600)));
+    dir_ = new fs::path(testing::TempDir() / "tiny_wand");
+    WriteSyntheticSession(*session_, *dir_);
+    // The estimator must not see the truth: move it out of the folder first.
+    fs::rename(*dir_ / "truth", dir_->parent_path() / "tiny_wand_truth");
+    summary_ = new WandCalibrationSummary();
+    rig_ = new Rig(CalibrateWandSession(*dir_, WandCalibrationOptions(), summary_));
+  }
+  static void TearDownTestSuite() {
+    delete session_;
+    delete dir_;
+    delete summary_;
+    delete rig_;
+  }
+  static SyntheticSession* session_;
+  static fs::path* dir_;
+  static WandCalibrationSummary* summary_;
+  static Rig* rig_;
+};
+SyntheticSession* TinyWandSession::session_ = nullptr;
+fs::path* TinyWandSession::dir_ = nullptr;
+WandCalibrationSummary* TinyWandSession::summary_ = nullptr;
+Rig* TinyWandSession::rig_ = nullptr;
+
+TEST_F(TinyWandSession, ReprojectionErrorIsTheNoiseFloor) {
+  const WandCalibrationSummary& s = *summary_;
+  ASSERT_EQ(rig_->cameras.size(), session_->rig.cameras.size());
+  EXPECT_TRUE(s.warnings.empty());
+  const double sigma = session_->options.wand.blobs.noise_px;
+  // With N centroids and p free parameters the RMS of a least-squares fit tends to
+  // sigma * sqrt((2N - p) / 2N): the floor.
+  const double n = s.points_used;
+  const double floor = sigma * std::sqrt((2.0 * n - s.num_free_parameters) / (2.0 * n));
+  std::printf(
+      "tiny wand: %d centroids, %d wand poses, RMS %.4f px (floor %.4f), ray %.3f mm, "
+      "wand %.3f +- %.3f mm, %.2f s\n",
+      s.points_used, s.frames_used, s.rms_px, floor, s.mean_ray_error_mm, s.wand_length_mean_mm,
+      s.wand_length_sd_mm, s.time_s);
+  EXPECT_LT(s.rms_px, 1.05 * floor);
+  EXPECT_GT(s.rms_px, 0.9 * floor);  // outlier rejection trims the tails only
+  EXPECT_GT(s.points_used, 0.8 * 3 * s.frames_used);
+  for (const WandCameraSummary& camera : s.cameras) {
+    EXPECT_TRUE(camera.calibrated) << camera.name;
+    EXPECT_EQ(camera.reflections, 3) << camera.name;
+    EXPECT_EQ(static_cast<int>(camera.pixels.size()), camera.points_used);
+  }
+  // The wand, triangulated through the rig as free points, has its length.
+  EXPECT_NEAR(s.wand_length_mean_mm, 500.0, 0.2);
+}
+
+TEST_F(TinyWandSession, IntrinsicsAreRecoveredFromAFirstGuessOff) {
+  for (const Camera& truth : session_->rig.cameras) {
+    const Camera& camera = rig_->cameras[*rig_->Find(truth.name)];
+    EXPECT_GT(std::abs(*session_->config.focal_px / truth.fx() - 1.0), 0.01);
+    EXPECT_NEAR(camera.fx() / truth.fx(), 1.0, 5e-4) << truth.name;
+    EXPECT_NEAR(camera.fy() / truth.fy(), 1.0, 5e-4) << truth.name;
+  }
+}
+
+TEST_F(TinyWandSession, CamerasLandWhereTheyAre) {
+  const Rig oracle = OracleRig(*session_);
+  const double ours = AlignedCenterError(*rig_, session_->rig);
+  const double best = AlignedCenterError(oracle, session_->rig);
+  double absolute = 0.0;
+  for (const Camera& camera : rig_->cameras)
+    absolute += (camera.CenterInWorld() -
+                 session_->rig.cameras[*session_->rig.Find(camera.name)].CenterInWorld())
+                    .norm();
+  absolute /= rig_->cameras.size();
+  std::printf(
+      "tiny wand: centres %.3f mm after alignment (oracle %.3f mm), %.3f mm as calibrated "
+      "(the L-frame sets the world)\n",
+      1000 * ours, 1000 * best, 1000 * absolute);
+  EXPECT_TRUE(summary_->lframe_used);
+  EXPECT_LT(ours, 1.2 * best);
+  EXPECT_LT(absolute, 1e-3);
+}
+
+TEST(WandSession, ACameraThatNeverSeesTheWandIsLeftOutWithAWarning) {
+  const fs::path dir = testing::TempDir() / "blind";
+  WriteSyntheticSession(GenerateSyntheticSession(TinyWandOptions(200)), dir);
+  fs::remove(SessionPaths(dir).wand_csv("cam_03"));
+  WandCalibrationSummary summary;
+  const Rig rig = CalibrateWandSession(dir, WandCalibrationOptions(), &summary);
+  EXPECT_EQ(rig.cameras.size(), 5u);
+  EXPECT_FALSE(rig.Find("cam_03").has_value());
+  ASSERT_EQ(summary.warnings.size(), 1u);
+  EXPECT_NE(summary.warnings[0].find("cam_03"), std::string::npos) << summary.warnings[0];
+}
+
+TEST(WandSession, NothingToCalibrateNamesTheCameraAndFile) {
+  const fs::path dir = testing::TempDir() / "none";
+  WriteSyntheticSession(GenerateSyntheticSession(TinyWandOptions(100)), dir);
+  for (const char* camera : {"cam_01", "cam_02", "cam_03", "cam_04", "cam_05"})
+    fs::remove(SessionPaths(dir).wand_csv(camera));
+  try {
+    CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), SessionPaths(dir).wand_csv("cam_01").string());
+    EXPECT_NE(std::string(e.what()).find("cam_01"), std::string::npos) << e.what();
+  }
+}
+
+// Rewrites session.toml's [lframe] layout.
+void SetLayout(const fs::path& dir, const std::vector<Eigen::Vector3d>& layout) {
+  SessionConfig config = ReadSessionToml(SessionPaths(dir).session_toml());
+  config.lframe_markers_m = layout;
+  WriteSessionToml(SessionPaths(dir).session_toml(), config);
+}
+
+void ExpectLFrameError(const fs::path& dir, const std::string& what) {
+  try {
+    CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), SessionPaths(dir).lframe_dir().string());
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(WandSession, AnLFrameNotFoundOrAmbiguousNamesTheFolder) {
+  const fs::path dir = testing::TempDir() / "lframe";
+  SyntheticSessionOptions options = TinyWandOptions(200);
+  // A square of four markers: every rotation and reflection of it matches its distances.
+  options.lframe_markers_m = {
+      {0.0, 0.0, 0.012}, {0.3, 0.0, 0.012}, {0.3, 0.3, 0.012}, {0.0, 0.3, 0.012}};
+  WriteSyntheticSession(GenerateSyntheticSession(options), dir);
+  ExpectLFrameError(dir, "ambiguous");
+  // A layout that is not the one on the floor.
+  SetLayout(dir, {{0.0, 0.0, 0.012}, {0.5, 0.0, 0.012}, {0.0, 0.4, 0.012}});
+  ExpectLFrameError(dir, "not found");
+}
+
+TEST(WandSession, MissingTablesAreNamed) {
+  const fs::path dir = testing::TempDir() / "tables";
+  WriteSyntheticSession(GenerateSyntheticSession(TinyWandOptions(50)), dir);
+  SessionConfig config = ReadSessionToml(SessionPaths(dir).session_toml());
+  const SessionConfig good = config;
+  config.focal_px.reset();
+  WriteSessionToml(SessionPaths(dir).session_toml(), config);
+  EXPECT_THROW(
+      {
+        try {
+          CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("[intrinsics].focal_px"), std::string::npos);
+          throw;
+        }
+      },
+      InputError);
+  config = good;
+  config.wand_markers_m.clear();
+  WriteSessionToml(SessionPaths(dir).session_toml(), config);
+  EXPECT_THROW(
+      {
+        try {
+          CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("[wand].markers_m"), std::string::npos);
+          throw;
+        }
+      },
+      InputError);
+}
+
+}  // namespace
+}  // namespace hamilton

@@ -1,0 +1,43 @@
+// FindStaticReflections: a blob at the same place in most frames is masked, moving blobs are not.
+#include <gtest/gtest.h>
+
+#include "calib/wand/reflection_mask.h"
+
+namespace hamilton {
+namespace {
+
+TEST(ReflectionMask, MasksTheBlobThatStaysAndKeepsTheOnesThatMove) {
+  CameraCentroids take;
+  const Eigen::Vector2d reflection(400.3, 300.8);  // near a cell border of the 4 px grid
+  for (int f = 0; f < 200; ++f) {
+    std::vector<Centroid>& frame = take.frames.emplace_back();
+    // A wand marker sweeping the image, and the reflection (jittered) in 70 % of frames.
+    frame.push_back({Eigen::Vector2d(5.0 * f, 2.0 * f + 10.0), 2.0});
+    if (f % 10 < 7)
+      frame.push_back(
+          {reflection + Eigen::Vector2d(0.3 * ((f % 3) - 1), 0.3 * ((f % 5) - 2) / 2), 2.5});
+  }
+  const ReflectionMask mask = FindStaticReflections(take, {});
+  ASSERT_EQ(mask.centers.size(), 1u);
+  EXPECT_LT((mask.centers[0] - reflection).norm(), 0.2);
+  EXPECT_TRUE(mask.Masks(reflection + Eigen::Vector2d(1.0, 1.0)));
+  EXPECT_FALSE(mask.Masks(Eigen::Vector2d(100.0, 50.0)));
+  const std::vector<Centroid> kept = mask.Apply(take.frames[0]);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].pixel, Eigen::Vector2d(0.0, 10.0));
+}
+
+TEST(ReflectionMask, ABlobInFewFramesIsNotAReflection) {
+  CameraCentroids take;
+  for (int f = 0; f < 100; ++f) {
+    std::vector<Centroid>& frame = take.frames.emplace_back();
+    if (f < 20) frame.push_back({Eigen::Vector2d(50.0, 60.0), 2.0});  // a wand held still briefly
+  }
+  EXPECT_TRUE(FindStaticReflections(take, {}).centers.empty());
+  ReflectionMaskOptions options;
+  options.min_share = 0.0;
+  EXPECT_THROW(FindStaticReflections(take, options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hamilton
