@@ -46,7 +46,7 @@ std::string PresetHelp() {
       "waved through the volume (tiny 600 frames, small 2400), 7.5 mm markers, centroid noise "
       "0.2 px, 2 % of markers lost, overlapping blobs merged, 3 static reflections per camera "
       "(in 90 % of frames), 0.3 spurious blobs per frame; an L-frame of 4 markers at the origin "
-      "seen for 60 frames; [intrinsics] focal_px 7.5 % above the rig's mean focal length.\n"
+      "seen for 600 frames; [intrinsics] focal_px 7.5 % above the rig's mean focal length.\n"
       "Writes session.toml, skeleton.toml (the template equals the truth until subject "
       "calibration exists), calibration/<cam>.corners.csv, calibration/floor/<cam>.corners.csv, "
       "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv}.";

@@ -46,7 +46,10 @@ struct SyntheticSessionOptions {
   // The L-frame ([lframe] markers_m: it defines the world frame) and how long it lies still.
   std::vector<Eigen::Vector3d> lframe_markers_m = {
       {0.0, 0.0, 0.012}, {0.20, 0.0, 0.012}, {0.45, 0.0, 0.012}, {0.0, 0.30, 0.012}};
-  int lframe_frames = 60;
+  // 5 s at 120 Hz: the L-frame markers' triangulation noise (a tenth of a millimetre) over its
+  // 0.3-0.45 m arms tilts the world, and the cameras 4-5 m away with it: by ~2 mm after 60 frames,
+  // under 1 mm after 600 (tiny, seed 7: 1.9 and 0.76 mm).
+  int lframe_frames = 600;
   // [intrinsics] focal_px, the first guess of a wand calibration: the rig's mean focal length
   // times this.
   double focal_guess_factor = 1.075;
