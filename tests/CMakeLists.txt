@@ -8,7 +8,8 @@ target_link_libraries(hamilton_testing PUBLIC hamilton_core GTest::gtest)
 get_filename_component(shared_data "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 target_compile_definitions(hamilton_testing PUBLIC
   HAMILTON_SHARED_DATA="${shared_data}"
-  HAMILTON_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  HAMILTON_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  HAMILTON_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")  # committed test vectors
 
 add_subdirectory(core)
 add_subdirectory(synthetic)

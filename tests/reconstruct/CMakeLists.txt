@@ -1,1 +1,2 @@
-hamilton_add_tests(reconstruct LIBS hamilton_reconstruct hamilton_synthetic)
+hamilton_add_tests(reconstruct LIBS hamilton_reconstruct hamilton_synthetic
+                                nlohmann_json::nlohmann_json)
