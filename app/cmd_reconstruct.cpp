@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/fill_summary.h"
 #include "core/error.h"
 #include "core/io/frame_source.h"
 #include "reconstruct/blobs/image_centroids.h"
@@ -24,6 +25,7 @@ struct ReconstructArgs {
   double pair_px = 2.0;
   double support_px = 3.0;
   int fill_gaps = 0;
+  std::string fill_method = "spline";
   double smooth_s = 0.0125;
   bool keep_unlabelled = false;
   // Blob detection in the capture take's images or videos.
@@ -54,9 +56,11 @@ void PrintSummary(const ReconstructSummary& s) {
   if (s.gap_fill.samples_filled > 0)
     std::printf("gaps filled            %d (%d samples)\n", s.gap_fill.gaps_filled,
                 s.gap_fill.samples_filled);
+  PrintFillsByMethod(s.gap_fill);
   std::printf("time                   %.3f s (%.0f frames per second)\n", s.seconds,
               s.frames_per_second);
-  std::printf("wrote %s\nwrote %s\n", s.c3d_path.string().c_str(), s.trc_path.string().c_str());
+  std::printf("wrote %s\nwrote %s\nwrote %s\n", s.c3d_path.string().c_str(),
+              s.trc_path.string().c_str(), s.fills_path.string().c_str());
 }
 
 // The blobs detected in the capture take's images or videos, and the cameras cut to the shortest
@@ -85,7 +89,13 @@ void Run(const ReconstructArgs& args) {
   options.num_threads = args.threads;
   options.correspondence.pair_max_px = args.pair_px;
   options.correspondence.support_radius_px = args.support_px;
-  options.gap_fill.max_gap_frames = args.fill_gaps;
+  if (args.fill_gaps > 0) {
+    FillStep step;
+    CheckInput(ParseFillMethod(args.fill_method, &step.method), "", "--fill-method",
+               "unknown method '" + args.fill_method + "' (spline, quintic, pattern or rigid)");
+    step.max_gap_frames = args.fill_gaps;
+    options.gap_fill.steps = {step};
+  }
   options.smoothing.half_window_s = args.smooth_s;
   options.drop_unlabelled = !args.keep_unlabelled;
   options.images.blobs = args.blobs;
@@ -133,10 +143,15 @@ void RegisterReconstruct(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fill-gaps", args->fill_gaps,
-                  "fill gaps up to this many frames by cubic interpolation (0: none); filled "
-                  "samples get residual 0")
+                  "fill gaps up to this many frames (0: none; --fill-method); filled samples "
+                  "get residual 0")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fill-method", args->fill_method,
+                  "how --fill-gaps fills: spline, quintic, pattern or rigid (docs/gap_filling.md); "
+                  "results/fills.csv lists every filled run")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"spline", "quintic", "pattern", "rigid"}));
   cmd->add_flag("--keep-unlabelled", args->keep_unlabelled,
                 "also write tracks that fit no label of the marker set (U001, ...)");
   cmd->add_option("--threshold", args->blobs.threshold,

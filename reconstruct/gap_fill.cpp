@@ -1,23 +1,86 @@
 #include "reconstruct/gap_fill.h"
 
+#include <cmath>
+
 #include "core/error.h"
+#include "reconstruct/gap_fill_methods.h"
 
 namespace hamilton {
 
+const char* FillMethodName(FillMethod method) {
+  switch (method) {
+    case FillMethod::kSpline:
+      return "spline";
+    case FillMethod::kQuintic:
+      return "quintic";
+    case FillMethod::kPattern:
+      return "pattern";
+    case FillMethod::kRigid:
+      return "rigid";
+  }
+  return "unknown";
+}
+
+bool ParseFillMethod(const std::string& name, FillMethod* method) {
+  for (int i = 0; i < kNumFillMethods; ++i)
+    if (name == FillMethodName(static_cast<FillMethod>(i))) {
+      *method = static_cast<FillMethod>(i);
+      return true;
+    }
+  return false;
+}
+
 std::string GapFillOptions::Check() const {
-  if (max_gap_frames < 0) return "gap_fill.max_gap_frames must not be negative";
+  for (const FillStep& step : steps)
+    if (step.max_gap_frames < 1) return "gap_fill: every step's max_gap_frames must be positive";
+  if (context_frames < 1) return "gap_fill.context_frames must be at least 1";
+  if (selection_frames < 2) return "gap_fill.selection_frames must be at least 2";
+  if (!(rigid_auto_spread_m > 0.0)) return "gap_fill.rigid_auto_spread_m must be positive";
+  for (const std::vector<std::string>& segment : segments)
+    if (segment.size() < 3) return "gap_fill: a rigid segment needs at least three markers";
   return "";
 }
 
 namespace {
 
-// Velocity (per frame) at sample f of marker m from its neighbours on one side or both.
-Eigen::Vector3d VelocityAt(const MarkerTrajectories& x, int f, int m, int side) {
-  const int other = f + side;
-  if (other >= 0 && other < x.num_frames && x.Valid(other, m))
-    return side > 0 ? Eigen::Vector3d(x.At(other, m) - x.At(f, m))
-                    : Eigen::Vector3d(x.At(f, m) - x.At(other, m));
-  return Eigen::Vector3d::Zero();
+int FindLabel(const MarkerTrajectories& x, const std::string& label) {
+  for (int m = 0; m < x.num_markers(); ++m)
+    if (x.labels[m] == label) return m;
+  return -1;
+}
+
+// For every marker, the other markers that share a rigid segment with it (the union of its groups).
+std::vector<std::vector<int>> Bodies(const MarkerTrajectories& x,
+                                     const std::vector<std::vector<std::string>>& segments) {
+  std::vector<std::vector<int>> bodies(x.num_markers());
+  for (const std::vector<std::string>& segment : segments) {
+    std::vector<int> members;
+    for (const std::string& label : segment)
+      if (const int m = FindLabel(x, label); m >= 0) members.push_back(m);
+    for (int m : members)
+      for (int c : members)
+        if (c != m) bodies[m].push_back(c);
+  }
+  return bodies;
+}
+
+// The positions step `method` gives the gap a+1 .. b-1 of marker m, empty when it cannot fill it.
+std::vector<Eigen::Vector3d> FillOne(const MarkerTrajectories& x, int m, int a, int b,
+                                     FillMethod method, const GapFillOptions& options, int donor,
+                                     const std::vector<int>& body) {
+  switch (method) {
+    case FillMethod::kSpline:
+    case FillMethod::kQuintic:
+      return gap_fill::FillHermite(x, m, a, b, method == FillMethod::kQuintic ? 5 : 3,
+                                   options.context_frames);
+    case FillMethod::kPattern:
+      return gap_fill::FillPattern(x, m, a, b, donor, options.selection_frames);
+    case FillMethod::kRigid:
+      if (!options.segments.empty() && body.empty()) return {};  // on no listed segment
+      return gap_fill::FillRigid(x, m, a, b, body, options.selection_frames,
+                                 options.rigid_auto_spread_m);
+  }
+  return {};
 }
 
 }  // namespace
@@ -26,30 +89,38 @@ GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& 
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), problem);
   GapFillSummary summary;
-  if (options.max_gap_frames == 0) return summary;
-  MarkerTrajectories& x = *trajectories;
+  if (options.steps.empty()) return summary;
+  MarkerTrajectories& out = *trajectories;
+  const MarkerTrajectories x = out;  // fills read the given trajectories only
+  const int donor = options.donor.empty() ? -1 : FindLabel(x, options.donor);
+  CheckArgument(options.donor.empty() || donor >= 0,
+                "gap_fill: the donor '" + options.donor + "' is not a marker of the take");
+  const std::vector<std::vector<int>> bodies = Bodies(x, options.segments);
   for (int m = 0; m < x.num_markers(); ++m) {
     int last_valid = -1;
     for (int f = 0; f < x.num_frames; ++f) {
       if (!x.Valid(f, m)) continue;
-      const int gap = f - last_valid - 1;
-      if (last_valid >= 0 && gap > 0 && gap <= options.max_gap_frames) {
-        const int a = last_valid, b = f;
-        const Eigen::Vector3d pa = x.At(a, m), pb = x.At(b, m);
-        // Velocities from the measured side of each end (per frame), scaled to the gap's span.
-        const double span = b - a;
-        const Eigen::Vector3d va = VelocityAt(x, a, m, -1) * span;
-        const Eigen::Vector3d vb = VelocityAt(x, b, m, +1) * span;
-        for (int g = a + 1; g < b; ++g) {
-          const double s = (g - a) / span, s2 = s * s, s3 = s2 * s;
-          const Eigen::Vector3d p = (2 * s3 - 3 * s2 + 1) * pa + (s3 - 2 * s2 + s) * va +
-                                    (-2 * s3 + 3 * s2) * pb + (s3 - s2) * vb;
-          x.Set(g, m, p, 0.0f, 0);
-        }
-        ++summary.gaps_filled;
-        summary.samples_filled += gap;
-      }
+      const int a = last_valid, b = f, gap = b - a - 1;
       last_valid = f;
+      if (a < 0 || gap == 0) continue;
+      bool filled = false;
+      for (const FillStep& step : options.steps) {
+        if (gap > step.max_gap_frames) continue;
+        const std::vector<Eigen::Vector3d> p =
+            FillOne(x, m, a, b, step.method, options, donor, bodies[m]);
+        if (p.empty()) continue;
+        for (int g = a + 1; g < b; ++g) out.Set(g, m, p[g - a - 1], 0.0f, 0);
+        const int method = static_cast<int>(step.method);
+        ++summary.gaps_filled;
+        ++summary.gaps_by_method[method];
+        summary.samples_filled += gap;
+        summary.samples_by_method[method] += gap;
+        summary.fills.push_back({x.labels[m], x.first_frame + a + 1, x.first_frame + b - 1,
+                                 FillMethodName(step.method)});
+        filled = true;
+        break;
+      }
+      if (!filled) ++summary.gaps_left;
     }
   }
   return summary;

@@ -1,18 +1,64 @@
 #pragma once
-// Gap filling: short gaps inside a marker's trajectory are bridged by a cubic Hermite curve through
-// the samples on either side (velocities from finite differences there). Filled samples are marked
-// as C3D does, residual 0 and camera mask 0, so that evaluations can count only measured samples.
+// Gap filling as Vicon Nexus, QTM and Motive offer it, each filled sample marked as C3D does
+// (residual 0, camera mask 0) and each filled run recorded with its method (fills.csv, see
+// core/io/fills_csv.h). A gap is a run of missing samples with a valid sample on both sides;
+// missing samples before a marker's first or after its last valid sample are never filled (that
+// would be extrapolation). The methods (docs/gap_filling.md):
+//
+//  - spline: a cubic Hermite curve from the position and velocity at each end of the gap, the
+//    velocities from a least-squares quadratic through up to `context_frames` valid samples on
+//    that side (a straight line through two, zero with one).
+//  - quintic: the quintic Hermite curve that also matches the acceleration at each end (a
+//    least-squares cubic on each side), C2 at both ends.
+//  - pattern: the gap follows a donor marker's movement, d(t) + offset(t), the offset going
+//    linearly from its value at the gap's first end to its value at the other. The donor is
+//    `donor` when given, else the marker, valid over the whole gap, whose distance to the gapped
+//    marker varied least over `selection_frames` valid samples on both sides (the marker that
+//    moves most rigidly with it).
+//  - rigid: the marker moves with the rigid body of three or more markers of its segment (the
+//    groups of `segments`; without groups, the markers whose distance to it stays within
+//    `rigid_auto_spread_m` over the selection window). For each gap frame the body's Kabsch fit
+//    (core/rigid_fit.h) from the frame before the gap and from the frame after carries the
+//    marker's position there into the gap frame; the two are blended linearly across the gap.
+//
+// Steps are tried in order for every gap: the first whose max_gap_frames admits the gap and that
+// can fill it does; no gap longer than every step's maximum is ever touched. Fills read the
+// trajectories as they were given, so the result does not depend on the order of the markers.
 
 #include <string>
+#include <vector>
 
+#include "core/io/fills_csv.h"
 #include "core/trajectories.h"
 
 namespace hamilton {
 
+enum class FillMethod { kSpline, kQuintic, kPattern, kRigid };
+constexpr int kNumFillMethods = 4;
+
+// "spline", "quintic", "pattern", "rigid": the names of fills.csv and of `hamilton fill --method`.
+const char* FillMethodName(FillMethod method);
+// False for an unknown name.
+bool ParseFillMethod(const std::string& name, FillMethod* method);
+
+struct FillStep {
+  FillMethod method = FillMethod::kSpline;
+  int max_gap_frames = 0;  // longest gap (missing samples) this step fills; > 0
+};
+
 struct GapFillOptions {
-  // Longest gap filled, in frames; 0 turns filling off. Cubic interpolation stays within a
-  // millimetre or so over a few hundredths of a second of human motion, not much longer.
-  int max_gap_frames = 0;
+  // Tried in this order for every gap; empty turns filling off.
+  std::vector<FillStep> steps;
+  // spline, quintic: valid samples on each side that give the end derivatives.
+  int context_frames = 5;
+  // pattern and rigid: valid samples on each side over which donors and bodies are chosen.
+  int selection_frames = 100;
+  // pattern: the donor of every gap (a label); empty: chosen per gap as above.
+  std::string donor;
+  // rigid: groups of labels that move as one rigid body (labels absent from the take ignored).
+  std::vector<std::vector<std::string>> segments;
+  // rigid without groups: largest RMS change of a marker's distance to the gapped one, metres.
+  double rigid_auto_spread_m = 0.003;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
@@ -20,9 +66,15 @@ struct GapFillOptions {
 struct GapFillSummary {
   int gaps_filled = 0;
   int samples_filled = 0;
+  int gaps_by_method[kNumFillMethods] = {};
+  int samples_by_method[kNumFillMethods] = {};
+  int gaps_left = 0;  // interior gaps no step filled (too long, or no donor or body)
+  // Every filled run, frames counted from trajectories.first_frame.
+  std::vector<FillRecord> fills;
 };
 
-// Fills the gaps of every marker of `trajectories` in place.
+// Fills the gaps of every marker of `trajectories` in place. Throws std::invalid_argument when
+// options.Check() fails or `donor` is not a label of the trajectories.
 GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& options);
 
 }  // namespace hamilton

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/io/c3d.h"
+#include "core/io/fills_csv.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "core/parallel.h"
@@ -226,6 +227,8 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   summary.trc_path = paths.markers_trc();
   WriteC3dTrajectories(summary.c3d_path, trajectories);
   WriteTrc(summary.trc_path, trajectories);
+  summary.fills_path = paths.fills_csv();
+  WriteFillsCsv(summary.fills_path, summary.gap_fill.fills);
   return summary;
 }
 

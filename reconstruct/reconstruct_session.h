@@ -2,7 +2,8 @@
 // The reconstruction stage as one call: 2D centroids of every camera -> undistortion ->
 // correspondence and triangulation per frame -> tracking -> labelling against the marker set (or
 // linking into unlabelled trajectories) -> smoothing -> optional gap filling -> MarkerTrajectories,
-// and for a session folder results/markers.c3d and results/markers.trc. See docs/reconstruction.md.
+// and for a session folder results/markers.c3d, results/markers.trc and results/fills.csv. See
+// docs/reconstruction.md.
 
 #include <filesystem>
 #include <functional>
@@ -59,6 +60,7 @@ struct ReconstructSummary {
   double seconds = 0.0;   // wall time of the reconstruction (reading and writing excluded)
   double frames_per_second = 0.0;
   std::filesystem::path c3d_path, trc_path;  // written files (ReconstructSession)
+  std::filesystem::path fills_path;          // results/fills.csv (ReconstructSession)
   ImageCentroidSummary images;  // blob detection of ReconstructSession (no cameras: none ran)
 };
 
@@ -74,7 +76,8 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
                                const ReconstructProgress& progress = {});
 
 // Reads DIR/session.toml, DIR/rig.toml, DIR/capture/<camera>.csv and, when present,
-// DIR/skeleton.toml; writes DIR/results/markers.c3d and DIR/results/markers.trc. Cameras come in
+// DIR/skeleton.toml; writes DIR/results/markers.c3d, DIR/results/markers.trc and
+// DIR/results/fills.csv (the gaps filled, none when filling is off). Cameras come in
 // session.toml's order (camera mask bit c is session camera c). Throws InputError for bad input.
 ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
                                       const ReconstructOptions& options = {},

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include "reconstruct/gap_fill.h"
 #include "reconstruct/smoothing.h"
 #include "tests/testing.h"
 
@@ -51,28 +50,6 @@ TEST(Smoothing, ExactForCubicsAndReducesNoise) {
   EXPECT_EQ(SmoothingHalfWindow({}, 240.0), 3);
   EXPECT_EQ(SmoothingHalfWindow({}, 120.0), 2);
   EXPECT_EQ(SmoothingHalfWindow({0.0}, 240.0), 0);
-}
-
-TEST(GapFill, FillsShortGapsOnlyAndMarksThem) {
-  std::vector<Eigen::Vector3d> truth;
-  std::vector<int> missing = {20, 21, 22, 23, 24};
-  for (int f = 100; f < 150; ++f) missing.push_back(f);
-  MarkerTrajectories x = Cubic(200, missing, 0.0, &truth);
-  GapFillOptions options;
-  EXPECT_EQ(FillGaps(&x, options).samples_filled, 0);  // off by default
-  options.max_gap_frames = 10;
-  const GapFillSummary summary = FillGaps(&x, options);
-  EXPECT_EQ(summary.gaps_filled, 1);
-  EXPECT_EQ(summary.samples_filled, 5);
-  for (int f = 20; f < 25; ++f) {
-    EXPECT_TRUE(x.Valid(f, 0));
-    EXPECT_EQ(x.residuals[x.Index(f, 0)], 0.0f);  // filled
-    EXPECT_EQ(x.camera_masks[x.Index(f, 0)], 0);
-    EXPECT_LT((x.At(f, 0) - truth[f]).norm(), 1e-5);
-  }
-  EXPECT_FALSE(x.Valid(120, 0));
-  options.max_gap_frames = -1;
-  EXPECT_NE(options.Check(), "");
 }
 
 }  // namespace

@@ -1,0 +1,71 @@
+// Spline gap filling: cubic and quintic Hermite curves across a gap (reconstruct/gap_fill.h).
+
+#include <algorithm>
+
+#include <Eigen/Dense>
+
+#include "reconstruct/gap_fill_methods.h"
+
+namespace hamilton::gap_fill {
+
+namespace {
+
+struct EndDerivatives {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // per frame
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  // per frame^2
+};
+
+// Derivatives at frame `end` of marker m from a least-squares polynomial of degree up to
+// `degree` through the consecutive valid samples end, end + side, ... (at most `context`).
+EndDerivatives Derivatives(const MarkerTrajectories& x, int m, int end, int side, int degree,
+                           int context) {
+  std::vector<int> frames;
+  for (int f = end;
+       f >= 0 && f < x.num_frames && x.Valid(f, m) && static_cast<int>(frames.size()) < context;
+       f += side)
+    frames.push_back(f);
+  EndDerivatives d;
+  const int p = std::min<int>(degree, static_cast<int>(frames.size()) - 1);
+  if (p < 1) return d;
+  Eigen::MatrixXd design(frames.size(), p + 1);
+  Eigen::MatrixXd values(frames.size(), 3);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const double t = frames[i] - end;
+    double power = 1.0;
+    for (int k = 0; k <= p; ++k, power *= t) design(i, k) = power;
+    values.row(i) = (x.At(frames[i], m) - x.At(end, m)).transpose();
+  }
+  const Eigen::MatrixXd c = design.colPivHouseholderQr().solve(values);
+  d.velocity = c.row(1).transpose();
+  if (p >= 2) d.acceleration = 2.0 * c.row(2).transpose();
+  return d;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> FillHermite(const MarkerTrajectories& x, int m, int a, int b,
+                                         int degree, int context) {
+  const int fit_degree = degree >= 5 ? 3 : 2;
+  const EndDerivatives da = Derivatives(x, m, a, -1, fit_degree, context);
+  const EndDerivatives db = Derivatives(x, m, b, +1, fit_degree, context);
+  const Eigen::Vector3d pa = x.At(a, m), pb = x.At(b, m);
+  const double span = b - a;
+  const Eigen::Vector3d va = da.velocity * span, vb = db.velocity * span;
+  const Eigen::Vector3d aa = da.acceleration * span * span, ab = db.acceleration * span * span;
+  std::vector<Eigen::Vector3d> out;
+  for (int g = a + 1; g < b; ++g) {
+    const double s = (g - a) / span, s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+    if (degree >= 5) {
+      out.push_back((1 - 10 * s3 + 15 * s4 - 6 * s5) * pa + (s - 6 * s3 + 8 * s4 - 3 * s5) * va +
+                    (0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5) * aa +
+                    (0.5 * s3 - s4 + 0.5 * s5) * ab + (-4 * s3 + 7 * s4 - 3 * s5) * vb +
+                    (10 * s3 - 15 * s4 + 6 * s5) * pb);
+    } else {
+      out.push_back((2 * s3 - 3 * s2 + 1) * pa + (s3 - 2 * s2 + s) * va + (-2 * s3 + 3 * s2) * pb +
+                    (s3 - s2) * vb);
+    }
+  }
+  return out;
+}
+
+}  // namespace hamilton::gap_fill

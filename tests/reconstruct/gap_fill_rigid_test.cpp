@@ -1,0 +1,103 @@
+// Rigid-body gap filling: exact on a rigid body, and the bar of issue 10 on real walking.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <Eigen/Geometry>
+
+#include "core/io/trc.h"
+#include "reconstruct/gap_fill.h"
+#include "tests/reconstruct/gap_fill_testing.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+using testing::CutGap;
+using testing::MakeTrajectories;
+
+// S1..S4 on a body that turns and travels; X moves on its own.
+Eigen::Vector3d Path(int m, double t) {
+  const Eigen::Vector3d local[4] = {
+      {0.1, 0.0, 0.0}, {0.0, 0.08, 0.0}, {0.0, 0.0, 0.12}, {-0.05, -0.04, 0.03}};
+  if (m == 4) return Eigen::Vector3d(std::sin(3 * t), std::cos(2 * t), 0.5 * t);
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(1.5 * t, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.7 * std::sin(2 * t), Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  return r * local[m] + Eigen::Vector3d(0.9 * t, 0.1 * std::sin(5 * t), 1.0);
+}
+
+MarkerTrajectories Body() {
+  return MakeTrajectories({"S1", "S2", "S3", "S4", "X"}, 300, 100.0, Path);
+}
+
+TEST(GapFillRigid, ExactOnARigidBodyWithGivenOrFoundGroups) {
+  const MarkerTrajectories truth = Body();
+  for (bool given : {true, false}) {
+    MarkerTrajectories x = truth;
+    CutGap(&x, 0, 100, 199);
+    GapFillOptions options;
+    options.steps = {{FillMethod::kRigid, 100}};
+    if (given) options.segments = {{"S1", "S2", "S3", "S4"}};
+    ASSERT_EQ(FillGaps(&x, options).samples_filled, 100) << given;
+    for (int f = 100; f <= 199; ++f)
+      EXPECT_LT((x.At(f, 0) - truth.At(f, 0)).norm(), 1e-9) << f << " given " << given;
+  }
+}
+
+TEST(GapFillRigid, NeedsThreeVisibleMarkersOfTheSegment) {
+  MarkerTrajectories x = Body();
+  CutGap(&x, 0, 100, 149);
+  CutGap(&x, 1, 120, 125);  // S2 gone for part of S1's gap: two left
+  GapFillOptions options;
+  options.steps = {{FillMethod::kRigid, 100}};
+  options.segments = {{"S1", "S2", "S3", "S4"}};
+  FillGaps(&x, options);
+  EXPECT_FALSE(x.Valid(130, 0));
+  EXPECT_FALSE(x.Valid(122, 1));  // S2's own gap: S1 is missing then, S3 and S4 are two
+}
+
+// Issue 10's bar: 0.5 s gaps cut at random into the markers of the real walk's marker clusters
+// (OpenSim's Rajagopal walk, 100 Hz; four markers on a shell over the right shank and the left
+// thigh), the three others staying visible. The pelvis markers are not a cluster: skin moves their
+// ASIS-PSIS distances by up to 18 mm in this take, and the rigid fill of an ASIS is off by about
+// 14 mm RMS there (docs/gap_filling.md), which no rigid-body method can undo.
+double ClusterRmsMm(const MarkerTrajectories& truth, const std::vector<std::string>& segment) {
+  const int gap = 50;
+  std::mt19937 rng(10);
+  double sum = 0.0;
+  long samples = 0;
+  for (const std::string& label : segment) {
+    const int m = static_cast<int>(std::find(truth.labels.begin(), truth.labels.end(), label) -
+                                   truth.labels.begin());
+    EXPECT_LT(m, truth.num_markers()) << label;
+    if (m >= truth.num_markers()) return 1e9;
+    for (int trial = 0; trial < 10; ++trial) {
+      const int first = std::uniform_int_distribution<int>(1, truth.num_frames - gap - 1)(rng);
+      MarkerTrajectories x = truth;
+      CutGap(&x, m, first, first + gap - 1);
+      GapFillOptions options;
+      options.steps = {{FillMethod::kRigid, gap}};
+      options.segments = {segment};
+      EXPECT_EQ(FillGaps(&x, options).samples_filled, gap) << label << " " << first;
+      for (int f = first; f < first + gap; ++f, ++samples)
+        sum += (x.At(f, m) - truth.At(f, m)).squaredNorm();
+    }
+  }
+  return 1000.0 * std::sqrt(sum / samples);
+}
+
+TEST(GapFillRigid, RealWalkClustersWithinFiveMillimetresAtHalfASecond) {
+  HAMILTON_REQUIRE_SHARED(path, "trc/rajagopal_motion_capture_walk.trc");
+  const MarkerTrajectories truth = ReadTrc(path);
+  for (const std::vector<std::string>& cluster :
+       {std::vector<std::string>{"R.SH1", "R.SH2", "R.SH3", "R.SH4"},
+        std::vector<std::string>{"L.TH1", "L.TH2", "L.TH3", "L.TH4"}}) {
+    const double rms_mm = ClusterRmsMm(truth, cluster);
+    EXPECT_LT(rms_mm, 5.0) << cluster[0];
+    RecordProperty(cluster[0] + "_rms_mm", std::to_string(rms_mm));
+  }
+}
+
+}  // namespace
+}  // namespace hamilton
