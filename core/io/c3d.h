@@ -184,6 +184,9 @@ MarkerTrajectories C3dToTrajectories(const C3dFile& file);
 // as a float, TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD as two 16-bit words).
 C3dFile C3dFromTrajectories(const MarkerTrajectories& trajectories);
 
+// Metres per unit of POINT:UNITS ("mm", "cm" or "m"); InputError for other units.
+double C3dPointMetresPerUnit(const C3dFile& file);
+
 MarkerTrajectories ReadC3dTrajectories(const std::filesystem::path& path);
 void WriteC3dTrajectories(const std::filesystem::path& path,
                           const MarkerTrajectories& trajectories);

@@ -136,6 +136,8 @@ C3dFile C3dFromTrajectories(const MarkerTrajectories& t) {
   return file;
 }
 
+double C3dPointMetresPerUnit(const C3dFile& file) { return MetresPerUnit(file.PointUnits()); }
+
 MarkerTrajectories ReadC3dTrajectories(const std::filesystem::path& path) {
   const C3dFile file = ReadC3d(path);
   try {
