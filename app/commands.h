@@ -21,6 +21,8 @@ void RegisterRun(CLI::App& app);              // app/cmd_run.cpp
 void RegisterEvaluate(CLI::App& app);         // app/cmd_evaluate.cpp
 void RegisterConvert(CLI::App& app);          // app/cmd_convert.cpp
 void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
+void RegisterFill(CLI::App& app);             // app/cmd_fill.cpp
+void RegisterFilter(CLI::App& app);           // app/cmd_filter.cpp
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

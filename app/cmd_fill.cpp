@@ -1,0 +1,92 @@
+// `hamilton fill IN OUT`: gap filling on any labelled C3D or TRC (reconstruct/fill_file.h); writes
+// OUT and OUT's fills.csv (OUT with the extension .fills.csv) and prints what it filled.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/fill_summary.h"
+#include "reconstruct/fill_file.h"
+
+namespace hamilton::app {
+
+namespace {
+
+struct FillArgs {
+  std::string input, output, skeleton, donor;
+  std::vector<std::string> methods = {"spline"};
+  std::vector<double> max_gap_s = {0.1};
+  std::vector<std::string> segments;
+  double spread_mm = 3.0;
+};
+
+void Run(const FillArgs& args) {
+  FillFileOptions options;
+  options.methods.clear();
+  for (const std::string& name : args.methods) {
+    FillMethod method;
+    CheckInput(ParseFillMethod(name, &method), "", "--method",
+               "unknown method '" + name + "' (spline, quintic, pattern or rigid)");
+    options.methods.push_back(method);
+  }
+  options.max_gap_s = args.max_gap_s;
+  options.skeleton = args.skeleton;
+  options.donor = args.donor;
+  for (const std::string& segment : args.segments)
+    options.segments.push_back(ParseSegmentOption(segment, "--segment"));
+  options.gap_fill.rigid_auto_spread_m = args.spread_mm / 1000.0;
+  CheckOptions(options);
+  const FillFileSummary s = FillMarkerFile(args.input, args.output, options);
+  std::printf("markers                %d, %d frames at %.6g Hz\n", s.markers, s.frames, s.rate_hz);
+  for (size_t i = 0; i < options.methods.size(); ++i)
+    std::printf("  %-20s gaps up to %d frames\n", FillMethodName(options.methods[i]),
+                s.max_gap_frames[i]);
+  std::printf("gaps filled            %d (%d samples)\n", s.gap_fill.gaps_filled,
+              s.gap_fill.samples_filled);
+  PrintFillsByMethod(s.gap_fill);
+  if (!s.other_points.empty())
+    std::printf("other points           %zu kept as they were (not markers)\n",
+                s.other_points.size());
+  std::printf("wrote %s\nwrote %s\n", s.output.string().c_str(), s.fills_csv.string().c_str());
+}
+
+}  // namespace
+
+void RegisterFill(CLI::App& app) {
+  auto args = std::make_shared<FillArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "fill",
+      "Fill the gaps of a labelled C3D or TRC (a lab's export or Hamilton's results) by spline,\n"
+      "quintic, pattern or rigid-body fill; writes OUT (filled samples: residual 0) and OUT's\n"
+      "fills.csv (OUT with the extension .fills.csv). See docs/gap_filling.md");
+  cmd->add_option("IN", args->input, "labelled marker file (.c3d or .trc)")->required();
+  cmd->add_option("OUT", args->output, "filled marker file (.c3d or .trc); written atomically")
+      ->required();
+  cmd->add_option("--method", args->methods,
+                  "spline, quintic, pattern or rigid; several (--method rigid,spline) are tried "
+                  "in order for every gap")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--max-gap", args->max_gap_s,
+                  "longest gap filled, seconds: one for every method or one per method")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--skeleton", args->skeleton,
+                  "rigid: skeleton.toml whose markers' segments give the rigid groups")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--segment", args->segments,
+                  "rigid: NAME:M1,M2,M3[,...] markers of one rigid segment (repeatable)");
+  cmd->add_option("--donor", args->donor,
+                  "pattern: the donor marker (default: per gap, the marker whose distance to the "
+                  "gapped one varies least)");
+  cmd->add_option("--rigid-spread-mm", args->spread_mm,
+                  "rigid without segments: markers whose distance to the gapped one varies by "
+                  "at most this (RMS) form its body")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace hamilton::app
