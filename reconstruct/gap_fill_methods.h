@@ -28,7 +28,7 @@ std::vector<Eigen::Vector3d> FillRigid(const MarkerTrajectories& x, int m, int a
 
 // RMS change of the distance |x_m - x_c| about its mean over up to `window` samples on each side
 // of the gap where both are valid; infinity when c is not valid at a, b and throughout the gap,
-// or m and c share fewer than two samples on a side.
+// or m and c share no sample on a side or fewer than three in all.
 double DistanceSpread(const MarkerTrajectories& x, int m, int c, int a, int b, int window);
 
 }  // namespace hamilton::gap_fill

@@ -26,9 +26,10 @@ double DistanceSpread(const MarkerTrajectories& x, int m, int c, int a, int b, i
       sum2 += d * d;
       ++used;
     }
-    if (used < 2) return inf;
+    if (used < 1) return inf;
     count += used;
   }
+  if (count < 3) return inf;
   const double mean = sum / count;
   return std::sqrt(std::max(0.0, sum2 / count - mean * mean));
 }

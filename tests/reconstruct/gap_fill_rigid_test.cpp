@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include "core/io/c3d.h"
 #include "core/io/trc.h"
 #include "reconstruct/gap_fill.h"
 #include "tests/reconstruct/gap_fill_testing.h"
@@ -60,8 +61,20 @@ TEST(GapFillRigid, NeedsThreeVisibleMarkersOfTheSegment) {
 // Issue 10's bar: 0.5 s gaps cut at random into the markers of the real walk's marker clusters
 // (OpenSim's Rajagopal walk, 100 Hz; four markers on a shell over the right shank and the left
 // thigh), the three others staying visible. The pelvis markers are not a cluster: skin moves their
-// ASIS-PSIS distances by up to 18 mm in this take, and the rigid fill of an ASIS is off by about
-// 14 mm RMS there (docs/gap_filling.md), which no rigid-body method can undo.
+// ASIS-PSIS distances by up to 18 mm in this take, and the rigid fill of the pelvis markers is off
+// by about 9 mm RMS at 0.5 s (bench/gap_fill_bench.cpp, docs/gap_filling.md), which no rigid-body
+// method can undo.
+bool Visible(const MarkerTrajectories& x, const std::vector<std::string>& segment, int first,
+             int last) {
+  for (const std::string& label : segment) {
+    const int m =
+        static_cast<int>(std::find(x.labels.begin(), x.labels.end(), label) - x.labels.begin());
+    for (int f = first; f <= last; ++f)
+      if (m >= x.num_markers() || !x.Valid(f, m)) return false;
+  }
+  return true;
+}
+
 double ClusterRmsMm(const MarkerTrajectories& truth, const std::vector<std::string>& segment) {
   const int gap = 50;
   std::mt19937 rng(10);
@@ -74,6 +87,10 @@ double ClusterRmsMm(const MarkerTrajectories& truth, const std::vector<std::stri
     if (m >= truth.num_markers()) return 1e9;
     for (int trial = 0; trial < 10; ++trial) {
       const int first = std::uniform_int_distribution<int>(1, truth.num_frames - gap - 1)(rng);
+      if (!Visible(truth, segment, first - 1, first + gap)) {
+        --trial;  // the truth has a gap there itself: draw again
+        continue;
+      }
       MarkerTrajectories x = truth;
       CutGap(&x, m, first, first + gap - 1);
       GapFillOptions options;
@@ -97,6 +114,14 @@ TEST(GapFillRigid, RealWalkClustersWithinFiveMillimetresAtHalfASecond) {
     EXPECT_LT(rms_mm, 5.0) << cluster[0];
     RecordProperty(cluster[0] + "_rms_mm", std::to_string(rms_mm));
   }
+}
+
+// The same bar on a Vicon Nexus C3D: the four markers of the Plug-in Gait head band.
+TEST(GapFillRigid, ViconHeadWithinFiveMillimetresAtHalfASecond) {
+  HAMILTON_REQUIRE_SHARED(path, "c3d/btk-pig/PiG_Motion-FlatFoot-Full.c3d");
+  const double rms_mm = ClusterRmsMm(ReadC3dTrajectories(path), {"LFHD", "RFHD", "LBHD", "RBHD"});
+  EXPECT_LT(rms_mm, 5.0);
+  RecordProperty("head_rms_mm", std::to_string(rms_mm));
 }
 
 }  // namespace
