@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/atomic_file.h"
+#include "core/io/trc.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -43,7 +44,7 @@ TEST(Cli, HelpExitsZeroAndListsEverySubcommand) {
   const Result r = Hamilton("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* sub : {"synth", "calibrate", "calibrate-camera", "reconstruct", "solve", "run",
-                          "evaluate", "convert", "info"})
+                          "evaluate", "convert", "info", "fill", "filter"})
     EXPECT_NE(r.output.find(sub), std::string::npos) << sub;
 }
 
@@ -136,6 +137,36 @@ TEST(Cli, ConvertC3dToTrcAndBackKeepsThePoints) {
   };
   EXPECT_EQ(line(info.output, "markers:"), line(original.output, "markers:"));
   EXPECT_EQ(line(info.output, "frames:"), line(original.output, "frames:"));
+}
+
+TEST(Cli, FillAndFilterALabelledTrc) {
+  const fs::path dir = testing::TempDir();
+  MarkerTrajectories t;
+  t.rate_hz = 100.0;
+  t.labels = {"A", "B"};
+  t.Resize(100);
+  for (int f = 0; f < 100; ++f)
+    for (int m = 0; m < 2; ++m)
+      if (m == 1 || f < 40 || f > 44) t.Set(f, m, Eigen::Vector3d(0.01 * f, m, 1.0), 0.0f);
+  WriteTrc(dir / "in.trc", t);
+  const std::string in = (dir / "in.trc").string(), out = (dir / "out.trc").string();
+  const Result fill = Hamilton("fill " + in + " " + out + " --max-gap 0.1");
+  EXPECT_EQ(fill.status, 0) << fill.output;
+  EXPECT_NE(fill.output.find("filled by spline"), std::string::npos) << fill.output;
+  EXPECT_TRUE(fs::exists(dir / "out.fills.csv"));
+  const Result donor = Hamilton("fill " + in + " " + out + " --method pattern --donor RASI");
+  EXPECT_EQ(donor.status, 2) << donor.output;
+  EXPECT_NE(donor.output.find("RASI"), std::string::npos) << donor.output;
+  EXPECT_EQ(Hamilton("fill " + in + " " + out + " --method model").status, 2);
+  const Result filter = Hamilton("filter " + in + " " + out + " --butterworth 6");
+  EXPECT_EQ(filter.status, 0) << filter.output;
+  EXPECT_NE(filter.output.find("runs filtered          3"), std::string::npos) << filter.output;
+  const Result neither = Hamilton("filter " + in + " " + out);
+  EXPECT_EQ(neither.status, 2) << neither.output;
+  EXPECT_NE(neither.output.find("--gcv"), std::string::npos) << neither.output;
+  const Result high = Hamilton("filter " + in + " " + out + " --butterworth 50");
+  EXPECT_EQ(high.status, 2) << high.output;
+  EXPECT_NE(high.output.find("in.trc"), std::string::npos) << high.output;
 }
 
 TEST(Cli, InfoOnASessionFolder) {

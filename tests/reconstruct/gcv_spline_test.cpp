@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,10 @@ TEST(GcvSpline, GcvChoiceIsNearTheBestLambda) {
     const double rmse = Rmse(g, truth);
     EXPECT_LT(rmse, 1.15 * best) << "seed " << seed << " cutoff " << chosen.cutoff_hz;
     EXPECT_LT(rmse, sigma / std::sqrt(2.0)) << seed;
+    RecordProperty("seed" + std::to_string(seed) + "_gcv_over_best",
+                   std::to_string(rmse / best) + " (gcv " + std::to_string(1000 * rmse) +
+                       " mm, best " + std::to_string(1000 * best) + " mm, cutoff " +
+                       std::to_string(chosen.cutoff_hz) + " Hz)");
   }
 }
 
