@@ -28,6 +28,8 @@ void RegisterBatch(CLI::App& app);            // app/cmd_batch.cpp
 // when the session also has a board take; writes rig.toml and the coverage pictures; prints the
 // summary (one line when `quiet`). Returns the calibration's seconds.
 double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool quiet);
+void RegisterFill(CLI::App& app);             // app/cmd_fill.cpp
+void RegisterFilter(CLI::App& app);           // app/cmd_filter.cpp
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

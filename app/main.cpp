@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
   RegisterConvert(app);
   RegisterInfo(app);
   RegisterBatch(app);
+  RegisterFill(app);
+  RegisterFilter(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
