@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 project(hamilton VERSION 0.1.0 LANGUAGES C CXX)
 
 # Modules are folders are library targets are dependency layers (see docs/architecture.md):
-#   core  <-  synthetic, calib, reconstruct, solve  <-  app, bench, tests
+#   core  <-  synthetic, calib, reconstruct, solve, report  <-  app, bench, tests
 # Stages never link each other; what two stages share lives in core/.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -39,6 +39,7 @@ add_subdirectory(synthetic)
 add_subdirectory(calib)
 add_subdirectory(reconstruct)
 add_subdirectory(solve)
+add_subdirectory(report)
 add_subdirectory(app)
 
 if(HAMILTON_BUILD_TESTS)

@@ -1,6 +1,6 @@
 // hamilton run DIR: calibrate (when the session has a calibration take), reconstruct, solve (when
 // it has a skeleton.toml), each with its default options, and record the time of each stage in
-// DIR/results/timing.toml for `hamilton evaluate`.
+// DIR/results/timing.toml for `hamilton evaluate`; then the HTML report (app/cmd_report.cpp).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -23,7 +23,8 @@ namespace {
 
 struct RunArgs {
   fs::path dir;
-  bool keep_rig = false;  // use an existing rig.toml instead of calibrating
+  bool keep_rig = false;   // use an existing rig.toml instead of calibrating
+  bool no_report = false;  // skip results/report/index.html
 };
 
 double Calibrate(const fs::path& dir) {
@@ -79,6 +80,20 @@ double Solve(const fs::path& dir) {
   return seconds;
 }
 
+// The report is the run's last step; the stages' results are written by then, so a report that
+// cannot be written (no JavaScript bundle in this build, say) is told on stderr and not fatal.
+void WriteReportStep(const fs::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const fs::path page = WriteSessionReport(dir);
+    std::printf("report       %.2f s -> %s\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                fs::relative(page, dir).string().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "report       not written: %s\n", e.what());
+  }
+}
+
 void Run(const RunArgs& args) {
   const SessionPaths paths(args.dir);
   CheckInput(fs::is_regular_file(paths.session_toml()), paths.session_toml().string(), "",
@@ -111,6 +126,7 @@ void Run(const RunArgs& args) {
   std::printf("take %.2f s (%d frames at %.0f Hz); reconstruct + solve %.2f s: %.2f x real time\n",
               timing.frames / session.rate_hz, timing.frames, session.rate_hz, processing,
               processing > 0 ? timing.frames / session.rate_hz / processing : 0.0);
+  if (!args.no_report) WriteReportStep(args.dir);
 }
 
 }  // namespace
@@ -121,10 +137,11 @@ void RegisterRun(CLI::App& app) {
       "run",
       "Run the whole pipeline on a session folder: calibrate (from the calibration take, when\n"
       "there is one), reconstruct, solve (when there is a skeleton.toml). Stage times go to\n"
-      "results/timing.toml.");
+      "results/timing.toml; the HTML report to results/report/index.html.");
   cmd->add_option("DIR", args->dir, "session folder")->required();
   cmd->add_flag("--keep-rig", args->keep_rig,
                 "use the session's rig.toml when there is one instead of calibrating again");
+  cmd->add_flag("--no-report", args->no_report, "do not write results/report/index.html");
   cmd->callback([args] { Run(*args); });
 }
 

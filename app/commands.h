@@ -4,11 +4,13 @@
 // calls the function and prints its Summary. Errors: throw hamilton::InputError for bad input or
 // usage (main prints it and exits 2); anything else is an internal failure (exit 1).
 
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "report/session_report.h"
 
 namespace hamilton::app {
 
@@ -21,6 +23,18 @@ void RegisterRun(CLI::App& app);              // app/cmd_run.cpp
 void RegisterEvaluate(CLI::App& app);         // app/cmd_evaluate.cpp
 void RegisterConvert(CLI::App& app);          // app/cmd_convert.cpp
 void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
+void RegisterReport(CLI::App& app);           // app/cmd_report.cpp
+void RegisterView(CLI::App& app);             // app/cmd_view.cpp
+
+// The folder holding the report's report.js and report.css (app/cmd_report.cpp):
+// $HAMILTON_REPORT_WEB when set, else report_web/ beside the hamilton binary (where the build puts
+// it), else
+// ../share/hamilton/report_web/ from it. Throws std::runtime_error saying where it looked.
+std::filesystem::path ReportWebDir();
+// Writes DIR/results/report/index.html (with the evaluation's figures when DIR/truth exists) and
+// returns its path (app/cmd_report.cpp).
+std::filesystem::path WriteSessionReport(const std::filesystem::path& dir,
+                                         report::ReportOptions options = {});
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   RegisterEvaluate(app);
   RegisterConvert(app);
   RegisterInfo(app);
+  RegisterReport(app);
+  RegisterView(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

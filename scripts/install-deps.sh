@@ -1,9 +1,14 @@
 #!/bin/sh
-# Installs the Debian 12 packages Hamilton builds with. Run as root (or with sudo available).
+# Installs the Debian 12 packages Hamilton builds and tests with. Run as root (or with sudo available).
 set -eu
 PACKAGES="ca-certificates cmake ninja-build g++ make pkg-config ccache
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libapriltag-dev libflann-dev
-  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev"
+  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  nodejs chromium fonts-dejavu-core"
+# nodejs and npm build the HTML report's JavaScript (npm ci in report/web, from the build);
+# chromium runs the report's browser test headless. A Node.js from elsewhere that brings its own
+# npm is kept: Debian's npm is added only when there is no npm at all.
+command -v npm >/dev/null 2>&1 || PACKAGES="$PACKAGES npm"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

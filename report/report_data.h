@@ -1,0 +1,86 @@
+#pragma once
+// What an HTML report shows, as plain data: sections of tables, charts and notes, and one 3D scene
+// at full frame rate. report/session_report.h and report/file_view.h collect it from files;
+// report/report_html.h writes it into a page. Units: metres and seconds in the scene, the unit
+// named by each chart or table otherwise.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hamilton::report {
+
+// A chart of series over time, already decimated for an overview (NaN where a series has no
+// value). All series share `time_s`.
+struct Chart {
+  std::string title;
+  std::string unit;  // of the values, e.g. "deg", "mm"
+  std::vector<float> time_s;
+  std::vector<std::string> names;          // one per series
+  std::vector<std::vector<float>> series;  // each time_s.size() long
+};
+
+struct Table {
+  std::string title;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;  // each columns.size() long
+};
+
+// Which samples of each marker are measured, filled or missing, binned over time for a marker x
+// time picture: codes[marker * bins + bin] is one of the StatusCode values.
+enum StatusCode : uint8_t {
+  kStatusMeasured = 0,  // every sample of the bin measured
+  kStatusFilled = 1,    // some filled (residual 0), none missing
+  kStatusPartGap = 2,   // some missing
+  kStatusGap = 3,       // all missing
+};
+struct StatusGrid {
+  std::vector<std::string> markers;
+  int bins = 0;
+  int frames_per_bin = 1;
+  double rate_hz = 0.0;
+  std::vector<uint8_t> codes;
+};
+
+struct Section {
+  std::string id;                  // HTML anchor
+  std::string title;               // heading
+  std::vector<std::string> notes;  // sentences shown first (e.g. why a section is empty)
+  std::vector<Table> tables;
+  std::vector<StatusGrid> grids;
+  std::vector<Chart> charts;
+  std::string json;  // a JSON object shown as a table of its keys (empty: none)
+};
+
+// A camera as the viewer draws it: its centre and the four corners of its image plane at a fixed
+// depth in front of it (top-left, top-right, bottom-right, bottom-left), world frame, metres.
+struct CameraGlyph {
+  std::string name;
+  std::array<float, 3> center{};
+  std::array<std::array<float, 3>, 4> corners{};
+};
+
+// The 3D viewer's content at full frame rate. Sample (frame f, marker m) sits at
+// (f * markers + m) * 3 in marker_positions and f * markers + m in marker_residuals_mm.
+struct Scene {
+  double rate_hz = 0.0;
+  int num_frames = 0;
+  std::vector<std::string> marker_labels;
+  std::vector<int> marker_segments;        // per marker: index into segment_names, -1 none
+  std::vector<float> marker_positions;     // metres, NaN when missing
+  std::vector<float> marker_residuals_mm;  // -1 missing, 0 filled, > 0 reconstruction residual
+  std::vector<std::string> segment_names;  // skeleton segments (or BVH joints)
+  std::vector<int> segment_parents;        // -1 for a root
+  std::vector<float> segment_positions;    // [frame][segment][xyz], origins, metres; may be empty
+  std::vector<CameraGlyph> cameras;
+};
+
+struct Report {
+  std::string title;     // page title, e.g. the session's name
+  std::string subtitle;  // e.g. the folder or file shown
+  std::vector<Section> sections;
+  Scene scene;
+};
+
+}  // namespace hamilton::report

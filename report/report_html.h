@@ -1,0 +1,23 @@
+#pragma once
+// Writes a Report as one self-contained HTML page: the bundled JavaScript and CSS of
+// report/web (three.js, uPlot and the page's own code) inlined, and the data as one JSON object
+// whose large arrays are base64 little-endian Float32 (bytes for the status grids). The page needs
+// no network and no other file, so it can be moved or mailed.
+
+#include <filesystem>
+#include <string>
+
+#include "report/report_data.h"
+
+namespace hamilton::report {
+
+// The report's data as the JSON object the page reads (layout in docs/report.md).
+std::string ReportToJson(const Report& report);
+
+// Writes `path` atomically from report.js and report.css in `web_dir` (the build puts them next to
+// the hamilton binary, in report_web/). Throws InputError naming the missing file when `web_dir`
+// does not hold them.
+void WriteReportHtml(const std::filesystem::path& path, const Report& report,
+                     const std::filesystem::path& web_dir);
+
+}  // namespace hamilton::report

@@ -1,0 +1,30 @@
+#pragma once
+// The 3D scene of a report from the objects Hamilton reads: markers, a skeleton posed by
+// joints.csv (forward kinematics here, so the page only draws), the cameras of a rig.
+
+#include <string>
+
+#include "core/io/text_io.h"
+#include "core/rig.h"
+#include "core/skeleton.h"
+#include "core/trajectories.h"
+#include "report/report_data.h"
+
+namespace hamilton::report {
+
+// Every sample of every marker (metres, NaN when missing) and its residual in mm.
+Scene SceneFromTrajectories(const MarkerTrajectories& markers);
+
+// Tells each marker of `scene` the skeleton segment it is attached to (by label), -1 when the
+// skeleton has no such marker; sets the scene's segment names and parents.
+void AddSkeletonModel(const Skeleton& skeleton, Scene* scene);
+
+// The segment origins of every frame of `joints` (AddSkeletonModel first). `joints_file` names the
+// file in the InputError thrown when joints.csv holds a segment the skeleton does not have.
+void AddSkeletonMotion(const Skeleton& skeleton, const JointsTake& joints,
+                       const std::string& joints_file, Scene* scene);
+
+// Each camera's centre and image-plane corners at `depth_m` in front of it.
+void AddCameras(const Rig& rig, double depth_m, Scene* scene);
+
+}  // namespace hamilton::report

@@ -1,0 +1,232 @@
+#include "report/session_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/io/markers_io.h"
+#include "core/io/text_io.h"
+#include "core/io/toml_util.h"
+#include "report/angles_csv.h"
+#include "report/charts.h"
+#include "report/scene.h"
+#include "report/solve_residuals.h"
+
+namespace hamilton::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+std::string Join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
+  return out;
+}
+
+// The results a session holds, read once.
+struct SessionFiles {
+  SessionPaths paths;
+  SessionConfig session;
+  std::optional<Rig> rig;
+  std::optional<Skeleton> skeleton;
+  std::optional<MarkerTrajectories> markers;
+  std::optional<JointsTake> joints;
+  fs::path joints_csv, angles_csv, timing_toml;
+};
+
+SessionFiles ReadSessionFiles(const fs::path& dir) {
+  SessionFiles files{SessionPaths(dir), {}, {}, {}, {}, {}, {}, {}, {}};
+  const SessionPaths& paths = files.paths;
+  CheckInput(fs::is_regular_file(paths.session_toml()), paths.session_toml().string(), "",
+             "not a session folder (no session.toml)");
+  files.session = ReadSessionToml(paths.session_toml());
+  files.joints_csv = paths.results() / "joints.csv";
+  files.angles_csv = paths.results() / "angles.csv";
+  files.timing_toml = paths.results() / "timing.toml";
+  if (fs::exists(paths.rig_toml())) files.rig = ReadRigToml(paths.rig_toml());
+  if (fs::exists(paths.skeleton_toml())) files.skeleton = ReadSkeletonToml(paths.skeleton_toml());
+  if (fs::exists(paths.markers())) files.markers = ReadMarkerTrajectories(paths.markers());
+  if (fs::exists(files.joints_csv)) files.joints = ReadJointsCsv(files.joints_csv);
+  return files;
+}
+
+// [timing] of results/timing.toml as (key, value) pairs, in file order.
+std::vector<std::pair<std::string, double>> ReadTimingKeys(const fs::path& path) {
+  std::vector<std::pair<std::string, double>> keys;
+  const toml::table document = toml_util::ParseFile(path);
+  if (const toml::table* timing = document["timing"].as_table())
+    for (const auto& [key, node] : *timing)
+      if (const std::optional<double> v = node.value<double>())
+        keys.emplace_back(std::string(key.str()), *v);
+  return keys;
+}
+
+Section SessionSection(const SessionFiles& files) {
+  Section section{"session", "Session", {}, {}, {}, {}, {}};
+  const SessionConfig& s = files.session;
+  section.tables.push_back({"Session",
+                            {"name", "rate (Hz)", "frames", "cameras"},
+                            {{s.name, Format("%g", s.rate_hz), std::to_string(s.frames),
+                              std::to_string(s.cameras.size()) + ": " + Join(s.cameras, ", ")}}});
+  Table stages{"Stages", {"stage", "result", "present"}, {}};
+  const auto row = [&](const std::string& stage, const fs::path& file) {
+    stages.rows.push_back(
+        {stage, fs::relative(file, files.paths.root).string(), fs::exists(file) ? "yes" : "no"});
+  };
+  row("calibrate", files.paths.rig_toml());
+  row("reconstruct", files.paths.markers());
+  row("solve", files.joints_csv);
+  section.tables.push_back(stages);
+  if (!fs::exists(files.timing_toml)) {
+    section.notes.push_back(
+        "No results/timing.toml: the stages' times are written by hamilton run.");
+    return section;
+  }
+  Table timing{"Time per stage (results/timing.toml)", {"key", "value"}, {}};
+  for (const auto& [key, value] : ReadTimingKeys(files.timing_toml))
+    timing.rows.push_back({key, Format("%.6g", value)});
+  section.tables.push_back(timing);
+  return section;
+}
+
+Section CalibrationSection(const SessionFiles& files) {
+  Section section{"calibration", "Calibration", {}, {}, {}, {}, {}};
+  if (!files.rig) {
+    section.notes.push_back("No rig.toml: the session has not been calibrated.");
+    return section;
+  }
+  const Rig& rig = *files.rig;
+  section.notes.push_back(
+      "Bundle adjusted: " + std::string(rig.adjusted ? "yes" : "no") +
+      "; RMS reprojection error of the rig: " + Format("%.4f px", rig.error_px) +
+      " (rig.toml [metadata].error). The cameras are drawn in the 3D view.");
+  Table table{"Cameras (rig.toml)",
+              {"camera", "size (px)", "fx (px)", "fy (px)", "cx (px)", "cy (px)", "distortion",
+               "centre in world (m)"},
+              {}};
+  for (const Camera& c : rig.cameras) {
+    std::vector<std::string> k;
+    for (int i = 0; i < c.num_distortion; ++i) k.push_back(Format("%.4g", c.intrinsics[kK1 + i]));
+    const Eigen::Vector3d centre = c.CenterInWorld();
+    table.rows.push_back({c.name, std::to_string(c.width) + " x " + std::to_string(c.height),
+                          Format("%.2f", c.fx()), Format("%.2f", c.fy()), Format("%.2f", c.cx()),
+                          Format("%.2f", c.cy()), k.empty() ? "none" : Join(k, ", "),
+                          Format("%.3f", centre.x()) + ", " + Format("%.3f", centre.y()) + ", " +
+                              Format("%.3f", centre.z())});
+  }
+  section.tables.push_back(table);
+  return section;
+}
+
+Table MarkerTable(const MarkerTrajectories& markers) {
+  Table table{
+      "Markers",
+      {"marker", "present (%)", "filled (%)", "gaps", "longest gap (frames)", "mean residual (mm)"},
+      {}};
+  for (int m = 0; m < markers.num_markers(); ++m) {
+    int filled = 0, measured = 0;
+    double residual_sum = 0.0;
+    for (int f = 0; f < markers.num_frames; ++f) {
+      const float r = markers.residuals[markers.Index(f, m)];
+      filled += r == 0.0f;
+      if (r > 0.0f) residual_sum += r, ++measured;
+    }
+    const MarkerGaps gaps = CountGaps(markers, m);
+    const double n = std::max(1, markers.num_frames);
+    table.rows.push_back({markers.labels[m], Format("%.1f", 100.0 * (n - gaps.missing) / n),
+                          Format("%.1f", 100.0 * filled / n), std::to_string(gaps.runs),
+                          std::to_string(gaps.longest_run),
+                          measured ? Format("%.3f", 1000.0 * residual_sum / measured) : "-"});
+  }
+  return table;
+}
+
+Section ReconstructionSection(const SessionFiles& files, const ReportOptions& options) {
+  Section section{"reconstruction", "Reconstruction", {}, {}, {}, {}, {}};
+  if (!files.markers) {
+    section.notes.push_back("No results/markers.c3d or markers.trc: reconstruction has not run.");
+    return section;
+  }
+  const MarkerTrajectories& markers = *files.markers;
+  section.notes.push_back(std::to_string(markers.num_markers()) + " markers, " +
+                          std::to_string(markers.num_frames) + " frames at " +
+                          Format("%g", markers.rate_hz) + " Hz (" +
+                          fs::relative(files.paths.markers(), files.paths.root).string() + ").");
+  section.grids.push_back(MakeStatusGrid(markers, options.status_bins));
+  section.charts.push_back(ResidualChart(markers, options.chart_points));
+  section.tables.push_back(MarkerTable(markers));
+  return section;
+}
+
+Section SolveSection(const SessionFiles& files, const ReportOptions& options) {
+  Section section{"solve", "Solve", {}, {}, {}, {}, {}};
+  if (!files.joints || !files.skeleton) {
+    section.notes.push_back(files.skeleton ? "No results/joints.csv: solve has not run."
+                                           : "No skeleton.toml: solve does not run without one.");
+    return section;
+  }
+  const double rate = files.session.rate_hz;
+  if (fs::exists(files.angles_csv)) {
+    section.notes.push_back("Joint angles from results/angles.csv (the model's angles).");
+    section.charts = ReadAnglesCsvCharts(files.angles_csv, rate, options.chart_points);
+  } else {
+    section.notes.push_back(
+        "Joint angles: each joint's rotation relative to its parent (results/joints.csv) as "
+        "intrinsic XYZ Euler angles, degrees.");
+    section.charts = JointAngleCharts(*files.joints, rate, options.chart_points);
+  }
+  if (files.markers)
+    AddSolveResiduals(*files.skeleton, *files.joints, *files.markers, options.chart_points,
+                      &section);
+  return section;
+}
+
+Section TruthSection(const SessionFiles& files, const ReportOptions& options) {
+  Section section{"truth", "Against the truth", {}, {}, {}, {}, {}};
+  if (!fs::is_directory(files.paths.truth()))
+    section.notes.push_back("No truth/ folder: only synthetic sessions have one.");
+  else if (options.evaluation_json.empty())
+    section.notes.push_back(options.evaluation_note.empty()
+                                ? "The evaluation against truth/ was not given to the report."
+                                : options.evaluation_note);
+  else
+    section.json = options.evaluation_json;
+  return section;
+}
+
+}  // namespace
+
+std::string ReportOptions::Check() const {
+  if (chart_points < 10) return "chart_points must be >= 10";
+  if (status_bins < 10) return "status_bins must be >= 10";
+  if (!(frustum_depth_m > 0.0)) return "frustum_depth_m must be > 0";
+  return "";
+}
+
+Report CollectSessionReport(const fs::path& dir, const ReportOptions& options) {
+  const std::string problem = options.Check();
+  if (!problem.empty()) throw std::invalid_argument("ReportOptions: " + problem);
+  const SessionFiles files = ReadSessionFiles(dir);
+  Report report;
+  report.title = "Hamilton report: " + files.session.name;
+  report.subtitle = fs::absolute(dir).lexically_normal().string();
+  report.sections = {SessionSection(files), CalibrationSection(files),
+                     ReconstructionSection(files, options), SolveSection(files, options),
+                     TruthSection(files, options)};
+  if (files.markers) report.scene = SceneFromTrajectories(*files.markers);
+  report.scene.rate_hz = files.session.rate_hz;
+  if (files.skeleton) AddSkeletonModel(*files.skeleton, &report.scene);
+  if (files.skeleton && files.joints)
+    AddSkeletonMotion(*files.skeleton, *files.joints, files.joints_csv.string(), &report.scene);
+  if (files.rig) AddCameras(*files.rig, options.frustum_depth_m, &report.scene);
+  return report;
+}
+
+}  // namespace hamilton::report

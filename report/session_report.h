@@ -1,0 +1,30 @@
+#pragma once
+// `hamilton report DIR`: the report of a session folder, collected from its result files only
+// (rig.toml, skeleton.toml, results/markers.c3d or .trc, results/joints.csv, results/angles.csv,
+// results/timing.toml). A section whose inputs do not exist says so instead of failing.
+
+#include <filesystem>
+#include <string>
+
+#include "report/report_data.h"
+
+namespace hamilton::report {
+
+struct ReportOptions {
+  int chart_points = 2000;        // points per series of an overview chart (the 3D keeps all)
+  int status_bins = 1500;         // time bins of the marker x time picture
+  double frustum_depth_m = 0.25;  // how far in front of a camera its image plane is drawn
+  // `hamilton evaluate DIR --json` of the session (its figures against DIR/truth), made by the
+  // caller, which may use the evaluation library; empty when there is none.
+  std::string evaluation_json;
+  // Shown in place of the figures when evaluation_json is empty (e.g. why the evaluation failed).
+  std::string evaluation_note;
+
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+// Throws InputError when DIR has no session.toml or a result file is malformed (naming the file).
+Report CollectSessionReport(const std::filesystem::path& dir, const ReportOptions& options = {});
+
+}  // namespace hamilton::report

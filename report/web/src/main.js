@@ -1,0 +1,77 @@
+// The page: reads the JSON that the C++ side embedded (<script id="hamilton-data">), builds the 3D
+// viewer and the sections. window.__hamiltonReady turns true when everything is drawn;
+// window.__hamiltonErrors lists every error seen (the browser test fails on any).
+import { createViewer } from './viewer.js';
+import { renderSection } from './sections.js';
+import { resizeCharts, timeChart } from './chart.js';
+import { decodeFloats, element } from './data.js';
+
+window.__hamiltonErrors = [];
+window.__hamiltonCharts = [];
+window.__hamiltonReady = false;
+window.addEventListener('error', (e) => window.__hamiltonErrors.push(String(e.message || e)));
+window.addEventListener('unhandledrejection', (e) => window.__hamiltonErrors.push(String(e.reason)));
+
+// The selected marker's residual over the take, binned to at most 2,000 points.
+function residualSeries(viewer, m) {
+  const frames = viewer.scene.num_frames;
+  const step = Math.max(1, Math.ceil(frames / 2000));
+  const n = Math.ceil(frames / step);
+  const time = new Float32Array(n);
+  const values = new Float32Array(n).fill(NaN);
+  for (let b = 0; b < n; ++b) {
+    let sum = 0;
+    let count = 0;
+    for (let f = b * step; f < Math.min(frames, (b + 1) * step); ++f) {
+      const r = viewer.residuals[f * viewer.M + m];
+      if (r > 0) sum += r, ++count;
+    }
+    time[b] = (b * step) / viewer.rate;
+    if (count) values[b] = sum / count;
+  }
+  return { time, values };
+}
+
+function viewerSection(app, scene) {
+  const section = element('section', { id: 'viewer' }, element('h2', { text: '3D view' }));
+  app.append(section);
+  if (!scene.num_frames) {
+    section.append(element('p', { class: 'note', text: 'Nothing to show in 3D: no markers, skeleton or cameras.' }));
+  }
+  const viewer = createViewer(section, scene);
+  const panel = element('div', { class: 'selection' });
+  section.append(panel);
+  let plot = null;
+  viewer.onSelect = (m) => {
+    if (plot) plot.destroy(), (plot = null);
+    panel.replaceChildren();
+    if (m < 0) return;
+    const { time, values } = residualSeries(viewer, m);
+    plot = timeChart(panel, { title: `${viewer.labels[m]}: residual`, unit: 'mm', time, names: [viewer.labels[m]], series: [values], height: 160 });
+  };
+  window.__hamiltonViewer = viewer;
+  return viewer;
+}
+
+function main() {
+  const data = JSON.parse(document.getElementById('hamilton-data').textContent);
+  const app = document.getElementById('app');
+  document.title = data.title;
+  app.append(element('header', {}, element('h1', { text: data.title }), element('p', { class: 'subtitle', text: data.subtitle })));
+  const nav = element('nav', {}, element('a', { href: '#viewer', text: '3D view' }),
+    ...data.sections.map((s) => element('a', { href: `#${s.id}`, text: s.title })));
+  app.append(nav);
+  viewerSection(app, data.scene);
+  const plots = [];
+  for (const section of data.sections) plots.push(...renderSection(app, section));
+  resizeCharts(plots);
+  requestAnimationFrame(() => requestAnimationFrame(() => { window.__hamiltonReady = true; }));
+}
+
+try {
+  main();
+} catch (error) {
+  window.__hamiltonErrors.push(String(error && error.stack ? error.stack : error));
+  document.body.prepend(element('pre', { class: 'error', text: `The report could not be drawn: ${error}` }));
+  throw error;
+}

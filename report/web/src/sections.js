@@ -1,0 +1,83 @@
+// The report's sections: notes, tables, the marker x time picture and the charts, from the data
+// the C++ side collected (report/report_data.h).
+import { decodeBytes, decodeFloats, element } from './data.js';
+import { timeChart } from './chart.js';
+
+const STATUS_COLOURS = ['#3a9d5d', '#3b7dd8', '#e0a030', '#c0392b'];
+const STATUS_NAMES = ['measured', 'filled', 'some missing', 'missing'];
+
+function table(spec) {
+  const head = element('tr', {}, ...spec.columns.map((c) => element('th', { text: c })));
+  const body = spec.rows.map((row) => element('tr', {}, ...row.map((c) => element('td', { text: c }))));
+  const node = element('table', {}, element('thead', {}, head), element('tbody', {}, ...body));
+  if (spec.rows.length <= 12) return element('div', { class: 'table' }, element('h3', { text: spec.title }), node);
+  const details = element('details', { class: 'table' });
+  details.append(element('summary', { text: `${spec.title} (${spec.rows.length} rows)` }), node);
+  return details;
+}
+
+// One row per marker, one column per time bin, coloured by StatusCode.
+function statusGrid(container, grid) {
+  const codes = decodeBytes(grid.codes);
+  const rowHeight = Math.max(3, Math.min(12, Math.floor(600 / Math.max(1, grid.markers.length))));
+  const labelWidth = 90;
+  const width = Math.max(400, container.clientWidth || 900);
+  const canvas = element('canvas', { class: 'grid' });
+  canvas.width = width;
+  canvas.height = rowHeight * grid.markers.length + 20;
+  const g = canvas.getContext('2d');
+  const plotWidth = width - labelWidth;
+  const binWidth = plotWidth / Math.max(1, grid.bins);
+  g.font = `${Math.min(11, rowHeight)}px sans-serif`;
+  g.textBaseline = 'middle';
+  for (let m = 0; m < grid.markers.length; ++m) {
+    g.fillStyle = '#333';
+    if (rowHeight >= 8) g.fillText(grid.markers[m], 2, m * rowHeight + rowHeight / 2);
+    for (let b = 0; b < grid.bins; ++b) {
+      g.fillStyle = STATUS_COLOURS[codes[m * grid.bins + b]];
+      g.fillRect(labelWidth + b * binWidth, m * rowHeight, Math.ceil(binWidth), rowHeight - (rowHeight > 4));
+    }
+  }
+  const seconds = (grid.bins * grid.frames_per_bin) / (grid.rate_hz || 1);
+  g.fillStyle = '#333';
+  g.fillText('0 s', labelWidth, canvas.height - 8);
+  g.fillText(`${seconds.toFixed(2)} s`, width - 60, canvas.height - 8);
+  const legend = element('div', { class: 'legend' },
+    ...STATUS_NAMES.map((name, i) => element('span', {},
+      element('i', { style: `background:${STATUS_COLOURS[i]}` }), name)));
+  container.append(element('h3', { text: 'Markers over time: measured, filled, missing' }), canvas, legend);
+  window.__hamiltonCharts.push({ kind: 'grid', title: 'markers over time', series: grid.markers.length, points: codes.length });
+}
+
+function flatten(object, prefix, rows) {
+  for (const [key, value] of Object.entries(object)) {
+    const name = prefix ? `${prefix}.${key}` : key;
+    if (value !== null && typeof value === 'object' && !Array.isArray(value)) flatten(value, name, rows);
+    else rows.push([name, Array.isArray(value) ? value.join(', ') : value === null ? 'null' : String(value)]);
+  }
+  return rows;
+}
+
+// Renders one section into `container`; returns its uPlot charts.
+export function renderSection(container, section) {
+  const node = element('section', { id: section.id }, element('h2', { text: section.title }));
+  container.append(node);
+  for (const note of section.notes) node.append(element('p', { class: 'note', text: note }));
+  if (section.json) node.append(table({ title: 'Figures', columns: ['figure', 'value'], rows: flatten(section.json, '', []) }));
+  for (const grid of section.grids) statusGrid(node, grid);
+  const plots = [];
+  const charts = element('div', { class: section.charts.length > 2 ? 'charts small' : 'charts' });
+  node.append(charts);
+  for (const chart of section.charts) {
+    plots.push(timeChart(charts, {
+      title: chart.title,
+      unit: chart.unit,
+      time: decodeFloats(chart.time_s),
+      names: chart.names,
+      series: chart.series.map(decodeFloats),
+      height: section.charts.length > 2 ? 180 : 240,
+    }));
+  }
+  for (const spec of section.tables) node.append(table(spec));
+  return plots;
+}

@@ -1,0 +1,128 @@
+// Opens Hamilton's HTML pages in headless Chromium (Debian's /usr/bin/chromium, driven by
+// puppeteer-core from report/web's node_modules) as a person would: the report of a `tiny`
+// synthetic session and `hamilton view` of a real C3D. Fails on any JavaScript error, console
+// error or failed request; checks that the 3D canvas draws, that the markers are drawn where the
+// projection puts them, that every chart has its series; saves screenshots.
+// Exit 0 passed, 1 failed, 77 skipped (no Chromium).
+// Usage: node browser_test.mjs --hamilton BIN --node-modules DIR --out DIR [--c3d FILE]
+import { createRequire } from 'node:module';
+import { existsSync, mkdirSync, rmSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { join, resolve } from 'node:path';
+
+const args = {};
+for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
+const chromium = [process.env.HAMILTON_CHROMIUM, '/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => p && existsSync(p));
+if (!chromium) {
+  console.log('SKIP: no Chromium (/usr/bin/chromium); scripts/install-deps.sh installs Debian\'s chromium');
+  process.exit(77);
+}
+const puppeteer = createRequire(join(resolve(args['node-modules']), 'noop.js'))('puppeteer-core');
+const out = resolve(args.out);
+rmSync(out, { recursive: true, force: true });
+mkdirSync(out, { recursive: true });
+
+let failed = 0;
+let passed = 0;
+function check(ok, what) {
+  if (ok) ++passed;
+  else ++failed;
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+}
+
+function hamilton(...argv) {
+  const run = spawnSync(args.hamilton, argv, { encoding: 'utf8' });
+  if (run.status !== 0) throw new Error(`hamilton ${argv.join(' ')} exited ${run.status}:\n${run.stdout}${run.stderr}`);
+  return run.stdout;
+}
+
+async function openPage(browser, file, name) {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 900 });
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url().slice(0, 120)}`));
+  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url().slice(0, 120)}`); });
+  const start = Date.now();
+  await page.goto(`file://${file}`, { waitUntil: 'load', timeout: 120000 });
+  await page.waitForFunction(() => window.__hamiltonReady || (window.__hamiltonErrors || []).length > 0, { timeout: 120000 });
+  console.log(`     ${name}: interactive after ${((Date.now() - start) / 1000).toFixed(2)} s`);
+  const errors = await page.evaluate(() => window.__hamiltonErrors);
+  check(problems.length === 0 && errors.length === 0, `${name}: no JavaScript error nor failed resource ${JSON.stringify(problems.concat(errors))}`);
+  return page;
+}
+
+async function checkViewer(page, name, { markers }) {
+  const pixels = await page.evaluate(() => window.__hamiltonViewer.drawnPixels());
+  check(pixels.drawn > 0.01 * pixels.total, `${name}: the 3D canvas draws (${pixels.drawn} of ${pixels.total} pixels not background)`);
+  if (!markers) return;
+  for (const where of ['first', 'middle']) {
+    const probe = await page.evaluate((w) => {
+      const v = window.__hamiltonViewer;
+      v.setFrame(w === 'first' ? 0 : Math.floor(v.frames / 2));
+      return v.probeMarkers();
+    }, where);
+    check(probe.visible > 0 && probe.hits >= 0.8 * probe.visible,
+      `${name}: markers drawn where the projection puts them, ${where} frame (${probe.hits} of ${probe.visible})`);
+  }
+}
+
+async function checkCharts(page, name, { minimum }) {
+  const charts = await page.evaluate(() => ({
+    registered: window.__hamiltonCharts,
+    inPage: document.querySelectorAll('.chart .uplot').length,
+  }));
+  const uplots = charts.registered.filter((c) => c.kind === 'chart');
+  check(uplots.length >= minimum && uplots.length === charts.inPage, `${name}: ${uplots.length} charts in the page (at least ${minimum})`);
+  const empty = charts.registered.filter((c) => c.series < 1 || c.points < 2).map((c) => c.title);
+  check(empty.length === 0, `${name}: every chart has its series ${empty.length ? JSON.stringify(empty) : ''}`);
+}
+
+async function checkSelection(page, name) {
+  const before = await page.evaluate(() => document.querySelectorAll('.chart .uplot').length);
+  const info = await page.evaluate(() => { window.__hamiltonViewer.select(0); return document.querySelector('.marker-info').textContent; });
+  const after = await page.evaluate(() => document.querySelectorAll('.chart .uplot').length);
+  check(after === before + 1 && info.length > 0, `${name}: selecting a marker shows its label and residual ("${info.slice(0, 60)}")`);
+}
+
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--allow-file-access-from-files'],
+});
+try {
+  const session = join(out, 'tiny');
+  hamilton('synth', '--preset', 'tiny', '--seed', '1', '--out', session);
+  hamilton('run', session);
+  const report = join(session, 'results', 'report', 'index.html');
+  check(existsSync(report), 'hamilton run wrote results/report/index.html');
+  const page = await openPage(browser, report, 'report');
+  await checkViewer(page, 'report', { markers: true });
+  await checkCharts(page, 'report', { minimum: 3 });
+  await checkSelection(page, 'report');
+  await page.evaluate(() => { window.__hamiltonViewer.setFrame(0); window.__hamiltonViewer.select(-1); });
+  await page.screenshot({ path: join(out, 'report.png') });
+  await page.screenshot({ path: join(out, 'report-full.png'), fullPage: true });
+  await page.close();
+
+  if (args.c3d && existsSync(args.c3d)) {
+    const view = join(out, 'view.html');
+    hamilton('view', args.c3d, '--out', view, '--no-open');
+    const viewPage = await openPage(browser, view, 'view');
+    await checkViewer(viewPage, 'view', { markers: true });
+    await checkCharts(viewPage, 'view', { minimum: 5 });
+    await viewPage.screenshot({ path: join(out, 'view.png') });
+    await viewPage.screenshot({ path: join(out, 'view-full.png'), fullPage: true });
+    await viewPage.close();
+  } else {
+    console.log(`     view: skipped, no C3D at ${args.c3d} (../shared/data absent)`);
+  }
+} catch (error) {
+  check(false, String(error && error.stack ? error.stack : error));
+} finally {
+  await browser.close();
+}
+console.log(`screenshots in ${out}`);
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);

@@ -1,0 +1,96 @@
+#include "report/charts.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "tests/report/report_testing.h"
+
+namespace hamilton::report {
+namespace {
+
+using testing::kReportFrames;
+
+TEST(FramesPerBin, KeepsShortSeriesWhole) {
+  EXPECT_EQ(FramesPerBin(100, 2000), 1);
+  EXPECT_EQ(FramesPerBin(144000, 2000), 72);
+  EXPECT_EQ(FramesPerBin(2001, 2000), 2);
+}
+
+TEST(BinMeans, AveragesFiniteValuesOnly) {
+  const float nan = std::nanf("");
+  const std::vector<float> means = BinMeans({1, 3, nan, nan, 5}, 2);
+  ASSERT_EQ(means.size(), 3u);
+  EXPECT_FLOAT_EQ(means[0], 2.0f);
+  EXPECT_TRUE(std::isnan(means[1]));
+  EXPECT_FLOAT_EQ(means[2], 5.0f);
+}
+
+TEST(MakeChart, TimeIsTheBinCentre) {
+  const Chart chart = MakeChart("t", "mm", 10.0, 10, {"a"}, {std::vector<float>(25, 1.0f)});
+  // 25 frames in at most 10 points: 3 frames a bin, 9 bins, the last holding frame 24 alone.
+  ASSERT_EQ(chart.time_s.size(), 9u);
+  EXPECT_FLOAT_EQ(chart.time_s[0], 0.1f);
+  EXPECT_FLOAT_EQ(chart.time_s[8], 2.4f);
+  ASSERT_EQ(chart.series.size(), 1u);
+  EXPECT_EQ(chart.series[0].size(), 9u);
+}
+
+TEST(MakeStatusGrid, TellsMeasuredFilledAndMissing) {
+  const Skeleton skeleton = testing::ReportSkeleton();
+  const MarkerTrajectories markers =
+      testing::ReportMarkers(skeleton, testing::ReportMotion(skeleton));
+  const StatusGrid grid = MakeStatusGrid(markers, 10);  // 5 frames a bin
+  ASSERT_EQ(grid.bins, 10);
+  EXPECT_EQ(grid.frames_per_bin, 5);
+  const auto code = [&](int marker, int bin) { return grid.codes[marker * grid.bins + bin]; };
+  EXPECT_EQ(code(0, 0), kStatusMeasured);
+  EXPECT_EQ(code(1, 2), kStatusGap);  // THI missing at frames 10..19
+  EXPECT_EQ(code(1, 3), kStatusGap);
+  EXPECT_EQ(code(1, 4), kStatusMeasured);
+  EXPECT_EQ(code(2, 6), kStatusFilled);                  // SHA filled at frames 30..34
+  const StatusGrid coarse = MakeStatusGrid(markers, 4);  // 13 frames a bin: 0..12 part missing
+  EXPECT_EQ(coarse.codes[1 * coarse.bins + 0], kStatusPartGap);
+}
+
+TEST(ResidualChart, IsInMillimetresAndSkipsFilledSamples) {
+  const Skeleton skeleton = testing::ReportSkeleton();
+  const MarkerTrajectories markers =
+      testing::ReportMarkers(skeleton, testing::ReportMotion(skeleton));
+  const Chart chart = ResidualChart(markers, 1000);
+  EXPECT_EQ(chart.unit, "mm");
+  EXPECT_NEAR(chart.series[0][0], 0.5f, 1e-6);
+  EXPECT_TRUE(std::isnan(chart.series[1][15]));  // missing
+  EXPECT_TRUE(std::isnan(chart.series[2][31]));  // filled: no residual
+}
+
+TEST(JointAngleCharts, GiveTheKnownRotationInDegrees) {
+  const Skeleton skeleton = testing::ReportSkeleton();
+  const JointsTake motion = testing::ReportMotion(skeleton);
+  const std::vector<Chart> charts = JointAngleCharts(motion, 100.0, 1000);
+  ASSERT_EQ(charts.size(), 3u);
+  const Chart& thigh = charts[1];
+  EXPECT_EQ(thigh.title, "thigh");
+  for (int f = 0; f < kReportFrames; ++f) {
+    EXPECT_NEAR(thigh.series[0][f], 30.0 * f / kReportFrames, 1e-4);
+    EXPECT_NEAR(thigh.series[1][f], 0.0, 1e-4);
+    EXPECT_NEAR(thigh.series[2][f], 0.0, 1e-4);
+  }
+}
+
+TEST(JointAngleCharts, StayContinuousThroughPlusMinus180) {
+  JointsTake take;
+  take.segments = {"root"};
+  for (int f = 0; f < 20; ++f) {
+    SkeletonPose pose;
+    const double angle = (170.0 + f) * std::numbers::pi / 180.0;  // crosses 180 deg
+    pose.rotations = {Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()))};
+    take.poses.push_back(pose);
+  }
+  const Chart chart = JointAngleCharts(take, 100.0, 1000)[0];
+  for (int f = 1; f < 20; ++f) EXPECT_NEAR(chart.series[2][f] - chart.series[2][f - 1], 1.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace hamilton::report

@@ -1,0 +1,77 @@
+#include "report/report_html.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/io/atomic_file.h"
+#include "tests/testing.h"
+
+namespace hamilton::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path FakeWeb(const std::string& script) {
+  const fs::path web = testing::TempDir() / "web";
+  fs::create_directories(web);
+  std::ofstream(web / "report.js") << script;
+  std::ofstream(web / "report.css") << "body{color:red}";
+  return web;
+}
+
+Report SmallReport() {
+  Report report;
+  report.title = "A <b> title";
+  Section section{"s", "Section", {"a note"}, {}, {}, {}, {}};
+  section.charts.push_back({"c", "mm", {0.0f, 1.0f}, {"a"}, {{1.0f, 2.0f}}});
+  report.sections.push_back(section);
+  report.scene.num_frames = 1;
+  report.scene.marker_labels = {"M1"};
+  report.scene.marker_segments = {-1};
+  report.scene.marker_positions = {1.0f, 2.0f, 3.0f};
+  report.scene.marker_residuals_mm = {0.5f};
+  return report;
+}
+
+TEST(ReportToJson, HoldsTheSectionsAndTheSceneArraysAsBase64) {
+  const std::string json = ReportToJson(SmallReport());
+  EXPECT_NE(json.find(R"("title":"A \u003cb> title")"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("notes":["a note"])"), std::string::npos);
+  // 1, 2, 3 as little-endian Float32.
+  EXPECT_NE(json.find(R"("marker_positions":"AACAPwAAAEAAAEBA")"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("json":null)"), std::string::npos);
+}
+
+TEST(WriteReportHtml, InlinesTheScriptTheStyleAndTheData) {
+  const fs::path web = FakeWeb("console.log('hamilton');");
+  const fs::path out = testing::TempDir() / "report" / "index.html";
+  WriteReportHtml(out, SmallReport(), web);
+  const std::string html = ReadFileToString(out);
+  EXPECT_NE(html.find("<title>A &lt;b&gt; title</title>"), std::string::npos);
+  EXPECT_NE(html.find("console.log('hamilton');"), std::string::npos);
+  EXPECT_NE(html.find("body{color:red}"), std::string::npos);
+  EXPECT_NE(html.find("<script type=\"application/json\" id=\"hamilton-data\">{"),
+            std::string::npos);
+  EXPECT_EQ(html.find("src="), std::string::npos);  // nothing loaded from elsewhere
+}
+
+TEST(WriteReportHtml, NamesAMissingBundle) {
+  const fs::path out = testing::TempDir() / "index.html";
+  try {
+    WriteReportHtml(out, SmallReport(), testing::TempDir() / "nowhere");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("report.js"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(WriteReportHtml, RefusesAScriptThatWouldCloseItsElement) {
+  const fs::path web = FakeWeb("var s = '</script>';");
+  EXPECT_THROW(WriteReportHtml(testing::TempDir() / "index.html", SmallReport(), web), InputError);
+}
+
+}  // namespace
+}  // namespace hamilton::report

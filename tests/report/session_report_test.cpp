@@ -1,0 +1,129 @@
+#include "report/session_report.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "tests/report/report_testing.h"
+#include "tests/testing.h"
+
+namespace hamilton::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+void WriteText(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+}
+
+const Section& Find(const Report& report, const std::string& id) {
+  for (const Section& s : report.sections)
+    if (s.id == id) return s;
+  throw std::runtime_error("no section " + id);
+}
+
+TEST(CollectSessionReport, HasOneSectionPerStageInOrder) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  const Report report = CollectSessionReport(dir);
+  std::vector<std::string> ids;
+  for (const Section& s : report.sections) ids.push_back(s.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"session", "calibration", "reconstruction", "solve",
+                                           "truth"}));
+  EXPECT_EQ(report.title, "Hamilton report: report_test");
+}
+
+TEST(CollectSessionReport, TablesTheCamerasOfTheRig) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  const Section& calibration = Find(CollectSessionReport(dir), "calibration");
+  ASSERT_EQ(calibration.tables.size(), 1u);
+  const Table& cameras = calibration.tables[0];
+  ASSERT_EQ(cameras.rows.size(), 2u);
+  EXPECT_EQ(cameras.rows[0][0], "cam_01");
+  EXPECT_EQ(cameras.rows[0][1], "1280 x 1024");
+  EXPECT_EQ(cameras.rows[0][2], "1000.00");
+  EXPECT_EQ(cameras.rows[0][6], "-0.1, 0.01, 0, 0, 0");
+  EXPECT_EQ(cameras.rows[0][7], "0.000, -4.000, 1.000");
+  EXPECT_NE(calibration.notes[0].find("0.2500 px"), std::string::npos);
+}
+
+TEST(CollectSessionReport, ShowsGapsFillsAndResidualsOfTheMarkers) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  const Report report = CollectSessionReport(dir);
+  const Section& reconstruction = Find(report, "reconstruction");
+  ASSERT_EQ(reconstruction.grids.size(), 1u);
+  EXPECT_EQ(reconstruction.grids[0].markers.size(), 5u);
+  ASSERT_EQ(reconstruction.charts.size(), 1u);
+  const Table& markers = reconstruction.tables[0];
+  EXPECT_EQ(markers.rows[1], (std::vector<std::string>{"THI", "80.0", "0.0", "1", "10", "0.500"}));
+  EXPECT_EQ(markers.rows[2][2], "10.0");  // SHA filled 5 of 50 frames
+  // The 3D scene: every frame, markers coloured by segment, the skeleton and the cameras.
+  EXPECT_EQ(report.scene.num_frames, testing::kReportFrames);
+  EXPECT_EQ(report.scene.marker_segments, (std::vector<int>{0, 1, 2, 2, -1}));
+  EXPECT_EQ(report.scene.segment_positions.size(), testing::kReportFrames * 3u * 3u);
+  EXPECT_EQ(report.scene.cameras.size(), 2u);
+}
+
+TEST(CollectSessionReport, ChartsJointAnglesAndTheSolveResidual) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  const Section& solve = Find(CollectSessionReport(dir), "solve");
+  ASSERT_EQ(solve.charts.size(), 4u);  // pelvis, thigh, shank, then the marker residual
+  EXPECT_EQ(solve.charts[1].title, "thigh");
+  EXPECT_EQ(solve.charts[3].title, "Solve marker residual per marker");
+  EXPECT_NEAR(solve.charts[1].series[0].back(), 30.0 * 49 / 50, 1e-4);
+}
+
+TEST(CollectSessionReport, PrefersTheModelAnglesOfAnglesCsv) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  WriteText(dir / "results" / "angles.csv",
+            "frame,time_s,LKneeAngles_x,LKneeAngles_y,LKneeAngles_z\n0,0,10,1,2\n1,0.01,,,\n");
+  const Section& solve = Find(CollectSessionReport(dir), "solve");
+  EXPECT_EQ(solve.charts[0].title, "LKneeAngles");
+  EXPECT_EQ(solve.charts.size(), 2u);
+}
+
+TEST(CollectSessionReport, SaysWhichInputsAreMissing) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir, {false, false, false, false});
+  const Report report = CollectSessionReport(dir);
+  EXPECT_NE(Find(report, "calibration").notes[0].find("No rig.toml"), std::string::npos);
+  EXPECT_NE(Find(report, "reconstruction").notes[0].find("No results/markers.c3d"),
+            std::string::npos);
+  EXPECT_NE(Find(report, "solve").notes[0].find("No skeleton.toml"), std::string::npos);
+  EXPECT_NE(Find(report, "truth").notes[0].find("No truth/"), std::string::npos);
+  EXPECT_NE(Find(report, "session").notes[0].find("No results/timing.toml"), std::string::npos);
+  EXPECT_EQ(report.scene.num_frames, 0);
+}
+
+TEST(CollectSessionReport, ShowsTimingAndTheEvaluationWhenGiven) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  WriteText(dir / "results" / "timing.toml", "[timing]\nreconstruct_s = 0.25\nframes = 50\n");
+  fs::create_directories(dir / "truth");
+  ReportOptions options;
+  options.evaluation_json = R"({"solve":{"joint_angle_rmse_deg":0.5}})";
+  const Report report = CollectSessionReport(dir, options);
+  const Table& timing = Find(report, "session").tables.back();
+  EXPECT_EQ(timing.rows[0], (std::vector<std::string>{"reconstruct_s", "0.25"}));
+  EXPECT_EQ(Find(report, "truth").json, options.evaluation_json);
+}
+
+TEST(CollectSessionReport, RefusesAFolderWithoutSessionToml) {
+  EXPECT_THROW(CollectSessionReport(testing::TempDir()), InputError);
+}
+
+TEST(ReportOptions, CheckNamesTheBadOption) {
+  ReportOptions options;
+  EXPECT_EQ(options.Check(), "");
+  options.chart_points = 2;
+  EXPECT_NE(options.Check().find("chart_points"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hamilton::report
