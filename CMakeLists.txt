@@ -31,6 +31,7 @@ find_package(flann REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # report/: the page's compressed point tracks
 
 include(cmake/HamiltonHelpers.cmake)
 

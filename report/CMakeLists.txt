@@ -1,7 +1,7 @@
 # The HTML report and 3D viewer (see docs/report.md). The C++ library collects the data and writes
 # the page; report/web holds its JavaScript (three.js, uPlot, from npm, pinned by
 # package-lock.json), bundled by esbuild into one report.js + report.css that every page inlines.
-hamilton_add_library(report DEPS hamilton_core)
+hamilton_add_library(report DEPS hamilton_core ZLIB::ZLIB)
 
 # npm ci into the build tree (the source tree stays clean), then the bundle into
 # <build>/app/report_web/, next to the hamilton binary, where it finds them at run time.

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/io/atomic_file.h"
 #include "report/json_writer.h"
+#include "report/track_codec.h"
 
 namespace hamilton::report {
 
@@ -62,13 +63,27 @@ void WritePoint(JsonWriter& json, const std::array<float, 3>& p) {
   json.BeginArray().Number(p[0]).Number(p[1]).Number(p[2]).EndArray();
 }
 
+// Point tracks as report/track_codec.h encodes them, with their frame count and checksum.
+void WriteTracks(JsonWriter& json, std::string_view key, const std::vector<float>& positions,
+                 const std::vector<float>& residuals_mm, int points) {
+  const int frames = points > 0 ? static_cast<int>(positions.size() / (3 * points)) : 0;
+  int64_t checksum = 0;
+  const std::vector<uint8_t> encoded =
+      EncodeTracks(positions, residuals_mm, frames, points, {}, &checksum);
+  json.Key(key).BeginObject().Field("frames", frames).Field("points", points);
+  json.Key("checksum").Int(checksum).Key("data").String(Base64(encoded)).EndObject();
+}
+
 void WriteScene(JsonWriter& json, const Scene& scene) {
+  const TrackCodecOptions codec;
   json.BeginObject().Field("rate_hz", scene.rate_hz).Field("num_frames", scene.num_frames);
+  json.Field("track_step_m", codec.step_m).Field("residual_step_mm", codec.residual_step_mm);
   json.Strings("marker_labels", scene.marker_labels).Ints("marker_segments", scene.marker_segments);
-  WriteFloats(json, "marker_positions", scene.marker_positions);
-  WriteFloats(json, "marker_residuals_mm", scene.marker_residuals_mm);
+  WriteTracks(json, "markers", scene.marker_positions, scene.marker_residuals_mm,
+              static_cast<int>(scene.marker_labels.size()));
   json.Strings("segment_names", scene.segment_names).Ints("segment_parents", scene.segment_parents);
-  WriteFloats(json, "segment_positions", scene.segment_positions);
+  WriteTracks(json, "segments", scene.segment_positions, {},
+              static_cast<int>(scene.segment_names.size()));
   json.Key("cameras").BeginArray();
   for (const CameraGlyph& camera : scene.cameras) {
     json.BeginObject().Field("name", camera.name).Key("center");

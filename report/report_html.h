@@ -1,8 +1,9 @@
 #pragma once
 // Writes a Report as one self-contained HTML page: the bundled JavaScript and CSS of
 // report/web (three.js, uPlot and the page's own code) inlined, and the data as one JSON object
-// whose large arrays are base64 little-endian Float32 (bytes for the status grids). The page needs
-// no network and no other file, so it can be moved or mailed.
+// whose chart series are base64 little-endian Float32 (bytes for the status grids). The page needs
+// no network and no other file, so it can be moved or mailed. The 3D scene's tracks, every frame,
+// go in the compact form of report/track_codec.h.
 
 #include <filesystem>
 #include <string>

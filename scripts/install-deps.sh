@@ -3,7 +3,7 @@
 set -eu
 PACKAGES="ca-certificates cmake ninja-build g++ make pkg-config ccache
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libapriltag-dev libflann-dev
-  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   nodejs chromium fonts-dejavu-core"
 # nodejs and npm build the HTML report's JavaScript (npm ci in report/web, from the build);
 # chromium runs the report's browser test headless. A Node.js from elsewhere that brings its own

@@ -1,5 +1,6 @@
 #include "report/file_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 

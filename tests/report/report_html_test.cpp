@@ -39,8 +39,12 @@ TEST(ReportToJson, HoldsTheSectionsAndTheSceneArraysAsBase64) {
   const std::string json = ReportToJson(SmallReport());
   EXPECT_NE(json.find(R"("title":"A \u003cb> title")"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("notes":["a note"])"), std::string::npos);
-  // 1, 2, 3 as little-endian Float32.
-  EXPECT_NE(json.find(R"("marker_positions":"AACAPwAAAEAAAEBA")"), std::string::npos) << json;
+  // The marker at (1, 2, 3) m: 60000 in units of 0.1 mm.
+  EXPECT_NE(json.find(R"("markers":{"frames":1,"points":1,"checksum":60000,"data":")"),
+            std::string::npos)
+      << json;
+  // The chart's time 0, 1 s as little-endian Float32.
+  EXPECT_NE(json.find(R"("time_s":"AAAAAAAAgD8=")"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("json":null)"), std::string::npos);
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
+
 #include "tests/report/report_testing.h"
 #include "tests/testing.h"
 

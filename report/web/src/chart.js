@@ -4,6 +4,23 @@
 import uPlot from 'uplot';
 import { colour, element } from './data.js';
 
+// A 2D canvas drawn on the CPU. Chromium puts 2D canvases on the GPU by default; where the GPU
+// is software (SwiftShader: headless, virtual machines, remote desktops) a chart of 50 series of
+// 2,000 points then takes seconds to paint, against milliseconds on the CPU. uPlot makes its
+// canvas itself, so getContext is asked for willReadFrequently (which keeps a canvas on the CPU)
+// while it is built.
+export function withCpuCanvas(build) {
+  const original = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function getContext(type, options) {
+    return original.call(this, type, type === '2d' ? { ...options, willReadFrequently: true } : options);
+  };
+  try {
+    return build();
+  } finally {
+    HTMLCanvasElement.prototype.getContext = original;
+  }
+}
+
 function toArray(values) {
   return Array.from(values, (v) => (Number.isFinite(v) ? v : null));
 }
@@ -25,7 +42,7 @@ export function timeChart(container, { title, unit, time, names, series, height 
       names.map((name, i) => ({ label: name, stroke: colour(i), width: 1, spanGaps: false })),
     ),
   };
-  const plot = new uPlot(options, data, box);
+  const plot = withCpuCanvas(() => new uPlot(options, data, box));
   window.__hamiltonCharts.push({ kind: 'chart', title, series: names.length, points });
   return plot;
 }

@@ -4,7 +4,8 @@
 import { createViewer } from './viewer.js';
 import { renderSection } from './sections.js';
 import { resizeCharts, timeChart } from './chart.js';
-import { decodeFloats, element } from './data.js';
+import { element } from './data.js';
+import { decodeTracks } from './tracks.js';
 
 window.__hamiltonErrors = [];
 window.__hamiltonCharts = [];
@@ -53,25 +54,40 @@ function viewerSection(app, scene) {
   return viewer;
 }
 
-function main() {
+// Milliseconds since navigation at each step of main(), for the benchmark.
+window.__hamiltonTimings = {};
+function mark(step) {
+  window.__hamiltonTimings[step] = Math.round(performance.now());
+}
+
+async function main() {
+  mark('script');
   const data = JSON.parse(document.getElementById('hamilton-data').textContent);
+  mark('json');
   const app = document.getElementById('app');
   document.title = data.title;
   app.append(element('header', {}, element('h1', { text: data.title }), element('p', { class: 'subtitle', text: data.subtitle })));
   const nav = element('nav', {}, element('a', { href: '#viewer', text: '3D view' }),
     ...data.sections.map((s) => element('a', { href: `#${s.id}`, text: s.title })));
   app.append(nav);
-  viewerSection(app, data.scene);
+  // The viewer first: its shaders compile in the GPU process while this thread draws the charts
+  // and decodes the tracks.
+  const viewer = viewerSection(app, data.scene);
+  mark('viewer');
   const plots = [];
   for (const section of data.sections) plots.push(...renderSection(app, section));
   resizeCharts(plots);
-  requestAnimationFrame(() => requestAnimationFrame(() => { window.__hamiltonReady = true; }));
+  mark('sections');
+  const codec = { step: data.scene.track_step_m, residualStep: data.scene.residual_step_mm };
+  viewer.setTracks({
+    markers: decodeTracks(data.scene.markers, { ...codec, withResiduals: true }),
+    segments: decodeTracks(data.scene.segments, { ...codec, withResiduals: false }),
+  });
+  mark('tracks');
+  requestAnimationFrame(() => requestAnimationFrame(() => { mark('ready'); window.__hamiltonReady = true; }));
 }
 
-try {
-  main();
-} catch (error) {
+main().catch((error) => {
   window.__hamiltonErrors.push(String(error && error.stack ? error.stack : error));
   document.body.prepend(element('pre', { class: 'error', text: `The report could not be drawn: ${error}` }));
-  throw error;
-}
+});

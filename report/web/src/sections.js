@@ -16,28 +16,35 @@ function table(spec) {
   return details;
 }
 
-// One row per marker, one column per time bin, coloured by StatusCode.
+// One row per marker, one column per time bin, coloured by StatusCode: the cells are written into
+// an image of bins x markers pixels, which is drawn scaled (two draw calls, not one per cell).
+const STATUS_RGB = STATUS_COLOURS.map((c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16)));
+
 function statusGrid(container, grid) {
   const codes = decodeBytes(grid.codes);
-  const rowHeight = Math.max(3, Math.min(12, Math.floor(600 / Math.max(1, grid.markers.length))));
+  const rows = grid.markers.length;
+  const rowHeight = Math.max(3, Math.min(12, Math.floor(600 / Math.max(1, rows))));
   const labelWidth = 90;
   const width = Math.max(400, container.clientWidth || 900);
   const canvas = element('canvas', { class: 'grid' });
   canvas.width = width;
-  canvas.height = rowHeight * grid.markers.length + 20;
-  const g = canvas.getContext('2d');
-  const plotWidth = width - labelWidth;
-  const binWidth = plotWidth / Math.max(1, grid.bins);
+  canvas.height = rowHeight * rows + 20;
+  const g = canvas.getContext('2d', { willReadFrequently: true });
+  const cells = new ImageData(Math.max(1, grid.bins), Math.max(1, rows));
+  for (let i = 0; i < codes.length; ++i) {
+    const [r, gr, b] = STATUS_RGB[codes[i]];
+    cells.data.set([r, gr, b, 255], 4 * i);
+  }
+  const image = element('canvas');
+  image.width = cells.width;
+  image.height = cells.height;
+  image.getContext('2d', { willReadFrequently: true }).putImageData(cells, 0, 0);
+  g.imageSmoothingEnabled = false;
+  g.drawImage(image, labelWidth, 0, width - labelWidth, rowHeight * rows);
   g.font = `${Math.min(11, rowHeight)}px sans-serif`;
   g.textBaseline = 'middle';
-  for (let m = 0; m < grid.markers.length; ++m) {
-    g.fillStyle = '#333';
-    if (rowHeight >= 8) g.fillText(grid.markers[m], 2, m * rowHeight + rowHeight / 2);
-    for (let b = 0; b < grid.bins; ++b) {
-      g.fillStyle = STATUS_COLOURS[codes[m * grid.bins + b]];
-      g.fillRect(labelWidth + b * binWidth, m * rowHeight, Math.ceil(binWidth), rowHeight - (rowHeight > 4));
-    }
-  }
+  g.fillStyle = '#333';
+  if (rowHeight >= 8) for (let m = 0; m < rows; ++m) g.fillText(grid.markers[m], 2, m * rowHeight + rowHeight / 2);
   const seconds = (grid.bins * grid.frames_per_bin) / (grid.rate_hz || 1);
   g.fillStyle = '#333';
   g.fillText('0 s', labelWidth, canvas.height - 8);

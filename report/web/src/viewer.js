@@ -3,9 +3,15 @@
 // scrub, speed, orbit and zoom (three's OrbitControls); a click on a marker selects it.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { colour, decodeFloats, element } from './data.js';
+import { colour, element } from './data.js';
 
 export const BACKGROUND = 0x1d2026;
+const BACKGROUND_RGB = [(BACKGROUND >> 16) & 255, (BACKGROUND >> 8) & 255, BACKGROUND & 255];  // sRGB
+
+function isBackground(pixels, i) {
+  return Math.abs(pixels[i] - BACKGROUND_RGB[0]) + Math.abs(pixels[i + 1] - BACKGROUND_RGB[1]) +
+    Math.abs(pixels[i + 2] - BACKGROUND_RGB[2]) <= 24;
+}
 const UNLABELLED = /^(\*.*|[UMP]\d+|)$/;  // Hamilton's U001/M001, a C3D's P1 or *12, or no label
 
 function markerColour(label, segment) {
@@ -48,24 +54,42 @@ function cameraFrustums(cameras) {
 }
 
 class Viewer {
+  // Builds the page part and the three.js scene and starts compiling its shaders (in the GPU
+  // process, while the caller decodes the tracks); setTracks() then fills in the motion.
   constructor(container, scene) {
     this.scene = scene;
     this.frames = Math.max(1, scene.num_frames);
     this.rate = scene.rate_hz > 0 ? scene.rate_hz : 100;
     this.labels = scene.marker_labels;
     this.M = this.labels.length;
-    this.positions = decodeFloats(scene.marker_positions);
-    this.residuals = decodeFloats(scene.marker_residuals_mm);
     this.S = scene.segment_names.length;
-    this.segmentPositions = decodeFloats(scene.segment_positions);
-    this.segmentFrames = this.S ? this.segmentPositions.length / (this.S * 3) : 0;
     this.frame = 0;
     this.playing = false;
     this.speed = 1;
     this.selected = -1;
     this.buildDom(container);
     this.buildThree();
+  }
+
+  // `tracks`: the decoded { markers: { positions, residuals }, segments: { positions } }.
+  setTracks(tracks) {
+    this.positions = tracks.markers.positions;
+    this.residuals = tracks.markers.residuals;
+    this.segmentPositions = tracks.segments.positions;
+    this.segmentFrames = this.S ? this.segmentPositions.length / (this.S * 3) : 0;
+    const subject = bounds(this.positions, this.M, this.scene.num_frames);
+    bounds(this.segmentPositions, this.S, this.segmentFrames, subject);
+    const all = subject.clone();
+    for (const c of this.scene.cameras) all.expandByPoint(new THREE.Vector3(...c.center));
+    this.world.remove(this.grid);
+    this.grid = floorGrid(all);
+    this.world.add(this.grid);
+    this.subjectBox = subject;
+    this.allBox = all;
+    this.frameView(subject);
     this.setFrame(0);
+    this.last = performance.now();
+    this.renderer.setAnimationLoop((now) => this.tick(now));
   }
 
   buildDom(container) {
@@ -79,8 +103,12 @@ class Viewer {
     this.readout = element('span', { class: 'readout' });
     this.showLabels = element('input', { type: 'checkbox' });
     this.showLabels.checked = this.M > 0 && this.M <= 60;
+    const fitSubject = element('button', { type: 'button', text: 'Fit subject' });
+    const fitAll = element('button', { type: 'button', text: 'Fit all' });
+    fitSubject.addEventListener('click', () => this.frameView(this.subjectBox));
+    fitAll.addEventListener('click', () => this.frameView(this.allBox));
     const bar = element('div', { class: 'controls' }, this.play, this.slider, this.speedSelect, this.readout,
-      element('label', {}, this.showLabels, 'labels'));
+      element('label', {}, this.showLabels, 'labels'), fitSubject, fitAll);
     container.append(element('div', { class: 'viewer' }, this.box, bar, this.info));
     this.box.append(this.overlay);
     this.play.addEventListener('click', () => this.toggle());
@@ -110,27 +138,25 @@ class Viewer {
     this.camera = new THREE.PerspectiveCamera(45, width / height, 0.01, 2000);
     this.camera.up.set(0, 0, 1);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    const subject = bounds(this.positions, this.M, this.scene.num_frames);
-    bounds(this.segmentPositions, this.S, this.segmentFrames, subject);
-    const all = subject.clone();
-    for (const c of this.scene.cameras) all.expandByPoint(new THREE.Vector3(...c.center));
-    this.world.add(floorGrid(all));
-    if (this.scene.cameras.length) this.world.add(cameraFrustums(this.scene.cameras));
+    this.grid = floorGrid(new THREE.Box3());  // replaced in setTracks; compiles its shader now
+    this.world.add(this.grid);
+    if (this.scene.cameras.length) {
+      this.frustums = cameraFrustums(this.scene.cameras);
+      this.world.add(this.frustums);
+    }
     this.addMarkers();
     this.addSkeleton();
     this.addTrajectory();
-    this.frameView(subject, all);
     this.renderer.domElement.addEventListener('pointerdown', (e) => { this.down = [e.clientX, e.clientY]; });
     this.renderer.domElement.addEventListener('pointerup', (e) => this.click(e));
-    window.addEventListener('resize', () => this.resize());
-    this.last = performance.now();
-    this.renderer.setAnimationLoop((now) => this.tick(now));
+    new ResizeObserver(() => this.resize()).observe(this.box);
   }
 
-  frameView(subject, all) {
-    const target = subject.isEmpty() ? new THREE.Vector3(0, 0, 1) : subject.getCenter(new THREE.Vector3());
-    const size = (all.isEmpty() ? new THREE.Vector3(3, 3, 2) : all.getSize(new THREE.Vector3())).length();
-    const distance = Math.max(2, 0.5 * size / Math.tan((this.camera.fov * Math.PI) / 360)) * 0.9;
+  // Looks at `box` from the front right, above, from far enough to see all of it.
+  frameView(box) {
+    const target = box.isEmpty() ? new THREE.Vector3(0, 0, 1) : box.getCenter(new THREE.Vector3());
+    const size = Math.max(1.5, box.isEmpty() ? 3 : box.getSize(new THREE.Vector3()).length());
+    const distance = (0.6 * size) / Math.tan((this.camera.fov * Math.PI) / 360);
     this.camera.position.copy(target).add(new THREE.Vector3(0.55, -0.75, 0.38).normalize().multiplyScalar(distance));
     this.camera.near = distance / 500;
     this.camera.far = distance * 20;
@@ -140,7 +166,7 @@ class Viewer {
   }
 
   addMarkers() {
-    const geometry = new THREE.SphereGeometry(0.014, 14, 10);
+    const geometry = new THREE.SphereGeometry(0.012, 14, 10);
     this.markers = new THREE.InstancedMesh(geometry, new THREE.MeshLambertMaterial(), Math.max(1, this.M));
     this.markers.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
     this.markerColours = this.labels.map((l, m) => markerColour(l, this.scene.marker_segments[m] ?? -1));
@@ -165,7 +191,7 @@ class Viewer {
     this.skeleton = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ vertexColors: true }));
     this.skeleton.frustumCulled = false;
     this.world.add(this.skeleton);
-    const joints = new THREE.InstancedMesh(new THREE.SphereGeometry(0.02, 10, 8), new THREE.MeshLambertMaterial({ color: 0xdddddd }), Math.max(1, this.S));
+    const joints = new THREE.InstancedMesh(new THREE.SphereGeometry(0.01, 10, 8), new THREE.MeshLambertMaterial({ color: 0xdddddd }), Math.max(1, this.S));
     joints.count = this.S;
     joints.frustumCulled = false;
     this.joints = joints;
@@ -318,19 +344,18 @@ class Viewer {
     const h = gl.drawingBufferHeight;
     const pixels = new Uint8Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    const bg = new THREE.Color(BACKGROUND);
-    const [r, g, b] = [bg.r, bg.g, bg.b].map((v) => Math.round(v * 255));
     let drawn = 0;
-    for (let i = 0; i < pixels.length; i += 4)
-      if (Math.abs(pixels[i] - r) + Math.abs(pixels[i + 1] - g) + Math.abs(pixels[i + 2] - b) > 24) ++drawn;
+    for (let i = 0; i < pixels.length; i += 4) if (!isBackground(pixels, i)) ++drawn;
     return { drawn, total: w * h };
   }
 
-  // For tests: the markers present at this frame whose projected centre pixel shows the marker's
-  // colour rather than the background or the floor.
+  // For tests: the markers present at this frame whose projected centre pixel is drawn (not
+  // background), rendered with the skeleton, floor and cameras hidden so that only markers count.
   probeMarkers() {
-    this.showLabels.checked = false;
+    const others = [this.skeleton, this.joints, this.grid, this.frustums, this.trajectory].filter(Boolean);
+    for (const o of others) o.visible = false;
     this.renderer.render(this.world, this.camera);
+    for (const o of others) o.visible = true;
     const gl = this.renderer.getContext();
     const w = gl.drawingBufferWidth;
     const h = gl.drawingBufferHeight;
@@ -344,12 +369,7 @@ class Viewer {
       if (Math.abs(p.x) > 0.98 || Math.abs(p.y) > 0.98 || p.z > 1) continue;
       ++visible;
       gl.readPixels(Math.floor(((p.x + 1) / 2) * w), Math.floor(((p.y + 1) / 2) * h), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-      const c = this.markerColours[m];
-      // Lit spheres are darker or brighter than their colour: compare hue-free, by channel order.
-      const bg = new THREE.Color(BACKGROUND);
-      const background = Math.abs(pixel[0] - bg.r * 255) + Math.abs(pixel[1] - bg.g * 255) + Math.abs(pixel[2] - bg.b * 255) < 40;
-      const brightEnough = pixel[0] + pixel[1] + pixel[2] > 0.25 * 255 * (c.r + c.g + c.b);
-      if (!background && brightEnough) ++hits;
+      if (!isBackground(pixel, 0)) ++hits;
     }
     return { visible, hits };
   }
