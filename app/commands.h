@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "report/session_report.h"
 
 namespace hamilton::app {
 
@@ -30,6 +31,18 @@ void RegisterBatch(CLI::App& app);            // app/cmd_batch.cpp
 double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool quiet);
 void RegisterFill(CLI::App& app);             // app/cmd_fill.cpp
 void RegisterFilter(CLI::App& app);           // app/cmd_filter.cpp
+void RegisterReport(CLI::App& app);           // app/cmd_report.cpp
+void RegisterView(CLI::App& app);             // app/cmd_view.cpp
+
+// The folder holding the report's report.js and report.css (app/cmd_report.cpp):
+// $HAMILTON_REPORT_WEB when set, else report_web/ beside the hamilton binary (where the build puts
+// it), else
+// ../share/hamilton/report_web/ from it. Throws std::runtime_error saying where it looked.
+std::filesystem::path ReportWebDir();
+// Writes DIR/results/report/index.html (with the evaluation's figures when DIR/truth exists) and
+// returns its path (app/cmd_report.cpp).
+std::filesystem::path WriteSessionReport(const std::filesystem::path& dir,
+                                         report::ReportOptions options = {});
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
   RegisterBatch(app);
   RegisterFill(app);
   RegisterFilter(app);
+  RegisterReport(app);
+  RegisterView(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
