@@ -12,26 +12,12 @@ namespace hamilton {
 namespace {
 
 using toml_util::Table;
+using toml_util::TablesOf;
 
 Eigen::Vector3d Vector3(const Table& table, std::string_view key) {
   const std::vector<double> v = table.Doubles(key);
   if (v.size() != 3) table.Fail(key, "expected [x, y, z] in metres");
   return Eigen::Vector3d(v[0], v[1], v[2]);
-}
-
-// The tables of an array of tables `[[key]]` (absent: none).
-std::vector<Table> TablesOf(const Table& root, std::string_view key) {
-  std::vector<Table> tables;
-  if (!root.Has(key)) return tables;
-  const toml::array* array = root.table().get(key)->as_array();
-  if (!array) root.Fail(key, "expected an array of tables [[" + std::string(key) + "]]");
-  for (size_t i = 0; i < array->size(); ++i) {
-    const toml::table* table = (*array)[i].as_table();
-    if (!table) root.Fail(key, "expected an array of tables [[" + std::string(key) + "]]");
-    tables.emplace_back(*table, root.file(),
-                        "[[" + std::string(key) + "]] " + std::to_string(i + 1));
-  }
-  return tables;
 }
 
 }  // namespace

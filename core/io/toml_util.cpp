@@ -26,6 +26,20 @@ toml::table ParseFile(const std::filesystem::path& path) {
   return ParseText(ReadFileToString(path), path.string());
 }
 
+std::vector<Table> TablesOf(const Table& root, std::string_view key) {
+  std::vector<Table> tables;
+  if (!root.Has(key)) return tables;
+  const toml::array* array = root.table().get(key)->as_array();
+  if (!array) root.Fail(key, "expected an array of tables [[" + std::string(key) + "]]");
+  for (size_t i = 0; i < array->size(); ++i) {
+    const toml::table* table = (*array)[i].as_table();
+    if (!table) root.Fail(key, "expected an array of tables [[" + std::string(key) + "]]");
+    tables.emplace_back(*table, root.file(),
+                        "[[" + std::string(key) + "]] " + std::to_string(i + 1));
+  }
+  return tables;
+}
+
 std::string Table::Place(std::string_view key) const {
   return name_.empty() ? std::string(key) : name_ + "." + std::string(key);
 }

@@ -57,6 +57,10 @@ class Table {
   std::string name_;
 };
 
+// The tables of an array of tables `[[key]]` of `root` (absent: none), named "[[key]] N" (from 1)
+// in error messages; anything else under `key` is an InputError.
+std::vector<Table> TablesOf(const Table& root, std::string_view key);
+
 // Source line of a node (0 when unknown).
 inline int LineOf(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
 

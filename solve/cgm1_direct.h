@@ -1,0 +1,46 @@
+#pragma once
+// Direct kinematics of the Conventional Gait Model 1.0 (Plug-in Gait), frame by frame: segment
+// frames built from each frame's markers and the calibrated subject, no fitting; the joint centres
+// and Plug-in Gait's clinical angles (degrees, its names, sequences and signs). This is what Vicon
+// Nexus reports.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/trajectories.h"
+#include "solve/cgm1_subject.h"
+#include "solve/clinical_angles.h"
+#include "solve/model.h"
+#include "solve/progression_frame.h"
+
+namespace hamilton {
+
+struct Cgm1DirectSummary {
+  int frames = 0;
+  int frames_with_pelvis = 0;
+  std::vector<std::string> missing_markers;  // model markers the trial does not have
+  std::vector<std::string> ignored_labels;   // trajectories the model does not use
+  std::string Format() const;
+};
+
+struct Cgm1DirectResult {
+  std::vector<std::string> angle_names;  // "LHipAngles", ...
+  std::vector<Eigen::Vector3d> angles;   // [frame * angle_names.size() + a], degrees; NaN absent
+  std::vector<std::string> point_names;  // joint centres: "LHJC", ...
+  std::vector<Eigen::Vector3d> points;   // [frame * point_names.size() + p], metres; NaN absent
+  ProgressionFrame progression;
+  Cgm1DirectSummary summary;
+
+  const Eigen::Vector3d& Angle(int frame, int a) const {
+    return angles[static_cast<size_t>(frame) * angle_names.size() + a];
+  }
+  int FindAngle(const std::string& name) const;  // -1 when absent
+};
+
+// The model's points and frames on every frame, its angles and joint centres.
+Cgm1DirectResult SolveCgm1Direct(const Model& model, const Cgm1Subject& subject,
+                                 const MarkerTrajectories& trajectories);
+
+}  // namespace hamilton

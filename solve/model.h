@@ -1,0 +1,96 @@
+#pragma once
+// A model: a marker set and its skeleton as data (docs/models.md). Segments form a tree, each with
+// its markers and the construction of its anatomical frame; points (virtual markers and joint
+// centres) are built from markers, other points and segment frames by a few methods (midpoint,
+// Kadaba's chord with a measured width plus the marker radius, the Davis hip regression, ...);
+// angles say which two frames, which Euler sequence, and the order, signs and offsets of the
+// reported components. Evaluated in dependency order, frame by frame (solve/model_evaluate.h).
+
+#include <string>
+#include <vector>
+
+#include "solve/clinical_angles.h"
+#include "solve/pig_geometry.h"
+
+namespace hamilton {
+
+// A length a construction uses: a subject measurement (`width`: (W + marker diameter) / 2,
+// `distance`: D + marker radius), a fixed length, or the marker radius alone; times `sign`.
+struct ModelLength {
+  enum class Kind { kWidth, kDistance, kFixed, kMarkerRadius };
+  Kind kind = Kind::kFixed;
+  std::string parameter;  // Vicon's subject-parameter name for kWidth and kDistance
+  double metres = 0.0;    // kFixed
+  double sign = 1.0;
+};
+
+enum class PointMethod {
+  kMidpoint,     // mean of `of`
+  kChord,        // inputs: marker, proximal, wand; length
+  kDavis,        // the side's Davis hip centre in `segment` (the pelvis)
+  kAlongAxis,    // inputs: from; from + length * axis of `segment`
+  kWandNormal,   // inputs: marker, from; (marker - from) x axis of `segment` + marker
+  kPlaneNormal,  // inputs: origin, a, b, c, d; origin + length * unit((b - a) x (d - c))
+};
+
+struct ModelPoint {
+  std::string name;
+  PointMethod method = PointMethod::kMidpoint;
+  std::vector<std::string> inputs;  // points or markers, as the method lists them
+  std::string segment;              // kDavis, kAlongAxis, kWandNormal
+  int axis = 0;                     // 0 = x, 1 = y, 2 = z of `segment`
+  bool left = true;                 // kDavis
+  ModelLength length;
+  int line = 0;
+};
+
+enum class FrameMethod {
+  kPoints,     // axes from three points (p1 -> p2, plane of p3), an origin point
+  kDirection,  // axes from from -> to and an axis of another segment, an origin point
+  kLike,       // another segment's axes, turned about z by a measurement, its own origin or theirs
+};
+
+struct ModelFrame {
+  FrameMethod method = FrameMethod::kPoints;
+  AxesOrder axes;
+  std::vector<std::string> points;  // kPoints: p1, p2, p3; kDirection: from, to
+  std::string along;                // kDirection: segment whose axis gives the second direction
+  int along_axis = 1;
+  std::string like;              // kLike
+  std::string rotate_parameter;  // kLike: angle about z (a measurement, radians), or ""
+  double rotate_sign = 1.0;
+  std::string origin;  // a point; "" with kLike: the other segment's
+  // "foot" or "head": the static offset calibration computed is applied to the axes.
+  std::string static_offset;
+  bool left = true;  // which side's static offset
+  std::string heel;  // "foot": the heel marker of the static calibration
+};
+
+struct ModelSegment {
+  std::string name;
+  std::string parent;  // "" for the root
+  std::vector<std::string> markers;
+  ModelFrame frame;
+  int line = 0;
+};
+
+struct Model {
+  std::string name;
+  std::string description;
+  std::string file;  // where it was read from
+  std::vector<ModelSegment> segments;
+  std::vector<ModelPoint> points;
+  std::vector<AngleDefinition> angles;
+  std::vector<std::string> joint_centres;  // points written as virtual points (solved.c3d)
+  std::vector<std::string> markers;        // every segment's markers, in file order
+
+  // Evaluation order: points (index >= 0) and segments (encoded as -1 - index), each after what
+  // it uses. Set by the reader.
+  std::vector<int> order;
+
+  int FindSegment(const std::string& name) const;  // -1 when absent
+  int FindPoint(const std::string& name) const;
+  bool HasMarker(const std::string& name) const;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,266 @@
+#include "solve/model_reader.h"
+
+#include <algorithm>
+#include <array>
+
+#include "core/error.h"
+#include "core/io/toml_util.h"
+#include "core/rotation/euler.h"
+#include "solve/cgm1_subject.h"
+
+#ifndef HAMILTON_MODELS_SOURCE_DIR
+#define HAMILTON_MODELS_SOURCE_DIR ""
+#endif
+#ifndef HAMILTON_MODELS_INSTALL_DIR
+#define HAMILTON_MODELS_INSTALL_DIR ""
+#endif
+
+namespace hamilton {
+
+namespace {
+
+using toml_util::Table;
+using toml_util::TablesOf;
+
+int Axis(const Table& t, std::string_view key, double* sign) {
+  std::string a = t.String(key);
+  *sign = 1.0;
+  if (!a.empty() && a[0] == '-') {
+    *sign = -1.0;
+    a = a.substr(1);
+  }
+  if (a == "x") return 0;
+  if (a == "y") return 1;
+  if (a == "z") return 2;
+  t.Fail(key, "want x, y or z (optionally -x, ...)");
+}
+
+bool IsLeft(const Table& t) {
+  const std::string side = t.String("side");
+  if (side != "left" && side != "right") t.Fail("side", "want left or right");
+  return side == "left";
+}
+
+void CheckParameter(const Table& t, std::string_view key, const std::string& name) {
+  if (!Cgm1Parameter(Cgm1Subject{}, name))
+    t.Fail(key, "unknown measurement '" + name + "' (docs/models.md lists them)");
+}
+
+ModelLength Length(const Table& t) {
+  ModelLength l;
+  l.sign = t.OptionalDouble("sign").value_or(1.0);
+  if (l.sign != 1.0 && l.sign != -1.0) t.Fail("sign", "want 1 or -1");
+  if (const std::optional<std::string> w = t.OptionalString("width")) {
+    l.kind = ModelLength::Kind::kWidth;
+    l.parameter = *w;
+    CheckParameter(t, "width", *w);
+  } else if (const std::optional<std::string> d = t.OptionalString("distance")) {
+    l.kind = ModelLength::Kind::kDistance;
+    l.parameter = *d;
+    CheckParameter(t, "distance", *d);
+  } else if (const std::optional<double> m = t.OptionalDouble("length_m")) {
+    l.kind = ModelLength::Kind::kFixed;
+    l.metres = *m;
+  } else if (t.OptionalBool("marker_radius").value_or(false)) {
+    l.kind = ModelLength::Kind::kMarkerRadius;
+  } else {
+    t.Fail("width", "want one of width, distance, length_m or marker_radius = true");
+  }
+  return l;
+}
+
+std::vector<std::string> Names(const Table& t, std::string_view key, size_t count) {
+  std::vector<std::string> v = t.Strings(key);
+  if (count && v.size() != count)
+    t.Fail(key, "want " + std::to_string(count) + " names, got " + std::to_string(v.size()));
+  return v;
+}
+
+ModelPoint ReadPoint(const Table& t) {
+  ModelPoint p;
+  p.name = t.String("name");
+  p.line = toml_util::LineOf(t.table());
+  const std::string method = t.String("method");
+  double sign = 1.0;
+  if (method == "midpoint") {
+    p.method = PointMethod::kMidpoint;
+    p.inputs = Names(t, "of", 0);
+    if (p.inputs.empty()) t.Fail("of", "want at least one name");
+  } else if (method == "chord") {
+    p.method = PointMethod::kChord;
+    p.inputs = {t.String("marker"), t.String("proximal"), t.String("wand")};
+    p.length = Length(t);
+  } else if (method == "davis") {
+    p.method = PointMethod::kDavis;
+    p.segment = t.String("segment");
+    p.left = IsLeft(t);
+  } else if (method == "along_axis") {
+    p.method = PointMethod::kAlongAxis;
+    p.inputs = {t.String("from")};
+    p.segment = t.String("segment");
+    p.axis = Axis(t, "axis", &sign);
+    p.length = Length(t);
+    p.length.sign *= sign;
+  } else if (method == "wand_normal") {
+    p.method = PointMethod::kWandNormal;
+    p.inputs = {t.String("marker"), t.String("from")};
+    p.segment = t.String("segment");
+    p.axis = Axis(t, "axis", &sign);
+    if (sign < 0) t.Fail("axis", "want a positive axis here");
+  } else if (method == "plane_normal") {
+    p.method = PointMethod::kPlaneNormal;
+    p.inputs = {t.String("origin")};
+    for (const std::string& n : Names(t, "normal", 4)) p.inputs.push_back(n);
+    p.length = Length(t);
+  } else {
+    t.Fail("method", "unknown method '" + method +
+                         "' (midpoint, chord, davis, along_axis, wand_normal, plane_normal)");
+  }
+  return p;
+}
+
+ModelFrame ReadFrame(const Table& t) {
+  ModelFrame f;
+  const std::string method = t.String("method");
+  f.origin = t.OptionalString("origin").value_or("");
+  f.static_offset = t.OptionalString("static_offset").value_or("");
+  if (!f.static_offset.empty()) {
+    if (f.static_offset != "foot" && f.static_offset != "head")
+      t.Fail("static_offset", "want foot or head");
+    if (f.static_offset == "foot") {
+      f.left = IsLeft(t);
+      f.heel = t.String("heel");
+    }
+  }
+  auto axes = [&t]() {
+    try {
+      return AxesOrder::Parse(t.String("axes"));
+    } catch (const std::invalid_argument& e) {
+      t.Fail("axes", e.what());
+    }
+  };
+  if (method == "points") {
+    f.method = FrameMethod::kPoints;
+    f.axes = axes();
+    f.points = Names(t, "points", 3);
+  } else if (method == "direction") {
+    f.method = FrameMethod::kDirection;
+    f.axes = axes();
+    f.points = {t.String("from"), t.String("to")};
+    f.along = t.String("along");
+    double sign = 1.0;
+    f.along_axis = Axis(t, "along_axis", &sign);
+  } else if (method == "like") {
+    f.method = FrameMethod::kLike;
+    f.like = t.String("like");
+    f.rotate_parameter = t.OptionalString("rotate").value_or("");
+    if (!f.rotate_parameter.empty()) CheckParameter(t, "rotate", f.rotate_parameter);
+    f.rotate_sign = t.OptionalDouble("rotate_sign").value_or(1.0);
+  } else {
+    t.Fail("method", "unknown frame method '" + method + "' (points, direction, like)");
+  }
+  if (f.method != FrameMethod::kLike && f.origin.empty()) t.Fail("origin", "missing key");
+  return f;
+}
+
+ModelSegment ReadSegment(const Table& t) {
+  ModelSegment s;
+  s.name = t.String("name");
+  s.line = toml_util::LineOf(t.table());
+  s.parent = t.OptionalString("parent").value_or("");
+  if (t.Has("markers")) s.markers = t.Strings("markers");
+  const std::optional<Table> frame = t.OptionalSubTable("frame");
+  if (!frame) t.Fail("frame", "missing frame definition");
+  s.frame = ReadFrame(*frame);
+  return s;
+}
+
+std::array<double, 3> Triple(const Table& t, std::string_view key, std::array<double, 3> def) {
+  if (!t.Has(key)) return def;
+  const std::vector<double> v = t.Doubles(key);
+  if (v.size() != 3) t.Fail(key, "want 3 numbers");
+  return {v[0], v[1], v[2]};
+}
+
+AngleDefinition ReadAngle(const Table& t) {
+  AngleDefinition a;
+  a.name = t.String("name");
+  a.proximal = t.OptionalString("proximal").value_or("progression");
+  if (a.proximal == "progression") a.proximal.clear();
+  a.distal = t.String("distal");
+  a.sequence = t.OptionalString("sequence").value_or("YXZ");
+  try {
+    EulerSequence::Parse(a.sequence);
+  } catch (const std::invalid_argument& e) {
+    t.Fail("sequence", e.what());
+  }
+  const std::array<double, 3> order = Triple(t, "order", {0, 1, 2});
+  for (int i = 0; i < 3; ++i) {
+    a.index[i] = static_cast<int>(order[i]);
+    if (a.index[i] < 0 || a.index[i] > 2 || a.index[i] != order[i])
+      t.Fail("order", "want a permutation of 0, 1, 2");
+  }
+  a.sign = Triple(t, "signs", {1, 1, 1});
+  a.offset_deg = Triple(t, "offsets_deg", {0, 0, 0});
+  return a;
+}
+
+}  // namespace
+
+Model ReadModel(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const toml::table doc = toml_util::ParseFile(path);
+  const Table root(doc, file, "");
+  const Table header = root.SubTable("model");
+  Model model;
+  model.file = file;
+  model.name = header.String("name");
+  model.description = header.OptionalString("description").value_or("");
+  if (header.Has("joint_centres")) model.joint_centres = header.Strings("joint_centres");
+  for (const Table& t : TablesOf(root, "segment")) model.segments.push_back(ReadSegment(t));
+  for (const Table& t : TablesOf(root, "point")) model.points.push_back(ReadPoint(t));
+  for (const Table& t : TablesOf(root, "angle")) model.angles.push_back(ReadAngle(t));
+  for (const ModelSegment& s : model.segments)
+    for (const std::string& m : s.markers)
+      if (!model.HasMarker(m)) model.markers.push_back(m);
+  CheckModel(&model);
+  return model;
+}
+
+std::vector<std::filesystem::path> ModelSearchPath() {
+  std::vector<std::filesystem::path> out;
+  for (const char* dir : {HAMILTON_MODELS_INSTALL_DIR, HAMILTON_MODELS_SOURCE_DIR})
+    if (*dir) out.emplace_back(dir);
+  return out;
+}
+
+Model LoadModel(const std::string& name) {
+  const bool is_path = name.find('/') != std::string::npos ||
+                       (name.size() > 5 && name.substr(name.size() - 5) == ".toml");
+  if (is_path) return ReadModel(name);
+  std::string searched;
+  for (const std::filesystem::path& dir : ModelSearchPath()) {
+    const std::filesystem::path candidate = dir / (name + ".toml");
+    if (std::filesystem::is_regular_file(candidate)) return ReadModel(candidate);
+    searched += (searched.empty() ? "" : ", ") + dir.string();
+  }
+  throw InputError("", "--model", "no model called '" + name + "' (looked in " + searched + ")");
+}
+
+int Model::FindSegment(const std::string& n) const {
+  for (size_t i = 0; i < segments.size(); ++i)
+    if (segments[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::FindPoint(const std::string& n) const {
+  for (size_t i = 0; i < points.size(); ++i)
+    if (points[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+bool Model::HasMarker(const std::string& n) const {
+  return std::find(markers.begin(), markers.end(), n) != markers.end();
+}
+
+}  // namespace hamilton

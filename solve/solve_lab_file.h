@@ -1,0 +1,40 @@
+#pragma once
+// `hamilton solve MOTION.c3d|.trc --skeleton skeleton.toml --out DIR`: a lab's labelled trial
+// solved with a calibrated subject. Writes DIR/angles.csv (core/io/angles_csv.h) and
+// DIR/solved.c3d: the model's markers, the joint centres as virtual points and the angles as
+// POINT entries listed in POINT:ANGLES (degrees in the point's numbers), as Vicon writes them.
+
+#include <filesystem>
+#include <string>
+
+#include "core/io/c3d.h"
+#include "solve/cgm1_direct.h"
+
+namespace hamilton {
+
+struct LabSolveOptions {
+  std::string method = "direct";  // "direct" (Plug-in Gait's per-frame frames); "ik" not yet
+
+  std::string Check() const;
+};
+
+struct LabSolveSummary {
+  std::string model;
+  Cgm1DirectSummary direct;
+  std::filesystem::path angles_path;
+  std::filesystem::path solved_path;
+  std::string Format() const;
+};
+
+// InputError (exit 2) for a skeleton.toml without a calibrated model, labels matching none of the
+// model's markers, or method "ik" (not available for calibrated models yet).
+LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
+                             const std::filesystem::path& skeleton,
+                             const std::filesystem::path& out_dir,
+                             const LabSolveOptions& options = {});
+
+// The C3D of solved.c3d (markers in metres; points; angles in degrees), exposed for tests.
+C3dFile SolvedC3d(const Model& model, const MarkerTrajectories& markers,
+                  const Cgm1DirectResult& result);
+
+}  // namespace hamilton

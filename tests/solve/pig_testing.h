@@ -1,0 +1,77 @@
+#pragma once
+// Test helpers for the Plug-in Gait files of ../shared/data/c3d/btk-pig: the subject calibrated
+// from the static trial (its own PROCESSING values, the lab's 16 mm markers, the stored static
+// offsets zeroed in our copy so that they cannot leak in), and the comparison of our angles with
+// the ones Vicon stored in the motion trial.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/io/c3d.h"
+#include "core/io/subject_io.h"
+#include "solve/cgm1_calibration.h"
+#include "solve/cgm1_direct.h"
+
+namespace hamilton::testing {
+
+inline constexpr const char* kPigStatic = "c3d/btk-pig/PiG_Calibration-FlatFoot-Full.c3d";
+inline constexpr const char* kPigMotion = "c3d/btk-pig/PiG_Motion-FlatFoot-Full.c3d";
+
+inline C3dFile WithoutStaticOffsets(C3dFile file) {
+  for (const char* name :
+       {"LStaticPlantFlex", "RStaticPlantFlex", "LStaticRotOff", "RStaticRotOff", "HeadOffset"})
+    if (C3dGroup* g = file.FindGroup("PROCESSING"))
+      for (C3dParameter& p : g->parameters)
+        if (p.name == name) p = C3dParameter::Floats(name, {0.0f});
+  return file;
+}
+
+inline SubjectMeasurements PigSubject(const C3dFile& static_c3d) {
+  SubjectMeasurements m;
+  m.Set("MarkerDiameter", 16.0, "test subject");
+  m.Set("FlatFoot", 1.0, "test subject");
+  m.MergeFallback(SubjectFromC3dProcessing(static_c3d, "static"));
+  return m;
+}
+
+// RMS and largest absolute difference per component (degrees) over frames where both exist.
+struct ComponentError {
+  std::string name;  // "LHipAngles_x"
+  double rms = 0.0, max = 0.0;
+  int frames = 0;
+};
+
+inline std::vector<ComponentError> CompareWithVicon(const Cgm1DirectResult& result,
+                                                    const C3dFile& vicon,
+                                                    const std::vector<std::string>& angles) {
+  const std::vector<std::string> labels = vicon.PointLabels();
+  std::vector<ComponentError> out;
+  for (const std::string& name : angles) {
+    int column = -1;
+    for (size_t i = 0; i < labels.size(); ++i)
+      if (labels[i] == name) column = static_cast<int>(i);
+    const int a = result.FindAngle(name);
+    if (column < 0 || a < 0) continue;
+    for (int c = 0; c < 3; ++c) {
+      ComponentError e{name + "_" + "xyz"[c], 0.0, 0.0, 0};
+      for (int f = 0; f < vicon.num_frames; ++f) {
+        const C3dPoint& p = vicon.Point(f, column);
+        const double ours = result.Angle(f, a)[c];
+        if (!p.Valid() || !std::isfinite(ours)) continue;
+        const double theirs = c == 0 ? p.x : c == 1 ? p.y : p.z;
+        double d = std::remainder(ours - theirs, 360.0);
+        e.rms += d * d;
+        e.max = std::max(e.max, std::abs(d));
+        ++e.frames;
+      }
+      if (e.frames > 0) e.rms = std::sqrt(e.rms / e.frames);
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+}  // namespace hamilton::testing
