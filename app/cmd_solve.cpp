@@ -1,5 +1,7 @@
 // `hamilton solve DIR`: per-frame quaternion IK of a session's labelled markers (solve/), writing
-// DIR/results/joints.csv and DIR/results/motion.bvh.
+// DIR/results/joints.csv and DIR/results/motion.bvh. `hamilton solve MOTION.c3d|.trc --skeleton
+// skeleton.toml --out DIR [--method direct]`: a lab's labelled trial with a calibrated subject
+// (solve/solve_lab_file.h), writing DIR/angles.csv and DIR/solved.c3d.
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -7,6 +9,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "solve/solve_lab_file.h"
 #include "solve/solve_session.h"
 
 namespace hamilton::app {
@@ -22,6 +25,9 @@ struct SolveFlags {
   int max_iterations = 50;
   int first_frame_iterations = 200;
   bool no_bvh = false;
+  std::string skeleton;  // lab-file mode
+  std::string out;
+  std::string method = "direct";
 };
 
 IkLoss ParseLoss(const std::string& name) {
@@ -33,7 +39,21 @@ IkLoss ParseLoss(const std::string& name) {
   return it->second;
 }
 
+void RunSolveLabFile(const SolveFlags& flags) {
+  CheckInput(!flags.skeleton.empty(), "", "--skeleton", "a trial file needs --skeleton");
+  CheckInput(!flags.out.empty(), "", "--out", "a trial file needs --out DIR");
+  CheckInput(std::filesystem::is_regular_file(flags.skeleton), flags.skeleton, "", "no such file");
+  LabSolveOptions options;
+  options.method = flags.method;
+  CheckOptions(options);
+  const LabSolveSummary summary = SolveLabFile(flags.dir, flags.skeleton, flags.out, options);
+  std::printf("solved %s\n%s", flags.dir.c_str(), summary.Format().c_str());
+  std::printf("wrote %s\n", summary.angles_path.string().c_str());
+  std::printf("wrote %s\n", summary.solved_path.string().c_str());
+}
+
 void RunSolve(const SolveFlags& flags) {
+  if (std::filesystem::is_regular_file(flags.dir)) return RunSolveLabFile(flags);
   const std::filesystem::path dir(flags.dir);
   CheckInput(std::filesystem::is_directory(dir), flags.dir, "", "no such session folder");
   SolveSessionOptions options;
@@ -77,8 +97,16 @@ void RegisterSolve(CLI::App& app) {
       "solve",
       "Inverse kinematics: reads DIR/skeleton.toml and DIR/results/markers.c3d (or markers.trc),\n"
       "solves each frame's joint rotations (unit quaternions, Ceres), writes\n"
-      "DIR/results/joints.csv and DIR/results/motion.bvh (centimetres, Y up).");
-  cmd->add_option("dir", flags->dir, "session folder")->required();
+      "DIR/results/joints.csv and DIR/results/motion.bvh (centimetres, Y up).\n"
+      "With a trial file (MOTION.c3d or .trc) and --skeleton (from calibrate-subject) and --out\n"
+      "DIR: the calibrated model's kinematics, DIR/angles.csv and DIR/solved.c3d.");
+  cmd->add_option("dir", flags->dir, "session folder, or a labelled trial file")->required();
+  cmd->add_option("--skeleton", flags->skeleton, "trial file: the calibrated subject");
+  cmd->add_option("--out", flags->out, "trial file: the output folder");
+  cmd->add_option("--method", flags->method,
+                  "trial file: direct (the model's per-frame frames, Plug-in Gait's); ik is not "
+                  "available for calibrated models yet")
+      ->capture_default_str();
   cmd->add_option("--loss", flags->loss, "robust loss on marker residuals: none, huber, cauchy")
       ->capture_default_str();
   cmd->add_option("--loss-scale-mm", flags->loss_scale_mm, "scale of the robust loss, mm")

@@ -12,15 +12,16 @@
 
 namespace hamilton::app {
 
-void RegisterSynth(CLI::App& app);            // app/cmd_synth.cpp
-void RegisterCalibrate(CLI::App& app);        // app/cmd_calibrate.cpp
-void RegisterCalibrateCamera(CLI::App& app);  // app/cmd_calibrate_camera.cpp
-void RegisterReconstruct(CLI::App& app);      // app/cmd_reconstruct.cpp
-void RegisterSolve(CLI::App& app);            // app/cmd_solve.cpp
-void RegisterRun(CLI::App& app);              // app/cmd_run.cpp
-void RegisterEvaluate(CLI::App& app);         // app/cmd_evaluate.cpp
-void RegisterConvert(CLI::App& app);          // app/cmd_convert.cpp
-void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
+void RegisterSynth(CLI::App& app);             // app/cmd_synth.cpp
+void RegisterCalibrate(CLI::App& app);         // app/cmd_calibrate.cpp
+void RegisterCalibrateCamera(CLI::App& app);   // app/cmd_calibrate_camera.cpp
+void RegisterReconstruct(CLI::App& app);       // app/cmd_reconstruct.cpp
+void RegisterCalibrateSubject(CLI::App& app);  // app/cmd_calibrate_subject.cpp
+void RegisterSolve(CLI::App& app);             // app/cmd_solve.cpp
+void RegisterRun(CLI::App& app);               // app/cmd_run.cpp
+void RegisterEvaluate(CLI::App& app);          // app/cmd_evaluate.cpp
+void RegisterConvert(CLI::App& app);           // app/cmd_convert.cpp
+void RegisterInfo(CLI::App& app);              // app/cmd_info.cpp
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   RegisterCalibrate(app);
   RegisterCalibrateCamera(app);
   RegisterReconstruct(app);
+  RegisterCalibrateSubject(app);
   RegisterSolve(app);
   RegisterRun(app);
   RegisterEvaluate(app);

@@ -1,7 +1,5 @@
 // The `hamilton` program as a user meets it: exit statuses, messages that name the file and the
 // place, and outputs left untouched when a command fails.
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/atomic_file.h"
+#include "tests/app/cli_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -17,33 +16,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result Hamilton(const std::string& arguments) {
-  const std::string command = std::string(HAMILTON_PROGRAM) + " " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+using testing::Hamilton;
+using testing::Result;
+using testing::WriteText;
 
 TEST(Cli, HelpExitsZeroAndListsEverySubcommand) {
   const Result r = Hamilton("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* sub : {"synth", "calibrate", "calibrate-camera", "reconstruct", "solve", "run",
-                          "evaluate", "convert", "info"})
+  for (const char* sub : {"synth", "calibrate", "calibrate-camera", "reconstruct",
+                          "calibrate-subject", "solve", "run", "evaluate", "convert", "info"})
     EXPECT_NE(r.output.find(sub), std::string::npos) << sub;
 }
 

@@ -33,6 +33,9 @@ inline SubjectMeasurements PigSubject(const C3dFile& static_c3d) {
   SubjectMeasurements m;
   m.Set("MarkerDiameter", 16.0, "test subject");
   m.Set("FlatFoot", 1.0, "test subject");
+  // The lab used Plug-in Gait's "head level" option: Vicon's file holds a nonzero HeadOffset
+  // (computed, so zeroed in our copy and computed again).
+  m.Set("HeadFlat", 1.0, "test subject");
   m.MergeFallback(SubjectFromC3dProcessing(static_c3d, "static"));
   return m;
 }

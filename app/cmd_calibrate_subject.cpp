@@ -1,0 +1,58 @@
+// `hamilton calibrate-subject STATIC --model NAME [--subject FILE] --out skeleton.toml`: subject
+// calibration from a static trial (solve/calibrate_subject.h).
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "app/commands.h"
+#include "solve/calibrate_subject.h"
+
+namespace hamilton::app {
+
+namespace {
+
+struct CalibrateSubjectFlags {
+  std::string static_trial;
+  std::string model = "cgm1";
+  std::string subject;
+  std::string out;
+};
+
+void RunCalibrateSubject(const CalibrateSubjectFlags& flags) {
+  CheckInput(std::filesystem::is_regular_file(flags.static_trial), flags.static_trial, "",
+             "no such file");
+  std::optional<std::filesystem::path> subject;
+  if (!flags.subject.empty()) {
+    CheckInput(std::filesystem::is_regular_file(flags.subject), flags.subject, "", "no such file");
+    subject = flags.subject;
+  }
+  CalibrateSubjectOptions options;
+  options.model = flags.model;
+  CheckOptions(options);
+  const CalibrateSubjectSummary summary =
+      CalibrateSubject(flags.static_trial, subject, flags.out, options);
+  std::printf("%s", summary.Format().c_str());
+  std::printf("wrote %s\n", summary.skeleton_path.string().c_str());
+}
+
+}  // namespace
+
+void RegisterCalibrateSubject(CLI::App& app) {
+  auto flags = std::make_shared<CalibrateSubjectFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate-subject",
+      "Subject calibration from a static trial (C3D or TRC): joint centres and the model's static\n"
+      "offsets, measurements from --subject (subject.toml or a Vicon .vsk), else the static C3D's\n"
+      "PROCESSING group, else the model's regressions. Prints what it used and estimated, with\n"
+      "units, and a per-marker residual table; writes the calibrated subject (docs/models.md).");
+  cmd->add_option("static", flags->static_trial, "static trial, .c3d or .trc")->required();
+  cmd->add_option("--model", flags->model, "model: cgm1 (Plug-in Gait, full body) or cgm1-lower")
+      ->capture_default_str();
+  cmd->add_option("--subject", flags->subject, "subject measurements: subject.toml or FILE.vsk");
+  cmd->add_option("--out", flags->out, "the calibrated subject to write (skeleton.toml)")
+      ->required();
+  cmd->callback([flags] { RunCalibrateSubject(*flags); });
+}
+
+}  // namespace hamilton::app

@@ -1,0 +1,115 @@
+#include "solve/cgm1_calibration.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "solve/calibrate_subject.h"
+#include "solve/model_reader.h"
+#include "tests/solve/pig_testing.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+
+const UsedMeasurement* Used(const Cgm1CalibrationSummary& s, const std::string& name) {
+  for (const UsedMeasurement& m : s.used)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Cgm1Calibration, StaticOffsetsMatchTheOnesViconComputed) {
+  HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
+  const C3dFile original = ReadC3d(path);
+  const C3dFile zeroed = testing::WithoutStaticOffsets(original);
+  const Cgm1Calibration c = CalibrateCgm1(LoadModel("cgm1"), C3dToTrajectories(zeroed),
+                                          path.string(), testing::PigSubject(zeroed));
+  // Computed from our copy, whose stored offsets are zero; compared with the original's.
+  const SubjectMeasurements vicon = SubjectFromC3dProcessing(original, "original");
+  for (const char* name :
+       {"LeftStaticPlantFlex", "RightStaticPlantFlex", "LeftStaticRotOff", "RightStaticRotOff"}) {
+    double ours = NAN;
+    for (const UsedMeasurement& m : c.summary.computed)
+      if (m.name == name) ours = m.value;
+    // Vicon stores float32 radians; 1e-5 rad is 0.0006 degrees.
+    EXPECT_NEAR(ours, *vicon.Get(name), 1e-5) << name;
+  }
+  EXPECT_EQ(c.summary.frames_used, 94);
+  EXPECT_EQ(c.summary.ignored_inputs.size(), 6u);  // the four offsets, HeadOffset, PelvisLength
+}
+
+TEST(Cgm1Calibration, SubjectFileWinsOverProcessingAndSourcesAreReported) {
+  HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
+  const fs::path subject = testing::TempDir() / "subject.toml";
+  std::ofstream(subject) << "[subject]\nMarkerDiameter = 16\nLeftLegLength = 810.0\n";
+  const SubjectMeasurements m = GatherMeasurements(path, subject);
+  const Cgm1Calibration c =
+      CalibrateCgm1(LoadModel("cgm1-lower"), ReadC3dTrajectories(path), path.string(), m);
+  EXPECT_EQ(Used(c.summary, "LeftLegLength")->value, 810.0);
+  EXPECT_EQ(Used(c.summary, "LeftLegLength")->source, subject.string());
+  EXPECT_EQ(Used(c.summary, "RightLegLength")->value, 800.0);
+  EXPECT_EQ(Used(c.summary, "RightLegLength")->source, "PROCESSING of " + path.string());
+  EXPECT_NEAR(c.subject.left.leg_length_m, 0.81, 1e-12);
+  EXPECT_NEAR(c.subject.marker_diameter_m, 0.016, 1e-12);
+}
+
+TEST(Cgm1Calibration, MissingValuesComeFromTheRegressionsAndTheStaticTrial) {
+  HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
+  SubjectMeasurements m;
+  for (const char* side : {"Left", "Right"}) {
+    m.Set(std::string(side) + "KneeWidth", 105.0, "test");
+    m.Set(std::string(side) + "AnkleWidth", 55.0, "test");
+  }
+  const Cgm1Calibration c =
+      CalibrateCgm1(LoadModel("cgm1-lower"), ReadC3dTrajectories(path), path.string(), m);
+  EXPECT_EQ(Used(c.summary, "InterAsisDistance")->source.rfind("estimated", 0), 0u);
+  EXPECT_EQ(Used(c.summary, "LeftLegLength")->source.rfind("estimated", 0), 0u);
+  EXPECT_EQ(Used(c.summary, "LeftAsisTrocanterDistance")->source.rfind("estimated", 0), 0u);
+  EXPECT_EQ(Used(c.summary, "MarkerDiameter")->value, 14.0);  // Vicon's default
+  // Vicon measured 199.9 mm between the ASIS markers of this trial.
+  EXPECT_NEAR(c.subject.inter_asis_m, 0.1999, 0.002);
+}
+
+TEST(Cgm1Calibration, BadInputNamesTheKeyOrTheMarkers) {
+  HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
+  const Model model = LoadModel("cgm1-lower");
+  MarkerTrajectories trial = ReadC3dTrajectories(path);
+  const SubjectMeasurements good = testing::PigSubject(ReadC3d(path));
+  SubjectMeasurements bad = good;
+  bad.Set("MarkerDiameter", 500.0, "subject.toml");
+  std::string e = ErrorOf([&] { CalibrateCgm1(model, trial, path.string(), bad); });
+  EXPECT_NE(e.find("subject.toml: MarkerDiameter: value 500 mm is out of range"), std::string::npos)
+      << e;
+  bad = good;
+  bad.values.erase("LeftKneeWidth");
+  e = ErrorOf([&] { CalibrateCgm1(model, trial, path.string(), bad); });
+  EXPECT_NE(e.find("LeftKneeWidth: missing"), std::string::npos) << e;
+  for (std::string& label : trial.labels)
+    if (label == "LTOE" || label == "RKNE") label += "_renamed";
+  e = ErrorOf([&] { CalibrateCgm1(model, trial, path.string(), good); });
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("lacks markers the model needs: LTOE, RKNE"), std::string::npos) << e;
+}
+
+TEST(Cgm1Calibration, SubjectPrefixedLabelsAreAccepted) {
+  HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
+  MarkerTrajectories trial = ReadC3dTrajectories(path);
+  for (std::string& label : trial.labels) label = "Subject:" + label;
+  const SubjectMeasurements m = testing::PigSubject(ReadC3d(path));
+  EXPECT_NO_THROW(CalibrateCgm1(LoadModel("cgm1-lower"), trial, path.string(), m));
+}
+
+}  // namespace
+}  // namespace hamilton

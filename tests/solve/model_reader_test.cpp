@@ -1,0 +1,155 @@
+#include "solve/model_reader.h"
+
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A two-segment model in the file format of docs/models.md; tests break one thing at a time.
+constexpr const char* kValid = R"([model]
+name = "tiny"
+joint_centres = ["LKJC"]
+
+[[segment]]
+name = "Pelvis"
+markers = ["LASI", "RASI", "SACR"]
+frame = { method = "points", points = ["RASI", "LASI", "SACR"], axes = "YZX", origin = "mid" }
+
+[[segment]]
+name = "Thigh"
+parent = "Pelvis"
+markers = ["LKNE", "LTHI"]
+frame = { method = "points", points = ["LKJC", "LHJC", "LKNE"], axes = "ZXiY", origin = "LHJC" }
+
+[[point]]
+name = "mid"
+method = "midpoint"
+of = ["LASI", "RASI"]
+
+[[point]]
+name = "LHJC"
+method = "davis"
+segment = "Pelvis"
+side = "left"
+
+[[point]]
+name = "LKJC"
+method = "chord"
+marker = "LKNE"
+proximal = "LHJC"
+wand = "LTHI"
+width = "LeftKneeWidth"
+
+[[angle]]
+name = "LHipAngles"
+proximal = "Pelvis"
+distal = "Thigh"
+signs = [-1, -1, -1]
+)";
+
+fs::path Write(const std::string& text) {
+  const fs::path path = testing::TempDir() / "model.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The InputError message of reading `text`, or "" when it reads.
+std::string ErrorOf(const std::string& text) {
+  try {
+    ReadModel(Write(text));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ModelReader, ReadsAValidModelInDependencyOrder) {
+  const Model model = ReadModel(Write(kValid));
+  EXPECT_EQ(model.name, "tiny");
+  EXPECT_EQ(model.markers.size(), 5u);
+  ASSERT_EQ(model.angles.size(), 1u);
+  EXPECT_EQ(model.angles[0].sign[1], -1.0);
+  // Every node comes after what it uses: the pelvis after "mid", LHJC after the pelvis, the
+  // thigh after LKJC.
+  auto position = [&model](int node) {
+    return std::find(model.order.begin(), model.order.end(), node) - model.order.begin();
+  };
+  EXPECT_LT(position(model.FindPoint("mid")), position(-1 - model.FindSegment("Pelvis")));
+  EXPECT_LT(position(-1 - model.FindSegment("Pelvis")), position(model.FindPoint("LHJC")));
+  EXPECT_LT(position(model.FindPoint("LKJC")), position(-1 - model.FindSegment("Thigh")));
+}
+
+TEST(ModelReader, UnknownMarkerNamesFileTableAndLine) {
+  const std::string e = ErrorOf(Replace(kValid, "wand = \"LTHI\"", "wand = \"LTHIGH\""));
+  EXPECT_NE(e.find("model.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("[[point]] LKJC (line 27)"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown marker or point 'LTHIGH'"), std::string::npos) << e;
+}
+
+TEST(ModelReader, CycleAmongPointsIsAnError) {
+  // LHJC from LKJC and LKJC from LHJC.
+  const std::string text =
+      Replace(kValid, "method = \"davis\"\nsegment = \"Pelvis\"\nside = \"left\"",
+              "method = \"midpoint\"\nof = [\"LKJC\"]");
+  const std::string e = ErrorOf(text);
+  EXPECT_NE(e.find("cycle"), std::string::npos) << e;
+  EXPECT_NE(e.find("LHJC"), std::string::npos) << e;
+}
+
+TEST(ModelReader, CycleInTheSegmentTreeIsAnError) {
+  std::string text =
+      Replace(kValid, "name = \"Pelvis\"\n", "name = \"Pelvis\"\nparent = \"Thigh\"\n");
+  text += "\n[[segment]]\nname = \"Root\"\nframe = { method = \"like\", like = \"Pelvis\" }\n";
+  const std::string e = ErrorOf(text);
+  EXPECT_NE(e.find("cycle in the segment tree"), std::string::npos) << e;
+}
+
+TEST(ModelReader, MissingFrameDefinitionIsAnError) {
+  const std::string e = ErrorOf(Replace(
+      kValid,
+      "frame = { method = \"points\", points = [\"LKJC\", \"LHJC\", \"LKNE\"], axes = \"ZXiY\", "
+      "origin = \"LHJC\" }\n",
+      ""));
+  EXPECT_NE(e.find("[[segment]] 2.frame"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing frame definition"), std::string::npos) << e;
+}
+
+TEST(ModelReader, UnknownMethodAndMeasurementAreErrors) {
+  EXPECT_NE(
+      ErrorOf(Replace(kValid, "method = \"chord\"", "method = \"cord\"")).find("unknown method"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kValid, "LeftKneeWidth", "LeftKneeWidht")).find("unknown measurement"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kValid, "axes = \"ZXiY\"", "axes = \"ZZY\"")).find("axes"),
+            std::string::npos);
+}
+
+TEST(ModelReader, ShippedModelsAreFoundByName) {
+  const Model full = LoadModel("cgm1");
+  const Model lower = LoadModel("cgm1-lower");
+  EXPECT_EQ(full.name, "cgm1");
+  EXPECT_EQ(lower.name, "cgm1-lower");
+  EXPECT_EQ(lower.markers.size(), 16u);
+  EXPECT_EQ(full.markers.size(), 34u);  // the 35 of Plug-in Gait's files but RBAK
+  EXPECT_EQ(lower.angles.size(), 10u);
+  EXPECT_EQ(full.angles.size(), 24u);
+  EXPECT_THROW(LoadModel("no-such-model"), InputError);
+}
+
+}  // namespace
+}  // namespace hamilton
