@@ -78,9 +78,15 @@ double LegLength(Resolver& r, const std::string& side, const std::optional<doubl
   return *from_static;
 }
 
-bool FlatFoot(const SubjectMeasurements& m, const std::string& side) {
-  if (const std::optional<double> v = m.Get(side + "FlatFoot")) return *v != 0.0;
-  if (const std::optional<double> v = m.Get("FlatFoot")) return *v != 0.0;
+// A yes/no setting of this side (LeftFlatFoot) or of both (FlatFoot), recorded as 1 or 0.
+bool Flag(Resolver& r, const SubjectMeasurements& m, const std::string& sided,
+          const std::string& both) {
+  for (const std::string& name : {sided, both})
+    if (const SubjectValue* v = m.Find(name)) {
+      r.Record(sided, v->value != 0.0 ? 1.0 : 0.0, "", v->source);
+      return v->value != 0.0;
+    }
+  r.Record(sided, 0.0, "", "default");
   return false;
 }
 
@@ -97,7 +103,7 @@ void ResolveSide(Resolver& r, const SubjectMeasurements& m, const std::string& s
     if (const std::optional<double> v = m.Get(side + rotation); v && *v != 0.0)
       throw InputError(m.Find(side + rotation)->source, side + rotation,
                        "only 0 is supported (no rotation offset of the chord construction yet)");
-  out->flat_foot = FlatFoot(m, side);
+  out->flat_foot = Flag(r, m, side + "FlatFoot", "FlatFoot");
   out->sole_delta_m = r.Or(side + "SoleDelta", kSole, 0.0, "default", false) * kMm;
   out->shoulder_offset_m = r.Or(side + "ShoulderOffset", kSmallLength, 0.0, "absent") * kMm;
   out->elbow_width_m = r.Or(side + "ElbowWidth", kJointWidth, 0.0, "absent") * kMm;
@@ -132,7 +138,7 @@ void ResolveCgm1Measurements(const SubjectMeasurements& m, const StaticGeometry&
   }
   ResolveSide(r, m, "Left", &subject->left);
   ResolveSide(r, m, "Right", &subject->right);
-  if (const std::optional<double> v = m.Get("HeadFlat")) subject->head_flat = *v != 0.0;
+  subject->head_flat = Flag(r, m, "HeadFlat", "HeadFlat");
   for (const std::string& name : Cgm1ComputedParameterNames())
     if (m.Find(name)) summary->ignored_inputs.push_back(name);
 }
