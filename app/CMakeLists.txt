@@ -6,6 +6,7 @@ target_include_directories(hamilton_batch PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hamilton_batch PUBLIC hamilton_core)
 hamilton_set_warnings(hamilton_batch)
 
+include(GNUInstallDirs)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script.cpp)
@@ -17,3 +18,4 @@ target_link_libraries(hamilton PRIVATE hamilton_core hamilton_synthetic hamilton
 hamilton_set_warnings(hamilton)
 # The report's JavaScript bundle goes to report_web/ beside the binary (report/CMakeLists.txt).
 add_dependencies(hamilton hamilton_report_web)
+install(TARGETS hamilton RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

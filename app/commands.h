@@ -14,25 +14,26 @@
 
 namespace hamilton::app {
 
-void RegisterSynth(CLI::App& app);            // app/cmd_synth.cpp
-void RegisterCalibrate(CLI::App& app);        // app/cmd_calibrate.cpp
-void RegisterCalibrateCamera(CLI::App& app);  // app/cmd_calibrate_camera.cpp
-void RegisterReconstruct(CLI::App& app);      // app/cmd_reconstruct.cpp
-void RegisterSolve(CLI::App& app);            // app/cmd_solve.cpp
-void RegisterRun(CLI::App& app);              // app/cmd_run.cpp
-void RegisterEvaluate(CLI::App& app);         // app/cmd_evaluate.cpp
-void RegisterConvert(CLI::App& app);          // app/cmd_convert.cpp
-void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
-void RegisterBatch(CLI::App& app);            // app/cmd_batch.cpp
+void RegisterSynth(CLI::App& app);             // app/cmd_synth.cpp
+void RegisterCalibrate(CLI::App& app);         // app/cmd_calibrate.cpp
+void RegisterCalibrateCamera(CLI::App& app);   // app/cmd_calibrate_camera.cpp
+void RegisterReconstruct(CLI::App& app);       // app/cmd_reconstruct.cpp
+void RegisterCalibrateSubject(CLI::App& app);  // app/cmd_calibrate_subject.cpp
+void RegisterSolve(CLI::App& app);             // app/cmd_solve.cpp
+void RegisterRun(CLI::App& app);               // app/cmd_run.cpp
+void RegisterEvaluate(CLI::App& app);          // app/cmd_evaluate.cpp
+void RegisterConvert(CLI::App& app);           // app/cmd_convert.cpp
+void RegisterInfo(CLI::App& app);              // app/cmd_info.cpp
+void RegisterBatch(CLI::App& app);             // app/cmd_batch.cpp
 
 // Calibrates DIR's rig from its wand take (app/cmd_calibrate.cpp), with board intrinsics first
 // when the session also has a board take; writes rig.toml and the coverage pictures; prints the
 // summary (one line when `quiet`). Returns the calibration's seconds.
 double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool quiet);
-void RegisterFill(CLI::App& app);             // app/cmd_fill.cpp
-void RegisterFilter(CLI::App& app);           // app/cmd_filter.cpp
-void RegisterReport(CLI::App& app);           // app/cmd_report.cpp
-void RegisterView(CLI::App& app);             // app/cmd_view.cpp
+void RegisterFill(CLI::App& app);    // app/cmd_fill.cpp
+void RegisterFilter(CLI::App& app);  // app/cmd_filter.cpp
+void RegisterReport(CLI::App& app);  // app/cmd_report.cpp
+void RegisterView(CLI::App& app);    // app/cmd_view.cpp
 
 // The folder holding the report's report.js and report.css (app/cmd_report.cpp):
 // $HAMILTON_REPORT_WEB when set, else report_web/ beside the hamilton binary (where the build puts

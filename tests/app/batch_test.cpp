@@ -3,8 +3,6 @@
 // and the Slurm script it writes.
 #include "app/batch.h"
 
-#include <sys/wait.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/cli_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton::app {
@@ -20,23 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-Result Hamilton(const std::string& arguments) {
-  const std::string command = std::string(HAMILTON_PROGRAM) + " " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testing::Hamilton;
+using testing::Result;
 
 // A study folder: tiny sessions a and b, and c whose capture file of one camera is broken.
 fs::path MakeStudy() {
