@@ -57,7 +57,7 @@ SessionFiles ReadSessionFiles(const fs::path& dir) {
   return files;
 }
 
-// [timing] of results/timing.toml as (key, value) pairs, in file order.
+// [timing] of results/timing.toml as (key, value) pairs, in key order.
 std::vector<std::pair<std::string, double>> ReadTimingKeys(const fs::path& path) {
   std::vector<std::pair<std::string, double>> keys;
   const toml::table document = toml_util::ParseFile(path);
@@ -114,7 +114,9 @@ Section CalibrationSection(const SessionFiles& files) {
   for (const Camera& c : rig.cameras) {
     std::vector<std::string> k;
     for (int i = 0; i < c.num_distortion; ++i) k.push_back(Format("%.4g", c.intrinsics[kK1 + i]));
-    const Eigen::Vector3d centre = c.CenterInWorld();
+    // Millimetre-small coordinates print as 0.000, not -0.000.
+    const Eigen::Vector3d centre =
+        c.CenterInWorld().unaryExpr([](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; });
     table.rows.push_back({c.name, std::to_string(c.width) + " x " + std::to_string(c.height),
                           Format("%.2f", c.fx()), Format("%.2f", c.fy()), Format("%.2f", c.cx()),
                           Format("%.2f", c.cy()), k.empty() ? "none" : Join(k, ", "),

@@ -13,8 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path FakeWeb(const std::string& script) {
-  const fs::path web = testing::TempDir() / "web";
+fs::path FakeWeb(const fs::path& dir, const std::string& script) {
+  const fs::path web = dir / "web";
   fs::create_directories(web);
   std::ofstream(web / "report.js") << script;
   std::ofstream(web / "report.css") << "body{color:red}";
@@ -49,8 +49,9 @@ TEST(ReportToJson, HoldsTheSectionsAndTheSceneArraysAsBase64) {
 }
 
 TEST(WriteReportHtml, InlinesTheScriptTheStyleAndTheData) {
-  const fs::path web = FakeWeb("console.log('hamilton');");
-  const fs::path out = testing::TempDir() / "report" / "index.html";
+  const fs::path dir = testing::TempDir();
+  const fs::path web = FakeWeb(dir, "console.log('hamilton');");
+  const fs::path out = dir / "report" / "index.html";
   WriteReportHtml(out, SmallReport(), web);
   const std::string html = ReadFileToString(out);
   EXPECT_NE(html.find("<title>A &lt;b&gt; title</title>"), std::string::npos);
@@ -62,9 +63,10 @@ TEST(WriteReportHtml, InlinesTheScriptTheStyleAndTheData) {
 }
 
 TEST(WriteReportHtml, NamesAMissingBundle) {
-  const fs::path out = testing::TempDir() / "index.html";
+  const fs::path dir = testing::TempDir();
+  const fs::path out = dir / "index.html";
   try {
-    WriteReportHtml(out, SmallReport(), testing::TempDir() / "nowhere");
+    WriteReportHtml(out, SmallReport(), dir / "nowhere");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("report.js"), std::string::npos) << e.what();
@@ -73,8 +75,9 @@ TEST(WriteReportHtml, NamesAMissingBundle) {
 }
 
 TEST(WriteReportHtml, RefusesAScriptThatWouldCloseItsElement) {
-  const fs::path web = FakeWeb("var s = '</script>';");
-  EXPECT_THROW(WriteReportHtml(testing::TempDir() / "index.html", SmallReport(), web), InputError);
+  const fs::path dir = testing::TempDir();
+  const fs::path web = FakeWeb(dir, "var s = '</script>';");
+  EXPECT_THROW(WriteReportHtml(dir / "index.html", SmallReport(), web), InputError);
 }
 
 }  // namespace

@@ -38,7 +38,8 @@ TEST(CollectSessionReport, HasOneSectionPerStageInOrder) {
 TEST(CollectSessionReport, TablesTheCamerasOfTheRig) {
   const fs::path dir = testing::TempDir();
   testing::WriteReportSession(dir);
-  const Section& calibration = Find(CollectSessionReport(dir), "calibration");
+  const Report report = CollectSessionReport(dir);
+  const Section& calibration = Find(report, "calibration");
   ASSERT_EQ(calibration.tables.size(), 1u);
   const Table& cameras = calibration.tables[0];
   ASSERT_EQ(cameras.rows.size(), 2u);
@@ -71,7 +72,8 @@ TEST(CollectSessionReport, ShowsGapsFillsAndResidualsOfTheMarkers) {
 TEST(CollectSessionReport, ChartsJointAnglesAndTheSolveResidual) {
   const fs::path dir = testing::TempDir();
   testing::WriteReportSession(dir);
-  const Section& solve = Find(CollectSessionReport(dir), "solve");
+  const Report report = CollectSessionReport(dir);
+  const Section& solve = Find(report, "solve");
   ASSERT_EQ(solve.charts.size(), 4u);  // pelvis, thigh, shank, then the marker residual
   EXPECT_EQ(solve.charts[1].title, "thigh");
   EXPECT_EQ(solve.charts[3].title, "Solve marker residual per marker");
@@ -83,7 +85,8 @@ TEST(CollectSessionReport, PrefersTheModelAnglesOfAnglesCsv) {
   testing::WriteReportSession(dir);
   WriteText(dir / "results" / "angles.csv",
             "frame,time_s,LKneeAngles_x,LKneeAngles_y,LKneeAngles_z\n0,0,10,1,2\n1,0.01,,,\n");
-  const Section& solve = Find(CollectSessionReport(dir), "solve");
+  const Report report = CollectSessionReport(dir);
+  const Section& solve = Find(report, "solve");
   EXPECT_EQ(solve.charts[0].title, "LKneeAngles");
   EXPECT_EQ(solve.charts.size(), 2u);
 }
@@ -110,7 +113,9 @@ TEST(CollectSessionReport, ShowsTimingAndTheEvaluationWhenGiven) {
   options.evaluation_json = R"({"solve":{"joint_angle_rmse_deg":0.5}})";
   const Report report = CollectSessionReport(dir, options);
   const Table& timing = Find(report, "session").tables.back();
-  EXPECT_EQ(timing.rows[0], (std::vector<std::string>{"reconstruct_s", "0.25"}));
+  ASSERT_EQ(timing.rows.size(), 2u);  // key order
+  EXPECT_EQ(timing.rows[0], (std::vector<std::string>{"frames", "50"}));
+  EXPECT_EQ(timing.rows[1], (std::vector<std::string>{"reconstruct_s", "0.25"}));
   EXPECT_EQ(Find(report, "truth").json, options.evaluation_json);
 }
 
