@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
   std::printf("report       %.2f s (collect %.2f s, write %.2f s), %.1f MB (bar: < 10 s)\n",
               total_s, collect_s, total_s - collect_s, fs::file_size(page) / 1e6);
 
+  std::fflush(stdout);
   const std::string command = std::string("node ") + HAMILTON_SOURCE_DIR +
                               "/bench/report_page_bench.mjs " + HAMILTON_REPORT_NODE_MODULES + " " +
                               page.string();

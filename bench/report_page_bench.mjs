@@ -31,6 +31,8 @@ const scrub = await tab.evaluate(() => {
   return (performance.now() - t0) / 100;
 });
 const pageErrors = errors.concat(await tab.evaluate(() => window.__hamiltonErrors));
+const timings = await tab.evaluate(() => window.__hamiltonTimings);
 console.log(`page         interactive after ${ready.toFixed(2)} s (bar: < 5 s); one scrub (frame + render) ${scrub.toFixed(1)} ms; errors: ${pageErrors.length ? pageErrors.join('; ') : 'none'}`);
+console.log(`             steps (ms since navigation): ${JSON.stringify(timings)}`);
 await browser.close();
 process.exit(pageErrors.length ? 1 : 0);

@@ -63,15 +63,33 @@ void WritePoint(JsonWriter& json, const std::array<float, 3>& p) {
   json.BeginArray().Number(p[0]).Number(p[1]).Number(p[2]).EndArray();
 }
 
-// Point tracks as report/track_codec.h encodes them, with their frame count and checksum.
+// Frames per chunk of the tracks: the page decodes the first chunk before it shows the 3D view and
+// the others in the background, or at once when the view is scrubbed to one of them.
+constexpr int kChunkFrames = 2400;
+
+// Point tracks as report/track_codec.h encodes them, in chunks of kChunkFrames frames (contiguous
+// slices: the arrays are frame-major), each with its checksum.
 void WriteTracks(JsonWriter& json, std::string_view key, const std::vector<float>& positions,
                  const std::vector<float>& residuals_mm, int points) {
   const int frames = points > 0 ? static_cast<int>(positions.size() / (3 * points)) : 0;
-  int64_t checksum = 0;
-  const std::vector<uint8_t> encoded =
-      EncodeTracks(positions, residuals_mm, frames, points, {}, &checksum);
   json.Key(key).BeginObject().Field("frames", frames).Field("points", points);
-  json.Key("checksum").Int(checksum).Key("data").String(Base64(encoded)).EndObject();
+  json.Field("chunk_frames", kChunkFrames).Key("chunks").BeginArray();
+  for (int begin = 0; begin < frames; begin += kChunkFrames) {
+    const int count = std::min(kChunkFrames, frames - begin);
+    const size_t first = static_cast<size_t>(begin) * points;
+    const std::span<const float> slice(positions.data() + 3 * first,
+                                       3 * count * static_cast<size_t>(points));
+    const std::span<const float> residuals =
+        residuals_mm.empty() ? std::span<const float>()
+                             : std::span<const float>(residuals_mm.data() + first,
+                                                      count * static_cast<size_t>(points));
+    int64_t checksum = 0;
+    const std::vector<uint8_t> encoded =
+        EncodeTracks(slice, residuals, count, points, {}, &checksum);
+    json.BeginObject().Field("frames", count).Key("checksum").Int(checksum);
+    json.Key("data").String(Base64(encoded)).EndObject();
+  }
+  json.EndArray().EndObject();
 }
 
 void WriteScene(JsonWriter& json, const Scene& scene) {

@@ -104,6 +104,7 @@ try {
   await page.evaluate(() => { window.__hamiltonViewer.setFrame(0); window.__hamiltonViewer.select(-1); });
   await page.screenshot({ path: join(out, 'report.png') });
   await page.screenshot({ path: join(out, 'report-full.png'), fullPage: true });
+  for (const id of ['reconstruction', 'solve']) await (await page.$(`#${id}`)).screenshot({ path: join(out, `report-${id}.png`) });
   await page.close();
 
   if (args.c3d && existsSync(args.c3d)) {

@@ -40,8 +40,10 @@ TEST(ReportToJson, HoldsTheSectionsAndTheSceneArraysAsBase64) {
   EXPECT_NE(json.find(R"("title":"A \u003cb> title")"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("notes":["a note"])"), std::string::npos);
   // The marker at (1, 2, 3) m: 60000 in units of 0.1 mm.
-  EXPECT_NE(json.find(R"("markers":{"frames":1,"points":1,"checksum":60000,"data":")"),
-            std::string::npos)
+  EXPECT_NE(
+      json.find(
+          R"("markers":{"frames":1,"points":1,"chunk_frames":2400,"chunks":[{"frames":1,"checksum":60000,"data":")"),
+      std::string::npos)
       << json;
   // The chart's time 0, 1 s as little-endian Float32.
   EXPECT_NE(json.find(R"("time_s":"AAAAAAAAgD8=")"), std::string::npos) << json;

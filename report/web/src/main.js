@@ -5,7 +5,7 @@ import { createViewer } from './viewer.js';
 import { renderSection } from './sections.js';
 import { resizeCharts, timeChart } from './chart.js';
 import { element } from './data.js';
-import { decodeTracks } from './tracks.js';
+import { Tracks } from './tracks.js';
 
 window.__hamiltonErrors = [];
 window.__hamiltonCharts = [];
@@ -79,11 +79,24 @@ async function main() {
   resizeCharts(plots);
   mark('sections');
   const codec = { step: data.scene.track_step_m, residualStep: data.scene.residual_step_mm };
-  viewer.setTracks({
-    markers: decodeTracks(data.scene.markers, { ...codec, withResiduals: true }),
-    segments: decodeTracks(data.scene.segments, { ...codec, withResiduals: false }),
-  });
+  const tracks = {
+    markers: new Tracks(data.scene.markers, true, codec),
+    segments: new Tracks(data.scene.segments, false, codec),
+  };
+  tracks.markers.ensure(0);
+  tracks.segments.ensure(0);
+  viewer.setTracks(tracks);
   mark('tracks');
+  // The other chunks in the background, one per task, so that the page stays responsive.
+  const next = () => {
+    try {
+      if (tracks.markers.decodeNext() || tracks.segments.decodeNext()) setTimeout(next, 0);
+      else mark('all_tracks');
+    } catch (error) {
+      window.__hamiltonErrors.push(String(error));
+    }
+  };
+  setTimeout(next, 0);
   requestAnimationFrame(() => requestAnimationFrame(() => { mark('ready'); window.__hamiltonReady = true; }));
 }
 

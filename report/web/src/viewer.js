@@ -19,18 +19,31 @@ function markerColour(label, segment) {
   return new THREE.Color(UNLABELLED.test(label) ? 0x8a8a8a : 0x7fc8ff);
 }
 
-// Bounds of the finite points of `values` (xyz triples), sampling at most ~400 frames.
-function bounds(values, perFrame, frames, box = new THREE.Box3()) {
-  if (perFrame === 0 || frames === 0) return box;
+// The finite points of `values` (xyz triples, `perFrame` a frame) of at most ~400 frames.
+function samplePoints(values, perFrame, frames, out = []) {
+  if (perFrame === 0 || frames === 0) return out;
   const step = Math.max(1, Math.floor(frames / 400));
-  const p = new THREE.Vector3();
   for (let f = 0; f < frames; f += step) {
     for (let i = 0; i < perFrame; ++i) {
       const k = (f * perFrame + i) * 3;
-      if (Number.isFinite(values[k])) box.expandByPoint(p.set(values[k], values[k + 1], values[k + 2]));
+      if (Number.isFinite(values[k])) out.push(new THREE.Vector3(values[k], values[k + 1], values[k + 2]));
     }
   }
-  return box;
+  return out;
+}
+
+// A box around most of `points`: their median +- the 95th percentile of the distances to it per
+// axis, so that a few far points (a C3D's virtual points, ghosts) do not shrink the subject.
+function robustBox(points) {
+  const box = new THREE.Box3();
+  if (!points.length) return box;
+  const median = (a) => a.sort((x, y) => x - y)[Math.floor(a.length / 2)];
+  const centre = new THREE.Vector3(median(points.map((p) => p.x)), median(points.map((p) => p.y)), median(points.map((p) => p.z)));
+  const reach = ['x', 'y', 'z'].map((axis) => {
+    const d = points.map((p) => Math.abs(p[axis] - centre[axis])).sort((x, y) => x - y);
+    return d[Math.floor(0.95 * (d.length - 1))];
+  });
+  return box.setFromCenterAndSize(centre, new THREE.Vector3(...reach).multiplyScalar(2));
 }
 
 function floorGrid(box) {
@@ -71,15 +84,19 @@ class Viewer {
     this.buildThree();
   }
 
-  // `tracks`: the decoded { markers: { positions, residuals }, segments: { positions } }.
+  // `tracks`: { markers, segments }, each a Tracks (tracks.js) whose first chunk is decoded; the
+  // view frames what that chunk shows.
   setTracks(tracks) {
+    this.tracks = tracks;
     this.positions = tracks.markers.positions;
     this.residuals = tracks.markers.residuals;
     this.segmentPositions = tracks.segments.positions;
-    this.segmentFrames = this.S ? this.segmentPositions.length / (this.S * 3) : 0;
-    const subject = bounds(this.positions, this.M, this.scene.num_frames);
-    bounds(this.segmentPositions, this.S, this.segmentFrames, subject);
-    const all = subject.clone();
+    this.segmentFrames = tracks.segments.frames;
+    const decoded = (t) => Math.min(t.frames, t.spec.chunk_frames);
+    const points = samplePoints(this.positions, this.M, decoded(tracks.markers));
+    samplePoints(this.segmentPositions, this.S, decoded(tracks.segments), points);
+    const subject = robustBox(points);
+    const all = new THREE.Box3().setFromPoints(points);
     for (const c of this.scene.cameras) all.expandByPoint(new THREE.Vector3(...c.center));
     this.world.remove(this.grid);
     this.grid = floorGrid(all);
@@ -216,6 +233,8 @@ class Viewer {
 
   setFrame(f) {
     this.frame = Math.max(0, Math.min(this.frames - 1, Math.round(f)));
+    this.tracks.markers.ensure(this.frame);
+    this.tracks.segments.ensure(Math.min(this.frame, this.segmentFrames - 1));
     const p = new THREE.Vector3();
     const matrix = new THREE.Matrix4();
     const hidden = new THREE.Matrix4().makeScale(0, 0, 0);
@@ -279,6 +298,7 @@ class Viewer {
   // Selects marker m (-1: none): its trajectory over the whole take and its residual.
   select(m) {
     this.selected = m;
+    if (m >= 0) this.tracks.markers.ensureAll();
     const points = [];
     if (m >= 0) {
       const step = Math.max(1, Math.floor(this.scene.num_frames / 20000));
@@ -294,6 +314,7 @@ class Viewer {
     this.trajectory.geometry = new THREE.BufferGeometry();
     this.trajectory.geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
     if (this.onSelect) this.onSelect(m);
+    if (m < 0) this.info.textContent = this.M ? 'Click a marker to see its label, trajectory and residual.' : '';
     this.updateSelection();
   }
 
