@@ -1,5 +1,7 @@
 #include "report/json_writer.h"
 
+#include "core/io/toml_util.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -35,39 +37,25 @@ std::string Base64Floats(std::span<const float> values) {
   return Base64({reinterpret_cast<const uint8_t*>(values.data()), values.size() * sizeof(float)});
 }
 
-std::string JsonQuote(std::string_view value) {
-  std::string out = "\"";
-  for (const char c : value) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '<':
-        out += "\\u003c";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char escaped[8];
-          std::snprintf(escaped, sizeof(escaped), "\\u%04x", static_cast<unsigned>(c));
-          out += escaped;
-        } else {
-          out.push_back(c);
-        }
-    }
+namespace {
+
+// '<' as \u003c: the JSON text then cannot close the <script> element it sits in; in valid JSON
+// '<' appears only inside strings, where both mean the same.
+void AppendEscapingLessThan(std::string_view json, std::string* out) {
+  for (const char c : json) {
+    if (c == '<')
+      *out += "\\u003c";
+    else
+      out->push_back(c);
   }
-  out.push_back('"');
+}
+
+}  // namespace
+
+std::string JsonQuote(std::string_view value) {
+  // TOML's basic strings escape as JSON does (\", \\, \n, \t, \r, \uXXXX).
+  std::string out;
+  AppendEscapingLessThan(toml_util::Quote(value), &out);
   return out;
 }
 
@@ -154,14 +142,7 @@ JsonWriter& JsonWriter::Null() {
 
 JsonWriter& JsonWriter::Raw(std::string_view json) {
   BeforeValue();
-  // Only '<' needs care inside a <script> element ("</script>"); in valid JSON it can only
-  // appear inside strings, where \u003c means the same.
-  for (const char c : json) {
-    if (c == '<')
-      text_ += "\\u003c";
-    else
-      text_.push_back(c);
-  }
+  AppendEscapingLessThan(json, &text_);
   return *this;
 }
 
