@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/atomic_file.h"
+#include "core/io/trc.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -43,7 +44,7 @@ TEST(Cli, HelpExitsZeroAndListsEverySubcommand) {
   const Result r = Hamilton("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* sub : {"synth", "calibrate", "calibrate-camera", "reconstruct", "solve", "run",
-                          "evaluate", "convert", "info"})
+                          "evaluate", "convert", "info", "report", "view"})
     EXPECT_NE(r.output.find(sub), std::string::npos) << sub;
 }
 
@@ -146,6 +147,37 @@ TEST(Cli, InfoOnASessionFolder) {
   // Each camera's takes: the ballet session has centroid files and no calibration take.
   EXPECT_NE(r.output.find("cam_08: calibration none; capture cam_08.csv"), std::string::npos)
       << r.output;
+}
+
+TEST(Cli, ReportAndViewRefuseBadInputWithStatusTwo) {
+  const fs::path dir = testing::TempDir();
+  const Result report = Hamilton("report " + dir.string());
+  EXPECT_EQ(report.status, 2) << report.output;
+  EXPECT_NE(report.output.find("session.toml"), std::string::npos) << report.output;
+  WriteText(dir / "take.txt", "x\n");
+  const Result view = Hamilton("view " + (dir / "take.txt").string() + " --no-open");
+  EXPECT_EQ(view.status, 2) << view.output;
+  EXPECT_NE(view.output.find(".c3d, .trc or .bvh"), std::string::npos) << view.output;
+}
+
+TEST(Cli, ViewWritesOnePageThatLoadsNothingFromElsewhere) {
+  const fs::path dir = testing::TempDir();
+  MarkerTrajectories take;
+  take.rate_hz = 100.0;
+  take.labels = {"A"};
+  take.Resize(2);
+  take.Set(0, 0, Eigen::Vector3d(0.001, 0.002, 0.003), 0.0005f);
+  take.Set(1, 0, Eigen::Vector3d(0.004, 0.005, 0.006), 0.0005f);
+  WriteTrc(dir / "take.trc", take);
+  const fs::path page = dir / "view.html";
+  const Result r =
+      Hamilton("view " + (dir / "take.trc").string() + " --out " + page.string() + " --no-open");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(page.string()), std::string::npos) << r.output;
+  const std::string html = ReadFileToString(page);
+  EXPECT_NE(html.find("id=\"hamilton-data\""), std::string::npos);
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
 }
 
 }  // namespace
