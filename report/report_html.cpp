@@ -97,11 +97,7 @@ void WriteScene(JsonWriter& json, const Scene& scene) {
   json.BeginObject().Field("rate_hz", scene.rate_hz).Field("num_frames", scene.num_frames);
   json.Field("track_step_m", codec.step_m).Field("residual_step_mm", codec.residual_step_mm);
   json.Strings("marker_labels", scene.marker_labels).Ints("marker_segments", scene.marker_segments);
-  WriteTracks(json, "markers", scene.marker_positions, scene.marker_residuals_mm,
-              static_cast<int>(scene.marker_labels.size()));
   json.Strings("segment_names", scene.segment_names).Ints("segment_parents", scene.segment_parents);
-  WriteTracks(json, "segments", scene.segment_positions, {},
-              static_cast<int>(scene.segment_names.size()));
   json.Key("cameras").BeginArray();
   for (const CameraGlyph& camera : scene.cameras) {
     json.BeginObject().Field("name", camera.name).Key("center");
@@ -144,6 +140,17 @@ std::string HtmlEscape(const std::string& text) {
 
 }  // namespace
 
+std::string TracksToJson(const Scene& scene) {
+  JsonWriter json;
+  json.BeginObject();
+  WriteTracks(json, "markers", scene.marker_positions, scene.marker_residuals_mm,
+              static_cast<int>(scene.marker_labels.size()));
+  WriteTracks(json, "segments", scene.segment_positions, {},
+              static_cast<int>(scene.segment_names.size()));
+  json.EndObject();
+  return json.text();
+}
+
 std::string ReportToJson(const Report& report) {
   JsonWriter json;
   json.BeginObject().Field("title", report.title).Field("subtitle", report.subtitle);
@@ -160,6 +167,7 @@ void WriteReportHtml(const std::filesystem::path& path, const Report& report,
   const std::string script = ReadWebFile(web_dir / "report.js", "</script");
   const std::string style = ReadWebFile(web_dir / "report.css", "</style");
   const std::string data = ReportToJson(report);
+  const std::string tracks = TracksToJson(report.scene);
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -167,7 +175,9 @@ void WriteReportHtml(const std::filesystem::path& path, const Report& report,
         << style << "\n</style>\n</head>\n<body>\n<div id=\"app\"></div>\n"
         << "<script type=\"application/json\" id=\"hamilton-data\">" << data << "</script>\n"
         << "<script>\n"
-        << script << "\n</script>\n</body>\n</html>\n";
+        << script << "\n</script>\n"
+        << "<script type=\"application/json\" id=\"hamilton-tracks\">" << tracks << "</script>\n"
+        << "</body>\n</html>\n";
   });
 }
 

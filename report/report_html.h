@@ -12,8 +12,13 @@
 
 namespace hamilton::report {
 
-// The report's data as the JSON object the page reads (layout in docs/report.md).
+// The report's data as the JSON object the page reads first (layout in docs/report.md): all but
+// the scene's point tracks.
 std::string ReportToJson(const Report& report);
+// The scene's point tracks, every frame (report/track_codec.h), as the JSON object that follows
+// the script in the page: the script builds the page and the 3D view (whose shaders compile in
+// the GPU process meanwhile) while the browser is still parsing the tracks.
+std::string TracksToJson(const Scene& scene);
 
 // Writes `path` atomically from report.js and report.css in `web_dir` (the build puts them next to
 // the hamilton binary, in report_web/). Throws InputError naming the missing file when `web_dir`

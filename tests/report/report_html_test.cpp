@@ -36,7 +36,7 @@ Report SmallReport() {
 }
 
 TEST(ReportToJson, HoldsTheSectionsAndTheSceneArraysAsBase64) {
-  const std::string json = ReportToJson(SmallReport());
+  const std::string json = ReportToJson(SmallReport()) + TracksToJson(SmallReport().scene);
   EXPECT_NE(json.find(R"("title":"A \u003cb> title")"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("notes":["a note"])"), std::string::npos);
   // The marker at (1, 2, 3) m: 60000 in units of 0.1 mm.
@@ -61,6 +61,9 @@ TEST(WriteReportHtml, InlinesTheScriptTheStyleAndTheData) {
   EXPECT_NE(html.find("body{color:red}"), std::string::npos);
   EXPECT_NE(html.find("<script type=\"application/json\" id=\"hamilton-data\">{"),
             std::string::npos);
+  // The tracks after the script, so that it runs while they are parsed.
+  EXPECT_GT(html.find("<script type=\"application/json\" id=\"hamilton-tracks\">{"),
+            html.find("console.log('hamilton');"));
   EXPECT_EQ(html.find("src="), std::string::npos);  // nothing loaded from elsewhere
 }
 

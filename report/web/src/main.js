@@ -1,5 +1,6 @@
 // The page: reads the JSON that the C++ side embedded (<script id="hamilton-data">), builds the 3D
-// viewer and the sections. window.__hamiltonReady turns true when everything is drawn;
+// viewer and the sections, then reads the point tracks (<script id="hamilton-tracks">, after this
+// script). window.__hamiltonReady turns true when everything is drawn;
 // window.__hamiltonErrors lists every error seen (the browser test fails on any).
 import { createViewer } from './viewer.js';
 import { renderSection } from './sections.js';
@@ -78,10 +79,14 @@ async function main() {
   for (const section of data.sections) plots.push(...renderSection(app, section));
   resizeCharts(plots);
   mark('sections');
+  // The tracks follow this script in the page: the browser parses them while the above runs.
+  if (document.readyState === 'loading') await new Promise((done) => document.addEventListener('DOMContentLoaded', done));
+  mark('parsed');
+  const spec = JSON.parse(document.getElementById('hamilton-tracks').textContent);
   const codec = { step: data.scene.track_step_m, residualStep: data.scene.residual_step_mm };
   const tracks = {
-    markers: new Tracks(data.scene.markers, true, codec),
-    segments: new Tracks(data.scene.segments, false, codec),
+    markers: new Tracks(spec.markers, true, codec),
+    segments: new Tracks(spec.segments, false, codec),
   };
   tracks.markers.ensure(0);
   tracks.segments.ensure(0);

@@ -143,6 +143,9 @@ class Viewer {
     const width = this.box.clientWidth || 960;
     const height = this.box.clientHeight || 540;
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    // No shader status queries (they wait for the GPU process): the shaders then compile there
+    // while this thread goes on; three's own shaders, and the test checks what is drawn.
+    this.renderer.debug.checkShaderErrors = false;
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     this.renderer.setSize(width, height);
     this.box.prepend(this.renderer.domElement);
@@ -167,6 +170,8 @@ class Viewer {
     this.renderer.domElement.addEventListener('pointerdown', (e) => { this.down = [e.clientX, e.clientY]; });
     this.renderer.domElement.addEventListener('pointerup', (e) => this.click(e));
     new ResizeObserver(() => this.resize()).observe(this.box);
+    this.renderer.compile(this.world, this.camera);  // starts the GPU process on the shaders
+    this.renderer.getContext().flush();
   }
 
   // Looks at `box` from the front right, above, from far enough to see all of it.
