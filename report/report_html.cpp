@@ -63,15 +63,33 @@ void WritePoint(JsonWriter& json, const std::array<float, 3>& p) {
   json.BeginArray().Number(p[0]).Number(p[1]).Number(p[2]).EndArray();
 }
 
-// Point tracks as report/track_codec.h encodes them, with their frame count and checksum.
+// Frames per chunk of the tracks: the page decodes the first chunk before it shows the 3D view and
+// the others in the background, or at once when the view is scrubbed to one of them.
+constexpr int kChunkFrames = 2400;
+
+// Point tracks as report/track_codec.h encodes them, in chunks of kChunkFrames frames (contiguous
+// slices: the arrays are frame-major), each with its checksum.
 void WriteTracks(JsonWriter& json, std::string_view key, const std::vector<float>& positions,
                  const std::vector<float>& residuals_mm, int points) {
   const int frames = points > 0 ? static_cast<int>(positions.size() / (3 * points)) : 0;
-  int64_t checksum = 0;
-  const std::vector<uint8_t> encoded =
-      EncodeTracks(positions, residuals_mm, frames, points, {}, &checksum);
   json.Key(key).BeginObject().Field("frames", frames).Field("points", points);
-  json.Key("checksum").Int(checksum).Key("data").String(Base64(encoded)).EndObject();
+  json.Field("chunk_frames", kChunkFrames).Key("chunks").BeginArray();
+  for (int begin = 0; begin < frames; begin += kChunkFrames) {
+    const int count = std::min(kChunkFrames, frames - begin);
+    const size_t first = static_cast<size_t>(begin) * points;
+    const std::span<const float> slice(positions.data() + 3 * first,
+                                       3 * count * static_cast<size_t>(points));
+    const std::span<const float> residuals =
+        residuals_mm.empty() ? std::span<const float>()
+                             : std::span<const float>(residuals_mm.data() + first,
+                                                      count * static_cast<size_t>(points));
+    int64_t checksum = 0;
+    const std::vector<uint8_t> encoded =
+        EncodeTracks(slice, residuals, count, points, {}, &checksum);
+    json.BeginObject().Field("frames", count).Key("checksum").Int(checksum);
+    json.Key("data").String(Base64(encoded)).EndObject();
+  }
+  json.EndArray().EndObject();
 }
 
 void WriteScene(JsonWriter& json, const Scene& scene) {
@@ -79,11 +97,7 @@ void WriteScene(JsonWriter& json, const Scene& scene) {
   json.BeginObject().Field("rate_hz", scene.rate_hz).Field("num_frames", scene.num_frames);
   json.Field("track_step_m", codec.step_m).Field("residual_step_mm", codec.residual_step_mm);
   json.Strings("marker_labels", scene.marker_labels).Ints("marker_segments", scene.marker_segments);
-  WriteTracks(json, "markers", scene.marker_positions, scene.marker_residuals_mm,
-              static_cast<int>(scene.marker_labels.size()));
   json.Strings("segment_names", scene.segment_names).Ints("segment_parents", scene.segment_parents);
-  WriteTracks(json, "segments", scene.segment_positions, {},
-              static_cast<int>(scene.segment_names.size()));
   json.Key("cameras").BeginArray();
   for (const CameraGlyph& camera : scene.cameras) {
     json.BeginObject().Field("name", camera.name).Key("center");
@@ -126,6 +140,17 @@ std::string HtmlEscape(const std::string& text) {
 
 }  // namespace
 
+std::string TracksToJson(const Scene& scene) {
+  JsonWriter json;
+  json.BeginObject();
+  WriteTracks(json, "markers", scene.marker_positions, scene.marker_residuals_mm,
+              static_cast<int>(scene.marker_labels.size()));
+  WriteTracks(json, "segments", scene.segment_positions, {},
+              static_cast<int>(scene.segment_names.size()));
+  json.EndObject();
+  return json.text();
+}
+
 std::string ReportToJson(const Report& report) {
   JsonWriter json;
   json.BeginObject().Field("title", report.title).Field("subtitle", report.subtitle);
@@ -142,6 +167,7 @@ void WriteReportHtml(const std::filesystem::path& path, const Report& report,
   const std::string script = ReadWebFile(web_dir / "report.js", "</script");
   const std::string style = ReadWebFile(web_dir / "report.css", "</style");
   const std::string data = ReportToJson(report);
+  const std::string tracks = TracksToJson(report.scene);
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -149,7 +175,9 @@ void WriteReportHtml(const std::filesystem::path& path, const Report& report,
         << style << "\n</style>\n</head>\n<body>\n<div id=\"app\"></div>\n"
         << "<script type=\"application/json\" id=\"hamilton-data\">" << data << "</script>\n"
         << "<script>\n"
-        << script << "\n</script>\n</body>\n</html>\n";
+        << script << "\n</script>\n"
+        << "<script type=\"application/json\" id=\"hamilton-tracks\">" << tracks << "</script>\n"
+        << "</body>\n</html>\n";
   });
 }
 

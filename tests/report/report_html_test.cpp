@@ -13,8 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path FakeWeb(const std::string& script) {
-  const fs::path web = testing::TempDir() / "web";
+fs::path FakeWeb(const fs::path& dir, const std::string& script) {
+  const fs::path web = dir / "web";
   fs::create_directories(web);
   std::ofstream(web / "report.js") << script;
   std::ofstream(web / "report.css") << "body{color:red}";
@@ -36,12 +36,14 @@ Report SmallReport() {
 }
 
 TEST(ReportToJson, HoldsTheSectionsAndTheSceneArraysAsBase64) {
-  const std::string json = ReportToJson(SmallReport());
+  const std::string json = ReportToJson(SmallReport()) + TracksToJson(SmallReport().scene);
   EXPECT_NE(json.find(R"("title":"A \u003cb> title")"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("notes":["a note"])"), std::string::npos);
   // The marker at (1, 2, 3) m: 60000 in units of 0.1 mm.
-  EXPECT_NE(json.find(R"("markers":{"frames":1,"points":1,"checksum":60000,"data":")"),
-            std::string::npos)
+  EXPECT_NE(
+      json.find(
+          R"("markers":{"frames":1,"points":1,"chunk_frames":2400,"chunks":[{"frames":1,"checksum":60000,"data":")"),
+      std::string::npos)
       << json;
   // The chart's time 0, 1 s as little-endian Float32.
   EXPECT_NE(json.find(R"("time_s":"AAAAAAAAgD8=")"), std::string::npos) << json;
@@ -49,8 +51,9 @@ TEST(ReportToJson, HoldsTheSectionsAndTheSceneArraysAsBase64) {
 }
 
 TEST(WriteReportHtml, InlinesTheScriptTheStyleAndTheData) {
-  const fs::path web = FakeWeb("console.log('hamilton');");
-  const fs::path out = testing::TempDir() / "report" / "index.html";
+  const fs::path dir = testing::TempDir();
+  const fs::path web = FakeWeb(dir, "console.log('hamilton');");
+  const fs::path out = dir / "report" / "index.html";
   WriteReportHtml(out, SmallReport(), web);
   const std::string html = ReadFileToString(out);
   EXPECT_NE(html.find("<title>A &lt;b&gt; title</title>"), std::string::npos);
@@ -58,13 +61,17 @@ TEST(WriteReportHtml, InlinesTheScriptTheStyleAndTheData) {
   EXPECT_NE(html.find("body{color:red}"), std::string::npos);
   EXPECT_NE(html.find("<script type=\"application/json\" id=\"hamilton-data\">{"),
             std::string::npos);
+  // The tracks after the script, so that it runs while they are parsed.
+  EXPECT_GT(html.find("<script type=\"application/json\" id=\"hamilton-tracks\">{"),
+            html.find("console.log('hamilton');"));
   EXPECT_EQ(html.find("src="), std::string::npos);  // nothing loaded from elsewhere
 }
 
 TEST(WriteReportHtml, NamesAMissingBundle) {
-  const fs::path out = testing::TempDir() / "index.html";
+  const fs::path dir = testing::TempDir();
+  const fs::path out = dir / "index.html";
   try {
-    WriteReportHtml(out, SmallReport(), testing::TempDir() / "nowhere");
+    WriteReportHtml(out, SmallReport(), dir / "nowhere");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("report.js"), std::string::npos) << e.what();
@@ -73,8 +80,9 @@ TEST(WriteReportHtml, NamesAMissingBundle) {
 }
 
 TEST(WriteReportHtml, RefusesAScriptThatWouldCloseItsElement) {
-  const fs::path web = FakeWeb("var s = '</script>';");
-  EXPECT_THROW(WriteReportHtml(testing::TempDir() / "index.html", SmallReport(), web), InputError);
+  const fs::path dir = testing::TempDir();
+  const fs::path web = FakeWeb(dir, "var s = '</script>';");
+  EXPECT_THROW(WriteReportHtml(dir / "index.html", SmallReport(), web), InputError);
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // The page: reads the JSON that the C++ side embedded (<script id="hamilton-data">), builds the 3D
-// viewer and the sections. window.__hamiltonReady turns true when everything is drawn;
+// viewer and the sections, then reads the point tracks (<script id="hamilton-tracks">, after this
+// script). window.__hamiltonReady turns true when everything is drawn;
 // window.__hamiltonErrors lists every error seen (the browser test fails on any).
 import { createViewer } from './viewer.js';
 import { renderSection } from './sections.js';
 import { resizeCharts, timeChart } from './chart.js';
 import { element } from './data.js';
-import { decodeTracks } from './tracks.js';
+import { Tracks } from './tracks.js';
 
 window.__hamiltonErrors = [];
 window.__hamiltonCharts = [];
@@ -78,12 +79,29 @@ async function main() {
   for (const section of data.sections) plots.push(...renderSection(app, section));
   resizeCharts(plots);
   mark('sections');
+  // The tracks follow this script in the page: the browser parses them while the above runs.
+  if (document.readyState === 'loading') await new Promise((done) => document.addEventListener('DOMContentLoaded', done));
+  mark('parsed');
+  const spec = JSON.parse(document.getElementById('hamilton-tracks').textContent);
   const codec = { step: data.scene.track_step_m, residualStep: data.scene.residual_step_mm };
-  viewer.setTracks({
-    markers: decodeTracks(data.scene.markers, { ...codec, withResiduals: true }),
-    segments: decodeTracks(data.scene.segments, { ...codec, withResiduals: false }),
-  });
+  const tracks = {
+    markers: new Tracks(spec.markers, true, codec),
+    segments: new Tracks(spec.segments, false, codec),
+  };
+  tracks.markers.ensure(0);
+  tracks.segments.ensure(0);
+  viewer.setTracks(tracks);
   mark('tracks');
+  // The other chunks in the background, one per task, so that the page stays responsive.
+  const next = () => {
+    try {
+      if (tracks.markers.decodeNext() || tracks.segments.decodeNext()) setTimeout(next, 0);
+      else mark('all_tracks');
+    } catch (error) {
+      window.__hamiltonErrors.push(String(error));
+    }
+  };
+  setTimeout(next, 0);
   requestAnimationFrame(() => requestAnimationFrame(() => { mark('ready'); window.__hamiltonReady = true; }));
 }
 
