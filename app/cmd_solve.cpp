@@ -39,12 +39,24 @@ IkLoss ParseLoss(const std::string& name) {
   return it->second;
 }
 
+SolveOptions SolveOptionsFromFlags(const SolveFlags& flags) {
+  SolveOptions solve;
+  solve.ik.loss = ParseLoss(flags.loss);
+  solve.ik.loss_scale_m = flags.loss_scale_mm * 1e-3;
+  solve.ik.rotation_prior_m_per_rad = flags.prior_mm_per_rad * 1e-3;
+  solve.ik.rest_prior_m_per_rad = flags.rest_prior_mm_per_rad * 1e-3;
+  solve.ik.max_iterations = flags.max_iterations;
+  solve.first_frame_max_iterations = flags.first_frame_iterations;
+  return solve;
+}
+
 void RunSolveLabFile(const SolveFlags& flags) {
   CheckInput(!flags.skeleton.empty(), "", "--skeleton", "a trial file needs --skeleton");
   CheckInput(!flags.out.empty(), "", "--out", "a trial file needs --out DIR");
   CheckInput(std::filesystem::is_regular_file(flags.skeleton), flags.skeleton, "", "no such file");
   LabSolveOptions options;
   options.method = flags.method;
+  options.ik = SolveOptionsFromFlags(flags);
   CheckOptions(options);
   const LabSolveSummary summary = SolveLabFile(flags.dir, flags.skeleton, flags.out, options);
   std::printf("solved %s\n%s", flags.dir.c_str(), summary.Format().c_str());
@@ -57,12 +69,7 @@ void RunSolve(const SolveFlags& flags) {
   const std::filesystem::path dir(flags.dir);
   CheckInput(std::filesystem::is_directory(dir), flags.dir, "", "no such session folder");
   SolveSessionOptions options;
-  options.solve.ik.loss = ParseLoss(flags.loss);
-  options.solve.ik.loss_scale_m = flags.loss_scale_mm * 1e-3;
-  options.solve.ik.rotation_prior_m_per_rad = flags.prior_mm_per_rad * 1e-3;
-  options.solve.ik.rest_prior_m_per_rad = flags.rest_prior_mm_per_rad * 1e-3;
-  options.solve.ik.max_iterations = flags.max_iterations;
-  options.solve.first_frame_max_iterations = flags.first_frame_iterations;
+  options.solve = SolveOptionsFromFlags(flags);
   options.write_bvh = !flags.no_bvh;
   CheckOptions(options);
 
@@ -104,8 +111,8 @@ void RegisterSolve(CLI::App& app) {
   cmd->add_option("--skeleton", flags->skeleton, "trial file: the calibrated subject");
   cmd->add_option("--out", flags->out, "trial file: the output folder");
   cmd->add_option("--method", flags->method,
-                  "trial file: direct (the model's per-frame frames, Plug-in Gait's); ik is not "
-                  "available for calibrated models yet")
+                  "trial file: direct (the model's per-frame frames, Plug-in Gait's) or ik (the "
+                  "calibrated rigid skeleton fitted to each frame; the IK options above apply)")
       ->capture_default_str();
   cmd->add_option("--loss", flags->loss, "robust loss on marker residuals: none, huber, cauchy")
       ->capture_default_str();

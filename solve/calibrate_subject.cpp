@@ -60,6 +60,7 @@ CalibrateSubjectSummary CalibrateSubject(const std::filesystem::path& static_tri
   file.model = is_path ? std::filesystem::absolute(options.model).string() : options.model;
   file.static_trial = static_trial.filename().string();
   file.subject = calibration.subject;
+  file.rigid = calibration.rigid;
   WriteCgm1SkeletonToml(out, file);
   return CalibrateSubjectSummary{options.model, calibration.summary, out};
 }

@@ -101,6 +101,7 @@ Cgm1Calibration CalibrateCgm1(const Model& model, const MarkerTrajectories& tria
   ResolveCgm1Measurements(measurements, geometry, options, &out.subject, &out.summary);
   SetHipCentres(&out.subject);
   ComputeCgm1StaticOffsets(model, means, file, &out.subject, &out.summary);
+  out.rigid = BuildCgm1RigidSkeleton(model, out.subject, means, file);
   out.summary.residuals =
       Cgm1StaticResiduals(model, trial, index, out.subject, options.first_frame, last);
   return out;

@@ -11,6 +11,7 @@
 
 #include "core/subject.h"
 #include "core/trajectories.h"
+#include "solve/cgm1_rigid_skeleton.h"
 #include "solve/cgm1_subject.h"
 #include "solve/model.h"
 
@@ -56,6 +57,7 @@ struct Cgm1CalibrationSummary {
 
 struct Cgm1Calibration {
   Cgm1Subject subject;
+  Cgm1RigidSkeleton rigid;  // the static pose as a rigid skeleton, for IK mode
   Cgm1CalibrationSummary summary;
 };
 

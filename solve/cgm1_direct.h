@@ -12,7 +12,9 @@
 #include "core/trajectories.h"
 #include "solve/cgm1_subject.h"
 #include "solve/clinical_angles.h"
+#include "solve/marker_frame.h"
 #include "solve/model.h"
+#include "solve/model_evaluate.h"
 #include "solve/progression_frame.h"
 
 namespace hamilton {
@@ -25,7 +27,7 @@ struct Cgm1DirectSummary {
   std::string Format() const;
 };
 
-struct Cgm1DirectResult {
+struct Cgm1Kinematics {
   std::vector<std::string> angle_names;  // "LHipAngles", ...
   std::vector<Eigen::Vector3d> angles;   // [frame * angle_names.size() + a], degrees; NaN absent
   std::vector<std::string> point_names;  // joint centres: "LHJC", ...
@@ -39,8 +41,20 @@ struct Cgm1DirectResult {
   int FindAngle(const std::string& name) const;  // -1 when absent
 };
 
+// Frame `frame`'s angles from the model's segment frames into out->angles, each wrapped toward
+// (*previous)[a] (Plug-in Gait's continuity, solve/clinical_angles.h), which it updates.
+void StoreModelAngles(const Model& model, const SegmentFrames& segments, int frame,
+                      std::vector<Eigen::Vector3d>* previous, Cgm1Kinematics* out);
+
+// The model's markers the trial lacks, and the trial's labels the model does not use.
+void ListModelMarkers(const Model& model, const MarkerTrajectories& trajectories,
+                      const MarkerIndex& index, Cgm1DirectSummary* summary);
+
+// An empty result sized for `frames` frames of the model's angles and joint centres (NaN).
+Cgm1Kinematics EmptyKinematics(const Model& model, int frames);
+
 // The model's points and frames on every frame, its angles and joint centres.
-Cgm1DirectResult SolveCgm1Direct(const Model& model, const Cgm1Subject& subject,
-                                 const MarkerTrajectories& trajectories);
+Cgm1Kinematics SolveCgm1Direct(const Model& model, const Cgm1Subject& subject,
+                               const MarkerTrajectories& trajectories);
 
 }  // namespace hamilton

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/text_io.h"
 #include "core/io/toml_util.h"
 
 namespace hamilton {
@@ -85,6 +86,19 @@ void WriteCgm1SkeletonToml(const std::filesystem::path& path, const Cgm1Skeleton
     Key(out, "HeadOffset", s.head_offset_rad);
     WriteComputed(out, "Left", s.left);
     WriteComputed(out, "Right", s.right);
+    if (file.rigid.skeleton.segments.empty()) return;
+    out << "\n# IK mode: the static pose as a rigid skeleton, and each model segment's anatomical\n"
+           "# axes (rows: x, y, z) in the frame of the rigid segment that carries it.\n";
+    for (const AnatomicalAttachment& a : file.rigid.anatomical) {
+      out << "[[anatomical]]\nsegment = " << toml_util::Quote(a.segment)
+          << "\nrigid = " << toml_util::Quote(a.rigid) << "\naxes = [";
+      for (int r = 0; r < 3; ++r) {
+        const Eigen::Vector3d row = a.axes.row(r).transpose();
+        out << (r ? ", " : "") << toml_util::FloatArray(row.data(), 3);
+      }
+      out << "]\n\n";
+    }
+    out << SkeletonTomlText(file.rigid.skeleton);
   });
 }
 
@@ -104,6 +118,21 @@ Cgm1SkeletonFile ReadCgm1SkeletonToml(const std::filesystem::path& path) {
   out.subject.head_offset_rad = computed.OptionalDouble("HeadOffset").value_or(0.0);
   ReadSide(subject, computed, "Left", true, &out.subject.left);
   ReadSide(subject, computed, "Right", false, &out.subject.right);
+  if (!root.Has("segment")) return out;
+  out.rigid.skeleton = ReadSkeletonToml(path);
+  for (const Table& t : toml_util::TablesOf(root, "anatomical")) {
+    AnatomicalAttachment a;
+    a.segment = t.String("segment");
+    a.rigid = t.String("rigid");
+    if (!out.rigid.skeleton.FindSegment(a.rigid)) t.Fail("rigid", "no such [[segment]]");
+    const std::vector<std::vector<double>> rows = t.DoubleRows("axes");
+    if (rows.size() != 3) t.Fail("axes", "want 3 rows of 3 numbers");
+    for (int r = 0; r < 3; ++r) {
+      if (rows[r].size() != 3) t.Fail("axes", "want 3 rows of 3 numbers");
+      a.axes.row(r) = Eigen::Vector3d(rows[r][0], rows[r][1], rows[r][2]).transpose();
+    }
+    out.rigid.anatomical.push_back(a);
+  }
   return out;
 }
 

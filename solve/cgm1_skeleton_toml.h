@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "solve/cgm1_rigid_skeleton.h"
 #include "solve/cgm1_subject.h"
 
 namespace hamilton {
@@ -17,6 +18,10 @@ struct Cgm1SkeletonFile {
   std::string model = "cgm1";  // a shipped model's name or a model file (solve/model_reader.h)
   std::string static_trial;    // the static trial it was calibrated on (informative)
   Cgm1Subject subject;
+  // The static pose as a rigid skeleton ([skeleton], [[segment]], [[marker]] as any skeleton.toml)
+  // and the anatomical frames in its segments ([[anatomical]]): IK mode. Absent (no segments) in
+  // files written before IK mode; reading them then leaves it empty.
+  Cgm1RigidSkeleton rigid;
 };
 
 void WriteCgm1SkeletonToml(const std::filesystem::path& path, const Cgm1SkeletonFile& file);

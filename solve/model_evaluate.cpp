@@ -66,8 +66,11 @@ Eigen::Matrix3d StaticOffset(const ModelFrame& f, const Cgm1Subject& subject) {
   return Eigen::Matrix3d::Identity();
 }
 
-std::optional<SegmentFrame> EvaluateFrame(const ModelFrame& f, const Cgm1Subject& subject,
-                                          const PointSet& points, const SegmentFrames& segments) {
+}  // namespace
+
+std::optional<SegmentFrame> EvaluateModelFrame(const ModelFrame& f, const Cgm1Subject& subject,
+                                               const PointSet& points,
+                                               const SegmentFrames& segments) {
   SegmentFrame out;
   std::vector<Eigen::Vector3d> in;
   for (const std::string& name : f.points) {
@@ -102,8 +105,6 @@ std::optional<SegmentFrame> EvaluateFrame(const ModelFrame& f, const Cgm1Subject
   return out;
 }
 
-}  // namespace
-
 Eigen::Matrix3d TorsionRotation(double a) {
   Eigen::Matrix3d r;
   r << std::cos(a), std::sin(a), 0.0, -std::sin(a), std::cos(a), 0.0, 0.0, 0.0, 1.0;
@@ -119,7 +120,8 @@ SegmentFrames EvaluateModel(const Model& model, const Cgm1Subject& subject, Poin
         points->Set(p.name, *v);
     } else {
       const ModelSegment& s = model.segments[-1 - node];
-      if (const std::optional<SegmentFrame> f = EvaluateFrame(s.frame, subject, *points, segments))
+      if (const std::optional<SegmentFrame> f =
+              EvaluateModelFrame(s.frame, subject, *points, segments))
         segments[s.name] = *f;
     }
   }

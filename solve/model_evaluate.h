@@ -3,6 +3,7 @@
 // model's dependency order; what lacks an input is left out (and so is what depends on it).
 
 #include <map>
+#include <optional>
 #include <string>
 
 #include "solve/cgm1_subject.h"
@@ -17,6 +18,12 @@ using SegmentFrames = std::map<std::string, SegmentFrame>;
 // Adds the model's points to `points`; returns the segment frames. Measurements and static offsets
 // come from `subject`.
 SegmentFrames EvaluateModel(const Model& model, const Cgm1Subject& subject, PointSet* points);
+
+// One segment's frame from `points` and the frames built so far (nullopt when an input is
+// missing), as EvaluateModel builds it.
+std::optional<SegmentFrame> EvaluateModelFrame(const ModelFrame& frame, const Cgm1Subject& subject,
+                                               const PointSet& points,
+                                               const SegmentFrames& segments);
 
 // The rotation about z that kLike frames apply, [[c, s, 0], [-s, c, 0], [0, 0, 1]] (pyCGM2's
 // convention for the tibial torsion).

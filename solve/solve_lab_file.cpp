@@ -7,6 +7,7 @@
 #include "core/io/angles_csv.h"
 #include "core/io/c3d.h"
 #include "core/io/markers_io.h"
+#include "solve/cgm1_ik.h"
 #include "solve/cgm1_skeleton_toml.h"
 #include "solve/marker_frame.h"
 #include "solve/model_reader.h"
@@ -19,7 +20,7 @@ constexpr double kDegAsMetres = 1e-3;  // C3dFromTrajectories writes metres as m
 
 // The trial's model markers (others dropped), then the joint centres, then the angles.
 MarkerTrajectories SolvedPoints(const Model& model, const MarkerTrajectories& markers,
-                                const Cgm1DirectResult& r) {
+                                const Cgm1Kinematics& r) {
   std::vector<int> kept;
   MarkerTrajectories out;
   out.rate_hz = markers.rate_hz;
@@ -54,17 +55,18 @@ MarkerTrajectories SolvedPoints(const Model& model, const MarkerTrajectories& ma
 
 std::string LabSolveOptions::Check() const {
   if (method != "direct" && method != "ik") return "method must be direct or ik";
-  return "";
+  return ik.Check();
 }
 
 std::string LabSolveSummary::Format() const {
   std::ostringstream out;
-  out << "model: " << model << "\n" << direct.Format();
+  out << "model: " << model << ", method: " << method << "\n" << direct.Format();
+  if (method == "ik") out << ik.Format();
   return out.str();
 }
 
 C3dFile SolvedC3d(const Model& model, const MarkerTrajectories& markers,
-                  const Cgm1DirectResult& result) {
+                  const Cgm1Kinematics& result) {
   C3dFile file = C3dFromTrajectories(SolvedPoints(model, markers, result));
   file.Set("POINT", C3dParameter::Strings("ANGLES", result.angle_names));
   file.Set("POINT", C3dParameter::Strings("ANGLE_UNITS", {"deg"}, true));
@@ -80,19 +82,28 @@ LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
   const std::optional<std::string> model = SkeletonModelName(skeleton);
   CheckInput(model.has_value(), skeleton.string(), "[model]",
              "not a calibrated subject (write one with hamilton calibrate-subject)");
-  CheckInput(options.method == "direct", skeleton.string(), "--method ik",
-             "IK of a calibrated " + *model + " subject is not available yet; use --method direct");
   const Cgm1SkeletonFile subject = ReadCgm1SkeletonToml(skeleton);
   const Model model_file = LoadModel(subject.model);
+  LabSolveSummary summary;
   const MarkerTrajectories markers = ReadMarkerTrajectories(motion);
   const MarkerIndex index(markers);
   CheckInput(index.Missing(model_file.markers).size() < model_file.markers.size(), motion.string(),
              "POINT:LABELS", "no trajectory label matches a marker of the model " + *model);
-  const Cgm1DirectResult result = SolveCgm1Direct(model_file, subject.subject, markers);
+  Cgm1Kinematics result;
+  if (options.method == "ik") {
+    CheckInput(!subject.rigid.skeleton.segments.empty(), skeleton.string(), "[[segment]]",
+               "no rigid skeleton for IK mode: calibrate the subject again");
+    const Cgm1IkResult ik =
+        SolveCgm1Ik(model_file, subject.subject, subject.rigid, markers, options.ik);
+    result = ik.kinematics;
+    summary.ik = ik.ik;
+  } else {
+    result = SolveCgm1Direct(model_file, subject.subject, markers);
+  }
 
-  LabSolveSummary summary;
   summary.model = subject.model;
   summary.direct = result.summary;
+  summary.method = options.method;
   summary.angles_path = out_dir / "angles.csv";
   summary.solved_path = out_dir / "solved.c3d";
   const AngleTable table{markers.rate_hz, result.angle_names, result.angles};

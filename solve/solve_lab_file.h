@@ -9,25 +9,29 @@
 
 #include "core/io/c3d.h"
 #include "solve/cgm1_direct.h"
+#include "solve/solve_take.h"
 
 namespace hamilton {
 
 struct LabSolveOptions {
-  std::string method = "direct";  // "direct" (Plug-in Gait's per-frame frames); "ik" not yet
+  std::string method = "direct";  // "direct" (Plug-in Gait's per-frame frames) or "ik"
+  SolveOptions ik;                // IK mode: the quaternion IK's options (solve/solve_take.h)
 
   std::string Check() const;
 };
 
 struct LabSolveSummary {
   std::string model;
+  std::string method;
+  SolveSummary ik;  // IK mode only
   Cgm1DirectSummary direct;
   std::filesystem::path angles_path;
   std::filesystem::path solved_path;
   std::string Format() const;
 };
 
-// InputError (exit 2) for a skeleton.toml without a calibrated model, labels matching none of the
-// model's markers, or method "ik" (not available for calibrated models yet).
+// InputError (exit 2) for a skeleton.toml without a calibrated model (or, for "ik", without its
+// rigid skeleton), or labels matching none of the model's markers.
 LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
                              const std::filesystem::path& skeleton,
                              const std::filesystem::path& out_dir,
@@ -35,6 +39,6 @@ LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
 
 // The C3D of solved.c3d (markers in metres; points; angles in degrees), exposed for tests.
 C3dFile SolvedC3d(const Model& model, const MarkerTrajectories& markers,
-                  const Cgm1DirectResult& result);
+                  const Cgm1Kinematics& result);
 
 }  // namespace hamilton

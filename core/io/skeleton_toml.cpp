@@ -69,6 +69,11 @@ Skeleton ReadSkeletonToml(const std::filesystem::path& path) {
 }
 
 void WriteSkeletonToml(const std::filesystem::path& path, const Skeleton& skeleton) {
+  const std::string text = SkeletonTomlText(skeleton);
+  WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
+}
+
+std::string SkeletonTomlText(const Skeleton& skeleton) {
   const std::string problem = skeleton.Check();
   CheckArgument(problem.empty(), "WriteSkeletonToml: " + problem);
   using toml_util::FloatArray;
@@ -95,8 +100,7 @@ void WriteSkeletonToml(const std::filesystem::path& path, const Skeleton& skelet
     out << "offset = " << FloatArray(marker.offset_in_segment.data(), 3) << "\n";
     out << "weight = " << toml_util::Float(marker.weight) << "\n";
   }
-  const std::string text = out.str();
-  WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
+  return out.str();
 }
 
 }  // namespace hamilton

@@ -32,6 +32,10 @@ void WriteBoardToml(const std::filesystem::path& path, const BoardConfig& board)
 
 Skeleton ReadSkeletonToml(const std::filesystem::path& path);
 void WriteSkeletonToml(const std::filesystem::path& path, const Skeleton& skeleton);
+// The text WriteSkeletonToml writes ([skeleton], [[segment]], [[marker]]), for files that carry a
+// skeleton among other tables (a calibrated subject, docs/models.md). ReadSkeletonToml reads those
+// tables and ignores the others.
+std::string SkeletonTomlText(const Skeleton& skeleton);
 
 // Header `frame,x,y,radius`; `num_frames` sizes the result (rows past it are an error); 0: one past
 // the largest frame in the file.

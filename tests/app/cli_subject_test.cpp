@@ -71,6 +71,13 @@ TEST(CliSubject, CalibrateThenSolveWritesAnglesAndSolvedC3d) {
   }
   EXPECT_GT(compared, 200);
   EXPECT_LT(column(solved, "LKJC"), solved.num_points);  // joint centres as virtual points
+
+  // IK mode with the same calibrated subject (its figures: tests/solve/cgm1_ik_test.cpp).
+  const Result ik = Hamilton("solve " + motion.string() + " --skeleton " + skeleton.string() +
+                             " --out " + (dir / "ik").string() + " --method ik");
+  ASSERT_EQ(ik.status, 0) << ik.output;
+  EXPECT_NE(ik.output.find("marker"), std::string::npos) << ik.output;
+  EXPECT_EQ(ReadAnglesCsv(dir / "ik" / "angles.csv").num_frames(), 315);
 }
 
 TEST(CliSubject, BadInputExitsTwoNamingTheProblem) {

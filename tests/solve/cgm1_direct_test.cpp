@@ -23,7 +23,7 @@ constexpr double kLowerMaxDeg = 0.1;
 
 struct PigRun {
   Cgm1Calibration calibration;
-  Cgm1DirectResult result;
+  Cgm1Kinematics result;
   C3dFile motion;
 };
 

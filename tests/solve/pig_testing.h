@@ -47,7 +47,7 @@ struct ComponentError {
   int frames = 0;
 };
 
-inline std::vector<ComponentError> CompareWithVicon(const Cgm1DirectResult& result,
+inline std::vector<ComponentError> CompareWithVicon(const Cgm1Kinematics& result,
                                                     const C3dFile& vicon,
                                                     const std::vector<std::string>& angles) {
   const std::vector<std::string> labels = vicon.PointLabels();

@@ -1,0 +1,75 @@
+#include "solve/cgm1_ik.h"
+
+namespace hamilton {
+
+namespace {
+
+// For each of the model's joint centres, the rigid segment whose origin it is (-1 if none).
+std::vector<int> JointCentreSegments(const Model& model, const Cgm1RigidSkeleton& rigid) {
+  std::vector<int> out;
+  for (const std::string& point : model.joint_centres) {
+    int found = -1;
+    for (const ModelSegment& s : model.segments)
+      if (s.frame.origin == point)
+        if (const std::optional<int> i = rigid.skeleton.FindSegment(s.name)) found = *i;
+    out.push_back(found);
+  }
+  return out;
+}
+
+// The fitted markers and the rigid segments' origins (under their origin points' names).
+PointSet FittedPoints(const Model& model, const Cgm1RigidSkeleton& rigid, const SkeletonPose& pose,
+                      const std::vector<Rigid3d>& world) {
+  PointSet points;
+  const std::vector<Eigen::Vector3d> markers = MarkerPositions(rigid.skeleton, pose);
+  for (size_t m = 0; m < markers.size(); ++m)
+    points.Set(rigid.skeleton.markers[m].name, markers[m]);
+  for (const ModelSegment& s : model.segments)
+    if (const std::optional<int> i = rigid.skeleton.FindSegment(s.name))
+      points.Set(s.frame.origin, world[*i].translation);
+  return points;
+}
+
+SegmentFrames FittedFrames(const Model& model, const Cgm1Subject& subject,
+                           const Cgm1RigidSkeleton& rigid, const SkeletonPose& pose) {
+  const std::vector<Rigid3d> world = ForwardKinematics(rigid.skeleton, pose);
+  SegmentFrames frames = AnatomicalFrames(rigid, world);
+  const PointSet points = FittedPoints(model, rigid, pose, world);
+  for (const ModelSegment& s : model.segments)
+    if (s.frame.method == FrameMethod::kDirection)
+      if (const std::optional<SegmentFrame> f =
+              EvaluateModelFrame(s.frame, subject, points, frames))
+        frames[s.name] = *f;
+  return frames;
+}
+
+}  // namespace
+
+Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
+                         const Cgm1RigidSkeleton& rigid, const MarkerTrajectories& trajectories,
+                         const SolveOptions& options) {
+  MarkerTrajectories bare = trajectories;
+  for (std::string& label : bare.labels) label = std::string(BareMarkerLabel(label));
+  const MarkerIndex index(bare);
+  const TakeSolution solution = SolveTake(rigid.skeleton, bare, options);
+  Cgm1IkResult out;
+  out.ik = solution.summary;
+  out.kinematics = EmptyKinematics(model, bare.num_frames);
+  Cgm1Kinematics& k = out.kinematics;
+  k.progression = FindProgressionFrame(bare, index);
+  const std::vector<int> centres = JointCentreSegments(model, rigid);
+  std::vector<Eigen::Vector3d> previous(model.angles.size(), Eigen::Vector3d::Zero());
+  for (int f = 0; f < bare.num_frames; ++f) {
+    if (!solution.frames[f].solved) continue;
+    const std::vector<Rigid3d> world = ForwardKinematics(rigid.skeleton, solution.poses[f]);
+    StoreModelAngles(model, FittedFrames(model, subject, rigid, solution.poses[f]), f, &previous,
+                     &k);
+    ++k.summary.frames_with_pelvis;
+    for (size_t i = 0; i < centres.size(); ++i)
+      if (centres[i] >= 0) k.points[f * centres.size() + i] = world[centres[i]].translation;
+  }
+  ListModelMarkers(model, bare, index, &k.summary);
+  return out;
+}
+
+}  // namespace hamilton
