@@ -51,6 +51,7 @@ ResidualAnalysisSummary WinterResidualAnalysis(const std::vector<std::vector<dou
     s.grid_hz.push_back(fc);
     s.residual.push_back(Residual(signals, DesignButterworthLowPass(options.order, fc, rate_hz)));
   }
+  if (s.grid_hz.empty()) return s;  // a rate so low that no cutoff fits below max_share of it
   // Least-squares line R = intercept + slope fc over the upper part of the grid.
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (size_t i = 0; i < s.grid_hz.size(); ++i) {

@@ -70,7 +70,12 @@ TrajectoryFilterSummary FilterTrajectories(MarkerTrajectories* trajectories,
       s.cutoff_hz = chosen.cutoff_hz;
       s.noise_rms_m = chosen.noise_rms;
       s.cutoff_chosen = true;
-      if (s.cutoff_hz == 0.0) s.cutoff_hz = analysis.step_hz;  // no run long enough: nothing below
+      if (s.cutoff_hz == 0.0) {  // no run long enough (or no grid below the rate): none filtered
+        for (const Run& run : runs)
+          s.short_runs.push_back({x.labels[run.marker], x.first_frame + run.first,
+                                  x.first_frame + run.first + run.count - 1});
+        return s;
+      }
     }
     filter = DesignButterworthLowPass(options.order, s.cutoff_hz, x.rate_hz);
   }

@@ -47,6 +47,8 @@ TEST(ResidualAnalysis, ShortSignalsTakeNoPartAndBadOptionsAreNamed) {
       WinterResidualAnalysis({std::vector<double>(9, 1.0)}, 100.0);  // order 2 pads 9
   EXPECT_EQ(s.signals_used, 0);
   EXPECT_EQ(s.cutoff_hz, 0.0);
+  // At 1 Hz no cutoff of the 0.5 Hz grid lies below a quarter of the rate.
+  EXPECT_EQ(WinterResidualAnalysis(Signals(0.001), 1.0).cutoff_hz, 0.0);
   ResidualAnalysisOptions bad;
   bad.max_share = 0.6;
   EXPECT_NE(bad.Check().find("max_share"), std::string::npos);

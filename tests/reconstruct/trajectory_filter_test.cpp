@@ -85,6 +85,14 @@ TEST(TrajectoryFilter, SelectionAndChecks) {
   FilterTrajectories(&x, {}, {false, true});
   EXPECT_EQ(x.At(50, 0), before.At(50, 0));
   EXPECT_NE(x.At(50, 1), before.At(50, 1));
+  TrajectoryFilterOptions winter;
+  winter.cutoff_hz = 0.0;
+  MarkerTrajectories short_runs = MakeTrajectories(
+      {"A"}, 9, 100.0, [](int, double t) { return Eigen::Vector3d(t, 0, 0); });  // padding 9
+  const TrajectoryFilterSummary none = FilterTrajectories(&short_runs, winter);
+  EXPECT_EQ(none.cutoff_hz, 0.0);
+  EXPECT_EQ(none.runs_filtered, 0);
+  EXPECT_EQ(none.short_runs.size(), 1u);
   TrajectoryFilterOptions bad;
   bad.order = 0;
   EXPECT_NE(bad.Check(), "");
