@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 #include <ceres/ceres.h>
 
@@ -33,10 +32,6 @@ void CheckIndices(const std::vector<BoardObservations>& observations,
       "BundleAdjust: board_fixed must be empty or have one flag per board pose");
   CheckArgument(state.fixed_camera >= -1 && state.fixed_camera < num_cameras,
                 "BundleAdjust: fixed_camera out of range");
-}
-
-const char* TerminationName(ceres::TerminationType type) {
-  return ceres::TerminationTypeToString(type);
 }
 
 }  // namespace
@@ -117,34 +112,7 @@ BundleAdjustmentSummary BundleAdjust(const std::vector<BoardObservations>& obser
     return result;
   }
 
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
-  solver_options.linear_solver_ordering.reset(ordering);
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.function_tolerance = options.function_tolerance;
-  solver_options.gradient_tolerance = options.gradient_tolerance;
-  solver_options.parameter_tolerance = options.parameter_tolerance;
-  solver_options.num_threads = options.num_threads;
-  solver_options.logging_type = ceres::SILENT;
-  solver_options.minimizer_progress_to_stdout = false;
-  std::unique_ptr<ProgressCallback> callback;
-  if (options.progress) {
-    callback = std::make_unique<ProgressCallback>(options.progress);
-    solver_options.callbacks.push_back(callback.get());
-  }
-
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &problem, &summary);
-
-  result.usable = summary.IsSolutionUsable();
-  result.termination = TerminationName(summary.termination_type);
-  result.message = summary.message;
-  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  result.initial_cost = summary.initial_cost;
-  result.final_cost = summary.final_cost;
-  result.num_residuals = summary.num_residuals_reduced;
-  result.num_free_parameters = summary.num_effective_parameters_reduced;
-  result.time_s = summary.total_time_in_seconds;
+  result = SolveBundleAdjustment(options, ordering, &problem);
   if (!result.usable) return result;
 
   for (size_t c = 0; c < num_cameras; ++c) {

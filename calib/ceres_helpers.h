@@ -1,32 +1,19 @@
 #pragma once
 // Pieces the Ceres problems of calib/ share: the pose manifold of the pose blocks
-// (calib/reprojection_error.h), a progress callback, and which intrinsics a camera frees.
+// (calib/reprojection_error.h), which intrinsics a camera frees, and the solve
+// with BundleAdjustmentOptions' settings.
 
-#include <functional>
 #include <vector>
 
 #include <ceres/ceres.h>
 
+#include "calib/bundle_adjustment.h"
 #include "core/camera.h"
 
 namespace hamilton {
 
 using PoseManifold =
     ceres::ProductManifold<ceres::EigenQuaternionManifold, ceres::EuclideanManifold<3>>;
-
-// Calls `progress(iteration, cost)` after each iteration of a solve.
-class ProgressCallback : public ceres::IterationCallback {
- public:
-  explicit ProgressCallback(const std::function<void(int, double)>& progress)
-      : progress_(progress) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    progress_(summary.iteration, summary.cost);
-    return ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  const std::function<void(int, double)>& progress_;
-};
 
 // Holds fx..cy and the first num_distortion coefficients of an intrinsics block free, the rest at
 // zero (all constant when !refine).
@@ -41,5 +28,12 @@ inline void ConfigureIntrinsics(ceres::Problem* problem, double* block, int num_
   if (!constant.empty())
     problem->SetManifold(block, new ceres::SubsetManifold(kNumIntrinsics, constant));
 }
+
+// Solves `problem` with the settings of `options` (DENSE_SCHUR with the elimination `ordering`,
+// which the solver takes over; silent; options.progress after each iteration) and returns Ceres's
+// summary as a BundleAdjustmentSummary.
+BundleAdjustmentSummary SolveBundleAdjustment(const BundleAdjustmentOptions& options,
+                                              ceres::ParameterBlockOrdering* ordering,
+                                              ceres::Problem* problem);
 
 }  // namespace hamilton

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <limits>
-#include <memory>
 
 #include <ceres/ceres.h>
 
@@ -31,19 +30,6 @@ void CheckIndices(const std::vector<WandObservation>& observations, size_t num_m
   }
   CheckArgument(state.fixed_camera >= 0 && state.fixed_camera < num_cameras,
                 "WandBundleAdjust: fixed_camera out of range");
-}
-
-ceres::Solver::Options SolverOptions(const BundleAdjustmentOptions& options) {
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.gradient_tolerance = options.gradient_tolerance;
-  solver.parameter_tolerance = options.parameter_tolerance;
-  solver.num_threads = options.num_threads;
-  solver.logging_type = ceres::SILENT;
-  solver.minimizer_progress_to_stdout = false;
-  return solver;
 }
 
 }  // namespace
@@ -105,25 +91,7 @@ BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& obs
     ordering->AddElementToGroup(wands[w].data(), 0);
   }
 
-  ceres::Solver::Options solver = SolverOptions(options);
-  solver.linear_solver_ordering.reset(ordering);
-  std::unique_ptr<ProgressCallback> callback;
-  if (options.progress) {
-    callback = std::make_unique<ProgressCallback>(options.progress);
-    solver.callbacks.push_back(callback.get());
-  }
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
-
-  result.usable = summary.IsSolutionUsable();
-  result.termination = ceres::TerminationTypeToString(summary.termination_type);
-  result.message = summary.message;
-  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  result.initial_cost = summary.initial_cost;
-  result.final_cost = summary.final_cost;
-  result.num_residuals = summary.num_residuals_reduced;
-  result.num_free_parameters = summary.num_effective_parameters_reduced;
-  result.time_s = summary.total_time_in_seconds;
+  result = SolveBundleAdjustment(options, ordering, &problem);
   if (!result.usable) return result;
   for (size_t c = 0; c < num_cameras; ++c) {
     state->cameras[c].intrinsics = intrinsics[c];

@@ -206,36 +206,33 @@ TEST(WandSession, AnLFrameNotFoundOrAmbiguousNamesTheFolder) {
   ExpectLFrameError(dir, "not found");
 }
 
+// Expects CalibrateWandSession(dir) to throw an InputError that mentions `what`.
+void ExpectSessionError(const fs::path& dir, const std::string& what) {
+  try {
+    CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), SessionPaths(dir).session_toml().string());
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
 TEST(WandSession, MissingTablesAreNamed) {
   const fs::path dir = testing::TempDir() / "tables";
   WriteSyntheticSession(GenerateSyntheticSession(TinyWandOptions(50)), dir);
-  SessionConfig config = ReadSessionToml(SessionPaths(dir).session_toml());
-  const SessionConfig good = config;
+  const SessionConfig good = ReadSessionToml(SessionPaths(dir).session_toml());
+  SessionConfig config = good;
   config.focal_px.reset();
   WriteSessionToml(SessionPaths(dir).session_toml(), config);
-  EXPECT_THROW(
-      {
-        try {
-          CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
-        } catch (const InputError& e) {
-          EXPECT_NE(std::string(e.what()).find("[intrinsics].focal_px"), std::string::npos);
-          throw;
-        }
-      },
-      InputError);
+  ExpectSessionError(dir, "[intrinsics].focal_px");
   config = good;
   config.wand_markers_m.clear();
   WriteSessionToml(SessionPaths(dir).session_toml(), config);
-  EXPECT_THROW(
-      {
-        try {
-          CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
-        } catch (const InputError& e) {
-          EXPECT_NE(std::string(e.what()).find("[wand].markers_m"), std::string::npos);
-          throw;
-        }
-      },
-      InputError);
+  ExpectSessionError(dir, "[wand].markers_m");
+  config = good;
+  config.lframe_markers_m.clear();
+  WriteSessionToml(SessionPaths(dir).session_toml(), config);
+  ExpectSessionError(dir, "[lframe].markers_m");
 }
 
 }  // namespace
