@@ -183,12 +183,13 @@ void SetLayout(const fs::path& dir, const std::vector<Eigen::Vector3d>& layout) 
   WriteSessionToml(SessionPaths(dir).session_toml(), config);
 }
 
-void ExpectLFrameError(const fs::path& dir, const std::string& what) {
+// Expects CalibrateWandSession(dir) to throw an InputError naming `file` that mentions `what`.
+void ExpectCalibrationError(const fs::path& dir, const fs::path& file, const std::string& what) {
   try {
     CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), SessionPaths(dir).lframe_dir().string());
+    EXPECT_EQ(e.file(), file.string());
     EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
   }
 }
@@ -200,21 +201,10 @@ TEST(WandSession, AnLFrameNotFoundOrAmbiguousNamesTheFolder) {
   options.lframe_markers_m = {
       {0.0, 0.0, 0.012}, {0.3, 0.0, 0.012}, {0.3, 0.3, 0.012}, {0.0, 0.3, 0.012}};
   WriteSyntheticSession(GenerateSyntheticSession(options), dir);
-  ExpectLFrameError(dir, "ambiguous");
+  ExpectCalibrationError(dir, SessionPaths(dir).lframe_dir(), "ambiguous");
   // A layout that is not the one on the floor.
   SetLayout(dir, {{0.0, 0.0, 0.012}, {0.5, 0.0, 0.012}, {0.0, 0.4, 0.012}});
-  ExpectLFrameError(dir, "not found");
-}
-
-// Expects CalibrateWandSession(dir) to throw an InputError that mentions `what`.
-void ExpectSessionError(const fs::path& dir, const std::string& what) {
-  try {
-    CalibrateWandSession(dir, WandCalibrationOptions(), nullptr);
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), SessionPaths(dir).session_toml().string());
-    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-  }
+  ExpectCalibrationError(dir, SessionPaths(dir).lframe_dir(), "not found");
 }
 
 TEST(WandSession, MissingTablesAreNamed) {
@@ -224,15 +214,15 @@ TEST(WandSession, MissingTablesAreNamed) {
   SessionConfig config = good;
   config.focal_px.reset();
   WriteSessionToml(SessionPaths(dir).session_toml(), config);
-  ExpectSessionError(dir, "[intrinsics].focal_px");
+  ExpectCalibrationError(dir, SessionPaths(dir).session_toml(), "[intrinsics].focal_px");
   config = good;
   config.wand_markers_m.clear();
   WriteSessionToml(SessionPaths(dir).session_toml(), config);
-  ExpectSessionError(dir, "[wand].markers_m");
+  ExpectCalibrationError(dir, SessionPaths(dir).session_toml(), "[wand].markers_m");
   config = good;
   config.lframe_markers_m.clear();
   WriteSessionToml(SessionPaths(dir).session_toml(), config);
-  ExpectSessionError(dir, "[lframe].markers_m");
+  ExpectCalibrationError(dir, SessionPaths(dir).session_toml(), "[lframe].markers_m");
 }
 
 }  // namespace
