@@ -2,6 +2,7 @@
 // estimation code with calib/): the calibrated rig against the truth and against an oracle bundle
 // adjustment started at the truth and told every correspondence; and bad wand sessions.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -79,22 +80,26 @@ class TinyWandSession : public ::testing::Test {
     fs::rename(*dir_ / "truth", dir_->parent_path() / "tiny_wand_truth");
     summary_ = new WandCalibrationSummary();
     rig_ = new Rig(CalibrateWandSession(*dir_, WandCalibrationOptions(), summary_));
+    oracle_ = new Rig(OracleRig(*session_));
   }
   static void TearDownTestSuite() {
     delete session_;
     delete dir_;
     delete summary_;
     delete rig_;
+    delete oracle_;
   }
   static SyntheticSession* session_;
   static fs::path* dir_;
   static WandCalibrationSummary* summary_;
   static Rig* rig_;
+  static Rig* oracle_;  // OracleRig of the session
 };
 SyntheticSession* TinyWandSession::session_ = nullptr;
 fs::path* TinyWandSession::dir_ = nullptr;
 WandCalibrationSummary* TinyWandSession::summary_ = nullptr;
 Rig* TinyWandSession::rig_ = nullptr;
+Rig* TinyWandSession::oracle_ = nullptr;
 
 TEST_F(TinyWandSession, ReprojectionErrorIsTheNoiseFloor) {
   const WandCalibrationSummary& s = *summary_;
@@ -122,32 +127,80 @@ TEST_F(TinyWandSession, ReprojectionErrorIsTheNoiseFloor) {
   EXPECT_NEAR(s.wand_length_mean_mm, 500.0, 0.2);
 }
 
-TEST_F(TinyWandSession, IntrinsicsAreRecoveredFromAFirstGuessOff) {
-  for (const Camera& truth : session_->rig.cameras) {
-    const Camera& camera = rig_->cameras[*rig_->Find(truth.name)];
-    EXPECT_GT(std::abs(*session_->config.focal_px / truth.fx() - 1.0), 0.01);
-    EXPECT_NEAR(camera.fx() / truth.fx(), 1.0, 5e-4) << truth.name;
-    EXPECT_NEAR(camera.fy() / truth.fy(), 1.0, 5e-4) << truth.name;
+// RMS over the cameras of the relative focal length error.
+double FocalError(const Rig& rig, const Rig& truth) {
+  double sum2 = 0.0;
+  for (const Camera& t : truth.cameras) {
+    const Camera& camera = rig.cameras[*rig.Find(t.name)];
+    sum2 += std::pow(camera.fx() / t.fx() - 1.0, 2) + std::pow(camera.fy() / t.fy() - 1.0, 2);
   }
+  return std::sqrt(sum2 / (2.0 * truth.cameras.size()));
 }
 
+TEST_F(TinyWandSession, IntrinsicsAreRecoveredFromAFirstGuessOff) {
+  for (const Camera& truth : session_->rig.cameras)
+    EXPECT_GT(std::abs(*session_->config.focal_px / truth.fx() - 1.0), 0.01) << truth.name;
+  const double ours = FocalError(*rig_, session_->rig);
+  const double best = FocalError(*oracle_, session_->rig);
+  std::printf("tiny wand: focal lengths %.4f %% RMS (oracle %.4f %%)\n", 100 * ours, 100 * best);
+  EXPECT_LT(ours, 1.2 * best);
+}
+
+// Without alignment the L-frame's noise moves the whole rig; the bar for that (1 mm) is
+// the small preset's (SmallWandSession below). Here: the rig's shape against the oracle's.
 TEST_F(TinyWandSession, CamerasLandWhereTheyAre) {
-  const Rig oracle = OracleRig(*session_);
   const double ours = AlignedCenterError(*rig_, session_->rig);
-  const double best = AlignedCenterError(oracle, session_->rig);
-  double absolute = 0.0;
-  for (const Camera& camera : rig_->cameras)
-    absolute += (camera.CenterInWorld() -
-                 session_->rig.cameras[*session_->rig.Find(camera.name)].CenterInWorld())
-                    .norm();
-  absolute /= rig_->cameras.size();
-  std::printf(
-      "tiny wand: centres %.3f mm after alignment (oracle %.3f mm), %.3f mm as calibrated "
-      "(the L-frame sets the world)\n",
-      1000 * ours, 1000 * best, 1000 * absolute);
+  const double best = AlignedCenterError(*oracle_, session_->rig);
+  std::printf("tiny wand: centres %.3f mm after alignment (oracle %.3f mm)\n", 1000 * ours,
+              1000 * best);
   EXPECT_TRUE(summary_->lframe_used);
   EXPECT_LT(ours, 1.2 * best);
-  EXPECT_LT(absolute, 1e-3);
+}
+
+// The bars on `small` with a wand take instead of the board (seed 7, in memory): camera
+// centres within 1 mm on average as calibrated (the L-frame sets the world), focal lengths within
+// 0.05 %, RMS within 1.05 times the noise floor. Measured: 0.63 mm, 0.028 % (max), 0.1875 px
+// against a 0.188 px floor.
+TEST(SmallWandSession, MeetsTheBars) {
+  SyntheticSessionOptions options = SyntheticPreset("small");
+  options.seed = 7;
+  options.board_take = false;
+  options.wand_take = true;
+  const SyntheticSession session = GenerateSyntheticSession(options);
+  std::vector<WandCalibrationInput> inputs;
+  for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
+    WandCalibrationInput& input = inputs.emplace_back();
+    const Camera& truth = session.rig.cameras[c];
+    const double f = *session.config.focal_px;
+    Eigen::Matrix3d K;
+    K << f, 0, 0.5 * (truth.width - 1), 0, f, 0.5 * (truth.height - 1), 0, 0, 1;
+    input.name = truth.name;
+    input.first = MakeCamera(truth.name, truth.width, truth.height, K, {}, Rigid3d());
+    input.wand = session.wand.centroids[c];
+    input.lframe = session.lframe[c];
+    input.lframe_file = "lframe/" + truth.name + ".csv";
+  }
+  WandCalibrationSummary s;
+  const Rig rig = CalibrateWand(session.config.wand_markers_m, session.config.lframe_markers_m,
+                                inputs, WandCalibrationOptions(), &s);
+  ASSERT_EQ(rig.cameras.size(), 8u);
+  double centres = 0.0, focal = 0.0;
+  for (const Camera& t : session.rig.cameras) {
+    const Camera& camera = rig.cameras[*rig.Find(t.name)];
+    centres += (camera.CenterInWorld() - t.CenterInWorld()).norm() / 8.0;
+    focal = std::max(
+        {focal, std::abs(camera.fx() / t.fx() - 1.0), std::abs(camera.fy() / t.fy() - 1.0)});
+  }
+  const double n = s.points_used;
+  const double floor =
+      options.wand.blobs.noise_px * std::sqrt((2.0 * n - s.num_free_parameters) / (2.0 * n));
+  std::printf(
+      "small wand: centres %.3f mm mean, focal %.4f %% max, RMS %.4f px (floor %.4f), "
+      "%.2f s\n",
+      1000 * centres, 100 * focal, s.rms_px, floor, s.time_s);
+  EXPECT_LT(centres, 1e-3);
+  EXPECT_LT(focal, 5e-4);
+  EXPECT_LT(s.rms_px, 1.05 * floor);
 }
 
 TEST(WandSession, ACameraThatNeverSeesTheWandIsLeftOutWithAWarning) {
