@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -146,6 +147,47 @@ TEST(Cli, InfoOnASessionFolder) {
   // Each camera's takes: the ballet session has centroid files and no calibration take.
   EXPECT_NE(r.output.find("cam_08: calibration none; capture cam_08.csv"), std::string::npos)
       << r.output;
+}
+
+// A wand session calibrates from the wand and the L-frame and reconstructs without a [board].
+TEST(Cli, WandSessionCalibratesAndReconstructs) {
+  const fs::path dir = testing::TempDir() / "wand";
+  const Result synth =
+      Hamilton("synth --preset tiny --calibration wand --wand-frames 300 --out " + dir.string());
+  ASSERT_EQ(synth.status, 0) << synth.output;
+  EXPECT_FALSE(fs::exists(dir / "calibration" / "cam_01.corners.csv"));
+  const Result calibrate = Hamilton("calibrate " + dir.string());
+  EXPECT_EQ(calibrate.status, 0) << calibrate.output;
+  EXPECT_NE(calibrate.output.find("wand length"), std::string::npos) << calibrate.output;
+  EXPECT_NE(calibrate.output.find("L-frame: 4 markers matched"), std::string::npos)
+      << calibrate.output;
+  EXPECT_TRUE(fs::exists(dir / "rig.toml"));
+  EXPECT_TRUE(fs::exists(dir / "results" / "wand_coverage_cam_06.png"));
+  const Result reconstruct = Hamilton("reconstruct " + dir.string());
+  EXPECT_EQ(reconstruct.status, 0) << reconstruct.output;
+}
+
+TEST(Cli, AWandSessionWithAWrongLFrameNamesTheFolder) {
+  const fs::path dir = testing::TempDir() / "wand";
+  ASSERT_EQ(
+      Hamilton("synth --preset tiny --calibration wand --wand-frames 200 --out " + dir.string())
+          .status,
+      0);
+  std::string text;
+  {
+    std::ifstream in(dir / "session.toml");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const size_t at = text.find("[lframe]");
+  ASSERT_NE(at, std::string::npos);
+  WriteText(dir / "session.toml",
+            text.substr(0, at) + "[lframe]\nmarkers_m = [[0, 0, 0], [0.6, 0, 0], [0, 0.6, 0]]\n" +
+                text.substr(text.find("[intrinsics]")));
+  const Result r = Hamilton("calibrate " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find((dir / "calibration" / "lframe").string()), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("L-frame not found"), std::string::npos) << r.output;
 }
 
 }  // namespace
