@@ -102,7 +102,8 @@ void PrintWandSummary(const WandCalibrationSummary& summary, const Rig& rig) {
 
 }  // namespace
 
-double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool quiet) {
+double CalibrateWandTake(const std::filesystem::path& dir, const WandCalibrateFlags& flags,
+                         bool quiet) {
   const SessionPaths paths(dir);
   std::optional<Rig> board_intrinsics;
   const SessionConfig session = ReadSessionToml(paths.session_toml());
@@ -111,7 +112,7 @@ double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool qui
       (std::filesystem::exists(paths.calibration_corners(first)) ||
        HasCalibrationImages(dir, first))) {
     RigCalibrationOptions board;
-    board.bundle_adjustment.num_threads = threads;
+    board.bundle_adjustment.num_threads = flags.threads;
     RigCalibrationSummary board_summary;
     board_intrinsics = CalibrateSession(dir, board, &board_summary);
     if (!quiet)
@@ -119,7 +120,11 @@ double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool qui
                   board_intrinsics->cameras.size(), board_summary.rms_px);
   }
   WandCalibrationOptions options;
-  options.bundle_adjustment.num_threads = threads;
+  options.bundle_adjustment.num_threads = flags.threads;
+  options.bundle_adjustment.huber_px = flags.huber_px;
+  options.bundle_adjustment.max_iterations = flags.max_iterations;
+  options.outlier_sigmas = flags.outlier_sigmas;
+  CheckOptions(options);
   if (ShowProgress())
     options.progress = [](const std::string& stage, int done, int total) {
       if (total > 0)
@@ -161,7 +166,12 @@ void Run(const CalibrateArgs& args) {
     CheckInput(std::filesystem::exists(SessionPaths(dir).session_toml()),
                SessionPaths(dir).session_toml().string(), "",
                "no session.toml: is this a session folder?");
-    CalibrateWandTake(dir, args.threads, false);
+    WandCalibrateFlags flags;
+    flags.threads = args.threads;
+    flags.huber_px = args.huber_px;
+    flags.outlier_sigmas = args.outlier_sigmas;
+    flags.max_iterations = args.max_iterations;
+    CalibrateWandTake(dir, flags, false);
     return;
   }
   RigCalibrationOptions options;
@@ -209,7 +219,8 @@ void RegisterCalibrate(CLI::App& app) {
       "and [wand] markers_m) the wand calibrates the rig and the L-frame (calibration/lframe/,\n"
       "[lframe] markers_m) sets the world frame; first intrinsics from "
       "calibration/intrinsics.toml,\n"
-      "else the board take, else [intrinsics] focal_px. Writes DIR/rig.toml (and, for a wand,\n"
+      "else the board take, else [intrinsics] focal_px; the wand refines k1, k2, p1, p2\n"
+      "(--distortion applies to the board). Writes DIR/rig.toml (and, for a wand,\n"
       "results/wand_coverage_<camera>.png)");
   cmd->add_option("dir", args->dir, "session folder")->required();
   AddDistortionOption(cmd, &args->num_distortion);

@@ -93,7 +93,7 @@ void Run(const RunArgs& args) {
                           (fs::exists(paths.calibration_corners(session.cameras.front())) ||
                            HasCalibrationImages(args.dir, session.cameras.front())));
   if (have_take && !(args.keep_rig && fs::exists(paths.rig_toml()))) {
-    timing.calibrate_s = fs::is_directory(paths.wand_dir()) ? CalibrateWandTake(args.dir, 2, true)
+    timing.calibrate_s = fs::is_directory(paths.wand_dir()) ? CalibrateWandTake(args.dir, {}, true)
                                                             : Calibrate(args.dir);
   } else {
     CheckInput(

@@ -23,10 +23,19 @@ void RegisterEvaluate(CLI::App& app);         // app/cmd_evaluate.cpp
 void RegisterConvert(CLI::App& app);          // app/cmd_convert.cpp
 void RegisterInfo(CLI::App& app);             // app/cmd_info.cpp
 
+// The flags of `hamilton calibrate` that the wand calibration honours too.
+struct WandCalibrateFlags {
+  int threads = 2;
+  double huber_px = 1.5;
+  double outlier_sigmas = 5.0;
+  int max_iterations = 200;
+};
+
 // Calibrates DIR's rig from its wand take (app/cmd_calibrate.cpp), with board intrinsics first
 // when the session also has a board take; writes rig.toml and the coverage pictures; prints the
 // summary (one line when `quiet`). Returns the calibration's seconds.
-double CalibrateWandTake(const std::filesystem::path& dir, int threads, bool quiet);
+double CalibrateWandTake(const std::filesystem::path& dir, const WandCalibrateFlags& flags,
+                         bool quiet);
 
 // True when stderr is a terminal: long stages show progress only then.
 bool ShowProgress();

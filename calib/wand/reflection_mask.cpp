@@ -1,5 +1,6 @@
 #include "calib/wand/reflection_mask.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -60,7 +61,12 @@ ReflectionMask FindStaticReflections(const CameraCentroids& take,
   ReflectionMask mask;
   mask.radius_px = options.mask_radius_px;
   const double min_frames = options.min_share * static_cast<double>(take.frames.size());
-  for (const auto& [key, cell] : cells) {
+  // Cells in key order, so that the mask does not depend on the hash map's order.
+  std::vector<int64_t> keys;
+  for (const auto& entry : cells) keys.push_back(entry.first);
+  std::sort(keys.begin(), keys.end());
+  for (const int64_t key : keys) {
+    const Cell& cell = cells.at(key);
     if (cell.blobs == 0) continue;
     const Eigen::Vector2d center = cell.sum / cell.blobs;
     const int64_t x = static_cast<int64_t>(std::floor(center.x() / options.cell_px));
