@@ -278,5 +278,23 @@ TEST(WandSession, MissingTablesAreNamed) {
   ExpectCalibrationError(dir, SessionPaths(dir).session_toml(), "[lframe].markers_m");
 }
 
+// calibration/intrinsics.toml is the first guess when present: [intrinsics] is then not needed.
+TEST(WandSession, IntrinsicsTomlIsTheFirstGuess) {
+  const fs::path dir = testing::TempDir() / "known";
+  const SyntheticSession session = GenerateSyntheticSession(TinyWandOptions(200));
+  WriteSyntheticSession(session, dir);
+  Rig known = session.rig;  // intrinsics known beforehand; their poses are ignored
+  for (Camera& camera : known.cameras) camera.cam_from_world = Rigid3d();
+  WriteRigToml(SessionPaths(dir).intrinsics_toml(), known);
+  SessionConfig config = ReadSessionToml(SessionPaths(dir).session_toml());
+  config.focal_px.reset();
+  WriteSessionToml(SessionPaths(dir).session_toml(), config);
+  WandCalibrationSummary summary;
+  const Rig rig = CalibrateWandSession(dir, WandCalibrationOptions(), &summary);
+  ASSERT_EQ(rig.cameras.size(), session.rig.cameras.size());
+  EXPECT_TRUE(summary.lframe_used);
+  EXPECT_LT(FocalError(rig, session.rig), 1e-3);
+}
+
 }  // namespace
 }  // namespace hamilton
