@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "calib/pose_averaging.h"
-#include "calib/wand/ray_triangulation.h"
 #include "calib/wand/wand_bundle_adjustment.h"
+#include "calib/wand/wand_statistics.h"
 #include "core/error.h"
 
 namespace hamilton {
@@ -39,23 +39,6 @@ std::map<int, std::vector<Eigen::Vector2d>> IdentifyInTake(
   return sightings;
 }
 
-Ray RayOf(const Camera& camera, const Eigen::Vector2d& pixel) {
-  return {camera.CenterInWorld(), camera.RayInWorld(pixel)};
-}
-
-// The point nearest to the rays of marker `m` in frame `frame` from the cameras that saw it.
-std::optional<Eigen::Vector3d> TriangulateMarker(const std::vector<Camera>& cameras,
-                                                 const std::vector<bool>& active,
-                                                 const WandSightings& sightings, int frame, int m) {
-  std::vector<Ray> rays;
-  for (size_t c = 0; c < cameras.size(); ++c) {
-    if (!active[c]) continue;
-    const auto it = sightings[c].find(frame);
-    if (it != sightings[c].end()) rays.push_back(RayOf(cameras[c], it->second[m]));
-  }
-  return NearestPointToRays(rays);
-}
-
 // First wand poses for the frames seen by two or more active cameras, and their observations.
 void FirstWands(const std::vector<bool>& active, const WandSightings& sightings,
                 const std::vector<double>& markers_m, double max_length_error, int num_frames,
@@ -64,9 +47,9 @@ void FirstWands(const std::vector<bool>& active, const WandSightings& sightings,
   const int last = static_cast<int>(markers_m.size()) - 1;
   for (int frame = 0; frame < num_frames; ++frame) {
     const std::optional<Eigen::Vector3d> first =
-        TriangulateMarker(state->cameras, active, sightings, frame, 0);
+        TriangulateWandMarker(state->cameras, active, sightings, frame, 0);
     const std::optional<Eigen::Vector3d> end =
-        TriangulateMarker(state->cameras, active, sightings, frame, last);
+        TriangulateWandMarker(state->cameras, active, sightings, frame, last);
     if (!first || !end) continue;
     const double seen = (*end - *first).norm();
     if (!(std::abs(seen - length) <= max_length_error * length)) continue;
@@ -101,73 +84,6 @@ int DropOutliers(const std::vector<double>& markers_m, const WandAdjustmentState
   const int count = static_cast<int>(observations->size() - kept.size());
   *observations = std::move(kept);
   return count;
-}
-
-double DistanceToCentroidRay(const Camera& camera, const Eigen::Vector2d& pixel,
-                             const Eigen::Vector3d& point) {
-  return DistanceToRay(RayOf(camera, pixel), point);
-}
-
-// Per camera and overall: points, RMS error, mean ray error.
-void SummariseResiduals(const std::vector<WandObservation>& observations,
-                        const std::vector<double>& markers_m, const WandAdjustmentState& state,
-                        int num_free_parameters, WandCalibrationSummary* summary) {
-  const std::vector<double> errors = WandReprojectionErrors(observations, markers_m, state);
-  std::vector<double> sum2(state.cameras.size(), 0.0), ray_sum(state.cameras.size(), 0.0);
-  double total2 = 0.0, total_ray = 0.0;
-  for (size_t i = 0; i < observations.size(); ++i) {
-    const WandObservation& o = observations[i];
-    WandCameraSummary& camera = summary->cameras[o.camera];
-    const Eigen::Vector3d point = state.wands[o.wand].Marker(markers_m[o.marker] - markers_m[0]);
-    const double ray = DistanceToCentroidRay(state.cameras[o.camera], o.pixel, point);
-    ++camera.points_used;
-    camera.pixels.push_back(o.pixel);
-    sum2[o.camera] += errors[i] * errors[i];
-    ray_sum[o.camera] += ray;
-    total2 += errors[i] * errors[i];
-    total_ray += ray;
-  }
-  for (size_t c = 0; c < state.cameras.size(); ++c) {
-    WandCameraSummary& camera = summary->cameras[c];
-    if (camera.points_used == 0) continue;
-    camera.rms_px = std::sqrt(sum2[c] / (2.0 * camera.points_used));
-    camera.mean_ray_error_mm = 1000.0 * ray_sum[c] / camera.points_used;
-  }
-  const double n = static_cast<double>(observations.size());
-  summary->points_used = static_cast<int>(observations.size());
-  summary->rms_px = n > 0 ? std::sqrt(total2 / (2.0 * n)) : 0.0;
-  summary->mean_ray_error_mm = n > 0 ? 1000.0 * total_ray / n : 0.0;
-  const double dof = 2.0 * n - num_free_parameters;
-  summary->sigma_estimate_px = dof > 0 ? std::sqrt(total2 / dof) : 0.0;
-}
-
-// The wand's length triangulated as free points, frame by frame, through the calibrated rig.
-void SummariseWandLength(const std::vector<Camera>& cameras, const std::vector<bool>& active,
-                         const WandSightings& sightings, int last, int num_frames,
-                         WandCalibrationSummary* summary) {
-  std::vector<double> lengths;
-  for (int frame = 0; frame < num_frames; ++frame) {
-    const std::optional<Eigen::Vector3d> first =
-        TriangulateMarker(cameras, active, sightings, frame, 0);
-    const std::optional<Eigen::Vector3d> end =
-        TriangulateMarker(cameras, active, sightings, frame, last);
-    if (first && end) lengths.push_back(1000.0 * (*end - *first).norm());
-  }
-  if (lengths.empty()) return;
-  // Misidentified frames would dominate a plain mean: the statistics use the frames within 5 %
-  // of the median.
-  const double median = Median(lengths);
-  double sum = 0.0, sum2 = 0.0;
-  int count = 0;
-  for (double l : lengths) {
-    if (std::abs(l - median) > 0.05 * median) continue;
-    sum += l;
-    sum2 += l * l;
-    ++count;
-  }
-  summary->wand_length_frames = count;
-  summary->wand_length_mean_mm = sum / count;
-  summary->wand_length_sd_mm = std::sqrt(std::max(0.0, sum2 / count - std::pow(sum / count, 2)));
 }
 
 int NumFrames(const std::vector<WandCalibrationInput>& cameras) {
@@ -335,7 +251,7 @@ Rig CalibrateWand(const std::vector<double>& markers_m,
              &observations);
   s.frames_used = static_cast<int>(state.wands.size());
   Adjust(markers_m, options, &observations, &state, &s);
-  SummariseResiduals(observations, markers_m, state, s.num_free_parameters, &s);
+  SummariseWandResiduals(observations, markers_m, state, s.num_free_parameters, &s);
   SetWorldByLFrame(cameras, lframe_layout, masks, active, options, &state, &s);
   SummariseWandLength(state.cameras, active, sightings, static_cast<int>(markers_m.size()) - 1,
                       NumFrames(cameras), &s);
