@@ -113,8 +113,9 @@ void InfoSession(const fs::path& dir) {
   std::cout << "session: " << s.name << "\nrate: " << s.rate_hz << " Hz\nframes: " << s.frames
             << " (" << (s.rate_hz > 0 ? s.frames / s.rate_hz : 0.0) << " s)\ncameras:";
   for (const std::string& c : s.cameras) std::cout << " " << c;
+  std::cout << "\n";
   if (s.board)
-    std::cout << "\nboard: " << BoardTypeName(s.board->type) << " " << s.board->cols << "x"
+    std::cout << "board: " << BoardTypeName(s.board->type) << " " << s.board->cols << "x"
               << s.board->rows << ", square " << s.board->square_m << " m\n";
   if (!s.wand_markers_m.empty()) {
     std::cout << "wand: " << s.wand_markers_m.size() << " markers over "
@@ -125,6 +126,11 @@ void InfoSession(const fs::path& dir) {
   for (const std::string& c : s.cameras)
     std::cout << c << ": calibration "
               << TakeDescription(dir / "calibration", c, paths.calibration_corners(c))
+              << (fs::exists(paths.wand_csv(c)) ? "; wand " + paths.wand_csv(c).filename().string()
+                                                : "")
+              << (fs::exists(paths.lframe_csv(c))
+                      ? "; L-frame " + paths.lframe_csv(c).filename().string()
+                      : "")
               << "; capture " << TakeDescription(dir / "capture", c, paths.capture_csv(c)) << "\n";
   auto present = [](const fs::path& p) { return fs::exists(p) ? "yes" : "no"; };
   std::cout << "rig.toml: " << present(paths.rig_toml())
