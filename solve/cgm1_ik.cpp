@@ -45,6 +45,13 @@ SegmentFrames FittedFrames(const Model& model, const Cgm1Subject& subject,
 
 }  // namespace
 
+SolveOptions Cgm1IkSolveOptions() {
+  SolveOptions options;
+  options.ik.rest_prior_m_per_rad = 0.0;
+  options.restart_refinements = 100;
+  return options;
+}
+
 Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
                          const Cgm1RigidSkeleton& rigid, const MarkerTrajectories& trajectories,
                          const SolveOptions& options) {

@@ -17,12 +17,23 @@ struct Cgm1IkResult {
   SolveSummary ik;  // marker residuals, iterations, timing
 };
 
+// The IK's options for a calibrated rigid skeleton. Every rigid segment of such a skeleton carries
+// two or more markers besides its joint, so nothing is left to the rest prior (IkOptions), whose
+// pull toward the static pose only biases what the markers determine: noise free, it held the feet
+// of random poses up to 1 degree off. The frames that start from a guess rather than a prediction
+// (the first, the first after a gap) are refined until the prior toward their warm start has
+// moved onto the solution: each refinement shrinks that bias by a factor of s^2 / (s^2 + n L^2),
+// which for the feet (heel a few centimetres off the ankle-toe line) is near one, so it takes
+// about a hundred (measured on random poses: 0.13 degrees left after 30, 1e-6 after 100), each
+// of one or two iterations once converged.
+SolveOptions Cgm1IkSolveOptions();
+
 // Labels are matched without their subject prefix. Frames the model builds from a direction and
 // another segment's axis (Plug-in Gait's foot and forearm) are rebuilt the model's way from the
 // fitted points: their twist about that direction, which no marker fixes, follows the other
 // segment as in Plug-in Gait (a two-degree-of-freedom ankle), instead of the IK's priors.
 Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
                          const Cgm1RigidSkeleton& rigid, const MarkerTrajectories& trajectories,
-                         const SolveOptions& options = {});
+                         const SolveOptions& options = Cgm1IkSolveOptions());
 
 }  // namespace hamilton
