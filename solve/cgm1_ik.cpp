@@ -45,6 +45,28 @@ SegmentFrames FittedFrames(const Model& model, const Cgm1Subject& subject,
 
 }  // namespace
 
+std::vector<IkJointLimit> Cgm1JointLimits(const Model& model, const Cgm1RigidSkeleton& rigid) {
+  constexpr double kRadPerDeg = M_PI / 180.0;
+  std::vector<IkJointLimit> out;
+  for (const ModelSegment& s : model.segments) {
+    const std::optional<int> segment = rigid.skeleton.FindSegment(s.name);
+    if (!s.limits || !segment) continue;
+    IkJointLimit limit;
+    limit.segment = *segment;
+    for (const AnatomicalAttachment& a : rigid.anatomical) {
+      if (a.segment == s.name) limit.axes = a.axes;
+      if (a.segment == s.parent) limit.parent_axes = a.axes;
+    }
+    limit.sequence = s.limits->sequence;
+    for (int c = 0; c < 3; ++c) {
+      limit.min_rad[c] = kRadPerDeg * s.limits->min_deg[c];
+      limit.max_rad[c] = kRadPerDeg * s.limits->max_deg[c];
+    }
+    out.push_back(limit);
+  }
+  return out;
+}
+
 SolveOptions Cgm1IkSolveOptions() {
   SolveOptions options;
   options.ik.rest_prior_m_per_rad = 0.0;
@@ -58,7 +80,9 @@ Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
   MarkerTrajectories bare = trajectories;
   for (std::string& label : bare.labels) label = std::string(BareMarkerLabel(label));
   const MarkerIndex index(bare);
-  const TakeSolution solution = SolveTake(rigid.skeleton, bare, options);
+  SolveOptions limited = options;
+  if (limited.ik.joint_limits.empty()) limited.ik.joint_limits = Cgm1JointLimits(model, rigid);
+  const TakeSolution solution = SolveTake(rigid.skeleton, bare, limited);
   Cgm1IkResult out;
   out.ik = solution.summary;
   out.kinematics = EmptyKinematics(model, bare.num_frames);

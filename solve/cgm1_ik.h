@@ -28,10 +28,15 @@ struct Cgm1IkResult {
 // of one or two iterations once converged.
 SolveOptions Cgm1IkSolveOptions();
 
+// The model's joint limits ([segment.limits]) on the rigid skeleton's segments: on the rotation
+// from the parent's anatomical frame to the segment's, as they are fixed in their rigid segments.
+std::vector<IkJointLimit> Cgm1JointLimits(const Model& model, const Cgm1RigidSkeleton& rigid);
+
 // Labels are matched without their subject prefix. Frames the model builds from a direction and
 // another segment's axis (Plug-in Gait's foot and forearm) are rebuilt the model's way from the
 // fitted points: their twist about that direction, which no marker fixes, follows the other
 // segment as in Plug-in Gait (a two-degree-of-freedom ankle), instead of the IK's priors.
+// The model's joint limits are applied unless options.ik.joint_limits already holds some.
 Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
                          const Cgm1RigidSkeleton& rigid, const MarkerTrajectories& trajectories,
                          const SolveOptions& options = Cgm1IkSolveOptions());

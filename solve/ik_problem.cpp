@@ -23,6 +23,12 @@ std::string IkOptions::Check() const {
   if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) || !(parameter_tolerance >= 0.0))
     return "IkOptions tolerances must be >= 0";
   if (min_visible_markers < 1) return "IkOptions::min_visible_markers must be >= 1";
+  if (!(joint_limit_m_per_rad > 0.0) || !std::isfinite(joint_limit_m_per_rad))
+    return "IkOptions::joint_limit_m_per_rad must be positive";
+  for (const IkJointLimit& limit : joint_limits) {
+    const std::string problem = limit.Check();
+    if (!problem.empty()) return problem;
+  }
   return "";
 }
 
@@ -93,6 +99,14 @@ IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
       prior_costs_.push_back(RotationPriorCost::Create(options.rest_prior_m_per_rad, identity_));
       problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
     }
+  }
+
+  for (const IkJointLimit& limit : options.joint_limits) {
+    CheckArgument(limit.segment > 0 && limit.segment < num_segments,
+                  "IkOptions::joint_limits: segment index out of range (or the root)");
+    if (!driven_[limit.segment]) continue;
+    prior_costs_.push_back(JointLimitCost::Create(options.joint_limit_m_per_rad, limit));
+    problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * limit.segment]);
   }
 
   marker_costs_.resize(num_markers);

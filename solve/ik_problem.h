@@ -41,6 +41,7 @@
 #include <Eigen/Core>
 
 #include "core/skeleton.h"
+#include "solve/joint_limit_cost.h"
 
 namespace ceres {
 class CostFunction;
@@ -91,6 +92,14 @@ struct IkOptions {
   double parameter_tolerance = 1e-8;
   // Frames with fewer visible, matched markers are not solved: the pose is kept as given.
   int min_visible_markers = 3;
+  // Joint limits as soft costs (solve/joint_limit_cost.h), at most one per segment, on the
+  // segments the problem estimates; empty for none. The skeleton's (IK mode fills them from the
+  // model file, solve/cgm1_ik.h).
+  std::vector<IkJointLimit> joint_limits;
+  // Their stiffness, metres of marker error per radian beyond a limit (1 m/rad: a degree beyond
+  // weighs like 17 mm of marker error, so a limit gives way only to markers that clearly demand
+  // it).
+  double joint_limit_m_per_rad = 1.0;
 
   // Empty when valid, else what is wrong.
   std::string Check() const;

@@ -6,6 +6,8 @@
 // angles say which two frames, which Euler sequence, and the order, signs and offsets of the
 // reported components. Evaluated in dependency order, frame by frame (solve/model_evaluate.h).
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,11 +68,21 @@ struct ModelFrame {
   std::string heel;  // "foot": the heel marker of the static calibration
 };
 
+// A joint's range (IK mode's soft limits, solve/joint_limit_cost.h): the Euler angles of the
+// segment's rotation relative to its parent from the static pose, in the segment's anatomical
+// axes, in an intrinsic Tait-Bryan sequence; degrees.
+struct ModelJointLimit {
+  std::string sequence = "YXZ";
+  std::array<double, 3> min_deg{-180.0, -180.0, -180.0};
+  std::array<double, 3> max_deg{180.0, 180.0, 180.0};
+};
+
 struct ModelSegment {
   std::string name;
   std::string parent;  // "" for the root
   std::vector<std::string> markers;
   ModelFrame frame;
+  std::optional<ModelJointLimit> limits;  // [segment.limits]
   int line = 0;
 };
 

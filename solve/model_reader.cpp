@@ -163,6 +163,31 @@ ModelFrame ReadFrame(const Table& t) {
   return f;
 }
 
+std::array<double, 3> Triple(const Table& t, std::string_view key, std::array<double, 3> def) {
+  if (!t.Has(key)) return def;
+  const std::vector<double> v = t.Doubles(key);
+  if (v.size() != 3) t.Fail(key, "want 3 numbers");
+  return {v[0], v[1], v[2]};
+}
+
+ModelJointLimit ReadLimits(const Table& t) {
+  ModelJointLimit l;
+  l.sequence = t.OptionalString("sequence").value_or("YXZ");
+  try {
+    const EulerSequence seq = EulerSequence::Parse(l.sequence);
+    if (!seq.intrinsic || IsProperEuler(seq))
+      t.Fail("sequence", "want intrinsic Tait-Bryan (\"YXZ\")");
+  } catch (const std::invalid_argument& e) {
+    t.Fail("sequence", e.what());
+  }
+  l.min_deg = Triple(t, "min_deg", l.min_deg);
+  l.max_deg = Triple(t, "max_deg", l.max_deg);
+  for (int c = 0; c < 3; ++c)
+    if (!(l.min_deg[c] <= l.max_deg[c]) || l.min_deg[c] < -180.0 || l.max_deg[c] > 180.0)
+      t.Fail("min_deg", "want -180 <= min_deg <= max_deg <= 180 for each angle");
+  return l;
+}
+
 ModelSegment ReadSegment(const Table& t) {
   ModelSegment s;
   s.name = t.String("name");
@@ -172,14 +197,12 @@ ModelSegment ReadSegment(const Table& t) {
   const std::optional<Table> frame = t.OptionalSubTable("frame");
   if (!frame) t.Fail("frame", "missing frame definition");
   s.frame = ReadFrame(*frame);
+  if (const std::optional<Table> limits = t.OptionalSubTable("limits")) {
+    if (s.markers.empty() || s.parent.empty())
+      t.Fail("limits", "only a segment with markers and a parent has a joint to limit");
+    s.limits = ReadLimits(*limits);
+  }
   return s;
-}
-
-std::array<double, 3> Triple(const Table& t, std::string_view key, std::array<double, 3> def) {
-  if (!t.Has(key)) return def;
-  const std::vector<double> v = t.Doubles(key);
-  if (v.size() != 3) t.Fail(key, "want 3 numbers");
-  return {v[0], v[1], v[2]};
 }
 
 AngleDefinition ReadAngle(const Table& t) {
