@@ -139,6 +139,31 @@ TEST(ModelReader, UnknownMethodAndMeasurementAreErrors) {
             std::string::npos);
 }
 
+TEST(ModelReader, ReadsJointLimitsAndRejectsBadOnes) {
+  const std::string thigh_frame = "origin = \"LHJC\" }\n";
+  const auto with = [&](const std::string& limits) {
+    return Replace(kValid, thigh_frame, thigh_frame + "limits = " + limits + "\n");
+  };
+  const Model model = ReadModel(
+      Write(with("{ sequence = \"YXZ\", min_deg = [-20, -30, -40], max_deg = [120, 30, 40] }")));
+  const ModelSegment& thigh = model.segments[model.FindSegment("Thigh")];
+  ASSERT_TRUE(thigh.limits.has_value());
+  EXPECT_EQ(thigh.limits->sequence, "YXZ");
+  EXPECT_DOUBLE_EQ(thigh.limits->min_deg[0], -20.0);
+  EXPECT_DOUBLE_EQ(thigh.limits->max_deg[2], 40.0);
+  EXPECT_FALSE(model.segments[model.FindSegment("Pelvis")].limits.has_value());
+
+  const std::string inverted = ErrorOf(with("{ min_deg = [10, 0, 0], max_deg = [0, 0, 0] }"));
+  EXPECT_NE(inverted.find("model.toml"), std::string::npos) << inverted;
+  EXPECT_NE(inverted.find("min_deg"), std::string::npos) << inverted;
+  EXPECT_NE(ErrorOf(with("{ sequence = \"YXY\" }")).find("Tait-Bryan"), std::string::npos);
+  EXPECT_NE(ErrorOf(with("{ max_deg = [190, 0, 0] }")).find("180"), std::string::npos);
+  // The root has no joint to limit.
+  const std::string root =
+      ErrorOf(Replace(kValid, "origin = \"mid\" }\n", "origin = \"mid\" }\nlimits = { }\n"));
+  EXPECT_NE(root.find("joint to limit"), std::string::npos) << root;
+}
+
 TEST(ModelReader, ShippedModelsAreFoundByName) {
   const Model full = LoadModel("cgm1");
   const Model lower = LoadModel("cgm1-lower");
