@@ -111,9 +111,7 @@ double JointErrorDeg(const Skeleton& skeleton, int segment, const Eigen::Quatern
 void ExpectPosesComeBack(const char* model_name) {
   HAMILTON_REQUIRE_SHARED(static_path, testing::kPigStatic);
   const Model model = LoadModel(model_name);
-  const C3dFile static_c3d = testing::WithoutStaticOffsets(ReadC3d(static_path));
-  const Cgm1Calibration calibration = CalibrateCgm1(
-      model, C3dToTrajectories(static_c3d), static_path.string(), testing::PigSubject(static_c3d));
+  const Cgm1Calibration calibration = testing::CalibratePig(model, static_path);
   const Skeleton& skeleton = calibration.rigid.skeleton;
   std::mt19937 rng(8);
   std::vector<double> worst(skeleton.segments.size(), 0.0);

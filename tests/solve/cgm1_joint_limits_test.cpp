@@ -47,9 +47,7 @@ TEST(Cgm1JointLimits, HiddenForearmStaysWithinItsLimitsAndReturnsWithoutAFlip) {
   HAMILTON_REQUIRE_SHARED(static_path, testing::kPigStatic);
   HAMILTON_REQUIRE_SHARED(motion_path, testing::kPigMotion);
   const Model model = LoadModel("cgm1");
-  const C3dFile static_c3d = testing::WithoutStaticOffsets(ReadC3d(static_path));
-  const Cgm1Calibration calibration = CalibrateCgm1(
-      model, C3dToTrajectories(static_c3d), static_path.string(), testing::PigSubject(static_c3d));
+  const Cgm1Calibration calibration = testing::CalibratePig(model, static_path);
   const Cgm1RigidSkeleton& rigid = calibration.rigid;
   const std::vector<IkJointLimit> limits = Cgm1JointLimits(model, rigid);
   const int forearm = *rigid.skeleton.FindSegment("LeftForeArm");

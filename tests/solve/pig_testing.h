@@ -5,6 +5,7 @@
 // the ones Vicon stored in the motion trial.
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ inline SubjectMeasurements PigSubject(const C3dFile& static_c3d) {
   m.Set("HeadFlat", 1.0, "test subject");
   m.MergeFallback(SubjectFromC3dProcessing(static_c3d, "static"));
   return m;
+}
+
+// The subject calibrated from the static trial at `static_path` as above.
+inline Cgm1Calibration CalibratePig(const Model& model, const std::filesystem::path& static_path) {
+  const C3dFile static_c3d = WithoutStaticOffsets(ReadC3d(static_path));
+  return CalibrateCgm1(model, C3dToTrajectories(static_c3d), static_path.string(),
+                       PigSubject(static_c3d));
 }
 
 // RMS and largest absolute difference per component (degrees) over frames where both exist.
