@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "solve/cgm1_ik.h"
 #include "solve/solve_lab_file.h"
 #include "solve/solve_session.h"
 
@@ -28,6 +30,7 @@ struct SolveFlags {
   std::string skeleton;  // lab-file mode
   std::string out;
   std::string method = "direct";
+  std::set<std::string> given;  // the IK flags given on the command line ("--loss", ...)
 };
 
 IkLoss ParseLoss(const std::string& name) {
@@ -39,7 +42,24 @@ IkLoss ParseLoss(const std::string& name) {
   return it->second;
 }
 
-SolveOptions SolveOptionsFromFlags(const SolveFlags& flags) {
+// The IK options: `base` with every flag the user gave (a session solve starts from the flags'
+// defaults, a calibrated subject's trial from Cgm1IkSolveOptions()).
+SolveOptions SolveOptionsFromFlags(const SolveFlags& flags, SolveOptions solve) {
+  const auto given = [&](const char* name) { return flags.given.count(name) > 0; };
+  if (given("--loss")) solve.ik.loss = ParseLoss(flags.loss);
+  if (given("--loss-scale-mm")) solve.ik.loss_scale_m = flags.loss_scale_mm * 1e-3;
+  if (given("--prior-mm-per-rad"))
+    solve.ik.rotation_prior_m_per_rad = flags.prior_mm_per_rad * 1e-3;
+  if (given("--rest-prior-mm-per-rad"))
+    solve.ik.rest_prior_m_per_rad = flags.rest_prior_mm_per_rad * 1e-3;
+  if (given("--max-iterations")) solve.ik.max_iterations = flags.max_iterations;
+  if (given("--first-frame-iterations"))
+    solve.first_frame_max_iterations = flags.first_frame_iterations;
+  return solve;
+}
+
+// A session solve: every IK flag with its shown default.
+SolveOptions SessionSolveOptions(const SolveFlags& flags) {
   SolveOptions solve;
   solve.ik.loss = ParseLoss(flags.loss);
   solve.ik.loss_scale_m = flags.loss_scale_mm * 1e-3;
@@ -56,7 +76,7 @@ void RunSolveLabFile(const SolveFlags& flags) {
   CheckInput(std::filesystem::is_regular_file(flags.skeleton), flags.skeleton, "", "no such file");
   LabSolveOptions options;
   options.method = flags.method;
-  options.ik = SolveOptionsFromFlags(flags);
+  options.ik = SolveOptionsFromFlags(flags, Cgm1IkSolveOptions());
   CheckOptions(options);
   const LabSolveSummary summary = SolveLabFile(flags.dir, flags.skeleton, flags.out, options);
   std::printf("solved %s\n%s", flags.dir.c_str(), summary.Format().c_str());
@@ -69,7 +89,7 @@ void RunSolve(const SolveFlags& flags) {
   const std::filesystem::path dir(flags.dir);
   CheckInput(std::filesystem::is_directory(dir), flags.dir, "", "no such session folder");
   SolveSessionOptions options;
-  options.solve = SolveOptionsFromFlags(flags);
+  options.solve = SessionSolveOptions(flags);
   options.write_bvh = !flags.no_bvh;
   CheckOptions(options);
 
@@ -133,7 +153,13 @@ void RegisterSolve(CLI::App& app) {
                   "iterations of the first solved frame")
       ->capture_default_str();
   cmd->add_flag("--no-bvh", flags->no_bvh, "do not write results/motion.bvh");
-  cmd->callback([flags] { RunSolve(*flags); });
+  cmd->callback([flags, cmd] {
+    for (const char* name :
+         {"--loss", "--loss-scale-mm", "--prior-mm-per-rad", "--rest-prior-mm-per-rad",
+          "--max-iterations", "--first-frame-iterations"})
+      if (cmd->get_option(name)->count() > 0) flags->given.insert(name);
+    RunSolve(*flags);
+  });
 }
 
 }  // namespace hamilton::app
