@@ -33,7 +33,8 @@ if [ -f "$PIG/PiG_Calibration-FlatFoot-Full.c3d" ]; then
   mkdir -p "$OUT-pig"
   printf '[subject]\nMarkerDiameter = 16.0\nFlatFoot = true\nHeadFlat = true\n' > "$OUT-pig/subject.toml"
   $H calibrate-subject "$PIG/PiG_Calibration-FlatFoot-Full.c3d" --model cgm1 \
-    --subject "$OUT-pig/subject.toml" --out "$OUT-pig/skeleton.toml" | tail -n 12
+    --subject "$OUT-pig/subject.toml" --out "$OUT-pig/skeleton.toml" |
+    sed -n '/^computed from the static trial/,/^ignored/p'
   $H solve "$PIG/PiG_Motion-FlatFoot-Full.c3d" --skeleton "$OUT-pig/skeleton.toml" \
     --out "$OUT-pig" --method direct
 fi
