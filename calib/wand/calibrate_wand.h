@@ -83,6 +83,8 @@ struct WandCalibrationSummary {
   double wand_length_mean_mm = 0.0;
   double wand_length_sd_mm = 0.0;
   int wand_length_frames = 0;
+  // The lengths behind the mean and sd (the frames within 5 % of the median), mm.
+  std::vector<double> wand_length_samples_mm;
   bool lframe_used = false;  // the L-frame set the world frame (else the root camera)
   LFrameSummary lframe;
   std::string root_camera;

@@ -77,6 +77,7 @@ void SummariseWandLength(const std::vector<Camera>& cameras, const std::vector<b
         TriangulateWandMarker(cameras, active, sightings, frame, last);
     if (first && end) lengths.push_back(1000.0 * (*end - *first).norm());
   }
+  summary->wand_length_samples_mm.clear();
   if (lengths.empty()) return;
   // Misidentified frames would dominate a plain mean: the statistics use the frames within 5 %
   // of the median.
@@ -88,6 +89,7 @@ void SummariseWandLength(const std::vector<Camera>& cameras, const std::vector<b
     sum += l;
     sum2 += l * l;
     ++count;
+    summary->wand_length_samples_mm.push_back(l);
   }
   summary->wand_length_frames = count;
   summary->wand_length_mean_mm = sum / count;

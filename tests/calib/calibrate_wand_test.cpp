@@ -125,6 +125,10 @@ TEST_F(TinyWandSession, ReprojectionErrorIsTheNoiseFloor) {
   }
   // The wand, triangulated through the rig as free points, has its length.
   EXPECT_NEAR(s.wand_length_mean_mm, 500.0, 0.2);
+  ASSERT_EQ(static_cast<int>(s.wand_length_samples_mm.size()), s.wand_length_frames);
+  double sum = 0.0;
+  for (double l : s.wand_length_samples_mm) sum += l;
+  EXPECT_NEAR(sum / s.wand_length_frames, s.wand_length_mean_mm, 1e-9);
 }
 
 // RMS over the cameras of the relative focal length error.
