@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "app/calibration_figures.h"
 #include "app/commands.h"
 #include "calib/calibrate_rig.h"
 #include "calib/session_corners.h"
@@ -62,7 +63,8 @@ void PrintSummary(const RigCalibrationSummary& summary, const std::filesystem::p
         "warning: no floor view: the world frame is camera %s's frame, not Z-up on the "
         "floor\n",
         summary.cameras.front().name.c_str());
-  std::printf("wrote %s\n", rig_path.string().c_str());
+  std::printf("wrote %s, results/calibration.toml and results/board_coverage_<camera>.png\n",
+              rig_path.string().c_str());
 }
 
 void PrintWandSummary(const WandCalibrationSummary& summary, const Rig& rig) {
@@ -137,12 +139,7 @@ double CalibrateWandTake(const std::filesystem::path& dir, const WandCalibrateFl
       CalibrateWandSession(dir, options, &summary, board_intrinsics ? &*board_intrinsics : nullptr);
   ClearProgressLine();
   WriteRigToml(paths.rig_toml(), rig);
-  for (const WandCameraSummary& camera : summary.cameras) {
-    const std::optional<int> index = rig.Find(camera.name);
-    if (index)
-      WriteWandCoveragePng(paths.results() / ("wand_coverage_" + camera.name + ".png"),
-                           rig.cameras[*index], camera.pixels);
-  }
+  WriteWandCalibrationFigures(dir, rig, summary);
   if (quiet) {
     std::printf(
         "calibrate    %zu cameras from the wand, RMS reprojection error %.4f px, %.2f s -> "
@@ -152,7 +149,8 @@ double CalibrateWandTake(const std::filesystem::path& dir, const WandCalibrateFl
       std::fprintf(stderr, "warning: %s\n", warning.c_str());
   } else {
     PrintWandSummary(summary, rig);
-    std::printf("wrote %s and results/wand_coverage_<camera>.png\n", paths.rig_toml().c_str());
+    std::printf("wrote %s, results/calibration.toml and results/wand_coverage_<camera>.png\n",
+                paths.rig_toml().c_str());
   }
   return summary.time_s;
 }
@@ -202,6 +200,7 @@ void Run(const CalibrateArgs& args) {
   PrintDetection(detection);
   const std::filesystem::path rig_path = SessionPaths(dir).rig_toml();
   WriteRigToml(rig_path, rig);
+  WriteBoardCalibrationFigures(dir, rig, summary);
   PrintSummary(summary, rig_path);
 }
 
@@ -220,8 +219,8 @@ void RegisterCalibrate(CLI::App& app) {
       "[lframe] markers_m) sets the world frame; first intrinsics from "
       "calibration/intrinsics.toml,\n"
       "else the board take, else [intrinsics] focal_px; the wand refines k1, k2, p1, p2\n"
-      "(--distortion applies to the board). Writes DIR/rig.toml (and, for a wand,\n"
-      "results/wand_coverage_<camera>.png)");
+      "(--distortion applies to the board). Writes DIR/rig.toml, results/calibration.toml (the\n"
+      "figures per camera) and results/<board|wand>_coverage_<camera>.png");
   cmd->add_option("dir", args->dir, "session folder")->required();
   AddDistortionOption(cmd, &args->num_distortion);
   cmd->add_option("--huber", args->huber_px, "Huber loss scale, pixels (0: none)")

@@ -36,7 +36,16 @@ fs::path ReportWebDir() {
 fs::path WriteSessionReport(const fs::path& dir, report::ReportOptions options) {
   if (fs::is_directory(SessionPaths(dir).truth())) {
     try {
-      options.evaluation_json = EvaluationToJson(EvaluateSessionDir(dir));
+      const SessionEvaluation evaluation = EvaluateSessionDir(dir);
+      options.evaluation_json = EvaluationToJson(evaluation);
+      const auto floats = [](const std::vector<double>& values) {
+        return std::vector<float>(values.begin(), values.end());
+      };
+      if (evaluation.reconstruction)
+        options.truth_marker_error_mm = floats(evaluation.reconstruction->marker_rmse_per_frame_mm);
+      if (evaluation.solve)
+        options.truth_joint_angle_error_deg =
+            floats(evaluation.solve->joint_angle_rmse_per_frame_deg);
     } catch (const InputError& e) {
       options.evaluation_note = std::string("The evaluation failed: ") + e.what();
     }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/calibration_figures.h"
 #include "app/commands.h"
 #include "calib/calibrate_rig.h"
 #include "calib/session_corners.h"
@@ -38,6 +39,7 @@ double Calibrate(const fs::path& dir) {
   const Rig rig = CalibrateSession(dir, options, &summary);
   ClearProgressLine();
   WriteRigToml(SessionPaths(dir).rig_toml(), rig);
+  WriteBoardCalibrationFigures(dir, rig, summary);
   std::printf("calibrate    %zu cameras, RMS reprojection error %.4f px, %.2f s -> rig.toml\n",
               rig.cameras.size(), summary.rms_px, summary.time_s);
   return summary.time_s;

@@ -78,7 +78,7 @@ std::vector<Chart> C3dAngleCharts(const C3dFile& c3d, const std::vector<std::str
 
 Section MarkersSection(const MarkerTrajectories& markers, const FileViewOptions& options,
                        const std::string& what) {
-  Section section{"file", "File", {}, {}, {}, {}, {}};
+  Section section{"file", "File", {}, {}, {}, {}, {}, {}};
   char text[160];
   std::snprintf(text, sizeof(text), "%s: %d markers, %d frames at %g Hz.", what.c_str(),
                 markers.num_markers(), markers.num_frames, markers.rate_hz);
@@ -100,7 +100,7 @@ Report ViewC3d(const fs::path& path, const FileViewOptions& options) {
   Report report;
   report.scene = SceneFromTrajectories(markers);
   report.sections.push_back(MarkersSection(markers, options, "C3D"));
-  Section angle_section{"angles", "Angles (POINT:ANGLES)", {}, {}, {}, {}, {}};
+  Section angle_section{"angles", "Angles (POINT:ANGLES)", {}, {}, {}, {}, {}, {}};
   angle_section.charts = C3dAngleCharts(c3d, all.labels, angles, options.chart_points);
   if (angle_section.charts.empty())
     angle_section.notes.push_back("The file lists no POINT:ANGLES.");
@@ -128,7 +128,7 @@ Report ViewBvh(const fs::path& path) {
   for (int f = 0; f < motion.num_frames(); ++f)
     for (const Eigen::Vector3d& p : BvhJointPositions(motion, f))
       for (int k = 0; k < 3; ++k) scene.segment_positions.push_back(static_cast<float>(p[k]));
-  Section section{"file", "File", {}, {}, {}, {}, {}};
+  Section section{"file", "File", {}, {}, {}, {}, {}, {}};
   char text[200];
   std::snprintf(text, sizeof(text),
                 "BVH: %zu joints (end sites included), %d frames at %g Hz; drawn Z up, in %s.",

@@ -19,6 +19,15 @@ struct Chart {
   std::vector<float> time_s;
   std::vector<std::string> names;          // one per series
   std::vector<std::vector<float>> series;  // each time_s.size() long
+  // The x axis: time in seconds unless the chart says otherwise (e.g. a histogram's "mm").
+  std::string x_unit = "s";
+  bool bars = false;  // drawn as bars (a histogram: time_s holds the bins' centres)
+};
+
+// A picture shown in a section, e.g. a camera's coverage picture: a PNG, base64.
+struct Image {
+  std::string title;
+  std::string png_base64;
 };
 
 struct Table {
@@ -34,6 +43,9 @@ enum StatusCode : uint8_t {
   kStatusFilled = 1,    // some filled (residual 0), none missing
   kStatusPartGap = 2,   // some missing
   kStatusGap = 3,       // all missing
+  // kStatusFilledBy + k: some filled by StatusGrid::fill_methods[k] (results/fills.csv), none
+  // missing (a bin filled by several methods takes the one with the most samples).
+  kStatusFilledBy = 4,
 };
 struct StatusGrid {
   std::vector<std::string> markers;
@@ -41,6 +53,7 @@ struct StatusGrid {
   int frames_per_bin = 1;
   double rate_hz = 0.0;
   std::vector<uint8_t> codes;
+  std::vector<std::string> fill_methods;  // empty when the take has no results/fills.csv
 };
 
 struct Section {
@@ -50,6 +63,7 @@ struct Section {
   std::vector<Table> tables;
   std::vector<StatusGrid> grids;
   std::vector<Chart> charts;
+  std::vector<Image> images;
   std::string json;  // a JSON object shown as a table of its keys (empty: none)
 };
 

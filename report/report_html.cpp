@@ -31,11 +31,13 @@ void WriteTable(JsonWriter& json, const Table& table) {
 void WriteGrid(JsonWriter& json, const StatusGrid& grid) {
   json.BeginObject().Strings("markers", grid.markers).Field("bins", grid.bins);
   json.Field("frames_per_bin", grid.frames_per_bin).Field("rate_hz", grid.rate_hz);
-  json.Key("codes").String(Base64(grid.codes)).EndObject();
+  json.Key("codes").String(Base64(grid.codes)).Strings("fill_methods", grid.fill_methods);
+  json.EndObject();
 }
 
 void WriteChart(JsonWriter& json, const Chart& chart) {
   json.BeginObject().Field("title", chart.title).Field("unit", chart.unit);
+  json.Field("x_unit", chart.x_unit).Key("bars").Bool(chart.bars);
   WriteFloats(json, "time_s", chart.time_s);
   json.Strings("names", chart.names).Key("series").BeginArray();
   for (const std::vector<float>& s : chart.series) json.String(Base64Floats(s));
@@ -51,6 +53,9 @@ void WriteSection(JsonWriter& json, const Section& section) {
   for (const StatusGrid& grid : section.grids) WriteGrid(json, grid);
   json.EndArray().Key("charts").BeginArray();
   for (const Chart& chart : section.charts) WriteChart(json, chart);
+  json.EndArray().Key("images").BeginArray();
+  for (const Image& image : section.images)
+    json.BeginObject().Field("title", image.title).Field("png", image.png_base64).EndObject();
   json.EndArray().Key("json");
   if (section.json.empty())
     json.Null();

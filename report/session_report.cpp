@@ -8,7 +8,9 @@
 #include "core/io/text_io.h"
 #include "core/io/toml_util.h"
 #include "report/angles_csv.h"
+#include "report/calibration_figures.h"
 #include "report/charts.h"
+#include "report/fill_status.h"
 #include "report/scene.h"
 #include "report/solve_residuals.h"
 
@@ -69,7 +71,7 @@ std::vector<std::pair<std::string, double>> ReadTimingKeys(const fs::path& path)
 }
 
 Section SessionSection(const SessionFiles& files) {
-  Section section{"session", "Session", {}, {}, {}, {}, {}};
+  Section section{"session", "Session", {}, {}, {}, {}, {}, {}};
   const SessionConfig& s = files.session;
   section.tables.push_back({"Session",
                             {"name", "rate (Hz)", "frames", "cameras"},
@@ -97,7 +99,7 @@ Section SessionSection(const SessionFiles& files) {
 }
 
 Section CalibrationSection(const SessionFiles& files) {
-  Section section{"calibration", "Calibration", {}, {}, {}, {}, {}};
+  Section section{"calibration", "Calibration", {}, {}, {}, {}, {}, {}};
   if (!files.rig) {
     section.notes.push_back("No rig.toml: the session has not been calibrated.");
     return section;
@@ -124,6 +126,7 @@ Section CalibrationSection(const SessionFiles& files) {
                               Format("%.3f", centre.z())});
   }
   section.tables.push_back(table);
+  AddCalibrationFigures(files.paths.root, &rig, &section);
   return section;
 }
 
@@ -151,7 +154,7 @@ Table MarkerTable(const MarkerTrajectories& markers) {
 }
 
 Section ReconstructionSection(const SessionFiles& files, const ReportOptions& options) {
-  Section section{"reconstruction", "Reconstruction", {}, {}, {}, {}, {}};
+  Section section{"reconstruction", "Reconstruction", {}, {}, {}, {}, {}, {}};
   if (!files.markers) {
     section.notes.push_back("No results/markers.c3d or markers.trc: reconstruction has not run.");
     return section;
@@ -162,13 +165,17 @@ Section ReconstructionSection(const SessionFiles& files, const ReportOptions& op
                           Format("%g", markers.rate_hz) + " Hz (" +
                           fs::relative(files.paths.markers(), files.paths.root).string() + ").");
   section.grids.push_back(MakeStatusGrid(markers, options.status_bins));
+  if (fs::exists(files.paths.fills_csv())) {
+    AddFillMethods(markers, ReadFillsCsv(files.paths.fills_csv()), &section.grids.back());
+    section.notes.push_back("Filled samples coloured by the method of results/fills.csv.");
+  }
   section.charts.push_back(ResidualChart(markers, options.chart_points));
   section.tables.push_back(MarkerTable(markers));
   return section;
 }
 
 Section SolveSection(const SessionFiles& files, const ReportOptions& options) {
-  Section section{"solve", "Solve", {}, {}, {}, {}, {}};
+  Section section{"solve", "Solve", {}, {}, {}, {}, {}, {}};
   if (!files.joints || !files.skeleton) {
     section.notes.push_back(files.skeleton ? "No results/joints.csv: solve has not run."
                                            : "No skeleton.toml: solve does not run without one.");
@@ -191,7 +198,7 @@ Section SolveSection(const SessionFiles& files, const ReportOptions& options) {
 }
 
 Section TruthSection(const SessionFiles& files, const ReportOptions& options) {
-  Section section{"truth", "Against the truth", {}, {}, {}, {}, {}};
+  Section section{"truth", "Against the truth", {}, {}, {}, {}, {}, {}};
   if (!fs::is_directory(files.paths.truth()))
     section.notes.push_back("No truth/ folder: only synthetic sessions have one.");
   else if (options.evaluation_json.empty())
@@ -200,6 +207,15 @@ Section TruthSection(const SessionFiles& files, const ReportOptions& options) {
                                 : options.evaluation_note);
   else
     section.json = options.evaluation_json;
+  const double rate = files.session.rate_hz;
+  if (!options.truth_marker_error_mm.empty())
+    section.charts.push_back(MakeChart("Marker error against truth/ per frame (RMS over markers)",
+                                       "mm", rate, options.chart_points, {"marker error"},
+                                       {options.truth_marker_error_mm}));
+  if (!options.truth_joint_angle_error_deg.empty())
+    section.charts.push_back(MakeChart(
+        "Joint-angle error against truth/ per frame (RMS over observed segments)", "deg", rate,
+        options.chart_points, {"joint-angle error"}, {options.truth_joint_angle_error_deg}));
   return section;
 }
 

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "report/report_data.h"
 
@@ -19,6 +20,11 @@ struct ReportOptions {
   std::string evaluation_json;
   // Shown in place of the figures when evaluation_json is empty (e.g. why the evaluation failed).
   std::string evaluation_note;
+  // The evaluation's errors frame by frame (NaN where a frame has none; empty when not
+  // evaluated), charted over time in "Against the truth": the marker error against truth/ (mm)
+  // and the joint-angle error (degrees).
+  std::vector<float> truth_marker_error_mm;
+  std::vector<float> truth_joint_angle_error_deg;
 
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;

@@ -55,6 +55,8 @@ struct ReconstructionEvaluation {
   bool matched_by_name = true;
   long output_samples = 0;
   long truth_samples = 0;  // truth samples that count for coverage
+  // marker_rmse_mm frame by frame (the same samples), NaN for a frame with none; not in the JSON.
+  std::vector<double> marker_rmse_per_frame_mm;
 };
 
 struct SolveEvaluation {
@@ -69,6 +71,8 @@ struct SolveEvaluation {
   std::vector<std::string> segments;
   std::vector<double> per_segment_rmse_deg;
   std::vector<std::string> unobserved_segments;
+  // joint_angle_rmse_deg frame by frame over the observed segments; not in the JSON.
+  std::vector<double> joint_angle_rmse_per_frame_deg;
 };
 
 struct TimingEvaluation {

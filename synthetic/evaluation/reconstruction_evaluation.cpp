@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/error.h"
@@ -84,6 +85,8 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
   long measured_right = 0, right = 0;
   // covered[f * truth markers + t]: some output sample with t's label sits on t in frame f.
   std::vector<char> covered(static_cast<size_t>(truth.num_frames) * truth.labels.size(), 0);
+  std::vector<double> frame_squared(frames, 0.0);
+  std::vector<int> frame_count(frames, 0);
   for (int m = 0; m < output.num_markers(); ++m) {
     int previous_identity = -1;
     for (int f = 0; f < output.num_frames; ++f) {
@@ -98,6 +101,8 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
         if (!any_measured || output.residuals[output.Index(f, m)] > 0.0f) {
           squared_error += (p - truth.At(f, t)).squaredNorm();
           ++measured_right;
+          frame_squared[f] += (p - truth.At(f, t)).squaredNorm();
+          ++frame_count[f];
         }
       }
       const int identity = NearestTruth(truth, f, p, gate);
@@ -121,6 +126,10 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
       result.output_samples > 0 ? static_cast<double>(right) / result.output_samples : 0.0;
   result.marker_rmse_mm =
       measured_right > 0 ? 1000.0 * std::sqrt(squared_error / measured_right) : 0.0;
+  for (int f = 0; f < frames; ++f)
+    result.marker_rmse_per_frame_mm.push_back(
+        frame_count[f] > 0 ? 1000.0 * std::sqrt(frame_squared[f] / frame_count[f])
+                           : std::numeric_limits<double>::quiet_NaN());
   return result;
 }
 

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "synthetic/evaluation/evaluation.h"
@@ -42,6 +43,8 @@ SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved
 
   double total_squared = 0.0;
   long total_count = 0;
+  std::vector<double> frame_squared(frames, 0.0);
+  int observed_segments = 0;
   for (size_t s = 0; s < skeleton.segments.size(); ++s) {
     if (!is_observed[s]) {
       result.unobserved_segments.push_back(skeleton.segments[s].name);
@@ -53,13 +56,19 @@ SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved
       const Eigen::Quaterniond& b = truth.poses[f].rotations[truth_columns[s]];
       const double angle_deg = a.angularDistance(b) * 180.0 / M_PI;
       squared += angle_deg * angle_deg;
+      frame_squared[f] += angle_deg * angle_deg;
       result.joint_angle_max_deg = std::max(result.joint_angle_max_deg, angle_deg);
     }
     result.segments.push_back(skeleton.segments[s].name);
     result.per_segment_rmse_deg.push_back(frames > 0 ? std::sqrt(squared / frames) : 0.0);
     total_squared += squared;
     total_count += frames;
+    ++observed_segments;
   }
+  for (int f = 0; f < frames; ++f)
+    result.joint_angle_rmse_per_frame_deg.push_back(
+        observed_segments > 0 ? std::sqrt(frame_squared[f] / observed_segments)
+                              : std::numeric_limits<double>::quiet_NaN());
   result.joint_angle_rmse_deg = total_count > 0 ? std::sqrt(total_squared / total_count) : 0.0;
 
   // Marker residuals: the model's markers against the observations, by label.

@@ -73,10 +73,35 @@ async function checkCharts(page, name, { minimum }) {
     registered: window.__hamiltonCharts,
     inPage: document.querySelectorAll('.chart .uplot').length,
   }));
-  const uplots = charts.registered.filter((c) => c.kind === 'chart');
+  const uplots = charts.registered.filter((c) => c.kind === 'chart' || c.kind === 'histogram');
   check(uplots.length >= minimum && uplots.length === charts.inPage, `${name}: ${uplots.length} charts in the page (at least ${minimum})`);
-  const empty = charts.registered.filter((c) => c.series < 1 || c.points < 2).map((c) => c.title);
+  const empty = charts.registered.filter((c) => c.kind !== 'image' && (c.series < 1 || c.points < 2)).map((c) => c.title);
   check(empty.length === 0, `${name}: every chart has its series ${empty.length ? JSON.stringify(empty) : ''}`);
+}
+
+// The charts and pictures a section must have: each title prefix in `charts` a chart with points,
+// `images` coverage pictures decoded (natural size > 0), `fillMethods` drawn in the marker x time
+// picture's legend.
+async function checkSection(page, name, { charts = [], images = 0, histogram = false, fillMethods = [] }) {
+  await page.waitForFunction((n) => window.__hamiltonCharts.filter((c) => c.kind === 'image' && c.loaded).length >= n,
+    { timeout: 10000 }, images).catch(() => {});
+  const registered = await page.evaluate(() => window.__hamiltonCharts);
+  for (const title of charts) {
+    const chart = registered.find((c) => c.kind === 'chart' && c.title.startsWith(title));
+    check(chart && chart.points >= 2, `${name}: chart "${title}" has its series (${chart ? chart.points : 0} points)`);
+  }
+  const decoded = registered.filter((c) => c.kind === 'image' && c.loaded && c.width > 0 && c.height > 0);
+  if (images) check(decoded.length >= images, `${name}: ${decoded.length} coverage pictures decoded (at least ${images}; ${decoded.map((c) => `${c.width}x${c.height}`).join(', ')})`);
+  if (histogram) {
+    const bars = registered.find((c) => c.kind === 'histogram');
+    check(bars && bars.points >= 2, `${name}: the wand-length histogram has its bins (${bars ? bars.points : 0})`);
+  }
+  if (fillMethods.length) {
+    const grid = registered.find((c) => c.kind === 'grid');
+    const drawn = grid ? grid.fill_methods_drawn : [];
+    check(fillMethods.every((m) => drawn.includes(m) && grid.legend.includes(`filled: ${m}`)),
+      `${name}: filled samples drawn by method ${JSON.stringify(drawn)} (expected ${JSON.stringify(fillMethods)})`);
+  }
 }
 
 async function checkSelection(page, name) {
@@ -100,12 +125,29 @@ try {
   const page = await openPage(browser, report, 'report');
   await checkViewer(page, 'report', { markers: true });
   await checkCharts(page, 'report', { minimum: 3 });
+  await checkSection(page, 'report', {
+    images: 2,
+    charts: ['Marker error against truth/', 'Joint-angle error against truth/'],
+  });
   await checkSelection(page, 'report');
   await page.evaluate(() => { window.__hamiltonViewer.setFrame(0); window.__hamiltonViewer.select(-1); });
   await page.screenshot({ path: join(out, 'report.png') });
   await page.screenshot({ path: join(out, 'report-full.png'), fullPage: true });
-  for (const id of ['reconstruction', 'solve']) await (await page.$(`#${id}`)).screenshot({ path: join(out, `report-${id}.png`) });
+  for (const id of ['calibration', 'reconstruction', 'solve', 'truth']) await (await page.$(`#${id}`)).screenshot({ path: join(out, `report-${id}.png`) });
   await page.close();
+
+  // A wand-calibrated take whose gaps are filled: the wand-length histogram, the wand coverage
+  // pictures and the filled samples by method.
+  const wand = join(out, 'tiny-wand');
+  hamilton('synth', '--preset', 'tiny', '--seed', '2', '--calibration', 'wand', '--out', wand);
+  hamilton('calibrate', wand);
+  hamilton('reconstruct', wand, '--fill-gaps', '1000', '--fill-method', 'spline');
+  hamilton('report', wand);
+  const wandPage = await openPage(browser, join(wand, 'results', 'report', 'index.html'), 'wand report');
+  await checkSection(wandPage, 'wand report', { images: 2, histogram: true, fillMethods: ['spline'] });
+  await (await wandPage.$('#calibration')).screenshot({ path: join(out, 'report-calibration-wand.png') });
+  await (await wandPage.$('#reconstruction')).screenshot({ path: join(out, 'report-reconstruction-fills.png') });
+  await wandPage.close();
 
   if (args.c3d && existsSync(args.c3d)) {
     const view = join(out, 'view.html');

@@ -24,7 +24,7 @@ fs::path FakeWeb(const fs::path& dir, const std::string& script) {
 Report SmallReport() {
   Report report;
   report.title = "A <b> title";
-  Section section{"s", "Section", {"a note"}, {}, {}, {}, {}};
+  Section section{"s", "Section", {"a note"}, {}, {}, {}, {}, {}};
   section.charts.push_back({"c", "mm", {0.0f, 1.0f}, {"a"}, {{1.0f, 2.0f}}});
   report.sections.push_back(section);
   report.scene.num_frames = 1;

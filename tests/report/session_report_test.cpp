@@ -1,5 +1,6 @@
 #include "report/session_report.h"
 
+#include <cmath>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -117,6 +118,43 @@ TEST(CollectSessionReport, ShowsTimingAndTheEvaluationWhenGiven) {
   EXPECT_EQ(timing.rows[0], (std::vector<std::string>{"frames", "50"}));
   EXPECT_EQ(timing.rows[1], (std::vector<std::string>{"reconstruct_s", "0.25"}));
   EXPECT_EQ(Find(report, "truth").json, options.evaluation_json);
+}
+
+TEST(CollectSessionReport, ChartsTheErrorsAgainstTruthPerFrame) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  fs::create_directories(dir / "truth");
+  ReportOptions options;
+  options.evaluation_json = R"({"solve":{"joint_angle_rmse_deg":0.5}})";
+  options.truth_marker_error_mm.assign(testing::kReportFrames, 0.25f);
+  options.truth_joint_angle_error_deg.assign(testing::kReportFrames, 1.5f);
+  options.truth_joint_angle_error_deg[3] = NAN;
+  const Report report = CollectSessionReport(dir, options);
+  const Section& truth = Find(report, "truth");
+  ASSERT_EQ(truth.charts.size(), 2u);
+  EXPECT_EQ(truth.charts[0].unit, "mm");
+  EXPECT_EQ(truth.charts[0].series[0].size(), static_cast<size_t>(testing::kReportFrames));
+  EXPECT_EQ(truth.charts[0].series[0][10], 0.25f);
+  EXPECT_EQ(truth.charts[1].unit, "deg");
+  EXPECT_TRUE(std::isnan(truth.charts[1].series[0][3]));
+  EXPECT_EQ(truth.charts[1].series[0][4], 1.5f);
+}
+
+TEST(CollectSessionReport, ReadsFillsCsvAndCalibrationToml) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  WriteText(dir / "results" / "fills.csv",
+            "marker,first_frame,last_frame,method\nSHA,30,34,rigid\n");
+  WriteText(dir / "results" / "calibration.toml",
+            "[calibration]\nmethod = \"board\"\nrms_px = 0.25\n[[camera]]\nname = \"cam_01\"\n"
+            "points_used = 1200\nrms_px = 0.2\n");
+  const Report report = CollectSessionReport(dir);
+  const StatusGrid& grid = Find(report, "reconstruction").grids[0];
+  EXPECT_EQ(grid.fill_methods, (std::vector<std::string>{"rigid"}));
+  EXPECT_EQ(grid.codes[2 * grid.bins + 32 / grid.frames_per_bin], kStatusFilledBy);
+  const Section& calibration = Find(report, "calibration");
+  ASSERT_EQ(calibration.tables.size(), 2u);
+  EXPECT_EQ(calibration.tables[1].rows[0][1], "1200");
 }
 
 TEST(CollectSessionReport, RefusesAFolderWithoutSessionToml) {

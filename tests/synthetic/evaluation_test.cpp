@@ -2,6 +2,7 @@
 // check that each figure comes out as constructed.
 #include "synthetic/evaluation/evaluation.h"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,20 @@ TEST(EvaluateReconstruction, RmseMatchesInjectedOffset) {
   for (float& r : output.residuals) r = 0.001f;
   const ReconstructionEvaluation e = EvaluateReconstruction(output, truth, {});
   EXPECT_NEAR(e.marker_rmse_mm, 0.5, 1e-9);
+}
+
+TEST(EvaluateReconstruction, PerFrameErrorFollowsTheInjectedOffsets) {
+  const MarkerTrajectories truth = LineTruth(3, 20);
+  MarkerTrajectories output = truth;
+  for (float& r : output.residuals) r = 0.001f;
+  // Frame f: every marker 0.1 * f mm off along x; frame 7 missing altogether.
+  for (int f = 0; f < 20; ++f)
+    for (int m = 0; m < 3; ++m) output.positions[output.Index(f, m)].x() += 1e-4 * f;
+  for (int m = 0; m < 3; ++m) output.residuals[output.Index(7, m)] = -1.0f;
+  const ReconstructionEvaluation e = EvaluateReconstruction(output, truth, {});
+  ASSERT_EQ(e.marker_rmse_per_frame_mm.size(), 20u);
+  EXPECT_TRUE(std::isnan(e.marker_rmse_per_frame_mm[7]));
+  for (int f : {0, 3, 19}) EXPECT_NEAR(e.marker_rmse_per_frame_mm[f], 0.1 * f, 1e-9) << f;
 }
 
 TEST(EvaluateReconstruction, SwapAndWrongLabelsAreCounted) {
@@ -145,6 +160,9 @@ TEST(EvaluateSolve, GeodesicAngleOfKnownRotationError) {
   EXPECT_EQ(e.unobserved_segments[0], "hand");
   EXPECT_NEAR(e.joint_angle_max_deg, 1.0, 1e-9);
   EXPECT_NEAR(e.joint_angle_rmse_deg, std::sqrt(1.0 / 2.0), 1e-9);
+  // Every frame has the same error: the per-frame RMS over root (0) and arm (1 degree).
+  ASSERT_EQ(e.joint_angle_rmse_per_frame_deg.size(), 10u);
+  for (double angle : e.joint_angle_rmse_per_frame_deg) EXPECT_NEAR(angle, std::sqrt(0.5), 1e-9);
   // Marker B turns by 1 degree about the arm joint's Z axis, 0.1 m from it; marker A stays.
   const double lever = Eigen::Vector2d(0.1, 0.0).norm();
   EXPECT_NEAR(e.marker_residual_rmse_mm,

@@ -25,8 +25,10 @@ function toArray(values) {
   return Array.from(values, (v) => (Number.isFinite(v) ? v : null));
 }
 
-// `time` and each of `series` are Float32Arrays of one length; `names` label the series.
-export function timeChart(container, { title, unit, time, names, series, height = 220 }) {
+// `time` and each of `series` are Float32Arrays of one length; `names` label the series. `xUnit`
+// names the x axis (seconds unless said otherwise); `bars` draws the series as bars (a histogram,
+// `time` holding the bins' centres).
+export function timeChart(container, { title, unit, time, names, series, height = 220, xUnit = 's', bars = false }) {
   const box = element('div', { class: 'chart' });
   container.append(box);
   const data = [toArray(time), ...series.map(toArray)];
@@ -36,14 +38,16 @@ export function timeChart(container, { title, unit, time, names, series, height 
     width: Math.max(320, box.clientWidth || container.clientWidth || 800),
     height,
     scales: { x: { time: false } },
-    axes: [{ label: 's' }, { label: unit }],
+    axes: [{ label: xUnit }, { label: unit }],
     legend: { show: names.length <= 12 },
-    series: [{ label: 'time (s)' }].concat(
-      names.map((name, i) => ({ label: name, stroke: colour(i), width: 1, spanGaps: false })),
+    series: [{ label: xUnit === 's' ? 'time (s)' : xUnit }].concat(
+      names.map((name, i) => (bars
+        ? { label: name, stroke: colour(i), fill: colour(i), width: 1, paths: uPlot.paths.bars({ size: [0.9, 100] }) }
+        : { label: name, stroke: colour(i), width: 1, spanGaps: false })),
     ),
   };
   const plot = withCpuCanvas(() => new uPlot(options, data, box));
-  window.__hamiltonCharts.push({ kind: 'chart', title, series: names.length, points });
+  window.__hamiltonCharts.push({ kind: bars ? 'histogram' : 'chart', title, series: names.length, points });
   return plot;
 }
 

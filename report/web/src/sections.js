@@ -5,6 +5,9 @@ import { timeChart } from './chart.js';
 
 const STATUS_COLOURS = ['#3a9d5d', '#3b7dd8', '#e0a030', '#c0392b'];
 const STATUS_NAMES = ['measured', 'filled', 'some missing', 'missing'];
+// Codes 4 + k: filled by grid.fill_methods[k] (results/fills.csv).
+const FILL_COLOURS = ['#7b4fc9', '#19a7b5', '#d65db1', '#8c6d31', '#5b6b7f', '#b5cf6b'];
+const toRgb = (c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16));
 
 function table(spec) {
   const head = element('tr', {}, ...spec.columns.map((c) => element('th', { text: c })));
@@ -18,10 +21,17 @@ function table(spec) {
 
 // One row per marker, one column per time bin, coloured by StatusCode: the cells are written into
 // an image of bins x markers pixels, which is drawn scaled (two draw calls, not one per cell).
-const STATUS_RGB = STATUS_COLOURS.map((c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16)));
+function statusColours(grid) {
+  const methods = grid.fill_methods || [];
+  const colours = STATUS_COLOURS.concat(methods.map((_, k) => FILL_COLOURS[k % FILL_COLOURS.length]));
+  const names = STATUS_NAMES.map((n, i) => (i === 1 && methods.length ? 'filled (no method in fills.csv)' : n))
+    .concat(methods.map((m) => `filled: ${m}`));
+  return { colours, names, rgb: colours.map(toRgb) };
+}
 
 function statusGrid(container, grid) {
   const codes = decodeBytes(grid.codes);
+  const palette = statusColours(grid);
   const rows = grid.markers.length;
   const rowHeight = Math.max(3, Math.min(12, Math.floor(600 / Math.max(1, rows))));
   const labelWidth = 90;
@@ -32,7 +42,7 @@ function statusGrid(container, grid) {
   const g = canvas.getContext('2d', { willReadFrequently: true });
   const cells = new ImageData(Math.max(1, grid.bins), Math.max(1, rows));
   for (let i = 0; i < codes.length; ++i) {
-    const [r, gr, b] = STATUS_RGB[codes[i]];
+    const [r, gr, b] = palette.rgb[codes[i]];
     cells.data.set([r, gr, b, 255], 4 * i);
   }
   const image = element('canvas');
@@ -50,10 +60,30 @@ function statusGrid(container, grid) {
   g.fillText('0 s', labelWidth, canvas.height - 8);
   g.fillText(`${seconds.toFixed(2)} s`, width - 60, canvas.height - 8);
   const legend = element('div', { class: 'legend' },
-    ...STATUS_NAMES.map((name, i) => element('span', {},
-      element('i', { style: `background:${STATUS_COLOURS[i]}` }), name)));
+    ...palette.names.map((name, i) => element('span', {},
+      element('i', { style: `background:${palette.colours[i]}` }), name)));
   container.append(element('h3', { text: 'Markers over time: measured, filled, missing' }), canvas, legend);
-  window.__hamiltonCharts.push({ kind: 'grid', title: 'markers over time', series: grid.markers.length, points: codes.length });
+  const used = new Set(codes);
+  window.__hamiltonCharts.push({
+    kind: 'grid', title: 'markers over time', series: grid.markers.length, points: codes.length,
+    legend: palette.names, fill_methods_drawn: (grid.fill_methods || []).filter((_, k) => used.has(4 + k)),
+  });
+}
+
+// Coverage pictures and the like: PNGs inlined as data URIs; each registers itself (decoded size)
+// for the browser test once it has loaded.
+function images(node, list) {
+  if (!list || !list.length) return;
+  const box = element('div', { class: 'images' });
+  node.append(box);
+  for (const spec of list) {
+    const img = element('img', { alt: spec.title, title: spec.title });
+    const record = { kind: 'image', title: spec.title, width: 0, height: 0, loaded: false };
+    window.__hamiltonCharts.push(record);
+    img.addEventListener('load', () => Object.assign(record, { loaded: true, width: img.naturalWidth, height: img.naturalHeight }));
+    img.src = `data:image/png;base64,${spec.png}`;
+    box.append(element('figure', {}, img, element('figcaption', { text: spec.title })));
+  }
 }
 
 function flatten(object, prefix, rows) {
@@ -83,8 +113,11 @@ export function renderSection(container, section) {
       names: chart.names,
       series: chart.series.map(decodeFloats),
       height: section.charts.length > 2 ? 180 : 240,
+      xUnit: chart.x_unit || 's',
+      bars: !!chart.bars,
     }));
   }
+  images(node, section.images);
   for (const spec of section.tables) node.append(table(spec));
   return plots;
 }
