@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/io/calibration_toml.h"
+#include "report/format.h"
 #include "report/json_writer.h"
 
 namespace hamilton::report {
@@ -15,12 +16,6 @@ namespace hamilton::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
 
 std::vector<std::string> CameraRow(const CameraCalibrationFigures& camera, const Rig* rig) {
   std::string fx = "-", fy = "-", distortion = "-";

@@ -11,6 +11,7 @@
 #include "report/calibration_figures.h"
 #include "report/charts.h"
 #include "report/fill_status.h"
+#include "report/format.h"
 #include "report/scene.h"
 #include "report/solve_residuals.h"
 
@@ -19,12 +20,6 @@ namespace hamilton::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
 
 std::string Join(const std::vector<std::string>& items, const std::string& separator) {
   std::string out;

@@ -6,7 +6,7 @@
 // Exit 0 passed, 1 failed, 77 skipped (no Chromium).
 // Usage: node browser_test.mjs --hamilton BIN --node-modules DIR --out DIR [--c3d FILE]
 import { createRequire } from 'node:module';
-import { existsSync, mkdirSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { spawnSync } from 'node:child_process';
 import { join, resolve } from 'node:path';
 
@@ -104,6 +104,11 @@ async function checkSection(page, name, { charts = [], images = 0, histogram = f
   }
 }
 
+// One coverage picture per [[camera]] of the session's results/calibration.toml.
+function calibratedCameras(session) {
+  return readFileSync(join(session, 'results', 'calibration.toml'), 'utf8').split('[[camera]]').length - 1;
+}
+
 async function checkSelection(page, name) {
   const before = await page.evaluate(() => document.querySelectorAll('.chart .uplot').length);
   const info = await page.evaluate(() => { window.__hamiltonViewer.select(0); return document.querySelector('.marker-info').textContent; });
@@ -126,7 +131,7 @@ try {
   await checkViewer(page, 'report', { markers: true });
   await checkCharts(page, 'report', { minimum: 3 });
   await checkSection(page, 'report', {
-    images: 2,
+    images: calibratedCameras(session),
     charts: ['Marker error against truth/', 'Joint-angle error against truth/'],
   });
   await checkSelection(page, 'report');
@@ -144,7 +149,8 @@ try {
   hamilton('reconstruct', wand, '--fill-gaps', '1000', '--fill-method', 'spline');
   hamilton('report', wand);
   const wandPage = await openPage(browser, join(wand, 'results', 'report', 'index.html'), 'wand report');
-  await checkSection(wandPage, 'wand report', { images: 2, histogram: true, fillMethods: ['spline'] });
+  await checkCharts(wandPage, 'wand report', { minimum: 3 });
+  await checkSection(wandPage, 'wand report', { images: calibratedCameras(wand), histogram: true, fillMethods: ['spline'] });
   await (await wandPage.$('#calibration')).screenshot({ path: join(out, 'report-calibration-wand.png') });
   await (await wandPage.$('#reconstruction')).screenshot({ path: join(out, 'report-reconstruction-fills.png') });
   await wandPage.close();
