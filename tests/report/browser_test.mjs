@@ -109,6 +109,13 @@ function calibratedCameras(session) {
   return readFileSync(join(session, 'results', 'calibration.toml'), 'utf8').split('[[camera]]').length - 1;
 }
 
+// A screenshot of one section, without the sticky navigation bar drawn over its top.
+async function sectionShot(page, id, path) {
+  await page.evaluate(() => { document.querySelector('nav').style.position = 'static'; });
+  await (await page.$(`#${id}`)).screenshot({ path });
+  await page.evaluate(() => { document.querySelector('nav').style.position = ''; });
+}
+
 async function checkSelection(page, name) {
   const before = await page.evaluate(() => document.querySelectorAll('.chart .uplot').length);
   const info = await page.evaluate(() => { window.__hamiltonViewer.select(0); return document.querySelector('.marker-info').textContent; });
@@ -138,7 +145,7 @@ try {
   await page.evaluate(() => { window.__hamiltonViewer.setFrame(0); window.__hamiltonViewer.select(-1); });
   await page.screenshot({ path: join(out, 'report.png') });
   await page.screenshot({ path: join(out, 'report-full.png'), fullPage: true });
-  for (const id of ['calibration', 'reconstruction', 'solve', 'truth']) await (await page.$(`#${id}`)).screenshot({ path: join(out, `report-${id}.png`) });
+  for (const id of ['calibration', 'reconstruction', 'solve', 'truth']) await sectionShot(page, id, join(out, `report-${id}.png`));
   await page.close();
 
   // A wand-calibrated take whose gaps are filled: the wand-length histogram, the wand coverage
@@ -151,8 +158,8 @@ try {
   const wandPage = await openPage(browser, join(wand, 'results', 'report', 'index.html'), 'wand report');
   await checkCharts(wandPage, 'wand report', { minimum: 3 });
   await checkSection(wandPage, 'wand report', { images: calibratedCameras(wand), histogram: true, fillMethods: ['spline'] });
-  await (await wandPage.$('#calibration')).screenshot({ path: join(out, 'report-calibration-wand.png') });
-  await (await wandPage.$('#reconstruction')).screenshot({ path: join(out, 'report-reconstruction-fills.png') });
+  await sectionShot(wandPage, 'calibration', join(out, 'report-calibration-wand.png'));
+  await sectionShot(wandPage, 'reconstruction', join(out, 'report-reconstruction-fills.png'));
   await wandPage.close();
 
   if (args.c3d && existsSync(args.c3d)) {
