@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/atomic_file.h"
+#include "core/io/calibration_toml.h"
 #include "core/io/trc.h"
 #include "tests/app/cli_testing.h"
 #include "tests/testing.h"
@@ -235,6 +236,16 @@ TEST(Cli, WandSessionCalibratesAndReconstructs) {
       << calibrate.output;
   EXPECT_TRUE(fs::exists(dir / "rig.toml"));
   EXPECT_TRUE(fs::exists(dir / "results" / "wand_coverage_cam_06.png"));
+  // The figures per camera and the wand-length histogram, for the report.
+  const CalibrationFigures figures = ReadCalibrationToml(dir / "results" / "calibration.toml");
+  EXPECT_EQ(figures.method, "wand");
+  ASSERT_EQ(figures.cameras.size(), 6u);
+  EXPECT_EQ(figures.cameras[5].coverage_png, "results/wand_coverage_cam_06.png");
+  EXPECT_GT(figures.cameras[0].points_used, 0);
+  int histogram_frames = 0;
+  for (int count : figures.wand_length_histogram.counts) histogram_frames += count;
+  EXPECT_EQ(histogram_frames, figures.wand_length_frames);
+  EXPECT_GT(figures.wand_length_frames, 0);
   const Result reconstruct = Hamilton("reconstruct " + dir.string());
   EXPECT_EQ(reconstruct.status, 0) << reconstruct.output;
 }
