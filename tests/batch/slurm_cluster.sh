@@ -24,15 +24,20 @@ dd if=/dev/urandom of="$DIR/munge/munge.key" bs=1024 count=1 2>/dev/null
 chmod 600 "$DIR/munge/munge.key"
 munged --force --key-file="$DIR/munge/munge.key" --socket="$DIR/munge/munge.socket" \
   --pid-file="$DIR/munged.pid" --log-file="$DIR/munged.log" --seed-file="$DIR/munge/seed"
-# Ports from the folder's name, so that two test runs on one machine do not meet.
-BASE=$(( 20000 + $(echo "$DIR" | cksum | cut -d' ' -f1) % 20000 ))
+# Ports below Linux's ephemeral range (32768 and up, where other connections may hold them), from the
+# folder's name so that two test runs on one machine do not meet; when a daemon still finds its
+# port taken, the next pair is tried.
+BASE=$(( 12000 + $(echo "$DIR" | cksum | cut -d' ' -f1) % 18000 ))
 CPUS=$(nproc)
 MEM_MB=$(( $(awk '/MemTotal/ {print $2}' /proc/meminfo) / 1024 - 512 ))
-cat > "$DIR/slurm.conf" <<CONF
+export SLURM_CONF="$DIR/slurm.conf"
+
+write_conf() {  # write_conf PORT
+  cat > "$SLURM_CONF" <<CONF
 ClusterName=hamilton-test
 SlurmctldHost=localhost(127.0.0.1)
-SlurmctldPort=$BASE
-SlurmdPort=$(( BASE + 1 ))
+SlurmctldPort=$1
+SlurmdPort=$(( $1 + 1 ))
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -59,18 +64,40 @@ MinJobAge=3600
 NodeName=hamilton-node NodeHostname=localhost NodeAddr=127.0.0.1 CPUs=$CPUS RealMemory=$MEM_MB State=UNKNOWN
 PartitionName=test Nodes=hamilton-node Default=YES MaxTime=INFINITE State=UP
 CONF
-export SLURM_CONF="$DIR/slurm.conf"
-slurmctld -i -f "$SLURM_CONF"
-slurmd -N hamilton-node -f "$SLURM_CONF"
-# Wait for the node to be idle (at most 30 s).
-i=0
-until scontrol show node hamilton-node 2>/dev/null | grep -q "State=IDLE"; do
-  i=$((i + 1))
-  if [ "$i" -gt 60 ]; then
-    echo "slurm_cluster.sh: the node did not come up; logs:" >&2
-    tail -20 "$DIR/slurmctld.log" "$DIR/slurmd.log" >&2 || true
-    exit 1
-  fi
-  sleep 0.5
+}
+
+stop_daemons() {
+  for pidfile in "$DIR/slurmd.pid" "$DIR/slurmctld.pid"; do
+    [ -f "$pidfile" ] && kill "$(cat "$pidfile")" 2>/dev/null || true
+    rm -f "$pidfile"
+  done
+  sleep 1
+}
+
+# Starts the controller and the node on PORT, PORT + 1; 0 when the node is idle within 120 s (a
+# loaded machine starts the daemons slowly), 2 when a port was taken, 1 otherwise.
+start_daemons() {
+  write_conf "$1"
+  rm -f "$DIR/slurmctld.log" "$DIR/slurmd.log"
+  slurmctld -i -f "$SLURM_CONF"
+  slurmd -N hamilton-node -f "$SLURM_CONF"
+  i=0
+  until scontrol show node hamilton-node 2>/dev/null | grep -q "State=IDLE"; do
+    if grep -qs "Address already in use" "$DIR/slurmctld.log" "$DIR/slurmd.log"; then return 2; fi
+    i=$((i + 1))
+    [ "$i" -gt 240 ] && return 1
+    sleep 0.5
+  done
+  return 0
+}
+
+for attempt in 0 1 2 3 4; do
+  status=0
+  start_daemons $(( BASE + 2 * attempt )) || status=$?
+  [ "$status" -eq 0 ] && { echo "$SLURM_CONF"; exit 0; }
+  stop_daemons
+  [ "$status" -eq 2 ] || break
 done
-echo "$SLURM_CONF"
+echo "slurm_cluster.sh: the node did not come up; logs:" >&2
+tail -20 "$DIR/slurmctld.log" "$DIR/slurmd.log" >&2 || true
+exit 1
