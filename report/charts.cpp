@@ -1,6 +1,7 @@
 #include "report/charts.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -92,6 +93,18 @@ Chart ResidualChart(const MarkerTrajectories& markers, int max_points) {
     }
   return MakeChart("Reconstruction residual per marker", "mm", markers.rate_hz, max_points,
                    markers.labels, series);
+}
+
+Chart RaysChart(const MarkerTrajectories& markers, int max_points) {
+  std::vector<std::vector<float>> series(markers.num_markers(),
+                                         std::vector<float>(markers.num_frames, kNaN));
+  for (int f = 0; f < markers.num_frames; ++f)
+    for (int m = 0; m < markers.num_markers(); ++m) {
+      const size_t i = markers.Index(f, m);
+      if (markers.residuals[i] > 0.0f) series[m][f] = std::popcount(markers.camera_masks[i]);
+    }
+  return MakeChart("Rays per marker (cameras 1-7 of the C3D camera mask)", "cameras",
+                   markers.rate_hz, max_points, markers.labels, series);
 }
 
 std::vector<Chart> JointAngleCharts(const JointsTake& joints, double rate_hz, int max_points) {

@@ -30,6 +30,10 @@ StatusGrid MakeStatusGrid(const MarkerTrajectories& markers, int max_bins);
 // The reconstruction residual of every marker over time, in mm (measured samples only).
 Chart ResidualChart(const MarkerTrajectories& markers, int max_points);
 
+// The rays (cameras) behind every measured sample of every marker over time: the bits of its C3D
+// camera mask, which holds cameras 1 to 7 only (the format's limit; the title says so).
+Chart RaysChart(const MarkerTrajectories& markers, int max_points);
+
 // Every joint's rotation (joints.csv, relative to its parent) as intrinsic "XYZ" Euler angles in
 // degrees, kept continuous across frames: one chart per segment, series x, y, z.
 std::vector<Chart> JointAngleCharts(const JointsTake& joints, double rate_hz, int max_points);

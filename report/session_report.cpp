@@ -165,6 +165,7 @@ Section ReconstructionSection(const SessionFiles& files, const ReportOptions& op
     section.notes.push_back("Filled samples coloured by the method of results/fills.csv.");
   }
   section.charts.push_back(ResidualChart(markers, options.chart_points));
+  section.charts.push_back(RaysChart(markers, options.chart_points));
   section.tables.push_back(MarkerTable(markers));
   return section;
 }

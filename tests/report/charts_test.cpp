@@ -65,6 +65,18 @@ TEST(ResidualChart, IsInMillimetresAndSkipsFilledSamples) {
   EXPECT_TRUE(std::isnan(chart.series[2][31]));  // filled: no residual
 }
 
+TEST(RaysChart, CountsTheCamerasOfEachMeasuredSample) {
+  const Skeleton skeleton = testing::ReportSkeleton();
+  MarkerTrajectories markers = testing::ReportMarkers(skeleton, testing::ReportMotion(skeleton));
+  markers.camera_masks[markers.Index(0, 0)] = 0b1011;   // cameras 1, 2 and 4
+  markers.camera_masks[markers.Index(31, 2)] = 0b1111;  // a filled sample: no rays counted
+  const Chart chart = RaysChart(markers, 1000);
+  EXPECT_EQ(chart.unit, "cameras");
+  EXPECT_EQ(chart.series[0][0], 3.0f);
+  EXPECT_TRUE(std::isnan(chart.series[1][15]));  // missing
+  EXPECT_TRUE(std::isnan(chart.series[2][31]));  // filled
+}
+
 TEST(JointAngleCharts, GiveTheKnownRotationInDegrees) {
   const Skeleton skeleton = testing::ReportSkeleton();
   const JointsTake motion = testing::ReportMotion(skeleton);

@@ -59,7 +59,8 @@ TEST(CollectSessionReport, ShowsGapsFillsAndResidualsOfTheMarkers) {
   const Section& reconstruction = Find(report, "reconstruction");
   ASSERT_EQ(reconstruction.grids.size(), 1u);
   EXPECT_EQ(reconstruction.grids[0].markers.size(), 5u);
-  ASSERT_EQ(reconstruction.charts.size(), 1u);
+  ASSERT_EQ(reconstruction.charts.size(), 2u);  // residual, then rays per marker
+  EXPECT_EQ(reconstruction.charts[1].unit, "cameras");
   const Table& markers = reconstruction.tables[0];
   EXPECT_EQ(markers.rows[1], (std::vector<std::string>{"THI", "80.0", "0.0", "1", "10", "0.500"}));
   EXPECT_EQ(markers.rows[2][2], "10.0");  // SHA filled 5 of 50 frames
