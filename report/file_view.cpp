@@ -1,15 +1,15 @@
 #include "report/file_view.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <limits>
-#include <set>
 
 #include "core/error.h"
 #include "core/io/bvh.h"
 #include "core/io/c3d.h"
+#include "core/io/c3d_point_kinds.h"
 #include "core/io/markers_io.h"
+#include "core/io/text_lines.h"
 #include "report/charts.h"
 #include "report/scene.h"
 
@@ -19,51 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string Extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-// The columns `keep` of `all`, in that order.
-MarkerTrajectories KeepMarkers(const MarkerTrajectories& all, const std::vector<int>& keep) {
-  MarkerTrajectories out;
-  out.rate_hz = all.rate_hz;
-  out.first_frame = all.first_frame;
-  for (const int m : keep) out.labels.push_back(all.labels[m]);
-  out.Resize(all.num_frames);
-  for (int f = 0; f < all.num_frames; ++f)
-    for (size_t k = 0; k < keep.size(); ++k) {
-      const size_t from = all.Index(f, keep[k]);
-      out.Set(f, static_cast<int>(k), all.positions[from], all.residuals[from],
-              all.camera_masks[from]);
-    }
-  return out;
-}
-
-// Labels of the C3D's POINT:ANGLES, FORCES, MOMENTS, POWERS and SCALARS: points that are not
-// markers.
-std::set<std::string> NonMarkerLabels(const C3dFile& c3d, std::set<std::string>* angles) {
-  std::set<std::string> labels;
-  for (const char* type : {"ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS"}) {
-    if (const C3dParameter* p = c3d.Find("POINT", type))
-      for (const std::string& label : p->Strings()) {
-        if (label.empty()) continue;
-        labels.insert(label);
-        if (std::string(type) == "ANGLES") angles->insert(label);
-      }
-  }
-  return labels;
-}
-
 // One chart per angle point: its x, y, z as stored (degrees in Plug-in Gait files).
 std::vector<Chart> C3dAngleCharts(const C3dFile& c3d, const std::vector<std::string>& labels,
-                                  const std::set<std::string>& angles, int max_points) {
+                                  const std::vector<C3dPointKind>& kinds, int max_points) {
   std::vector<Chart> charts;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int p = 0; p < c3d.num_points; ++p) {
-    if (!angles.count(labels[p])) continue;
+    if (kinds[p] != C3dPointKind::kAngle) continue;
     std::vector<std::vector<float>> xyz(3, std::vector<float>(c3d.num_frames, nan));
     for (int f = 0; f < c3d.num_frames; ++f) {
       const C3dPoint& point = c3d.Point(f, p);
@@ -91,17 +53,13 @@ Section MarkersSection(const MarkerTrajectories& markers, const FileViewOptions&
 Report ViewC3d(const fs::path& path, const FileViewOptions& options) {
   const C3dFile c3d = ReadC3d(path);
   const MarkerTrajectories all = C3dToTrajectories(c3d);
-  std::set<std::string> angles;
-  const std::set<std::string> skip = NonMarkerLabels(c3d, &angles);
-  std::vector<int> keep;
-  for (int m = 0; m < all.num_markers(); ++m)
-    if (!skip.count(all.labels[m])) keep.push_back(m);
-  const MarkerTrajectories markers = KeepMarkers(all, keep);
+  const std::vector<C3dPointKind> kinds = ClassifyC3dPoints(c3d);
+  const MarkerTrajectories markers = SelectMarkers(all, C3dMarkerIndices(c3d));
   Report report;
   report.scene = SceneFromTrajectories(markers);
   report.sections.push_back(MarkersSection(markers, options, "C3D"));
   Section angle_section{"angles", "Angles (POINT:ANGLES)", {}, {}, {}, {}, {}, {}};
-  angle_section.charts = C3dAngleCharts(c3d, all.labels, angles, options.chart_points);
+  angle_section.charts = C3dAngleCharts(c3d, all.labels, kinds, options.chart_points);
   if (angle_section.charts.empty())
     angle_section.notes.push_back("The file lists no POINT:ANGLES.");
   report.sections.push_back(angle_section);
@@ -151,7 +109,7 @@ Report CollectFileView(const fs::path& path, const FileViewOptions& options) {
   const std::string problem = options.Check();
   if (!problem.empty()) throw std::invalid_argument("FileViewOptions: " + problem);
   CheckInput(fs::is_regular_file(path), path.string(), "", "no such file");
-  const std::string ext = Extension(path);
+  const std::string ext = ToLower(path.extension().string());
   Report report;
   if (ext == ".c3d") {
     report = ViewC3d(path, options);

@@ -1,9 +1,9 @@
 #include "core/io/marker_file.h"
 
 #include <algorithm>
-#include <set>
 
 #include "core/error.h"
+#include "core/io/c3d_point_kinds.h"
 #include "core/io/text_lines.h"
 #include "core/io/trc.h"
 
@@ -17,21 +17,6 @@ bool IsC3dPath(const std::filesystem::path& path) {
   if (ext == ".trc") return false;
   throw InputError(path.string(), "",
                    "unknown marker file type '" + ext + "' (expected .c3d or .trc)");
-}
-
-// The columns `keep` of t (metres, as C3dToTrajectories gives them).
-MarkerTrajectories Columns(const MarkerTrajectories& t, const std::vector<int>& keep) {
-  MarkerTrajectories out;
-  out.rate_hz = t.rate_hz;
-  out.first_frame = t.first_frame;
-  for (int m : keep) out.labels.push_back(t.labels[m]);
-  out.Resize(t.num_frames);
-  for (int f = 0; f < t.num_frames; ++f)
-    for (size_t j = 0; j < keep.size(); ++j) {
-      const size_t i = t.Index(f, keep[j]);
-      out.Set(f, static_cast<int>(j), t.positions[i], t.residuals[i], t.camera_masks[i]);
-    }
-  return out;
 }
 
 // The C3D as read with the markers' samples of `file.trajectories` in place.
@@ -57,15 +42,6 @@ C3dFile UpdatedC3d(const MarkerFile& file) {
 
 }  // namespace
 
-std::vector<std::string> C3dNonMarkerLabels(const C3dFile& file) {
-  std::vector<std::string> labels;
-  for (const char* type : {"ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS"})
-    if (const C3dParameter* p = file.Find("POINT", type))
-      for (const std::string& label : p->Strings())
-        if (!label.empty()) labels.push_back(label);
-  return labels;
-}
-
 MarkerFile ReadMarkerFile(const std::filesystem::path& path) {
   MarkerFile out;
   out.is_c3d = IsC3dPath(path);
@@ -81,15 +57,16 @@ MarkerFile ReadMarkerFile(const std::filesystem::path& path) {
     if (!e.file().empty()) throw;
     throw InputError(path.string(), e.place(), "unsupported point units in POINT:UNITS");
   }
-  const std::vector<std::string> non_markers = C3dNonMarkerLabels(out.c3d);
-  const std::set<std::string> skip(non_markers.begin(), non_markers.end());
+  // Markers are filled and filtered; Vicon's model outputs (angles, forces, segment frames, centre
+  // of mass: core/io/c3d_point_kinds.h) are kept as they are.
+  const std::vector<C3dPointKind> kinds = ClassifyC3dPoints(out.c3d);
   for (int m = 0; m < all.num_markers(); ++m) {
-    if (skip.count(all.labels[m]))
-      out.other_points.push_back(all.labels[m]);
-    else
+    if (kinds[m] == C3dPointKind::kMarker)
       out.c3d_points.push_back(m);
+    else
+      out.other_points.push_back(all.labels[m]);
   }
-  out.trajectories = Columns(all, out.c3d_points);
+  out.trajectories = SelectMarkers(all, out.c3d_points);
   return out;
 }
 

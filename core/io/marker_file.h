@@ -23,9 +23,6 @@ struct MarkerFile {
   std::vector<std::string> other_points;  // C3D points that are not markers (kept as they are)
 };
 
-// The labels of the points Vicon lists as model outputs (POINT:ANGLES and the like).
-std::vector<std::string> C3dNonMarkerLabels(const C3dFile& file);
-
 // Reads IN (.c3d or .trc in any case); InputError naming the file otherwise or for bad content.
 MarkerFile ReadMarkerFile(const std::filesystem::path& path);
 
