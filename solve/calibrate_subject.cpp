@@ -49,7 +49,7 @@ CalibrateSubjectSummary CalibrateSubject(const std::filesystem::path& static_tri
   const std::string problem = options.Check();
   if (!problem.empty()) throw InputError("", "--model", problem);
   const Model model = LoadModel(options.model);
-  const MarkerTrajectories trial = ReadMarkerTrajectories(static_trial);
+  const MarkerTrajectories trial = ReadMarkersOnly(static_trial);
   const Cgm1Calibration calibration =
       CalibrateCgm1(model, trial, static_trial.string(),
                     GatherMeasurements(static_trial, subject_file), options.cgm1);

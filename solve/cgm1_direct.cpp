@@ -42,7 +42,7 @@ std::string Cgm1DirectSummary::Format() const {
     out << "\n";
   }
   if (!ignored_labels.empty())
-    out << "trajectories the model does not use: " << ignored_labels.size() << "\n";
+    out << "markers the model does not use: " << ignored_labels.size() << "\n";
   return out.str();
 }
 

@@ -23,7 +23,7 @@ struct Cgm1DirectSummary {
   int frames = 0;
   int frames_with_pelvis = 0;
   std::vector<std::string> missing_markers;  // model markers the trial does not have
-  std::vector<std::string> ignored_labels;   // trajectories the model does not use
+  std::vector<std::string> ignored_labels;   // markers the model does not use
   std::string Format() const;
 };
 

@@ -85,7 +85,7 @@ LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
   const Cgm1SkeletonFile subject = ReadCgm1SkeletonToml(skeleton);
   const Model model_file = LoadModel(subject.model);
   LabSolveSummary summary;
-  const MarkerTrajectories markers = ReadMarkerTrajectories(motion);
+  const MarkerTrajectories markers = ReadMarkersOnly(motion);
   const MarkerIndex index(markers);
   CheckInput(index.Missing(model_file.markers).size() < model_file.markers.size(), motion.string(),
              "POINT:LABELS", "no trajectory label matches a marker of the model " + *model);

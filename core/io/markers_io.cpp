@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/io/c3d.h"
+#include "core/io/c3d_point_kinds.h"
 #include "core/io/text_lines.h"
 #include "core/io/trc.h"
 
@@ -15,6 +16,12 @@ MarkerTrajectories ReadMarkerTrajectories(const std::filesystem::path& path) {
   if (ext == ".trc") return ReadTrc(path);
   throw InputError(path.string(), "",
                    "unknown marker file type '" + ext + "' (expected .c3d or .trc)");
+}
+
+MarkerTrajectories ReadMarkersOnly(const std::filesystem::path& path) {
+  if (ToLower(path.extension().string()) != ".c3d") return ReadMarkerTrajectories(path);
+  const C3dFile file = ReadC3d(path);
+  return SelectMarkers(C3dToTrajectories(file), C3dMarkerIndices(file));
 }
 
 }  // namespace hamilton
