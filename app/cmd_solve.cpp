@@ -79,6 +79,7 @@ void RunSolveLabFile(const SolveFlags& flags) {
   options.ik = SolveOptionsFromFlags(flags, Cgm1IkSolveOptions());
   CheckOptions(options);
   const LabSolveSummary summary = SolveLabFile(flags.dir, flags.skeleton, flags.out, options);
+  std::fputs(summary.warnings.c_str(), stderr);
   std::printf("solved %s\n%s", flags.dir.c_str(), summary.Format().c_str());
   std::printf("wrote %s\n", summary.angles_path.string().c_str());
   std::printf("wrote %s\n", summary.solved_path.string().c_str());

@@ -55,6 +55,7 @@ MarkerTrajectories SolvedPoints(const Model& model, const MarkerTrajectories& ma
 
 std::string LabSolveOptions::Check() const {
   if (method != "direct" && method != "ik") return "method must be direct or ik";
+  if (std::string p = mislabel.Check(); !p.empty()) return p;
   return ik.Check();
 }
 
@@ -89,6 +90,12 @@ LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
   const MarkerIndex index(markers);
   CheckInput(index.Missing(model_file.markers).size() < model_file.markers.size(), motion.string(),
              "POINT:LABELS", "no trajectory label matches a marker of the model " + *model);
+  if (!subject.rigid.skeleton.segments.empty()) {
+    summary.suspect_labels =
+        FindMislabelledMarkers(subject.rigid.skeleton, markers, options.mislabel);
+    summary.warnings =
+        FormatSuspectLabels(summary.suspect_labels, markers.first_frame, motion.string());
+  }
   Cgm1Kinematics result;
   if (options.method == "ik") {
     CheckInput(!subject.rigid.skeleton.segments.empty(), skeleton.string(), "[[segment]]",

@@ -6,9 +6,11 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/io/c3d.h"
 #include "solve/cgm1_direct.h"
+#include "solve/mislabel_check.h"
 #include "solve/solve_take.h"
 
 namespace hamilton {
@@ -16,6 +18,7 @@ namespace hamilton {
 struct LabSolveOptions {
   std::string method = "direct";  // "direct" (Plug-in Gait's per-frame frames) or "ik"
   SolveOptions ik;                // IK mode: the quaternion IK's options (solve/solve_take.h)
+  MislabelCheckOptions mislabel;  // markers whose label jumps to another segment: warnings
 
   std::string Check() const;
 };
@@ -27,6 +30,10 @@ struct LabSolveSummary {
   Cgm1DirectSummary direct;
   std::filesystem::path angles_path;
   std::filesystem::path solved_path;
+  // Markers that look mislabelled for a stretch (checked against the calibrated rigid skeleton;
+  // none when the skeleton.toml has no rigid skeleton), and their warning lines.
+  std::vector<SuspectLabel> suspect_labels;
+  std::string warnings;
   std::string Format() const;
 };
 
