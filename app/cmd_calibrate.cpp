@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/io/text_io.h"
 #include "core/session.h"
+#include "reconstruct/blobs/image_centroids.h"
 
 namespace hamilton::app {
 
@@ -104,11 +105,31 @@ void PrintWandSummary(const WandCalibrationSummary& summary, const Rig& rig) {
 
 }  // namespace
 
+namespace {
+
+// A wand or L-frame take recorded as images (calibration/wand/<camera>/, calibration/lframe/
+// <camera>/): the marker detector writes the centroid files the wand calibration reads.
+void DetectWandImages(const SessionPaths& paths, const SessionConfig& session, int threads,
+                      bool quiet) {
+  ImageCentroidOptions options;
+  options.num_threads = threads;
+  for (const std::filesystem::path& folder : {paths.wand_dir(), paths.lframe_dir()}) {
+    if (!std::filesystem::is_directory(folder)) continue;
+    const ImageCentroidSummary s = DetectTakeCentroids(folder, session.cameras, 0, options);
+    if (!quiet && !s.cameras.empty())
+      std::printf("%s: blobs detected in the images of %zu cameras, %d frames, %ld centroids\n",
+                  folder.string().c_str(), s.cameras.size(), s.frames, s.centroids);
+  }
+}
+
+}  // namespace
+
 double CalibrateWandTake(const std::filesystem::path& dir, const WandCalibrateFlags& flags,
                          bool quiet) {
   const SessionPaths paths(dir);
   std::optional<Rig> board_intrinsics;
   const SessionConfig session = ReadSessionToml(paths.session_toml());
+  DetectWandImages(paths, session, flags.threads, quiet);
   const std::string& first = session.cameras.front();
   if (!std::filesystem::exists(paths.intrinsics_toml()) &&
       (std::filesystem::exists(paths.calibration_corners(first)) ||

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "synthetic/render/board_render.h"
 #include "synthetic/render/capture_render.h"
+#include "synthetic/render/wand_render.h"
 #include "synthetic/synthetic_session.h"
 
 namespace hamilton::app {
@@ -53,16 +54,23 @@ std::string PresetHelp() {
   return text;
 }
 
-// --images: the cameras deliver pixels. Capture frames and the calibration take (moving board and
-// floor view) are rendered as PNG (with --capture-video the capture take as one lossless FFV1
-// video per camera, capture/<cam>.mkv); the centroid and corner files are left for the pipeline
-// to detect.
+// --images: the cameras deliver pixels. Capture frames and the calibration takes (moving board and
+// floor view; wand and L-frame, synthetic/render/wand_render.h) are rendered as PNG (with
+// --capture-video the capture take as one lossless FFV1 video per camera, capture/<cam>.mkv); the
+// centroid and corner files are left for the pipeline to detect.
 void RenderImages(const SyntheticSession& session, const std::filesystem::path& out,
                   bool capture_video) {
   RenderProgress progress;
   if (ShowProgress())
     progress = [](double fraction) { ProgressLine("rendering %3.0f %%", 100.0 * fraction); };
-  const ImageWriteSummary calibration = WriteCalibrationImages(session, out, {}, progress);
+  ImageWriteSummary calibration;
+  if (session.options.board_take) calibration = WriteCalibrationImages(session, out, {}, progress);
+  if (session.options.wand_take) {
+    const ImageWriteSummary wand = WriteWandImages(session, out, {}, progress);
+    calibration.files += wand.files;
+    calibration.bytes += wand.bytes;
+    calibration.seconds += wand.seconds;
+  }
   const ImageWriteSummary capture = capture_video
                                         ? WriteCaptureVideos(session, out, {}, {}, progress)
                                         : WriteCaptureImages(session, out, {}, progress);
@@ -82,9 +90,6 @@ void RunSynth(const SynthFlags& flags) {
   if (flags.wand_frames > 0) options.wand.num_frames = flags.wand_frames;
   options.board_take = flags.calibration != "wand";
   options.wand_take = flags.calibration != "board";
-  CheckInput(!(flags.images && options.wand_take), "", "--calibration",
-             "--images renders board takes only: rendered wand and L-frame frames are not "
-             "implemented yet (write their centroids without --images)");
   CheckOptions(options);
   if (!flags.motion.empty()) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
@@ -119,7 +124,12 @@ void RunSynth(const SynthFlags& flags) {
   if (!flags.images && options.board_take)
     std::printf("  calibration take %d frames, %zu corners; floor board seen by %d cameras\n",
                 options.calibration.num_frames, written.corners, written.floor_cameras);
-  if (options.wand_take)
+  if (options.wand_take && flags.images)
+    std::printf(
+        "  wand take %d frames and L-frame %d frames as images; first focal guess %.1f px\n",
+        options.wand.num_frames, WandRenderOptions{}.lframe_frames,
+        session.config.focal_px.value_or(0.0));
+  else if (options.wand_take)
     std::printf(
         "  wand take %d frames, %zu centroids; L-frame %d frames; first focal guess %.1f px\n",
         options.wand.num_frames, written.wand_centroids, options.lframe_frames,
@@ -163,7 +173,9 @@ void RegisterSynth(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
-                "calibration/floor/<cam>.png) instead of writing centroid and corner files");
+                "calibration/floor/<cam>.png; with a wand take calibration/wand/<cam>/NNNNNN.png\n"
+                "and 10 frames of calibration/lframe/<cam>/) instead of writing centroid and\n"
+                "corner files");
   cmd->add_flag("--capture-video", flags->capture_video,
                 "With --images: write the capture take as one lossless FFV1 video per camera\n"
                 "(capture/<cam>.mkv) instead of PNG folders")

@@ -147,13 +147,15 @@ struct CameraJob {
   Take take;
 };
 
-std::vector<CameraJob> FindJobs(const SessionPaths& paths, const SessionConfig& config,
+// The cameras with a take in `folder` (images or a video) and, unless `overwrite`, no
+// folder/<camera>.csv yet.
+std::vector<CameraJob> FindJobs(const fs::path& folder, const std::vector<std::string>& cameras,
                                 bool overwrite) {
   std::vector<CameraJob> jobs;
-  for (const std::string& camera : config.cameras) {
-    std::optional<FrameSource> source = FindFrameSource(paths.root / "capture", camera);
+  for (const std::string& camera : cameras) {
+    std::optional<FrameSource> source = FindFrameSource(folder, camera);
     if (!source) continue;
-    if (!overwrite && fs::exists(paths.capture_csv(camera))) continue;
+    if (!overwrite && fs::exists(folder / (camera + ".csv"))) continue;
     jobs.push_back({camera, std::move(*source), {}});
   }
   return jobs;
@@ -215,18 +217,18 @@ CameraCentroids DetectCameraCentroids(const FrameSource& source, int num_frames,
   return std::move(take.centroids);
 }
 
-ImageCentroidSummary DetectSessionCentroids(const fs::path& session_dir,
-                                            const ImageCentroidOptions& options,
-                                            const ImageCentroidProgress& progress) {
+ImageCentroidSummary DetectTakeCentroids(const fs::path& folder,
+                                         const std::vector<std::string>& cameras, int frames,
+                                         const ImageCentroidOptions& options,
+                                         const ImageCentroidProgress& progress) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), "ImageCentroidOptions: " + problem);
+  CheckArgument(frames >= 0, "DetectTakeCentroids: negative frame count");
   const auto start = std::chrono::steady_clock::now();
-  const SessionPaths paths(session_dir);
-  const SessionConfig config = ReadSessionToml(paths.session_toml());
-  std::vector<CameraJob> jobs = FindJobs(paths, config, options.overwrite);
-  DetectJobs(&jobs, config.frames, options.blobs, options.num_threads, progress);
+  std::vector<CameraJob> jobs = FindJobs(folder, cameras, options.overwrite);
+  DetectJobs(&jobs, frames, options.blobs, options.num_threads, progress);
   ImageCentroidSummary summary;
-  summary.frames = config.frames;
+  summary.frames = frames;
   if (summary.frames == 0 && !jobs.empty()) {
     summary.frames = jobs.front().take.frames_found;
     for (const CameraJob& job : jobs)
@@ -243,9 +245,18 @@ ImageCentroidSummary DetectSessionCentroids(const fs::path& session_dir,
   }
   // Written only once every camera was read, so bad input leaves no CSV behind.
   for (const CameraJob& job : jobs)
-    WriteCentroidCsv(paths.capture_csv(job.camera), job.take.centroids);
+    WriteCentroidCsv(folder / (job.camera + ".csv"), job.take.centroids);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
+}
+
+ImageCentroidSummary DetectSessionCentroids(const fs::path& session_dir,
+                                            const ImageCentroidOptions& options,
+                                            const ImageCentroidProgress& progress) {
+  const SessionPaths paths(session_dir);
+  const SessionConfig config = ReadSessionToml(paths.session_toml());
+  return DetectTakeCentroids(paths.root / "capture", config.cameras, config.frames, options,
+                             progress);
 }
 
 }  // namespace hamilton

@@ -52,12 +52,20 @@ CameraCentroids DetectCameraCentroids(const FrameSource& source, int num_frames,
                                       BlobSummary* summary = nullptr,
                                       const ImageCentroidProgress& progress = {});
 
-// For every camera of session_dir/session.toml that has a capture take (FindFrameSource on
-// capture/) and no capture/<camera>.csv (or always, with `overwrite`): detects the centroids of
-// its frames and writes capture/<camera>.csv (WriteCentroidCsv). The frame count is session.toml's
-// `frames` when > 0 (a camera with fewer frames is an InputError), else the shortest camera's (the
-// longer ones are cut to it; see ImageCentroidSummary::camera_frames). Throws InputError for bad
-// input; no CSV is written then.
+// For every camera in `cameras` that has a take in `folder` (FindFrameSource: folder/<camera>/
+// images or a video) and no folder/<camera>.csv (or always, with `overwrite`): detects the
+// centroids of its frames and writes folder/<camera>.csv (WriteCentroidCsv). `frames` > 0: every
+// such camera must hold that many frames (an InputError otherwise) and no more are read; 0: the
+// shortest camera's count (the longer ones are cut to it). No CSV is written when any camera's
+// input is bad. The capture take, the wand take (calibration/wand/) and the L-frame
+// (calibration/lframe/) are all detected this way.
+ImageCentroidSummary DetectTakeCentroids(const std::filesystem::path& folder,
+                                         const std::vector<std::string>& cameras, int frames,
+                                         const ImageCentroidOptions& options = {},
+                                         const ImageCentroidProgress& progress = {});
+
+// DetectTakeCentroids of the capture take (capture/) for the cameras of session_dir/session.toml,
+// with its `frames`.
 ImageCentroidSummary DetectSessionCentroids(const std::filesystem::path& session_dir,
                                             const ImageCentroidOptions& options = {},
                                             const ImageCentroidProgress& progress = {});

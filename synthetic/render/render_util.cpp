@@ -8,9 +8,36 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/camera.h"
 #include "core/parallel.h"
 
 namespace hamilton {
+
+PixelEllipse SphereEllipse(const Camera& camera, const Eigen::Vector3d& in_cam,
+                           const Eigen::Vector2d& pixel, double radius_m) {
+  const double h = 1e-6 * in_cam.norm();
+  Eigen::Matrix<double, 2, 3> jacobian;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d plus = in_cam, minus = in_cam;
+    plus[k] += h;
+    minus[k] -= h;
+    Eigen::Vector2d p, m;
+    ProjectPointInCamera(camera.intrinsics.data(), plus.data(), p.data());
+    ProjectPointInCamera(camera.intrinsics.data(), minus.data(), m.data());
+    jacobian.col(k) = (p - m) / (2.0 * h);
+  }
+  const Eigen::Vector3d ray = in_cam.normalized();
+  Eigen::Vector3d e1 = ray.cross(Eigen::Vector3d::UnitY());
+  if (e1.norm() < 1e-6) e1 = ray.cross(Eigen::Vector3d::UnitX());
+  e1.normalize();
+  const Eigen::Vector3d e2 = ray.cross(e1);
+  Eigen::Matrix<double, 3, 2> basis;
+  basis << e1, e2;
+  PixelEllipse ellipse;
+  ellipse.center = pixel;
+  ellipse.shape = jacobian * basis * radius_m;
+  return ellipse;
+}
 
 void RenderDiscs(const std::vector<PixelEllipse>& ellipses, double level, double blur_sigma_px,
                  int supersample, cv::Mat* signal) {

@@ -7,8 +7,10 @@
 #include <functional>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "core/camera.h"
 #include "synthetic/render/capture_render.h"
 #include "synthetic/render/raster.h"
 
@@ -32,6 +34,12 @@ void RenderDiscs(const std::vector<PixelEllipse>& ellipses, double level, double
 // saturated to CV_8U. Deterministic in `seed`.
 cv::Mat AddNoiseAndQuantize(const cv::Mat& signal, double background, double read_noise,
                             double shot_gain, uint64_t seed);
+
+// The image ellipse of a sphere of `radius_m` centred at `in_cam` (camera frame, metres) whose
+// centre projects to `pixel`: the disc through its centre perpendicular to the view ray, mapped by
+// the Jacobian of the full projection (central differences), centred on the projection.
+PixelEllipse SphereEllipse(const Camera& camera, const Eigen::Vector3d& in_cam,
+                           const Eigen::Vector2d& pixel, double radius_m);
 
 // Writes `image` as PNG; returns its size in bytes. Throws std::runtime_error on failure.
 uintmax_t WritePng(const std::filesystem::path& path, const cv::Mat& image, int compression);
