@@ -8,6 +8,7 @@
 #include <ceres/solver.h>
 
 #include "core/error.h"
+#include "solve/dense_ik_solver.h"
 #include "solve/marker_cost.h"
 
 namespace hamilton {
@@ -58,7 +59,6 @@ IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
   CheckArgument(skeleton_problem.empty(), "IkProblem: " + skeleton_problem);
 
   const int num_segments = static_cast<int>(skeleton.segments.size());
-  const int num_markers = static_cast<int>(skeleton.markers.size());
   driven_.assign(num_segments, false);
   std::vector<int> own_markers(num_segments, 0);
   for (const MarkerAttachment& m : skeleton.markers) {
@@ -66,6 +66,37 @@ IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
     ++own_markers[m.segment];
     for (int s = m.segment; s >= 0; s = skeleton.segments[s].parent) driven_[s] = true;
   }
+  for (const IkJointLimit& limit : options.joint_limits)
+    CheckArgument(limit.segment > 0 && limit.segment < num_segments,
+                  "IkOptions::joint_limits: segment index out of range (or the root)");
+  // The rest prior where the segment's own markers cannot fix its rotation (fewer than 3), and on
+  // the child of such a segment, which shares the undetermined directions (the thorax below
+  // marker-less spine segments: without it the smallest rotation would put the whole bend into
+  // the thorax). The root's rotation relative to the world has no preferred value.
+  std::vector<bool> rest_prior(num_segments, false);
+  for (int s = 1; s < num_segments; ++s) {
+    const int parent = skeleton.segments[s].parent;
+    rest_prior[s] = driven_[s] && options.rest_prior_m_per_rad > 0.0 &&
+                    (own_markers[s] < 3 || own_markers[parent] < 3);
+  }
+  visible_.assign(skeleton.markers.size(), false);
+  if (options.solver == IkSolver::kCeres) {
+    BuildCeresProblem(rest_prior);
+    return;
+  }
+  DenseIkLayout layout;
+  layout.driven = driven_;
+  layout.rotation_prior_m_per_rad = options.rotation_prior_m_per_rad;
+  for (const bool r : rest_prior)
+    layout.rest_prior.push_back(r ? options.rest_prior_m_per_rad : 0.0);
+  dense_ = std::make_unique<DenseIkSolver>(skeleton, options, std::move(layout));
+}
+
+void IkProblem::BuildCeresProblem(const std::vector<bool>& rest_prior) {
+  const Skeleton& skeleton = skeleton_;
+  const IkOptions& options = options_;
+  const int num_segments = static_cast<int>(skeleton.segments.size());
+  const int num_markers = static_cast<int>(skeleton.markers.size());
   rotations_.assign(4 * num_segments, 0.0);
   prior_targets_.assign(4 * num_segments, 0.0);
   for (int s = 0; s < num_segments; ++s) rotations_[4 * s + 3] = prior_targets_[4 * s + 3] = 1.0;
@@ -89,21 +120,13 @@ IkProblem::IkProblem(const Skeleton& skeleton, const IkOptions& options)
           RotationPriorCost::Create(options.rotation_prior_m_per_rad, &prior_targets_[4 * s]));
       problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
     }
-    // The rest prior where the segment's own markers cannot fix its rotation (fewer than 3), and
-    // on the child of such a segment, which shares the undetermined directions (the thorax below
-    // marker-less spine segments: without it the smallest rotation would put the whole bend into
-    // the thorax). The root's rotation relative to the world has no preferred value.
-    const int parent = skeleton.segments[s].parent;
-    if (options.rest_prior_m_per_rad > 0.0 && parent >= 0 &&
-        (own_markers[s] < 3 || own_markers[parent] < 3)) {
+    if (rest_prior[s]) {
       prior_costs_.push_back(RotationPriorCost::Create(options.rest_prior_m_per_rad, identity_));
       problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * s]);
     }
   }
 
   for (const IkJointLimit& limit : options.joint_limits) {
-    CheckArgument(limit.segment > 0 && limit.segment < num_segments,
-                  "IkOptions::joint_limits: segment index out of range (or the root)");
     if (!driven_[limit.segment]) continue;
     prior_costs_.push_back(JointLimitCost::Create(options.joint_limit_m_per_rad, limit));
     problem_->AddResidualBlock(prior_costs_.back().get(), nullptr, &rotations_[4 * limit.segment]);
@@ -134,36 +157,7 @@ void IkProblem::SetActive(int marker, bool active) {
   }
 }
 
-IkFrameSummary IkProblem::Solve(const std::vector<Eigen::Vector3d>& observed_in_world,
-                                SkeletonPose& pose, int max_iterations) {
-  const int num_segments = static_cast<int>(skeleton_.segments.size());
-  const int num_markers = static_cast<int>(skeleton_.markers.size());
-  CheckArgument(static_cast<int>(observed_in_world.size()) == num_markers,
-                "IkProblem::Solve: one observation per skeleton marker expected");
-  CheckArgument(static_cast<int>(pose.rotations.size()) == num_segments,
-                "IkProblem::Solve: one rotation per segment expected");
-
-  IkFrameSummary summary;
-  for (int m = 0; m < num_markers; ++m) {
-    const bool visible = marker_costs_[m] != nullptr && Finite(observed_in_world[m]);
-    if (visible) {
-      Eigen::Map<Eigen::Vector3d> observed(&observed_[3 * m]);
-      observed = observed_in_world[m];
-      ++summary.visible_markers;
-    }
-    SetActive(m, visible);
-  }
-  if (summary.visible_markers < options_.min_visible_markers) return summary;
-
-  Eigen::Map<Eigen::Vector3d> root_translation(root_translation_);
-  root_translation = pose.root_translation;
-  for (int s = 0; s < num_segments; ++s) {
-    const Eigen::Quaterniond q = pose.rotations[s].normalized();
-    Eigen::Map<Eigen::Quaterniond> rotation(&rotations_[4 * s]), target(&prior_targets_[4 * s]);
-    rotation = q;
-    target = q;
-  }
-
+void IkProblem::SolveWithCeres(int max_iterations, IkFrameSummary* summary) {
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;
   solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -171,7 +165,7 @@ IkFrameSummary IkProblem::Solve(const std::vector<Eigen::Vector3d>& observed_in_
   // Cholesky of the normal equations is about twice as fast as dense QR here, and the prior keeps
   // J^T J positive definite.
   solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  solver_options.max_num_iterations = max_iterations < 0 ? options_.max_iterations : max_iterations;
+  solver_options.max_num_iterations = max_iterations;
   solver_options.function_tolerance = options_.function_tolerance;
   solver_options.gradient_tolerance = options_.gradient_tolerance;
   solver_options.parameter_tolerance = options_.parameter_tolerance;
@@ -180,20 +174,59 @@ IkFrameSummary IkProblem::Solve(const std::vector<Eigen::Vector3d>& observed_in_
   solver_options.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(solver_options, problem_.get(), &ceres_summary);
+  summary->iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary->converged = ceres_summary.termination_type == ceres::CONVERGENCE;
+  summary->initial_cost = ceres_summary.initial_cost;
+  summary->final_cost = ceres_summary.final_cost;
+}
 
-  pose.root_translation = root_translation;
+IkFrameSummary IkProblem::Solve(const std::vector<Eigen::Vector3d>& observed_in_world,
+                                SkeletonPose& pose, int max_iterations) {
+  const int num_segments = static_cast<int>(skeleton_.segments.size());
+  const int num_markers = static_cast<int>(skeleton_.markers.size());
+  CheckArgument(static_cast<int>(observed_in_world.size()) == num_markers,
+                "IkProblem::Solve: one observation per skeleton marker expected");
+  CheckArgument(static_cast<int>(pose.rotations.size()) == num_segments,
+                "IkProblem::Solve: one rotation per segment expected");
+  const int iterations = max_iterations < 0 ? options_.max_iterations : max_iterations;
+
+  IkFrameSummary summary;
+  for (int m = 0; m < num_markers; ++m) {
+    visible_[m] = skeleton_.markers[m].weight > 0.0 && Finite(observed_in_world[m]);
+    if (visible_[m]) ++summary.visible_markers;
+  }
+  if (summary.visible_markers < options_.min_visible_markers) return summary;
+  for (Eigen::Quaterniond& q : pose.rotations) q.normalize();
+  summary.solved = true;
+
+  if (dense_ != nullptr) {
+    const DenseIkResult result = dense_->Solve(observed_in_world, visible_, pose, iterations);
+    summary.iterations = result.iterations;
+    summary.converged = result.converged;
+    summary.initial_cost = result.initial_cost;
+    summary.final_cost = result.final_cost;
+    summary.marker_rmse_m = std::sqrt(result.marker_sq_sum_m2 / summary.visible_markers);
+    return summary;
+  }
+
+  for (int m = 0; m < num_markers; ++m) {
+    if (visible_[m]) Eigen::Map<Eigen::Vector3d>{&observed_[3 * m]} = observed_in_world[m];
+    SetActive(m, visible_[m]);
+  }
+  Eigen::Map<Eigen::Vector3d>{root_translation_} = pose.root_translation;
+  for (int s = 0; s < num_segments; ++s) {
+    Eigen::Map<Eigen::Quaterniond>{&rotations_[4 * s]} = pose.rotations[s];
+    Eigen::Map<Eigen::Quaterniond>{&prior_targets_[4 * s]} = pose.rotations[s];
+  }
+  SolveWithCeres(iterations, &summary);
+  pose.root_translation = Eigen::Map<const Eigen::Vector3d>(root_translation_);
   for (int s = 0; s < num_segments; ++s)
     pose.rotations[s] = Eigen::Map<const Eigen::Quaterniond>(&rotations_[4 * s]).normalized();
 
-  summary.solved = true;
-  summary.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
-  summary.converged = ceres_summary.termination_type == ceres::CONVERGENCE;
-  summary.initial_cost = ceres_summary.initial_cost;
-  summary.final_cost = ceres_summary.final_cost;
   const std::vector<Eigen::Vector3d> solved = MarkerPositions(skeleton_, pose);
   double sum_sq = 0.0;
   for (int m = 0; m < num_markers; ++m)
-    if (marker_residuals_[m] != nullptr) sum_sq += (solved[m] - observed_in_world[m]).squaredNorm();
+    if (visible_[m]) sum_sq += (solved[m] - observed_in_world[m]).squaredNorm();
   summary.marker_rmse_m = std::sqrt(sum_sq / summary.visible_markers);
   return summary;
 }

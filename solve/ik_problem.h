@@ -55,6 +55,16 @@ class ResidualBlock;
 
 namespace hamilton {
 
+class DenseIkSolver;
+
+// How IkProblem solves a frame. Both minimise the same cost from the same start with the same
+// tolerances; they differ in speed (bench/ik_bench.cpp).
+enum class IkSolver {
+  kDense,  // Levenberg-Marquardt on the dense normal equations with analytic Jacobians
+           // (solve/dense_ik_solver.h)
+  kCeres,  // Ceres (autodiff marker costs, solve/marker_cost.h): the reference
+};
+
 enum class IkLoss {
   kTrivial,  // plain least squares
   kHuber,    // quadratic up to the scale, linear beyond
@@ -62,6 +72,7 @@ enum class IkLoss {
 };
 
 struct IkOptions {
+  IkSolver solver = IkSolver::kDense;
   IkLoss loss = IkLoss::kHuber;
   // Scale of the robust loss on the weighted marker residual, metres. Residuals well below it are
   // plain least squares.
@@ -138,12 +149,17 @@ class IkProblem {
   const std::vector<bool>& driven_segments() const { return driven_; }
 
  private:
+  void BuildCeresProblem(const std::vector<bool>& rest_prior);
   void SetActive(int marker, bool active);
+  // Ceres's solve of the frame set up in the parameter blocks; fills the summary's solver fields.
+  void SolveWithCeres(int max_iterations, IkFrameSummary* summary);
 
   const Skeleton& skeleton_;
   const IkOptions options_;
   std::vector<bool> driven_;
-  // Parameter blocks and the data the functors read.
+  std::vector<bool> visible_;             // per marker, this frame
+  std::unique_ptr<DenseIkSolver> dense_;  // IkSolver::kDense
+  // IkSolver::kCeres: parameter blocks and the data the functors read.
   double root_translation_[3] = {0.0, 0.0, 0.0};
   std::vector<double> rotations_;                    // 4 per segment, x y z w
   std::vector<double> prior_targets_;                // 4 per segment, x y z w

@@ -1,0 +1,263 @@
+#include "solve/dense_ik_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "core/error.h"
+
+namespace hamilton {
+
+namespace {
+
+// rho(s), rho'(s) of IkOptions' loss (Ceres's HuberLoss and CauchyLoss with a = scale).
+void Loss(IkLoss loss, double scale, double s, double* rho, double* rho1) {
+  const double b = scale * scale;
+  switch (loss) {
+    case IkLoss::kHuber:
+      if (s > b) {
+        const double r = std::sqrt(s);
+        *rho = 2.0 * scale * r - b;
+        *rho1 = std::max(std::numeric_limits<double>::min(), scale / r);
+        return;
+      }
+      break;
+    case IkLoss::kCauchy: {
+      const double sum = 1.0 + s / b;
+      *rho = b * std::log(sum);
+      *rho1 = std::max(std::numeric_limits<double>::min(), 1.0 / sum);
+      return;
+    }
+    case IkLoss::kTrivial:
+      break;
+  }
+  *rho = s;
+  *rho1 = 1.0;
+}
+
+// Ceres's Levenberg-Marquardt constants (TrustRegionMinimizer, LevenbergMarquardtStrategy).
+constexpr double kInitialRadius = 1e4;
+constexpr double kMaxRadius = 1e16;
+constexpr double kMinRadius = 1e-32;
+constexpr double kMinRelativeDecrease = 1e-3;
+constexpr double kMinDiagonal = 1e-6;
+constexpr double kMaxDiagonal = 1e32;
+
+}  // namespace
+
+DenseIkSolver::DenseIkSolver(const Skeleton& skeleton, const IkOptions& options,
+                             DenseIkLayout layout)
+    : skeleton_(skeleton), options_(options), layout_(std::move(layout)) {
+  const int num_segments = static_cast<int>(skeleton.segments.size());
+  CheckArgument(static_cast<int>(layout_.driven.size()) == num_segments &&
+                    static_cast<int>(layout_.rest_prior.size()) == num_segments,
+                "DenseIkSolver: one layout entry per segment expected");
+  block_.assign(num_segments, -1);
+  for (int s = 0; s < num_segments; ++s) {
+    if (!layout_.driven[s]) continue;
+    block_[s] = dimension_;
+    dimension_ += 3;
+  }
+  for (int m = 0; m < static_cast<int>(skeleton.markers.size()); ++m) {
+    const MarkerAttachment& a = skeleton.markers[m];
+    if (!(a.weight > 0.0)) continue;
+    MarkerTerm term{m, a.segment, a.weight, {}};
+    for (int s = a.segment; s >= 0; s = skeleton.segments[s].parent) term.chain.push_back(s);
+    std::reverse(term.chain.begin(), term.chain.end());
+    markers_.push_back(std::move(term));
+  }
+  for (const IkJointLimit& limit : options.joint_limits) {
+    if (!layout_.driven[limit.segment]) continue;
+    limit_costs_.emplace_back(options.joint_limit_m_per_rad, limit);
+    limit_segments_.push_back(limit.segment);
+  }
+  for (Normal* n : {&current_, &candidate_}) {
+    n->jtj.resize(dimension_, dimension_);
+    n->jtr.resize(dimension_);
+  }
+  damped_.resize(dimension_, dimension_);
+  step_.resize(dimension_);
+  llt_ = Eigen::LLT<Eigen::MatrixXd, Eigen::Lower>(dimension_);
+}
+
+// r = w (p - y), Jacobian w [I, [o_0 - p]_x, ..., [o_k - p]_x] (solve/chain_jacobian.h), both
+// scaled by sqrt(rho'); only the blocks of the lower triangle of J^T J are accumulated, with
+// [a]_x^T [b]_x = (a.b) I - b a^T and [a]_x^T r = r x a.
+void DenseIkSolver::AddMarker(const MarkerTerm& term, const Eigen::Vector3d& observed,
+                              bool with_jacobian, Normal* normal) const {
+  const Eigen::Vector3d p =
+      frames_.origin_in_world[term.segment] +
+      frames_.world_from_segment[term.segment] * skeleton_.markers[term.marker].offset_in_segment;
+  const Eigen::Vector3d d = p - observed;
+  const Eigen::Vector3d r = term.weight * d;
+  double rho = 0.0, rho1 = 1.0;
+  Loss(options_.loss, options_.loss_scale_m, r.squaredNorm(), &rho, &rho1);
+  normal->cost += 0.5 * rho;
+  normal->marker_sq_sum += d.squaredNorm();
+  if (!with_jacobian) return;
+  const double sqrt_rho1 = std::sqrt(rho1);
+  const double alpha = term.weight * sqrt_rho1, alpha2 = alpha * alpha;
+  const Eigen::Vector3d rc = sqrt_rho1 * r;
+  Eigen::MatrixXd& h = normal->jtj;
+  h.diagonal().head<3>().array() += alpha2;
+  normal->jtr.head<3>() += alpha * rc;
+  const int k = static_cast<int>(term.chain.size());
+  for (int i = 0; i < k; ++i) {
+    const int bi = block_[term.chain[i]];
+    const Eigen::Vector3d a = frames_.origin_in_world[term.chain[i]] - p;
+    normal->jtr.segment<3>(bi) += alpha * rc.cross(a);
+    h.block<3, 3>(bi, 0) -= alpha2 * Skew(a);
+    for (int j = 0; j <= i; ++j) {
+      const Eigen::Vector3d b = frames_.origin_in_world[term.chain[j]] - p;
+      Eigen::Matrix3d block = -alpha2 * b * a.transpose();
+      block.diagonal().array() += alpha2 * a.dot(b);
+      h.block<3, 3>(bi, block_[term.chain[j]]) += block;
+    }
+  }
+}
+
+void DenseIkSolver::AddMarkers(bool with_jacobian, Normal* normal) const {
+  for (const MarkerTerm& term : markers_)
+    if ((*visible_)[term.marker]) AddMarker(term, (*observed_)[term.marker], with_jacobian, normal);
+}
+
+void DenseIkSolver::AddRotationTerm(int segment, const Eigen::Vector3d& residual,
+                                    const Eigen::Matrix3d& jacobian, bool with_jacobian,
+                                    Normal* normal) const {
+  normal->cost += 0.5 * residual.squaredNorm();
+  if (!with_jacobian) return;
+  const int b = block_[segment];
+  normal->jtj.block<3, 3>(b, b) += jacobian.transpose() * jacobian;
+  normal->jtr.segment<3>(b) += jacobian.transpose() * residual;
+}
+
+void DenseIkSolver::AddPriors(const State& state, bool with_jacobian, Normal* normal) const {
+  Eigen::Vector3d r;
+  Eigen::Matrix3d j;
+  Eigen::Matrix3d* jacobian = with_jacobian ? &j : nullptr;
+  const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+  for (int s = 0; s < static_cast<int>(block_.size()); ++s) {
+    if (block_[s] < 0) continue;
+    const Eigen::Matrix3d parent = frames_.ParentRotation(skeleton_, s);
+    const Eigen::Quaterniond& q = state.rotations[s];
+    if (layout_.rotation_prior_m_per_rad > 0.0) {
+      RotationPriorResidual(layout_.rotation_prior_m_per_rad, targets_[s], parent, q, &r, jacobian);
+      AddRotationTerm(s, r, j, with_jacobian, normal);
+    }
+    if (layout_.rest_prior[s] > 0.0) {
+      RotationPriorResidual(layout_.rest_prior[s], identity, parent, q, &r, jacobian);
+      AddRotationTerm(s, r, j, with_jacobian, normal);
+    }
+  }
+  for (size_t l = 0; l < limit_costs_.size(); ++l) {
+    const int s = limit_segments_[l];
+    if (JointLimitResidual(limit_costs_[l], frames_.ParentRotation(skeleton_, s),
+                           state.rotations[s], &r, jacobian))
+      AddRotationTerm(s, r, j, with_jacobian, normal);
+  }
+}
+
+void DenseIkSolver::Evaluate(const State& state, bool with_jacobian, Normal* normal) {
+  ComputeChainFrames(skeleton_, state.root_translation, state.rotations, &frames_);
+  normal->cost = 0.0;
+  normal->marker_sq_sum = 0.0;
+  if (with_jacobian) {
+    normal->jtj.setZero();
+    normal->jtr.setZero();
+  }
+  AddMarkers(with_jacobian, normal);
+  AddPriors(state, with_jacobian, normal);
+}
+
+DenseIkSolver::State DenseIkSolver::Step(const State& state, const Eigen::VectorXd& step) const {
+  State next = state;
+  next.root_translation += step.head<3>();
+  for (int s = 0; s < static_cast<int>(block_.size()); ++s)
+    if (block_[s] >= 0)
+      next.rotations[s] = ApplyWorldRotationStep(frames_.ParentRotation(skeleton_, s),
+                                                 step.segment<3>(block_[s]), state.rotations[s]);
+  return next;
+}
+
+// Ceres's tangent of a quaternion is half the rotation vector (EigenQuaternionManifold).
+double DenseIkSolver::StepNorm(const Eigen::VectorXd& step) const {
+  return std::sqrt(step.head<3>().squaredNorm() + 0.25 * step.tail(dimension_ - 3).squaredNorm());
+}
+
+double DenseIkSolver::GradientMaxNorm(const Eigen::VectorXd& jtr) const {
+  const double rotations = dimension_ > 3 ? jtr.tail(dimension_ - 3).cwiseAbs().maxCoeff() : 0.0;
+  return std::max(jtr.head<3>().cwiseAbs().maxCoeff(), 2.0 * rotations);
+}
+
+DenseIkResult DenseIkSolver::Solve(const std::vector<Eigen::Vector3d>& observed,
+                                   const std::vector<bool>& visible, SkeletonPose& pose,
+                                   int max_iterations) {
+  observed_ = &observed;
+  visible_ = &visible;
+  targets_ = pose.rotations;
+  State x{pose.root_translation, pose.rotations};
+  Evaluate(x, true, &current_);
+  DenseIkResult result;
+  result.initial_cost = current_.cost;
+  const double x_norm = std::sqrt(x.root_translation.squaredNorm() + (dimension_ - 3) / 3.0);
+  double radius = kInitialRadius, decrease_factor = 2.0;
+  while (result.iterations < max_iterations) {
+    if (GradientMaxNorm(current_.jtr) <= options_.gradient_tolerance) {
+      result.converged = true;
+      break;
+    }
+    ++result.iterations;
+    damped_ = current_.jtj;
+    damped_.diagonal() +=
+        current_.jtj.diagonal().cwiseMax(kMinDiagonal).cwiseMin(kMaxDiagonal) / radius;
+    llt_.compute(damped_);
+    bool accepted = false;
+    if (llt_.info() == Eigen::Success) {
+      step_ = -current_.jtr;
+      llt_.solveInPlace(step_);
+      if (StepNorm(step_) <=
+          options_.parameter_tolerance * (x_norm + options_.parameter_tolerance)) {
+        result.converged = true;
+        break;
+      }
+      const double model_decrease =
+          -(step_.dot(current_.jtr) +
+            0.5 * step_.dot(current_.jtj.selfadjointView<Eigen::Lower>() * step_));
+      // Evaluate at the candidate with the frames of x still in frames_ for the step, then
+      // recompute (Evaluate overwrites frames_).
+      const State candidate = Step(x, step_);
+      Evaluate(candidate, true, &candidate_);
+      const double decrease = current_.cost - candidate_.cost;
+      if (model_decrease > 0.0 && decrease / model_decrease > kMinRelativeDecrease) {
+        accepted = true;
+        const double ratio = decrease / model_decrease;
+        radius = std::min(kMaxRadius,
+                          radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3)));
+        decrease_factor = 2.0;
+        const double old_cost = current_.cost;
+        x = candidate;
+        std::swap(current_, candidate_);
+        if (std::abs(decrease) <= options_.function_tolerance * old_cost) {
+          result.converged = true;
+          break;
+        }
+      } else {
+        // Back to x's frames for the next step.
+        ComputeChainFrames(skeleton_, x.root_translation, x.rotations, &frames_);
+      }
+    }
+    if (!accepted) {
+      radius /= decrease_factor;
+      decrease_factor *= 2.0;
+      if (radius < kMinRadius) break;
+    }
+  }
+  result.final_cost = current_.cost;
+  result.marker_sq_sum_m2 = current_.marker_sq_sum;
+  pose.root_translation = x.root_translation;
+  pose.rotations = x.rotations;
+  return result;
+}
+
+}  // namespace hamilton
