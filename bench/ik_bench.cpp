@@ -13,19 +13,29 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <ceres/ceres.h>
 #include <CLI/CLI.hpp>
 
+#include "calib/calibrate_rig.h"
 #include "core/io/c3d.h"
+#include "core/io/markers_io.h"
 #include "core/io/subject_io.h"
+#include "core/io/text_io.h"
+#include "core/session.h"
+#include "reconstruct/reconstruct_session.h"
 #include "solve/cgm1_calibration.h"
 #include "solve/cgm1_ik.h"
 #include "solve/marker_frame.h"
 #include "solve/model_reader.h"
+#include "solve/solve_session.h"
 #include "solve/solve_take.h"
+#include "synthetic/evaluation/evaluation.h"
+#include "synthetic/synthetic_session.h"
 
 namespace hamilton {
 namespace {
@@ -67,13 +77,19 @@ std::vector<int> Chain(const Skeleton& skeleton, int segment) {
   return chain;
 }
 
-// Solves every frame from the rest pose; returns the RMS marker residual, metres.
-double PlainAutodiffIk(const Skeleton& skeleton, const MarkerTrajectories& take) {
+struct PeerResult {
+  std::vector<SkeletonPose> poses;
+  double residual_m = 0.0;  // RMS over the visible samples of the solved frames
+};
+
+// Solves every frame from the rest pose.
+PeerResult PlainAutodiffIk(const Skeleton& skeleton, const MarkerTrajectories& take) {
   const std::vector<int> match = MatchMarkers(skeleton, take);
+  PeerResult out;
   double sq = 0.0;
   long samples = 0;
   for (int f = 0; f < take.num_frames; ++f) {
-    SkeletonPose pose = SkeletonPose::Rest(skeleton);
+    SkeletonPose& pose = out.poses.emplace_back(SkeletonPose::Rest(skeleton));
     std::vector<double> q(4 * skeleton.segments.size());
     for (size_t s = 0; s < skeleton.segments.size(); ++s)
       Eigen::Map<Eigen::Vector4d>{&q[4 * s]} = pose.rotations[s].coeffs();
@@ -107,12 +123,14 @@ double PlainAutodiffIk(const Skeleton& skeleton, const MarkerTrajectories& take)
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     for (size_t s = 0; s < skeleton.segments.size(); ++s)
-      pose.rotations[s] = Eigen::Quaterniond(q[4 * s + 3], q[4 * s], q[4 * s + 1], q[4 * s + 2]);
+      pose.rotations[s] =
+          Eigen::Quaterniond(q[4 * s + 3], q[4 * s], q[4 * s + 1], q[4 * s + 2]).normalized();
     const std::vector<Eigen::Vector3d> markers = MarkerPositions(skeleton, pose);
     for (const auto& [m, observed] : visible) sq += (markers[m] - observed).squaredNorm();
     samples += static_cast<long>(visible.size());
   }
-  return samples > 0 ? std::sqrt(sq / samples) : 0.0;
+  out.residual_m = samples > 0 ? std::sqrt(sq / samples) : 0.0;
+  return out;
 }
 
 double Median(std::vector<double> v) {
@@ -120,24 +138,79 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// One solver's figures over a take: the median CPU time of the passes, and the accuracy of the
+// last pass.
 struct Pass {
   double seconds = 0.0;
   double residual_mm = 0.0;
+  double mean_iterations = 0.0;  // NaN for the peer (not counted)
+  std::vector<SkeletonPose> poses;
 };
 
+// `solve` runs one pass and returns {poses, residual m, mean iterations}.
 template <typename F>
 Pass Measure(int repeats, F&& solve) {
   std::vector<double> seconds;
-  double residual = 0.0;
+  Pass pass;
   for (int r = 0; r < repeats; ++r) {
     const double start = ThreadCpuSeconds();
-    residual = solve();
+    pass = solve();
     seconds.push_back(ThreadCpuSeconds() - start);
   }
-  return {Median(seconds), 1e3 * residual};
+  pass.seconds = Median(seconds);
+  return pass;
 }
 
-void BenchModel(const std::string& name, const std::string& data, int repeats) {
+Pass OurPass(const Skeleton& skeleton, const MarkerTrajectories& take,
+             const SolveOptions& options) {
+  TakeSolution solution = SolveTake(skeleton, take, options);
+  return {0.0, solution.summary.marker_rmse_mm, solution.summary.mean_iterations,
+          std::move(solution.poses)};
+}
+
+// A take to solve, with the options `hamilton solve` gives it and, for a synthetic session, the
+// truth that only the bench reads (for the joint-angle RMSE).
+struct BenchCase {
+  std::string name;
+  Skeleton skeleton;
+  MarkerTrajectories take;
+  SolveOptions options;
+  std::optional<Skeleton> truth_skeleton;
+  std::optional<JointsTake> truth;
+};
+
+void PrintLine(const char* label, const BenchCase& c, const Pass& pass) {
+  std::printf("  %-34s %8.1f frames/s  residual %.3f mm RMS", label,
+              c.take.num_frames / pass.seconds, pass.residual_mm);
+  if (std::isfinite(pass.mean_iterations)) std::printf("  %5.2f iterations", pass.mean_iterations);
+  if (c.truth) {
+    JointsTake solved{{}, pass.poses};
+    for (const Segment& s : c.skeleton.segments) solved.segments.push_back(s.name);
+    const SolveEvaluation e =
+        EvaluateSolve(c.truth_skeleton.value_or(c.skeleton), solved, *c.truth, c.take);
+    std::printf("  joint angles %.3f deg RMSE (max %.2f)", e.joint_angle_rmse_deg,
+                e.joint_angle_max_deg);
+  }
+  std::printf("\n");
+}
+
+void Bench(const BenchCase& c, int repeats) {
+  SolveOptions ceres_options = c.options;
+  ceres_options.ik.solver = IkSolver::kCeres;
+  const Pass dense = Measure(repeats, [&] { return OurPass(c.skeleton, c.take, c.options); });
+  const Pass ceres = Measure(repeats, [&] { return OurPass(c.skeleton, c.take, ceres_options); });
+  const Pass plain = Measure(repeats, [&] {
+    PeerResult peer = PlainAutodiffIk(c.skeleton, c.take);
+    return Pass{0.0, 1e3 * peer.residual_m, NAN, std::move(peer.poses)};
+  });
+  std::printf("%-10s %d frames, %zu segments, %zu markers\n", c.name.c_str(), c.take.num_frames,
+              c.skeleton.segments.size(), c.skeleton.markers.size());
+  PrintLine("hamilton IK, dense analytic", c, dense);
+  PrintLine("hamilton IK, Ceres (IkSolver::kCeres)", c, ceres);
+  PrintLine("peer: plain Ceres autodiff, from rest", c, plain);
+}
+
+BenchCase PigCase(const std::string& name, const std::string& data) {
   const std::string static_path = data + "/c3d/btk-pig/PiG_Calibration-FlatFoot-Full.c3d";
   const std::string motion_path = data + "/c3d/btk-pig/PiG_Motion-FlatFoot-Full.c3d";
   const Model model = LoadModel(name);
@@ -149,34 +222,60 @@ void BenchModel(const std::string& name, const std::string& data, int repeats) {
   subject.MergeFallback(SubjectFromC3dProcessing(static_c3d, "static"));
   const Cgm1Calibration calibration =
       CalibrateCgm1(model, C3dToTrajectories(static_c3d), static_path, subject);
-  const Skeleton& skeleton = calibration.rigid.skeleton;
-  MarkerTrajectories take = C3dToTrajectories(ReadC3d(motion_path));
-  for (std::string& label : take.labels) label = std::string(BareMarkerLabel(label));
-  const SolveOptions options = Cgm1IkSolveOptions();
-  const Pass ours = Measure(
-      repeats, [&] { return 1e-3 * SolveTake(skeleton, take, options).summary.marker_rmse_mm; });
-  const Pass plain = Measure(repeats, [&] { return PlainAutodiffIk(skeleton, take); });
-  const double frames = take.num_frames;
-  std::printf("%-10s %d frames, %zu segments, %zu markers\n", name.c_str(), take.num_frames,
-              skeleton.segments.size(), skeleton.markers.size());
-  std::printf("  hamilton IK (warm start)        %8.1f frames/s  residual %.3f mm RMS\n",
-              frames / ours.seconds, ours.residual_mm);
-  std::printf("  plain Ceres autodiff, from rest %8.1f frames/s  residual %.3f mm RMS\n",
-              frames / plain.seconds, plain.residual_mm);
+  BenchCase c{name,
+              calibration.rigid.skeleton,
+              C3dToTrajectories(ReadC3d(motion_path)),
+              Cgm1IkSolveOptions(),
+              std::nullopt,
+              std::nullopt};
+  for (std::string& label : c.take.labels) label = std::string(BareMarkerLabel(label));
+  // The joint limits SolveCgm1Ik adds (the bench times SolveTake alone).
+  c.options.ik.joint_limits = Cgm1JointLimits(model, calibration.rigid);
+  return c;
+}
+
+// The `small` session reconstructed: `dir` when given (made by `hamilton synth --preset small
+// --out DIR && hamilton run DIR`), else generated, calibrated and reconstructed here (seed 1,
+// `hamilton synth`'s default) in a temporary folder.
+std::filesystem::path SmallSession(const std::string& dir) {
+  if (!dir.empty()) return dir;
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / "hamilton_ik_bench";
+  std::filesystem::remove_all(d);
+  std::fprintf(stderr, "generating, calibrating and reconstructing `small` in %s\n", d.c_str());
+  WriteSyntheticSession(GenerateSyntheticSession(SyntheticPreset("small")), d);
+  RigCalibrationSummary calibration;
+  WriteRigToml(SessionPaths(d).rig_toml(), CalibrateSession(d, {}, &calibration));
+  ReconstructSession(d);
+  return d;
+}
+
+BenchCase SmallCase(const std::string& dir) {
+  const SessionPaths paths(SmallSession(dir));
+  BenchCase c{"small",
+              ReadSkeletonToml(paths.skeleton_toml()),
+              ReadMarkerTrajectories(paths.markers()),
+              SolveSessionOptions{}.solve,
+              ReadSkeletonToml(paths.truth() / "skeleton.toml"),
+              ReadJointsCsv(paths.truth() / "joints.csv")};
+  return c;
 }
 
 }  // namespace
 }  // namespace hamilton
 
 int main(int argc, char** argv) {
-  CLI::App app("IK frames per second on one core, Hamilton's IK next to a plain Ceres IK");
-  std::string data = "../shared/data";
+  CLI::App app("IK frames per second on one core: Hamilton's IK next to a plain Ceres IK");
+  std::string data = "../shared/data", small;
   int repeats = 5;
   app.add_option("--data", data, "the shared data folder")->capture_default_str();
-  app.add_option("--repeats", repeats, "passes over the take; the median is printed")
+  app.add_option("--small", small,
+                 "a reconstructed `small` session (default: made here in a temporary folder)");
+  app.add_option("--repeats", repeats, "passes over each take; the median is printed")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  for (const char* model : {"cgm1", "cgm1-lower"}) hamilton::BenchModel(model, data, repeats);
+  for (const char* model : {"cgm1", "cgm1-lower"})
+    hamilton::Bench(hamilton::PigCase(model, data), repeats);
+  hamilton::Bench(hamilton::SmallCase(small), repeats);
   return 0;
 }

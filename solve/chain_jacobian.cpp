@@ -31,6 +31,23 @@ void ComputeChainFrames(const Skeleton& skeleton, const Eigen::Vector3d& root_tr
   }
 }
 
+Eigen::Matrix<double, 3, Eigen::Dynamic> MarkerJacobian(const Skeleton& skeleton,
+                                                        const ChainFrames& frames, int marker,
+                                                        Eigen::Vector3d* position) {
+  const MarkerAttachment& m = skeleton.markers[marker];
+  const Eigen::Vector3d p = frames.origin_in_world[m.segment] +
+                            frames.world_from_segment[m.segment] * m.offset_in_segment;
+  int depth = 0;
+  for (int s = m.segment; s >= 0; s = skeleton.segments[s].parent) ++depth;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, 3 * (depth + 1));
+  jacobian.leftCols<3>().setIdentity();
+  int column = 3 * depth;  // the chain is walked from the marker's segment up
+  for (int s = m.segment; s >= 0; s = skeleton.segments[s].parent, column -= 3)
+    jacobian.middleCols<3>(column) = Skew(frames.origin_in_world[s] - p);
+  if (position != nullptr) *position = p;
+  return jacobian;
+}
+
 Eigen::Quaterniond ApplyWorldRotationStep(const Eigen::Matrix3d& parent_rotation,
                                           const Eigen::Vector3d& step_in_world,
                                           const Eigen::Quaterniond& q) {

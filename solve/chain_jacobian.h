@@ -43,6 +43,13 @@ struct ChainFrames {
 void ComputeChainFrames(const Skeleton& skeleton, const Eigen::Vector3d& root_translation,
                         const std::vector<Eigen::Quaterniond>& rotations, ChainFrames* frames);
 
+// The world position p of skeleton.markers[marker] at `frames`, and its Jacobian with respect to
+// [t, w_{chain[0]}, ..., w_{chain[k]}] (3 x 3 (k + 2)), chain = SegmentChain(skeleton,
+// marker.segment): [I, [o_{chain[0]} - p]_x, ..., [o_{chain[k]} - p]_x], unweighted.
+Eigen::Matrix<double, 3, Eigen::Dynamic> MarkerJacobian(const Skeleton& skeleton,
+                                                        const ChainFrames& frames, int marker,
+                                                        Eigen::Vector3d* position);
+
 // [v]_x: the matrix of v x (.).
 inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;

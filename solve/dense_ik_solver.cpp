@@ -62,10 +62,7 @@ DenseIkSolver::DenseIkSolver(const Skeleton& skeleton, const IkOptions& options,
   for (int m = 0; m < static_cast<int>(skeleton.markers.size()); ++m) {
     const MarkerAttachment& a = skeleton.markers[m];
     if (!(a.weight > 0.0)) continue;
-    MarkerTerm term{m, a.segment, a.weight, {}};
-    for (int s = a.segment; s >= 0; s = skeleton.segments[s].parent) term.chain.push_back(s);
-    std::reverse(term.chain.begin(), term.chain.end());
-    markers_.push_back(std::move(term));
+    markers_.push_back({m, a.segment, a.weight});
   }
   for (const IkJointLimit& limit : options.joint_limits) {
     if (!layout_.driven[limit.segment]) continue;
@@ -76,16 +73,26 @@ DenseIkSolver::DenseIkSolver(const Skeleton& skeleton, const IkOptions& options,
     n->jtj.resize(dimension_, dimension_);
     n->jtr.resize(dimension_);
   }
+  moments_.resize(num_segments);
   damped_.resize(dimension_, dimension_);
   step_.resize(dimension_);
   llt_ = Eigen::LLT<Eigen::MatrixXd, Eigen::Lower>(dimension_);
 }
 
-// r = w (p - y), Jacobian w [I, [o_0 - p]_x, ..., [o_k - p]_x] (solve/chain_jacobian.h), both
-// scaled by sqrt(rho'); only the blocks of the lower triangle of J^T J are accumulated, with
-// [a]_x^T [b]_x = (a.b) I - b a^T and [a]_x^T r = r x a.
+// Marker m: r = w (p - y) with Jacobian w [I, [o_0 - p]_x, ..., [o_k - p]_x] over its chain
+// (solve/chain_jacobian.h), both scaled by sqrt(rho'); write a = alpha^2 = w^2 rho'. J^T J's
+// block of two chain segments s (below) and u (s or an ancestor of s) is
+//
+//   sum_m a_m [o_u - p_m]_x^T [o_s - p_m]_x = sum_m a_m ((o_u - p_m).(o_s - p_m) I - (o_u - p_m)
+//   (o_s - p_m)^T)
+//
+// over the markers m below s (on s or its descendants), so it needs only the moments of those
+// markers, sum a, sum a p and sum a p p^T (points taken relative to the root's origin, which keeps
+// the sums small): they are accumulated up the tree once per evaluation, and every block costs
+// O(1) instead of O(markers) (the composite-body trick of rigid-body dynamics). J^T r likewise
+// from sum alpha r and sum alpha r x p.
 void DenseIkSolver::AddMarker(const MarkerTerm& term, const Eigen::Vector3d& observed,
-                              bool with_jacobian, Normal* normal) const {
+                              bool with_jacobian, Normal* normal) {
   const Eigen::Vector3d p =
       frames_.origin_in_world[term.segment] +
       frames_.world_from_segment[term.segment] * skeleton_.markers[term.marker].offset_in_segment;
@@ -97,29 +104,54 @@ void DenseIkSolver::AddMarker(const MarkerTerm& term, const Eigen::Vector3d& obs
   normal->marker_sq_sum += d.squaredNorm();
   if (!with_jacobian) return;
   const double sqrt_rho1 = std::sqrt(rho1);
-  const double alpha = term.weight * sqrt_rho1, alpha2 = alpha * alpha;
-  const Eigen::Vector3d rc = sqrt_rho1 * r;
-  Eigen::MatrixXd& h = normal->jtj;
-  h.diagonal().head<3>().array() += alpha2;
-  normal->jtr.head<3>() += alpha * rc;
-  const int k = static_cast<int>(term.chain.size());
-  for (int i = 0; i < k; ++i) {
-    const int bi = block_[term.chain[i]];
-    const Eigen::Vector3d a = frames_.origin_in_world[term.chain[i]] - p;
-    normal->jtr.segment<3>(bi) += alpha * rc.cross(a);
-    h.block<3, 3>(bi, 0) -= alpha2 * Skew(a);
-    for (int j = 0; j <= i; ++j) {
-      const Eigen::Vector3d b = frames_.origin_in_world[term.chain[j]] - p;
-      Eigen::Matrix3d block = -alpha2 * b * a.transpose();
-      block.diagonal().array() += alpha2 * a.dot(b);
-      h.block<3, 3>(bi, block_[term.chain[j]]) += block;
-    }
-  }
+  const double alpha = term.weight * sqrt_rho1, a = alpha * alpha;
+  const Eigen::Vector3d x = p - frames_.origin_in_world[0];
+  const Eigen::Vector3d alpha_r = alpha * sqrt_rho1 * r;
+  Moments& m = moments_[term.segment];
+  m.weight += a;
+  m.first += a * x;
+  m.second.noalias() += a * x * x.transpose();
+  m.residual += alpha_r;
+  m.residual_moment += alpha_r.cross(x);
 }
 
-void DenseIkSolver::AddMarkers(bool with_jacobian, Normal* normal) const {
+void DenseIkSolver::AddMarkers(bool with_jacobian, Normal* normal) {
+  if (with_jacobian) std::fill(moments_.begin(), moments_.end(), Moments{});
   for (const MarkerTerm& term : markers_)
     if ((*visible_)[term.marker]) AddMarker(term, (*observed_)[term.marker], with_jacobian, normal);
+  if (!with_jacobian) return;
+  for (int s = static_cast<int>(moments_.size()) - 1; s > 0; --s) {
+    const Moments& m = moments_[s];
+    Moments& parent = moments_[skeleton_.segments[s].parent];
+    parent.weight += m.weight;
+    parent.first += m.first;
+    parent.second += m.second;
+    parent.residual += m.residual;
+    parent.residual_moment += m.residual_moment;
+  }
+  Eigen::MatrixXd& h = normal->jtj;
+  h.diagonal().head<3>().array() += moments_[0].weight;
+  normal->jtr.head<3>() += moments_[0].residual;
+  const Eigen::Vector3d& root = frames_.origin_in_world[0];
+  for (int s = 0; s < static_cast<int>(block_.size()); ++s) {
+    const int bs = block_[s];
+    if (bs < 0) continue;
+    const Moments& m = moments_[s];
+    const Eigen::Vector3d os = frames_.origin_in_world[s] - root;
+    // sum alpha r x (o_s - p) and sum a [o_s - p]_x^T.
+    normal->jtr.segment<3>(bs) += m.residual.cross(os) - m.residual_moment;
+    h.block<3, 3>(bs, 0) -= Skew(m.weight * os - m.first);
+    for (int u = s; u >= 0; u = skeleton_.segments[u].parent) {
+      const Eigen::Vector3d ou = frames_.origin_in_world[u] - root;
+      // sum a (o_u - p)(o_s - p)^T = W o_u o_s^T - o_u S^T - S o_s^T + M.
+      Eigen::Matrix3d outer = m.second;
+      outer.noalias() += (m.weight * ou - m.first) * os.transpose();
+      outer.noalias() -= ou * m.first.transpose();
+      Eigen::Matrix3d block = -outer;
+      block.diagonal().array() += outer.trace();
+      h.block<3, 3>(bs, block_[u]) += block;
+    }
+  }
 }
 
 void DenseIkSolver::AddRotationTerm(int segment, const Eigen::Vector3d& residual,
@@ -188,6 +220,20 @@ double DenseIkSolver::StepNorm(const Eigen::VectorXd& step) const {
 double DenseIkSolver::GradientMaxNorm(const Eigen::VectorXd& jtr) const {
   const double rotations = dimension_ > 3 ? jtr.tail(dimension_ - 3).cwiseAbs().maxCoeff() : 0.0;
   return std::max(jtr.head<3>().cwiseAbs().maxCoeff(), 2.0 * rotations);
+}
+
+DenseIkSolver::Linearization DenseIkSolver::Linearize(const std::vector<Eigen::Vector3d>& observed,
+                                                      const std::vector<bool>& visible,
+                                                      const SkeletonPose& pose) {
+  observed_ = &observed;
+  visible_ = &visible;
+  targets_ = pose.rotations;
+  Evaluate({pose.root_translation, pose.rotations}, true, &current_);
+  Linearization out;
+  out.jtj = current_.jtj.selfadjointView<Eigen::Lower>();
+  out.jtr = current_.jtr;
+  out.cost = current_.cost;
+  return out;
 }
 
 DenseIkResult DenseIkSolver::Solve(const std::vector<Eigen::Vector3d>& observed,

@@ -58,12 +58,32 @@ class DenseIkSolver {
   DenseIkResult Solve(const std::vector<Eigen::Vector3d>& observed,
                       const std::vector<bool>& visible, SkeletonPose& pose, int max_iterations);
 
+  // The linearisation every step starts from, at `pose` with its rotations as the prior targets:
+  // J^T J (both triangles), J^T r and the cost, with J in the tangent space of
+  // solve/chain_jacobian.h, columns [t, w_s for each driven segment s in skeleton order].
+  struct Linearization {
+    Eigen::MatrixXd jtj;
+    Eigen::VectorXd jtr;
+    double cost = 0.0;
+  };
+  Linearization Linearize(const std::vector<Eigen::Vector3d>& observed,
+                          const std::vector<bool>& visible, const SkeletonPose& pose);
+
  private:
+  // Sums over the visible markers on a segment (then: on its subtree) with a = w^2 rho', points x
+  // relative to the root's origin: sum a, sum a x, sum a x x^T, sum alpha r, sum alpha r x x
+  // (alpha r the loss-corrected weighted residual, solve/dense_ik_solver.cpp).
+  struct Moments {
+    double weight = 0.0;
+    Eigen::Vector3d first = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d residual = Eigen::Vector3d::Zero();
+    Eigen::Vector3d residual_moment = Eigen::Vector3d::Zero();
+  };
   struct MarkerTerm {
     int marker = 0;
     int segment = 0;
     double weight = 1.0;
-    std::vector<int> chain;  // segments, root first
   };
   struct State {
     Eigen::Vector3d root_translation;
@@ -78,9 +98,9 @@ class DenseIkSolver {
 
   // The cost at `state` and, when `normal` asks for it, J^T J and J^T r.
   void Evaluate(const State& state, bool with_jacobian, Normal* normal);
-  void AddMarkers(bool with_jacobian, Normal* normal) const;
+  void AddMarkers(bool with_jacobian, Normal* normal);
   void AddMarker(const MarkerTerm& term, const Eigen::Vector3d& observed, bool with_jacobian,
-                 Normal* normal) const;
+                 Normal* normal);
   void AddPriors(const State& state, bool with_jacobian, Normal* normal) const;
   void AddRotationTerm(int segment, const Eigen::Vector3d& residual,
                        const Eigen::Matrix3d& jacobian, bool with_jacobian, Normal* normal) const;
@@ -102,6 +122,7 @@ class DenseIkSolver {
   const std::vector<bool>* visible_ = nullptr;
   std::vector<Eigen::Quaterniond> targets_;
   ChainFrames frames_;
+  std::vector<Moments> moments_;  // per segment
   Normal current_, candidate_;
   Eigen::MatrixXd damped_;
   Eigen::VectorXd step_;
