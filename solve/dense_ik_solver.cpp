@@ -44,6 +44,25 @@ constexpr double kMinRelativeDecrease = 1e-3;
 constexpr double kMinDiagonal = 1e-6;
 constexpr double kMaxDiagonal = 1e32;
 
+// The lower Cholesky factor L of the symmetric positive definite `a` (lower triangle read) in its
+// lower triangle, column by column (one matrix-vector product each); false when `a` is not
+// positive definite. At the ~50-70 unknowns of a skeleton the whole solve is 1.4x faster with it
+// than with Eigen::LLT's blocked factorisation, whose block bookkeeping dominates at that size
+// (10,100 against 7,100 frames/s of CPU time, tests/solve/humanoid_ik_test.cpp's walk,
+// `taskset -c 1 build/tests/solve/solve_humanoid_ik_test --gtest_filter='*Walk*'`).
+bool CholeskyInPlace(Eigen::MatrixXd& a) {
+  const Eigen::Index n = a.rows();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Index rest = n - k;
+    if (k > 0)
+      a.col(k).tail(rest).noalias() -= a.bottomLeftCorner(rest, k) * a.row(k).head(k).transpose();
+    const double pivot = a(k, k);
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+    a.col(k).tail(rest) /= std::sqrt(pivot);
+  }
+  return true;
+}
+
 }  // namespace
 
 DenseIkSolver::DenseIkSolver(const Skeleton& skeleton, const IkOptions& options,
@@ -76,7 +95,6 @@ DenseIkSolver::DenseIkSolver(const Skeleton& skeleton, const IkOptions& options,
   moments_.resize(num_segments);
   damped_.resize(dimension_, dimension_);
   step_.resize(dimension_);
-  llt_ = Eigen::LLT<Eigen::MatrixXd, Eigen::Lower>(dimension_);
 }
 
 // Marker m: r = w (p - y) with Jacobian w [I, [o_0 - p]_x, ..., [o_k - p]_x] over its chain
@@ -257,14 +275,15 @@ DenseIkResult DenseIkSolver::Solve(const std::vector<Eigen::Vector3d>& observed,
     damped_ = current_.jtj;
     damped_.diagonal() +=
         current_.jtj.diagonal().cwiseMax(kMinDiagonal).cwiseMin(kMaxDiagonal) / radius;
-    llt_.compute(damped_);
     bool accepted = false;
-    if (llt_.info() == Eigen::Success) {
+    if (CholeskyInPlace(damped_)) {
       step_ = -current_.jtr;
-      llt_.solveInPlace(step_);
+      damped_.triangularView<Eigen::Lower>().solveInPlace(step_);
+      damped_.triangularView<Eigen::Lower>().transpose().solveInPlace(step_);
       if (StepNorm(step_) <=
           options_.parameter_tolerance * (x_norm + options_.parameter_tolerance)) {
         result.converged = true;
+        --result.iterations;  // as Ceres counts: the step that met a tolerance is not an iteration
         break;
       }
       const double model_decrease =
@@ -286,6 +305,7 @@ DenseIkResult DenseIkSolver::Solve(const std::vector<Eigen::Vector3d>& observed,
         std::swap(current_, candidate_);
         if (std::abs(decrease) <= options_.function_tolerance * old_cost) {
           result.converged = true;
+          --result.iterations;  // likewise (Ceres does not take this step; it is taken here)
           break;
         }
       } else {

@@ -8,7 +8,7 @@
 // and a Ceres solve of it spends most of its time elsewhere (residual-block bookkeeping,
 // program evaluation, autodiff of each marker's chain, the trust-region machinery). Here one
 // forward-kinematics pass gives every marker's Jacobian as one skew matrix per ancestor, J^T J
-// is accumulated 3x3 block by block, and the step is one Eigen LLT.
+// is accumulated 3x3 block by block, and the step is one dense Cholesky factorisation.
 //
 // The cost is the one IkProblem hands to Ceres, term for term: 1/2 sum rho(|w (p - y)|^2) over the
 // visible markers (rho the robust loss, applied as Ceres does: residual and Jacobian scaled by
@@ -21,7 +21,6 @@
 
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "core/skeleton.h"
@@ -40,7 +39,9 @@ struct DenseIkLayout {
 };
 
 struct DenseIkResult {
-  int iterations = 0;  // steps tried (accepted and not)
+  // Steps tried (accepted and not), counted as Ceres counts them: the step that meets the function
+  // or parameter tolerance is not an iteration.
+  int iterations = 0;
   bool converged = false;
   double initial_cost = 0.0;  // 1/2 sum rho(|r|^2), m^2, as Ceres's
   double final_cost = 0.0;
@@ -126,7 +127,6 @@ class DenseIkSolver {
   Normal current_, candidate_;
   Eigen::MatrixXd damped_;
   Eigen::VectorXd step_;
-  Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt_;
 };
 
 }  // namespace hamilton
