@@ -110,7 +110,7 @@ DenseIkSolver::DenseIkSolver(const Skeleton& skeleton, const IkOptions& options,
 // O(1) instead of O(markers) (the composite-body trick of rigid-body dynamics). J^T r likewise
 // from sum alpha r and sum alpha r x p.
 void DenseIkSolver::AddMarker(const MarkerTerm& term, const Eigen::Vector3d& observed,
-                              bool with_jacobian, Normal* normal) {
+                              Normal* normal) {
   const Eigen::Vector3d p =
       frames_.origin_in_world[term.segment] +
       frames_.world_from_segment[term.segment] * skeleton_.markers[term.marker].offset_in_segment;
@@ -120,7 +120,6 @@ void DenseIkSolver::AddMarker(const MarkerTerm& term, const Eigen::Vector3d& obs
   Loss(options_.loss, options_.loss_scale_m, r.squaredNorm(), &rho, &rho1);
   normal->cost += 0.5 * rho;
   normal->marker_sq_sum += d.squaredNorm();
-  if (!with_jacobian) return;
   const double sqrt_rho1 = std::sqrt(rho1);
   const double alpha = term.weight * sqrt_rho1, a = alpha * alpha;
   const Eigen::Vector3d x = p - frames_.origin_in_world[0];
@@ -133,11 +132,13 @@ void DenseIkSolver::AddMarker(const MarkerTerm& term, const Eigen::Vector3d& obs
   m.residual_moment += alpha_r.cross(x);
 }
 
-void DenseIkSolver::AddMarkers(bool with_jacobian, Normal* normal) {
-  if (with_jacobian) std::fill(moments_.begin(), moments_.end(), Moments{});
+void DenseIkSolver::AddMarkers(Normal* normal) {
+  std::fill(moments_.begin(), moments_.end(), Moments{});
   for (const MarkerTerm& term : markers_)
-    if ((*visible_)[term.marker]) AddMarker(term, (*observed_)[term.marker], with_jacobian, normal);
-  if (!with_jacobian) return;
+    if ((*visible_)[term.marker]) AddMarker(term, (*observed_)[term.marker], normal);
+}
+
+void DenseIkSolver::AssembleMarkers(Normal* normal) {
   for (int s = static_cast<int>(moments_.size()) - 1; s > 0; --s) {
     const Moments& m = moments_[s];
     Moments& parent = moments_[skeleton_.segments[s].parent];
@@ -175,8 +176,10 @@ void DenseIkSolver::AddMarkers(bool with_jacobian, Normal* normal) {
 void DenseIkSolver::AddRotationTerm(int segment, const Eigen::Vector3d& residual,
                                     const Eigen::Matrix3d& jacobian, bool with_jacobian,
                                     Normal* normal) const {
-  normal->cost += 0.5 * residual.squaredNorm();
-  if (!with_jacobian) return;
+  if (!with_jacobian) {
+    normal->cost += 0.5 * residual.squaredNorm();
+    return;
+  }
   const int b = block_[segment];
   normal->jtj.block<3, 3>(b, b) += jacobian.transpose() * jacobian;
   normal->jtr.segment<3>(b) += jacobian.transpose() * residual;
@@ -208,16 +211,19 @@ void DenseIkSolver::AddPriors(const State& state, bool with_jacobian, Normal* no
   }
 }
 
-void DenseIkSolver::Evaluate(const State& state, bool with_jacobian, Normal* normal) {
+void DenseIkSolver::EvaluateCost(const State& state, Normal* normal) {
   ComputeChainFrames(skeleton_, state.root_translation, state.rotations, &frames_);
   normal->cost = 0.0;
   normal->marker_sq_sum = 0.0;
-  if (with_jacobian) {
-    normal->jtj.setZero();
-    normal->jtr.setZero();
-  }
-  AddMarkers(with_jacobian, normal);
-  AddPriors(state, with_jacobian, normal);
+  AddMarkers(normal);
+  AddPriors(state, false, normal);
+}
+
+void DenseIkSolver::Assemble(const State& state, Normal* normal) {
+  normal->jtj.setZero();
+  normal->jtr.setZero();
+  AssembleMarkers(normal);
+  AddPriors(state, true, normal);
 }
 
 DenseIkSolver::State DenseIkSolver::Step(const State& state, const Eigen::VectorXd& step) const {
@@ -246,7 +252,9 @@ DenseIkSolver::Linearization DenseIkSolver::Linearize(const std::vector<Eigen::V
   observed_ = &observed;
   visible_ = &visible;
   targets_ = pose.rotations;
-  Evaluate({pose.root_translation, pose.rotations}, true, &current_);
+  const State x{pose.root_translation, pose.rotations};
+  EvaluateCost(x, &current_);
+  Assemble(x, &current_);
   Linearization out;
   out.jtj = current_.jtj.selfadjointView<Eigen::Lower>();
   out.jtr = current_.jtr;
@@ -261,7 +269,8 @@ DenseIkResult DenseIkSolver::Solve(const std::vector<Eigen::Vector3d>& observed,
   visible_ = &visible;
   targets_ = pose.rotations;
   State x{pose.root_translation, pose.rotations};
-  Evaluate(x, true, &current_);
+  EvaluateCost(x, &current_);
+  Assemble(x, &current_);
   DenseIkResult result;
   result.initial_cost = current_.cost;
   const double x_norm = std::sqrt(x.root_translation.squaredNorm() + (dimension_ - 3) / 3.0);
@@ -289,25 +298,27 @@ DenseIkResult DenseIkSolver::Solve(const std::vector<Eigen::Vector3d>& observed,
       const double model_decrease =
           -(step_.dot(current_.jtr) +
             0.5 * step_.dot(current_.jtj.selfadjointView<Eigen::Lower>() * step_));
-      // Evaluate at the candidate with the frames of x still in frames_ for the step, then
-      // recompute (Evaluate overwrites frames_).
+      // The step reads x's frames; the candidate's cost replaces them (and x's are recomputed if
+      // the step fails). The candidate's J^T J is assembled only once it is accepted.
       const State candidate = Step(x, step_);
-      Evaluate(candidate, true, &candidate_);
+      EvaluateCost(candidate, &candidate_);
       const double decrease = current_.cost - candidate_.cost;
+      // Ceres's function tolerance: met by the candidate's cost change, accepted or not, and the
+      // step that meets it is not taken (nor counted).
+      if (std::abs(decrease) <= options_.function_tolerance * current_.cost) {
+        result.converged = true;
+        --result.iterations;
+        break;
+      }
       if (model_decrease > 0.0 && decrease / model_decrease > kMinRelativeDecrease) {
         accepted = true;
         const double ratio = decrease / model_decrease;
         radius = std::min(kMaxRadius,
                           radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3)));
         decrease_factor = 2.0;
-        const double old_cost = current_.cost;
         x = candidate;
+        Assemble(x, &candidate_);
         std::swap(current_, candidate_);
-        if (std::abs(decrease) <= options_.function_tolerance * old_cost) {
-          result.converged = true;
-          --result.iterations;  // likewise (Ceres does not take this step; it is taken here)
-          break;
-        }
       } else {
         // Back to x's frames for the next step.
         ComputeChainFrames(skeleton_, x.root_translation, x.rotations, &frames_);

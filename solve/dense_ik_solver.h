@@ -97,11 +97,13 @@ class DenseIkSolver {
     double marker_sq_sum = 0.0;
   };
 
-  // The cost at `state` and, when `normal` asks for it, J^T J and J^T r.
-  void Evaluate(const State& state, bool with_jacobian, Normal* normal);
-  void AddMarkers(bool with_jacobian, Normal* normal);
-  void AddMarker(const MarkerTerm& term, const Eigen::Vector3d& observed, bool with_jacobian,
-                 Normal* normal);
+  // The cost at `state` (and frames_ and the markers' moments there); then J^T J and J^T r.
+  void EvaluateCost(const State& state, Normal* normal);
+  void Assemble(const State& state, Normal* normal);
+  void AddMarkers(Normal* normal);
+  void AddMarker(const MarkerTerm& term, const Eigen::Vector3d& observed, Normal* normal);
+  void AssembleMarkers(Normal* normal);
+  // The priors and joint limits: their cost, or (with_jacobian) only their J^T J and J^T r.
   void AddPriors(const State& state, bool with_jacobian, Normal* normal) const;
   void AddRotationTerm(int segment, const Eigen::Vector3d& residual,
                        const Eigen::Matrix3d& jacobian, bool with_jacobian, Normal* normal) const;

@@ -173,13 +173,16 @@ TEST(DenseIkSolver, NormalEquationsMatchTheCeresCostFunctions) {
   }
 }
 
-// Tight tolerances, so that both run to the minimum: the poses agree far below any accuracy that
-// matters (the frame's noise is 1 mm, ~0.5 degrees over a 10 cm lever).
+// No function tolerance and a step tolerance at rounding, so that both run to the minimum (the
+// weak directions, which only the 3 mm/rad rest prior holds, converge linearly): the poses agree
+// far below any accuracy that matters (the frame's noise is 1 mm, ~0.5 degrees over a 10 cm
+// lever).
 TEST(DenseIkSolver, StopsWhereTheCeresSolverStops) {
   for (const unsigned seed : {41u, 42u, 43u}) {
     const Frame f = MakeFrame(seed);
     IkOptions options = Options(f.skeleton);
-    options.function_tolerance = options.parameter_tolerance = 1e-14;
+    options.function_tolerance = 0.0;
+    options.parameter_tolerance = 1e-15;
     options.max_iterations = 200;
     SkeletonPose dense_pose = f.start, ceres_pose = f.start;
     IkProblem dense(f.skeleton, options);
