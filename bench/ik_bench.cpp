@@ -1,13 +1,21 @@
-// IK speed on one core (issue 8): frames per second of Hamilton's IK (solve/solve_take.h with IK
-// mode's options, warm-started, analytic Jacobians) on the Plug-in Gait walk, next to a plain Ceres
-// IK of the same calibrated rigid skeleton: one problem per frame, autodiff marker residuals,
-// every frame started from the rest pose (no warm start), default Levenberg-Marquardt options.
-// Both are measured in the same run, on the calling thread, CPU time of that thread; each figure is
-// the median of --repeats passes over the take, with the marker residual so that the two can be
-// seen to solve the same problem (the plain IK has no priors and a plain least-squares loss, so
-// its residual is slightly lower). Measured on 2 shared cores, frames/s (residual mm RMS):
-// cgm1 1490 (8.58) vs plain 523 (8.54); cgm1-lower 5841 (4.18) vs plain 2584 (4.17).
-//   build/bench/ik_bench --data ../shared/data --repeats 5
+// IK speed on one core (issues 8 and 12): frames per second of Hamilton's IK (solve/solve_take.h
+// with the options `hamilton solve` uses: IK mode's for the Plug-in Gait walk, with the model's
+// joint limits; the session defaults for `small`) next to the peer, a plain Ceres IK of the same
+// skeleton: one problem per frame, autodiff marker residuals, every frame started from the rest
+// pose (no warm start), default Levenberg-Marquardt options. Hamilton's IK is measured twice: with
+// its dense solver (IkSolver::kDense, the default: solve/dense_ik_solver.h) and with the Ceres
+// problem it used before (IkSolver::kCeres, the reference). Cases: `cgm1` and `cgm1-lower`
+// calibrated from PiG_Calibration-FlatFoot-Full.c3d (MarkerDiameter 16) and solving
+// PiG_Motion-FlatFoot-Full.c3d; the `small` synthetic session (humanoid, 22 segments, 45 markers)
+// as `hamilton run` reconstructs it. All in the same run, on the calling thread, CPU time of that
+// thread; each figure is the median of --repeats passes over the take, with the marker residual
+// (the peer has no priors and a plain least-squares loss, so its residual is slightly lower) and,
+// for `small`, the joint-angle RMSE against truth/joints.csv (read by the bench only, as
+// `hamilton evaluate` computes it). Run:
+//   taskset -c 1 build/bench/ik_bench --data ../shared/data --repeats 5
+// (--small DIR reuses a session made by `hamilton synth --preset small --out DIR` and
+// `hamilton run DIR`; without it the bench makes one in a temporary folder.) Figures:
+// docs/ik_solver.md.
 
 #include <algorithm>
 #include <cmath>

@@ -15,6 +15,7 @@
 
 #include "solve/marker_cost.h"
 #include "tests/solve/solve_testing.h"
+#include "tests/solve/tangent_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -22,14 +23,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Ceres's tangent d of EigenQuaternionManifold at q is w = 2 R_wp d in ours, so an ambient Jacobian
-// A (rows x 4) is A P(q) R_wp^T / 2 in ours, P the manifold's PlusJacobian.
-Eigen::MatrixXd ToWorldTangent(const Eigen::MatrixXd& ambient, const Eigen::Quaterniond& q,
-                               const Eigen::Matrix3d& parent_rotation) {
-  Eigen::Matrix<double, 4, 3, Eigen::RowMajor> plus;
-  ceres::EigenQuaternionManifold().PlusJacobian(q.coeffs().data(), plus.data());
-  return 0.5 * ambient * plus * parent_rotation.transpose();
-}
+using testing::ToWorldTangent;
 
 ChainFrames Frames(const Skeleton& skeleton, const SkeletonPose& pose) {
   ChainFrames frames;
@@ -84,17 +78,6 @@ class AnalyticMarkerCost : public ceres::CostFunction {
   const Eigen::Vector3d observed_;
 };
 
-std::vector<std::vector<double>> Blocks(const Skeleton& skeleton, const SkeletonPose& pose,
-                                        const std::vector<int>& chain) {
-  std::vector<std::vector<double>> blocks{
-      {pose.root_translation.x(), pose.root_translation.y(), pose.root_translation.z()}};
-  for (const int s : chain) {
-    const Eigen::Quaterniond& q = pose.rotations[s];
-    blocks.push_back({q.x(), q.y(), q.z(), q.w()});
-  }
-  return blocks;
-}
-
 TEST(ChainFrames, AgreeWithForwardKinematics) {
   const Skeleton skeleton = testing::TestSkeleton();
   std::mt19937 rng(21);
@@ -139,27 +122,18 @@ TEST(MarkerJacobian, MatchesTheAutomaticDerivativesOfTheCeresMarkerCost) {
     const SkeletonPose pose = testing::RandomPose(skeleton, rng);
     const ChainFrames frames = Frames(skeleton, pose);
     for (int m = 0; m < static_cast<int>(skeleton.markers.size()); ++m) {
-      const std::vector<int> chain = SegmentChain(skeleton, skeleton.markers[m].segment);
-      std::vector<std::vector<double>> blocks = Blocks(skeleton, pose, chain);
-      std::vector<double*> parameters;
-      for (auto& b : blocks) parameters.push_back(b.data());
-      std::vector<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>> ambient(chain.size());
-      Eigen::Matrix<double, 3, 3, Eigen::RowMajor> dt;
-      std::vector<double*> jacobians{dt.data()};
-      for (auto& a : ambient) jacobians.push_back(a.data());
-      const auto cost = MakeMarkerCost(skeleton, m, observed.data());
-      Eigen::Vector3d residual;
-      ASSERT_TRUE(cost->Evaluate(parameters.data(), residual.data(), jacobians.data()));
-
+      const testing::MarkerCostValue theirs =
+          testing::EvaluateMarkerCost(skeleton, m, observed, pose);
+      const std::vector<int>& chain = theirs.chain;
       Eigen::Vector3d p;
       const Eigen::MatrixXd ours = MarkerJacobian(skeleton, frames, m, &p);
       ASSERT_EQ(ours.cols(), static_cast<long>(3 * (chain.size() + 1)));
-      EXPECT_MATRIX_NEAR(p - observed, residual, 1e-12);
-      EXPECT_MATRIX_NEAR(ours.leftCols<3>(), Eigen::Matrix3d(dt), 1e-12);
+      EXPECT_MATRIX_NEAR(p - observed, theirs.residual, 1e-12);
+      EXPECT_MATRIX_NEAR(ours.leftCols<3>(), Eigen::Matrix3d(theirs.translation), 1e-12);
       for (size_t i = 0; i < chain.size(); ++i) {
-        const Eigen::MatrixXd theirs = ToWorldTangent(ambient[i], pose.rotations[chain[i]],
-                                                      frames.ParentRotation(skeleton, chain[i]));
-        EXPECT_MATRIX_NEAR(ours.middleCols<3>(3 + 3 * i), theirs, 1e-12)
+        const Eigen::MatrixXd block = ToWorldTangent(theirs.rotations[i], pose.rotations[chain[i]],
+                                                     frames.ParentRotation(skeleton, chain[i]));
+        EXPECT_MATRIX_NEAR(ours.middleCols<3>(3 + 3 * i), block, 1e-12)
             << skeleton.markers[m].name << ", chain segment " << i;
       }
     }
@@ -176,7 +150,7 @@ TEST(MarkerJacobian, PassesCeresGradientChecker) {
   for (int m = 0; m < static_cast<int>(skeleton.markers.size()); ++m) {
     const AnalyticMarkerCost cost(skeleton, m, Eigen::Vector3d(0.3, 0.1, 1.1));
     const std::vector<int> chain = SegmentChain(skeleton, skeleton.markers[m].segment);
-    std::vector<std::vector<double>> blocks = Blocks(skeleton, pose, chain);
+    std::vector<std::vector<double>> blocks = testing::MarkerCostBlocks(pose, chain);
     std::vector<const double*> parameters;
     for (auto& b : blocks) parameters.push_back(b.data());
     std::vector<const ceres::Manifold*> manifolds(parameters.size(), &quaternion);
@@ -203,17 +177,13 @@ TEST(RotationPriorResidual, MatchesTheCeresPriorAndItsAutomaticDerivative) {
     // Near the target and (trial odd) on the far side of the sign switch.
     Eigen::Quaterniond q = target * testing::RandomRotation(rng, 0.3);
     if (trial % 2 == 1) q.coeffs() = -q.coeffs();
-    const auto cost = RotationPriorCost::Create(0.03, target.coeffs().data());
-    const double* parameters[] = {q.coeffs().data()};
-    Eigen::Vector3d theirs;
-    Eigen::Matrix<double, 3, 4, Eigen::RowMajor> ambient;
-    double* jacobians[] = {ambient.data()};
-    ASSERT_TRUE(cost->Evaluate(parameters, theirs.data(), jacobians));
+    const testing::QuaternionCostValue theirs = testing::EvaluateQuaternionCost(
+        *RotationPriorCost::Create(0.03, target.coeffs().data()), q);
     Eigen::Vector3d ours;
     Eigen::Matrix3d jacobian;
     RotationPriorResidual(0.03, target, parent, q, &ours, &jacobian);
-    EXPECT_MATRIX_NEAR(ours, theirs, 1e-12);
-    EXPECT_MATRIX_NEAR(jacobian, ToWorldTangent(ambient, q, parent), 1e-12);
+    EXPECT_MATRIX_NEAR(ours, theirs.residual, 1e-12);
+    EXPECT_MATRIX_NEAR(jacobian, ToWorldTangent(theirs.ambient, q, parent), 1e-12);
   }
 }
 
@@ -233,18 +203,14 @@ TEST(JointLimitResidual, MatchesTheCeresLimitAndItsAutomaticDerivative) {
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Quaterniond q = testing::RandomRotation(rng, M_PI);
     const Eigen::Matrix3d parent = testing::RandomRotation(rng, M_PI).toRotationMatrix();
-    const double* parameters[] = {q.coeffs().data()};
-    Eigen::Vector3d theirs;
-    Eigen::Matrix<double, 3, 4, Eigen::RowMajor> ambient;
-    double* jacobians[] = {ambient.data()};
-    ASSERT_TRUE(cost->Evaluate(parameters, theirs.data(), jacobians));
+    const testing::QuaternionCostValue theirs = testing::EvaluateQuaternionCost(*cost, q);
     Eigen::Vector3d ours;
     Eigen::Matrix3d jacobian;
     const bool active = JointLimitResidual(functor, parent, q, &ours, &jacobian);
-    EXPECT_EQ(active, !theirs.isZero(0.0));
+    EXPECT_EQ(active, !theirs.residual.isZero(0.0));
     outside += active;
-    EXPECT_MATRIX_NEAR(ours, theirs, 1e-12);
-    EXPECT_MATRIX_NEAR(jacobian, ToWorldTangent(ambient, q, parent), 1e-10);
+    EXPECT_MATRIX_NEAR(ours, theirs.residual, 1e-12);
+    EXPECT_MATRIX_NEAR(jacobian, ToWorldTangent(theirs.ambient, q, parent), 1e-10);
   }
   EXPECT_GT(outside, 10);  // random rotations mostly break a limit this tight
 }

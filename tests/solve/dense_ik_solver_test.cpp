@@ -14,6 +14,7 @@
 
 #include "solve/marker_cost.h"
 #include "tests/solve/solve_testing.h"
+#include "tests/solve/tangent_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -21,14 +22,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Ceres's ambient Jacobian of a quaternion block carried into the world tangent of
-// solve/chain_jacobian.h (w = 2 R_wp d).
-Eigen::MatrixXd ToWorldTangent(const Eigen::MatrixXd& ambient, const Eigen::Quaterniond& q,
-                               const Eigen::Matrix3d& parent_rotation) {
-  Eigen::Matrix<double, 4, 3, Eigen::RowMajor> plus;
-  ceres::EigenQuaternionManifold().PlusJacobian(q.coeffs().data(), plus.data());
-  return 0.5 * ambient * plus * parent_rotation.transpose();
-}
+using testing::ToWorldTangent;
 
 struct Frame {
   Skeleton skeleton = testing::TestSkeleton();
@@ -86,13 +80,10 @@ struct Reference {
 
 void AddQuaternionTerm(const ceres::CostFunction& cost, int segment, const std::vector<int>& column,
                        const Frame& f, const ChainFrames& frames, Reference* out) {
-  Eigen::Vector4d q = f.start.rotations[segment].coeffs();
-  const double* parameters[] = {q.data()};
-  Eigen::Vector3d r;
-  Eigen::Matrix<double, 3, 4, Eigen::RowMajor> ambient;
-  double* jacobians[] = {ambient.data()};
-  ASSERT_TRUE(cost.Evaluate(parameters, r.data(), jacobians));
-  const Eigen::MatrixXd j = ToWorldTangent(ambient, f.start.rotations[segment],
+  const testing::QuaternionCostValue value =
+      testing::EvaluateQuaternionCost(cost, f.start.rotations[segment]);
+  const Eigen::Vector3d& r = value.residual;
+  const Eigen::MatrixXd j = ToWorldTangent(value.ambient, f.start.rotations[segment],
                                            frames.ParentRotation(f.skeleton, segment));
   const int c = column[segment];
   out->jtj.block<3, 3>(c, c) += j.transpose() * j;
@@ -102,27 +93,16 @@ void AddQuaternionTerm(const ceres::CostFunction& cost, int segment, const std::
 
 void AddMarkerTerm(int m, const std::vector<int>& column, const Frame& f, const IkOptions& options,
                    const ChainFrames& frames, Reference* out) {
-  const std::vector<int> chain = SegmentChain(f.skeleton, f.skeleton.markers[m].segment);
-  std::vector<std::vector<double>> blocks{
-      {f.start.root_translation.x(), f.start.root_translation.y(), f.start.root_translation.z()}};
-  for (const int s : chain) {
-    const Eigen::Vector4d c = f.start.rotations[s].coeffs();
-    blocks.push_back({c[0], c[1], c[2], c[3]});
-  }
-  std::vector<double*> parameters;
-  for (auto& b : blocks) parameters.push_back(b.data());
-  std::vector<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>> ambient(chain.size());
-  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> dt;
-  std::vector<double*> jacobians{dt.data()};
-  for (auto& a : ambient) jacobians.push_back(a.data());
-  const auto cost = MakeMarkerCost(f.skeleton, m, f.observed[m].data());
-  Eigen::Vector3d r;
-  ASSERT_TRUE(cost->Evaluate(parameters.data(), r.data(), jacobians.data()));
+  const testing::MarkerCostValue value =
+      testing::EvaluateMarkerCost(f.skeleton, m, f.observed[m], f.start);
+  const std::vector<int>& chain = value.chain;
+  const Eigen::Vector3d& r = value.residual;
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3, out->jtr.size());
-  j.leftCols<3>() = dt;
+  j.leftCols<3>() = value.translation;
   for (size_t i = 0; i < chain.size(); ++i)
-    j.middleCols<3>(column[chain[i]]) = ToWorldTangent(ambient[i], f.start.rotations[chain[i]],
-                                                       frames.ParentRotation(f.skeleton, chain[i]));
+    j.middleCols<3>(column[chain[i]]) =
+        ToWorldTangent(value.rotations[i], f.start.rotations[chain[i]],
+                       frames.ParentRotation(f.skeleton, chain[i]));
   double rho[3];
   ceres::HuberLoss(options.loss_scale_m).Evaluate(r.squaredNorm(), rho);
   out->jtj += rho[1] * j.transpose() * j;
