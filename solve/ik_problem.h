@@ -1,12 +1,14 @@
 #pragma once
 // Per-frame inverse kinematics: the skeleton pose (root translation and one unit quaternion per
 // segment) whose markers best match the observed marker positions of one frame, in the weighted,
-// robust least-squares sense, solved with Ceres (Levenberg-Marquardt, quaternions on
-// ceres::EigenQuaternionManifold).
+// robust least-squares sense, solved by Levenberg-Marquardt: by default the dense solver with
+// analytic Jacobians (solve/dense_ik_solver.h, docs/ik_solver.md), or Ceres (quaternions on
+// ceres::EigenQuaternionManifold, autodiff costs of solve/marker_cost.h), the reference that the
+// dense solver is tested against. Both minimise the same cost with the same tolerances.
 //
 // IkProblem is the reusable workspace (Pinocchio's model/data split): it is built once per skeleton
-// and holds one persistent ceres::Problem; each frame only switches marker residuals on and off
-// (missing markers are left out), updates the observations and the rotation priors, and solves
+// and holds the dense solver's layout and buffers, or one persistent ceres::Problem; each frame
+// only leaves missing markers out, updates the observations and the rotation priors, and solves
 // from the warm start it is given.
 //
 // What holds the rotations the markers do not determine:
