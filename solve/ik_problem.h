@@ -1,12 +1,14 @@
 #pragma once
 // Per-frame inverse kinematics: the skeleton pose (root translation and one unit quaternion per
 // segment) whose markers best match the observed marker positions of one frame, in the weighted,
-// robust least-squares sense, solved with Ceres (Levenberg-Marquardt, quaternions on
-// ceres::EigenQuaternionManifold).
+// robust least-squares sense, solved by Levenberg-Marquardt: by default the dense solver with
+// analytic Jacobians (solve/dense_ik_solver.h, docs/ik_solver.md), or Ceres (quaternions on
+// ceres::EigenQuaternionManifold, autodiff costs of solve/marker_cost.h), the reference that the
+// dense solver is tested against. Both minimise the same cost with the same tolerances.
 //
 // IkProblem is the reusable workspace (Pinocchio's model/data split): it is built once per skeleton
-// and holds one persistent ceres::Problem; each frame only switches marker residuals on and off
-// (missing markers are left out), updates the observations and the rotation priors, and solves
+// and holds the dense solver's layout and buffers, or one persistent ceres::Problem; each frame
+// only leaves missing markers out, updates the observations and the rotation priors, and solves
 // from the warm start it is given.
 //
 // What holds the rotations the markers do not determine:
@@ -55,6 +57,16 @@ class ResidualBlock;
 
 namespace hamilton {
 
+class DenseIkSolver;
+
+// How IkProblem solves a frame. Both minimise the same cost from the same start with the same
+// tolerances; they differ in speed (bench/ik_bench.cpp).
+enum class IkSolver {
+  kDense,  // Levenberg-Marquardt on the dense normal equations with analytic Jacobians
+           // (solve/dense_ik_solver.h)
+  kCeres,  // Ceres (autodiff marker costs, solve/marker_cost.h): the reference
+};
+
 enum class IkLoss {
   kTrivial,  // plain least squares
   kHuber,    // quadratic up to the scale, linear beyond
@@ -62,6 +74,7 @@ enum class IkLoss {
 };
 
 struct IkOptions {
+  IkSolver solver = IkSolver::kDense;
   IkLoss loss = IkLoss::kHuber;
   // Scale of the robust loss on the weighted marker residual, metres. Residuals well below it are
   // plain least squares.
@@ -138,12 +151,17 @@ class IkProblem {
   const std::vector<bool>& driven_segments() const { return driven_; }
 
  private:
+  void BuildCeresProblem(const std::vector<bool>& rest_prior);
   void SetActive(int marker, bool active);
+  // Ceres's solve of the frame set up in the parameter blocks; fills the summary's solver fields.
+  void SolveWithCeres(int max_iterations, IkFrameSummary* summary);
 
   const Skeleton& skeleton_;
   const IkOptions options_;
   std::vector<bool> driven_;
-  // Parameter blocks and the data the functors read.
+  std::vector<bool> visible_;             // per marker, this frame
+  std::unique_ptr<DenseIkSolver> dense_;  // IkSolver::kDense
+  // IkSolver::kCeres: parameter blocks and the data the functors read.
   double root_translation_[3] = {0.0, 0.0, 0.0};
   std::vector<double> rotations_;                    // 4 per segment, x y z w
   std::vector<double> prior_targets_;                // 4 per segment, x y z w
