@@ -1,6 +1,6 @@
 #pragma once
 // Multi-camera calibration from a wand take, as mocap stages calibrate: static reflections masked
-// per camera (calib/wand/reflection_mask.h), the wand identified in every frame
+// per camera (core/reflection_mask.h), the wand identified in every frame
 // (calib/wand/wand_identification.h), first extrinsics from pairwise essential matrices chained
 // over the camera graph and scaled by the wand's length (calib/wand/wand_initial_poses.h), one
 // bundle adjustment over every camera's intrinsics and pose and every frame's wand as a rigid body
@@ -18,7 +18,7 @@
 
 #include "calib/bundle_adjustment.h"
 #include "calib/wand/lframe.h"
-#include "calib/wand/reflection_mask.h"
+#include "core/reflection_mask.h"
 #include "calib/wand/wand_identification.h"
 #include "calib/wand/wand_initial_poses.h"
 #include "core/centroids.h"

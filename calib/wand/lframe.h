@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "calib/wand/reflection_mask.h"
+#include "core/reflection_mask.h"
 #include "core/camera.h"
 #include "core/centroids.h"
 #include "core/rigid3.h"

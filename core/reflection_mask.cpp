@@ -1,4 +1,4 @@
-#include "calib/wand/reflection_mask.h"
+#include "core/reflection_mask.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // FindStaticReflections: a blob at the same place in most frames is masked, moving blobs are not.
 #include <gtest/gtest.h>
 
-#include "calib/wand/reflection_mask.h"
+#include "core/reflection_mask.h"
 
 namespace hamilton {
 namespace {
