@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "synthetic/capture_artifacts.h"
 #include "synthetic/random.h"
 #include "synthetic/rig_generator.h"
 
@@ -11,11 +12,7 @@ namespace hamilton {
 
 namespace {
 
-struct Blob {
-  Eigen::Vector2d pixel;
-  double radius;
-  int marker;
-};
+using Blob = ImageBlob;
 
 // Merges blobs closer than `distance` (transitively) into one at their mean, marked
 // kMergedCentroid.
@@ -42,14 +39,14 @@ std::vector<Blob> MergeBlobs(std::vector<Blob> blobs, double distance) {
     const int root = find(static_cast<int>(i));
     sum[root].pixel += blobs[i].pixel;
     sum[root].radius = std::max(sum[root].radius, blobs[i].radius);
-    sum[root].marker = blobs[i].marker;
+    sum[root].source = blobs[i].source;
     ++count[root];
   }
   for (size_t i = 0; i < n; ++i) {
     if (count[i] == 0) continue;
     Blob b = sum[i];
     b.pixel /= count[i];
-    if (count[i] > 1) b.marker = kMergedCentroid;
+    if (count[i] > 1) b.source = kMergedCentroid;
     merged.push_back(b);
   }
   return merged;
@@ -98,11 +95,13 @@ class DropoutChains {
 
 // The blobs of the markers that camera `c` sees in `frame` (before merging and noise).
 std::vector<Blob> VisibleBlobs(const Camera& camera, int c, int frame, const BodyInWorld& body,
-                               const CaptureOptions& options, DropoutChains* dropout) {
+                               const CaptureOptions& options, DropoutChains* dropout,
+                               const std::vector<LongOcclusion>& occlusions) {
   const Eigen::Vector3d center = camera.CenterInWorld();
   std::vector<Blob> blobs;
   for (int m = 0; m < static_cast<int>(body.markers.size()); ++m) {
     if (dropout->Hidden(c, m, frame)) continue;
+    if (HiddenByLongOcclusion(occlusions, c, m, frame)) continue;
     const Eigen::Vector3d in_cam = camera.cam_from_world * body.markers[m];
     Eigen::Vector2d pixel;
     if (!ProjectsSafely(camera, in_cam, &pixel, options.margin_px)) continue;
@@ -136,6 +135,14 @@ std::string CaptureOptions::Check() const {
   if (!(merge_distance_px >= 0.0)) return "merge_distance_px must not be negative";
   if (!(ghosts_per_frame >= 0.0 && ghosts_per_frame < 100.0))
     return "ghosts_per_frame must be in [0, 100)";
+  if (reflections_per_camera < 0 || reflections_per_camera > 100)
+    return "reflections_per_camera must be in [0, 100]";
+  if (!(reflection_presence >= 0.0 && reflection_presence <= 1.0))
+    return "reflection_presence must be in [0, 1]";
+  if (!(reflection_radius_px > 0.0)) return "reflection_radius_px must be positive";
+  if (long_occlusions < 0) return "long_occlusions must not be negative";
+  if (long_occlusion_min_frames < 1 || long_occlusion_max_frames < long_occlusion_min_frames)
+    return "long occlusions need 1 <= long_occlusion_min_frames <= long_occlusion_max_frames";
   return "";
 }
 
@@ -177,6 +184,13 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
   Rng noise_rng = Rng::Stream(seed, "capture_noise");
   Rng ghost_rng = Rng::Stream(seed, "capture_ghosts");
   Rng shuffle_rng = Rng::Stream(seed, "capture_shuffle");
+  Rng reflection_rng = Rng::Stream(seed, "capture_reflection_presence");
+  Rng occlusion_rng = Rng::Stream(seed, "capture_long_occlusions");
+  const std::vector<LongOcclusion> occlusions = ScheduleLongOcclusions(
+      options.long_occlusions, options.long_occlusion_min_frames, options.long_occlusion_max_frames,
+      num_markers, num_cameras, num_frames, &occlusion_rng);
+  const std::vector<std::vector<Centroid>> reflections = GenerateCaptureReflections(
+      rig, options.reflections_per_camera, options.reflection_radius_px, seed);
 
   CaptureTake take;
   take.num_frames = num_frames;
@@ -195,18 +209,23 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
     const BodyInWorld body(humanoid, poses[frame]);
     for (int c = 0; c < num_cameras; ++c) {
       const Camera& camera = rig.cameras[c];
-      std::vector<Blob> blobs = MergeBlobs(VisibleBlobs(camera, c, frame, body, options, &dropout),
-                                           options.merge_distance_px);
+      std::vector<Blob> blobs = VisibleBlobs(camera, c, frame, body, options, &dropout, occlusions);
+      if (!options.merge_overlapping)
+        blobs = MergeBlobs(std::move(blobs), options.merge_distance_px);
       AddGhosts(camera, options, &ghost_rng, &blobs);
+      AddReflectionBlobs(reflections[c], options.reflection_presence, kReflectionCentroid,
+                         &reflection_rng, &blobs);
+      // A detector merges whatever overlaps: markers, ghosts and reflections alike.
+      if (options.merge_overlapping) MergeOverlappingBlobs(&blobs, kMergedCentroid);
       shuffle_rng.Shuffle(&blobs);
       for (const Blob& b : blobs) {
         Centroid centroid;
         centroid.pixel = b.pixel + noise_rng.Gaussian2(options.noise_px);
         centroid.radius = b.radius;
         take.centroids[c].frames[frame].push_back(centroid);
-        take.source[c][frame].push_back(b.marker);
-        if (b.marker >= 0)
-          ++take.cameras_seeing[static_cast<size_t>(frame) * num_markers + b.marker];
+        take.source[c][frame].push_back(b.source);
+        if (b.source >= 0)
+          ++take.cameras_seeing[static_cast<size_t>(frame) * num_markers + b.source];
       }
     }
   }

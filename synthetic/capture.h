@@ -31,6 +31,19 @@ struct CaptureOptions {
   double merge_distance_px = 2.0;
   double ghosts_per_frame =
       0.0;  // mean number of spurious centroids per camera and frame (Poisson)
+  // Merging as a detector sees it: blobs closer than the sum of their radii become one centroid at
+  // their blob-area-weighted centre (synthetic/marker_blobs.h), instead of merge_distance_px.
+  bool merge_overlapping = false;
+  // Static reflections: fixed bright spots per camera, uniform in the image, shown in
+  // reflection_presence of the frames (synthetic/capture_artifacts.h).
+  int reflections_per_camera = 0;
+  double reflection_presence = 0.9;
+  double reflection_radius_px = 2.5;
+  // Long occlusions per take: a random marker hidden from all cameras but one for
+  // long_occlusion_min_frames..long_occlusion_max_frames frames, after the take's first quarter.
+  int long_occlusions = 0;
+  int long_occlusion_min_frames = 60;
+  int long_occlusion_max_frames = 240;
 
   // Empty when valid, else what is wrong.
   std::string Check() const;
@@ -39,13 +52,14 @@ struct CaptureOptions {
 // Where a centroid came from (truth, for tests and evaluation).
 constexpr int kGhostCentroid = -1;
 constexpr int kMergedCentroid = -2;
+constexpr int kReflectionCentroid = -3;
 
 struct CaptureTake {
   int num_frames = 0;
   int num_markers = 0;
   std::vector<CameraCentroids> centroids;  // per camera of the rig; rows shuffled within a frame
-  // source[camera][frame][row]: the marker index of that centroid, kGhostCentroid or
-  // kMergedCentroid.
+  // source[camera][frame][row]: the marker index of that centroid, kGhostCentroid,
+  // kMergedCentroid or kReflectionCentroid.
   std::vector<std::vector<std::vector<int>>> source;
   // cameras_seeing[frame * num_markers + marker]: how many cameras hold a centroid of that marker
   // alone (not merged).

@@ -6,36 +6,24 @@
 
 namespace hamilton {
 
-namespace {
-
-struct Blob {
-  Eigen::Vector2d pixel;
-  double radius;
-  int source;
-};
-
-// Merges overlapping blobs (distance below the sum of the radii) pairwise until none overlap:
-// the merged centroid is the area-weighted centre, the radius covers both.
-void MergeOverlapping(std::vector<Blob>* blobs) {
+void MergeOverlappingBlobs(std::vector<ImageBlob>* blobs, int merged_source) {
   for (bool merged = true; merged;) {
     merged = false;
     for (size_t i = 0; i < blobs->size() && !merged; ++i)
       for (size_t j = i + 1; j < blobs->size() && !merged; ++j) {
-        Blob& a = (*blobs)[i];
-        const Blob& b = (*blobs)[j];
+        ImageBlob& a = (*blobs)[i];
+        const ImageBlob& b = (*blobs)[j];
         const double distance = (a.pixel - b.pixel).norm();
         if (distance >= a.radius + b.radius) continue;
         const double wa = a.radius * a.radius, wb = b.radius * b.radius;
         a.pixel = (wa * a.pixel + wb * b.pixel) / (wa + wb);
         a.radius = std::max({a.radius, b.radius, 0.5 * (distance + a.radius + b.radius)});
-        a.source = kMergedBlob;
+        a.source = merged_source;
         blobs->erase(blobs->begin() + static_cast<long>(j));
         merged = true;
       }
   }
 }
-
-}  // namespace
 
 std::string MarkerBlobOptions::Check() const {
   if (!(noise_px >= 0.0)) return "noise_px must not be negative";
@@ -70,7 +58,7 @@ std::vector<Centroid> ImageMarkerBlobs(const Camera& camera,
                                        const std::vector<Centroid>& reflections,
                                        const MarkerBlobOptions& options, Rng* rng,
                                        std::vector<int>* source) {
-  std::vector<Blob> blobs;
+  std::vector<ImageBlob> blobs;
   for (size_t m = 0; m < points_in_world.size(); ++m) {
     const Eigen::Vector3d point_in_cam = camera.cam_from_world * points_in_world[m];
     Eigen::Vector2d pixel;
@@ -87,11 +75,11 @@ std::vector<Centroid> ImageMarkerBlobs(const Camera& camera,
     blobs.push_back({Eigen::Vector2d(rng->Uniform(0.0, camera.width - 1.0),
                                      rng->Uniform(0.0, camera.height - 1.0)),
                      options.spurious_radius_px, kSpuriousBlob});
-  MergeOverlapping(&blobs);
+  MergeOverlappingBlobs(&blobs, kMergedBlob);
   rng->Shuffle(&blobs);
   std::vector<Centroid> centroids;
   if (source) source->clear();
-  for (const Blob& b : blobs) {
+  for (const ImageBlob& b : blobs) {
     centroids.push_back({b.pixel + rng->Gaussian2(options.noise_px), b.radius});
     if (source) source->push_back(b.source);
   }

@@ -36,6 +36,19 @@ constexpr int kReflectionBlob = -1;
 constexpr int kSpuriousBlob = -2;
 constexpr int kMergedBlob = -3;
 
+// A blob in one camera's image before noise: its centre and radius (pixels) and where it came
+// from (a marker index or a negative kind).
+struct ImageBlob {
+  Eigen::Vector2d pixel;
+  double radius;
+  int source;
+};
+
+// Merges overlapping blobs (distance below the sum of the radii), pairwise until none overlap, as
+// a detector sees them: one centroid at the blob-area-weighted centre, a radius covering both,
+// source `merged_source`.
+void MergeOverlappingBlobs(std::vector<ImageBlob>* blobs, int merged_source);
+
 // The fixed reflections of one camera: options.reflections_per_camera pixels uniform inside the
 // image.
 std::vector<Centroid> GenerateReflections(const Camera& camera, const MarkerBlobOptions& options,
