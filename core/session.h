@@ -63,6 +63,7 @@ struct SessionPaths {
   std::filesystem::path markers_c3d() const { return results() / "markers.c3d"; }
   std::filesystem::path markers_trc() const { return results() / "markers.trc"; }
   std::filesystem::path fills_csv() const { return results() / "fills.csv"; }
+  std::filesystem::path labels_csv() const { return results() / "labels.csv"; }
   // The labelled markers a later step reads: results/markers.c3d when it exists, else
   // results/markers.trc (which may not exist either).
   std::filesystem::path markers() const {
