@@ -1,0 +1,37 @@
+#pragma once
+// Rays needed to start and to continue a track, as Motive's "minimum rays to start" and "to
+// continue" (its defaults 3 and 2): a track begins only at a point that at least
+// min_rays_to_start cameras see, and ends at a point that fewer than min_rays_to_continue see (the
+// track may begin again later at a point that satisfies the start rule). Points before a start
+// belong to no track any more. A chance crossing of two stray rays (a ghost) can then never begin a
+// track, while a marker that dips to two cameras keeps its track.
+
+#include <string>
+#include <vector>
+
+#include "reconstruct/correspondence.h"
+#include "reconstruct/tracking.h"
+
+namespace hamilton {
+
+struct TrackRayOptions {
+  int min_rays_to_start = 3;
+  int min_rays_to_continue = 2;
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+struct TrackRaySummary {
+  long points_dropped = 0;  // points that left every track (seen before a start)
+  int tracks_dropped = 0;   // tracks with no point that may start one
+  int tracks_split = 0;     // tracks ended by the continue rule and begun again
+};
+
+// The tracks after the rules, ordered by first frame. frames[f] are the points the tracks refer
+// to. Throws std::invalid_argument on invalid options.
+std::vector<Track> ApplyTrackRayRules(const std::vector<Track>& tracks,
+                                      const std::vector<std::vector<FramePoint>>& frames,
+                                      const TrackRayOptions& options,
+                                      TrackRaySummary* summary = nullptr);
+
+}  // namespace hamilton
