@@ -31,6 +31,12 @@ struct ReconstructArgs {
   // Blob detection in the capture take's images or videos.
   BlobOptions blobs;
   bool redetect = false;
+  // Real-condition rules (docs/hard_conditions.md).
+  int min_rays_start = 3;
+  int min_rays_continue = 2;
+  bool no_reflection_mask = false;
+  bool no_ghost_filter = false;
+  bool no_swap_repair = false;
 };
 
 void PrintSummary(const ReconstructSummary& s) {
@@ -39,7 +45,12 @@ void PrintSummary(const ReconstructSummary& s) {
   std::printf("points per frame       %.2f (%.2f views each)\n", s.points_per_frame,
               s.mean_views_per_point);
   std::printf("mean reprojection      %.3f px\n", s.mean_residual_px);
-  std::printf("tracks                 %d\n", s.tracks);
+  std::printf("reflections masked     %d spots (%ld centroids; %d still markers kept)\n",
+              s.reflections.reflections, s.reflections.masked_centroids,
+              s.reflections.still_markers);
+  std::printf("ghost points dropped   %ld\n", s.ghost_points);
+  std::printf("tracks                 %d (%ld points before a track start dropped)\n", s.tracks,
+              s.track_rays.points_dropped);
   if (s.labelled) {
     std::printf(
         "labelled tracks        %d (T-pose at frame %d: %d markers matched, rms %.1f mm, "
@@ -47,6 +58,8 @@ void PrintSummary(const ReconstructSummary& s) {
         s.labelled_tracks, s.labelling.tpose_frame, s.labelling.tpose_matched,
         1000.0 * s.labelling.tpose_rms_m, s.labelling.tpose_yaw_rad * 180.0 / M_PI);
     std::printf("labelled share         %.1f %% of the points\n", 100.0 * s.labelled_share);
+    std::printf("labelled stretches     %zu (swaps repaired %d)\n", s.labels.size(),
+                s.swaps_repaired);
   } else {
     std::printf("unlabelled markers     %d (no skeleton.toml), %.1f %% of the points\n", s.markers,
                 100.0 * s.labelled_share);
@@ -59,8 +72,9 @@ void PrintSummary(const ReconstructSummary& s) {
   PrintFillsByMethod(s.gap_fill);
   std::printf("time                   %.3f s (%.0f frames per second)\n", s.seconds,
               s.frames_per_second);
-  std::printf("wrote %s\nwrote %s\nwrote %s\n", s.c3d_path.string().c_str(),
-              s.trc_path.string().c_str(), s.fills_path.string().c_str());
+  std::printf("wrote %s\nwrote %s\nwrote %s\nwrote %s\n", s.c3d_path.string().c_str(),
+              s.trc_path.string().c_str(), s.fills_path.string().c_str(),
+              s.labels_path.string().c_str());
 }
 
 // The blobs detected in the capture take's images or videos, and the cameras cut to the shortest
@@ -100,6 +114,11 @@ void Run(const ReconstructArgs& args) {
   options.drop_unlabelled = !args.keep_unlabelled;
   options.images.blobs = args.blobs;
   options.images.overwrite = args.redetect;
+  options.track_rays.min_rays_to_start = args.min_rays_start;
+  options.track_rays.min_rays_to_continue = args.min_rays_continue;
+  options.reflections.enabled = !args.no_reflection_mask;
+  options.ghosts.enabled = !args.no_ghost_filter;
+  options.swaps.enabled = !args.no_swap_repair;
   CheckOptions(options);
   ReconstructProgress progress;
   if (ShowProgress()) {
@@ -152,6 +171,20 @@ void RegisterReconstruct(CLI::App& app) {
                   "results/fills.csv lists every filled run")
       ->capture_default_str()
       ->check(CLI::IsMember({"spline", "quintic", "pattern", "rigid"}));
+  cmd->add_option("--min-rays-start", args->min_rays_start,
+                  "cameras that must see a point for it to start a track (Motive's default 3)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 64));
+  cmd->add_option("--min-rays-continue", args->min_rays_continue,
+                  "cameras that must see a point for it to continue a track (Motive's default 2)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 64));
+  cmd->add_flag("--no-reflection-mask", args->no_reflection_mask,
+                "keep centroids at the same pixel in most frames (static reflections)");
+  cmd->add_flag("--no-ghost-filter", args->no_ghost_filter,
+                "keep points whose rays other markers explain better (ghosts)");
+  cmd->add_flag("--no-swap-repair", args->no_swap_repair,
+                "leave label swaps as found (results/labels.csv still rates every stretch)");
   cmd->add_flag("--keep-unlabelled", args->keep_unlabelled,
                 "also write tracks that fit no label of the marker set (U001, ...)");
   cmd->add_option("--threshold", args->blobs.threshold,

@@ -29,7 +29,32 @@ struct SynthFlags {
   int calibration_frames = 0;
   std::string calibration = "board";
   int wand_frames = 0;
+  // Capture conditions (-1 / empty: the preset's).
+  int reflections = -1;
+  double ghosts = -1.0;
+  std::string merge;
+  int long_occlusions = -1;
+  bool fast_gait = false;
 };
+
+// The capture-condition flags over the preset's options.
+void ApplyConditionFlags(const SynthFlags& flags, SyntheticSessionOptions* options) {
+  CaptureOptions& capture = options->capture;
+  if (flags.reflections >= 0) capture.reflections_per_camera = flags.reflections;
+  if (flags.ghosts >= 0.0) capture.ghosts_per_frame = flags.ghosts;
+  if (flags.long_occlusions >= 0) capture.long_occlusions = flags.long_occlusions;
+  if (flags.merge == "overlap") capture.merge_overlapping = true;
+  if (flags.merge == "near") capture.merge_overlapping = false;
+  if (flags.merge == "none") {
+    capture.merge_overlapping = false;
+    capture.merge_distance_px = 0.0;
+  }
+  if (flags.fast_gait) {
+    const CaptureOptions kept = options->capture;
+    ApplyHardConditions(options);
+    options->capture = kept;
+  }
+}
 
 std::string PresetHelp() {
   std::string text = "Presets:\n";
@@ -49,7 +74,12 @@ std::string PresetHelp() {
       "seen for 600 frames; [intrinsics] focal_px 7.5 % above the rig's mean focal length.\n"
       "Writes session.toml, skeleton.toml (the template equals the truth until subject "
       "calibration exists), calibration/<cam>.corners.csv, calibration/floor/<cam>.corners.csv, "
-      "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv}.";
+      "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv,"
+      "centroid_kinds/<cam>.csv}; centroid_kinds says for every capture centroid whether it is a "
+      "marker, a ghost (spurious blob), a reflection or a merge.\n"
+      "Capture conditions (--reflections, --ghosts, --merge, --long-occlusions, --fast-gait) "
+      "override the preset's: tiny and small have none of them (blobs closer than 2 px merged); "
+      "hard has them all. See docs/hard_conditions.md.";
   return text;
 }
 
@@ -80,6 +110,7 @@ void RunSynth(const SynthFlags& flags) {
   if (flags.duration_s > 0.0) options.duration_s = flags.duration_s;
   if (flags.calibration_frames > 0) options.calibration.num_frames = flags.calibration_frames;
   if (flags.wand_frames > 0) options.wand.num_frames = flags.wand_frames;
+  ApplyConditionFlags(flags, &options);
   options.board_take = flags.calibration != "wand";
   options.wand_take = flags.calibration != "board";
   CheckInput(!(flags.images && options.wand_take), "", "--calibration",
@@ -136,7 +167,7 @@ void RegisterSynth(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "synth", "Write a synthetic session (centroids, board corners and exact ground truth)");
   cmd->footer(PresetHelp());
-  cmd->add_option("--preset", flags->preset, "Preset: tiny or small")->capture_default_str();
+  cmd->add_option("--preset", flags->preset, "Preset: tiny, small or hard")->capture_default_str();
   cmd->add_option("--out", flags->out, "Session folder to write")->required();
   cmd->add_option("--seed", flags->seed, "Seed of every random choice")->capture_default_str();
   cmd->add_option("--motion", flags->motion,
@@ -161,6 +192,22 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_option("--wand-frames", flags->wand_frames,
                   "Frames of the wand take (default: the preset's)")
       ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--reflections", flags->reflections,
+                  "Static reflections per camera in the capture take (default: the preset's)")
+      ->check(CLI::Range(0, 100));
+  cmd->add_option("--ghosts", flags->ghosts,
+                  "Spurious blobs per camera and frame, Poisson mean (default: the preset's)")
+      ->check(CLI::Range(0.0, 99.0));
+  cmd->add_option("--merge", flags->merge,
+                  "Blob merging: overlap (closer than the sum of the radii: one centroid at the\n"
+                  "area-weighted centre), near (closer than 2 px: one at the mean), none")
+      ->check(CLI::IsMember({"overlap", "near", "none"}));
+  cmd->add_option("--long-occlusions", flags->long_occlusions,
+                  "Markers hidden from all cameras but one for 0.25-1 s (default: the preset's)")
+      ->check(CLI::Range(0, 10000));
+  cmd->add_flag(
+      "--fast-gait", flags->fast_gait,
+      "The hard preset's fast procedural gait (1.3 strides/s of 1.6 m, arm swing 30 deg)");
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
                 "calibration/floor/<cam>.png) instead of writing centroid and corner files");

@@ -1,6 +1,8 @@
 // Whole-pipeline speed on the `small` synthetic session (8 cameras, 240 Hz, 2 s): calibration,
 // reconstruction and solve, each reported in frames per second of the capture take and as a
-// real-time factor (take duration / stage time). Run:
+// real-time factor (take duration / stage time); and reconstruction on the `hard` session (the same
+// rig, 6 s of a fast gait with reflections, spurious blobs, merges and long occlusions) on its true
+// rig, next to small's. Run:
 //   cmake --build build --target pipeline_bench && ./build/bench/pipeline_bench
 // The session is generated once into a temporary folder; each stage reads the previous one's
 // output.
@@ -25,6 +27,20 @@ const std::filesystem::path& SessionDir() {
     SyntheticSessionOptions options = SyntheticPreset("small");
     options.seed = 11;
     WriteSyntheticSession(GenerateSyntheticSession(options), d);
+    return d;
+  }();
+  return dir;
+}
+
+// The hard session, with its true rig as rig.toml (its calibration is not what is measured).
+const std::filesystem::path& HardSessionDir() {
+  static const std::filesystem::path dir = [] {
+    const std::filesystem::path d = std::filesystem::temp_directory_path() / "hamilton_hard_bench";
+    std::filesystem::remove_all(d);
+    SyntheticSessionOptions options = SyntheticPreset("hard");
+    options.seed = 11;
+    WriteSyntheticSession(GenerateSyntheticSession(options), d);
+    std::filesystem::copy_file(d / "truth" / "rig.toml", SessionPaths(d).rig_toml());
     return d;
   }();
   return dir;
@@ -55,6 +71,14 @@ void BM_Reconstruct(benchmark::State& state) {
   SetRates(state, session.frames, session.rate_hz);
 }
 
+void BM_ReconstructHard(benchmark::State& state) {
+  const SessionConfig session = ReadSessionToml(SessionPaths(HardSessionDir()).session_toml());
+  ReconstructOptions options;
+  options.num_threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(ReconstructSession(HardSessionDir(), options));
+  SetRates(state, session.frames, session.rate_hz);
+}
+
 void BM_Solve(benchmark::State& state) {
   const SessionConfig session = ReadSessionToml(SessionPaths(SessionDir()).session_toml());
   for (auto _ : state) benchmark::DoNotOptimize(SolveSession(SessionDir()));
@@ -65,6 +89,7 @@ void BM_Solve(benchmark::State& state) {
 BENCHMARK(BM_Calibrate)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Reconstruct)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Solve)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_ReconstructHard)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 }  // namespace hamilton

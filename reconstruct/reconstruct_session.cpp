@@ -8,18 +8,21 @@
 #include "core/error.h"
 #include "core/io/c3d.h"
 #include "core/io/fills_csv.h"
+#include "core/io/labels_csv.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "core/parallel.h"
 #include "core/session.h"
+#include "reconstruct/label_confidence.h"
 #include "reconstruct/undistort.h"
 
 namespace hamilton {
 
 std::string ReconstructOptions::Check() const {
   for (const std::string& problem :
-       {correspondence.Check(), tracking.Check(), labelling.Check(), linking.Check(),
-        smoothing.Check(), gap_fill.Check(), images.Check()})
+       {reflections.Check(), correspondence.Check(), ghosts.Check(), tracking.Check(),
+        track_rays.Check(), labelling.Check(), swaps.Check(), linking.Check(), smoothing.Check(),
+        gap_fill.Check(), images.Check()})
     if (!problem.empty()) return problem;
   if (num_threads < 0) return "num_threads must not be negative";
   return "";
@@ -28,12 +31,11 @@ std::string ReconstructOptions::Check() const {
 namespace {
 
 // Correspondence of every frame, on several threads; progress from the calling thread.
-std::vector<std::vector<FramePoint>> FindAllPoints(const Rig& rig,
-                                                   const std::vector<CameraCentroids>& centroids,
-                                                   int num_frames,
-                                                   const ReconstructOptions& options,
-                                                   const ReconstructProgress& progress) {
+std::vector<std::vector<FramePoint>> FindAllPoints(
+    const Rig& rig, const std::vector<CameraCentroids>& centroids, int num_frames,
+    const ReconstructOptions& options, const ReconstructProgress& progress, long* ghosts) {
   std::vector<std::vector<FramePoint>> frames(num_frames);
+  std::vector<int> ghosts_per_frame(num_frames, 0);
   std::atomic<int> done{0};
   int last_reported = 0;
   // At least 16 frames a thread: fewer do not pay for starting one.
@@ -42,6 +44,7 @@ std::vector<std::vector<FramePoint>> FindAllPoints(const Rig& rig,
     std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
     for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
     frames[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
+    ghosts_per_frame[f] = DropGhostPoints(rig, options.ghosts, &frames[f]);
     const int count = ++done;
     // Progress from the calling thread (thread 0) alone, about every 1 %.
     if (thread == 0 && progress && count - last_reported >= std::max(1, num_frames / 100)) {
@@ -50,6 +53,8 @@ std::vector<std::vector<FramePoint>> FindAllPoints(const Rig& rig,
     }
   });
   if (progress) progress("correspondence", 1.0);
+  *ghosts = 0;
+  for (int g : ghosts_per_frame) *ghosts += g;
   return frames;
 }
 
@@ -103,12 +108,16 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
   s.frames = num_frames;
   s.cameras = static_cast<int>(rig.cameras.size());
 
+  const std::vector<ReflectionMask> masks =
+      FindCaptureReflections(rig, centroids, options.reflections, &s.reflections);
   const std::vector<std::vector<FramePoint>> frames =
-      FindAllPoints(rig, centroids, num_frames, options, progress);
+      FindAllPoints(rig, ApplyReflectionMasks(centroids, masks, &s.reflections), num_frames,
+                    options, progress, &s.ghost_points);
   if (progress) progress("tracking", 0.0);
   TrackingSummary tracking_summary;
   const std::vector<Track> tracks =
-      TrackPoints(frames, rate_hz, options.tracking, &tracking_summary);
+      ApplyTrackRayRules(TrackPoints(frames, rate_hz, options.tracking, &tracking_summary), frames,
+                         options.track_rays, &s.track_rays);
   s.tracks = tracking_summary.tracks;
 
   MarkerTrajectories out;
@@ -122,9 +131,11 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
     s.labelled_tracks = s.labelling.labelled_tracks;
     std::vector<std::vector<int>> columns(skeleton->markers.size());
     std::vector<std::vector<int>> unlabelled;
+    std::vector<LabelStretch> stretches;
     for (size_t t = 0; t < tracks.size(); ++t) {
       if (labels[t] >= 0) {
         columns[labels[t]].push_back(static_cast<int>(t));
+        stretches.push_back({labels[t], tracks[t].first_frame, tracks[t].last_frame(), false});
       } else if (!options.drop_unlabelled &&
                  tracks[t].NumObserved() >= options.labelling.min_track_frames) {
         unlabelled.push_back({static_cast<int>(t)});
@@ -138,6 +149,8 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
     for (size_t u = 0; u < unlabelled.size(); ++u)
       WriteColumn(frames, tracks, unlabelled[u], static_cast<int>(columns.size() + u), &out,
                   &samples);
+    s.labels =
+        RepairSwapsAndRateLabels(*skeleton, options.swaps, stretches, &out, &s.swaps_repaired);
   } else {
     if (progress) progress("linking", 0.0);
     const std::vector<std::vector<int>> columns =
@@ -229,6 +242,8 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   WriteTrc(summary.trc_path, trajectories);
   summary.fills_path = paths.fills_csv();
   WriteFillsCsv(summary.fills_path, summary.gap_fill.fills);
+  summary.labels_path = paths.labels_csv();
+  WriteLabelsCsv(summary.labels_path, summary.labels);
   return summary;
 }
 

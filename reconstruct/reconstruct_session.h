@@ -11,23 +11,32 @@
 #include <vector>
 
 #include "core/centroids.h"
+#include "core/io/labels_csv.h"
 #include "core/rig.h"
 #include "core/skeleton.h"
 #include "core/trajectories.h"
 #include "reconstruct/blobs/image_centroids.h"
+#include "reconstruct/capture_reflections.h"
 #include "reconstruct/correspondence.h"
 #include "reconstruct/gap_fill.h"
+#include "reconstruct/ghost_filter.h"
 #include "reconstruct/labelling.h"
 #include "reconstruct/smoothing.h"
+#include "reconstruct/swap_repair.h"
 #include "reconstruct/track_linking.h"
+#include "reconstruct/track_rays.h"
 #include "reconstruct/tracking.h"
 
 namespace hamilton {
 
 struct ReconstructOptions {
+  CaptureReflectionOptions reflections;  // static reflections masked before correspondence
   CorrespondenceOptions correspondence;
+  GhostFilterOptions ghosts;  // after correspondence, frame by frame
   TrackingOptions tracking;
+  TrackRayOptions track_rays;  // rays to start and to continue a track
   LabellingOptions labelling;
+  SwapRepairOptions swaps;      // with a marker set, before smoothing
   TrackLinkingOptions linking;  // without a marker set
   SmoothingOptions smoothing;   // before gap filling
   GapFillOptions gap_fill;
@@ -49,18 +58,24 @@ struct ReconstructSummary {
   double points_per_frame = 0.0;  // triangulated points per frame (mean)
   double mean_views_per_point = 0.0;
   double mean_residual_px = 0.0;  // mean RMS reprojection error of the points, pixels
-  int tracks = 0;                 // tracks made by the tracker
+  CaptureReflectionSummary reflections;
+  long ghost_points = 0;  // points dropped as ghosts (reconstruct/ghost_filter.h)
+  TrackRaySummary track_rays;
+  int tracks = 0;  // tracks made by the tracker
   int labelled_tracks = 0;
   double labelled_share = 0.0;  // share of triangulated points that ended in an output marker
   int markers = 0;              // output trajectories
   double coverage = 0.0;        // share of output samples that hold a position
   GapFillSummary gap_fill;
   LabellingSummary labelling;
-  bool labelled = false;  // a marker set labelled the output
-  double seconds = 0.0;   // wall time of the reconstruction (reading and writing excluded)
+  int swaps_repaired = 0;
+  std::vector<LabelRecord> labels;  // labelled stretches with their confidence (labels.csv)
+  bool labelled = false;            // a marker set labelled the output
+  double seconds = 0.0;  // wall time of the reconstruction (reading and writing excluded)
   double frames_per_second = 0.0;
   std::filesystem::path c3d_path, trc_path;  // written files (ReconstructSession)
   std::filesystem::path fills_path;          // results/fills.csv (ReconstructSession)
+  std::filesystem::path labels_path;         // results/labels.csv (ReconstructSession)
   ImageCentroidSummary images;  // blob detection of ReconstructSession (no cameras: none ran)
 };
 
@@ -77,7 +92,8 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
 
 // Reads DIR/session.toml, DIR/rig.toml, DIR/capture/<camera>.csv and, when present,
 // DIR/skeleton.toml; writes DIR/results/markers.c3d, DIR/results/markers.trc and
-// DIR/results/fills.csv (the gaps filled, none when filling is off). Cameras come in
+// DIR/results/fills.csv (the gaps filled, none when filling is off) and DIR/results/labels.csv (the
+// labelled stretches, none without a marker set). Cameras come in
 // session.toml's order (camera mask bit c is session camera c). Throws InputError for bad input.
 ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
                                       const ReconstructOptions& options = {},

@@ -29,6 +29,40 @@ void Emit(Track piece, std::vector<Track>* out) {
 
 }  // namespace
 
+namespace {
+
+// The pieces of `track` between points with fewer than min_rays_to_continue rays (those points
+// dropped), each with the index of its first point that may start a track (-1: none).
+struct Piece {
+  Track track;
+  int start = -1;  // frame of the first point with enough rays to start
+  int points = 0;
+};
+
+std::vector<Piece> SplitAtBreaks(const Track& track,
+                                 const std::vector<std::vector<FramePoint>>& frames,
+                                 const TrackRayOptions& options, long* dropped) {
+  std::vector<Piece> pieces(1);
+  pieces.back().track.first_frame = track.first_frame;
+  for (int f = track.first_frame; f <= track.last_frame(); ++f) {
+    const int p = track.PointAt(f);
+    const int rays = p >= 0 ? frames[f][p].num_views() : 0;
+    if (p >= 0 && rays < options.min_rays_to_continue) {
+      ++*dropped;
+      pieces.emplace_back().track.first_frame = f + 1;
+      continue;
+    }
+    Piece& piece = pieces.back();
+    piece.track.points.push_back(p);
+    if (p < 0) continue;
+    ++piece.points;
+    if (piece.start < 0 && rays >= options.min_rays_to_start) piece.start = f;
+  }
+  return pieces;
+}
+
+}  // namespace
+
 std::vector<Track> ApplyTrackRayRules(const std::vector<Track>& tracks,
                                       const std::vector<std::vector<FramePoint>>& frames,
                                       const TrackRayOptions& options, TrackRaySummary* summary) {
@@ -37,31 +71,23 @@ std::vector<Track> ApplyTrackRayRules(const std::vector<Track>& tracks,
   std::vector<Track> out;
   TrackRaySummary s;
   for (const Track& track : tracks) {
-    Track piece;
-    bool started = false;
-    int pieces = 0;
-    for (int f = track.first_frame; f <= track.last_frame(); ++f) {
-      const int p = track.PointAt(f);
-      const int rays = p >= 0 ? frames[f][p].num_views() : 0;
-      if (p >= 0 && started && rays < options.min_rays_to_continue) {
-        Emit(std::move(piece), &out);
-        piece = Track{};
-        started = false;
-      }
-      if (p >= 0 && !started && rays >= options.min_rays_to_start) {
-        started = true;
-        ++pieces;
-        piece.first_frame = f;
-      }
-      if (!started) {
-        if (p >= 0) ++s.points_dropped;
+    int started = 0;
+    for (Piece& piece : SplitAtBreaks(track, frames, options, &s.points_dropped)) {
+      if (piece.start < 0) {
+        s.points_dropped += piece.points;
         continue;
       }
-      piece.points.push_back(p);
+      ++started;
+      if (!options.keep_history_before_start) {
+        const int skip = piece.start - piece.track.first_frame;
+        for (int k = 0; k < skip; ++k) s.points_dropped += piece.track.points[k] >= 0 ? 1 : 0;
+        piece.track.points.erase(piece.track.points.begin(), piece.track.points.begin() + skip);
+        piece.track.first_frame = piece.start;
+      }
+      Emit(std::move(piece.track), &out);
     }
-    if (started) Emit(std::move(piece), &out);
-    if (pieces == 0) ++s.tracks_dropped;
-    if (pieces > 1) s.tracks_split += pieces - 1;
+    if (started == 0) ++s.tracks_dropped;
+    if (started > 1) s.tracks_split += started - 1;
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const Track& a, const Track& b) { return a.first_frame < b.first_frame; });

@@ -8,6 +8,7 @@
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "synthetic/bvh_motion.h"
+#include "synthetic/capture_artifacts.h"
 
 namespace hamilton {
 
@@ -56,7 +57,27 @@ std::vector<std::pair<std::string, std::string>> SyntheticPresets() {
       {"small",
        "8 cameras, 240 Hz, 2 s (480 frames), 45 markers on 22 segments, T-pose then walking with "
        "arm swing; calibration take of 240 frames; the demo"},
+      {"hard",
+       "small's rig for 6 s (1440 frames) of a fast gait (1.3 strides/s of 1.6 m, arm swing "
+       "30 deg) after the T-pose, with 3 static reflections per camera (in 90 % of frames), 1 "
+       "spurious blob per camera and frame, overlapping blobs merged as a detector does, and 4 "
+       "long occlusions (a marker seen by one camera only for 0.25-1 s)"},
   };
+}
+
+void ApplyHardConditions(SyntheticSessionOptions* options) {
+  CaptureOptions& capture = options->capture;
+  capture.reflections_per_camera = 3;
+  capture.reflection_presence = 0.9;
+  capture.ghosts_per_frame = 1.0;
+  capture.merge_overlapping = true;
+  capture.long_occlusions = 4;
+  capture.long_occlusion_min_frames = static_cast<int>(std::lround(0.25 * options->rate_hz));
+  capture.long_occlusion_max_frames = static_cast<int>(std::lround(1.0 * options->rate_hz));
+  WalkOptions& walk = options->walk;
+  walk.stride_hz = 1.3;
+  walk.stride_length_m = 1.6;
+  walk.arm_swing_deg = 30.0;
 }
 
 SyntheticSessionOptions SyntheticPreset(const std::string& name) {
@@ -82,6 +103,13 @@ SyntheticSessionOptions SyntheticPreset(const std::string& name) {
     options.calibration.frames_per_key = 6;
     options.calibration.floor_frames = 24;  // 0.1 s of the board on the floor
     options.wand.num_frames = 2400;         // 20 s at 120 Hz
+    return options;
+  }
+  if (name == "hard") {
+    options = SyntheticPreset("small");
+    options.name = name;
+    options.duration_s = 6.0;
+    ApplyHardConditions(&options);
     return options;
   }
   std::string list;
@@ -228,6 +256,12 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
   note(truth / "joints.csv");
   WriteVisibilityCsv(truth / "visibility.csv", session.humanoid.skeleton, session.capture);
   note(truth / "visibility.csv");
+  for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
+    const fs::path kinds = truth / "centroid_kinds" / (session.rig.cameras[c].name + ".csv");
+    fs::create_directories(kinds.parent_path());
+    WriteCentroidKindsCsv(kinds, session.humanoid.skeleton, session.capture.source[c]);
+    note(kinds);
+  }
 
   summary.files = written.size();
   for (const fs::path& path : written) summary.bytes += fs::file_size(path);

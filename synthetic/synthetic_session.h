@@ -65,6 +65,9 @@ std::vector<std::pair<std::string, std::string>> SyntheticPresets();
 // The options of a preset ("tiny", "small"). Throws InputError listing the presets for an unknown
 // name.
 SyntheticSessionOptions SyntheticPreset(const std::string& name);
+// The capture conditions and fast gait of the `hard` preset, applied to any options (the long
+// occlusions' lengths follow options->rate_hz).
+void ApplyHardConditions(SyntheticSessionOptions* options);
 
 struct SyntheticSession {
   SyntheticSessionOptions options;
@@ -95,7 +98,8 @@ struct SyntheticWriteSummary {
 // Writes the session folder into `dir` (created; existing files of the same names are replaced):
 // session.toml, skeleton.toml, calibration/<camera>.corners.csv,
 // calibration/floor/<camera>.corners.csv (cameras that see the floor board), capture/<camera>.csv,
-// truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv}. Nothing from truth/ is
+// truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv,
+// centroid_kinds/<camera>.csv (synthetic/capture_artifacts.h)}. Nothing from truth/ is
 // written elsewhere except skeleton.toml, which is the subject template (equal to the truth until
 // subject calibration exists). Throws std::runtime_error on I/O failure.
 struct SyntheticWriteOptions {

@@ -50,6 +50,12 @@ struct ReconstructionEvaluation {
   // the gate) changes from one identified sample to the next counts one swap; two labels exchanged
   // count two.
   int swaps = 0;
+  // Share of valid output samples that follow no true marker (none within the label gate in that
+  // frame): ghosts and strays kept in the output.
+  double ghost_share = 0.0;
+  // Stretches that results/labels.csv flags swap_repaired (-1: no labels.csv). `swaps` above counts
+  // what is left after the repairs.
+  int swaps_repaired = -1;
   // How output trajectories were matched to true markers: by name when every output label is a
   // truth label, else (unlabelled tracks) each to the true marker it lies nearest to most often.
   bool matched_by_name = true;

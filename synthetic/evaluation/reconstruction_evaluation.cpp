@@ -82,7 +82,7 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
   for (float r : output.residuals) any_measured = any_measured || r > 0.0f;
 
   double squared_error = 0.0;
-  long measured_right = 0, right = 0;
+  long measured_right = 0, right = 0, ghosts = 0;
   // covered[f * truth markers + t]: some output sample with t's label sits on t in frame f.
   std::vector<char> covered(static_cast<size_t>(truth.num_frames) * truth.labels.size(), 0);
   std::vector<double> frame_squared(frames, 0.0);
@@ -106,6 +106,7 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
         }
       }
       const int identity = NearestTruth(truth, f, p, gate);
+      if (identity < 0) ++ghosts;
       if (identity >= 0) {
         if (previous_identity >= 0 && identity != previous_identity) ++result.swaps;
         previous_identity = identity;
@@ -124,6 +125,8 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
   result.coverage = counted > 0 ? static_cast<double>(covered_count) / counted : 0.0;
   result.label_accuracy =
       result.output_samples > 0 ? static_cast<double>(right) / result.output_samples : 0.0;
+  result.ghost_share =
+      result.output_samples > 0 ? static_cast<double>(ghosts) / result.output_samples : 0.0;
   result.marker_rmse_mm =
       measured_right > 0 ? 1000.0 * std::sqrt(squared_error / measured_right) : 0.0;
   for (int f = 0; f < frames; ++f)

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/labels_csv.h"
 #include "core/io/markers_io.h"
 #include "core/io/trc.h"
 #include "core/session.h"
@@ -105,6 +106,13 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
     if (fs::exists(truth / "visibility.csv"))
       views = ReadVisibility(truth / "visibility.csv", truth_markers);
     evaluation.reconstruction = EvaluateReconstruction(*observed, truth_markers, views, options);
+    if (std::filesystem::exists(paths.labels_csv())) {
+      const std::vector<LabelRecord> labels = ReadLabelsCsv(paths.labels_csv());
+      evaluation.reconstruction->swaps_repaired =
+          static_cast<int>(std::count_if(labels.begin(), labels.end(), [](const LabelRecord& l) {
+            return l.HasFlag(kSwapRepairedFlag);
+          }));
+    }
   }
   const fs::path skeleton_path =
       fs::exists(truth / "skeleton.toml") ? truth / "skeleton.toml" : paths.skeleton_toml();
@@ -137,12 +145,15 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
     out << "  \"reconstruction\": {\"marker_rmse_mm\": " << Number(r.marker_rmse_mm)
         << ", \"coverage\": " << Number(r.coverage, 6)
         << ", \"label_accuracy\": " << Number(r.label_accuracy, 6) << ", \"swaps\": " << r.swaps
+        << ", \"ghost_share\": " << Number(r.ghost_share, 6) << ", \"swaps_repaired\": "
+        << (r.swaps_repaired >= 0 ? std::to_string(r.swaps_repaired) : "null")
         << ", \"matched_by_name\": " << (r.matched_by_name ? "true" : "false")
         << ", \"output_samples\": " << r.output_samples
         << ", \"truth_samples\": " << r.truth_samples << "},\n";
   } else {
     out << "  \"reconstruction\": {\"marker_rmse_mm\": null, \"coverage\": null, "
-           "\"label_accuracy\": null, \"swaps\": null},\n";
+           "\"label_accuracy\": null, \"swaps\": null, \"ghost_share\": null, "
+           "\"swaps_repaired\": null},\n";
   }
   if (e.solve) {
     const SolveEvaluation& s = *e.solve;
@@ -189,6 +200,8 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     row("coverage (seen by >= 2 cameras)", Number(100.0 * r.coverage, 2) + " %");
     row("label accuracy", Number(100.0 * r.label_accuracy, 3) + " %");
     row("label swaps", std::to_string(r.swaps));
+    row("ghost share (output samples)", Number(100.0 * r.ghost_share, 3) + " %");
+    if (r.swaps_repaired >= 0) row("swaps repaired", std::to_string(r.swaps_repaired));
     if (!r.matched_by_name) row("(tracks matched to truth by position)", "");
   } else {
     row("(not run)", "");

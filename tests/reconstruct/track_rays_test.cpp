@@ -26,10 +26,22 @@ Scene OneTrack(const std::vector<int>& rays) {
   return scene;
 }
 
-TEST(TrackRays, ATrackStartsAtTheFirstPointWithEnoughRays) {
+TEST(TrackRays, OfflineATrackThatStartsKeepsItsEarlierFrames) {
   const Scene scene = OneTrack({2, 2, 3, 2, 2, 4});
   TrackRaySummary summary;
   const std::vector<Track> out = ApplyTrackRayRules({scene.track}, scene.frames, {}, &summary);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].first_frame, 0);
+  EXPECT_EQ(out[0].NumObserved(), 6);
+  EXPECT_EQ(summary.points_dropped, 0);
+}
+
+TEST(TrackRays, InRealTimeATrackStartsAtTheFirstPointWithEnoughRays) {
+  const Scene scene = OneTrack({2, 2, 3, 2, 2, 4});
+  TrackRayOptions options;
+  options.keep_history_before_start = false;
+  TrackRaySummary summary;
+  const std::vector<Track> out = ApplyTrackRayRules({scene.track}, scene.frames, options, &summary);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].first_frame, 2);
   EXPECT_EQ(out[0].last_frame(), 5);
@@ -53,6 +65,7 @@ TEST(TrackRays, TheContinueRuleEndsATrackThatMayStartAgain) {
   TrackRayOptions options;
   options.min_rays_to_start = 4;
   options.min_rays_to_continue = 3;
+  options.keep_history_before_start = false;
   TrackRaySummary summary;
   const std::vector<Track> out = ApplyTrackRayRules({scene.track}, scene.frames, options, &summary);
   ASSERT_EQ(out.size(), 2u);
@@ -62,6 +75,11 @@ TEST(TrackRays, TheContinueRuleEndsATrackThatMayStartAgain) {
   EXPECT_EQ(out[1].last_frame(), 6);
   EXPECT_EQ(summary.tracks_split, 1);
   EXPECT_EQ(summary.points_dropped, 2);  // frames 3 and 4
+  // Offline, the second track keeps frame 4 (three rays) before its start.
+  options.keep_history_before_start = true;
+  const std::vector<Track> offline = ApplyTrackRayRules({scene.track}, scene.frames, options);
+  ASSERT_EQ(offline.size(), 2u);
+  EXPECT_EQ(offline[1].first_frame, 4);
 }
 
 TEST(TrackRays, OptionsAreChecked) {
