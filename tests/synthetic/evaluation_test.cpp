@@ -74,6 +74,24 @@ TEST(EvaluateReconstruction, SwapAndWrongLabelsAreCounted) {
   EXPECT_NEAR(e.coverage, 40.0 / 60.0, 1e-12);
 }
 
+TEST(EvaluateReconstruction, GhostShareCountsSamplesThatFollowNoTrueMarker) {
+  const MarkerTrajectories truth = LineTruth(2, 10);
+  MarkerTrajectories output = truth;
+  output.labels.push_back("U001");
+  output.Resize(10);
+  for (int f = 0; f < 10; ++f)
+    for (int m = 0; m < 2; ++m) output.Set(f, m, truth.At(f, m), 0.001f);
+  // An unlabelled track 5 cm off marker 0 in frames 0..4 (5 of 25 samples), and one sample of
+  // marker 1 replaced by a ghost 2 cm away: 6 of 25 output samples follow no true marker.
+  for (int f = 0; f < 5; ++f)
+    output.Set(f, 2, truth.At(f, 0) + Eigen::Vector3d(0, 0, 0.05), 0.001f);
+  output.Set(7, 1, truth.At(7, 1) + Eigen::Vector3d(0.02, 0, 0), 0.001f);
+  const ReconstructionEvaluation e = EvaluateReconstruction(output, truth, {});
+  EXPECT_EQ(e.output_samples, 25);
+  EXPECT_NEAR(e.ghost_share, 6.0 / 25.0, 1e-12);
+  EXPECT_DOUBLE_EQ(EvaluateReconstruction(truth, truth, {}).ghost_share, 0.0);
+}
+
 TEST(EvaluateReconstruction, CoverageCountsOnlySamplesSeenTwice) {
   const MarkerTrajectories truth = LineTruth(2, 10);
   MarkerTrajectories output = truth;
@@ -176,8 +194,8 @@ TEST(Evaluation, JsonHasEveryKeyAndNullsForStagesNotRun) {
   for (const char* key :
        {"\"calibration\"", "\"reprojection_rms_px\": null", "\"camera_position_error_mm\"",
         "\"marker_rmse_mm\"", "\"coverage\"", "\"label_accuracy\"", "\"swaps\": 0",
-        "\"joint_angle_rmse_deg\": null", "\"marker_residual_rmse_mm\": null", "\"timing\"",
-        "\"realtime_factor\": null"})
+        "\"ghost_share\": 0", "\"swaps_repaired\": null", "\"joint_angle_rmse_deg\": null",
+        "\"marker_residual_rmse_mm\": null", "\"timing\"", "\"realtime_factor\": null"})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
 }
 
