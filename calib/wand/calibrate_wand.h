@@ -18,10 +18,10 @@
 
 #include "calib/bundle_adjustment.h"
 #include "calib/wand/lframe.h"
-#include "core/reflection_mask.h"
 #include "calib/wand/wand_identification.h"
 #include "calib/wand/wand_initial_poses.h"
 #include "core/centroids.h"
+#include "core/reflection_mask.h"
 #include "core/rig.h"
 
 namespace hamilton {

@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "core/reflection_mask.h"
 #include "core/camera.h"
 #include "core/centroids.h"
+#include "core/reflection_mask.h"
 #include "core/rigid3.h"
 
 namespace hamilton {
