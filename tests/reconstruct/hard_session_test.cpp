@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/io/c3d.h"
 #include "core/io/labels_csv.h"
 #include "core/io/text_io.h"
 #include "reconstruct/reconstruct_session.h"
@@ -93,6 +94,40 @@ TEST(HardSession, LabelsCsvRatesEveryLabelledStretch) {
   EXPECT_GE(sure, static_cast<int>(0.8 * labels.size()));
   // The truth says which centroids are not markers; estimators never read it.
   EXPECT_TRUE(fs::exists(dir / "truth" / "centroid_kinds" / "cam_01.csv"));
+}
+
+// Two labels of the reconstructed output (markers of two segments with two more markers each)
+// exchanged for 100 frames: the detector finds the stretch and puts every sample back.
+TEST(HardSession, ASwapInTheReconstructedOutputIsRepaired) {
+  ReconstructSummary summary;
+  const fs::path dir = testing::TempDir();
+  RunSession(ShortHard(8), dir, &summary);
+  const Skeleton skeleton = ReadSkeletonToml(dir / "skeleton.toml");
+  const MarkerTrajectories output = ReadC3dTrajectories(dir / "results" / "markers.c3d");
+  std::vector<int> per_segment(skeleton.segments.size(), 0);
+  for (const MarkerAttachment& m : skeleton.markers) ++per_segment[m.segment];
+  std::vector<int> picked;  // the first marker of the first two segments with three or more
+  for (int m = 0; m < static_cast<int>(skeleton.markers.size()) && picked.size() < 2; ++m)
+    if (per_segment[skeleton.markers[m].segment] >= 3 &&
+        (picked.empty() || skeleton.markers[picked[0]].segment != skeleton.markers[m].segment))
+      picked.push_back(m);
+  ASSERT_EQ(picked.size(), 2u);
+  MarkerTrajectories swapped = output;
+  ExchangeColumns(picked[0], picked[1], 200, 299, &swapped);
+  const std::vector<SwapRepair> repairs = RepairSwaps(skeleton, {}, &swapped);
+  ASSERT_EQ(repairs.size(), 1u);
+  EXPECT_EQ(repairs[0].first_frame, 200);
+  EXPECT_EQ(repairs[0].last_frame, 299);
+  for (int f = 0; f < output.num_frames; ++f)
+    for (int m : picked) {
+      ASSERT_EQ(swapped.Valid(f, m), output.Valid(f, m)) << f;
+      if (output.Valid(f, m)) {
+        EXPECT_EQ(swapped.At(f, m), output.At(f, m)) << f;
+      }
+    }
+  // The output as written needed no repair.
+  MarkerTrajectories unchanged = output;
+  EXPECT_TRUE(RepairSwaps(skeleton, {}, &unchanged).empty());
 }
 
 }  // namespace
