@@ -12,6 +12,7 @@
 #include "report/charts.h"
 #include "report/fill_status.h"
 #include "report/format.h"
+#include "report/label_table.h"
 #include "report/scene.h"
 #include "report/solve_residuals.h"
 
@@ -167,6 +168,11 @@ Section ReconstructionSection(const SessionFiles& files, const ReportOptions& op
   section.charts.push_back(ResidualChart(markers, options.chart_points));
   section.charts.push_back(RaysChart(markers, options.chart_points));
   section.tables.push_back(MarkerTable(markers));
+  if (fs::exists(files.paths.labels_csv())) {
+    const std::vector<LabelRecord> labels = ReadLabelsCsv(files.paths.labels_csv());
+    section.notes.push_back(LabelNote(labels));
+    section.tables.push_back(LabelTable(labels, markers.rate_hz));
+  }
   return section;
 }
 

@@ -158,6 +158,24 @@ TEST(CollectSessionReport, ReadsFillsCsvAndCalibrationToml) {
   EXPECT_EQ(calibration.tables[1].rows[0][1], "1200");
 }
 
+TEST(CollectSessionReport, TablesTheLabelConfidenceOfLabelsCsv) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  EXPECT_EQ(Find(CollectSessionReport(dir), "reconstruction").tables.size(), 1u);
+  WriteText(dir / "results" / "labels.csv",
+            "marker,first_frame,last_frame,confidence,flags\nSHA,0,49,0.9,\n"
+            "THI,0,49,0.2,swap_repaired\n");
+  const Report report = CollectSessionReport(dir);
+  const Section& section = Find(report, "reconstruction");
+  ASSERT_EQ(section.tables.size(), 2u);
+  EXPECT_EQ(section.tables[1].rows[0][0], "THI");
+  EXPECT_EQ(section.tables[1].rows[0][4], "swap_repaired");
+  bool noted = false;
+  for (const std::string& note : section.notes)
+    noted |= note.find("2 labelled stretches of 2 markers; 1 below 0.5") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
 TEST(CollectSessionReport, RefusesAFolderWithoutSessionToml) {
   EXPECT_THROW(CollectSessionReport(testing::TempDir()), InputError);
 }
