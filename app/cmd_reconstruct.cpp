@@ -31,7 +31,26 @@ struct ReconstructArgs {
   // Blob detection in the capture take's images or videos.
   BlobOptions blobs;
   bool redetect = false;
+  bool no_bump_check = false;
 };
+
+// The bumped-camera check: the cameras found to move and their re-solved poses.
+void PrintBumpCheck(const ReconstructSummary& s) {
+  const BumpCheckSummary& b = s.bump_check;
+  if (!b.ran) {
+    std::printf("bumped cameras         not checked (--no-bump-check)\n");
+    return;
+  }
+  if (b.changes.empty())
+    std::printf("bumped cameras         none (%d cameras, %d frames sampled, %.3f s)\n", s.cameras,
+                b.frames_sampled, b.seconds);
+  for (const CameraChange& c : b.changes)
+    std::printf(
+        "bumped camera          %s from frame %d: turned %.4f deg, centre moved %.2f mm "
+        "(residual step %.2f px, %.0f x its noise; re-solved from %d points, %.3f px RMS)\n",
+        c.name.c_str(), c.from_frame, c.turn_deg, c.shift_mm, c.step_px.norm(), c.z, c.points,
+        c.rms_px);
+}
 
 void PrintSummary(const ReconstructSummary& s) {
   std::printf("frames                 %d (%d cameras, %ld centroids)\n", s.frames, s.cameras,
@@ -59,8 +78,11 @@ void PrintSummary(const ReconstructSummary& s) {
   PrintFillsByMethod(s.gap_fill);
   std::printf("time                   %.3f s (%.0f frames per second)\n", s.seconds,
               s.frames_per_second);
+  PrintBumpCheck(s);
   std::printf("wrote %s\nwrote %s\nwrote %s\n", s.c3d_path.string().c_str(),
               s.trc_path.string().c_str(), s.fills_path.string().c_str());
+  if (!s.rig_changes_path.empty())
+    std::printf("wrote %s (rig.toml unchanged)\n", s.rig_changes_path.string().c_str());
 }
 
 // The blobs detected in the capture take's images or videos, and the cameras cut to the shortest
@@ -100,6 +122,7 @@ void Run(const ReconstructArgs& args) {
   options.drop_unlabelled = !args.keep_unlabelled;
   options.images.blobs = args.blobs;
   options.images.overwrite = args.redetect;
+  options.bump_check.enabled = !args.no_bump_check;
   CheckOptions(options);
   ReconstructProgress progress;
   if (ShowProgress()) {
@@ -172,6 +195,9 @@ void RegisterReconstruct(CLI::App& app) {
                 "blobs: keep markers cut by the image border (their centroids are biased)");
   cmd->add_flag("--redetect", args->redetect,
                 "detect the blobs again even where capture/<camera>.csv exists");
+  cmd->add_flag("--no-bump-check", args->no_bump_check,
+                "do not look for cameras that moved during the take (by default they are found,\n"
+                "re-solved and listed in results/rig_changes.toml; rig.toml is never changed)");
   cmd->callback([args] { Run(*args); });
 }
 

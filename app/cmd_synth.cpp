@@ -29,6 +29,7 @@ struct SynthFlags {
   int calibration_frames = 0;
   std::string calibration = "board";
   int wand_frames = 0;
+  std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES
 };
 
 std::string PresetHelp() {
@@ -49,7 +50,8 @@ std::string PresetHelp() {
       "seen for 600 frames; [intrinsics] focal_px 7.5 % above the rig's mean focal length.\n"
       "Writes session.toml, skeleton.toml (the template equals the truth until subject "
       "calibration exists), calibration/<cam>.corners.csv, calibration/floor/<cam>.corners.csv, "
-      "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv}.";
+      "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv,"
+      "bumps.toml}.";
   return text;
 }
 
@@ -85,6 +87,12 @@ void RunSynth(const SynthFlags& flags) {
   CheckInput(!(flags.images && options.wand_take), "", "--calibration",
              "--images renders board takes only: rendered wand and L-frame frames are not "
              "implemented yet (write their centroids without --images)");
+  if (!flags.bumps.empty()) {
+    const Rig rig = GenerateSyntheticRig(options.rig, options.seed);  // the cameras' names
+    for (const std::string& text : flags.bumps)
+      options.capture.bumps.push_back(
+          ParseCameraBump(text, rig, options.rate_hz, options.NumFrames()));
+  }
   CheckOptions(options);
   if (!flags.motion.empty()) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
@@ -124,6 +132,9 @@ void RunSynth(const SynthFlags& flags) {
         "  wand take %d frames, %zu centroids; L-frame %d frames; first focal guess %.1f px\n",
         options.wand.num_frames, written.wand_centroids, options.lframe_frames,
         session.config.focal_px.value_or(0.0));
+  for (const CameraBump& bump : options.capture.bumps)
+    std::printf("  %s bumped by %g deg (about its x axis) from frame %d: truth/bumps.toml\n",
+                session.rig.cameras[bump.camera].name.c_str(), bump.degrees, bump.from_frame);
   std::printf("  %zu session files%s, %.1f MB, generated in %.2f s, written in %.2f s\n",
               written.files, flags.images ? " besides the images" : "", written.bytes / 1e6,
               generate_s, write_s);
@@ -161,6 +172,11 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_option("--wand-frames", flags->wand_frames,
                   "Frames of the wand take (default: the preset's)")
       ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--bump", flags->bumps,
+                  "CAMERA:TIME:DEGREES (repeatable): from TIME seconds on, the camera (name or\n"
+                  "number from 1) is turned by DEGREES about its own x axis through its centre;\n"
+                  "the capture sees the bumped pose, rig.toml never does (truth/bumps.toml)")
+      ->take_all();
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
                 "calibration/floor/<cam>.png) instead of writing centroid and corner files");

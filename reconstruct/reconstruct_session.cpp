@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/io/c3d.h"
 #include "core/io/fills_csv.h"
+#include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "core/parallel.h"
@@ -19,7 +20,7 @@ namespace hamilton {
 std::string ReconstructOptions::Check() const {
   for (const std::string& problem :
        {correspondence.Check(), tracking.Check(), labelling.Check(), linking.Check(),
-        smoothing.Check(), gap_fill.Check(), images.Check()})
+        smoothing.Check(), gap_fill.Check(), images.Check(), bump_check.Check()})
     if (!problem.empty()) return problem;
   if (num_threads < 0) return "num_threads must not be negative";
   return "";
@@ -27,21 +28,29 @@ std::string ReconstructOptions::Check() const {
 
 namespace {
 
-// Correspondence of every frame, on several threads; progress from the calling thread.
-std::vector<std::vector<FramePoint>> FindAllPoints(const Rig& rig,
-                                                   const std::vector<CameraCentroids>& centroids,
-                                                   int num_frames,
-                                                   const ReconstructOptions& options,
-                                                   const ReconstructProgress& progress) {
-  std::vector<std::vector<FramePoint>> frames(num_frames);
+// Correspondence of frames [first_frame, frames->size()), on several threads, each with the rig
+// valid in it (`changes`: cameras that moved); progress from the calling thread.
+void FindAllPoints(const Rig& base_rig, const std::vector<CameraChange>& changes,
+                   const std::vector<CameraCentroids>& centroids, int first_frame,
+                   const ReconstructOptions& options, const ReconstructProgress& progress,
+                   std::vector<std::vector<FramePoint>>* frames) {
+  const int num_frames = static_cast<int>(frames->size()) - first_frame;
+  // One rig per stretch between changes: frame f uses the last one starting at or before it.
+  std::vector<std::pair<int, Rig>> epochs = {{0, RigAtFrame(base_rig, changes, 0)}};
+  for (const CameraChange& change : changes)
+    epochs.emplace_back(change.from_frame, RigAtFrame(base_rig, changes, change.from_frame));
   std::atomic<int> done{0};
   int last_reported = 0;
   // At least 16 frames a thread: fewer do not pay for starting one.
   const int threads = ThreadCount(options.num_threads, num_frames / 16);
-  ParallelFor(num_frames, threads, [&](long f, int thread) {
+  ParallelFor(num_frames, threads, [&](long i, int thread) {
+    const int f = first_frame + static_cast<int>(i);
+    const auto epoch =
+        std::find_if(epochs.rbegin(), epochs.rend(), [f](const auto& e) { return e.first <= f; });
+    const Rig& rig = epoch->second;
     std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
     for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
-    frames[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
+    (*frames)[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
     const int count = ++done;
     // Progress from the calling thread (thread 0) alone, about every 1 %.
     if (thread == 0 && progress && count - last_reported >= std::max(1, num_frames / 100)) {
@@ -50,7 +59,6 @@ std::vector<std::vector<FramePoint>> FindAllPoints(const Rig& rig,
     }
   });
   if (progress) progress("correspondence", 1.0);
-  return frames;
 }
 
 uint8_t CameraMask(const FramePoint& point) {
@@ -103,8 +111,18 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
   s.frames = num_frames;
   s.cameras = static_cast<int>(rig.cameras.size());
 
-  const std::vector<std::vector<FramePoint>> frames =
-      FindAllPoints(rig, centroids, num_frames, options, progress);
+  std::vector<std::vector<FramePoint>> frames(num_frames);
+  FindAllPoints(rig, {}, centroids, 0, options, progress, &frames);
+  if (options.bump_check.enabled) {
+    if (progress) progress("bump check", 0.0);
+    BumpCheckOptions bump_check = options.bump_check;
+    if (bump_check.num_threads == 0) bump_check.num_threads = options.num_threads;
+    s.bump_check = CheckBumpedCameras(rig, centroids, frames, bump_check);
+    // The frames from the first change on again, each with the poses valid in it.
+    if (!s.bump_check.changes.empty())
+      FindAllPoints(rig, s.bump_check.changes, centroids, s.bump_check.changes.front().from_frame,
+                    options, progress, &frames);
+  }
   if (progress) progress("tracking", 0.0);
   TrackingSummary tracking_summary;
   const std::vector<Track> tracks =
@@ -229,6 +247,15 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   WriteTrc(summary.trc_path, trajectories);
   summary.fills_path = paths.fills_csv();
   WriteFillsCsv(summary.fills_path, summary.gap_fill.fills);
+  const std::filesystem::path rig_changes = paths.results() / "rig_changes.toml";
+  if (summary.bump_check.ran) {
+    summary.rig_changes_path = rig_changes;
+    WriteRigChangesToml(rig_changes, ToRigChanges(rig, summary.bump_check.changes),
+                        "cameras that moved during the capture, found by hamilton reconstruct;\n"
+                        "rig.toml is unchanged (docs/bumped_cameras.md)");
+  } else {
+    std::filesystem::remove(rig_changes);  // a stale result of an earlier run with the check on
+  }
   return summary;
 }
 

@@ -15,6 +15,7 @@
 #include "core/skeleton.h"
 #include "core/trajectories.h"
 #include "reconstruct/blobs/image_centroids.h"
+#include "reconstruct/bump_check.h"
 #include "reconstruct/correspondence.h"
 #include "reconstruct/gap_fill.h"
 #include "reconstruct/labelling.h"
@@ -38,6 +39,9 @@ struct ReconstructOptions {
   // The image front-end of ReconstructSession: cameras recorded as images (capture/<camera>/
   // NNNNNN.png) without a centroid file get their blobs detected into capture/<camera>.csv first.
   ImageCentroidOptions images;
+  // Cameras that moved during the take (reconstruct/bump_check.h): found, re-solved, and every
+  // frame reconstructed with the pose valid in it. On by default (enabled = false: off).
+  BumpCheckOptions bump_check;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
@@ -62,6 +66,8 @@ struct ReconstructSummary {
   std::filesystem::path c3d_path, trc_path;  // written files (ReconstructSession)
   std::filesystem::path fills_path;          // results/fills.csv (ReconstructSession)
   ImageCentroidSummary images;  // blob detection of ReconstructSession (no cameras: none ran)
+  BumpCheckSummary bump_check;  // cameras found to move (ran = false: the check was off)
+  std::filesystem::path rig_changes_path;  // results/rig_changes.toml (ReconstructSession)
 };
 
 // Called from the calling thread with the stage name and the fraction of it done (0..1).
@@ -76,8 +82,10 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
                                const ReconstructProgress& progress = {});
 
 // Reads DIR/session.toml, DIR/rig.toml, DIR/capture/<camera>.csv and, when present,
-// DIR/skeleton.toml; writes DIR/results/markers.c3d, DIR/results/markers.trc and
-// DIR/results/fills.csv (the gaps filled, none when filling is off). Cameras come in
+// DIR/skeleton.toml; writes DIR/results/markers.c3d, DIR/results/markers.trc,
+// DIR/results/fills.csv (the gaps filled, none when filling is off) and, with the bumped-camera
+// check on, DIR/results/rig_changes.toml (no [[change]] when no camera moved; with the check off a
+// stale one is removed). rig.toml is never changed. Cameras come in
 // session.toml's order (camera mask bit c is session camera c). Throws InputError for bad input.
 ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
                                       const ReconstructOptions& options = {},

@@ -136,7 +136,7 @@ std::string CaptureOptions::Check() const {
   if (!(merge_distance_px >= 0.0)) return "merge_distance_px must not be negative";
   if (!(ghosts_per_frame >= 0.0 && ghosts_per_frame < 100.0))
     return "ghosts_per_frame must be in [0, 100)";
-  return "";
+  return CheckCameraBumps(bumps);
 }
 
 double CaptureTake::ShareSeenBy(int n) const {
@@ -173,6 +173,8 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
   const int num_cameras = static_cast<int>(rig.cameras.size());
   const int num_markers = static_cast<int>(skeleton.markers.size());
   const int num_frames = static_cast<int>(poses.size());
+  const std::string bump_problem = CheckCameraBumps(options.bumps, num_cameras);
+  CheckArgument(bump_problem.empty(), "CaptureOptions: " + bump_problem);
   Rng dropout_rng = Rng::Stream(seed, "capture_dropout");
   Rng noise_rng = Rng::Stream(seed, "capture_noise");
   Rng ghost_rng = Rng::Stream(seed, "capture_ghosts");
@@ -194,7 +196,8 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
   for (int frame = 0; frame < num_frames; ++frame) {
     const BodyInWorld body(humanoid, poses[frame]);
     for (int c = 0; c < num_cameras; ++c) {
-      const Camera& camera = rig.cameras[c];
+      Camera camera = rig.cameras[c];
+      if (!options.bumps.empty()) camera.cam_from_world = PoseAtFrame(rig, options.bumps, c, frame);
       std::vector<Blob> blobs = MergeBlobs(VisibleBlobs(camera, c, frame, body, options, &dropout),
                                            options.merge_distance_px);
       AddGhosts(camera, options, &ghost_rng, &blobs);

@@ -12,6 +12,7 @@
 #include "core/centroids.h"
 #include "core/rig.h"
 #include "core/skeleton.h"
+#include "synthetic/camera_bumps.h"
 #include "synthetic/humanoid.h"
 
 namespace hamilton {
@@ -31,6 +32,9 @@ struct CaptureOptions {
   double merge_distance_px = 2.0;
   double ghosts_per_frame =
       0.0;  // mean number of spurious centroids per camera and frame (Poisson)
+  // Cameras knocked during the take (synthetic/camera_bumps.h): their centroids from a bump's frame
+  // on are projected through the bumped pose. None by default.
+  std::vector<CameraBump> bumps;
 
   // Empty when valid, else what is wrong.
   std::string Check() const;

@@ -1,10 +1,12 @@
 #include "synthetic/synthetic_session.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "synthetic/bvh_motion.h"
@@ -174,6 +176,19 @@ void WriteVisibilityCsv(const fs::path& path, const Skeleton& skeleton,
   });
 }
 
+void WriteTrueBumps(const fs::path& path, const Rig& rig, const std::vector<CameraBump>& bumps) {
+  std::string header =
+      "truth: the cameras bumped during the capture (hamilton synth --bump), each turned about\n"
+      "its own x axis through its centre; the pose after each bump in rig.toml's convention.";
+  for (const CameraBump& bump : bumps) {
+    char line[160];
+    std::snprintf(line, sizeof(line), "\n%s turned %.6g deg from frame %d",
+                  rig.cameras.at(bump.camera).name.c_str(), bump.degrees, bump.from_frame);
+    header += line;
+  }
+  WriteRigChangesToml(path, TrueRigChanges(rig, bumps), header);
+}
+
 SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, const fs::path& dir,
                                             const SyntheticWriteOptions& options) {
   const SessionPaths paths(dir);
@@ -228,6 +243,8 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
   note(truth / "joints.csv");
   WriteVisibilityCsv(truth / "visibility.csv", session.humanoid.skeleton, session.capture);
   note(truth / "visibility.csv");
+  WriteTrueBumps(truth / "bumps.toml", session.rig, session.options.capture.bumps);
+  note(truth / "bumps.toml");
 
   summary.files = written.size();
   for (const fs::path& path : written) summary.bytes += fs::file_size(path);

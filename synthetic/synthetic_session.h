@@ -95,9 +95,9 @@ struct SyntheticWriteSummary {
 // Writes the session folder into `dir` (created; existing files of the same names are replaced):
 // session.toml, skeleton.toml, calibration/<camera>.corners.csv,
 // calibration/floor/<camera>.corners.csv (cameras that see the floor board), capture/<camera>.csv,
-// truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv}. Nothing from truth/ is
-// written elsewhere except skeleton.toml, which is the subject template (equal to the truth until
-// subject calibration exists). Throws std::runtime_error on I/O failure.
+// truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv, bumps.toml}. Nothing
+// from truth/ is written elsewhere except skeleton.toml, which is the subject template (equal to
+// the truth until subject calibration exists). Throws std::runtime_error on I/O failure.
 struct SyntheticWriteOptions {
   // Write what the cameras deliver as files: capture/<camera>.csv and the corner files. An image
   // session (`hamilton synth --images`) leaves them out, so that the pipeline starts from pixels.
@@ -111,5 +111,11 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session,
 // cameras hold that marker's centroid (after occlusion, merging and dropout).
 void WriteVisibilityCsv(const std::filesystem::path& path, const Skeleton& skeleton,
                         const CaptureTake& capture);
+
+// truth/bumps.toml: the cameras bumped during the capture (CaptureOptions::bumps) in
+// rig_changes.toml's layout (core/io/rig_changes_toml.h), the pose after each bump; no [[change]]
+// when none was bumped.
+void WriteTrueBumps(const std::filesystem::path& path, const Rig& rig,
+                    const std::vector<CameraBump>& bumps);
 
 }  // namespace hamilton

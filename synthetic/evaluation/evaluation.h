@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
 #include "core/rig.h"
 #include "core/skeleton.h"
@@ -75,6 +76,28 @@ struct SolveEvaluation {
   std::vector<double> joint_angle_rmse_per_frame_deg;
 };
 
+// results/rig_changes.toml against truth/bumps.toml (both in core/io/rig_changes_toml.h's
+// layout). Each true change is paired with the found change of the same camera nearest in frame
+// (each found change serves one true change); found changes left over are false changes. Errors
+// are maxima over the pairs; none paired: 0.
+struct RigChangeEvaluation {
+  int true_changes = 0;
+  int found_changes = 0;
+  int matched = 0;
+  int missed = 0;                  // true changes with no found change of that camera
+  int false_changes = 0;           // found changes with no true change of that camera
+  int frame_error_max = 0;         // |found from_frame - true from_frame|, frames
+  double frame_error_max_s = 0.0;  // the same in seconds (session.toml's rate)
+  // The pose after the change, found against true, with no alignment (as the calibration figures):
+  // includes the error the camera's calibrated pose had before the change.
+  double rotation_error_deg_max = 0.0;
+  double position_error_mm_max = 0.0;  // camera centre
+  // The change itself: the found turn (new pose relative to the pose before it, rig.toml's or
+  // the previous found change's) against the true turn (relative to truth/rig.toml's or the
+  // previous true change's): the repair's own error, free of the calibration's.
+  double turn_error_deg_max = 0.0;
+};
+
 struct TimingEvaluation {
   std::optional<double> calibrate_s, reconstruct_s, solve_s;
   int frames = 0;
@@ -86,6 +109,9 @@ struct SessionEvaluation {
   std::optional<CalibrationEvaluation> calibration;
   std::optional<ReconstructionEvaluation> reconstruction;
   std::optional<SolveEvaluation> solve;
+  // When results/rig_changes.toml and truth/bumps.toml both exist (JSON:
+  // reconstruction.rig_changes).
+  std::optional<RigChangeEvaluation> rig_changes;
   TimingEvaluation timing;
 };
 
@@ -97,6 +123,12 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
                                                 const MarkerTrajectories& truth,
                                                 const std::vector<int>& truth_views,
                                                 const EvaluationOptions& options = {});
+
+// `estimated` is the rig the reconstruction used (rig.toml), `truth` truth/rig.toml; a camera of
+// a change missing from either is an InputError.
+RigChangeEvaluation EvaluateRigChanges(const std::vector<RigChange>& found,
+                                       const std::vector<RigChange>& truth, const Rig& estimated,
+                                       const Rig& true_rig, double rate_hz);
 
 SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved,
                               const JointsTake& truth, const MarkerTrajectories& observed);

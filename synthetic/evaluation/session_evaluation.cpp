@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "core/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/markers_io.h"
+#include "core/io/rig_changes_toml.h"
 #include "core/io/trc.h"
 #include "core/session.h"
 #include "synthetic/evaluation/evaluation.h"
@@ -79,6 +81,52 @@ std::string Stat(const MeanMax& s) {
   return "{\"mean\": " + Number(s.mean) + ", \"max\": " + Number(s.max) + "}";
 }
 
+// results/rig_changes.toml against truth/bumps.toml, when both exist (with rig.toml and
+// truth/rig.toml, which the turns are measured from).
+std::optional<RigChangeEvaluation> EvaluateSessionRigChanges(const SessionPaths& paths) {
+  const fs::path found = paths.results() / "rig_changes.toml";
+  const fs::path truth = paths.truth() / "bumps.toml";
+  if (!fs::exists(found) || !fs::exists(truth) || !fs::exists(paths.rig_toml()) ||
+      !fs::exists(paths.truth() / "rig.toml"))
+    return std::nullopt;
+  const double rate_hz =
+      fs::exists(paths.session_toml()) ? ReadSessionToml(paths.session_toml()).rate_hz : 0.0;
+  return EvaluateRigChanges(ReadRigChangesToml(found), ReadRigChangesToml(truth),
+                            ReadRigToml(paths.rig_toml()), ReadRigToml(paths.truth() / "rig.toml"),
+                            rate_hz);
+}
+
+// ", \"rig_changes\": {...}" (or null) for the reconstruction object.
+std::string RigChangesJson(const std::optional<RigChangeEvaluation>& e) {
+  if (!e) return ", \"rig_changes\": null";
+  const bool paired = e->matched > 0;
+  auto value = [paired](double v, int decimals) { return paired ? Number(v, decimals) : "null"; };
+  return ", \"rig_changes\": {\"true\": " + std::to_string(e->true_changes) +
+         ", \"found\": " + std::to_string(e->found_changes) +
+         ", \"matched\": " + std::to_string(e->matched) +
+         ", \"missed\": " + std::to_string(e->missed) +
+         ", \"false\": " + std::to_string(e->false_changes) +
+         ", \"frame_error_max\": " + (paired ? std::to_string(e->frame_error_max) : "null") +
+         ", \"frame_error_max_s\": " + value(e->frame_error_max_s, 4) +
+         ", \"rotation_error_deg_max\": " + value(e->rotation_error_deg_max, 5) +
+         ", \"turn_error_deg_max\": " + value(e->turn_error_deg_max, 5) +
+         ", \"position_error_mm_max\": " + value(e->position_error_mm_max, 4) + "}";
+}
+
+void RigChangesTable(const std::optional<RigChangeEvaluation>& e,
+                     const std::function<void(const std::string&, const std::string&)>& row) {
+  if (!e) return;
+  row("bumped cameras true/found/false", std::to_string(e->true_changes) + " / " +
+                                             std::to_string(e->found_changes) + " / " +
+                                             std::to_string(e->false_changes));
+  if (e->matched == 0) return;
+  row("bump frame error max (frames, s)",
+      std::to_string(e->frame_error_max) + ", " + Number(e->frame_error_max_s, 4));
+  row("bumped pose error (deg) turn/absolute",
+      Number(e->turn_error_deg_max, 5) + " / " + Number(e->rotation_error_deg_max, 5));
+  row("bumped camera centre error max (mm)", Number(e->position_error_mm_max, 3));
+}
+
 }  // namespace
 
 SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOptions& options) {
@@ -114,6 +162,7 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
         EvaluateSolve(ReadSkeletonToml(skeleton_path), ReadJointsCsv(results / "joints.csv"),
                       ReadJointsCsv(truth / "joints.csv"), *observed);
   }
+  evaluation.rig_changes = EvaluateSessionRigChanges(paths);
   if (fs::exists(results / "timing.toml")) evaluation.timing = ReadTiming(results / "timing.toml");
   return evaluation;
 }
@@ -139,10 +188,11 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
         << ", \"label_accuracy\": " << Number(r.label_accuracy, 6) << ", \"swaps\": " << r.swaps
         << ", \"matched_by_name\": " << (r.matched_by_name ? "true" : "false")
         << ", \"output_samples\": " << r.output_samples
-        << ", \"truth_samples\": " << r.truth_samples << "},\n";
+        << ", \"truth_samples\": " << r.truth_samples << RigChangesJson(e.rig_changes) << "},\n";
   } else {
     out << "  \"reconstruction\": {\"marker_rmse_mm\": null, \"coverage\": null, "
-           "\"label_accuracy\": null, \"swaps\": null},\n";
+           "\"label_accuracy\": null, \"swaps\": null"
+        << RigChangesJson(e.rig_changes) << "},\n";
   }
   if (e.solve) {
     const SolveEvaluation& s = *e.solve;
@@ -190,6 +240,7 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     row("label accuracy", Number(100.0 * r.label_accuracy, 3) + " %");
     row("label swaps", std::to_string(r.swaps));
     if (!r.matched_by_name) row("(tracks matched to truth by position)", "");
+    RigChangesTable(e.rig_changes, row);
   } else {
     row("(not run)", "");
   }

@@ -1,0 +1,243 @@
+#include "reconstruct/bump_check.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "core/rotation/conversions.h"
+
+namespace hamilton {
+
+std::string BumpCheckOptions::Check() const {
+  if (frame_stride < 1) return "bump_check.frame_stride must be at least 1";
+  if (min_points < 1) return "bump_check.min_points must be at least 1";
+  if (!(min_sigma_px > 0.0)) return "bump_check.min_sigma_px must be positive";
+  if (!(rematch_radius_px > 0.0)) return "bump_check.rematch_radius_px must be positive";
+  if (num_threads < 0) return "bump_check.num_threads must not be negative";
+  for (const std::string& problem : {leave_one_out.Check(), steps.Check(), resection.Check()})
+    if (!problem.empty()) return problem;
+  return "";
+}
+
+Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int frame) {
+  Rig out = rig;
+  std::vector<int> latest(rig.cameras.size(), -1);  // from_frame of the change applied
+  for (const CameraChange& change : changes)
+    if (change.from_frame <= frame && change.from_frame >= latest.at(change.camera)) {
+      latest[change.camera] = change.from_frame;
+      out.cameras[change.camera].cam_from_world = change.cam_from_world;
+    }
+  return out;
+}
+
+std::vector<RigChange> ToRigChanges(const Rig& rig, const std::vector<CameraChange>& changes) {
+  std::vector<RigChange> out;
+  for (const CameraChange& change : changes)
+    out.push_back({rig.cameras.at(change.camera).name, change.from_frame, change.cam_from_world});
+  return out;
+}
+
+namespace {
+
+// samples[c][i]: camera c's leave-one-out samples of frame frame_list[i].
+using SampleTable = std::vector<std::vector<std::vector<LeaveOneOutSample>>>;
+
+class BumpChecker {
+ public:
+  BumpChecker(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+              const std::vector<std::vector<FramePoint>>& frames, const BumpCheckOptions& options)
+      : rig_(rig), centroids_(centroids), frames_(frames), options_(options) {}
+
+  BumpCheckSummary Run();
+
+ private:
+  SampleTable Sample(const std::vector<int>& frame_list) const;
+  // The camera's median residual in each listed frame (nullopt: too few samples).
+  std::vector<std::optional<Eigen::Vector2d>> Medians(const SampleTable& table, int c) const;
+  // The exact first frame of a step found between two sampled frames (exclusive, inclusive].
+  int LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const;
+  // Re-solves camera c from its samples in [begin, end), starting from `previous`.
+  CameraChange Resolve(int c, int begin, int end, const Rigid3d& previous) const;
+
+  const Rig& rig_;
+  const std::vector<CameraCentroids>& centroids_;
+  const std::vector<std::vector<FramePoint>>& frames_;
+  const BumpCheckOptions& options_;
+  std::vector<int> sampled_;  // the sampled frames
+  SampleTable table_;         // their samples
+};
+
+SampleTable BumpChecker::Sample(const std::vector<int>& frame_list) const {
+  const int n = static_cast<int>(rig_.cameras.size());
+  SampleTable table(n, std::vector<std::vector<LeaveOneOutSample>>(frame_list.size()));
+  const long jobs = static_cast<long>(frame_list.size());
+  ParallelFor(jobs, ThreadCount(options_.num_threads, jobs / 16), [&](long i, int) {
+    const int f = frame_list[i];
+    std::vector<const std::vector<Centroid>*> views(n);
+    for (int c = 0; c < n; ++c) views[c] = &centroids_[c].frames[f];
+    std::vector<std::vector<LeaveOneOutSample>> samples =
+        LeaveOneOutResiduals(rig_, f, views, frames_[f], options_.leave_one_out);
+    for (int c = 0; c < n; ++c) table[c][i] = std::move(samples[c]);
+  });
+  return table;
+}
+
+std::optional<Eigen::Vector2d> MedianResidual(const std::vector<LeaveOneOutSample>& samples,
+                                              int min_points) {
+  if (static_cast<int>(samples.size()) < min_points) return std::nullopt;
+  Eigen::Vector2d median;
+  std::vector<double> values(samples.size());
+  for (int axis = 0; axis < 2; ++axis) {
+    for (size_t i = 0; i < samples.size(); ++i) values[i] = samples[i].residual_px[axis];
+    const auto middle = values.begin() + values.size() / 2;
+    std::nth_element(values.begin(), middle, values.end());
+    median[axis] = *middle;
+  }
+  return median;
+}
+
+std::vector<std::optional<Eigen::Vector2d>> BumpChecker::Medians(const SampleTable& table,
+                                                                 int c) const {
+  std::vector<std::optional<Eigen::Vector2d>> out;
+  for (const std::vector<LeaveOneOutSample>& samples : table[c])
+    out.push_back(MedianResidual(samples, options_.min_points));
+  return out;
+}
+
+int BumpChecker::LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const {
+  std::vector<int> window;
+  for (int f = after_frame + 1; f <= at_frame; ++f) window.push_back(f);
+  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(Sample(window), c);
+  // Two levels (before, after) fitted to the window: the split with the least squared error.
+  int best_frame = at_frame;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (size_t s = 0; s < window.size(); ++s) {
+    double cost = 0.0;
+    for (size_t i = 0; i < window.size(); ++i)
+      if (medians[i]) cost += (*medians[i] - (i < s ? step.before : step.after)).squaredNorm();
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_frame = window[s];
+    }
+  }
+  return best_frame;
+}
+
+// 2D-3D pairs of camera c from its samples in [begin, end): the samples' own matches, or (with a
+// camera given) its centroids matched again to the projections through that camera's pose.
+void CollectPairs(const SampleTable& table, const std::vector<int>& sampled, int c, int begin,
+                  int end, const Camera* rematch, const std::vector<CameraCentroids>& centroids,
+                  double radius_px, double ambiguity_ratio, std::vector<Eigen::Vector3d>* points,
+                  std::vector<Eigen::Vector2d>* pixels) {
+  points->clear();
+  pixels->clear();
+  for (size_t i = 0; i < sampled.size(); ++i) {
+    if (sampled[i] < begin || sampled[i] >= end) continue;
+    for (const LeaveOneOutSample& sample : table[c][i]) {
+      Eigen::Vector2d pixel = sample.observed_px;
+      if (rematch) {
+        const std::optional<Eigen::Vector2d> projected = rematch->Project(sample.point_in_world);
+        if (!projected) continue;
+        const std::vector<Centroid>& own = centroids[c].frames[sample.frame];
+        const int k = UnambiguousNearest(own, *projected, radius_px, ambiguity_ratio);
+        if (k < 0) continue;
+        pixel = own[k].pixel;
+      }
+      points->push_back(sample.point_in_world);
+      pixels->push_back(pixel);
+    }
+  }
+}
+
+CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& previous) const {
+  Camera camera = rig_.cameras[c];
+  camera.cam_from_world = previous;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector2d> pixels;
+  const double ratio = options_.leave_one_out.ambiguity_ratio;
+  CollectPairs(table_, sampled_, c, begin, end, nullptr, centroids_, 0.0, ratio, &points, &pixels);
+  ResectionSummary summary;
+  camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
+  if (summary.solved) {
+    CollectPairs(table_, sampled_, c, begin, end, &camera, centroids_, options_.rematch_radius_px,
+                 ratio, &points, &pixels);
+    camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
+  }
+  CameraChange change;
+  change.camera = c;
+  change.name = rig_.cameras[c].name;
+  change.from_frame = begin;
+  change.cam_from_world = camera.cam_from_world;
+  change.turn_deg =
+      AngularDistance(previous.rotation, camera.cam_from_world.rotation) * 180.0 / M_PI;
+  change.shift_mm = 1000.0 * (camera.CenterInWorld() - previous.InverseTranslation()).norm();
+  change.points = summary.points;
+  change.rms_px = summary.rms_px;
+  return change;
+}
+
+BumpCheckSummary BumpChecker::Run() {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(rig_.cameras.size());
+  const int num_frames = static_cast<int>(frames_.size());
+  for (int f = 0; f < num_frames; f += options_.frame_stride) sampled_.push_back(f);
+  table_ = Sample(sampled_);
+  BumpCheckSummary summary;
+  summary.ran = true;
+  summary.frames_sampled = static_cast<int>(sampled_.size());
+  for (int c = 0; c < n; ++c) {
+    // The series over the frames where the camera saw enough markers.
+    std::vector<Eigen::Vector2d> series;
+    std::vector<int> series_frames;
+    const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(table_, c);
+    for (size_t i = 0; i < medians.size(); ++i)
+      if (medians[i]) {
+        series.push_back(*medians[i]);
+        series_frames.push_back(sampled_[i]);
+      }
+    const Eigen::Vector2d sigma = SeriesNoiseFloor(series, options_.min_sigma_px);
+    summary.noise_floor_px.push_back(sigma.norm());
+    const std::vector<SeriesStep> steps = FindSteps(series, sigma, options_.steps);
+    std::vector<int> starts;
+    for (const SeriesStep& step : steps)
+      starts.push_back(
+          LocateStep(c, series_frames[step.index - 1], series_frames[step.index], step));
+    Rigid3d previous = rig_.cameras[c].cam_from_world;
+    for (size_t s = 0; s < steps.size(); ++s) {
+      const int end = s + 1 < starts.size() ? starts[s + 1] : num_frames;
+      CameraChange change = Resolve(c, starts[s], end, previous);
+      change.step_px = steps[s].after - steps[s].before;
+      change.z = steps[s].z;
+      previous = change.cam_from_world;
+      summary.changes.push_back(change);
+    }
+  }
+  std::stable_sort(
+      summary.changes.begin(), summary.changes.end(),
+      [](const CameraChange& a, const CameraChange& b) { return a.from_frame < b.from_frame; });
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace
+
+BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                                    const std::vector<std::vector<FramePoint>>& frames,
+                                    const BumpCheckOptions& options) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  CheckArgument(centroids.size() == rig.cameras.size(),
+                "CheckBumpedCameras: one centroid list per rig camera is needed");
+  for (const CameraCentroids& camera : centroids)
+    CheckArgument(camera.frames.size() == frames.size(),
+                  "CheckBumpedCameras: every camera needs one centroid list per frame");
+  if (!options.enabled) return {};
+  BumpChecker checker(rig, centroids, frames, options);
+  return checker.Run();
+}
+
+}  // namespace hamilton

@@ -1,0 +1,78 @@
+#pragma once
+// The bumped-camera check of the reconstruction: a camera that moves during a take (knocked, or a
+// mount that creeps) shows as a step in its leave-one-out reprojection residuals
+// (reconstruct/leave_one_out.h) against the markers the other cameras triangulate. The check
+// samples every `frame_stride`-th frame, takes each camera's per-frame median residual (a 2D
+// vector, robust to the odd wrong match), finds steps in that series relative to the camera's own
+// noise floor (reconstruct/step_detection.h), places each step at the exact frame from the
+// frames around it, and re-solves the camera's pose after the step from the other cameras' points
+// and its centroids of them (reconstruct/camera_resection.h, intrinsics fixed). The caller then
+// reconstructs every frame with the pose valid in it (RigAtFrame). See docs/bumped_cameras.md.
+
+#include <string>
+#include <vector>
+
+#include "core/centroids.h"
+#include "core/io/rig_changes_toml.h"
+#include "core/rig.h"
+#include "reconstruct/camera_resection.h"
+#include "reconstruct/correspondence.h"
+#include "reconstruct/leave_one_out.h"
+#include "reconstruct/step_detection.h"
+
+namespace hamilton {
+
+struct BumpCheckOptions {
+  bool enabled = true;
+  // Every n-th frame feeds the residual series; steps are then placed at the exact frame.
+  int frame_stride = 4;
+  int min_points = 4;  // a frame's median residual needs this many markers seen by the camera
+  // Floor of a camera's noise floor (pixels), so that a series that happens to be very quiet does
+  // not make every wobble significant.
+  double min_sigma_px = 0.02;
+  // After the first re-solve, the camera's centroids are matched again to the projections through
+  // the new pose within this radius (pixels), and the pose solved once more.
+  double rematch_radius_px = 1.5;
+  LeaveOneOutOptions leave_one_out;
+  StepDetectionOptions steps;
+  ResectionOptions resection;
+  int num_threads = 0;  // 0: all hardware threads
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+// A camera found to move.
+struct CameraChange {
+  int camera = 0;                                     // rig camera index
+  std::string name;                                   // its name
+  int from_frame = 0;                                 // first frame with the new pose
+  Rigid3d cam_from_world;                             // the re-solved pose from from_frame on
+  Eigen::Vector2d step_px = Eigen::Vector2d::Zero();  // residual level after minus before, pixels
+  double z = 0.0;         // significance of the step (StepDetectionOptions::min_z)
+  double turn_deg = 0.0;  // rotation between the previous pose and the new one, degrees
+  double shift_mm = 0.0;  // movement of the camera centre, millimetres
+  int points = 0;         // 2D-3D pairs of the final re-solve
+  double rms_px = 0.0;    // their RMS reprojection error after it
+};
+
+struct BumpCheckSummary {
+  bool ran = false;
+  int frames_sampled = 0;
+  std::vector<double> noise_floor_px;  // per camera: |sigma| of its median residual series
+  std::vector<CameraChange> changes;   // by from_frame
+  double seconds = 0.0;
+};
+
+// The rig valid in `frame`: each camera with the pose of its last change at or before it.
+Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int frame);
+
+// centroids[c] belongs to rig camera c; frames[f] are the correspondences of frame f found with
+// `rig`. Throws std::invalid_argument for invalid options or sizes.
+BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                                    const std::vector<std::vector<FramePoint>>& frames,
+                                    const BumpCheckOptions& options = {});
+
+// The changes in rig_changes.toml's terms (camera names from `rig`).
+std::vector<RigChange> ToRigChanges(const Rig& rig, const std::vector<CameraChange>& changes);
+
+}  // namespace hamilton

@@ -1,0 +1,108 @@
+#include "reconstruct/camera_resection.h"
+
+#include <cmath>
+
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/loss_function.h>
+#include <ceres/manifold.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include <Eigen/Geometry>
+
+#include "core/error.h"
+
+namespace hamilton {
+
+std::string ResectionOptions::Check() const {
+  if (!(huber_px > 0.0)) return "resection.huber_px must be positive";
+  if (max_iterations < 1) return "resection.max_iterations must be at least 1";
+  if (min_points < 6) return "resection.min_points must be at least 6";
+  return "";
+}
+
+namespace {
+
+// The residual above; the intrinsics are constants of the functor.
+class PointReprojectionError {
+ public:
+  PointReprojectionError(const double* intrinsics, const Eigen::Vector3d& point_in_world,
+                         const Eigen::Vector2d& pixel)
+      : intrinsics_(intrinsics), point_in_world_(point_in_world), pixel_(pixel) {}
+
+  template <typename T>
+  bool operator()(const T* rotation, const T* translation, T* residuals) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> q_cw(rotation);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t_cw(translation);
+    const Eigen::Matrix<T, 3, 1> point_in_cam = q_cw * point_in_world_.cast<T>() + t_cw;
+    T intrinsics[kNumIntrinsics];
+    for (int i = 0; i < kNumIntrinsics; ++i) intrinsics[i] = T(intrinsics_[i]);
+    T pixel[2];
+    ProjectPointInCamera(intrinsics, point_in_cam.data(), pixel);
+    residuals[0] = pixel[0] - T(pixel_.x());
+    residuals[1] = pixel[1] - T(pixel_.y());
+    return true;
+  }
+
+ private:
+  const double* intrinsics_;
+  const Eigen::Vector3d point_in_world_;
+  const Eigen::Vector2d pixel_;
+};
+
+double RmsPx(const Camera& camera, const std::vector<Eigen::Vector3d>& points,
+             const std::vector<Eigen::Vector2d>& pixels) {
+  double sum = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const std::optional<Eigen::Vector2d> projected = camera.Project(points[i]);
+    if (!projected) continue;
+    sum += (*projected - pixels[i]).squaredNorm();
+    ++n;
+  }
+  return n > 0 ? std::sqrt(sum / n) : 0.0;
+}
+
+}  // namespace
+
+Rigid3d ResectCamera(const Camera& camera, const std::vector<Eigen::Vector3d>& points_in_world,
+                     const std::vector<Eigen::Vector2d>& pixels, const ResectionOptions& options,
+                     ResectionSummary* summary) {
+  const std::string problem_text = options.Check();
+  CheckArgument(problem_text.empty(), problem_text);
+  CheckArgument(points_in_world.size() == pixels.size(),
+                "ResectCamera: one pixel per point is needed");
+  ResectionSummary s;
+  s.points = static_cast<int>(points_in_world.size());
+  Rigid3d pose = camera.cam_from_world;
+  if (s.points < options.min_points) {
+    if (summary) *summary = s;
+    return pose;
+  }
+  Eigen::Quaterniond rotation = pose.rotation.normalized();
+  Eigen::Vector3d translation = pose.translation;
+  ceres::Problem problem;
+  for (size_t i = 0; i < points_in_world.size(); ++i)
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<PointReprojectionError, 2, 4, 3>(
+            new PointReprojectionError(camera.intrinsics.data(), points_in_world[i], pixels[i])),
+        new ceres::HuberLoss(options.huber_px), rotation.coeffs().data(), translation.data());
+  problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.logging_type = ceres::SILENT;
+  solver.num_threads = 1;
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(solver, &problem, &ceres_summary);
+  s.solved =
+      ceres_summary.IsSolutionUsable() && rotation.coeffs().allFinite() && translation.allFinite();
+  if (s.solved) pose = Rigid3d(rotation.normalized(), translation);
+  Camera solved = camera;
+  solved.cam_from_world = pose;
+  s.rms_px = RmsPx(solved, points_in_world, pixels);
+  if (summary) *summary = s;
+  return pose;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,92 @@
+#include "reconstruct/leave_one_out.h"
+
+#include <limits>
+#include <optional>
+
+#include "core/error.h"
+#include "reconstruct/undistort.h"
+
+namespace hamilton {
+
+std::string LeaveOneOutOptions::Check() const {
+  if (!(search_radius_px > 0.0)) return "leave_one_out.search_radius_px must be positive";
+  if (!(ambiguity_ratio >= 1.0)) return "leave_one_out.ambiguity_ratio must be at least 1";
+  return triangulation.Check();
+}
+
+int UnambiguousNearest(const std::vector<Centroid>& pixels, const Eigen::Vector2d& projected,
+                       double radius_px, double ambiguity_ratio) {
+  double best = std::numeric_limits<double>::infinity(), second = best;
+  int best_index = -1;
+  for (int k = 0; k < static_cast<int>(pixels.size()); ++k) {
+    const double d = (pixels[k].pixel - projected).norm();
+    if (d < best) {
+      second = best;
+      best = d;
+      best_index = k;
+    } else if (d < second) {
+      second = d;
+    }
+  }
+  if (!(best <= radius_px) || second < ambiguity_ratio * best) return -1;
+  return best_index;
+}
+
+namespace {
+
+// The point triangulated from its views without camera c: its own position when c has no view
+// of it, nullopt when fewer than two views remain or the triangulation fails.
+std::optional<Eigen::Vector3d> PointWithout(const Rig& rig, const FrameViews& views,
+                                            const FramePoint& point, int c,
+                                            const TriangulationOptions& options) {
+  std::vector<PointView> others;
+  for (const auto& [camera, k] : point.views)
+    if (camera != c)
+      others.push_back({camera, views.views[camera].pixels[k], views.views[camera].normalized[k]});
+  if (others.size() < 2) return std::nullopt;
+  if (others.size() == point.views.size()) return point.position;
+  const std::optional<TriangulatedPoint> again = Triangulate(rig, others, options);
+  if (!again) return std::nullopt;
+  return again->point_in_world;
+}
+
+// Camera c's centroid of the point: its own view, else an unambiguous one near the projection.
+int CentroidOf(const FramePoint& point, int c, const std::vector<Centroid>& centroids,
+               const Eigen::Vector2d& projected, const LeaveOneOutOptions& options) {
+  for (const auto& [camera, k] : point.views)
+    if (camera == c) return k;
+  return UnambiguousNearest(centroids, projected, options.search_radius_px,
+                            options.ambiguity_ratio);
+}
+
+}  // namespace
+
+std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
+    const Rig& rig, int frame, const std::vector<const std::vector<Centroid>*>& centroids,
+    const std::vector<FramePoint>& points, const LeaveOneOutOptions& options) {
+  CheckArgument(centroids.size() == rig.cameras.size(),
+                "LeaveOneOutResiduals: one centroid list per rig camera is needed");
+  const FrameViews views = UndistortFrame(rig, centroids);
+  const int n = static_cast<int>(rig.cameras.size());
+  std::vector<std::vector<LeaveOneOutSample>> samples(n);
+  const std::vector<Centroid> none;
+  for (const FramePoint& point : points) {
+    for (int c = 0; c < n; ++c) {
+      const std::vector<Centroid>& own = centroids[c] ? *centroids[c] : none;
+      if (own.empty()) continue;
+      const std::optional<Eigen::Vector3d> position =
+          PointWithout(rig, views, point, c, options.triangulation);
+      if (!position) continue;
+      const Camera& camera = rig.cameras[c];
+      const std::optional<Eigen::Vector2d> projected =
+          camera.Project(*position, options.triangulation.min_depth_m);
+      if (!projected || !camera.InImage(*projected)) continue;
+      const int k = CentroidOf(point, c, own, *projected, options);
+      if (k < 0) continue;
+      samples[c].push_back({frame, *position, own[k].pixel, own[k].pixel - *projected});
+    }
+  }
+  return samples;
+}
+
+}  // namespace hamilton

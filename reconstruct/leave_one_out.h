@@ -1,0 +1,52 @@
+#pragma once
+// Leave-one-out reprojection residuals of one frame: every marker found by the correspondence is
+// triangulated again from the views of all cameras but c, projected into camera c, and compared
+// with camera c's centroid of it (its own view when it has one, else the nearest unambiguous
+// centroid within a search radius: a camera that moved lost its views to the correspondence's
+// residual gate). A camera whose pose is right shows zero-mean residuals at its noise floor; a
+// camera that moved shows a shift. The bumped-camera check (reconstruct/bump_check.h) watches
+// these over the take and re-solves moved cameras from them.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/centroids.h"
+#include "core/rig.h"
+#include "reconstruct/correspondence.h"
+#include "reconstruct/triangulation.h"
+
+namespace hamilton {
+
+struct LeaveOneOutOptions {
+  // A camera's centroid is taken for a point it has no view of when it lies within this of the
+  // point's projection (pixels): the largest movement of the image that can be found.
+  double search_radius_px = 8.0;
+  // ... and the second nearest centroid lies at least this many times farther away.
+  double ambiguity_ratio = 2.0;
+  TriangulationOptions triangulation;
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+// A marker seen by camera c and triangulated by the other cameras.
+struct LeaveOneOutSample {
+  int frame = 0;
+  Eigen::Vector3d point_in_world = Eigen::Vector3d::Zero();  // from the other cameras, metres
+  Eigen::Vector2d observed_px = Eigen::Vector2d::Zero();     // camera c's centroid (distorted)
+  Eigen::Vector2d residual_px = Eigen::Vector2d::Zero();     // observed - projected, pixels
+};
+
+// The centroid of `pixels` nearest to `projected` within `radius_px` whose runner-up lies
+// `ambiguity_ratio` times farther, or -1.
+int UnambiguousNearest(const std::vector<Centroid>& pixels, const Eigen::Vector2d& projected,
+                       double radius_px, double ambiguity_ratio);
+
+// samples[c] lists camera c's samples of `frame`. centroids[c] is camera c's centroid list of the
+// frame (the one `points` index into); points come from FindCorrespondences with `rig`.
+std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
+    const Rig& rig, int frame, const std::vector<const std::vector<Centroid>*>& centroids,
+    const std::vector<FramePoint>& points, const LeaveOneOutOptions& options = {});
+
+}  // namespace hamilton

@@ -1,0 +1,126 @@
+// The bumped-camera check end to end: `hamilton synth`'s generator knocks cameras during the
+// capture of the tiny preset (6 cameras, 120 Hz, 1 s), the reconstruction runs on the true rig
+// (calibration is tested on its own) and `hamilton evaluate`'s figures score the changes found
+// against truth/bumps.toml.
+#include "reconstruct/bump_check.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/io/atomic_file.h"
+#include "core/io/rig_changes_toml.h"
+#include "core/rotation/conversions.h"
+#include "reconstruct/reconstruct_session.h"
+#include "synthetic/evaluation/evaluation.h"
+#include "synthetic/synthetic_session.h"
+#include "tests/testing.h"
+
+namespace hamilton {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  ReconstructSummary summary;
+  SessionEvaluation evaluation;
+  fs::path dir;
+};
+
+Outcome ReconstructTiny(uint64_t seed, const std::vector<CameraBump>& bumps,
+                        const std::string& name, const ReconstructOptions& options = {}) {
+  SyntheticSessionOptions synth = SyntheticPreset("tiny");
+  synth.seed = seed;
+  synth.capture.bumps = bumps;
+  Outcome out;
+  out.dir = testing::TempDir() / name;
+  WriteSyntheticSession(GenerateSyntheticSession(synth), out.dir);
+  fs::copy_file(out.dir / "truth" / "rig.toml", out.dir / "rig.toml");
+  out.summary = ReconstructSession(out.dir, options);
+  out.evaluation = EvaluateSessionDir(out.dir);
+  return out;
+}
+
+// The bars for one camera turned 0.1 deg at a known frame: the step found within 0.1 s,
+// the repaired pose within 0.01 deg of the truth, no change for the other cameras, the markers
+// within 1.02 x the RMSE of the same capture without the bump. The tolerances are the issue's;
+// what the noise allows is far tighter: 0.2 px centroid noise over ~1500 markers seen by the
+// camera after the bump puts the re-solved rotation within ~0.001 deg, and the step of ~2 px
+// against a median-residual noise floor of ~0.05 px is placed to the frame.
+TEST(BumpCheck, OneBumpedCameraIsFoundAndRepaired) {
+  const Outcome plain = ReconstructTiny(5, {}, "plain");
+  const Outcome bumped = ReconstructTiny(5, {{2, 60, 0.1}}, "bumped");
+  const std::string rig_before = ReadFileToString(bumped.dir / "truth" / "rig.toml");
+
+  ASSERT_TRUE(bumped.summary.bump_check.ran);
+  ASSERT_EQ(bumped.summary.bump_check.changes.size(), 1u);
+  const CameraChange& change = bumped.summary.bump_check.changes[0];
+  EXPECT_EQ(change.camera, 2);
+  EXPECT_NEAR(change.turn_deg, 0.1, 0.01);
+  ASSERT_TRUE(bumped.evaluation.rig_changes.has_value());
+  const RigChangeEvaluation& e = *bumped.evaluation.rig_changes;
+  EXPECT_EQ(e.matched, 1);
+  EXPECT_EQ(e.false_changes, 0);
+  EXPECT_LE(e.frame_error_max_s, 0.1);
+  EXPECT_LE(e.rotation_error_deg_max, 0.01);
+  EXPECT_LE(e.turn_error_deg_max, 0.01);
+
+  ASSERT_TRUE(plain.evaluation.reconstruction && bumped.evaluation.reconstruction);
+  const double rmse_plain = plain.evaluation.reconstruction->marker_rmse_mm;
+  const double rmse_bumped = bumped.evaluation.reconstruction->marker_rmse_mm;
+  EXPECT_LE(rmse_bumped, 1.02 * rmse_plain);
+  std::printf(
+      "bump found at frame %d (true 60), turn %.5f deg, pose error %.5f deg, "
+      "RMSE %.4f mm vs %.4f mm without the bump, check %.3f s\n",
+      change.from_frame, change.turn_deg, e.rotation_error_deg_max, rmse_bumped, rmse_plain,
+      bumped.summary.bump_check.seconds);
+
+  // results/rig_changes.toml says the same, and rig.toml is untouched.
+  const std::vector<RigChange> file =
+      ReadRigChangesToml(bumped.dir / "results" / "rig_changes.toml");
+  ASSERT_EQ(file.size(), 1u);
+  EXPECT_EQ(file[0].camera, "cam_03");
+  EXPECT_EQ(file[0].from_frame, change.from_frame);
+  EXPECT_LT(AngularDistance(file[0].cam_from_world.rotation, change.cam_from_world.rotation),
+            1e-12);
+  EXPECT_EQ(ReadFileToString(bumped.dir / "rig.toml"), rig_before);
+}
+
+// No bump, no change, over several seeds: the false-positive check.
+TEST(BumpCheck, NoChangeWithoutABump) {
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    const Outcome plain = ReconstructTiny(seed, {}, "seed" + std::to_string(seed));
+    ASSERT_TRUE(plain.summary.bump_check.ran);
+    EXPECT_TRUE(plain.summary.bump_check.changes.empty()) << "seed " << seed;
+    EXPECT_TRUE(ReadRigChangesToml(plain.dir / "results" / "rig_changes.toml").empty());
+    ASSERT_TRUE(plain.evaluation.rig_changes.has_value());
+    EXPECT_EQ(plain.evaluation.rig_changes->false_changes, 0);
+  }
+}
+
+// Two cameras, one of them knocked twice (back part of the way the second time).
+TEST(BumpCheck, SeveralStepsAndCameras) {
+  const Outcome out = ReconstructTiny(6, {{1, 36, 0.1}, {1, 84, -0.15}, {4, 60, 0.08}}, "several");
+  ASSERT_TRUE(out.evaluation.rig_changes.has_value());
+  const RigChangeEvaluation& e = *out.evaluation.rig_changes;
+  EXPECT_EQ(e.true_changes, 3);
+  EXPECT_EQ(e.matched, 3);
+  EXPECT_EQ(e.false_changes, 0);
+  EXPECT_LE(e.frame_error_max_s, 0.1);
+  EXPECT_LE(e.turn_error_deg_max, 0.01);
+}
+
+TEST(BumpCheck, OffMeansNoFileAndNoCheck) {
+  ReconstructOptions options;
+  options.bump_check.enabled = false;
+  const Outcome out = ReconstructTiny(5, {{2, 60, 0.1}}, "off", options);
+  EXPECT_FALSE(out.summary.bump_check.ran);
+  EXPECT_FALSE(fs::exists(out.dir / "results" / "rig_changes.toml"));
+  EXPECT_FALSE(out.evaluation.rig_changes.has_value());
+  BumpCheckOptions bad;
+  bad.frame_stride = 0;
+  EXPECT_NE(bad.Check(), "");
+}
+
+}  // namespace
+}  // namespace hamilton
