@@ -44,9 +44,13 @@ void PrintBumpCheck(const ReconstructSummary& s) {
   if (b.changes.empty())
     std::printf("bumped cameras         none (%d cameras, %d frames sampled, %.3f s)\n", s.cameras,
                 b.frames_sampled, b.seconds);
+  else
+    std::printf(
+        "bumped cameras         %zu changes in %d rounds (%d frames sampled each, %.3f s)\n",
+        b.changes.size(), b.rounds, b.frames_sampled, b.seconds);
   for (const CameraChange& c : b.changes)
     std::printf(
-        "bumped camera          %s from frame %d: turned %.4f deg, centre moved %.2f mm "
+        "  %s from frame %d: turned %.4f deg, centre moved %.2f mm "
         "(residual step %.2f px, %.0f x its noise; re-solved from %d points, %.3f px RMS)\n",
         c.name.c_str(), c.from_frame, c.turn_deg, c.shift_mm, c.step_px.norm(), c.z, c.points,
         c.rms_px);

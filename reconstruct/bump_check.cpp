@@ -18,6 +18,8 @@ std::string BumpCheckOptions::Check() const {
   if (!(min_sigma_px > 0.0)) return "bump_check.min_sigma_px must be positive";
   if (!(rematch_radius_px > 0.0)) return "bump_check.rematch_radius_px must be positive";
   if (num_threads < 0) return "bump_check.num_threads must not be negative";
+  if (max_rounds < 1) return "bump_check.max_rounds must be at least 1";
+  if (max_solve_frames < 1) return "bump_check.max_solve_frames must be at least 1";
   for (const std::string& problem : {leave_one_out.Check(), steps.Check(), resection.Check()})
     if (!problem.empty()) return problem;
   return "";
@@ -48,22 +50,39 @@ using SampleTable = std::vector<std::vector<std::vector<LeaveOneOutSample>>>;
 
 class BumpChecker {
  public:
-  BumpChecker(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+  BumpChecker(const Rig& rig, const std::vector<CameraChange>& known,
+              const std::vector<CameraCentroids>& centroids,
               const std::vector<std::vector<FramePoint>>& frames, const BumpCheckOptions& options)
-      : rig_(rig), centroids_(centroids), frames_(frames), options_(options) {}
+      : rig_(rig), known_(known), centroids_(centroids), frames_(frames), options_(options) {
+    epochs_ = {{0, RigAtFrame(rig, known, 0)}};
+    for (const CameraChange& change : known)
+      epochs_.emplace_back(change.from_frame, RigAtFrame(rig, known, change.from_frame));
+  }
 
   BumpCheckSummary Run();
 
  private:
-  SampleTable Sample(const std::vector<int>& frame_list) const;
+  // only_camera >= 0: that camera's samples alone.
+  SampleTable Sample(const std::vector<int>& frame_list, int only_camera = -1) const;
   // The camera's median residual in each listed frame (nullopt: too few samples).
   std::vector<std::optional<Eigen::Vector2d>> Medians(const SampleTable& table, int c) const;
   // The exact first frame of a step found between two sampled frames (exclusive, inclusive].
   int LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const;
   // Re-solves camera c from its samples in [begin, end), starting from `previous`.
   CameraChange Resolve(int c, int begin, int end, const Rigid3d& previous) const;
+  // The steps of camera c as changes (the series' steps placed and re-solved).
+  std::vector<CameraChange> CameraSteps(int c, double* noise_floor_px) const;
+  const Rig& RigAt(int frame) const {
+    return std::find_if(epochs_.rbegin(), epochs_.rend(),
+                        [frame](const auto& e) { return e.first <= frame; })
+        ->second;
+  }
+  // The first frame after `frame` at which camera c has a known change (else the take's end).
+  int NextKnownChange(int c, int frame) const;
 
   const Rig& rig_;
+  const std::vector<CameraChange>& known_;
+  std::vector<std::pair<int, Rig>> epochs_;  // the rig from each known change on
   const std::vector<CameraCentroids>& centroids_;
   const std::vector<std::vector<FramePoint>>& frames_;
   const BumpCheckOptions& options_;
@@ -71,7 +90,7 @@ class BumpChecker {
   SampleTable table_;         // their samples
 };
 
-SampleTable BumpChecker::Sample(const std::vector<int>& frame_list) const {
+SampleTable BumpChecker::Sample(const std::vector<int>& frame_list, int only_camera) const {
   const int n = static_cast<int>(rig_.cameras.size());
   SampleTable table(n, std::vector<std::vector<LeaveOneOutSample>>(frame_list.size()));
   const long jobs = static_cast<long>(frame_list.size());
@@ -80,7 +99,7 @@ SampleTable BumpChecker::Sample(const std::vector<int>& frame_list) const {
     std::vector<const std::vector<Centroid>*> views(n);
     for (int c = 0; c < n; ++c) views[c] = &centroids_[c].frames[f];
     std::vector<std::vector<LeaveOneOutSample>> samples =
-        LeaveOneOutResiduals(rig_, f, views, frames_[f], options_.leave_one_out);
+        LeaveOneOutResiduals(RigAt(f), f, views, frames_[f], options_.leave_one_out, only_camera);
     for (int c = 0; c < n; ++c) table[c][i] = std::move(samples[c]);
   });
   return table;
@@ -111,7 +130,7 @@ std::vector<std::optional<Eigen::Vector2d>> BumpChecker::Medians(const SampleTab
 int BumpChecker::LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const {
   std::vector<int> window;
   for (int f = after_frame + 1; f <= at_frame; ++f) window.push_back(f);
-  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(Sample(window), c);
+  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(Sample(window, c), c);
   // Two levels (before, after) fitted to the window: the split with the least squared error.
   int best_frame = at_frame;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -153,17 +172,31 @@ void CollectPairs(const SampleTable& table, const std::vector<int>& sampled, int
   }
 }
 
+int BumpChecker::NextKnownChange(int c, int frame) const {
+  int next = static_cast<int>(frames_.size());
+  for (const CameraChange& change : known_)
+    if (change.camera == c && change.from_frame > frame) next = std::min(next, change.from_frame);
+  return next;
+}
+
 CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& previous) const {
   Camera camera = rig_.cameras[c];
   camera.cam_from_world = previous;
+  // Every frame of the stretch (at most max_solve_frames, evenly spread).
+  std::vector<int> frames;
+  const int count = end - begin;
+  const int used = std::min(count, options_.max_solve_frames);
+  for (int i = 0; i < used; ++i)
+    frames.push_back(begin + static_cast<int>(static_cast<long>(i) * count / used));
+  const SampleTable table = Sample(frames, c);
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> pixels;
   const double ratio = options_.leave_one_out.ambiguity_ratio;
-  CollectPairs(table_, sampled_, c, begin, end, nullptr, centroids_, 0.0, ratio, &points, &pixels);
+  CollectPairs(table, frames, c, begin, end, nullptr, centroids_, 0.0, ratio, &points, &pixels);
   ResectionSummary summary;
   camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
   if (summary.solved) {
-    CollectPairs(table_, sampled_, c, begin, end, &camera, centroids_, options_.rematch_radius_px,
+    CollectPairs(table, frames, c, begin, end, &camera, centroids_, options_.rematch_radius_px,
                  ratio, &points, &pixels);
     camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
   }
@@ -180,6 +213,38 @@ CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& prev
   return change;
 }
 
+std::vector<CameraChange> BumpChecker::CameraSteps(int c, double* noise_floor_px) const {
+  // The series over the frames where the camera saw enough markers.
+  std::vector<Eigen::Vector2d> series;
+  std::vector<int> series_frames;
+  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(table_, c);
+  for (size_t i = 0; i < medians.size(); ++i)
+    if (medians[i]) {
+      series.push_back(*medians[i]);
+      series_frames.push_back(sampled_[i]);
+    }
+  const Eigen::Vector2d sigma = SeriesNoiseFloor(series, options_.min_sigma_px);
+  *noise_floor_px = sigma.norm();
+  const std::vector<SeriesStep> steps = FindSteps(series, sigma, options_.steps);
+  std::vector<int> starts;
+  for (const SeriesStep& step : steps)
+    starts.push_back(LocateStep(c, series_frames[step.index - 1], series_frames[step.index], step));
+  std::vector<CameraChange> changes;
+  for (size_t s = 0; s < steps.size(); ++s) {
+    int end = NextKnownChange(c, starts[s]);
+    if (s + 1 < starts.size()) end = std::min(end, starts[s + 1]);
+    // Each segment starts from the pose valid before it: a known one or the previous new one.
+    std::vector<CameraChange> timeline = known_;
+    timeline.insert(timeline.end(), changes.begin(), changes.end());
+    const Rigid3d previous = RigAtFrame(rig_, timeline, starts[s] - 1).cameras[c].cam_from_world;
+    CameraChange change = Resolve(c, starts[s], end, previous);
+    change.step_px = steps[s].after - steps[s].before;
+    change.z = steps[s].z;
+    changes.push_back(change);
+  }
+  return changes;
+}
+
 BumpCheckSummary BumpChecker::Run() {
   const auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(rig_.cameras.size());
@@ -188,44 +253,28 @@ BumpCheckSummary BumpChecker::Run() {
   table_ = Sample(sampled_);
   BumpCheckSummary summary;
   summary.ran = true;
+  summary.rounds = 1;
   summary.frames_sampled = static_cast<int>(sampled_.size());
+  summary.noise_floor_px.assign(n, 0.0);
+  // The camera with the most significant step, and its steps.
+  double best_z = 0.0;
   for (int c = 0; c < n; ++c) {
-    // The series over the frames where the camera saw enough markers.
-    std::vector<Eigen::Vector2d> series;
-    std::vector<int> series_frames;
-    const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(table_, c);
-    for (size_t i = 0; i < medians.size(); ++i)
-      if (medians[i]) {
-        series.push_back(*medians[i]);
-        series_frames.push_back(sampled_[i]);
-      }
-    const Eigen::Vector2d sigma = SeriesNoiseFloor(series, options_.min_sigma_px);
-    summary.noise_floor_px.push_back(sigma.norm());
-    const std::vector<SeriesStep> steps = FindSteps(series, sigma, options_.steps);
-    std::vector<int> starts;
-    for (const SeriesStep& step : steps)
-      starts.push_back(
-          LocateStep(c, series_frames[step.index - 1], series_frames[step.index], step));
-    Rigid3d previous = rig_.cameras[c].cam_from_world;
-    for (size_t s = 0; s < steps.size(); ++s) {
-      const int end = s + 1 < starts.size() ? starts[s + 1] : num_frames;
-      CameraChange change = Resolve(c, starts[s], end, previous);
-      change.step_px = steps[s].after - steps[s].before;
-      change.z = steps[s].z;
-      previous = change.cam_from_world;
-      summary.changes.push_back(change);
+    std::vector<CameraChange> changes = CameraSteps(c, &summary.noise_floor_px[c]);
+    double z = 0.0;
+    for (const CameraChange& change : changes) z = std::max(z, change.z);
+    if (z > best_z) {
+      best_z = z;
+      summary.changes = std::move(changes);
     }
   }
-  std::stable_sort(
-      summary.changes.begin(), summary.changes.end(),
-      [](const CameraChange& a, const CameraChange& b) { return a.from_frame < b.from_frame; });
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
 
 }  // namespace
 
-BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraChange>& known,
+                                    const std::vector<CameraCentroids>& centroids,
                                     const std::vector<std::vector<FramePoint>>& frames,
                                     const BumpCheckOptions& options) {
   const std::string problem = options.Check();
@@ -236,7 +285,7 @@ BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraCent
     CheckArgument(camera.frames.size() == frames.size(),
                   "CheckBumpedCameras: every camera needs one centroid list per frame");
   if (!options.enabled) return {};
-  BumpChecker checker(rig, centroids, frames, options);
+  BumpChecker checker(rig, known, centroids, frames, options);
   return checker.Run();
 }
 

@@ -6,8 +6,14 @@
 // vector, robust to the odd wrong match), finds steps in that series relative to the camera's own
 // noise floor (reconstruct/step_detection.h), places each step at the exact frame from the
 // frames around it, and re-solves the camera's pose after the step from the other cameras' points
-// and its centroids of them (reconstruct/camera_resection.h, intrinsics fixed). The caller then
-// reconstructs every frame with the pose valid in it (RigAtFrame). See docs/bumped_cameras.md.
+// and its centroids of them (reconstruct/camera_resection.h, intrinsics fixed).
+//
+// One call is one round: it reports the steps of the one camera whose step is the most
+// significant. A moved camera whose views the correspondence kept (a small move) drags the other
+// cameras' leave-one-out points along and shows as a smaller step in their residuals too; once it
+// is repaired and the frames reconstructed with the pose valid in each (RigAtFrame), the next
+// round sees the others as they are. The caller repeats until a round finds nothing
+// (reconstruct/reconstruct_session.cpp). See docs/bumped_cameras.md.
 
 #include <string>
 #include <vector>
@@ -33,10 +39,13 @@ struct BumpCheckOptions {
   // After the first re-solve, the camera's centroids are matched again to the projections through
   // the new pose within this radius (pixels), and the pose solved once more.
   double rematch_radius_px = 1.5;
+  // The re-solve uses every frame of the stretch after a step, up to this many (evenly spread).
+  int max_solve_frames = 480;
   LeaveOneOutOptions leave_one_out;
   StepDetectionOptions steps;
   ResectionOptions resection;
   int num_threads = 0;  // 0: all hardware threads
+  int max_rounds = 8;   // rounds of check, repair and reconstruction (each repairs one camera)
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
@@ -57,18 +66,22 @@ struct CameraChange {
 
 struct BumpCheckSummary {
   bool ran = false;
-  int frames_sampled = 0;
+  int rounds = 0;
+  int frames_sampled = 0;              // per round
   std::vector<double> noise_floor_px;  // per camera: |sigma| of its median residual series
   std::vector<CameraChange> changes;   // by from_frame
-  double seconds = 0.0;
+  double seconds = 0.0;  // the check, the repairs and the reconstruction of frames again
 };
 
 // The rig valid in `frame`: each camera with the pose of its last change at or before it.
 Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int frame);
 
-// centroids[c] belongs to rig camera c; frames[f] are the correspondences of frame f found with
-// `rig`. Throws std::invalid_argument for invalid options or sizes.
-BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+// One round. `known` are the changes found in earlier rounds; centroids[c] belongs to rig camera
+// c; frames[f] are the correspondences of frame f found with RigAtFrame(rig, known, f). Returns
+// the new changes (of one camera; none: nothing more moved). Throws std::invalid_argument for
+// invalid options or sizes.
+BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraChange>& known,
+                                    const std::vector<CameraCentroids>& centroids,
                                     const std::vector<std::vector<FramePoint>>& frames,
                                     const BumpCheckOptions& options = {});
 

@@ -1,6 +1,9 @@
 #include "reconstruct/camera_resection.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/loss_function.h>
@@ -18,6 +21,7 @@ std::string ResectionOptions::Check() const {
   if (!(huber_px > 0.0)) return "resection.huber_px must be positive";
   if (max_iterations < 1) return "resection.max_iterations must be at least 1";
   if (min_points < 6) return "resection.min_points must be at least 6";
+  if (std::isnan(translation_chi2)) return "resection.translation_chi2 must be a number";
   return "";
 }
 
@@ -31,10 +35,11 @@ class PointReprojectionError {
       : intrinsics_(intrinsics), point_in_world_(point_in_world), pixel_(pixel) {}
 
   template <typename T>
-  bool operator()(const T* rotation, const T* translation, T* residuals) const {
+  bool operator()(const T* rotation, const T* center, T* residuals) const {
     const Eigen::Map<const Eigen::Quaternion<T>> q_cw(rotation);
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t_cw(translation);
-    const Eigen::Matrix<T, 3, 1> point_in_cam = q_cw * point_in_world_.cast<T>() + t_cw;
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> center_in_world(center);
+    const Eigen::Matrix<T, 3, 1> point_in_cam =
+        q_cw * (point_in_world_.cast<T>() - center_in_world);
     T intrinsics[kNumIntrinsics];
     for (int i = 0; i < kNumIntrinsics; ++i) intrinsics[i] = T(intrinsics_[i]);
     T pixel[2];
@@ -63,6 +68,35 @@ double RmsPx(const Camera& camera, const std::vector<Eigen::Vector3d>& points,
   return n > 0 ? std::sqrt(sum / n) : 0.0;
 }
 
+// One robust solve from `start`, the centre held fixed or free; the pose and Ceres' final cost
+// (half the sum of the robustified squared residuals), or nullopt when Ceres fails.
+std::optional<std::pair<Rigid3d, double>> Solve(const Camera& camera, const Rigid3d& start,
+                                                const std::vector<Eigen::Vector3d>& points,
+                                                const std::vector<Eigen::Vector2d>& pixels,
+                                                const ResectionOptions& options, bool center_free) {
+  Eigen::Quaterniond rotation = start.rotation.normalized();
+  Eigen::Vector3d center = start.InverseTranslation();
+  ceres::Problem problem;
+  for (size_t i = 0; i < points.size(); ++i)
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<PointReprojectionError, 2, 4, 3>(
+            new PointReprojectionError(camera.intrinsics.data(), points[i], pixels[i])),
+        new ceres::HuberLoss(options.huber_px), rotation.coeffs().data(), center.data());
+  problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+  if (!center_free) problem.SetParameterBlockConstant(center.data());
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.logging_type = ceres::SILENT;
+  solver.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable() || !rotation.coeffs().allFinite() || !center.allFinite())
+    return std::nullopt;
+  rotation.normalize();
+  return std::make_pair(Rigid3d(rotation, -(rotation * center)), summary.final_cost);
+}
+
 }  // namespace
 
 Rigid3d ResectCamera(const Camera& camera, const std::vector<Eigen::Vector3d>& points_in_world,
@@ -75,29 +109,29 @@ Rigid3d ResectCamera(const Camera& camera, const std::vector<Eigen::Vector3d>& p
   ResectionSummary s;
   s.points = static_cast<int>(points_in_world.size());
   Rigid3d pose = camera.cam_from_world;
-  if (s.points < options.min_points) {
-    if (summary) *summary = s;
-    return pose;
+  if (s.points >= options.min_points) {
+    const auto fixed = options.translation_chi2 != 0.0
+                           ? Solve(camera, pose, points_in_world, pixels, options, false)
+                           : std::nullopt;
+    const auto free =
+        options.translation_chi2 >= 0.0
+            ? Solve(camera, fixed ? fixed->first : pose, points_in_world, pixels, options, true)
+            : std::nullopt;
+    s.solved = fixed || free;
+    if (fixed) pose = fixed->first;
+    if (free) {
+      // Noise variance per residual component from the free fit; 2 * cost is the sum of squares.
+      Camera solved = camera;
+      solved.cam_from_world = free->first;
+      const double rms = RmsPx(solved, points_in_world, pixels);
+      const double variance = std::max(1e-12, 0.5 * rms * rms);
+      const double gain = fixed ? 2.0 * (fixed->second - free->second) / variance : 0.0;
+      if (!fixed || gain > options.translation_chi2) {
+        pose = free->first;
+        s.center_moved = true;
+      }
+    }
   }
-  Eigen::Quaterniond rotation = pose.rotation.normalized();
-  Eigen::Vector3d translation = pose.translation;
-  ceres::Problem problem;
-  for (size_t i = 0; i < points_in_world.size(); ++i)
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<PointReprojectionError, 2, 4, 3>(
-            new PointReprojectionError(camera.intrinsics.data(), points_in_world[i], pixels[i])),
-        new ceres::HuberLoss(options.huber_px), rotation.coeffs().data(), translation.data());
-  problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.logging_type = ceres::SILENT;
-  solver.num_threads = 1;
-  ceres::Solver::Summary ceres_summary;
-  ceres::Solve(solver, &problem, &ceres_summary);
-  s.solved =
-      ceres_summary.IsSolutionUsable() && rotation.coeffs().allFinite() && translation.allFinite();
-  if (s.solved) pose = Rigid3d(rotation.normalized(), translation);
   Camera solved = camera;
   solved.cam_from_world = pose;
   s.rms_px = RmsPx(solved, points_in_world, pixels);

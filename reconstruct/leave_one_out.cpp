@@ -63,7 +63,7 @@ int CentroidOf(const FramePoint& point, int c, const std::vector<Centroid>& cent
 
 std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
     const Rig& rig, int frame, const std::vector<const std::vector<Centroid>*>& centroids,
-    const std::vector<FramePoint>& points, const LeaveOneOutOptions& options) {
+    const std::vector<FramePoint>& points, const LeaveOneOutOptions& options, int only_camera) {
   CheckArgument(centroids.size() == rig.cameras.size(),
                 "LeaveOneOutResiduals: one centroid list per rig camera is needed");
   const FrameViews views = UndistortFrame(rig, centroids);
@@ -72,6 +72,7 @@ std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
   const std::vector<Centroid> none;
   for (const FramePoint& point : points) {
     for (int c = 0; c < n; ++c) {
+      if (only_camera >= 0 && c != only_camera) continue;
       const std::vector<Centroid>& own = centroids[c] ? *centroids[c] : none;
       if (own.empty()) continue;
       const std::optional<Eigen::Vector3d> position =

@@ -45,8 +45,10 @@ int UnambiguousNearest(const std::vector<Centroid>& pixels, const Eigen::Vector2
 
 // samples[c] lists camera c's samples of `frame`. centroids[c] is camera c's centroid list of the
 // frame (the one `points` index into); points come from FindCorrespondences with `rig`.
+// only_camera >= 0: that camera's samples alone (the others' lists stay empty).
 std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
     const Rig& rig, int frame, const std::vector<const std::vector<Centroid>*>& centroids,
-    const std::vector<FramePoint>& points, const LeaveOneOutOptions& options = {});
+    const std::vector<FramePoint>& points, const LeaveOneOutOptions& options = {},
+    int only_camera = -1);
 
 }  // namespace hamilton

@@ -61,6 +61,39 @@ void FindAllPoints(const Rig& base_rig, const std::vector<CameraChange>& changes
   if (progress) progress("correspondence", 1.0);
 }
 
+// Rounds of the bumped-camera check (reconstruct/bump_check.h): each repairs the camera with the
+// most significant step, and the frames from its first change on are found again with the poses
+// valid in them, until a round finds nothing.
+BumpCheckSummary CheckAndRepairBumps(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                                     const ReconstructOptions& options,
+                                     const ReconstructProgress& progress,
+                                     std::vector<std::vector<FramePoint>>* frames) {
+  const auto start = std::chrono::steady_clock::now();
+  BumpCheckOptions bump_check = options.bump_check;
+  if (bump_check.num_threads == 0) bump_check.num_threads = options.num_threads;
+  BumpCheckSummary summary;
+  for (int round = 0; round < bump_check.max_rounds; ++round) {
+    if (progress) progress("bump check", static_cast<double>(round) / bump_check.max_rounds);
+    const BumpCheckSummary found =
+        CheckBumpedCameras(rig, summary.changes, centroids, *frames, bump_check);
+    if (round == 0) {  // the noise floors as the take was before any repair
+      summary.ran = true;
+      summary.frames_sampled = found.frames_sampled;
+      summary.noise_floor_px = found.noise_floor_px;
+    }
+    summary.rounds = round + 1;
+    if (found.changes.empty()) break;
+    summary.changes.insert(summary.changes.end(), found.changes.begin(), found.changes.end());
+    std::stable_sort(
+        summary.changes.begin(), summary.changes.end(),
+        [](const CameraChange& a, const CameraChange& b) { return a.from_frame < b.from_frame; });
+    FindAllPoints(rig, summary.changes, centroids, found.changes.front().from_frame, options,
+                  progress, frames);
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
 uint8_t CameraMask(const FramePoint& point) {
   uint8_t mask = 0;
   for (const auto& [camera, centroid] : point.views)
@@ -113,16 +146,8 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
 
   std::vector<std::vector<FramePoint>> frames(num_frames);
   FindAllPoints(rig, {}, centroids, 0, options, progress, &frames);
-  if (options.bump_check.enabled) {
-    if (progress) progress("bump check", 0.0);
-    BumpCheckOptions bump_check = options.bump_check;
-    if (bump_check.num_threads == 0) bump_check.num_threads = options.num_threads;
-    s.bump_check = CheckBumpedCameras(rig, centroids, frames, bump_check);
-    // The frames from the first change on again, each with the poses valid in it.
-    if (!s.bump_check.changes.empty())
-      FindAllPoints(rig, s.bump_check.changes, centroids, s.bump_check.changes.front().from_frame,
-                    options, progress, &frames);
-  }
+  if (options.bump_check.enabled)
+    s.bump_check = CheckAndRepairBumps(rig, centroids, options, progress, &frames);
   if (progress) progress("tracking", 0.0);
   TrackingSummary tracking_summary;
   const std::vector<Track> tracks =

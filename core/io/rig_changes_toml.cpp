@@ -47,8 +47,8 @@ void WriteRigChangesToml(const std::filesystem::path& path, const std::vector<Ri
     out << "camera = " << toml_util::Quote(change.camera) << "\n";
     out << "from_frame = " << change.from_frame << "\n";
     out << "rotation = " << toml_util::FloatArray(rotation.data(), 3) << "\n";
-    out << "translation = "
-        << toml_util::FloatArray(change.cam_from_world.translation.data(), 3) << "\n";
+    out << "translation = " << toml_util::FloatArray(change.cam_from_world.translation.data(), 3)
+        << "\n";
   }
   const std::string text = out.str();
   WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });

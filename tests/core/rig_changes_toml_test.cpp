@@ -21,8 +21,8 @@ TEST(RigChangesToml, RoundTripIsExact) {
   RigChange a;
   a.camera = "cam_03";
   a.from_frame = 137;
-  a.cam_from_world = Rigid3d(QuaternionExp(Eigen::Vector3d(0.3, -2.1, 0.7)),
-                             Eigen::Vector3d(0.25, 1.125, 4.0625));
+  a.cam_from_world =
+      Rigid3d(QuaternionExp(Eigen::Vector3d(0.3, -2.1, 0.7)), Eigen::Vector3d(0.25, 1.125, 4.0625));
   RigChange b = a;
   b.camera = "cam 7";  // a name that needs quoting
   b.from_frame = 0;
@@ -73,8 +73,9 @@ TEST(RigChangesToml, MalformedFilesNameTheKey) {
     EXPECT_NE(std::string(e.what()).find("[[change]] 2"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("from_frame"), std::string::npos) << e.what();
   }
-  WriteText(path, "[[change]]\ncamera = \"cam_01\"\nfrom_frame = 3\nrotation = [0.0, 0.0]\n"
-                  "translation = [0.0, 0.0, 0.0]\n");
+  WriteText(path,
+            "[[change]]\ncamera = \"cam_01\"\nfrom_frame = 3\nrotation = [0.0, 0.0]\n"
+            "translation = [0.0, 0.0, 0.0]\n");
   EXPECT_THROW(ReadRigChangesToml(path), InputError);
   WriteText(path, "[[change]]\nfrom_frame = 3\n");
   EXPECT_THROW(ReadRigChangesToml(path), InputError);
