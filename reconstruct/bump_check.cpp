@@ -62,8 +62,9 @@ class BumpChecker {
   BumpCheckSummary Run();
 
  private:
-  // only_camera >= 0: that camera's samples alone.
-  SampleTable Sample(const std::vector<int>& frame_list, int only_camera = -1) const;
+  // only_camera >= 0: that camera's samples alone; `exact`: leave-one-out points triangulated
+  // again (LeaveOneOutOptions::retriangulate).
+  SampleTable Sample(const std::vector<int>& frame_list, int only_camera, bool exact) const;
   // The camera's median residual in each listed frame (nullopt: too few samples).
   std::vector<std::optional<Eigen::Vector2d>> Medians(const SampleTable& table, int c) const;
   // The exact first frame of a step found between two sampled frames (exclusive, inclusive].
@@ -90,7 +91,10 @@ class BumpChecker {
   SampleTable table_;         // their samples
 };
 
-SampleTable BumpChecker::Sample(const std::vector<int>& frame_list, int only_camera) const {
+SampleTable BumpChecker::Sample(const std::vector<int>& frame_list, int only_camera,
+                                bool exact) const {
+  LeaveOneOutOptions leave_one_out = options_.leave_one_out;
+  leave_one_out.retriangulate = exact;
   const int n = static_cast<int>(rig_.cameras.size());
   SampleTable table(n, std::vector<std::vector<LeaveOneOutSample>>(frame_list.size()));
   const long jobs = static_cast<long>(frame_list.size());
@@ -99,7 +103,7 @@ SampleTable BumpChecker::Sample(const std::vector<int>& frame_list, int only_cam
     std::vector<const std::vector<Centroid>*> views(n);
     for (int c = 0; c < n; ++c) views[c] = &centroids_[c].frames[f];
     std::vector<std::vector<LeaveOneOutSample>> samples =
-        LeaveOneOutResiduals(RigAt(f), f, views, frames_[f], options_.leave_one_out, only_camera);
+        LeaveOneOutResiduals(RigAt(f), f, views, frames_[f], leave_one_out, only_camera);
     for (int c = 0; c < n; ++c) table[c][i] = std::move(samples[c]);
   });
   return table;
@@ -130,7 +134,7 @@ std::vector<std::optional<Eigen::Vector2d>> BumpChecker::Medians(const SampleTab
 int BumpChecker::LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const {
   std::vector<int> window;
   for (int f = after_frame + 1; f <= at_frame; ++f) window.push_back(f);
-  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(Sample(window, c), c);
+  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(Sample(window, c, false), c);
   // Two levels (before, after) fitted to the window: the split with the least squared error.
   int best_frame = at_frame;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -188,7 +192,7 @@ CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& prev
   const int used = std::min(count, options_.max_solve_frames);
   for (int i = 0; i < used; ++i)
     frames.push_back(begin + static_cast<int>(static_cast<long>(i) * count / used));
-  const SampleTable table = Sample(frames, c);
+  const SampleTable table = Sample(frames, c, true);
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> pixels;
   const double ratio = options_.leave_one_out.ambiguity_ratio;
@@ -250,7 +254,7 @@ BumpCheckSummary BumpChecker::Run() {
   const int n = static_cast<int>(rig_.cameras.size());
   const int num_frames = static_cast<int>(frames_.size());
   for (int f = 0; f < num_frames; f += options_.frame_stride) sampled_.push_back(f);
-  table_ = Sample(sampled_);
+  table_ = Sample(sampled_, -1, false);
   BumpCheckSummary summary;
   summary.ran = true;
   summary.rounds = 1;

@@ -41,6 +41,8 @@ struct BumpCheckOptions {
   double rematch_radius_px = 1.5;
   // The re-solve uses every frame of the stretch after a step, up to this many (evenly spread).
   int max_solve_frames = 480;
+  // The residual series uses the points as found (LeaveOneOutOptions::retriangulate false, cheap);
+  // the re-solve after a step triangulates them again without the camera (exact).
   LeaveOneOutOptions leave_one_out;
   StepDetectionOptions steps;
   ResectionOptions resection;

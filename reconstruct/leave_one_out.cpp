@@ -1,5 +1,6 @@
 #include "reconstruct/leave_one_out.h"
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 
@@ -35,16 +36,19 @@ int UnambiguousNearest(const std::vector<Centroid>& pixels, const Eigen::Vector2
 namespace {
 
 // The point triangulated from its views without camera c: its own position when c has no view
-// of it, nullopt when fewer than two views remain or the triangulation fails.
+// of it (or when not `retriangulate`), nullopt when fewer than two other views remain or the
+// triangulation fails.
 std::optional<Eigen::Vector3d> PointWithout(const Rig& rig, const FrameViews& views,
-                                            const FramePoint& point, int c,
+                                            const FramePoint& point, int c, bool retriangulate,
                                             const TriangulationOptions& options) {
+  const bool has_c = std::any_of(point.views.begin(), point.views.end(),
+                                 [c](const std::pair<int, int>& v) { return v.first == c; });
+  if (point.num_views() - (has_c ? 1 : 0) < 2) return std::nullopt;
+  if (!has_c || !retriangulate) return point.position;
   std::vector<PointView> others;
   for (const auto& [camera, k] : point.views)
     if (camera != c)
       others.push_back({camera, views.views[camera].pixels[k], views.views[camera].normalized[k]});
-  if (others.size() < 2) return std::nullopt;
-  if (others.size() == point.views.size()) return point.position;
   const std::optional<TriangulatedPoint> again = Triangulate(rig, others, options);
   if (!again) return std::nullopt;
   return again->point_in_world;
@@ -66,7 +70,8 @@ std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
     const std::vector<FramePoint>& points, const LeaveOneOutOptions& options, int only_camera) {
   CheckArgument(centroids.size() == rig.cameras.size(),
                 "LeaveOneOutResiduals: one centroid list per rig camera is needed");
-  const FrameViews views = UndistortFrame(rig, centroids);
+  // Undistorted views only for the triangulations again.
+  const FrameViews views = options.retriangulate ? UndistortFrame(rig, centroids) : FrameViews{};
   const int n = static_cast<int>(rig.cameras.size());
   std::vector<std::vector<LeaveOneOutSample>> samples(n);
   const std::vector<Centroid> none;
@@ -76,7 +81,7 @@ std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
       const std::vector<Centroid>& own = centroids[c] ? *centroids[c] : none;
       if (own.empty()) continue;
       const std::optional<Eigen::Vector3d> position =
-          PointWithout(rig, views, point, c, options.triangulation);
+          PointWithout(rig, views, point, c, options.retriangulate, options.triangulation);
       if (!position) continue;
       const Camera& camera = rig.cameras[c];
       const std::optional<Eigen::Vector2d> projected =

@@ -25,6 +25,11 @@ struct LeaveOneOutOptions {
   double search_radius_px = 8.0;
   // ... and the second nearest centroid lies at least this many times farther away.
   double ambiguity_ratio = 2.0;
+  // True: a point with a view of camera c is triangulated again without it (the exact leave-one-
+  // out residual). False: the point as found is used, c's view included, which shrinks c's
+  // residual by about 1 / (number of views) and costs a projection instead of a triangulation:
+  // cheap enough to watch a whole take, and a step shrinks alike.
+  bool retriangulate = true;
   TriangulationOptions triangulation;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
