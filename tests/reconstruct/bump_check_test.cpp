@@ -41,6 +41,19 @@ Outcome ReconstructTiny(uint64_t seed, const std::vector<CameraBump>& bumps,
   return out;
 }
 
+// Every true change found (and no other) within 0.1 s, its pose within 0.01 deg of the truth
+// (absolute: the rig is the true one here, so no calibration error stands between them).
+void ExpectFoundAndRepaired(const Outcome& out, int changes) {
+  ASSERT_TRUE(out.evaluation.rig_changes.has_value());
+  const RigChangeEvaluation& e = *out.evaluation.rig_changes;
+  EXPECT_EQ(e.true_changes, changes);
+  EXPECT_EQ(e.matched, changes);
+  EXPECT_EQ(e.false_changes, 0);
+  EXPECT_LE(e.frame_error_max_s, 0.1);
+  EXPECT_LE(e.rotation_error_deg_max, 0.01);
+  EXPECT_LE(e.turn_error_deg_max, 0.01);
+}
+
 // The bars for one camera turned 0.1 deg at a known frame: the step found within 0.1 s,
 // the repaired pose within 0.01 deg of the truth, no change for the other cameras, the markers
 // within 1.02 x the RMSE of the same capture without the bump. The tolerances are the issue's;
@@ -50,6 +63,7 @@ Outcome ReconstructTiny(uint64_t seed, const std::vector<CameraBump>& bumps,
 TEST(BumpCheck, OneBumpedCameraIsFoundAndRepaired) {
   const Outcome plain = ReconstructTiny(5, {}, "plain");
   const Outcome bumped = ReconstructTiny(5, {{2, 60, 0.1}}, "bumped");
+  // rig.toml is a copy of truth/rig.toml: it must still be.
   const std::string rig_before = ReadFileToString(bumped.dir / "truth" / "rig.toml");
 
   ASSERT_TRUE(bumped.summary.bump_check.ran);
@@ -57,13 +71,7 @@ TEST(BumpCheck, OneBumpedCameraIsFoundAndRepaired) {
   const CameraChange& change = bumped.summary.bump_check.changes[0];
   EXPECT_EQ(change.camera, 2);
   EXPECT_NEAR(change.turn_deg, 0.1, 0.01);
-  ASSERT_TRUE(bumped.evaluation.rig_changes.has_value());
-  const RigChangeEvaluation& e = *bumped.evaluation.rig_changes;
-  EXPECT_EQ(e.matched, 1);
-  EXPECT_EQ(e.false_changes, 0);
-  EXPECT_LE(e.frame_error_max_s, 0.1);
-  EXPECT_LE(e.rotation_error_deg_max, 0.01);
-  EXPECT_LE(e.turn_error_deg_max, 0.01);
+  ExpectFoundAndRepaired(bumped, 1);
 
   ASSERT_TRUE(plain.evaluation.reconstruction && bumped.evaluation.reconstruction);
   const double rmse_plain = plain.evaluation.reconstruction->marker_rmse_mm;
@@ -72,8 +80,9 @@ TEST(BumpCheck, OneBumpedCameraIsFoundAndRepaired) {
   std::printf(
       "bump found at frame %d (true 60), turn %.5f deg, pose error %.5f deg, "
       "RMSE %.4f mm vs %.4f mm without the bump, check %.3f s\n",
-      change.from_frame, change.turn_deg, e.rotation_error_deg_max, rmse_bumped, rmse_plain,
-      bumped.summary.bump_check.seconds);
+      change.from_frame, change.turn_deg,
+      bumped.evaluation.rig_changes.value_or(RigChangeEvaluation{}).rotation_error_deg_max,
+      rmse_bumped, rmse_plain, bumped.summary.bump_check.seconds);
 
   // results/rig_changes.toml says the same, and rig.toml is untouched.
   const std::vector<RigChange> file =
@@ -101,13 +110,7 @@ TEST(BumpCheck, NoChangeWithoutABump) {
 // Two cameras, one of them knocked twice (back part of the way the second time).
 TEST(BumpCheck, SeveralStepsAndCameras) {
   const Outcome out = ReconstructTiny(6, {{1, 36, 0.1}, {1, 84, -0.15}, {4, 60, 0.08}}, "several");
-  ASSERT_TRUE(out.evaluation.rig_changes.has_value());
-  const RigChangeEvaluation& e = *out.evaluation.rig_changes;
-  EXPECT_EQ(e.true_changes, 3);
-  EXPECT_EQ(e.matched, 3);
-  EXPECT_EQ(e.false_changes, 0);
-  EXPECT_LE(e.frame_error_max_s, 0.1);
-  EXPECT_LE(e.turn_error_deg_max, 0.01);
+  ExpectFoundAndRepaired(out, 3);
 }
 
 TEST(BumpCheck, OffMeansNoFileAndNoCheck) {
