@@ -62,6 +62,14 @@ double Reconstruct(const fs::path& dir, int* frames) {
       "frames/s) -> results/markers.{c3d,trc}\n",
       summary.frames, summary.markers, summary.labelled ? "labelled" : "unlabelled",
       100.0 * summary.coverage, seconds, summary.frames / seconds);
+  for (const CameraChange& c : summary.bump_check.changes)
+    std::printf(
+        "             %s moved from frame %d (turned %.4f deg): repaired -> "
+        "results/rig_changes.toml\n",
+        c.name.c_str(), c.from_frame, c.turn_deg);
+  for (const CameraChange& c : summary.bump_check.unrepaired)
+    std::printf("             warning: %s seems to move at frame %d, no pose explains it\n",
+                c.name.c_str(), c.from_frame);
   *frames = summary.frames;
   return seconds;
 }
