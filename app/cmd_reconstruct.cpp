@@ -42,8 +42,8 @@ void PrintBumpCheck(const ReconstructSummary& s) {
     return;
   }
   if (b.changes.empty())
-    std::printf("bumped cameras         none (%d cameras, %d frames sampled, %.3f s)\n", s.cameras,
-                b.frames_sampled, b.seconds);
+    std::printf("bumped cameras         none%s (%d cameras, %d frames sampled, %.3f s)\n",
+                b.unrepaired.empty() ? "" : " repaired", s.cameras, b.frames_sampled, b.seconds);
   else
     std::printf(
         "bumped cameras         %zu changes in %d rounds (%d frames sampled each, %.3f s)\n",
@@ -54,6 +54,13 @@ void PrintBumpCheck(const ReconstructSummary& s) {
         "(residual step %.2f px, %.0f x its noise; re-solved from %d points, %.3f px RMS)\n",
         c.name.c_str(), c.from_frame, c.turn_deg, c.shift_mm, c.step_px.norm(), c.z, c.points,
         c.rms_px);
+  for (const CameraChange& c : b.unrepaired)
+    std::printf(
+        "warning: %s seems to move at frame %d (residual step %.2f px, %.0f x its noise) but no "
+        "pose explains it (%.0f %% of its markers matched, images moved %.2f px): the frames keep "
+        "the pose before\n",
+        c.name.c_str(), c.from_frame, c.step_px.norm(), c.z, 100.0 * c.inlier_share,
+        c.image_move_px);
 }
 
 void PrintSummary(const ReconstructSummary& s) {

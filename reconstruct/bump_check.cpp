@@ -20,6 +20,8 @@ std::string BumpCheckOptions::Check() const {
   if (num_threads < 0) return "bump_check.num_threads must not be negative";
   if (max_rounds < 1) return "bump_check.max_rounds must be at least 1";
   if (max_solve_frames < 1) return "bump_check.max_solve_frames must be at least 1";
+  if (!(min_inlier_share >= 0.0 && min_inlier_share <= 1.0))
+    return "bump_check.min_inlier_share must be in [0, 1]";
   for (const std::string& problem : {leave_one_out.Check(), steps.Check(), resection.Check()})
     if (!problem.empty()) return problem;
   return "";
@@ -50,10 +52,15 @@ using SampleTable = std::vector<std::vector<std::vector<LeaveOneOutSample>>>;
 
 class BumpChecker {
  public:
-  BumpChecker(const Rig& rig, const std::vector<CameraChange>& known,
+  BumpChecker(const Rig& rig, const std::vector<CameraChange>& known, const std::vector<int>& skip,
               const std::vector<CameraCentroids>& centroids,
               const std::vector<std::vector<FramePoint>>& frames, const BumpCheckOptions& options)
-      : rig_(rig), known_(known), centroids_(centroids), frames_(frames), options_(options) {
+      : rig_(rig),
+        known_(known),
+        skip_(skip),
+        centroids_(centroids),
+        frames_(frames),
+        options_(options) {
     epochs_ = {{0, RigAtFrame(rig, known, 0)}};
     for (const CameraChange& change : known)
       epochs_.emplace_back(change.from_frame, RigAtFrame(rig, known, change.from_frame));
@@ -83,6 +90,7 @@ class BumpChecker {
 
   const Rig& rig_;
   const std::vector<CameraChange>& known_;
+  const std::vector<int>& skip_;
   std::vector<std::pair<int, Rig>> epochs_;  // the rig from each known change on
   const std::vector<CameraCentroids>& centroids_;
   const std::vector<std::vector<FramePoint>>& frames_;
@@ -176,6 +184,23 @@ void CollectPairs(const SampleTable& table, const std::vector<int>& sampled, int
   }
 }
 
+// How far the points' images move from camera pose a to pose b, pixels (mean).
+double MeanImageMove(Camera camera, const Rigid3d& a, const Rigid3d& b,
+                     const std::vector<Eigen::Vector3d>& points) {
+  double sum = 0.0;
+  int n = 0;
+  for (const Eigen::Vector3d& point : points) {
+    camera.cam_from_world = a;
+    const std::optional<Eigen::Vector2d> from = camera.Project(point);
+    camera.cam_from_world = b;
+    const std::optional<Eigen::Vector2d> to = camera.Project(point);
+    if (!from || !to) continue;
+    sum += (*to - *from).norm();
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
 int BumpChecker::NextKnownChange(int c, int frame) const {
   int next = static_cast<int>(frames_.size());
   for (const CameraChange& change : known_)
@@ -199,10 +224,18 @@ CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& prev
   CollectPairs(table, frames, c, begin, end, nullptr, centroids_, 0.0, ratio, &points, &pixels);
   ResectionSummary summary;
   camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
+  size_t samples = 0;
+  for (const std::vector<LeaveOneOutSample>& frame : table[c]) samples += frame.size();
+  double inlier_share = 0.0;
   if (summary.solved) {
     CollectPairs(table, frames, c, begin, end, &camera, centroids_, options_.rematch_radius_px,
                  ratio, &points, &pixels);
     camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
+    // The share of the markers the final pose matches (the same test as the pairs just used).
+    CollectPairs(table, frames, c, begin, end, &camera, centroids_, options_.rematch_radius_px,
+                 ratio, &points, &pixels);
+    if (summary.solved && samples > 0)
+      inlier_share = static_cast<double>(points.size()) / static_cast<double>(samples);
   }
   CameraChange change;
   change.camera = c;
@@ -213,6 +246,8 @@ CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& prev
       AngularDistance(previous.rotation, camera.cam_from_world.rotation) * 180.0 / M_PI;
   change.shift_mm = 1000.0 * (camera.CenterInWorld() - previous.InverseTranslation()).norm();
   change.points = summary.points;
+  change.inlier_share = inlier_share;
+  change.image_move_px = MeanImageMove(rig_.cameras[c], previous, camera.cam_from_world, points);
   change.rms_px = summary.rms_px;
   return change;
 }
@@ -260,15 +295,22 @@ BumpCheckSummary BumpChecker::Run() {
   summary.rounds = 1;
   summary.frames_sampled = static_cast<int>(sampled_.size());
   summary.noise_floor_px.assign(n, 0.0);
-  // The camera with the most significant step, and its steps.
+  // The camera with the most significant step that could be repaired, and its steps.
   double best_z = 0.0;
   for (int c = 0; c < n; ++c) {
+    if (std::find(skip_.begin(), skip_.end(), c) != skip_.end()) continue;
     std::vector<CameraChange> changes = CameraSteps(c, &summary.noise_floor_px[c]);
+    std::vector<CameraChange> repaired;
+    for (CameraChange& change : changes) {
+      const bool explained = change.inlier_share >= options_.min_inlier_share &&
+                             change.image_move_px >= 0.5 * options_.steps.min_shift;
+      (explained ? repaired : summary.unrepaired).push_back(change);
+    }
     double z = 0.0;
-    for (const CameraChange& change : changes) z = std::max(z, change.z);
+    for (const CameraChange& change : repaired) z = std::max(z, change.z);
     if (z > best_z) {
       best_z = z;
-      summary.changes = std::move(changes);
+      summary.changes = std::move(repaired);
     }
   }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -278,6 +320,7 @@ BumpCheckSummary BumpChecker::Run() {
 }  // namespace
 
 BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraChange>& known,
+                                    const std::vector<int>& skip,
                                     const std::vector<CameraCentroids>& centroids,
                                     const std::vector<std::vector<FramePoint>>& frames,
                                     const BumpCheckOptions& options) {
@@ -289,7 +332,7 @@ BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraChan
     CheckArgument(camera.frames.size() == frames.size(),
                   "CheckBumpedCameras: every camera needs one centroid list per frame");
   if (!options.enabled) return {};
-  BumpChecker checker(rig, known, centroids, frames, options);
+  BumpChecker checker(rig, known, skip, centroids, frames, options);
   return checker.Run();
 }
 

@@ -41,6 +41,11 @@ struct BumpCheckOptions {
   double rematch_radius_px = 1.5;
   // The re-solve uses every frame of the stretch after a step, up to this many (evenly spread).
   int max_solve_frames = 480;
+  // A re-solved pose is taken when at least this share of the camera's leave-one-out markers
+  // after the step find a centroid within rematch_radius_px of their projection through it (a
+  // right pose matches nearly all; a move beyond the search radius, matched to the wrong
+  // centroids, leaves a pose that matches few). Else the step is listed as unrepaired.
+  double min_inlier_share = 0.6;
   // The residual series uses the points as found (LeaveOneOutOptions::retriangulate false, cheap);
   // the re-solve after a step triangulates them again without the camera (exact).
   LeaveOneOutOptions leave_one_out;
@@ -59,11 +64,13 @@ struct CameraChange {
   int from_frame = 0;                                 // first frame with the new pose
   Rigid3d cam_from_world;                             // the re-solved pose from from_frame on
   Eigen::Vector2d step_px = Eigen::Vector2d::Zero();  // residual level after minus before, pixels
-  double z = 0.0;         // significance of the step (StepDetectionOptions::min_z)
-  double turn_deg = 0.0;  // rotation between the previous pose and the new one, degrees
-  double shift_mm = 0.0;  // movement of the camera centre, millimetres
-  int points = 0;         // 2D-3D pairs of the final re-solve
-  double rms_px = 0.0;    // their RMS reprojection error after it
+  double z = 0.0;              // significance of the step (StepDetectionOptions::min_z)
+  double turn_deg = 0.0;       // rotation between the previous pose and the new one, degrees
+  double shift_mm = 0.0;       // movement of the camera centre, millimetres
+  int points = 0;              // 2D-3D pairs of the final re-solve
+  double rms_px = 0.0;         // their RMS reprojection error after it
+  double inlier_share = 0.0;   // see BumpCheckOptions::min_inlier_share
+  double image_move_px = 0.0;  // mean movement of the markers' images from the old pose, pixels
 };
 
 struct BumpCheckSummary {
@@ -72,17 +79,22 @@ struct BumpCheckSummary {
   int frames_sampled = 0;              // per round
   std::vector<double> noise_floor_px;  // per camera: |sigma| of its median residual series
   std::vector<CameraChange> changes;   // by from_frame
+  // Steps found whose re-solve failed the inlier test (the camera moved beyond what the search
+  // radius can match, or the step is no move): not in `changes`, the frames keep the old pose.
+  std::vector<CameraChange> unrepaired;
   double seconds = 0.0;  // the check, the repairs and the reconstruction of frames again
 };
 
 // The rig valid in `frame`: each camera with the pose of its last change at or before it.
 Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int frame);
 
-// One round. `known` are the changes found in earlier rounds; centroids[c] belongs to rig camera
-// c; frames[f] are the correspondences of frame f found with RigAtFrame(rig, known, f). Returns
-// the new changes (of one camera; none: nothing more moved). Throws std::invalid_argument for
-// invalid options or sizes.
+// One round. `known` are the changes found in earlier rounds, `skip` cameras not to look at again
+// (their steps were unrepaired); centroids[c] belongs to rig camera c; frames[f] are the
+// correspondences of frame f found with RigAtFrame(rig, known, f). Returns the new changes (of
+// one camera; none: nothing more moved) and the unrepaired steps met on the way. Throws
+// std::invalid_argument for invalid options or sizes.
 BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraChange>& known,
+                                    const std::vector<int>& skip,
                                     const std::vector<CameraCentroids>& centroids,
                                     const std::vector<std::vector<FramePoint>>& frames,
                                     const BumpCheckOptions& options = {});

@@ -72,10 +72,15 @@ BumpCheckSummary CheckAndRepairBumps(const Rig& rig, const std::vector<CameraCen
   BumpCheckOptions bump_check = options.bump_check;
   if (bump_check.num_threads == 0) bump_check.num_threads = options.num_threads;
   BumpCheckSummary summary;
+  std::vector<int> skip;  // cameras with an unrepaired step: not looked at again
   for (int round = 0; round < bump_check.max_rounds; ++round) {
     if (progress) progress("bump check", static_cast<double>(round) / bump_check.max_rounds);
     const BumpCheckSummary found =
-        CheckBumpedCameras(rig, summary.changes, centroids, *frames, bump_check);
+        CheckBumpedCameras(rig, summary.changes, skip, centroids, *frames, bump_check);
+    for (const CameraChange& step : found.unrepaired) {
+      summary.unrepaired.push_back(step);
+      skip.push_back(step.camera);
+    }
     if (round == 0) {  // the noise floors as the take was before any repair
       summary.ran = true;
       summary.frames_sampled = found.frames_sampled;

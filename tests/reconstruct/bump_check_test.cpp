@@ -113,6 +113,23 @@ TEST(BumpCheck, SeveralStepsAndCameras) {
   ExpectFoundAndRepaired(out, 3);
 }
 
+// A knock far beyond the search radius (1.5 deg: ~30 px against 8 px) cannot be matched: no
+// pose is made up for it (the camera's views are simply lost, as with the check off), and a step
+// the check saw is listed as unrepaired, naming the camera.
+TEST(BumpCheck, AMoveBeyondTheSearchRadiusIsNotMadeUp) {
+  ReconstructOptions off;
+  off.bump_check.enabled = false;
+  const Outcome ignored = ReconstructTiny(5, {{2, 60, 1.5}}, "ignored", off);
+  const Outcome checked = ReconstructTiny(5, {{2, 60, 1.5}}, "checked");
+  EXPECT_TRUE(checked.summary.bump_check.changes.empty());
+  for (const CameraChange& step : checked.summary.bump_check.unrepaired) EXPECT_EQ(step.camera, 2);
+  std::printf("1.5 deg: %zu unrepaired steps listed\n",
+              checked.summary.bump_check.unrepaired.size());
+  ASSERT_TRUE(ignored.evaluation.reconstruction && checked.evaluation.reconstruction);
+  EXPECT_LE(checked.evaluation.reconstruction->marker_rmse_mm,
+            1.001 * ignored.evaluation.reconstruction->marker_rmse_mm);
+}
+
 TEST(BumpCheck, OffMeansNoFileAndNoCheck) {
   ReconstructOptions options;
   options.bump_check.enabled = false;
