@@ -78,8 +78,14 @@ class BumpChecker {
   int LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const;
   // Re-solves camera c from its samples in [begin, end), starting from `previous`.
   CameraChange Resolve(int c, int begin, int end, const Rigid3d& previous) const;
-  // The steps of camera c as changes (the series' steps placed and re-solved).
-  std::vector<CameraChange> CameraSteps(int c, double* noise_floor_px) const;
+  // The steps in camera c's series of sampled medians, and the frames of the series.
+  std::vector<SeriesStep> FindCameraSteps(int c, std::vector<int>* series_frames,
+                                          double* noise_floor_px) const;
+  // The steps placed at their frames and re-solved: the changes a pose explains (appended to
+  // `repaired`) and those it does not (`unrepaired`).
+  void RepairSteps(int c, const std::vector<SeriesStep>& steps,
+                   const std::vector<int>& series_frames, std::vector<CameraChange>* repaired,
+                   std::vector<CameraChange>* unrepaired) const;
   const Rig& RigAt(int frame) const {
     return std::find_if(epochs_.rbegin(), epochs_.rend(),
                         [frame](const auto& e) { return e.first <= frame; })
@@ -252,36 +258,41 @@ CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& prev
   return change;
 }
 
-std::vector<CameraChange> BumpChecker::CameraSteps(int c, double* noise_floor_px) const {
+std::vector<SeriesStep> BumpChecker::FindCameraSteps(int c, std::vector<int>* series_frames,
+                                                     double* noise_floor_px) const {
   // The series over the frames where the camera saw enough markers.
   std::vector<Eigen::Vector2d> series;
-  std::vector<int> series_frames;
   const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(table_, c);
   for (size_t i = 0; i < medians.size(); ++i)
     if (medians[i]) {
       series.push_back(*medians[i]);
-      series_frames.push_back(sampled_[i]);
+      series_frames->push_back(sampled_[i]);
     }
   const Eigen::Vector2d sigma = SeriesNoiseFloor(series, options_.min_sigma_px);
   *noise_floor_px = sigma.norm();
-  const std::vector<SeriesStep> steps = FindSteps(series, sigma, options_.steps);
+  return FindSteps(series, sigma, options_.steps);
+}
+
+void BumpChecker::RepairSteps(int c, const std::vector<SeriesStep>& steps,
+                              const std::vector<int>& series_frames,
+                              std::vector<CameraChange>* repaired,
+                              std::vector<CameraChange>* unrepaired) const {
   std::vector<int> starts;
   for (const SeriesStep& step : steps)
     starts.push_back(LocateStep(c, series_frames[step.index - 1], series_frames[step.index], step));
-  std::vector<CameraChange> changes;
+  std::vector<CameraChange> timeline = known_;  // the poses so far, repaired ones added
   for (size_t s = 0; s < steps.size(); ++s) {
     int end = NextKnownChange(c, starts[s]);
     if (s + 1 < starts.size()) end = std::min(end, starts[s + 1]);
-    // Each segment starts from the pose valid before it: a known one or the previous new one.
-    std::vector<CameraChange> timeline = known_;
-    timeline.insert(timeline.end(), changes.begin(), changes.end());
     const Rigid3d previous = RigAtFrame(rig_, timeline, starts[s] - 1).cameras[c].cam_from_world;
     CameraChange change = Resolve(c, starts[s], end, previous);
     change.step_px = steps[s].after - steps[s].before;
     change.z = steps[s].z;
-    changes.push_back(change);
+    const bool explained = change.inlier_share >= options_.min_inlier_share &&
+                           change.image_move_px >= 0.5 * options_.steps.min_shift;
+    if (explained) timeline.push_back(change);
+    (explained ? repaired : unrepaired)->push_back(change);
   }
-  return changes;
 }
 
 BumpCheckSummary BumpChecker::Run() {
@@ -295,24 +306,24 @@ BumpCheckSummary BumpChecker::Run() {
   summary.rounds = 1;
   summary.frames_sampled = static_cast<int>(sampled_.size());
   summary.noise_floor_px.assign(n, 0.0);
-  // The camera with the most significant step that could be repaired, and its steps.
+  // The camera with the most significant step is repaired (or found unrepairable) this round.
+  int best = -1;
   double best_z = 0.0;
+  std::vector<SeriesStep> best_steps;
+  std::vector<int> best_frames;
   for (int c = 0; c < n; ++c) {
+    std::vector<int> series_frames;
+    std::vector<SeriesStep> steps = FindCameraSteps(c, &series_frames, &summary.noise_floor_px[c]);
     if (std::find(skip_.begin(), skip_.end(), c) != skip_.end()) continue;
-    std::vector<CameraChange> changes = CameraSteps(c, &summary.noise_floor_px[c]);
-    std::vector<CameraChange> repaired;
-    for (CameraChange& change : changes) {
-      const bool explained = change.inlier_share >= options_.min_inlier_share &&
-                             change.image_move_px >= 0.5 * options_.steps.min_shift;
-      (explained ? repaired : summary.unrepaired).push_back(change);
-    }
-    double z = 0.0;
-    for (const CameraChange& change : repaired) z = std::max(z, change.z);
-    if (z > best_z) {
-      best_z = z;
-      summary.changes = std::move(repaired);
-    }
+    for (const SeriesStep& step : steps)
+      if (step.z > best_z) {
+        best = c;
+        best_z = step.z;
+        best_steps = steps;
+        best_frames = series_frames;
+      }
   }
+  if (best >= 0) RepairSteps(best, best_steps, best_frames, &summary.changes, &summary.unrepaired);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

@@ -8,12 +8,12 @@
 // frames around it, and re-solves the camera's pose after the step from the other cameras' points
 // and its centroids of them (reconstruct/camera_resection.h, intrinsics fixed).
 //
-// One call is one round: it reports the steps of the one camera whose step is the most
-// significant. A moved camera whose views the correspondence kept (a small move) drags the other
-// cameras' leave-one-out points along and shows as a smaller step in their residuals too; once it
-// is repaired and the frames reconstructed with the pose valid in each (RigAtFrame), the next
-// round sees the others as they are. The caller repeats until a round finds nothing
-// (reconstruct/reconstruct_session.cpp). See docs/bumped_cameras.md.
+// One call is one round: it re-solves the steps of the one camera whose step is the most
+// significant (the others are not re-solved). A moved camera whose views the correspondence kept (a
+// small move) drags the other cameras' leave-one-out points along and shows as a smaller step in
+// their residuals too; once it is repaired and the frames reconstructed with the pose valid in each
+// (RigAtFrame), the next round sees the others as they are. The caller repeats until a round finds
+// nothing (reconstruct/reconstruct_session.cpp). See docs/bumped_cameras.md.
 
 #include <string>
 #include <vector>
@@ -90,8 +90,8 @@ Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int fra
 
 // One round. `known` are the changes found in earlier rounds, `skip` cameras not to look at again
 // (their steps were unrepaired); centroids[c] belongs to rig camera c; frames[f] are the
-// correspondences of frame f found with RigAtFrame(rig, known, f). Returns the new changes (of
-// one camera; none: nothing more moved) and the unrepaired steps met on the way. Throws
+// correspondences of frame f found with RigAtFrame(rig, known, f). Returns the new changes and
+// the unrepaired steps, all of one camera (none of either: nothing more moved). Throws
 // std::invalid_argument for invalid options or sizes.
 BumpCheckSummary CheckBumpedCameras(const Rig& rig, const std::vector<CameraChange>& known,
                                     const std::vector<int>& skip,

@@ -87,7 +87,8 @@ BumpCheckSummary CheckAndRepairBumps(const Rig& rig, const std::vector<CameraCen
       summary.noise_floor_px = found.noise_floor_px;
     }
     summary.rounds = round + 1;
-    if (found.changes.empty()) break;
+    if (found.changes.empty() && found.unrepaired.empty()) break;  // nothing (more) moved
+    if (found.changes.empty()) continue;  // the camera found is skipped from now on
     summary.changes.insert(summary.changes.end(), found.changes.begin(), found.changes.end());
     std::stable_sort(
         summary.changes.begin(), summary.changes.end(),
