@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -65,10 +66,12 @@ CameraBump ParseCameraBump(const std::string& text, const Rig& rig, double rate_
     throw InputError("", "--bump " + text, "DEGREES must be a number within [-10, 10]");
   // The first frame at or after TIME (frame f is at f / rate_hz seconds).
   bump.from_frame = static_cast<int>(std::ceil(*time * rate_hz - 1e-9));
-  if (bump.from_frame >= num_frames)
+  if (bump.from_frame >= num_frames) {
+    char take[64];
+    std::snprintf(take, sizeof(take), "%d frames at %g Hz", num_frames, rate_hz);
     throw InputError("", "--bump " + text,
-                     "TIME is past the end of the capture (" + std::to_string(num_frames) +
-                         " frames at " + std::to_string(rate_hz) + " Hz)");
+                     std::string("TIME is past the end of the capture (") + take + ")");
+  }
   bump.degrees = *degrees;
   return bump;
 }
