@@ -7,14 +7,14 @@
 
 #include "core/error.h"
 #include "core/rotation/conversions.h"
+#include "tests/core/text_io_test_util.h"
 #include "tests/testing.h"
 
 namespace hamilton {
 namespace {
 
-void WriteText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+using testing::ExpectInputError;
+using testing::WriteText;
 
 TEST(RigChangesToml, RoundTripIsExact) {
   const std::filesystem::path path = testing::TempDir() / "rig_changes.toml";
@@ -66,13 +66,7 @@ TEST(RigChangesToml, MalformedFilesNameTheKey) {
             "[[change]]\ncamera = \"cam_01\"\nfrom_frame = 3\nrotation = [0.0, 0.0, 0.0]\n"
             "translation = [0.0, 0.0, 0.0]\n\n[[change]]\ncamera = \"cam_02\"\nfrom_frame = -4\n"
             "rotation = [0.0, 0.0, 0.0]\ntranslation = [0.0, 0.0, 0.0]\n");
-  try {
-    ReadRigChangesToml(path);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("[[change]] 2"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("from_frame"), std::string::npos) << e.what();
-  }
+  ExpectInputError([&] { ReadRigChangesToml(path); }, path, "[[change]] 2.from_frame");
   WriteText(path,
             "[[change]]\ncamera = \"cam_01\"\nfrom_frame = 3\nrotation = [0.0, 0.0]\n"
             "translation = [0.0, 0.0, 0.0]\n");
