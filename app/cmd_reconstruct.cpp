@@ -37,7 +37,37 @@ struct ReconstructArgs {
   bool no_reflection_mask = false;
   bool no_ghost_filter = false;
   bool no_swap_repair = false;
+  bool no_bump_check = false;
 };
+
+// The bumped-camera check: the cameras found to move and their re-solved poses.
+void PrintBumpCheck(const ReconstructSummary& s) {
+  const BumpCheckSummary& b = s.bump_check;
+  if (!b.ran) {
+    std::printf("bumped cameras         not checked (--no-bump-check)\n");
+    return;
+  }
+  if (b.changes.empty())
+    std::printf("bumped cameras         none%s (%d cameras, %d frames sampled, %.3f s)\n",
+                b.unrepaired.empty() ? "" : " repaired", s.cameras, b.frames_sampled, b.seconds);
+  else
+    std::printf(
+        "bumped cameras         %zu changes in %d rounds (%d frames sampled each, %.3f s)\n",
+        b.changes.size(), b.rounds, b.frames_sampled, b.seconds);
+  for (const CameraChange& c : b.changes)
+    std::printf(
+        "  %s from frame %d: turned %.4f deg, centre moved %.2f mm "
+        "(residual step %.2f px, %.0f x its noise; re-solved from %d points, %.3f px RMS)\n",
+        c.name.c_str(), c.from_frame, c.turn_deg, c.shift_mm, c.step_px.norm(), c.z, c.points,
+        c.rms_px);
+  for (const CameraChange& c : b.unrepaired)
+    std::printf(
+        "warning: %s seems to move at frame %d (residual step %.2f px, %.0f x its noise) but no "
+        "pose explains it (%.0f %% of its markers matched, images moved %.2f px): the frames keep "
+        "the pose before\n",
+        c.name.c_str(), c.from_frame, c.step_px.norm(), c.z, 100.0 * c.inlier_share,
+        c.image_move_px);
+}
 
 void PrintSummary(const ReconstructSummary& s) {
   std::printf("frames                 %d (%d cameras, %ld centroids)\n", s.frames, s.cameras,
@@ -72,9 +102,12 @@ void PrintSummary(const ReconstructSummary& s) {
   PrintFillsByMethod(s.gap_fill);
   std::printf("time                   %.3f s (%.0f frames per second)\n", s.seconds,
               s.frames_per_second);
+  PrintBumpCheck(s);
   std::printf("wrote %s\nwrote %s\nwrote %s\nwrote %s\n", s.c3d_path.string().c_str(),
               s.trc_path.string().c_str(), s.fills_path.string().c_str(),
               s.labels_path.string().c_str());
+  if (!s.rig_changes_path.empty())
+    std::printf("wrote %s (rig.toml unchanged)\n", s.rig_changes_path.string().c_str());
 }
 
 // The blobs detected in the capture take's images or videos, and the cameras cut to the shortest
@@ -119,6 +152,7 @@ void Run(const ReconstructArgs& args) {
   options.reflections.enabled = !args.no_reflection_mask;
   options.ghosts.enabled = !args.no_ghost_filter;
   options.swaps.enabled = !args.no_swap_repair;
+  options.bump_check.enabled = !args.no_bump_check;
   CheckOptions(options);
   ReconstructProgress progress;
   if (ShowProgress()) {
@@ -205,6 +239,9 @@ void RegisterReconstruct(CLI::App& app) {
                 "blobs: keep markers cut by the image border (their centroids are biased)");
   cmd->add_flag("--redetect", args->redetect,
                 "detect the blobs again even where capture/<camera>.csv exists");
+  cmd->add_flag("--no-bump-check", args->no_bump_check,
+                "do not look for cameras that moved during the take (by default they are found,\n"
+                "re-solved and listed in results/rig_changes.toml; rig.toml is never changed)");
   cmd->callback([args] { Run(*args); });
 }
 

@@ -36,6 +36,7 @@ struct SynthFlags {
   std::string merge;
   int long_occlusions = -1;
   bool fast_gait = false;
+  std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES
 };
 
 // The capture-condition flags over the preset's options.
@@ -76,7 +77,8 @@ std::string PresetHelp() {
       "Writes session.toml, skeleton.toml (the template equals the truth until subject "
       "calibration exists), calibration/<cam>.corners.csv, calibration/floor/<cam>.corners.csv, "
       "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv,"
-      "centroid_kinds/<cam>.csv}; centroid_kinds says for every capture centroid whether it is a "
+      "centroid_kinds/<cam>.csv,bumps.toml}; centroid_kinds says for every capture centroid "
+      "whether it is a "
       "marker, a ghost (spurious blob), a reflection or a merge.\n"
       "Capture conditions (--reflections, --ghosts, --merge, --long-occlusions, --fast-gait) "
       "override the preset's: tiny and small have none of them (blobs closer than 2 px merged); "
@@ -121,6 +123,12 @@ void RunSynth(const SynthFlags& flags) {
   ApplyConditionFlags(flags, &options);
   options.board_take = flags.calibration != "wand";
   options.wand_take = flags.calibration != "board";
+  if (!flags.bumps.empty()) {
+    const Rig rig = GenerateSyntheticRig(options.rig, options.seed);  // the cameras' names
+    for (const std::string& text : flags.bumps)
+      options.capture.bumps.push_back(
+          ParseCameraBump(text, rig, options.rate_hz, options.NumFrames()));
+  }
   CheckOptions(options);
   if (!flags.motion.empty()) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
@@ -165,6 +173,9 @@ void RunSynth(const SynthFlags& flags) {
         "  wand take %d frames, %zu centroids; L-frame %d frames; first focal guess %.1f px\n",
         options.wand.num_frames, written.wand_centroids, options.lframe_frames,
         session.config.focal_px.value_or(0.0));
+  for (const CameraBump& bump : options.capture.bumps)
+    std::printf("  %s bumped by %g deg (about its x axis) from frame %d: truth/bumps.toml\n",
+                session.rig.cameras[bump.camera].name.c_str(), bump.degrees, bump.from_frame);
   std::printf("  %zu session files%s, %.1f MB, generated in %.2f s, written in %.2f s\n",
               written.files, flags.images ? " besides the images" : "", written.bytes / 1e6,
               generate_s, write_s);
@@ -218,6 +229,11 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_flag(
       "--fast-gait", flags->fast_gait,
       "The hard preset's fast procedural gait (1.3 strides/s of 1.6 m, arm swing 30 deg)");
+  cmd->add_option("--bump", flags->bumps,
+                  "CAMERA:TIME:DEGREES (repeatable): from TIME seconds on, the camera (name or\n"
+                  "number from 1) is turned by DEGREES about its own x axis through its centre;\n"
+                  "the capture sees the bumped pose, rig.toml never does (truth/bumps.toml)")
+      ->take_all();
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
                 "calibration/floor/<cam>.png; with a wand take calibration/wand/<cam>/NNNNNN.png\n"

@@ -9,6 +9,7 @@
 #include "core/io/c3d.h"
 #include "core/io/fills_csv.h"
 #include "core/io/labels_csv.h"
+#include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "core/parallel.h"
@@ -22,7 +23,7 @@ std::string ReconstructOptions::Check() const {
   for (const std::string& problem :
        {reflections.Check(), correspondence.Check(), ghosts.Check(), tracking.Check(),
         track_rays.Check(), labelling.Check(), swaps.Check(), linking.Check(), smoothing.Check(),
-        gap_fill.Check(), images.Check()})
+        gap_fill.Check(), images.Check(), bump_check.Check()})
     if (!problem.empty()) return problem;
   if (num_threads < 0) return "num_threads must not be negative";
   return "";
@@ -30,21 +31,32 @@ std::string ReconstructOptions::Check() const {
 
 namespace {
 
-// Correspondence of every frame, on several threads; progress from the calling thread.
-std::vector<std::vector<FramePoint>> FindAllPoints(
-    const Rig& rig, const std::vector<CameraCentroids>& centroids, int num_frames,
-    const ReconstructOptions& options, const ReconstructProgress& progress, long* ghosts) {
-  std::vector<std::vector<FramePoint>> frames(num_frames);
-  std::vector<int> ghosts_per_frame(num_frames, 0);
+// Correspondence of frames [first_frame, frames->size()), on several threads, each with the rig
+// valid in it (`changes`: cameras that moved), then the ghost points dropped (ghosts_per_frame[f]:
+// how many in frame f); progress from the calling thread.
+void FindAllPoints(const Rig& base_rig, const std::vector<CameraChange>& changes,
+                   const std::vector<CameraCentroids>& centroids, int first_frame,
+                   const ReconstructOptions& options, const ReconstructProgress& progress,
+                   std::vector<std::vector<FramePoint>>* frames,
+                   std::vector<int>* ghosts_per_frame) {
+  const int num_frames = static_cast<int>(frames->size()) - first_frame;
+  // One rig per stretch between changes: frame f uses the last one starting at or before it.
+  std::vector<std::pair<int, Rig>> epochs = {{0, RigAtFrame(base_rig, changes, 0)}};
+  for (const CameraChange& change : changes)
+    epochs.emplace_back(change.from_frame, RigAtFrame(base_rig, changes, change.from_frame));
   std::atomic<int> done{0};
   int last_reported = 0;
   // At least 16 frames a thread: fewer do not pay for starting one.
   const int threads = ThreadCount(options.num_threads, num_frames / 16);
-  ParallelFor(num_frames, threads, [&](long f, int thread) {
+  ParallelFor(num_frames, threads, [&](long i, int thread) {
+    const int f = first_frame + static_cast<int>(i);
+    const auto epoch =
+        std::find_if(epochs.rbegin(), epochs.rend(), [f](const auto& e) { return e.first <= f; });
+    const Rig& rig = epoch->second;
     std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
     for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
-    frames[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
-    ghosts_per_frame[f] = DropGhostPoints(rig, options.ghosts, &frames[f]);
+    (*frames)[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
+    (*ghosts_per_frame)[f] = DropGhostPoints(rig, options.ghosts, &(*frames)[f]);
     const int count = ++done;
     // Progress from the calling thread (thread 0) alone, about every 1 %.
     if (thread == 0 && progress && count - last_reported >= std::max(1, num_frames / 100)) {
@@ -53,9 +65,46 @@ std::vector<std::vector<FramePoint>> FindAllPoints(
     }
   });
   if (progress) progress("correspondence", 1.0);
-  *ghosts = 0;
-  for (int g : ghosts_per_frame) *ghosts += g;
-  return frames;
+}
+
+// Rounds of the bumped-camera check (reconstruct/bump_check.h): each repairs the camera with the
+// most significant step, and the frames from its first change on are found again with the poses
+// valid in them, until a round finds nothing.
+BumpCheckSummary CheckAndRepairBumps(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                                     const ReconstructOptions& options,
+                                     const ReconstructProgress& progress,
+                                     std::vector<std::vector<FramePoint>>* frames,
+                                     std::vector<int>* ghosts_per_frame) {
+  const auto start = std::chrono::steady_clock::now();
+  BumpCheckOptions bump_check = options.bump_check;
+  if (bump_check.num_threads == 0) bump_check.num_threads = options.num_threads;
+  BumpCheckSummary summary;
+  std::vector<int> skip;  // cameras with an unrepaired step: not looked at again
+  for (int round = 0; round < bump_check.max_rounds; ++round) {
+    if (progress) progress("bump check", static_cast<double>(round) / bump_check.max_rounds);
+    const BumpCheckSummary found =
+        CheckBumpedCameras(rig, summary.changes, skip, centroids, *frames, bump_check);
+    for (const CameraChange& step : found.unrepaired) {
+      summary.unrepaired.push_back(step);
+      skip.push_back(step.camera);
+    }
+    if (round == 0) {  // the noise floors as the take was before any repair
+      summary.ran = true;
+      summary.frames_sampled = found.frames_sampled;
+      summary.noise_floor_px = found.noise_floor_px;
+    }
+    summary.rounds = round + 1;
+    if (found.changes.empty() && found.unrepaired.empty()) break;  // nothing (more) moved
+    if (found.changes.empty()) continue;  // the camera found is skipped from now on
+    summary.changes.insert(summary.changes.end(), found.changes.begin(), found.changes.end());
+    std::stable_sort(
+        summary.changes.begin(), summary.changes.end(),
+        [](const CameraChange& a, const CameraChange& b) { return a.from_frame < b.from_frame; });
+    FindAllPoints(rig, summary.changes, centroids, found.changes.front().from_frame, options,
+                  progress, frames, ghosts_per_frame);
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
 }
 
 uint8_t CameraMask(const FramePoint& point) {
@@ -110,9 +159,15 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
 
   const std::vector<ReflectionMask> masks =
       FindCaptureReflections(rig, centroids, options.reflections, &s.reflections);
-  const std::vector<std::vector<FramePoint>> frames =
-      FindAllPoints(rig, ApplyReflectionMasks(centroids, masks, &s.reflections), num_frames,
-                    options, progress, &s.ghost_points);
+  const std::vector<CameraCentroids> masked =
+      ApplyReflectionMasks(centroids, masks, &s.reflections);
+  std::vector<std::vector<FramePoint>> frames(num_frames);
+  std::vector<int> ghosts_per_frame(num_frames, 0);
+  FindAllPoints(rig, {}, masked, 0, options, progress, &frames, &ghosts_per_frame);
+  if (options.bump_check.enabled)
+    s.bump_check = CheckAndRepairBumps(rig, masked, options, progress, &frames, &ghosts_per_frame);
+  s.ghost_points = 0;
+  for (int g : ghosts_per_frame) s.ghost_points += g;
   if (progress) progress("tracking", 0.0);
   TrackingSummary tracking_summary;
   const std::vector<Track> tracks =
@@ -244,6 +299,15 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   WriteFillsCsv(summary.fills_path, summary.gap_fill.fills);
   summary.labels_path = paths.labels_csv();
   WriteLabelsCsv(summary.labels_path, summary.labels);
+  const std::filesystem::path rig_changes = paths.results() / "rig_changes.toml";
+  if (summary.bump_check.ran) {
+    summary.rig_changes_path = rig_changes;
+    WriteRigChangesToml(rig_changes, ToRigChanges(rig, summary.bump_check.changes),
+                        "cameras that moved during the capture, found by hamilton reconstruct;\n"
+                        "rig.toml is unchanged (docs/bumped_cameras.md)");
+  } else {
+    std::filesystem::remove(rig_changes);  // a stale result of an earlier run with the check on
+  }
   return summary;
 }
 

@@ -143,7 +143,7 @@ std::string CaptureOptions::Check() const {
   if (long_occlusions < 0) return "long_occlusions must not be negative";
   if (long_occlusion_min_frames < 1 || long_occlusion_max_frames < long_occlusion_min_frames)
     return "long occlusions need 1 <= long_occlusion_min_frames <= long_occlusion_max_frames";
-  return "";
+  return CheckCameraBumps(bumps);
 }
 
 double CaptureTake::ShareSeenBy(int n) const {
@@ -180,6 +180,8 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
   const int num_cameras = static_cast<int>(rig.cameras.size());
   const int num_markers = static_cast<int>(skeleton.markers.size());
   const int num_frames = static_cast<int>(poses.size());
+  const std::string bump_problem = CheckCameraBumps(options.bumps, num_cameras);
+  CheckArgument(bump_problem.empty(), "CaptureOptions: " + bump_problem);
   Rng dropout_rng = Rng::Stream(seed, "capture_dropout");
   Rng noise_rng = Rng::Stream(seed, "capture_noise");
   Rng ghost_rng = Rng::Stream(seed, "capture_ghosts");
@@ -208,7 +210,8 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
   for (int frame = 0; frame < num_frames; ++frame) {
     const BodyInWorld body(humanoid, poses[frame]);
     for (int c = 0; c < num_cameras; ++c) {
-      const Camera& camera = rig.cameras[c];
+      Camera camera = rig.cameras[c];
+      if (!options.bumps.empty()) camera.cam_from_world = PoseAtFrame(rig, options.bumps, c, frame);
       std::vector<Blob> blobs = VisibleBlobs(camera, c, frame, body, options, &dropout, occlusions);
       if (!options.merge_overlapping)
         blobs = MergeBlobs(std::move(blobs), options.merge_distance_px);

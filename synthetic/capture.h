@@ -12,6 +12,7 @@
 #include "core/centroids.h"
 #include "core/rig.h"
 #include "core/skeleton.h"
+#include "synthetic/camera_bumps.h"
 #include "synthetic/humanoid.h"
 
 namespace hamilton {
@@ -44,6 +45,9 @@ struct CaptureOptions {
   int long_occlusions = 0;
   int long_occlusion_min_frames = 60;
   int long_occlusion_max_frames = 240;
+  // Cameras knocked during the take (synthetic/camera_bumps.h): their centroids from a bump's frame
+  // on are projected through the bumped pose. None by default.
+  std::vector<CameraBump> bumps;
 
   // Empty when valid, else what is wrong.
   std::string Check() const;
