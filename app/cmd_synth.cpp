@@ -21,6 +21,7 @@ struct SynthFlags {
   uint64_t seed = 1;
   std::string motion;
   double motion_start_s = 0.0;
+  double start_s = 0.0;  // seconds of the motion before the take starts
   bool images = false;
   bool capture_video = false;
   // Overrides of the preset (0: the preset's).
@@ -41,7 +42,9 @@ std::string PresetHelp() {
       "(markers 0.075 m, DICT_6X6_250), corner noise 0.1 px; Plug-in Gait markers (+ medial knee, "
       "medial malleolus, 5th metatarsal) of 14 mm; centroid noise 0.2 px; markers hidden by the "
       "body and, for 5 % of frames in runs of ~20 frames, by other occluders; blobs closer than "
-      "2 px merged. The motion starts with 0.25 s of T-pose.\n"
+      "2 px merged. The motion starts with 0.25 s of T-pose and blends into walking over 0.5 s; "
+      "--start S starts the take S seconds into the motion (--start 1 starts mid-stride, with "
+      "no T-pose).\n"
       "Wand take (--calibration wand|both): a straight wand with markers at 0, 0.12, 0.50 m "
       "waved through the volume (tiny 600 frames, small 2400), 7.5 mm markers, centroid noise "
       "0.2 px, 2 % of markers lost, overlapping blobs merged, 3 static reflections per camera "
@@ -80,6 +83,7 @@ void RunSynth(const SynthFlags& flags) {
   if (flags.duration_s > 0.0) options.duration_s = flags.duration_s;
   if (flags.calibration_frames > 0) options.calibration.num_frames = flags.calibration_frames;
   if (flags.wand_frames > 0) options.wand.num_frames = flags.wand_frames;
+  options.motion_start_s = flags.start_s;
   options.board_take = flags.calibration != "wand";
   options.wand_take = flags.calibration != "board";
   CheckInput(!(flags.images && options.wand_take), "", "--calibration",
@@ -145,6 +149,12 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_option("--motion-start", flags->motion_start_s,
                   "Seconds of the BVH file to skip (e.g. 4.2 for the walk of CMU 131_01)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--start", flags->start_s,
+                  "Seconds of the motion before the capture take starts (0: in the T-pose; from\n"
+                  "0.75, the end of the T-pose and its blend into walking, the take starts in\n"
+                  "motion, e.g. 1 for mid-stride)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--cameras", flags->cameras, "Cameras on the ring (default: the preset's)")
       ->check(CLI::Range(2, 64));
   cmd->add_option("--duration", flags->duration_s, "Seconds of capture (default: the preset's)")

@@ -33,6 +33,8 @@ std::string SyntheticSessionOptions::Check() const {
   if (!(rate_hz > 0.0 && rate_hz <= 10000.0)) return "rate_hz must be in (0, 10000]";
   if (!(duration_s > 0.0) || NumFrames() < 1) return "duration_s must give at least one frame";
   if (!(bvh_start_s >= 0.0)) return "bvh_start_s must not be negative";
+  if (!(motion_start_s >= 0.0 && motion_start_s <= 3600.0))
+    return "motion_start_s must be in [0, 3600]";
   if (!board_take && !wand_take) return "the session needs a board take or a wand take";
   if (lframe_markers_m.size() < 3) return "lframe_markers_m needs at least three markers";
   if (lframe_frames < 1) return "lframe_frames must be at least 1";
@@ -96,13 +98,17 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   SyntheticSession session;
   session.options = options;
   const int num_frames = options.NumFrames();
+  // The motion is generated from its start; the take keeps its last num_frames frames.
+  const int skipped_frames =
+      static_cast<int>(std::lround(options.motion_start_s * options.rate_hz));
+  const int motion_frames = num_frames + skipped_frames;
   session.rig = GenerateSyntheticRig(options.rig, options.seed);
 
   HumanoidOptions humanoid_options = options.humanoid;
   if (options.bvh_path.empty()) humanoid_options.root_xy = WalkStartXy(options.walk);
   session.humanoid = MakeHumanoid(humanoid_options);
   if (options.bvh_path.empty()) {
-    session.poses = GenerateWalk(session.humanoid, options.walk, options.rate_hz, num_frames);
+    session.poses = GenerateWalk(session.humanoid, options.walk, options.rate_hz, motion_frames);
   } else {
     BvhMotionOptions bvh;
     bvh.tpose_s = options.walk.tpose_s;
@@ -110,9 +116,11 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
     bvh.volume_center_xy = options.walk.path_center_xy;
     bvh.start_s = options.bvh_start_s;
     session.poses =
-        MotionFromBvhFile(options.bvh_path, session.humanoid, bvh, options.rate_hz, num_frames);
+        MotionFromBvhFile(options.bvh_path, session.humanoid, bvh, options.rate_hz, motion_frames);
   }
-  // The T-pose frames are the rest pose: the root's rest position is where the motion starts.
+  session.poses.erase(session.poses.begin(), session.poses.begin() + skipped_frames);
+  // The T-pose frames are the rest pose: the root's rest position is where the motion starts (or,
+  // for a take started in motion, the root's position in its first frame).
   session.humanoid.skeleton.segments[0].offset_in_parent = session.poses.front().root_translation;
 
   if (options.board_take) {

@@ -35,6 +35,10 @@ struct SyntheticSessionOptions {
   // synthetic/bvh_motion.h) instead of the procedural walk, after walk.tpose_s of T-pose.
   std::filesystem::path bvh_path;
   double bvh_start_s = 0.0;  // seconds of the BVH file skipped at its start
+  // Seconds of the motion (T-pose, blend, walk or BVH) before the capture take starts: 0 starts in
+  // the T-pose; at walk.tpose_s + walk.blend_s (0.75 s) or more the take starts in motion, with no
+  // T-pose at all (`hamilton synth --start S`).
+  double motion_start_s = 0.0;
   BoardConfig board = DefaultSyntheticBoard();
   BoardTakeOptions calibration;
   CaptureOptions capture;
