@@ -28,6 +28,7 @@ struct ReconstructArgs {
   std::string fill_method = "spline";
   double smooth_s = 0.0125;
   bool keep_unlabelled = false;
+  std::string first_labels = "auto";
   // Blob detection in the capture take's images or videos.
   BlobOptions blobs;
   bool redetect = false;
@@ -40,7 +41,15 @@ void PrintSummary(const ReconstructSummary& s) {
               s.mean_views_per_point);
   std::printf("mean reprojection      %.3f px\n", s.mean_residual_px);
   std::printf("tracks                 %d\n", s.tracks);
-  if (s.labelled) {
+  if (s.labelled && s.labelling.any_pose) {
+    const AnyPoseFit& fit = s.labelling.any_pose_fit;
+    std::printf(
+        "labelled tracks        %d (any pose at frame %d: %d of %d points matched, %d by the "
+        "kinematic chain; %d segments posed, rms %.1f mm)\n",
+        s.labelled_tracks, s.labelling.tpose_frame, fit.matched, s.labelling.first_points,
+        fit.chain_matched, fit.posed_segments, 1000.0 * fit.rms_m);
+    std::printf("labelled share         %.1f %% of the points\n", 100.0 * s.labelled_share);
+  } else if (s.labelled) {
     std::printf(
         "labelled tracks        %d (T-pose at frame %d: %d markers matched, rms %.1f mm, "
         "heading %.0f deg)\n",
@@ -98,6 +107,9 @@ void Run(const ReconstructArgs& args) {
   }
   options.smoothing.half_window_s = args.smooth_s;
   options.drop_unlabelled = !args.keep_unlabelled;
+  options.labelling.start = args.first_labels == "tpose"      ? LabellingOptions::Start::kTPose
+                            : args.first_labels == "any-pose" ? LabellingOptions::Start::kAnyPose
+                                                              : LabellingOptions::Start::kAuto;
   options.images.blobs = args.blobs;
   options.images.overwrite = args.redetect;
   CheckOptions(options);
@@ -137,6 +149,12 @@ void RegisterReconstruct(CLI::App& app) {
                   "centroids this close to a candidate's projection join it, pixels")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--first-labels", args->first_labels,
+                  "how the first labels are found: any-pose (skeleton.toml's segments and joints,\n"
+                  "any pose), tpose (the rest-pose template; the take starts in it), auto\n"
+                  "(any-pose, the T-pose template when it matches under half the points)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "any-pose", "tpose"}));
   cmd->add_option("--smooth", args->smooth_s,
                   "Savitzky-Golay smoothing of the measured samples: half window in seconds "
                   "(at least 2 frames; 0: none)")

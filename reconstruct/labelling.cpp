@@ -30,7 +30,9 @@ std::string LabellingOptions::Check() const {
   if (min_track_frames < 1) return "labelling.min_track_frames must be at least 1";
   if (!(min_rigid_spread_m >= 0.0)) return "labelling.min_rigid_spread_m must not be negative";
   if (!(rigid_distance_gate_m > 0.0)) return "labelling.rigid_distance_gate_m must be positive";
-  return "";
+  if (!(auto_min_share >= 0.0 && auto_min_share <= 1.0))
+    return "labelling.auto_min_share must be in [0, 1]";
+  return any_pose.Check();
 }
 
 namespace {
@@ -174,6 +176,7 @@ class Labeller {
         label_of_track_(tracks.size(), -1),
         holder_(num_labels_, std::vector<int>(num_frames_, -1)),
         anchor_(num_labels_, Eigen::Vector3d::Zero()),
+        anchored_(num_labels_, 1),
         rigid_distance_(Eigen::MatrixXd::Constant(num_labels_, num_labels_,
                                                   std::numeric_limits<double>::quiet_NaN())) {
     const std::vector<Eigen::Vector3d> markers =
@@ -217,8 +220,12 @@ class Labeller {
   }
   int TPoseFrame() const;
   void LabelTPose(int frame, LabellingSummary* summary);
+  bool LabelAnyPose(int frame, LabellingSummary* summary);
+  void LabelFirst(int frame, LabellingSummary* summary);
   std::optional<Prediction> Predict(int l, int f) const;
   void LabelFrame(int f);
+  void LabelByKinematicChain(int f, const std::vector<int>& candidates,
+                             const std::vector<int>& lost);
 
   const Skeleton& skeleton_;
   const std::vector<std::vector<FramePoint>>& frames_;
@@ -232,6 +239,7 @@ class Labeller {
   std::vector<std::vector<int>> holder_;  // holder_[label][frame]: the track holding it, or -1
   int tpose_frame_ = -1;
   std::vector<Eigen::Vector3d> anchor_;  // fitted template position in the T-pose frame
+  std::vector<char> anchored_;           // anchor_ is known (any pose: not for every marker)
   // Distances between markers of one segment (NaN across segments): measured in the T-pose where
   // both were seen, else the template's.
   Eigen::MatrixXd rigid_distance_;
@@ -281,11 +289,54 @@ void Labeller::LabelTPose(int frame, LabellingSummary* summary) {
           pl >= 0 && pr >= 0 ? (points[pl] - points[pr]).norm() : (markers[l] - markers[r]).norm();
     }
   if (summary) {
+    summary->first_points = static_cast<int>(points.size());
     summary->tpose_frame = frame;
     summary->tpose_matched = fit.matched;
     summary->tpose_rms_m = fit.rms_m;
     summary->tpose_yaw_rad = fit.yaw_rad;
   }
+}
+
+// Any pose: labels the points of `frame` with labelling_any_pose.h; false (nothing assigned) when
+// kAuto finds too few of them matched.
+bool Labeller::LabelAnyPose(int frame, LabellingSummary* summary) {
+  std::vector<int> track_of_point;
+  std::vector<Eigen::Vector3d> points;
+  for (size_t t = 0; t < tracks_.size(); ++t)
+    if (Eligible(static_cast<int>(t)) && tracks_[t].Has(frame)) {
+      track_of_point.push_back(static_cast<int>(t));
+      points.push_back(TrackPosition(static_cast<int>(t), frame));
+    }
+  const AnyPoseFit fit = FitAnyPose(skeleton_, points, options_.any_pose);
+  if (summary) {
+    summary->any_pose_fit = fit;
+    summary->first_points = static_cast<int>(points.size());
+  }
+  if (options_.start == LabellingOptions::Start::kAuto &&
+      fit.matched < options_.auto_min_share * static_cast<double>(points.size()))
+    return false;
+  anchor_ = fit.anchor;
+  anchored_ = fit.anchored;
+  for (int l = 0; l < num_labels_; ++l)
+    if (fit.point_of_marker[l] >= 0) Assign(track_of_point[fit.point_of_marker[l]], l);
+  // Rigid distances as observed where both markers have a point (else the skeleton's).
+  for (int l = 0; l < num_labels_; ++l)
+    for (int r = 0; r < num_labels_; ++r) {
+      const int pl = fit.point_of_marker[l], pr = fit.point_of_marker[r];
+      if (skeleton_.markers[l].segment == skeleton_.markers[r].segment && pl >= 0 && pr >= 0)
+        rigid_distance_(l, r) = (points[pl] - points[pr]).norm();
+    }
+  tpose_frame_ = frame;
+  if (summary) {
+    summary->any_pose = true;
+    summary->tpose_frame = frame;
+  }
+  return true;
+}
+
+void Labeller::LabelFirst(int frame, LabellingSummary* summary) {
+  if (options_.start != LabellingOptions::Start::kTPose && LabelAnyPose(frame, summary)) return;
+  LabelTPose(frame, summary);
 }
 
 std::optional<Labeller::Prediction> Labeller::Predict(int l, int f) const {
@@ -295,7 +346,7 @@ std::optional<Labeller::Prediction> Labeller::Predict(int l, int f) const {
   Eigen::Vector3d p0;
   if (f0 >= 0) {
     p0 = *LabelPosition(l, f0);
-  } else if (tpose_frame_ >= 0 && tpose_frame_ < f) {
+  } else if (tpose_frame_ >= 0 && tpose_frame_ < f && anchored_[l]) {
     f0 = tpose_frame_;
     p0 = anchor_[l];
   } else {
@@ -374,9 +425,13 @@ void Labeller::LabelFrame(int f) {
   // mismatch of the rigid distances to them, which does not degrade with the time unseen.
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(candidates.size(), free_labels.size(), kInf);
   Eigen::MatrixXd allowed = Eigen::MatrixXd::Zero(candidates.size(), free_labels.size());
+  std::vector<int> lost;  // free labels without a prediction (any pose: never seen yet)
   for (size_t j = 0; j < free_labels.size(); ++j) {
     const std::optional<Prediction> prediction = Predict(free_labels[j], f);
-    if (!prediction) continue;
+    if (!prediction) {
+      lost.push_back(free_labels[j]);
+      continue;
+    }
     const double gate = std::min(options_.relabel_max_gate_m,
                                  options_.relabel_gate_m + options_.relabel_gate_growth_mps *
                                                                prediction->frames_unseen * dt_);
@@ -421,11 +476,39 @@ void Labeller::LabelFrame(int f) {
     row_done[m.i] = col_done[m.j] = 1;
     if (clear) Assign(candidates[m.i], free_labels[m.j]);
   }
+  if (!lost.empty()) LabelByKinematicChain(f, candidates, lost);
+}
+
+// Labels without a prediction from the kinematic chain of the frame's labelled points
+// (labelling_any_pose.h, LabelByChain), among the candidates still unlabelled.
+void Labeller::LabelByKinematicChain(int f, const std::vector<int>& candidates,
+                                     const std::vector<int>& lost) {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<int> point_of_label(num_labels_, -1), track_of_point;
+  for (int l = 0; l < num_labels_; ++l)
+    if (const Eigen::Vector3d* p = LabelPosition(l, f)) {
+      point_of_label[l] = static_cast<int>(points.size());
+      points.push_back(*p);
+      track_of_point.push_back(-1);
+    }
+  for (int t : candidates)
+    if (label_of_track_[t] < 0) {
+      points.push_back(TrackPosition(t, f));
+      track_of_point.push_back(t);
+    }
+  std::vector<char> wanted(num_labels_, 0);
+  for (int l : lost) wanted[l] = 1;
+  if (LabelByChain(skeleton_, points, wanted, options_.any_pose, &point_of_label) == 0) return;
+  for (int l : lost) {
+    const int i = point_of_label[l];
+    if (i >= 0 && track_of_point[i] >= 0 && FreeDuring(l, track_of_point[i]))
+      Assign(track_of_point[i], l);
+  }
 }
 
 std::vector<int> Labeller::Run(LabellingSummary* summary) {
   const int frame = TPoseFrame();
-  if (frame >= 0) LabelTPose(frame, summary);
+  if (frame >= 0) LabelFirst(frame, summary);
   for (int f = std::max(frame, 0); f < num_frames_; ++f) LabelFrame(f);
   if (summary) {
     summary->labelled_tracks = static_cast<int>(std::count_if(

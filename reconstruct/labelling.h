@@ -1,7 +1,10 @@
 #pragma once
 // Labelling of tracks against a skeleton's marker set.
 //
-// 1. T-pose: the take starts in the skeleton's rest pose (a T-pose), anywhere on the floor and
+// 1. The first labels, in one of two ways (LabellingOptions::start):
+//    Any pose (reconstruct/labelling_any_pose.h): the skeleton's segment constellations, joints
+//    and kinematic chain label the points of the fullest early frame, whatever the pose.
+//    T-pose: the take starts in the skeleton's rest pose (a T-pose), anywhere on the floor and
 //    facing any direction. The rest-pose marker template is fitted to the points of an early frame
 //    by a rigid transform: yaw hypotheses about Z, each refined by ICP with optimal one-to-one
 //    (Hungarian) matching; the lowest cost wins and its matches label the tracks.
@@ -18,12 +21,19 @@
 
 #include "core/skeleton.h"
 #include "reconstruct/correspondence.h"
+#include "reconstruct/labelling_any_pose.h"
 #include "reconstruct/tracking.h"
 
 namespace hamilton {
 
 struct LabellingOptions {
-  int tpose_search_frames = 10;  // the T-pose fit uses the fullest of the first frames
+  // How the first labels are found. kAuto: in any pose, falling back to the T-pose template when
+  // the any-pose labelling matches fewer than auto_min_share of the frame's points.
+  enum class Start { kAuto, kAnyPose, kTPose };
+  Start start = Start::kAuto;
+  double auto_min_share = 0.5;
+  AnyPoseOptions any_pose;
+  int tpose_search_frames = 10;  // the first labels come from the fullest of the first frames
   int yaw_hypotheses = 24;       // starting yaws about Z, evenly spaced
   int icp_iterations = 20;
   double tpose_gate_m = 0.06;  // a template marker matches a point within this
@@ -51,6 +61,9 @@ struct LabellingSummary {
   int tpose_matched = 0;       // template markers matched in the T-pose
   double tpose_rms_m = 0.0;    // RMS distance of the matched template markers
   double tpose_yaw_rad = 0.0;  // the subject's heading
+  bool any_pose = false;       // the first labels came from the any-pose labelling
+  AnyPoseFit any_pose_fit;     // its result (when it ran)
+  int first_points = 0;        // points (of tracks long enough) in the first labelled frame
   int labelled_tracks = 0;
   int unlabelled_tracks = 0;
 };

@@ -19,9 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 
 ReconstructionEvaluation ReconstructPreset(const std::string& preset, uint64_t seed,
-                                           ReconstructSummary* summary) {
+                                           ReconstructSummary* summary,
+                                           double motion_start_s = 0.0) {
   SyntheticSessionOptions options = SyntheticPreset(preset);
   options.seed = seed;
+  options.motion_start_s = motion_start_s;
   const fs::path dir = testing::TempDir() / preset;
   WriteSyntheticSession(GenerateSyntheticSession(options), dir);
   fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");
@@ -79,6 +81,17 @@ TEST(SyntheticSession, SmallPresetMeetsTheBars) {
   ReconstructSummary summary;
   const ReconstructionEvaluation e = ReconstructPreset("small", 7, &summary);
   ExpectTheBars("small", e, summary);
+}
+
+// No T-pose: the take starts mid-stride (1 s into the motion) and the first labels come from the
+// skeleton's segments and joints in any pose (labelling_any_pose.h).
+TEST(SyntheticSession, TinyPresetStartedMidStride) {
+  ReconstructSummary summary;
+  const ReconstructionEvaluation e = ReconstructPreset("tiny", 5, &summary, 1.0);
+  EXPECT_TRUE(summary.labelling.any_pose);
+  EXPECT_TRUE(e.matched_by_name);
+  ExpectTheBars("tiny mid-stride", e, summary);
+  EXPECT_GE(e.label_accuracy, 0.999);
 }
 
 }  // namespace

@@ -140,6 +140,29 @@ TEST(SyntheticSession, TPoseFramesAreTheRestPose) {
   EXPECT_NE(session.poses.back().root_translation, rest.root_translation);
 }
 
+// motion_start_s cuts the motion's first seconds: the take starts in motion, its first frame the
+// motion's frame at that time, and no frame is the rest pose.
+TEST(SyntheticSession, StartInMotion) {
+  SyntheticSessionOptions options = SyntheticPreset("tiny");
+  const SyntheticSession from_start = GenerateSyntheticSession(options);
+  options.motion_start_s = 0.5;
+  const SyntheticSession later = GenerateSyntheticSession(options);
+  ASSERT_EQ(later.poses.size(), from_start.poses.size());
+  const int skipped = 60;  // 0.5 s at 120 Hz
+  for (size_t j = 0; j < later.poses[0].rotations.size(); ++j)
+    EXPECT_NEAR(later.poses[0].rotations[j].angularDistance(from_start.poses[skipped].rotations[j]),
+                0.0, 1e-12);
+  EXPECT_EQ(later.poses[0].root_translation, from_start.poses[skipped].root_translation);
+  options.motion_start_s = 1.0;
+  const SyntheticSession moving = GenerateSyntheticSession(options);
+  // The arms hang down (78 degrees from the T-pose) from the end of the blend on.
+  const int upperarm = *moving.humanoid.skeleton.FindSegment("upperarm_l");
+  for (const SkeletonPose& pose : moving.poses)
+    EXPECT_GT(pose.rotations[upperarm].angularDistance(Eigen::Quaterniond::Identity()), 1.0);
+  options.motion_start_s = -1.0;
+  EXPECT_FALSE(options.Check().empty());
+}
+
 TEST(SyntheticSession, SameSeedSameBytesOtherSeedOtherBytes) {
   const fs::path root = testing::TempDir();
   SyntheticSessionOptions options = SyntheticPreset("tiny");
