@@ -13,6 +13,8 @@ std::string AnyPoseOptions::Check() const {
   if (const std::string problem = segment.Check(); !problem.empty()) return problem;
   if (!(joint_gate_m > 0.0)) return "any_pose.joint_gate_m must be positive";
   if (!(reach_slack_m >= 0.0)) return "any_pose.reach_slack_m must not be negative";
+  if (!(rotation_penalty >= 0.0 && rotation_penalty < 1.0))
+    return "any_pose.rotation_penalty must be in [0, 1)";
   if (!(chain_tolerance_m > 0.0)) return "any_pose.chain_tolerance_m must be positive";
   if (!(chain_rest_share >= 0.0)) return "any_pose.chain_rest_share must not be negative";
   if (!(chain_margin >= 0.0)) return "any_pose.chain_margin must not be negative";
@@ -135,8 +137,9 @@ class PoseSearch {
   }
 
  private:
-  // The joint test of labelling_any_pose.h against the nearest posed ancestor.
-  bool Consistent(int segment, const Rigid3d& world_from_segment) const {
+  // The joint test of labelling_any_pose.h against the nearest posed ancestor: nullopt when it
+  // fails, else the penalty for the rotation from that ancestor.
+  std::optional<double> Consistent(int segment, const Rigid3d& world_from_segment) const {
     int child = segment, t = skeleton_.segments[segment].parent;
     double reach = 0.0;
     while (t >= 0 && !pose_[t]) {
@@ -144,11 +147,13 @@ class PoseSearch {
       child = t;
       t = skeleton_.segments[t].parent;
     }
-    if (t < 0) return true;
+    if (t < 0) return 0.0;
     const Eigen::Vector3d joint = *pose_[t] * skeleton_.segments[child].offset_in_parent;
     const double distance = (world_from_segment.translation - joint).norm();
-    return child == segment ? distance <= options_.joint_gate_m
-                            : distance <= reach + options_.reach_slack_m;
+    if (distance > (child == segment ? options_.joint_gate_m : reach + options_.reach_slack_m))
+      return std::nullopt;
+    return options_.rotation_penalty *
+           world_from_segment.rotation.angularDistance(pose_[t]->rotation) / M_PI;
   }
 
   bool Free(const Candidate& c) const {
@@ -166,12 +171,14 @@ class PoseSearch {
     const int segment = order_[k];
     for (size_t c = 0; c < candidates_[k].size(); ++c) {
       const Candidate& candidate = candidates_[k][c];
-      if (!Free(candidate) || !Consistent(segment, candidate.hypothesis.world_from_segment))
-        continue;
+      if (!Free(candidate)) continue;
+      const std::optional<double> penalty =
+          Consistent(segment, candidate.hypothesis.world_from_segment);
+      if (!penalty) continue;
       for (int i : candidate.points) used_[i] = 1;
       pose_[segment] = candidate.hypothesis.world_from_segment;
       choice_[k] = static_cast<int>(c);
-      Search(k + 1, score + candidate.value);
+      Search(k + 1, score + candidate.value - *penalty);
       for (int i : candidate.points) used_[i] = 0;
       pose_[segment].reset();
       choice_[k] = -1;

@@ -8,9 +8,10 @@
 //    the segments in tree order: each point serves one marker; a segment's joint centre, as its own
 //    hypothesis puts it, must lie within joint_gate_m of where its parent's hypothesis puts it, or,
 //    through segments without a pose, within their summed bone lengths (plus reach_slack_m). The
-//    most markers explained wins, counting as support the markers of 1- and 2-marker neighbours
-//    found at their exact distance from the joint the hypothesis shares with them; this is what
-//    tells a left forearm from the mirror image of the right one.
+//    most markers explained wins (less a small penalty for turning far from the ancestor), counting
+//    as support the markers of 1- and 2-marker neighbours found at their exact distance from the
+//    joint the hypothesis shares with them; this is what tells a left forearm from the mirror image
+//    of the right one.
 // 3. Markers of segments without a pose (1- and 2-marker segments, occluded constellations) from
 //    the kinematic chain: distances to the joint centres of posed neighbours and to the labelled
 //    markers of their own segment, one unambiguous match at a time.
@@ -33,6 +34,11 @@ struct AnyPoseOptions {
   double joint_gate_m = 0.03;
   // Joints linked through segments without a pose: within their summed bone lengths plus this.
   double reach_slack_m = 0.05;
+  // A hypothesis turned by the angle a from its nearest posed ancestor (relative to the rest
+  // pose) is worth rotation_penalty x a / pi markers less: what tells a head facing forwards
+  // from one facing backwards (their markers form a near rectangle) and an upright pelvis from
+  // an upside-down one when the children do not decide.
+  double rotation_penalty = 0.3;
   // Chain matching: a point's distance to a known joint centre or to a labelled marker of the same
   // segment may differ from the skeleton's by this (metres).
   double chain_tolerance_m = 0.01;
