@@ -88,6 +88,29 @@ int Support(const Skeleton& skeleton, const Layout& layout, int segment,
   return support;
 }
 
+// The joint test of labelling_any_pose.h for `segment` at world_from_segment against its nearest
+// ancestor with a pose: nullopt when it fails, else the penalty for the rotation from that
+// ancestor (0 without one).
+std::optional<double> JointPenalty(const Skeleton& skeleton,
+                                   const std::vector<std::optional<Rigid3d>>& pose, int segment,
+                                   const Rigid3d& world_from_segment,
+                                   const AnyPoseOptions& options) {
+  int child = segment, t = skeleton.segments[segment].parent;
+  double reach = 0.0;
+  while (t >= 0 && !pose[t]) {
+    reach += skeleton.segments[child].offset_in_parent.norm();
+    child = t;
+    t = skeleton.segments[t].parent;
+  }
+  if (t < 0) return 0.0;
+  const Eigen::Vector3d joint = *pose[t] * skeleton.segments[child].offset_in_parent;
+  const double distance = (world_from_segment.translation - joint).norm();
+  if (distance > (child == segment ? options.joint_gate_m : reach + options.reach_slack_m))
+    return std::nullopt;
+  return options.rotation_penalty * world_from_segment.rotation.angularDistance(pose[t]->rotation) /
+         M_PI;
+}
+
 // Step 2 of labelling_any_pose.h: one hypothesis or none per segment with three or more markers.
 class PoseSearch {
  public:
@@ -137,25 +160,6 @@ class PoseSearch {
   }
 
  private:
-  // The joint test of labelling_any_pose.h against the nearest posed ancestor: nullopt when it
-  // fails, else the penalty for the rotation from that ancestor.
-  std::optional<double> Consistent(int segment, const Rigid3d& world_from_segment) const {
-    int child = segment, t = skeleton_.segments[segment].parent;
-    double reach = 0.0;
-    while (t >= 0 && !pose_[t]) {
-      reach += skeleton_.segments[child].offset_in_parent.norm();
-      child = t;
-      t = skeleton_.segments[t].parent;
-    }
-    if (t < 0) return 0.0;
-    const Eigen::Vector3d joint = *pose_[t] * skeleton_.segments[child].offset_in_parent;
-    const double distance = (world_from_segment.translation - joint).norm();
-    if (distance > (child == segment ? options_.joint_gate_m : reach + options_.reach_slack_m))
-      return std::nullopt;
-    return options_.rotation_penalty *
-           world_from_segment.rotation.angularDistance(pose_[t]->rotation) / M_PI;
-  }
-
   bool Free(const Candidate& c) const {
     return std::none_of(c.points.begin(), c.points.end(), [&](int i) { return used_[i]; });
   }
@@ -172,8 +176,8 @@ class PoseSearch {
     for (size_t c = 0; c < candidates_[k].size(); ++c) {
       const Candidate& candidate = candidates_[k][c];
       if (!Free(candidate)) continue;
-      const std::optional<double> penalty =
-          Consistent(segment, candidate.hypothesis.world_from_segment);
+      const std::optional<double> penalty = JointPenalty(
+          skeleton_, pose_, segment, candidate.hypothesis.world_from_segment, options_);
       if (!penalty) continue;
       for (int i : candidate.points) used_[i] = 1;
       pose_[segment] = candidate.hypothesis.world_from_segment;
@@ -331,6 +335,49 @@ void PoseLabelledSegments(const Skeleton& skeleton, const Layout& layout, const 
   }
 }
 
+// Segments of three or more markers, all of them unlabelled and wanted, posed by segment matching
+// among the points no marker holds, when exactly one hypothesis passes the joint test against
+// the posed ancestors (mirror twins on the other side hold their points already).
+void PoseFreeSegments(const Skeleton& skeleton, const Layout& layout, const Points& points,
+                      const std::vector<char>& wanted, const AnyPoseOptions& options,
+                      AnyPoseFit* fit) {
+  std::vector<char> held(points.size(), 0);
+  for (int i : fit->point_of_marker)
+    if (i >= 0) held[i] = 1;
+  for (size_t s = 0; s < skeleton.segments.size(); ++s) {
+    const std::vector<int>& markers = layout.markers[s];
+    if (markers.size() < 3 || fit->world_from_segment[s]) continue;
+    if (std::any_of(markers.begin(), markers.end(),
+                    [&](int m) { return !wanted[m] || fit->point_of_marker[m] >= 0; }))
+      continue;
+    Points offsets, free;
+    std::vector<int> index;  // free point -> point
+    for (int m : markers) offsets.push_back(skeleton.markers[m].offset_in_segment);
+    for (size_t i = 0; i < points.size(); ++i)
+      if (!held[i]) {
+        free.push_back(points[i]);
+        index.push_back(static_cast<int>(i));
+      }
+    const SegmentHypothesis* found = nullptr;
+    int consistent = 0;
+    const std::vector<SegmentHypothesis> hypotheses = MatchSegment(offsets, free, options.segment);
+    for (const SegmentHypothesis& h : hypotheses)
+      if (JointPenalty(skeleton, fit->world_from_segment, static_cast<int>(s), h.world_from_segment,
+                       options)) {
+        found = found ? found : &h;
+        ++consistent;
+      }
+    if (consistent != 1) continue;
+    fit->world_from_segment[s] = found->world_from_segment;
+    for (size_t k = 0; k < markers.size(); ++k) {
+      if (found->point_of_marker[k] < 0) continue;
+      fit->point_of_marker[markers[k]] = index[found->point_of_marker[k]];
+      held[index[found->point_of_marker[k]]] = 1;
+      ++fit->chain_matched;
+    }
+  }
+}
+
 }  // namespace
 
 AnyPoseFit FitAnyPose(const Skeleton& skeleton, const Points& points,
@@ -388,6 +435,7 @@ int LabelByChain(const Skeleton& skeleton, const Points& points, const std::vect
   fit.point_of_marker = *point_of_marker;
   fit.world_from_segment.assign(skeleton.segments.size(), std::nullopt);
   PoseLabelledSegments(skeleton, layout, points, &fit);
+  PoseFreeSegments(skeleton, layout, points, wanted, options, &fit);
   ChainMatcher(skeleton, layout, points, options, &wanted, &fit).Run();
   *point_of_marker = fit.point_of_marker;
   return fit.chain_matched;
