@@ -240,6 +240,7 @@ class Labeller {
   int tpose_frame_ = -1;
   std::vector<Eigen::Vector3d> anchor_;  // fitted template position in the T-pose frame
   std::vector<char> anchored_;           // anchor_ is known (any pose: not for every marker)
+  bool any_pose_ = false;                // the first labels came from LabelAnyPose
   // Distances between markers of one segment (NaN across segments): measured in the T-pose where
   // both were seen, else the template's.
   Eigen::MatrixXd rigid_distance_;
@@ -327,6 +328,7 @@ bool Labeller::LabelAnyPose(int frame, LabellingSummary* summary) {
         rigid_distance_(l, r) = (points[pl] - points[pr]).norm();
     }
   tpose_frame_ = frame;
+  any_pose_ = true;
   if (summary) {
     summary->any_pose = true;
     summary->tpose_frame = frame;
@@ -476,7 +478,7 @@ void Labeller::LabelFrame(int f) {
     row_done[m.i] = col_done[m.j] = 1;
     if (clear) Assign(candidates[m.i], free_labels[m.j]);
   }
-  if (!lost.empty()) LabelByKinematicChain(f, candidates, lost);
+  if (any_pose_ && !lost.empty()) LabelByKinematicChain(f, candidates, lost);
 }
 
 // Labels without a prediction from the kinematic chain of the frame's labelled points
