@@ -219,6 +219,8 @@ class Labeller {
     return true;
   }
   int TPoseFrame() const;
+  void EligiblePoints(int frame, std::vector<int>* track_of_point,
+                      std::vector<Eigen::Vector3d>* points) const;
   void LabelTPose(int frame, LabellingSummary* summary);
   bool LabelAnyPose(int frame, LabellingSummary* summary);
   void LabelFirst(int frame, LabellingSummary* summary);
@@ -257,14 +259,20 @@ int Labeller::TPoseFrame() const {
   return static_cast<int>(std::max_element(count.begin(), count.end()) - count.begin());
 }
 
+// The points of `frame` held by tracks long enough to label, and their tracks.
+void Labeller::EligiblePoints(int frame, std::vector<int>* track_of_point,
+                              std::vector<Eigen::Vector3d>* points) const {
+  for (size_t t = 0; t < tracks_.size(); ++t)
+    if (Eligible(static_cast<int>(t)) && tracks_[t].Has(frame)) {
+      track_of_point->push_back(static_cast<int>(t));
+      points->push_back(TrackPosition(static_cast<int>(t), frame));
+    }
+}
+
 void Labeller::LabelTPose(int frame, LabellingSummary* summary) {
   std::vector<int> track_of_point;
   std::vector<Eigen::Vector3d> points;
-  for (size_t t = 0; t < tracks_.size(); ++t)
-    if (Eligible(static_cast<int>(t)) && tracks_[t].Has(frame)) {
-      track_of_point.push_back(static_cast<int>(t));
-      points.push_back(TrackPosition(static_cast<int>(t), frame));
-    }
+  EligiblePoints(frame, &track_of_point, &points);
   const std::vector<Eigen::Vector3d> markers =
       MarkerPositions(skeleton_, SkeletonPose::Rest(skeleton_));
   if (points.size() < 3) return;
@@ -303,11 +311,7 @@ void Labeller::LabelTPose(int frame, LabellingSummary* summary) {
 bool Labeller::LabelAnyPose(int frame, LabellingSummary* summary) {
   std::vector<int> track_of_point;
   std::vector<Eigen::Vector3d> points;
-  for (size_t t = 0; t < tracks_.size(); ++t)
-    if (Eligible(static_cast<int>(t)) && tracks_[t].Has(frame)) {
-      track_of_point.push_back(static_cast<int>(t));
-      points.push_back(TrackPosition(static_cast<int>(t), frame));
-    }
+  EligiblePoints(frame, &track_of_point, &points);
   const AnyPoseFit fit = FitAnyPose(skeleton_, points, options_.any_pose);
   if (summary) {
     summary->any_pose_fit = fit;
