@@ -57,7 +57,7 @@ struct LabellingOptions {
 };
 
 struct LabellingSummary {
-  int tpose_frame = -1;
+  int tpose_frame = -1;        // the frame of the first labels (T-pose fit or any pose)
   int tpose_matched = 0;       // template markers matched in the T-pose
   double tpose_rms_m = 0.0;    // RMS distance of the matched template markers
   double tpose_yaw_rad = 0.0;  // the subject's heading
