@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "synthetic/humanoid_anatomy.h"
 
 namespace hamilton {
 
@@ -58,7 +59,7 @@ const MarkerSpec kMarkers[] = {
     {"RBAK", "thorax", {0.08, -0.13, 1.36}, false, false},
     {"LSHO", "clavicle_l", {-0.19, -0.03, 1.54}, true, false},
     {"LUPA", "upperarm_l", {-0.34, -0.07, 1.515}, true, false},
-    {"LELB", "upperarm_l", {-0.48, -0.02, 1.515}, true, false},
+    {"LELB", "upperarm_l", {-0.48, -0.03, 1.515}, true, false},
     {"LFRM", "forearm_l", {-0.60, -0.065, 1.50}, true, false},
     {"LWRA", "forearm_l", {-0.72, 0.0, 1.47}, true, false},
     {"LWRB", "forearm_l", {-0.72, -0.06, 1.47}, true, false},
@@ -113,10 +114,40 @@ std::string RightName(const std::string& left) {
   return left;
 }
 
+bool IsArm(const std::string& segment) {
+  return segment.find("arm") != std::string::npos || segment.find("hand") == 0;
+}
+
+bool IsLeg(const std::string& segment) {
+  for (const char* part : {"thigh", "shank", "foot", "toes"})
+    if (segment.find(part) == 0) return true;
+  return false;
+}
+
+// A table position (scale 1, root at (0, 0)) of a point on `segment` in the subject's rest pose:
+// the arms lengthened by arm_factor outwards from the shoulders (along X, the T-pose's arm axis),
+// the legs by leg_factor upwards from the floor (the trunk, head and arms lifted with them), then
+// everything scaled by `scale` about the floor point below the root and moved to root_xy.
+Eigen::Vector3d PlaceRestPoint(const HumanoidOptions& o, const Eigen::Vector3d& table,
+                               const std::string& segment) {
+  constexpr double kShoulderX = 0.19, kHipZ = 0.90;
+  Eigen::Vector3d p = table;
+  if (IsArm(segment)) {
+    const double shoulder_x = p.x() < 0.0 ? -kShoulderX : kShoulderX;
+    p.x() = shoulder_x + o.arm_factor * (p.x() - shoulder_x);
+  }
+  p.z() = IsLeg(segment) ? o.leg_factor * p.z() : p.z() + (o.leg_factor - 1.0) * kHipZ;
+  const Eigen::Vector3d root_rest = kSegments[0].origin;
+  return Eigen::Vector3d(o.root_xy.x() + o.scale * (p.x() - root_rest.x()),
+                         o.root_xy.y() + o.scale * (p.y() - root_rest.y()), o.scale * p.z());
+}
+
 }  // namespace
 
 std::string HumanoidOptions::Check() const {
   if (!(scale > 0.3 && scale < 3.0)) return "scale must be in (0.3, 3)";
+  if (!(arm_factor >= 0.8 && arm_factor <= 1.2)) return "arm_factor must be in [0.8, 1.2]";
+  if (!(leg_factor >= 0.8 && leg_factor <= 1.2)) return "leg_factor must be in [0.8, 1.2]";
   if (!root_xy.allFinite()) return "root_xy must be finite";
   if (name.empty()) return "name must not be empty";
   return "";
@@ -125,22 +156,35 @@ std::string HumanoidOptions::Check() const {
 Humanoid MakeHumanoid(const HumanoidOptions& options) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), "HumanoidOptions: " + problem);
-  const double s = options.scale;
-  // Rest world positions scaled about the floor point below the root.
-  const Eigen::Vector3d root_rest = kSegments[0].origin;
-  auto place = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(options.root_xy.x() + s * (p.x() - root_rest.x()),
-                           options.root_xy.y() + s * (p.y() - root_rest.y()), s * p.z());
+  const auto place = [&options](const Eigen::Vector3d& p, const std::string& segment) {
+    return PlaceRestPoint(options, p, segment);
   };
-  // Rest positions of the segment origins; with scale 1 and the default root this is the table.
+  // World rest positions: the table's segment origins and markers, then the joint centres and
+  // medial markers that the anatomical rules (synthetic/humanoid_anatomy.h) give.
+  NamedPoints joint, marker;
+  std::map<std::string, std::string> marker_segment;
+  for (const SegmentSpec& spec : kSegments) {
+    joint[spec.name] = place(spec.origin, spec.name);
+    if (spec.sided) joint[RightName(spec.name)] = place(Mirror(spec.origin), RightName(spec.name));
+  }
+  for (const MarkerSpec& spec : kMarkers) {
+    marker_segment[spec.name] = spec.segment;
+    marker[spec.name] = place(spec.position, spec.segment);
+    if (!spec.sided) continue;
+    marker_segment[RightName(spec.name)] = RightName(spec.segment);
+    marker[RightName(spec.name)] = place(Mirror(spec.position), RightName(spec.segment));
+  }
+  PlaceJointsFromMarkers(marker, options.scale, &joint);
+  PlaceMedialMarkers(joint, &marker);
+
   Humanoid humanoid;
   Skeleton& skeleton = humanoid.skeleton;
   skeleton.name = options.name;
   std::vector<Eigen::Vector3d> origin_in_world;
-  auto add_segment = [&](const std::string& name, const std::string& parent,
-                         const Eigen::Vector3d& origin) {
+  auto add_segment = [&](const std::string& name, const std::string& parent) {
     Segment segment;
     segment.name = name;
+    const Eigen::Vector3d& origin = joint.at(name);
     if (parent.empty()) {
       segment.parent = -1;
       segment.offset_in_parent = origin;
@@ -158,34 +202,28 @@ Humanoid MakeHumanoid(const HumanoidOptions& options) {
   for (const SegmentSpec& spec : kSegments) {
     const std::string name = spec.name;
     if (!spec.sided) {
-      add_segment(name, spec.parent, place(spec.origin));
+      add_segment(name, spec.parent);
       continue;
     }
-    (name.find("clavicle") == 0 || name.find("arm") != std::string::npos || name.find("hand") == 0
-         ? arm
-         : leg)
-        .push_back(&spec);
+    (IsArm(name) || name.find("clavicle") == 0 ? arm : leg).push_back(&spec);
   }
   for (const auto* group : {&arm, &leg}) {
+    for (const SegmentSpec* spec : *group) add_segment(spec->name, spec->parent);
     for (const SegmentSpec* spec : *group)
-      add_segment(spec->name, spec->parent, place(spec->origin));
-    for (const SegmentSpec* spec : *group)
-      add_segment(RightName(spec->name), RightName(spec->parent), place(Mirror(spec->origin)));
+      add_segment(RightName(spec->name), RightName(spec->parent));
   }
 
-  auto add_marker = [&](const std::string& name, const std::string& segment_name,
-                        const Eigen::Vector3d& position) {
-    MarkerAttachment marker;
-    marker.name = name;
-    marker.segment = *skeleton.FindSegment(segment_name);
-    marker.offset_in_segment = Rounded(position - origin_in_world[marker.segment]);
-    skeleton.markers.push_back(marker);
+  auto add_marker = [&](const std::string& name) {
+    MarkerAttachment m;
+    m.name = name;
+    m.segment = *skeleton.FindSegment(marker_segment.at(name));
+    m.offset_in_segment = Rounded(marker.at(name) - origin_in_world[m.segment]);
+    skeleton.markers.push_back(m);
   };
   for (const MarkerSpec& spec : kMarkers) {
     if (spec.medial && !options.medial_markers) continue;
-    add_marker(spec.name, spec.segment, place(spec.position));
-    if (spec.sided)
-      add_marker(RightName(spec.name), RightName(spec.segment), place(Mirror(spec.position)));
+    add_marker(spec.name);
+    if (spec.sided) add_marker(RightName(spec.name));
   }
 
   for (const CapsuleSpec& spec : kCapsules) {
@@ -195,9 +233,9 @@ Humanoid MakeHumanoid(const HumanoidOptions& options) {
       capsule.segment = *skeleton.FindSegment(segment_name);
       const Eigen::Vector3d a = side == 0 ? spec.a : Mirror(spec.a);
       const Eigen::Vector3d b = side == 0 ? spec.b : Mirror(spec.b);
-      capsule.a_in_segment = Rounded(place(a) - origin_in_world[capsule.segment]);
-      capsule.b_in_segment = Rounded(place(b) - origin_in_world[capsule.segment]);
-      capsule.radius_m = spec.radius * s;
+      capsule.a_in_segment = Rounded(place(a, segment_name) - origin_in_world[capsule.segment]);
+      capsule.b_in_segment = Rounded(place(b, segment_name) - origin_in_world[capsule.segment]);
+      capsule.radius_m = spec.radius * options.scale;
       humanoid.capsules.push_back(capsule);
     }
   }
@@ -209,7 +247,8 @@ Humanoid MakeHumanoid(const HumanoidOptions& options) {
     const int toes = *skeleton.FindSegment(std::string("toes") + side);
     auto add_contact = [&](int segment, const Eigen::Vector3d& p) {
       const Eigen::Vector3d q(sign * p.x(), p.y(), p.z());
-      humanoid.contact_points.emplace_back(segment, Rounded(place(q) - origin_in_world[segment]));
+      humanoid.contact_points.emplace_back(
+          segment, Rounded(place(q, skeleton.segments[segment].name) - origin_in_world[segment]));
     };
     add_contact(foot, {-0.09, -0.06, 0.0});
     add_contact(foot, {-0.13, 0.11, 0.0});

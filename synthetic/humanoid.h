@@ -5,6 +5,9 @@
 // shanks and feet carry three markers each), and a body made of capsules that hides markers from
 // cameras.
 //
+// The joint centres follow from the markers by the anatomical rules of synthetic/humanoid_anatomy.h
+// (the rules of its model, solve/models/humanoid.toml).
+//
 // Rest pose (core/skeleton.h): a T-pose with the palms down, facing world +Y, left towards -X, Z
 // up, every segment frame parallel to the world. Segment names: pelvis, spine_lower, spine_upper,
 // thorax, neck, head, clavicle_l, upperarm_l, forearm_l, hand_l, thigh_l, shank_l, foot_l, toes_l
@@ -23,11 +26,16 @@ namespace hamilton {
 struct HumanoidOptions {
   std::string name = "synthetic_subject";
   double scale = 1.0;  // scales every length; 1.0 is a subject about 1.78 m tall
+  // Proportions: the arms' length from the shoulders and the legs' length from the floor, times
+  // these (before `scale`); 1 is the nominal body of the model's template.
+  double arm_factor = 1.0;
+  double leg_factor = 1.0;
   // Adds LKNM/RKNM (medial knee, on the thigh), LMED/RMED (medial malleolus, on the shank) and
   // LMT5/RMT5 (fifth metatarsal head, on the foot) to Plug-in Gait's 39 markers.
   bool medial_markers = true;
-  // The horizontal rest position of the root (the pelvis origin, 0.98 m x scale above the floor,
-  // between the hip joints and the sacrum), metres.
+  // The horizontal rest position of the body's centre line (the pelvis origin, midway between the
+  // hip centres, lies about 2 cm x scale in front of it and 0.93 m x scale above the floor),
+  // metres.
   Eigen::Vector2d root_xy = Eigen::Vector2d::Zero();
 
   // Empty when valid, else what is wrong.
