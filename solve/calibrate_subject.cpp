@@ -7,8 +7,10 @@
 #include "core/io/c3d.h"
 #include "core/io/markers_io.h"
 #include "core/io/subject_io.h"
+#include "core/io/text_io.h"
 #include "solve/cgm1_skeleton_toml.h"
 #include "solve/model_reader.h"
+#include "solve/rest_pose_calibration.h"
 
 namespace hamilton {
 
@@ -50,6 +52,13 @@ CalibrateSubjectSummary CalibrateSubject(const std::filesystem::path& static_tri
   if (!problem.empty()) throw InputError("", "--model", problem);
   const Model model = LoadModel(options.model);
   const MarkerTrajectories trial = ReadMarkersOnly(static_trial);
+  if (IsRestPoseModel(model)) {
+    RestPoseCalibration rest =
+        CalibrateRestPoseModel(model, trial, static_trial.string(),
+                               GatherMeasurements(static_trial, subject_file), options.cgm1);
+    WriteSkeletonToml(out, rest.skeleton);
+    return CalibrateSubjectSummary{options.model, rest.summary, out};
+  }
   const Cgm1Calibration calibration =
       CalibrateCgm1(model, trial, static_trial.string(),
                     GatherMeasurements(static_trial, subject_file), options.cgm1);

@@ -31,6 +31,8 @@ struct CalibrateSubjectSummary {
 SubjectMeasurements GatherMeasurements(const std::filesystem::path& static_trial,
                                        const std::optional<std::filesystem::path>& subject_file);
 
+// A rest-pose model (solve/rest_pose_calibration.h: every frame `world`, as the synthetic
+// humanoid's) writes a plain skeleton.toml (docs/formats.md): the static pose as the rest pose.
 // Throws InputError for an unknown model, a static trial missing markers (naming them and the
 // file), or a bad measurement (naming its key). Writes `out` only when calibration succeeded.
 CalibrateSubjectSummary CalibrateSubject(const std::filesystem::path& static_trial,

@@ -9,7 +9,10 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "solve/clinical_angles.h"
 #include "solve/pig_geometry.h"
@@ -33,6 +36,8 @@ enum class PointMethod {
   kAlongAxis,    // inputs: from; from + length * axis of `segment`
   kWandNormal,   // inputs: marker, from; (marker - from) x axis of `segment` + marker
   kPlaneNormal,  // inputs: origin, a, b, c, d; origin + length * unit((b - a) x (d - c))
+  kInterpolate,  // inputs: from, to; from + fraction * (to - from)
+  kHarrington,   // inputs: LASI, RASI, LPSI, RPSI; the side's Harrington (2007) hip centre
 };
 
 struct ModelPoint {
@@ -41,7 +46,8 @@ struct ModelPoint {
   std::vector<std::string> inputs;  // points or markers, as the method lists them
   std::string segment;              // kDavis, kAlongAxis, kWandNormal
   int axis = 0;                     // 0 = x, 1 = y, 2 = z of `segment`
-  bool left = true;                 // kDavis
+  bool left = true;                 // kDavis, kHarrington
+  double fraction = 0.5;            // kInterpolate
   ModelLength length;
   int line = 0;
 };
@@ -50,6 +56,7 @@ enum class FrameMethod {
   kPoints,     // axes from three points (p1 -> p2, plane of p3), an origin point
   kDirection,  // axes from from -> to and an axis of another segment, an origin point
   kLike,       // another segment's axes, turned about z by a measurement, its own origin or theirs
+  kWorld,      // the world's axes (at the static pose: the skeleton's rest pose), an origin point
 };
 
 struct ModelFrame {
@@ -95,6 +102,11 @@ struct Model {
   std::vector<AngleDefinition> angles;
   std::vector<std::string> joint_centres;  // points written as virtual points (solved.c3d)
   std::vector<std::string> markers;        // every segment's markers, in file order
+  // [template]: where the markers sit on a nominal subject of template_height_m standing in the
+  // static pose (a T-pose facing +Y, left towards -X, on the floor about the origin), metres; what
+  // labels an unlabelled static take (solve/model_template.h). Empty when the file has none.
+  double template_height_m = 0.0;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> template_markers;
 
   // Evaluation order: points (index >= 0) and segments (encoded as -1 - index), each after what
   // it uses. Set by the reader.

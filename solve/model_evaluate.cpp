@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "solve/harrington_hip.h"
+
 namespace hamilton {
 
 namespace {
@@ -55,6 +57,10 @@ std::optional<Eigen::Vector3d> EvaluatePoint(const ModelPoint& p, const Cgm1Subj
       return (in[0] - in[1]).cross(frame->axes.col(p.axis)) + in[0];
     case PointMethod::kPlaneNormal:
       return in[0] + Length(p.length, subject) * (in[2] - in[1]).cross(in[4] - in[3]).normalized();
+    case PointMethod::kInterpolate:
+      return in[0] + p.fraction * (in[1] - in[0]);
+    case PointMethod::kHarrington:
+      return HarringtonHipCentre(PelvisMarkers{in[0], in[1], in[2], in[3]}, p.left);
   }
   return std::nullopt;
 }
@@ -100,6 +106,9 @@ std::optional<SegmentFrame> EvaluateModelFrame(const ModelFrame& f, const Cgm1Su
       if (f.origin.empty()) out.origin = it->second.origin;
       break;
     }
+    case FrameMethod::kWorld:
+      out.axes = Eigen::Matrix3d::Identity();
+      break;
   }
   out.axes = out.axes * StaticOffset(f, subject);
   return out;

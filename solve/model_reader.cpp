@@ -112,9 +112,19 @@ ModelPoint ReadPoint(const Table& t) {
     p.inputs = {t.String("origin")};
     for (const std::string& n : Names(t, "normal", 4)) p.inputs.push_back(n);
     p.length = Length(t);
+  } else if (method == "interpolate") {
+    p.method = PointMethod::kInterpolate;
+    p.inputs = {t.String("from"), t.String("to")};
+    p.fraction = t.Double("fraction");
+    if (!(p.fraction >= 0.0 && p.fraction <= 1.0)) t.Fail("fraction", "want a number in [0, 1]");
+  } else if (method == "harrington") {
+    p.method = PointMethod::kHarrington;
+    p.inputs = Names(t, "pelvis", 4);
+    p.left = IsLeft(t);
   } else {
     t.Fail("method", "unknown method '" + method +
-                         "' (midpoint, chord, davis, along_axis, wand_normal, plane_normal)");
+                         "' (midpoint, chord, davis, along_axis, wand_normal, plane_normal, "
+                         "interpolate, harrington)");
   }
   return p;
 }
@@ -156,8 +166,10 @@ ModelFrame ReadFrame(const Table& t) {
     f.rotate_parameter = t.OptionalString("rotate").value_or("");
     if (!f.rotate_parameter.empty()) CheckParameter(t, "rotate", f.rotate_parameter);
     f.rotate_sign = t.OptionalDouble("rotate_sign").value_or(1.0);
+  } else if (method == "world") {
+    f.method = FrameMethod::kWorld;
   } else {
-    t.Fail("method", "unknown frame method '" + method + "' (points, direction, like)");
+    t.Fail("method", "unknown frame method '" + method + "' (points, direction, like, world)");
   }
   if (f.method != FrameMethod::kLike && f.origin.empty()) t.Fail("origin", "missing key");
   return f;
@@ -228,6 +240,22 @@ AngleDefinition ReadAngle(const Table& t) {
   return a;
 }
 
+// [template]: height_m and one [x, y, z] (metres) per marker of the model.
+void ReadTemplate(const Table& root, Model* model) {
+  const std::optional<Table> t = root.OptionalSubTable("template");
+  if (!t) return;
+  model->template_height_m = t->Double("height_m");
+  if (!(model->template_height_m > 0.5 && model->template_height_m < 2.5))
+    t->Fail("height_m", "want a height in (0.5, 2.5) metres");
+  const Table markers = t->SubTable("markers");
+  for (const std::string& m : model->markers) {
+    if (!markers.Has(m)) markers.Fail(m, "missing: the template needs every marker of the model");
+    const std::vector<double> v = markers.Doubles(m);
+    if (v.size() != 3) markers.Fail(m, "want [x, y, z] in metres");
+    model->template_markers.emplace_back(m, Eigen::Vector3d(v[0], v[1], v[2]));
+  }
+}
+
 }  // namespace
 
 Model ReadModel(const std::filesystem::path& path) {
@@ -246,6 +274,7 @@ Model ReadModel(const std::filesystem::path& path) {
   for (const ModelSegment& s : model.segments)
     for (const std::string& m : s.markers)
       if (!model.HasMarker(m)) model.markers.push_back(m);
+  ReadTemplate(root, &model);
   CheckModel(&model);
   return model;
 }

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/csv.h"
 #include "core/io/toml_util.h"
 
 namespace hamilton {
@@ -74,6 +75,19 @@ SubjectMeasurements ReadVsk(const std::filesystem::path& path) {
     out.Set(name, v, file);
   }
   return out;
+}
+
+void WriteSubjectToml(const std::filesystem::path& path, const SubjectMeasurements& measurements,
+                      const std::string& comment) {
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    if (!comment.empty()) out << "# " << comment << "\n";
+    out << "[subject]\n";
+    for (const auto& [name, value] : measurements.values) {
+      std::string number = csv::FormatDouble(value.value);
+      if (number.find_first_of(".en") == std::string::npos) number += ".0";  // a TOML float
+      out << name << " = " << number << "\n";
+    }
+  });
 }
 
 SubjectMeasurements ReadSubjectFile(const std::filesystem::path& path) {

@@ -20,6 +20,11 @@ SubjectMeasurements ReadSubjectToml(const std::filesystem::path& path);
 // VALUE is not a number is an InputError naming the file and the line.
 SubjectMeasurements ReadVsk(const std::filesystem::path& path);
 
+// Writes `[subject]` with every value (name = number, in its file unit), atomically
+// (core/io/atomic_file.h); a first comment line `# <comment>` when comment is not empty.
+void WriteSubjectToml(const std::filesystem::path& path, const SubjectMeasurements& measurements,
+                      const std::string& comment = "");
+
 // Reads subject.toml, or a .vsk by extension.
 SubjectMeasurements ReadSubjectFile(const std::filesystem::path& path);
 
