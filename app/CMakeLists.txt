@@ -6,13 +6,21 @@ target_include_directories(hamilton_batch PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hamilton_batch PUBLIC hamilton_core)
 hamilton_set_warnings(hamilton_batch)
 
+# The subject step of `hamilton run`, which spans reconstruct and solve, likewise.
+add_library(hamilton_session_subject STATIC session_subject.cpp)
+target_include_directories(hamilton_session_subject PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hamilton_session_subject PUBLIC hamilton_reconstruct hamilton_solve)
+hamilton_set_warnings(hamilton_session_subject)
+
 include(GNUInstallDirs)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp
-                             ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script.cpp)
+                             ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/session_subject.cpp)
 add_executable(hamilton ${app_sources})
 target_link_libraries(hamilton PRIVATE hamilton_core hamilton_synthetic hamilton_calib
                                        hamilton_reconstruct hamilton_solve hamilton_batch
+                                       hamilton_session_subject
                                        hamilton_report
                                        CLI11::CLI11 Threads::Threads)
 hamilton_set_warnings(hamilton)

@@ -1,6 +1,8 @@
-// hamilton run DIR: calibrate (when the session has a calibration take), reconstruct, solve (when
-// it has a skeleton.toml), each with its default options, and record the time of each stage in
-// DIR/results/timing.toml for `hamilton evaluate`; then the HTML report (app/cmd_report.cpp).
+// hamilton run DIR: calibrate (when the session has a calibration take), calibrate the subject
+// (when it has no skeleton.toml but a [subject] table: app/session_subject.h), reconstruct, solve
+// (when it has a skeleton.toml), each with its default options, and record the time of each stage
+// in DIR/results/timing.toml for `hamilton evaluate`; then the HTML report (app/cmd_report.cpp).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +10,7 @@
 
 #include "app/calibration_figures.h"
 #include "app/commands.h"
+#include "app/session_subject.h"
 #include "calib/calibrate_rig.h"
 #include "calib/session_corners.h"
 #include "core/error.h"
@@ -82,6 +85,27 @@ double Solve(const fs::path& dir) {
   return seconds;
 }
 
+void CalibrateSubjectStep(const fs::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  const SessionSubjectSummary s = CalibrateSessionSubject(dir);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (s.reconstructed)
+    std::printf(
+        "static       %d frames, %d of %d model markers labelled against the %s template "
+        "(height %.3f m from %s; %d matched, %.1f mm RMS) -> %s\n",
+        s.static_frames, s.labelled_markers, s.model_markers, s.model.c_str(), s.height_m,
+        s.height_source.c_str(), s.labelling.tpose_matched, 1000.0 * s.labelling.tpose_rms_m,
+        fs::relative(s.static_trial, dir).string().c_str());
+  double worst_mm = 0.0;
+  for (const MarkerResidual& r : s.calibration.calibration.residuals)
+    worst_mm = std::max(worst_mm, r.rms_mm);
+  std::printf(
+      "subject      model %s, %d static frames, worst marker residual %.2f mm RMS, %.2f s -> "
+      "skeleton.toml\n",
+      s.model.c_str(), s.calibration.calibration.frames_used, worst_mm, seconds);
+}
+
 // The report is the run's last step; the stages' results are written by then, so a report that
 // cannot be written (no JavaScript bundle in this build, say) is told on stderr and not fatal.
 void WriteReportStep(const fs::path& dir) {
@@ -119,6 +143,7 @@ void Run(const RunArgs& args) {
         "calibration/<camera>.mp4) and no rig.toml");
     std::printf("calibrate    skipped: using the existing rig.toml\n");
   }
+  if (!fs::exists(paths.skeleton_toml()) && session.subject) CalibrateSubjectStep(args.dir);
   timing.reconstruct_s = Reconstruct(args.dir, &timing.frames);
   if (fs::exists(paths.skeleton_toml())) {
     timing.solve_s = Solve(args.dir);
@@ -140,7 +165,9 @@ void RegisterRun(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run",
       "Run the whole pipeline on a session folder: calibrate (from the calibration take, when\n"
-      "there is one), reconstruct, solve (when there is a skeleton.toml). Stage times go to\n"
+      "there is one), calibrate the subject from the static take (when there is no skeleton.toml\n"
+      "and session.toml has a [subject] table), reconstruct, solve (when there is a\n"
+      "skeleton.toml). Stage times go to\n"
       "results/timing.toml; the HTML report to results/report/index.html.");
   cmd->add_option("DIR", args->dir, "session folder")->required();
   cmd->add_flag("--keep-rig", args->keep_rig,

@@ -13,6 +13,12 @@
 
 namespace hamilton {
 
+// [subject]: how `hamilton run` calibrates the subject when the session has no skeleton.toml.
+struct SessionSubject {
+  std::string model;        // a shipped model by name, or a model file (solve/model_reader.h)
+  std::string static_take;  // `static`: a folder of <camera>.csv centroids (static/) or a C3D/TRC
+};
+
 struct SessionConfig {
   std::string name;
   double rate_hz = 0.0;  // capture frame rate
@@ -32,6 +38,8 @@ struct SessionConfig {
   // [intrinsics] focal_px: the first focal length guess of every camera (pixels) when
   // calibration/intrinsics.toml is absent.
   std::optional<double> focal_px;
+  // [subject] model, static.
+  std::optional<SessionSubject> subject;
 };
 
 // Paths inside a session folder, in one place.
@@ -69,6 +77,11 @@ struct SessionPaths {
     return std::filesystem::exists(markers_c3d()) ? markers_c3d() : markers_trc();
   }
   std::filesystem::path truth() const { return root / "truth"; }
+  std::filesystem::path subject_toml() const { return root / "subject.toml"; }
+  // A static take of centroids: static/<camera>.csv (capture/'s format).
+  std::filesystem::path static_csv(const std::string& take, const std::string& camera) const {
+    return root / take / (camera + ".csv");
+  }
 };
 
 }  // namespace hamilton

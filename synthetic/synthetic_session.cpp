@@ -5,9 +5,12 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/subject_io.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "synthetic/bvh_motion.h"
+#include "synthetic/humanoid_measurements.h"
+#include "synthetic/random.h"
 
 namespace hamilton {
 
@@ -37,13 +40,17 @@ std::string SyntheticSessionOptions::Check() const {
   if (lframe_markers_m.size() < 3) return "lframe_markers_m needs at least three markers";
   if (lframe_frames < 1) return "lframe_frames must be at least 1";
   if (!(focal_guess_factor > 0.0)) return "focal_guess_factor must be positive";
+  if (!(scale_spread >= 0.0 && scale_spread <= 0.3)) return "scale_spread must be in [0, 0.3]";
+  if (!(limb_spread >= 0.0 && limb_spread <= 0.15)) return "limb_spread must be in [0, 0.15]";
+  if (model.empty()) return "model must name the subject's model";
   for (const auto& [what, problem] : {std::pair<const char*, std::string>{"rig", rig.Check()},
                                       {"humanoid", humanoid.Check()},
                                       {"walk", walk.Check()},
                                       {"board", board.Check()},
                                       {"calibration", calibration.Check()},
                                       {"capture", capture.Check()},
-                                      {"wand", wand.Check()}})
+                                      {"wand", wand.Check()},
+                                      {"static_take", static_take.Check()}})
     if (!problem.empty()) return std::string(what) + ": " + problem;
   return "";
 }
@@ -100,6 +107,12 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
 
   HumanoidOptions humanoid_options = options.humanoid;
   if (options.bvh_path.empty()) humanoid_options.root_xy = WalkStartXy(options.walk);
+  if (options.vary_subject) {
+    Rng rng = Rng::Stream(options.seed, "subject_proportions");
+    humanoid_options.scale *= rng.Uniform(1.0 - options.scale_spread, 1.0 + options.scale_spread);
+    humanoid_options.arm_factor = rng.Uniform(1.0 - options.limb_spread, 1.0 + options.limb_spread);
+    humanoid_options.leg_factor = rng.Uniform(1.0 - options.limb_spread, 1.0 + options.limb_spread);
+  }
   session.humanoid = MakeHumanoid(humanoid_options);
   if (options.bvh_path.empty()) {
     session.poses = GenerateWalk(session.humanoid, options.walk, options.rate_hz, num_frames);
@@ -129,6 +142,16 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   }
   session.capture = GenerateCaptureTake(session.rig, session.humanoid, session.poses,
                                         options.capture, options.seed);
+  const bool has_static = options.static_take.duration_s > 0.0 && options.humanoid.medial_markers;
+  if (has_static) {
+    session.static_poses =
+        StaticPoses(session.humanoid.skeleton, options.static_take, options.rate_hz);
+    // Its own noise and occlusions: the seed mixed so that no stream repeats the capture's.
+    session.static_take =
+        GenerateCaptureTake(session.rig, session.humanoid, session.static_poses, options.capture,
+                            options.seed ^ 0x5354415449435eedull);
+    session.subject = HumanoidMeasurements(session.humanoid, 2.0 * options.capture.marker_radius_m);
+  }
 
   SessionConfig& config = session.config;
   config.name = options.name;
@@ -137,6 +160,7 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   for (const Camera& camera : session.rig.cameras) config.cameras.push_back(camera.name);
   config.image_size = {options.rig.width, options.rig.height};
   if (options.board_take) config.board = options.board;
+  if (has_static) config.subject = SessionSubject{options.model, options.static_take.take};
   if (options.wand_take) {
     config.wand_markers_m = options.wand.markers_m;
     config.lframe_markers_m = options.lframe_markers_m;
@@ -183,8 +207,12 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
 
   WriteSessionToml(paths.session_toml(), session.config);
   note(paths.session_toml());
-  WriteSkeletonToml(paths.skeleton_toml(), session.humanoid.skeleton);
-  note(paths.skeleton_toml());
+  const bool has_static = session.config.subject.has_value();
+  if (has_static) {
+    WriteSubjectToml(paths.subject_toml(), session.subject,
+                     "the synthetic subject's measurements (synthetic/humanoid_measurements.h)");
+    note(paths.subject_toml());
+  }
 
   SyntheticWriteSummary summary;
   for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
@@ -212,6 +240,13 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
     WriteCentroidCsv(paths.capture_csv(name), session.capture.centroids[c]);
     note(paths.capture_csv(name));
   }
+  // The static take's centroids, also in an image session (its images are not rendered).
+  for (size_t c = 0; has_static && c < session.rig.cameras.size(); ++c) {
+    const fs::path path =
+        paths.static_csv(session.config.subject->static_take, session.rig.cameras[c].name);
+    WriteCentroidCsv(path, session.static_take.centroids[c]);
+    note(path);
+  }
   summary.centroids = session.capture.NumCentroids();
 
   const fs::path truth = paths.truth();
@@ -228,6 +263,11 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
   note(truth / "joints.csv");
   WriteVisibilityCsv(truth / "visibility.csv", session.humanoid.skeleton, session.capture);
   note(truth / "visibility.csv");
+  if (has_static) {
+    joints.poses = session.static_poses;
+    WriteJointsCsv(truth / "static_joints.csv", joints);
+    note(truth / "static_joints.csv");
+  }
 
   summary.files = written.size();
   for (const fs::path& path : written) summary.bytes += fs::file_size(path);

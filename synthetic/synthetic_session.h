@@ -13,12 +13,14 @@
 #include "core/rig.h"
 #include "core/session.h"
 #include "core/skeleton.h"
+#include "core/subject.h"
 #include "core/trajectories.h"
 #include "synthetic/board_take.h"
 #include "synthetic/capture.h"
 #include "synthetic/humanoid.h"
 #include "synthetic/motion.h"
 #include "synthetic/rig_generator.h"
+#include "synthetic/static_take.h"
 #include "synthetic/wand_take.h"
 
 namespace hamilton {
@@ -30,6 +32,17 @@ struct SyntheticSessionOptions {
   uint64_t seed = 1;        // every random choice derives from it
   SyntheticRigOptions rig;
   HumanoidOptions humanoid;
+  // The subject's proportions drawn from the seed, so that the truth is not the model's nominal
+  // body: humanoid.scale times a factor in [1 - scale_spread, 1 + scale_spread], arm and leg
+  // factors in [1 - limb_spread, 1 + limb_spread] (uniform).
+  bool vary_subject = true;
+  double scale_spread = 0.1;
+  double limb_spread = 0.05;
+  // The static trial (static/<camera>.csv) and the subject's model: session.toml [subject] names
+  // them, and subject.toml holds the lab's measurements (synthetic/humanoid_measurements.h), when
+  // the humanoid carries the medial markers its model needs and static.duration_s > 0.
+  StaticTakeOptions static_take;
+  std::string model = "humanoid";
   WalkOptions walk;
   // When set, the motion comes from this BVH file (CMU-style joint names, Y up; see
   // synthetic/bvh_motion.h) instead of the procedural walk, after walk.tpose_s of T-pose.
@@ -68,16 +81,19 @@ SyntheticSessionOptions SyntheticPreset(const std::string& name);
 
 struct SyntheticSession {
   SyntheticSessionOptions options;
-  SessionConfig config;  // session.toml
-  Rig rig;               // the true rig (truth/rig.toml)
-  Humanoid humanoid;     // skeleton.toml and truth/skeleton.toml (the template is the truth)
-  std::vector<SkeletonPose> poses;      // the true motion, one pose per capture frame
-  MarkerTrajectories markers;           // the true marker positions (truth/markers.trc)
-  BoardTake calibration;                // calibration/<camera>.corners.csv
-  BoardTake floor;                      // calibration/floor/<camera>.corners.csv
-  WandTake wand;                        // calibration/wand/<camera>.csv (when options.wand_take)
-  std::vector<CameraCentroids> lframe;  // calibration/lframe/<camera>.csv (likewise)
-  CaptureTake capture;                  // capture/<camera>.csv
+  SessionConfig config;                    // session.toml
+  Rig rig;                                 // the true rig (truth/rig.toml)
+  Humanoid humanoid;                       // the true subject: truth/skeleton.toml
+  std::vector<SkeletonPose> poses;         // the true motion, one pose per capture frame
+  std::vector<SkeletonPose> static_poses;  // the static take's (truth/static_joints.csv)
+  CaptureTake static_take;                 // static/<camera>.csv (empty without a static take)
+  SubjectMeasurements subject;             // subject.toml (empty without a static take)
+  MarkerTrajectories markers;              // the true marker positions (truth/markers.trc)
+  BoardTake calibration;                   // calibration/<camera>.corners.csv
+  BoardTake floor;                         // calibration/floor/<camera>.corners.csv
+  WandTake wand;                           // calibration/wand/<camera>.csv (when options.wand_take)
+  std::vector<CameraCentroids> lframe;     // calibration/lframe/<camera>.csv (likewise)
+  CaptureTake capture;                     // capture/<camera>.csv
 };
 
 // Throws std::invalid_argument for invalid options, InputError for an unreadable BVH file.
@@ -93,11 +109,12 @@ struct SyntheticWriteSummary {
 };
 
 // Writes the session folder into `dir` (created; existing files of the same names are replaced):
-// session.toml, skeleton.toml, calibration/<camera>.corners.csv,
-// calibration/floor/<camera>.corners.csv (cameras that see the floor board), capture/<camera>.csv,
-// truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv}. Nothing from truth/ is
-// written elsewhere except skeleton.toml, which is the subject template (equal to the truth until
-// subject calibration exists). Throws std::runtime_error on I/O failure.
+// session.toml, calibration/<camera>.corners.csv, calibration/floor/<camera>.corners.csv (cameras
+// that see the floor board), capture/<camera>.csv, with a static take static/<camera>.csv and
+// subject.toml, and truth/{rig.toml, skeleton.toml, markers.trc, joints.csv, visibility.csv,
+// static_joints.csv}. Nothing from truth/ is written elsewhere: there is no skeleton.toml, which
+// `hamilton run` calibrates from the static take (a test that means to give a stage the true
+// skeleton copies truth/skeleton.toml itself). Throws std::runtime_error on I/O failure.
 struct SyntheticWriteOptions {
   // Write what the cameras deliver as files: capture/<camera>.csv and the corner files. An image
   // session (`hamilton synth --images`) leaves them out, so that the pipeline starts from pixels.

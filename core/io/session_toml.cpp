@@ -140,6 +140,11 @@ SessionConfig ReadSessionToml(const std::filesystem::path& path) {
   if (root.Has("board")) session.board = ReadBoard(root.SubTable("board"));
   if (root.Has("wand")) session.wand_markers_m = ReadWand(root.SubTable("wand"));
   if (root.Has("lframe")) session.lframe_markers_m = ReadLFrame(root.SubTable("lframe"));
+  if (const std::optional<Table> subject = root.OptionalSubTable("subject")) {
+    session.subject = SessionSubject{subject->String("model"), subject->String("static")};
+    if (session.subject->model.empty()) subject->Fail("model", "must name a model");
+    if (session.subject->static_take.empty()) subject->Fail("static", "must name the static take");
+  }
   if (const std::optional<Table> intrinsics = root.OptionalSubTable("intrinsics")) {
     session.focal_px = intrinsics->Double("focal_px");
     if (!(*session.focal_px > 0.0)) intrinsics->Fail("focal_px", "must be positive (pixels)");
@@ -175,6 +180,9 @@ void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& se
   }
   if (session.focal_px)
     out << "\n[intrinsics]\nfocal_px = " << toml_util::Float(*session.focal_px) << "\n";
+  if (session.subject)
+    out << "\n[subject]\nmodel = " << toml_util::Quote(session.subject->model)
+        << "\nstatic = " << toml_util::Quote(session.subject->static_take) << "\n";
   const std::string text = out.str();
   WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
 }
