@@ -62,7 +62,13 @@ struct ReconstructionEvaluation {
 struct SolveEvaluation {
   // Geodesic angle 2 acos(|<q_est, q_true>|) over frames and the segments whose rotation the
   // markers determine (a segment with markers on it or below it); the others are listed as
-  // unobserved.
+  // unobserved. DESIGN.md compares each joint's change since the static pose: with
+  // D(s) = R_world_from_s(t) R_world_from_s(static)^T, joint = D(parent)^T D(child). The static
+  // pose of a calibrated skeleton is its rest pose (calibration makes the static pose the rest
+  // pose), and so is the truth's (the synthetic static take sways about the rest pose with zero
+  // mean, synthetic/static_take.h); at rest every segment frame is parallel to the world
+  // (core/skeleton.h), so R_world_from_s(static) = I and the joint is the rotation relative to the
+  // parent that joints.csv holds, which is what is compared, segment by segment by name.
   double joint_angle_rmse_deg = 0.0;
   double joint_angle_max_deg = 0.0;
   // Model markers (forward kinematics of the solved pose) against the reconstructed markers the
@@ -75,6 +81,25 @@ struct SolveEvaluation {
   std::vector<double> joint_angle_rmse_per_frame_deg;
 };
 
+// The calibrated skeleton (DIR/skeleton.toml) against truth/skeleton.toml.
+struct SkeletonEvaluation {
+  // Segment lengths: for every non-root segment of both (by name, with the same parent), the
+  // distance from its parent's joint to its own (|offset_in_parent|), calibrated - true, mm.
+  double segment_length_rms_mm = 0.0;
+  double segment_length_max_mm = 0.0;
+  int segments = 0;
+  // Marker offsets: for every marker of both on the same segment, |offset_in_segment calibrated -
+  // true|, mm (the rest frames of both are parallel to the world, so the offsets compare as
+  // vectors; the error includes the error of the segment's origin).
+  double marker_offset_rms_mm = 0.0;
+  double marker_offset_max_mm = 0.0;
+  int markers = 0;
+  std::vector<std::string> segment_names;  // compared, with their errors (mm)
+  std::vector<double> segment_errors_mm;
+};
+
+SkeletonEvaluation EvaluateSkeleton(const Skeleton& calibrated, const Skeleton& truth);
+
 struct TimingEvaluation {
   std::optional<double> calibrate_s, reconstruct_s, solve_s;
   int frames = 0;
@@ -86,6 +111,8 @@ struct SessionEvaluation {
   std::optional<CalibrationEvaluation> calibration;
   std::optional<ReconstructionEvaluation> reconstruction;
   std::optional<SolveEvaluation> solve;
+  // DIR/skeleton.toml against truth/skeleton.toml, when both exist (zero errors for a copy).
+  std::optional<SkeletonEvaluation> skeleton;
   TimingEvaluation timing;
 };
 
@@ -98,6 +125,8 @@ ReconstructionEvaluation EvaluateReconstruction(const MarkerTrajectories& output
                                                 const std::vector<int>& truth_views,
                                                 const EvaluationOptions& options = {});
 
+// `skeleton` is the one the solve used (its markers give the residuals and which segments are
+// observed); joints are matched by segment name.
 SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved,
                               const JointsTake& truth, const MarkerTrajectories& observed);
 

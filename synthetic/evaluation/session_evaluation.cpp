@@ -106,8 +106,12 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
       views = ReadVisibility(truth / "visibility.csv", truth_markers);
     evaluation.reconstruction = EvaluateReconstruction(*observed, truth_markers, views, options);
   }
+  // The skeleton the solve used (a calibrated one, or a copy of the truth), else the truth's.
   const fs::path skeleton_path =
-      fs::exists(truth / "skeleton.toml") ? truth / "skeleton.toml" : paths.skeleton_toml();
+      fs::exists(paths.skeleton_toml()) ? paths.skeleton_toml() : truth / "skeleton.toml";
+  if (fs::exists(paths.skeleton_toml()) && fs::exists(truth / "skeleton.toml"))
+    evaluation.skeleton = EvaluateSkeleton(ReadSkeletonToml(paths.skeleton_toml()),
+                                           ReadSkeletonToml(truth / "skeleton.toml"));
   if (observed && fs::exists(results / "joints.csv") && fs::exists(truth / "joints.csv") &&
       fs::exists(skeleton_path)) {
     evaluation.solve =
@@ -148,10 +152,21 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
     const SolveEvaluation& s = *e.solve;
     out << "  \"solve\": {\"joint_angle_rmse_deg\": " << Number(s.joint_angle_rmse_deg)
         << ", \"joint_angle_max_deg\": " << Number(s.joint_angle_max_deg)
-        << ", \"marker_residual_rmse_mm\": " << Number(s.marker_residual_rmse_mm) << "},\n";
+        << ", \"marker_residual_rmse_mm\": " << Number(s.marker_residual_rmse_mm);
   } else {
     out << "  \"solve\": {\"joint_angle_rmse_deg\": null, \"joint_angle_max_deg\": null, "
-           "\"marker_residual_rmse_mm\": null},\n";
+           "\"marker_residual_rmse_mm\": null";
+  }
+  if (e.skeleton) {
+    const SkeletonEvaluation& k = *e.skeleton;
+    out << ", \"segment_length_error_mm\": {\"rms\": " << Number(k.segment_length_rms_mm)
+        << ", \"max\": " << Number(k.segment_length_max_mm) << ", \"segments\": " << k.segments
+        << "}, \"marker_offset_error_mm\": {\"rms\": " << Number(k.marker_offset_rms_mm)
+        << ", \"max\": " << Number(k.marker_offset_max_mm) << ", \"markers\": " << k.markers
+        << "}},\n";
+  } else {
+    out << ", \"segment_length_error_mm\": {\"rms\": null, \"max\": null}, "
+           "\"marker_offset_error_mm\": {\"rms\": null, \"max\": null}},\n";
   }
   const TimingEvaluation& t = e.timing;
   out << "  \"timing\": {\"calibrate_s\": " << Optional(t.calibrate_s)
@@ -216,6 +231,15 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     }
   } else {
     row("(not run)", "");
+  }
+  if (e.skeleton) {
+    const SkeletonEvaluation& k = *e.skeleton;
+    row("segment length error (mm) RMS/max", Number(k.segment_length_rms_mm, 3) + " / " +
+                                                 Number(k.segment_length_max_mm, 3) + "  (" +
+                                                 std::to_string(k.segments) + " segments)");
+    row("marker offset error (mm) RMS/max", Number(k.marker_offset_rms_mm, 3) + " / " +
+                                                Number(k.marker_offset_max_mm, 3) + "  (" +
+                                                std::to_string(k.markers) + " markers)");
   }
   const TimingEvaluation& t = e.timing;
   if (t.frames > 0) {
