@@ -1,7 +1,9 @@
-// The whole chain on the `tiny` synthetic session: synth -> calibrate -> reconstruct -> solve ->
-// evaluate, through the same library calls as `hamilton run`. The estimators read only the session
-// folder (never truth/); the evaluation compares with truth/. Tolerances come from the noise the
-// generator injects, propagated as written next to each assertion.
+// The whole chain on the `tiny` synthetic session: synth -> calibrate -> subject calibration from
+// the static take -> reconstruct -> solve -> evaluate, through the same library calls as
+// `hamilton run`; and, for comparison, the same session given the true skeleton (a copy of
+// truth/skeleton.toml, as a test of the other stages would give it). The estimators read only the
+// session folder (never truth/); the evaluation compares with truth/. Tolerances come from the
+// noise the generator injects, propagated as written next to each assertion.
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -10,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/session_subject.h"
 #include "calib/calibrate_rig.h"
 #include "core/io/text_io.h"
 #include "reconstruct/reconstruct_session.h"
@@ -62,13 +65,29 @@ class TinyPipeline : public ::testing::Test {
     calibration_ = new RigCalibrationSummary;
     WriteRigToml(SessionPaths(*dir_).rig_toml(),
                  CalibrateSession(*dir_, calibration, calibration_));
+    // The copy that gets the true skeleton, before the subject is calibrated.
+    true_skeleton_dir_ = new std::filesystem::path(dir_->string() + "_true_skeleton");
+    std::filesystem::remove_all(*true_skeleton_dir_);
+    std::filesystem::copy(*dir_, *true_skeleton_dir_, std::filesystem::copy_options::recursive);
+    std::filesystem::copy_file(*true_skeleton_dir_ / "truth" / "skeleton.toml",
+                               *true_skeleton_dir_ / "skeleton.toml");
+
+    subject_ = new SessionSubjectSummary(CalibrateSessionSubject(*dir_));
     reconstruction_ = new ReconstructSummary(ReconstructSession(*dir_));
     solve_ = new SolveSessionSummary(SolveSession(*dir_));
     evaluation_ = new SessionEvaluation(EvaluateSessionDir(*dir_));
+
+    ReconstructSession(*true_skeleton_dir_);
+    SolveSession(*true_skeleton_dir_);
+    true_skeleton_evaluation_ = new SessionEvaluation(EvaluateSessionDir(*true_skeleton_dir_));
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(*dir_);
+    std::filesystem::remove_all(*true_skeleton_dir_);
     delete dir_;
+    delete true_skeleton_dir_;
+    delete subject_;
+    delete true_skeleton_evaluation_;
     delete session_;
     delete calibration_;
     delete reconstruction_;
@@ -76,6 +95,9 @@ class TinyPipeline : public ::testing::Test {
     delete evaluation_;
   }
   static std::filesystem::path* dir_;
+  static std::filesystem::path* true_skeleton_dir_;
+  static SessionSubjectSummary* subject_;
+  static SessionEvaluation* true_skeleton_evaluation_;
   static SyntheticSession* session_;
   static RigCalibrationSummary* calibration_;
   static ReconstructSummary* reconstruction_;
@@ -84,6 +106,9 @@ class TinyPipeline : public ::testing::Test {
 };
 
 std::filesystem::path* TinyPipeline::dir_ = nullptr;
+std::filesystem::path* TinyPipeline::true_skeleton_dir_ = nullptr;
+SessionSubjectSummary* TinyPipeline::subject_ = nullptr;
+SessionEvaluation* TinyPipeline::true_skeleton_evaluation_ = nullptr;
 SyntheticSession* TinyPipeline::session_ = nullptr;
 RigCalibrationSummary* TinyPipeline::calibration_ = nullptr;
 ReconstructSummary* TinyPipeline::reconstruction_ = nullptr;
@@ -133,9 +158,42 @@ TEST_F(TinyPipeline, JointRotationsAreRecovered) {
   EXPECT_EQ(solve_->solve.solved_frames, solve_->solve.frames);
 }
 
+TEST_F(TinyPipeline, TheSubjectIsCalibratedFromTheStaticTake) {
+  EXPECT_TRUE(subject_->reconstructed);
+  EXPECT_EQ(subject_->labelled_markers, subject_->model_markers);  // every marker labelled
+  EXPECT_EQ(subject_->static_frames, 120);
+  ASSERT_TRUE(evaluation_->skeleton.has_value());
+  ASSERT_TRUE(evaluation_->reconstruction.has_value());
+  const SkeletonEvaluation& k = *evaluation_->skeleton;
+  EXPECT_EQ(k.segments, 21);
+  EXPECT_EQ(k.markers, 45);
+  // A joint centre is a mean of markers, or one marker moved by a measured length: its error is
+  // about one marker's reconstruction error r (measured on the capture, calibration errors
+  // included; averaging over the static frames removes only the noise part). A length or an offset
+  // is a difference of two such points (sqrt(2) r); the measurements' rounding (0.1 mm, halved by
+  // the widths) adds up to 0.05 mm. Bound: 2 r + 0.05 mm.
+  const double bound_mm = 2.0 * evaluation_->reconstruction->marker_rmse_mm + 0.05;
+  EXPECT_LT(k.segment_length_rms_mm, bound_mm);
+  EXPECT_LT(k.marker_offset_rms_mm, bound_mm);
+  std::printf("subject: segment lengths %.3f mm RMS, marker offsets %.3f mm RMS (bound %.3f)\n",
+              k.segment_length_rms_mm, k.marker_offset_rms_mm, bound_mm);
+}
+
+TEST_F(TinyPipeline, TheCalibratedSkeletonSolvesAsWellAsTheTrueOne) {
+  ASSERT_TRUE(evaluation_->solve.has_value());
+  ASSERT_TRUE(true_skeleton_evaluation_->solve.has_value());
+  const double calibrated = evaluation_->solve->joint_angle_rmse_deg;
+  const double truth = true_skeleton_evaluation_->solve->joint_angle_rmse_deg;
+  // The bar (on `small`): within 1.25 x of the same run given the true skeleton.
+  EXPECT_LT(calibrated, 1.25 * truth);
+  std::printf("joint angles: %.3f deg RMS calibrated, %.3f with the true skeleton (%.3f x)\n",
+              calibrated, truth, calibrated / truth);
+}
+
 TEST_F(TinyPipeline, ResultsAreWrittenInTheSessionFolder) {
   const SessionPaths paths(*dir_);
-  for (const char* name : {"markers.c3d", "markers.trc", "joints.csv", "motion.bvh"})
+  EXPECT_TRUE(std::filesystem::exists(paths.skeleton_toml()));
+  for (const char* name : {"markers.c3d", "markers.trc", "joints.csv", "motion.bvh", "static.trc"})
     EXPECT_TRUE(std::filesystem::exists(paths.results() / name)) << name;
   EXPECT_EQ(reconstruction_->frames, session_->config.frames);
 }

@@ -25,6 +25,9 @@ ReconstructionEvaluation ReconstructPreset(const std::string& preset, uint64_t s
   const fs::path dir = testing::TempDir() / preset;
   WriteSyntheticSession(GenerateSyntheticSession(options), dir);
   fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");
+  // Labelling against the true skeleton: this tests reconstruction, not subject calibration
+  // (tests/e2e/pipeline_test.cpp calibrates the subject as `hamilton run` does).
+  fs::copy_file(dir / "truth" / "skeleton.toml", dir / "skeleton.toml");
   *summary = ReconstructSession(dir);
   const SessionEvaluation evaluation = EvaluateSessionDir(dir);
   EXPECT_TRUE(evaluation.reconstruction.has_value());
@@ -69,6 +72,9 @@ TEST(SyntheticSession, ReconstructsWithoutBoardOrCalibrationTake) {
   WriteSyntheticSession(session, dir);
   fs::remove_all(dir / "calibration");
   fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");
+  // Labelling against the true skeleton: this tests reconstruction, not subject calibration
+  // (tests/e2e/pipeline_test.cpp calibrates the subject as `hamilton run` does).
+  fs::copy_file(dir / "truth" / "skeleton.toml", dir / "skeleton.toml");
   ASSERT_FALSE(ReadSessionToml(dir / "session.toml").board.has_value());
   const ReconstructSummary summary = ReconstructSession(dir);
   EXPECT_TRUE(summary.labelled);

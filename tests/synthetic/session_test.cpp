@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/io/subject_io.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "tests/testing.h"
@@ -65,11 +66,24 @@ TEST(SyntheticSession, TinyPresetWritesAFolderTheReadersRead) {
               1e-9);
   }
 
-  const Skeleton skeleton = ReadSkeletonToml(paths.skeleton_toml());
+  // The true skeleton stays in truth/: the subject is calibrated from the static take, which
+  // session.toml [subject] names with the model, and subject.toml's measurements.
+  EXPECT_FALSE(fs::exists(paths.skeleton_toml())) << "the true skeleton must stay in truth/";
+  const Skeleton skeleton = ReadSkeletonToml(paths.truth() / "skeleton.toml");
   EXPECT_EQ(skeleton.Check(), "");
   EXPECT_EQ(skeleton.segments.size(), 22u);
   EXPECT_EQ(skeleton.markers.size(), 45u);
-  EXPECT_EQ(Slurp(paths.skeleton_toml()), Slurp(paths.truth() / "skeleton.toml"));
+  ASSERT_TRUE(config.subject.has_value());
+  EXPECT_EQ(config.subject->model, "humanoid");
+  EXPECT_EQ(config.subject->static_take, "static");
+  const SubjectMeasurements subject = ReadSubjectToml(paths.subject_toml());
+  for (const SubjectValue& v : {*subject.Find("Height"), *subject.Find("LeftKneeWidth")})
+    EXPECT_GT(v.value, 50.0);
+  ASSERT_EQ(session.static_poses.size(), 120u);  // 1 s at 120 Hz
+  const CameraCentroids still = ReadCentroidCsv(paths.static_csv("static", "cam_01"), 0);
+  EXPECT_EQ(still.frames.size(), 120u);
+  const JointsTake static_joints = ReadJointsCsv(paths.truth() / "static_joints.csv");
+  EXPECT_EQ(static_joints.poses.size(), 120u);
 
   size_t centroids = 0, corners = 0;
   for (size_t c = 0; c < config.cameras.size(); ++c) {
