@@ -25,6 +25,8 @@ const std::filesystem::path& SessionDir() {
     SyntheticSessionOptions options = SyntheticPreset("small");
     options.seed = 11;
     WriteSyntheticSession(GenerateSyntheticSession(options), d);
+    // The stages' speed with the true skeleton (subject calibration is not timed here).
+    std::filesystem::copy_file(d / "truth" / "skeleton.toml", d / "skeleton.toml");
     return d;
   }();
   return dir;

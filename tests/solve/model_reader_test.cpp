@@ -174,6 +174,74 @@ TEST(ModelReader, ShippedModelsAreFoundByName) {
   EXPECT_EQ(lower.angles.size(), 10u);
   EXPECT_EQ(full.angles.size(), 24u);
   EXPECT_THROW(LoadModel("no-such-model"), InputError);
+  const Model humanoid = LoadModel("humanoid");
+  EXPECT_EQ(humanoid.segments.size(), 22u);
+  EXPECT_EQ(humanoid.markers.size(), 45u);
+  EXPECT_EQ(humanoid.template_markers.size(), 45u);
+  EXPECT_DOUBLE_EQ(humanoid.template_height_m, 1.765);
+}
+
+// A rest-pose model: world frames, the interpolate and harrington methods, a marker template.
+constexpr const char* kRestPose = R"([model]
+name = "rest"
+
+[[segment]]
+name = "pelvis"
+markers = ["LASI", "RASI", "LPSI", "RPSI"]
+frame = { method = "world", origin = "mid" }
+
+[[segment]]
+name = "thigh"
+parent = "pelvis"
+markers = ["LKNE"]
+frame = { method = "world", origin = "LHJC" }
+
+[[point]]
+name = "LHJC"
+method = "harrington"
+pelvis = ["LASI", "RASI", "LPSI", "RPSI"]
+side = "left"
+
+[[point]]
+name = "mid"
+method = "interpolate"
+from = "LHJC"
+to = "LKNE"
+fraction = 0.25
+
+[template]
+height_m = 1.7
+
+[template.markers]
+LASI = [-0.1, 0.1, 1.0]
+RASI = [0.1, 0.1, 1.0]
+LPSI = [-0.05, -0.1, 1.0]
+RPSI = [0.05, -0.1, 1.0]
+LKNE = [-0.1, 0.0, 0.5]
+)";
+
+TEST(ModelReader, ReadsRestPoseModelsAndTheirTemplate) {
+  const Model model = ReadModel(Write(kRestPose));
+  EXPECT_EQ(model.segments[1].frame.method, FrameMethod::kWorld);
+  const ModelPoint& hip = model.points[model.FindPoint("LHJC")];
+  EXPECT_EQ(hip.method, PointMethod::kHarrington);
+  EXPECT_TRUE(hip.left);
+  EXPECT_EQ(hip.inputs.size(), 4u);
+  EXPECT_DOUBLE_EQ(model.points[model.FindPoint("mid")].fraction, 0.25);
+  ASSERT_EQ(model.template_markers.size(), 5u);
+  EXPECT_EQ(model.template_markers[4].first, "LKNE");
+  EXPECT_DOUBLE_EQ(model.template_markers[4].second.z(), 0.5);
+}
+
+TEST(ModelReader, BadRestPoseEntriesAreErrors) {
+  std::string e = ErrorOf(Replace(kRestPose, "fraction = 0.25", "fraction = 1.5"));
+  EXPECT_NE(e.find("fraction"), std::string::npos) << e;
+  e = ErrorOf(Replace(kRestPose, "LKNE = [-0.1, 0.0, 0.5]\n", ""));
+  EXPECT_NE(e.find("LKNE"), std::string::npos) << e;
+  EXPECT_NE(e.find("template"), std::string::npos) << e;
+  e = ErrorOf(Replace(kRestPose, "pelvis = [\"LASI\", \"RASI\", \"LPSI\", \"RPSI\"]",
+                      "pelvis = [\"LASI\", \"RASI\"]"));
+  EXPECT_NE(e.find("want 4 names"), std::string::npos) << e;
 }
 
 }  // namespace
