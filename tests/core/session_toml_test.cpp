@@ -1,3 +1,5 @@
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -83,6 +85,27 @@ TEST(SessionToml, WandLFrameAndIntrinsicsRoundTrip) {
   EXPECT_EQ(back.lframe_markers_m, session.lframe_markers_m);
   ASSERT_TRUE(back.focal_px.has_value());
   EXPECT_EQ(*back.focal_px, 1187.5);
+}
+
+TEST(SessionToml, SubjectTableRoundTripAndNeedsBothKeys) {
+  const fs::path dir = testing::TempDir();
+  SessionConfig session;
+  session.rate_hz = 120.0;
+  session.cameras = {"cam_01", "cam_02"};
+  session.subject = SessionSubject{"humanoid", "static"};
+  WriteSessionToml(dir / "session.toml", session);
+  const SessionConfig back = ReadSessionToml(dir / "session.toml");
+  ASSERT_TRUE(back.subject.has_value());
+  EXPECT_EQ(back.subject->model, "humanoid");
+  EXPECT_EQ(back.subject->static_take, "static");
+  std::ofstream(dir / "bad.toml") << "[session]\nrate_hz = 100.0\ncameras = [\"a\", \"b\"]\n"
+                                     "[subject]\nmodel = \"cgm1\"\n";
+  try {
+    ReadSessionToml(dir / "bad.toml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("static"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SessionToml, AprilGridTagOrder) {

@@ -82,6 +82,18 @@ TEST(SubjectIo, ProcessingGroupUsesViconNamesAndTheFirstOfDuplicates) {
   EXPECT_TRUE(SubjectFromC3dProcessing(C3dFile{}, "x").values.empty());
 }
 
+TEST(SubjectIo, WriteSubjectTomlReadsBackExactly) {
+  SubjectMeasurements m;
+  m.Set("Height", 1742.3, "lab");
+  m.Set("MarkerDiameter", 14.0, "lab");
+  m.Set("LeftKneeWidth", 0.1 + 0.2, "lab");  // not a short decimal
+  const fs::path path = testing::TempDir() / "subject.toml";
+  WriteSubjectToml(path, m, "measured");
+  const SubjectMeasurements back = ReadSubjectToml(path);
+  ASSERT_EQ(back.values.size(), 3u);
+  for (const auto& [name, value] : m.values) EXPECT_EQ(*back.Get(name), value.value) << name;
+}
+
 TEST(SubjectIo, MergeFallbackKeepsTheFirstSource) {
   SubjectMeasurements a, b;
   a.Set("LeftLegLength", 900.0, "subject.toml");
