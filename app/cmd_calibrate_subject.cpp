@@ -1,11 +1,13 @@
 // `hamilton calibrate-subject STATIC --model NAME [--subject FILE] --out skeleton.toml`: subject
-// calibration from a static trial (solve/calibrate_subject.h).
+// calibration from a static trial (solve/calibrate_subject.h); `hamilton calibrate-subject DIR`:
+// the subject step of `hamilton run` alone, on a session (app/session_subject.h).
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "app/commands.h"
+#include "app/session_subject.h"
 #include "solve/calibrate_subject.h"
 
 namespace hamilton::app {
@@ -19,7 +21,28 @@ struct CalibrateSubjectFlags {
   std::string out;
 };
 
+void RunOnSession(const std::filesystem::path& dir) {
+  CheckInput(std::filesystem::is_regular_file(dir / "session.toml"), dir.string(), "",
+             "not a session folder (no session.toml)");
+  const SessionSubjectSummary s = CalibrateSessionSubject(dir);
+  if (s.reconstructed)
+    std::printf(
+        "static take: %d frames, %d of %d model markers labelled against the %s template "
+        "(height %.3f m from %s) -> %s\n",
+        s.static_frames, s.labelled_markers, s.model_markers, s.model.c_str(), s.height_m,
+        s.height_source.c_str(), s.static_trial.string().c_str());
+  std::printf("%s", s.calibration.Format().c_str());
+  std::printf("wrote %s\n", s.skeleton_path.string().c_str());
+}
+
 void RunCalibrateSubject(const CalibrateSubjectFlags& flags) {
+  if (std::filesystem::is_directory(flags.static_trial)) {
+    CheckInput(flags.out.empty() && flags.subject.empty(), flags.static_trial, "--out, --subject",
+               "a session folder takes its model, static take and subject.toml from "
+               "session.toml [subject] and writes DIR/skeleton.toml");
+    return RunOnSession(flags.static_trial);
+  }
+  CheckInput(!flags.out.empty(), "", "--out", "required with a static trial file");
   CheckInput(std::filesystem::is_regular_file(flags.static_trial), flags.static_trial, "",
              "no such file");
   std::optional<std::filesystem::path> subject;
@@ -45,13 +68,17 @@ void RegisterCalibrateSubject(CLI::App& app) {
       "Subject calibration from a static trial (C3D or TRC): joint centres and the model's static\n"
       "offsets, measurements from --subject (subject.toml or a Vicon .vsk), else the static C3D's\n"
       "PROCESSING group, else the model's regressions. Prints what it used and estimated, with\n"
-      "units, and a per-marker residual table; writes the calibrated subject (docs/models.md).");
-  cmd->add_option("static", flags->static_trial, "static trial, .c3d or .trc")->required();
+      "units, and a per-marker residual table; writes the calibrated subject (docs/models.md).\n"
+      "On a session folder DIR: the subject step of `hamilton run` alone (session.toml [subject]:\n"
+      "the model and the static take, labelled against the model's template when it is\n"
+      "centroids; DIR/subject.toml), writing DIR/skeleton.toml (docs/subject_calibration.md).");
+  cmd->add_option("static", flags->static_trial, "static trial, .c3d or .trc, or a session folder")
+      ->required();
   cmd->add_option("--model", flags->model, "model: cgm1 (Plug-in Gait, full body) or cgm1-lower")
       ->capture_default_str();
   cmd->add_option("--subject", flags->subject, "subject measurements: subject.toml or FILE.vsk");
-  cmd->add_option("--out", flags->out, "the calibrated subject to write (skeleton.toml)")
-      ->required();
+  cmd->add_option("--out", flags->out,
+                  "the calibrated subject to write (skeleton.toml); required with a file");
   cmd->callback([flags] { RunCalibrateSubject(*flags); });
 }
 

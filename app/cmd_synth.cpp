@@ -47,9 +47,14 @@ std::string PresetHelp() {
       "0.2 px, 2 % of markers lost, overlapping blobs merged, 3 static reflections per camera "
       "(in 90 % of frames), 0.3 spurious blobs per frame; an L-frame of 4 markers at the origin "
       "seen for 600 frames; [intrinsics] focal_px 7.5 % above the rig's mean focal length.\n"
-      "Writes session.toml, skeleton.toml (the template equals the truth until subject "
-      "calibration exists), calibration/<cam>.corners.csv, calibration/floor/<cam>.corners.csv, "
-      "capture/<cam>.csv and truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv}.";
+      "The subject's size (0.9-1.1 x) and arm and leg proportions (0.95-1.05 x) vary with the "
+      "seed; a static take of 1 s in the T-pose (static/<cam>.csv centroids, also with --images) "
+      "calibrates it (`hamilton run`; model `humanoid`, subject.toml with the lab's "
+      "measurements).\n"
+      "Writes session.toml (with [subject]), subject.toml, calibration/<cam>.corners.csv, "
+      "calibration/floor/<cam>.corners.csv, capture/<cam>.csv, static/<cam>.csv and "
+      "truth/{rig.toml,skeleton.toml,markers.trc,joints.csv,visibility.csv,static_joints.csv}; "
+      "no skeleton.toml: the true skeleton stays in truth/.";
   return text;
 }
 

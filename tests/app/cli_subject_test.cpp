@@ -117,5 +117,41 @@ TEST(CliSubject, BadInputExitsTwoNamingTheProblem) {
   EXPECT_FALSE(fs::exists(dir / "o" / "angles.csv"));
 }
 
+// A synthetic session has no skeleton.toml: `hamilton run` calibrates the subject from its static
+// take (model humanoid), then reconstructs and solves; `calibrate-subject DIR` does that step
+// alone.
+TEST(CliSubject, RunCalibratesTheSubjectOfASyntheticSession) {
+  const fs::path dir = testing::TempDir() / "session";
+  ASSERT_EQ(Hamilton("synth --preset tiny --seed 5 --out " + dir.string()).status, 0);
+  ASSERT_FALSE(fs::exists(dir / "skeleton.toml"));
+  fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");  // no calibration: faster
+  const Result run = Hamilton("run " + dir.string() + " --keep-rig --no-report");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("45 of 45 model markers labelled"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("subject      model humanoid"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("45 markers (labelled)"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::exists(dir / "skeleton.toml"));
+  EXPECT_TRUE(fs::exists(dir / "results" / "joints.csv"));
+
+  fs::remove(dir / "skeleton.toml");
+  const Result alone = Hamilton("calibrate-subject " + dir.string());
+  EXPECT_EQ(alone.status, 0) << alone.output;
+  EXPECT_NE(alone.output.find("marker residuals"), std::string::npos) << alone.output;
+  EXPECT_TRUE(fs::exists(dir / "skeleton.toml"));
+  const Result out = Hamilton("calibrate-subject " + dir.string() + " --out x.toml");
+  EXPECT_EQ(out.status, 2) << out.output;
+}
+
+// A session whose [subject] names a static take that is not there: exit 2 naming session.toml.
+TEST(CliSubject, AMissingStaticTakeNamesSessionToml) {
+  const fs::path dir = testing::TempDir() / "session";
+  ASSERT_EQ(Hamilton("synth --preset tiny --out " + dir.string()).status, 0);
+  fs::remove_all(dir / "static");
+  const Result r = Hamilton("calibrate-subject " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("session.toml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[subject].static"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace hamilton
