@@ -59,7 +59,7 @@ const MarkerSpec kMarkers[] = {
     {"RBAK", "thorax", {0.08, -0.13, 1.36}, false, false},
     {"LSHO", "clavicle_l", {-0.19, -0.03, 1.54}, true, false},
     {"LUPA", "upperarm_l", {-0.34, -0.07, 1.515}, true, false},
-    {"LELB", "upperarm_l", {-0.48, -0.03, 1.515}, true, false},
+    {"LELB", "upperarm_l", {-0.48, -0.02, 1.515}, true, false},
     {"LFRM", "forearm_l", {-0.60, -0.065, 1.50}, true, false},
     {"LWRA", "forearm_l", {-0.72, 0.0, 1.47}, true, false},
     {"LWRB", "forearm_l", {-0.72, -0.06, 1.47}, true, false},

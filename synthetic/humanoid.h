@@ -33,9 +33,8 @@ struct HumanoidOptions {
   // Adds LKNM/RKNM (medial knee, on the thigh), LMED/RMED (medial malleolus, on the shank) and
   // LMT5/RMT5 (fifth metatarsal head, on the foot) to Plug-in Gait's 39 markers.
   bool medial_markers = true;
-  // The horizontal rest position of the body's centre line (the pelvis origin, midway between the
-  // hip centres, lies about 2 cm x scale in front of it and 0.93 m x scale above the floor),
-  // metres.
+  // The horizontal rest position of the body's centre line (the pelvis origin, the mean of the four
+  // pelvis markers, lies 1 cm x scale behind it and 1.015 m x scale above the floor), metres.
   Eigen::Vector2d root_xy = Eigen::Vector2d::Zero();
 
   // Empty when valid, else what is wrong.

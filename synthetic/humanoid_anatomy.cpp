@@ -47,7 +47,7 @@ void PlaceJointsFromMarkers(const NamedPoints& m, double scale, NamedPoints* joi
   const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
   j["thigh_l"] = HarringtonHip(m, -1.0);
   j["thigh_r"] = HarringtonHip(m, 1.0);
-  j["pelvis"] = 0.5 * (j["thigh_l"] + j["thigh_r"]);
+  j["pelvis"] = Mean(m, {"LASI", "RASI", "LPSI", "RPSI"});
   j["thorax"] = Mean(m, {"C7", "T10", "CLAV", "STRN"});
   j["spine_lower"] = j["pelvis"] + (j["thorax"] - j["pelvis"]) / 3.0;
   j["spine_upper"] = j["pelvis"] + 2.0 * (j["thorax"] - j["pelvis"]) / 3.0;

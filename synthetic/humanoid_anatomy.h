@@ -6,7 +6,7 @@
 // shared with solve/: synthetic code never shares estimation code with the stages it feeds.
 //
 //   hips (thigh_*)      Harrington (2007): pelvis width and depth from LASI, RASI, LPSI, RPSI
-//   pelvis (the root)   midway between the hip centres
+//   pelvis (the root)   the mean of LASI, RASI, LPSI, RPSI
 //   thorax              the mean of C7, T10, CLAV, STRN
 //   spine_lower/upper   1/3 and 2/3 of the way from the pelvis origin to the thorax origin
 //   neck                midway between C7 and CLAV

@@ -35,7 +35,8 @@ void ExpectRules(const HumanoidOptions& options) {
   EXPECT_MATRIX_NEAR(j.at("shank_l"), 0.5 * (m.at("LKNE") + m.at("LKNM")), kTol);
   EXPECT_MATRIX_NEAR(j.at("foot_r"), 0.5 * (m.at("RANK") + m.at("RMED")), kTol);
   EXPECT_MATRIX_NEAR(j.at("hand_l"), 0.5 * (m.at("LWRA") + m.at("LWRB")), kTol);
-  EXPECT_MATRIX_NEAR(j.at("pelvis"), 0.5 * (j.at("thigh_l") + j.at("thigh_r")), kTol);
+  EXPECT_MATRIX_NEAR(j.at("pelvis"),
+                     0.25 * (m.at("LASI") + m.at("RASI") + m.at("LPSI") + m.at("RPSI")), kTol);
   EXPECT_MATRIX_NEAR(j.at("neck"), 0.5 * (m.at("C7") + m.at("CLAV")), kTol);
   EXPECT_MATRIX_NEAR(j.at("upperarm_r"),
                      m.at("RSHO") - Eigen::Vector3d(0, 0, kShoulderDropM * options.scale), kTol);
@@ -54,15 +55,16 @@ TEST(HumanoidAnatomy, ChangedProportionsFollowTheRules) {
   options.arm_factor = 1.05;
   options.leg_factor = 0.96;
   ExpectRules(options);
-  // Longer arms, shorter legs: the forearm and the shank change length by those factors.
+  // Longer arms, shorter legs: the forearm along the arm (x in the T-pose) and the shank along the
+  // leg (z) change length by those factors.
   const RestPoints nominal = Rest(HumanoidOptions{}), changed = Rest(options);
-  auto length = [](const RestPoints& p, const char* a, const char* b) {
-    return (p.joints.at(a) - p.joints.at(b)).norm();
+  auto along = [](const RestPoints& p, const char* a, const char* b, int axis) {
+    return (p.joints.at(a) - p.joints.at(b))[axis];
   };
-  EXPECT_NEAR(length(changed, "forearm_l", "hand_l"),
-              0.92 * 1.05 * length(nominal, "forearm_l", "hand_l"), 1e-5);
-  EXPECT_NEAR(length(changed, "shank_r", "foot_r"),
-              0.92 * 0.96 * length(nominal, "shank_r", "foot_r"), 1e-5);
+  EXPECT_NEAR(along(changed, "forearm_l", "hand_l", 0),
+              0.92 * 1.05 * along(nominal, "forearm_l", "hand_l", 0), 2e-6);
+  EXPECT_NEAR(along(changed, "shank_r", "foot_r", 2),
+              0.92 * 0.96 * along(nominal, "shank_r", "foot_r", 2), 2e-6);
 }
 
 }  // namespace

@@ -91,18 +91,17 @@ TEST(SyntheticHumanoid, MarkedSegmentsCarryEnoughMarkers) {
 }
 
 TEST(SyntheticHumanoid, ScaleAndPlacement) {
-  // The root (midway between the hip centres, synthetic/humanoid_anatomy.h) scales about the floor
-  // point below the body's centre line, which root_xy places; the Harrington regression's constant
-  // terms (7.3 to 10.9 mm) do not scale, so 10 % more size moves it by up to 1.1 mm more.
+  // The root (the mean of the pelvis markers, synthetic/humanoid_anatomy.h) scales about the floor
+  // point below the body's centre line, which root_xy places.
   const Eigen::Vector3d nominal = MakeHumanoid().skeleton.segments[0].offset_in_parent;
   EXPECT_NEAR(nominal.x(), 0.0, 1e-9);
-  EXPECT_NEAR(nominal.z(), 0.93, 0.01);
+  EXPECT_NEAR(nominal.z(), 1.015, 1e-9);
   HumanoidOptions options;
   options.scale = 1.1;
   options.root_xy = Eigen::Vector2d(0.5, -0.25);
   const Skeleton skeleton = MakeHumanoid(options).skeleton;
   EXPECT_MATRIX_NEAR(skeleton.segments[0].offset_in_parent,
-                     Eigen::Vector3d(0.5, -0.25 + 1.1 * nominal.y(), 1.1 * nominal.z()), 1.2e-3);
+                     Eigen::Vector3d(0.5, -0.25 + 1.1 * nominal.y(), 1.1 * nominal.z()), 1e-6);
   options.scale = 10.0;
   EXPECT_THROW(MakeHumanoid(options), std::invalid_argument);
 }
