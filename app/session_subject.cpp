@@ -58,6 +58,13 @@ SessionSubjectOptions::SessionSubjectOptions() {
   // The template is a generic body: the subject's limbs may end several centimetres from it.
   reconstruct.labelling.tpose_gate_m = 0.10;
   reconstruct.labelling.tpose_search_frames = 30;
+  // The static take is a T-pose by protocol, and any-pose labelling matches marker distances to
+  // within millimetres (reconstruct/segment_matching.h), which a generic template does not give.
+  reconstruct.labelling.start = LabellingOptions::Start::kTPose;
+  // A subject standing still keeps a marker that only two cameras see (a medial knee marker behind
+  // the other leg) in that state for the whole take: Motive's 3-ray start rule would lose it, and
+  // calibration needs every marker of the model.
+  reconstruct.track_rays.min_rays_to_start = 2;
 }
 
 std::string SessionSubjectOptions::Check() const {

@@ -32,6 +32,9 @@ ReconstructionEvaluation RunSession(const SyntheticSessionOptions& options, cons
                                     ReconstructSummary* summary) {
   WriteSyntheticSession(GenerateSyntheticSession(options), dir);
   fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");
+  // The labelling is given the true skeleton on purpose: this tests reconstruction under hard
+  // conditions, not subject calibration (tests/e2e covers the calibrated subject).
+  fs::copy_file(dir / "truth" / "skeleton.toml", dir / "skeleton.toml");
   *summary = ReconstructSession(dir);
   const SessionEvaluation evaluation = EvaluateSessionDir(dir);
   EXPECT_TRUE(evaluation.reconstruction.has_value());
