@@ -32,9 +32,6 @@ bool Camera::InImage(const Eigen::Vector2d& pixel, double margin) const {
          pixel.x() < width - 0.5 - margin && pixel.y() < height - 0.5 - margin;
 }
 
-namespace {
-
-// OpenCV's distortion of normalised coordinates `x` and its 2x2 Jacobian d distorted / d x.
 Eigen::Vector2d DistortWithJacobian(const double* k, const Eigen::Vector2d& x, Eigen::Matrix2d* J) {
   const double u = x.x(), v = x.y();
   const double r2 = u * u + v * v;
@@ -54,8 +51,6 @@ Eigen::Vector2d DistortWithJacobian(const double* k, const Eigen::Vector2d& x, E
   (*J)(1, 1) = radial + 2.0 * v * v * d_radial + 6.0 * p1 * v + 2.0 * p2 * u;
   return distorted;
 }
-
-}  // namespace
 
 Eigen::Vector2d Camera::UndistortToNormalized(const Eigen::Vector2d& pixel) const {
   // Newton's method on distort(x) = target with the analytic Jacobian, starting from the

@@ -36,6 +36,12 @@ void DistortNormalized(const T* intrinsics, const T& x, const T& y, T* xd, T* yd
   *yd = y * radial + k[kP1] * (r2 + T(2) * y * y) + T(2) * k[kP2] * xy;
 }
 
+// OpenCV's distortion of normalised coordinates `x` (intrinsics: see IntrinsicIndex) and its 2x2
+// Jacobian d distorted / d x, analytic (for the undistortion's Newton steps and the
+// triangulation's Gauss-Newton steps).
+Eigen::Vector2d DistortWithJacobian(const double* intrinsics, const Eigen::Vector2d& x,
+                                    Eigen::Matrix2d* J);
+
 // Projects a point in the camera frame to a pixel. The caller checks that point_in_cam[2] > 0.
 template <typename T>
 void ProjectPointInCamera(const T* intrinsics, const T* point_in_cam, T* pixel) {

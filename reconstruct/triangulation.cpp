@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <ceres/jet.h>
 #include <Eigen/Dense>
 
 namespace hamilton {
@@ -40,28 +39,33 @@ std::optional<Eigen::Vector3d> TriangulateDlt(const Rig& rig, const std::vector<
 
 namespace {
 
-using Jet3 = ceres::Jet<double, 3>;
+// A view's camera pose as a matrix, converted once per refinement rather than once per step.
+struct ViewPose {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d translation;
+};
 
-// Pixel of `point_in_world` in `camera` and its 2x3 Jacobian. False when the point is closer than
-// min_depth in front of the camera.
-bool ProjectWithJacobian(const Camera& camera, const Eigen::Vector3d& point_in_world,
-                         double min_depth, Eigen::Vector2d* pixel, Eigen::Matrix<double, 2, 3>* J) {
-  const Eigen::Vector3d p = camera.cam_from_world * point_in_world;
+// Pixel of `point_in_world` in `camera` and its analytic 2x3 Jacobian: d pixel / d normalised
+// (focal lengths times the distortion's Jacobian) times d normalised / d camera point times the
+// rotation. False when the point is closer than min_depth in front of the camera.
+bool ProjectWithJacobian(const Camera& camera, const ViewPose& pose,
+                         const Eigen::Vector3d& point_in_world, double min_depth,
+                         Eigen::Vector2d* pixel, Eigen::Matrix<double, 2, 3>* J) {
+  const Eigen::Vector3d p = pose.rotation * point_in_world + pose.translation;
   if (!(p.z() > min_depth)) return false;
-  const Eigen::Matrix3d r = camera.cam_from_world.RotationMatrix();
-  Jet3 p_cam[3];
-  for (int k = 0; k < 3; ++k) {
-    p_cam[k].a = p[k];
-    p_cam[k].v = r.row(k).transpose();  // d p_cam / d point_in_world
-  }
-  Jet3 intrinsics[kNumIntrinsics];
-  for (int k = 0; k < kNumIntrinsics; ++k) intrinsics[k] = Jet3(camera.intrinsics[k]);
-  Jet3 out[2];
-  ProjectPointInCamera(intrinsics, p_cam, out);
-  for (int k = 0; k < 2; ++k) {
-    (*pixel)[k] = out[k].a;
-    J->row(k) = out[k].v.transpose();
-  }
+  const double inv_z = 1.0 / p.z();
+  const Eigen::Vector2d normalized(p.x() * inv_z, p.y() * inv_z);
+  Eigen::Matrix2d d_distorted;
+  const Eigen::Vector2d distorted =
+      DistortWithJacobian(camera.intrinsics.data(), normalized, &d_distorted);
+  *pixel = Eigen::Vector2d(camera.fx() * distorted.x() + camera.cx(),
+                           camera.fy() * distorted.y() + camera.cy());
+  Eigen::Matrix<double, 2, 3> d_normalized;
+  d_normalized << inv_z, 0.0, -normalized.x() * inv_z, 0.0, inv_z, -normalized.y() * inv_z;
+  Eigen::Matrix2d d_pixel = d_distorted;
+  d_pixel.row(0) *= camera.fx();
+  d_pixel.row(1) *= camera.fy();
+  J->noalias() = d_pixel * d_normalized * pose.rotation;
   return true;
 }
 
@@ -69,16 +73,23 @@ bool ProjectWithJacobian(const Camera& camera, const Eigen::Vector3d& point_in_w
 
 bool RefineTriangulation(const Rig& rig, const std::vector<PointView>& views,
                          const TriangulationOptions& options, Eigen::Vector3d* point_in_world) {
+  std::vector<ViewPose> poses;
+  poses.reserve(views.size());
+  for (const PointView& view : views) {
+    const Rigid3d& cam_from_world = rig.cameras[view.camera].cam_from_world;
+    poses.push_back({cam_from_world.RotationMatrix(), cam_from_world.translation});
+  }
   Eigen::Vector3d x = *point_in_world;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
     Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
-    for (const PointView& view : views) {
+    for (size_t v = 0; v < views.size(); ++v) {
       Eigen::Vector2d pixel;
       Eigen::Matrix<double, 2, 3> j;
-      if (!ProjectWithJacobian(rig.cameras[view.camera], x, options.min_depth_m, &pixel, &j))
+      if (!ProjectWithJacobian(rig.cameras[views[v].camera], poses[v], x, options.min_depth_m,
+                               &pixel, &j))
         return false;
-      const Eigen::Vector2d r = pixel - view.pixel;
+      const Eigen::Vector2d r = pixel - views[v].pixel;
       jtj += j.transpose() * j;
       jtr += j.transpose() * r;
     }

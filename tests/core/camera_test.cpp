@@ -319,6 +319,39 @@ TEST(Camera, JetJacobiansAgreeWithNumericDiff) {
   }
 }
 
+// The analytic distortion Jacobian (used by the undistortion and the triangulation) against
+// ceres::Jet through the templated DistortNormalized, every coefficient non-zero.
+TEST(Camera, AnalyticDistortionJacobianAgreesWithJets) {
+  using Jet2 = ceres::Jet<double, 2>;
+  std::mt19937 rng(5);
+  for (const Lens& lens : Lenses()) {
+    Camera camera = LensCamera(lens, cv::Vec3d(0.1, 0.2, 0.3), cv::Vec3d(0.0, 0.0, 2.0));
+    for (int k = kK1; k < kNumIntrinsics; ++k)
+      if (camera.intrinsics[k] == 0.0) camera.intrinsics[k] = 1e-3 * (k - kK1 + 1);
+    Jet2 intrinsics[kNumIntrinsics];
+    for (int i = 0; i < kNumIntrinsics; ++i) intrinsics[i] = Jet2(camera.intrinsics[i]);
+    double max_relative = 0.0;
+    for (const cv::Point3d& point : PointsInView(camera, 20, &rng)) {
+      const Eigen::Vector3d p = camera.cam_from_world * Eigen::Vector3d(point.x, point.y, point.z);
+      const Eigen::Vector2d x(p.x() / p.z(), p.y() / p.z());
+      Jet2 xd, yd;
+      DistortNormalized(intrinsics, Jet2(x.x(), 0), Jet2(x.y(), 1), &xd, &yd);
+      Eigen::Matrix2d J;
+      const Eigen::Vector2d distorted = DistortWithJacobian(camera.intrinsics.data(), x, &J);
+      EXPECT_NEAR(distorted.x(), xd.a, 1e-14);
+      EXPECT_NEAR(distorted.y(), yd.a, 1e-14);
+      Eigen::Matrix2d jet;
+      jet.row(0) = xd.v.transpose();
+      jet.row(1) = yd.v.transpose();
+      max_relative =
+          std::max(max_relative, ((J - jet).array().abs() / (1.0 + jet.array().abs())).maxCoeff());
+    }
+    EXPECT_LT(max_relative, 1e-12) << lens.name;
+    RecordProperty(std::string("distortion_jacobian_vs_jet_max_rel_diff_") + lens.name,
+                   Sci(max_relative));
+  }
+}
+
 TEST(Camera, RayInWorldPassesThroughThePoint) {
   std::mt19937 rng(5);
   const Camera camera =
