@@ -171,7 +171,9 @@ void Bench(const std::filesystem::path& dir, uint64_t seed, int repeats) {
   long points = 0;
   const double correspondence = MedianSeconds(repeats, [&] {
     points = 0;
-    for (int f = 0; f < frames; ++f) points += FindCorrespondences(rig, undistorted[f]).size();
+    const RigGeometry geometry = ComputeRigGeometry(rig);  // once a take, as Reconstruct does
+    for (int f = 0; f < frames; ++f)
+      points += FindCorrespondences(rig, geometry, undistorted[f]).size();
   });
   ReconstructOptions options;
   options.num_threads = 1;

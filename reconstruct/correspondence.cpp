@@ -28,24 +28,49 @@ struct Candidate {
   TriangulatedPoint point;
 };
 
+// One camera's centroids sorted by pixel x, for the nearest centroid within a radius without a
+// scan of them all.
+class PixelIndex {
+ public:
+  void Build(const std::vector<Eigen::Vector2d>& pixels) {
+    order_.clear();  // non-finite pixels match nothing, as in a scan
+    for (size_t k = 0; k < pixels.size(); ++k)
+      if (pixels[k].allFinite()) order_.push_back(static_cast<int>(k));
+    std::sort(order_.begin(), order_.end(),
+              [&](int i, int j) { return pixels[i].x() < pixels[j].x(); });
+    xs_.resize(order_.size());
+    for (size_t k = 0; k < order_.size(); ++k) xs_[k] = pixels[order_[k]].x();
+  }
+  // The index of the nearest pixel within `radius` of `query` (ties: the highest index, as a scan
+  // in index order keeping the last best would choose), or -1.
+  int Nearest(const std::vector<Eigen::Vector2d>& pixels, const Eigen::Vector2d& query,
+              double radius) const {
+    double best = radius * radius;
+    int best_index = -1;
+    const auto first = std::lower_bound(xs_.begin(), xs_.end(), query.x() - radius);
+    for (auto it = first; it != xs_.end() && *it <= query.x() + radius; ++it) {
+      const int k = order_[it - xs_.begin()];
+      const double d2 = (pixels[k] - query).squaredNorm();
+      if (d2 < best || (d2 == best && k > best_index)) {
+        best = d2;
+        best_index = k;
+      }
+    }
+    return best_index;
+  }
+
+ private:
+  std::vector<int> order_;  // centroid indices by increasing x
+  std::vector<double> xs_;  // their x
+};
+
 class Matcher {
  public:
-  Matcher(const Rig& rig, const FrameViews& frame, const CorrespondenceOptions& options)
-      : rig_(rig), frame_(frame), options_(options) {
-    const int n = static_cast<int>(rig.cameras.size());
-    centers_.resize(n);
-    for (int c = 0; c < n; ++c) centers_[c] = rig.cameras[c].CenterInWorld();
-    // Essential matrices between normalised coordinates: x_b^T E_ab x_a = 0.
-    essential_.assign(n, std::vector<Eigen::Matrix3d>(n, Eigen::Matrix3d::Zero()));
-    for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) {
-        const Rigid3d b_from_a =
-            rig.cameras[b].cam_from_world * rig.cameras[a].cam_from_world.Inverse();
-        const Eigen::Vector3d& t = b_from_a.translation;
-        Eigen::Matrix3d cross;
-        cross << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-        essential_[a][b] = cross * b_from_a.RotationMatrix();
-      }
+  Matcher(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
+          const CorrespondenceOptions& options)
+      : rig_(rig), geometry_(geometry), frame_(frame), options_(options) {
+    by_x_.resize(frame.views.size());
+    for (size_t c = 0; c < frame.views.size(); ++c) by_x_[c].Build(frame.views[c].pixels);
   }
 
   std::vector<FramePoint> Run();
@@ -66,16 +91,16 @@ class Matcher {
   FramePoint ToFramePoint(const Candidate& candidate) const;
 
   const Rig& rig_;
+  const RigGeometry& geometry_;
   const FrameViews& frame_;
   const CorrespondenceOptions& options_;
-  std::vector<Eigen::Vector3d> centers_;
-  std::vector<std::vector<Eigen::Matrix3d>> essential_;  // [a][b] for a < b
+  std::vector<PixelIndex> by_x_;  // per camera
 };
 
 std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) const {
   const Eigen::Vector3d& da = frame_.views[a].rays_in_world[i];
   const Eigen::Vector3d& db = frame_.views[b].rays_in_world[j];
-  const Eigen::Vector3d w = centers_[a] - centers_[b];
+  const Eigen::Vector3d w = geometry_.centers_in_world[a] - geometry_.centers_in_world[b];
   const double cos_ab = da.dot(db);
   const double denom = 1.0 - cos_ab * cos_ab;
   if (!(denom > 1e-8)) return std::nullopt;  // parallel rays (or NaN)
@@ -84,8 +109,8 @@ std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) cons
   const double t = e + s * cos_ab;            // depth along ray b
   const double min_depth = options_.triangulation.min_depth_m;
   if (!(s > min_depth) || !(t > min_depth)) return std::nullopt;
-  const Eigen::Vector3d pa = centers_[a] + s * da;
-  const Eigen::Vector3d pb = centers_[b] + t * db;
+  const Eigen::Vector3d pa = geometry_.centers_in_world[a] + s * da;
+  const Eigen::Vector3d pb = geometry_.centers_in_world[b] + t * db;
   const double gap = (pa - pb).norm();
   const double px = 0.5 * gap * (rig_.cameras[a].fx() / s + rig_.cameras[b].fx() / t);
   if (!(px <= options_.pair_max_px)) return std::nullopt;
@@ -93,20 +118,11 @@ std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) cons
 }
 
 int Matcher::NearestCentroid(int c, const Eigen::Vector3d& point) const {
-  const std::optional<Eigen::Vector2d> pixel =
-      rig_.cameras[c].Project(point, options_.triangulation.min_depth_m);
-  if (!pixel) return -1;
-  const std::vector<Eigen::Vector2d>& pixels = frame_.views[c].pixels;
-  double best = options_.support_radius_px * options_.support_radius_px;
-  int best_index = -1;
-  for (int k = 0; k < static_cast<int>(pixels.size()); ++k) {
-    const double d2 = (pixels[k] - *pixel).squaredNorm();
-    if (d2 <= best) {
-      best = d2;
-      best_index = k;
-    }
-  }
-  return best_index;
+  const Eigen::Vector3d p = geometry_.rotations[c] * point + geometry_.translations[c];
+  if (!(p.z() > options_.triangulation.min_depth_m)) return -1;
+  Eigen::Vector2d pixel;
+  ProjectPointInCamera(rig_.cameras[c].intrinsics.data(), p.data(), pixel.data());
+  return by_x_[c].Nearest(frame_.views[c].pixels, pixel, options_.support_radius_px);
 }
 
 std::vector<std::pair<int, int>> Matcher::Gather(const std::vector<std::pair<int, int>>& seed,
@@ -199,12 +215,13 @@ std::vector<FramePoint> Matcher::Run() {
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
       const int na = frame_.views[a].size(), nb = frame_.views[b].size();
-      const Eigen::Matrix3d& e = essential_[a][b];
+      const Eigen::Matrix3d& e = geometry_.Essential(a, b);
       // Generous: the ray test below is the real gate (its pixels average both views).
       const double line_gate = 2.0 * options_.pair_max_px / rig_.cameras[b].fx();
       for (int i = 0; i < na; ++i) {
         const Eigen::Vector3d line = e * homogeneous[a][i];
-        const double line_norm = std::hypot(line.x(), line.y());
+        // Not std::hypot: this prefilter needs no overflow guard and hypot is slow in this loop.
+        const double line_norm = std::sqrt(line.x() * line.x() + line.y() * line.y());
         if (!(line_norm > 0.0)) continue;
         const double bound = line_gate * line_norm;
         for (int j = 0; j < nb; ++j) {
@@ -270,10 +287,16 @@ std::vector<FramePoint> Matcher::Run() {
 
 }  // namespace
 
+std::vector<FramePoint> FindCorrespondences(const Rig& rig, const RigGeometry& geometry,
+                                            const FrameViews& frame,
+                                            const CorrespondenceOptions& options) {
+  Matcher matcher(rig, geometry, frame, options);
+  return matcher.Run();
+}
+
 std::vector<FramePoint> FindCorrespondences(const Rig& rig, const FrameViews& frame,
                                             const CorrespondenceOptions& options) {
-  Matcher matcher(rig, frame, options);
-  return matcher.Run();
+  return FindCorrespondences(rig, ComputeRigGeometry(rig), frame, options);
 }
 
 }  // namespace hamilton

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "core/rig.h"
+#include "reconstruct/rig_geometry.h"
 #include "reconstruct/triangulation.h"
 #include "reconstruct/undistort.h"
 
@@ -49,6 +50,10 @@ struct FramePoint {
 
 // The markers of one frame. Each centroid of `frame` is used by at most one returned point.
 std::vector<FramePoint> FindCorrespondences(const Rig& rig, const FrameViews& frame,
+                                            const CorrespondenceOptions& options = {});
+// The same with the rig's geometry computed once for many frames (ComputeRigGeometry(rig)).
+std::vector<FramePoint> FindCorrespondences(const Rig& rig, const RigGeometry& geometry,
+                                            const FrameViews& frame,
                                             const CorrespondenceOptions& options = {});
 
 }  // namespace hamilton

@@ -38,10 +38,12 @@ std::vector<std::vector<FramePoint>> FindAllPoints(const Rig& rig,
   int last_reported = 0;
   // At least 16 frames a thread: fewer do not pay for starting one.
   const int threads = ThreadCount(options.num_threads, num_frames / 16);
+  const RigGeometry geometry = ComputeRigGeometry(rig);  // once for the take
   ParallelFor(num_frames, threads, [&](long f, int thread) {
     std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
     for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
-    frames[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
+    frames[f] =
+        FindCorrespondences(rig, geometry, UndistortFrame(rig, views), options.correspondence);
     const int count = ++done;
     // Progress from the calling thread (thread 0) alone, about every 1 %.
     if (thread == 0 && progress && count - last_reported >= std::max(1, num_frames / 100)) {
