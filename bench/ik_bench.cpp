@@ -29,6 +29,7 @@
 #include <ceres/ceres.h>
 #include <CLI/CLI.hpp>
 
+#include "bench/thread_cpu_time.h"
 #include "calib/calibrate_rig.h"
 #include "core/io/c3d.h"
 #include "core/io/markers_io.h"
@@ -47,12 +48,6 @@
 
 namespace hamilton {
 namespace {
-
-double ThreadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // One marker's residual, world position minus observation, through its chain of segments:
 // parameters are the root translation then the chain's quaternions (x y z w), root first.

@@ -28,6 +28,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "bench/thread_cpu_time.h"
 #include "calib/calibrate_rig.h"
 #include "core/io/c3d.h"
 #include "core/io/text_io.h"
@@ -41,12 +42,6 @@
 
 namespace hamilton {
 namespace {
-
-double ThreadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // Median CPU seconds of `repeats` runs of `run`.
 double MedianSeconds(int repeats, const std::function<void()>& run) {
