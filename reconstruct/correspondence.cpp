@@ -82,8 +82,9 @@ class Matcher {
   // The nearest centroid of camera c within the support radius of the point's projection, or -1.
   int NearestCentroid(int c, const Eigen::Vector3d& point) const;
   // Views from `seed` (kept) plus the nearest centroid in every other camera.
-  std::vector<std::pair<int, int>> Gather(const std::vector<std::pair<int, int>>& seed,
-                                          const Eigen::Vector3d& point) const;
+  // Into *views (cleared first, its capacity kept: a reused buffer allocates nothing).
+  void Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::Vector3d& point,
+              std::vector<std::pair<int, int>>* views) const;
   // Triangulates the views, dropping the worst while it is beyond the residual bound. False when
   // fewer than two views remain or the RMS bound fails.
   bool Evaluate(Candidate* candidate) const;
@@ -125,21 +126,20 @@ int Matcher::NearestCentroid(int c, const Eigen::Vector3d& point) const {
   return by_x_[c].Nearest(frame_.views[c].pixels, pixel, options_.support_radius_px);
 }
 
-std::vector<std::pair<int, int>> Matcher::Gather(const std::vector<std::pair<int, int>>& seed,
-                                                 const Eigen::Vector3d& point) const {
-  std::vector<std::pair<int, int>> views;
+void Matcher::Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::Vector3d& point,
+                     std::vector<std::pair<int, int>>* views) const {
+  views->clear();
   const int n = static_cast<int>(rig_.cameras.size());
   size_t s = 0;
   for (int c = 0; c < n; ++c) {
     while (s < seed.size() && seed[s].first < c) ++s;
     if (s < seed.size() && seed[s].first == c) {
-      views.push_back(seed[s]);
+      views->push_back(seed[s]);
       continue;
     }
     const int k = NearestCentroid(c, point);
-    if (k >= 0) views.emplace_back(c, k);
+    if (k >= 0) views->emplace_back(c, k);
   }
-  return views;
 }
 
 std::vector<PointView> Matcher::ToPointViews(const std::vector<std::pair<int, int>>& views) const {
@@ -212,42 +212,49 @@ std::vector<FramePoint> Matcher::Run() {
   // Pairs that no third camera supports: evaluated only if their centroids stay unused.
   std::vector<std::array<int, 4>> two_view_seeds;
   std::set<std::vector<std::pair<int, int>>> seen;
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      const int na = frame_.views[a].size(), nb = frame_.views[b].size();
-      const Eigen::Matrix3d& e = geometry_.Essential(a, b);
-      // Generous: the ray test below is the real gate (its pixels average both views).
-      const double line_gate = 2.0 * options_.pair_max_px / rig_.cameras[b].fx();
-      for (int i = 0; i < na; ++i) {
-        const Eigen::Vector3d line = e * homogeneous[a][i];
-        // Not std::hypot: this prefilter needs no overflow guard and hypot is slow in this loop.
-        const double line_norm = std::sqrt(line.x() * line.x() + line.y() * line.y());
-        if (!(line_norm > 0.0)) continue;
-        const double bound = line_gate * line_norm;
-        for (int j = 0; j < nb; ++j) {
-          if (!(std::abs(line.dot(homogeneous[b][j])) <= bound)) continue;
-          if (covered[a][b][static_cast<size_t>(i) * nb + j]) continue;
-          const std::optional<Eigen::Vector3d> midpoint = RayPair(a, i, b, j);
-          if (!midpoint) continue;
-          Candidate candidate;
-          candidate.views = Gather({{a, i}, {b, j}}, *midpoint);
-          bool accepted = false;
-          if (candidate.views.size() > 2 && Evaluate(&candidate)) {
-            // A second gathering from the refined point picks up views the midpoint missed.
-            Candidate again;
-            again.views = Gather({}, candidate.point.point_in_world);
-            if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
-                again.views.size() > candidate.views.size())
-              candidate = again;
-            accepted = candidate.views.size() > 2;
+  {
+    // Reused from seed to seed: most seeds are chance crossings that gather no third view.
+    Candidate candidate;
+    std::vector<std::pair<int, int>> seed(2);
+    for (int a = 0; a < n; ++a) {
+      for (int b = a + 1; b < n; ++b) {
+        const int na = frame_.views[a].size(), nb = frame_.views[b].size();
+        const Eigen::Matrix3d& e = geometry_.Essential(a, b);
+        // Generous: the ray test below is the real gate (its pixels average both views).
+        const double line_gate = 2.0 * options_.pair_max_px / rig_.cameras[b].fx();
+        for (int i = 0; i < na; ++i) {
+          const Eigen::Vector3d line = e * homogeneous[a][i];
+          // Not std::hypot: this prefilter needs no overflow guard and hypot is slow in this loop.
+          const double line_norm = std::sqrt(line.x() * line.x() + line.y() * line.y());
+          if (!(line_norm > 0.0)) continue;
+          const double bound = line_gate * line_norm;
+          for (int j = 0; j < nb; ++j) {
+            if (!(std::abs(line.dot(homogeneous[b][j])) <= bound)) continue;
+            if (covered[a][b][static_cast<size_t>(i) * nb + j]) continue;
+            const std::optional<Eigen::Vector3d> midpoint = RayPair(a, i, b, j);
+            if (!midpoint) continue;
+            seed[0] = {a, i};
+            seed[1] = {b, j};
+            Gather(seed, *midpoint, &candidate.views);
+            bool accepted = false;
+            if (candidate.views.size() > 2 && Evaluate(&candidate)) {
+              // A second gathering from the refined point picks up views the midpoint missed.
+              Candidate again;
+              Gather({}, candidate.point.point_in_world, &again.views);
+              if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
+                  again.views.size() > candidate.views.size())
+                candidate = again;
+              accepted = candidate.views.size() > 2;
+            }
+            covered[a][b][static_cast<size_t>(i) * nb + j] = 1;
+            if (!accepted) {
+              two_view_seeds.push_back({a, i, b, j});
+              continue;
+            }
+            cover(candidate.views);
+            if (seen.insert(candidate.views).second) queue.push(std::move(candidate));
+            candidate = Candidate();
           }
-          covered[a][b][static_cast<size_t>(i) * nb + j] = 1;
-          if (!accepted) {
-            two_view_seeds.push_back({a, i, b, j});
-            continue;
-          }
-          cover(candidate.views);
-          if (seen.insert(candidate.views).second) queue.push(std::move(candidate));
         }
       }
     }
