@@ -48,14 +48,17 @@ void FindAllPoints(const Rig& base_rig, const std::vector<CameraChange>& changes
   int last_reported = 0;
   // At least 16 frames a thread: fewer do not pay for starting one.
   const int threads = ThreadCount(options.num_threads, num_frames / 16);
+  std::vector<RigGeometry> geometries;  // the rig's geometry once for each stretch
+  for (const auto& epoch : epochs) geometries.push_back(ComputeRigGeometry(epoch.second));
   ParallelFor(num_frames, threads, [&](long i, int thread) {
     const int f = first_frame + static_cast<int>(i);
-    const auto epoch =
-        std::find_if(epochs.rbegin(), epochs.rend(), [f](const auto& e) { return e.first <= f; });
-    const Rig& rig = epoch->second;
+    size_t e = epochs.size() - 1;
+    while (e > 0 && epochs[e].first > f) --e;
+    const Rig& rig = epochs[e].second;
     std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
     for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
-    (*frames)[f] = FindCorrespondences(rig, UndistortFrame(rig, views), options.correspondence);
+    (*frames)[f] =
+        FindCorrespondences(rig, geometries[e], UndistortFrame(rig, views), options.correspondence);
     (*ghosts_per_frame)[f] = DropGhostPoints(rig, options.ghosts, &(*frames)[f]);
     const int count = ++done;
     // Progress from the calling thread (thread 0) alone, about every 1 %.
