@@ -166,16 +166,8 @@ cv::Mat RenderFrame(const SyntheticSession& session, int camera, int frame,
   const std::vector<PixelEllipse> glints = Reflections(cam, camera, options, seed);
   for (const PixelEllipse& glint : glints) t->reflections.push_back(glint.center);
 
-  // Reused per thread: fresh 5 MB buffers per frame cost more in page faults than the drawing.
-  thread_local cv::Mat signal;
-  signal.create(cam.height, cam.width, CV_32F);
-  signal.setTo(cv::Scalar(0));
-  RenderDiscs(markers, options.marker_level, options.blur_sigma_px, options.supersample, &signal);
-  RenderDiscs(glints, options.reflection_level, options.blur_sigma_px, options.supersample,
-              &signal);
-  return AddNoiseAndQuantize(signal, options.background_level, options.read_noise,
-                             options.shot_noise_gain,
-                             Mix64(seed ^ Mix64(1000003ull * camera + frame)));
+  return ComposeFrame(cam.width, cam.height, markers, glints, options,
+                      Mix64(seed ^ Mix64(1000003ull * camera + frame)));
 }
 
 }  // namespace

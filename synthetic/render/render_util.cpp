@@ -39,6 +39,19 @@ PixelEllipse SphereEllipse(const Camera& camera, const Eigen::Vector3d& in_cam,
   return ellipse;
 }
 
+cv::Mat ComposeFrame(int width, int height, const std::vector<PixelEllipse>& markers,
+                     const std::vector<PixelEllipse>& glints, const CaptureRenderOptions& options,
+                     uint64_t seed) {
+  thread_local cv::Mat signal;
+  signal.create(height, width, CV_32F);
+  signal.setTo(cv::Scalar(0));
+  RenderDiscs(markers, options.marker_level, options.blur_sigma_px, options.supersample, &signal);
+  RenderDiscs(glints, options.reflection_level, options.blur_sigma_px, options.supersample,
+              &signal);
+  return AddNoiseAndQuantize(signal, options.background_level, options.read_noise,
+                             options.shot_noise_gain, seed);
+}
+
 void RenderDiscs(const std::vector<PixelEllipse>& ellipses, double level, double blur_sigma_px,
                  int supersample, cv::Mat* signal) {
   const cv::Rect image(0, 0, signal->cols, signal->rows);

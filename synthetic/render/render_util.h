@@ -41,6 +41,14 @@ cv::Mat AddNoiseAndQuantize(const cv::Mat& signal, double background, double rea
 PixelEllipse SphereEllipse(const Camera& camera, const Eigen::Vector3d& in_cam,
                            const Eigen::Vector2d& pixel, double radius_m);
 
+// One rendered frame of a width x height camera: `markers` drawn at marker_level and `glints` at
+// reflection_level (RenderDiscs, options' blur and supersampling), then the sensor's noise
+// (AddNoiseAndQuantize, deterministic in `seed`). CV_8UC1. The float buffer is reused per thread:
+// fresh 5 MB buffers per frame cost more in page faults than the drawing.
+cv::Mat ComposeFrame(int width, int height, const std::vector<PixelEllipse>& markers,
+                     const std::vector<PixelEllipse>& glints, const CaptureRenderOptions& options,
+                     uint64_t seed);
+
 // Writes `image` as PNG; returns its size in bytes. Throws std::runtime_error on failure.
 uintmax_t WritePng(const std::filesystem::path& path, const cv::Mat& image, int compression);
 

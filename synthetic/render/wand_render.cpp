@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 
 #include "core/error.h"
 #include "synthetic/render/raster.h"
 #include "synthetic/render/render_util.h"
+#include "synthetic/rig_generator.h"
 
 namespace hamilton {
 
@@ -18,16 +18,12 @@ std::vector<PixelEllipse> PointEllipses(const Camera& camera,
   std::vector<PixelEllipse> ellipses;
   for (const Eigen::Vector3d& p : points_in_world) {
     const Eigen::Vector3d in_cam = camera.cam_from_world * p;
-    if (in_cam.z() <= radius_m) continue;  // behind the camera, or touching it
-    // In the field of view by the pinhole projection too: far outside it, a lens polynomial can
-    // fold points back into the image.
-    const double reach = 3.0 * camera.fx() * radius_m / in_cam.z() + 4.0;
-    const Eigen::Vector2d pinhole(camera.fx() * in_cam.x() / in_cam.z() + camera.cx(),
-                                  camera.fy() * in_cam.y() / in_cam.z() + camera.cy());
-    const std::optional<Eigen::Vector2d> pixel = camera.Project(p);
-    if (!pixel || !camera.InImage(*pixel, -reach) || !camera.InImage(pinhole, -2.0 * reach))
-      continue;
-    ellipses.push_back(SphereEllipse(camera, in_cam, *pixel, radius_m));
+    if (in_cam.z() <= 10.0 * radius_m) continue;  // behind the camera, or touching it
+    // A marker partly inside the image is drawn (and clipped): grow the image by its reach.
+    const double grow = 3.0 * camera.fx() * radius_m / in_cam.z() + 4.0;
+    Eigen::Vector2d pixel;
+    if (!ProjectsSafely(camera, in_cam, &pixel, -grow)) continue;
+    ellipses.push_back(SphereEllipse(camera, in_cam, pixel, radius_m));
   }
   return ellipses;
 }
@@ -56,15 +52,9 @@ cv::Mat RenderPointsFrame(const Camera& camera, const std::vector<Eigen::Vector3
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), "CaptureRenderOptions: " + problem);
   CheckArgument(marker_radius_m > 0.0, "RenderPointsFrame: marker radius must be positive");
-  thread_local cv::Mat signal;  // reused per thread, as in capture_render.cpp
-  signal.create(camera.height, camera.width, CV_32F);
-  signal.setTo(cv::Scalar(0));
-  RenderDiscs(PointEllipses(camera, points_in_world, marker_radius_m), options.marker_level,
-              options.blur_sigma_px, options.supersample, &signal);
-  RenderDiscs(GlintEllipses(glints), options.reflection_level, options.blur_sigma_px,
-              options.supersample, &signal);
-  return AddNoiseAndQuantize(signal, options.background_level, options.read_noise,
-                             options.shot_noise_gain, seed);
+  return ComposeFrame(camera.width, camera.height,
+                      PointEllipses(camera, points_in_world, marker_radius_m),
+                      GlintEllipses(glints), options, seed);
 }
 
 ImageWriteSummary WriteWandImages(const SyntheticSession& session, const std::filesystem::path& dir,
