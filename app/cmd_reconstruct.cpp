@@ -115,6 +115,7 @@ void PrintSummary(const ReconstructSummary& s) {
   std::printf("wrote %s\nwrote %s\nwrote %s\nwrote %s\n", s.c3d_path.string().c_str(),
               s.trc_path.string().c_str(), s.fills_path.string().c_str(),
               s.labels_path.string().c_str());
+  std::printf("wrote %s\n", s.figures_path.string().c_str());
   if (!s.rig_changes_path.empty())
     std::printf("wrote %s (rig.toml unchanged)\n", s.rig_changes_path.string().c_str());
 }

@@ -45,6 +45,7 @@ std::vector<ReflectionMask> FindCaptureReflections(const Rig& rig,
     spots[c] = FindStaticReflections(centroids[c], options.mask);
   std::vector<ReflectionMask> masks(centroids.size());
   CaptureReflectionSummary s;
+  s.camera_reflections.assign(spots.size(), 0);
   for (size_t c = 0; c < spots.size(); ++c) {
     masks[c].radius_px = spots[c].radius_px;
     for (const Eigen::Vector2d& spot : spots[c].centers) {
@@ -54,6 +55,7 @@ std::vector<ReflectionMask> FindCaptureReflections(const Rig& rig,
       } else {
         masks[c].centers.push_back(spot);
         ++s.reflections;
+        ++s.camera_reflections[c];
       }
     }
   }
@@ -68,14 +70,19 @@ std::vector<CameraCentroids> ApplyReflectionMasks(const std::vector<CameraCentro
                 "ApplyReflectionMasks: one mask per camera is needed");
   std::vector<CameraCentroids> kept(centroids.size());
   long masked = 0;
+  std::vector<long> camera_masked(centroids.size(), 0);
   for (size_t c = 0; c < centroids.size(); ++c) {
     kept[c].frames.reserve(centroids[c].frames.size());
     for (const std::vector<Centroid>& frame : centroids[c].frames) {
       kept[c].frames.push_back(masks[c].Apply(frame));
-      masked += static_cast<long>(frame.size() - kept[c].frames.back().size());
+      camera_masked[c] += static_cast<long>(frame.size() - kept[c].frames.back().size());
     }
+    masked += camera_masked[c];
   }
-  if (summary) summary->masked_centroids = masked;
+  if (summary) {
+    summary->masked_centroids = masked;
+    summary->camera_masked_centroids = std::move(camera_masked);
+  }
   return kept;
 }
 

@@ -30,6 +30,9 @@ struct CaptureReflectionSummary {
   int reflections = 0;        // spots masked, over all cameras
   int still_markers = 0;      // static spots kept because another camera's spot meets them
   long masked_centroids = 0;  // centroids removed
+  // Per camera, in the rig's order (empty when the masks did not run).
+  std::vector<int> camera_reflections;        // spots masked
+  std::vector<long> camera_masked_centroids;  // centroids removed
 };
 
 // The reflection mask of every camera (centroids[c] belongs to rig.cameras[c]); empty masks when

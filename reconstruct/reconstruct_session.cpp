@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
@@ -15,6 +16,7 @@
 #include "core/parallel.h"
 #include "core/session.h"
 #include "reconstruct/label_confidence.h"
+#include "reconstruct/reconstruction_figures.h"
 #include "reconstruct/undistort.h"
 
 namespace hamilton {
@@ -170,7 +172,13 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
   if (options.bump_check.enabled)
     s.bump_check = CheckAndRepairBumps(rig, masked, options, progress, &frames, &ghosts_per_frame);
   s.ghost_points = 0;
-  for (int g : ghosts_per_frame) s.ghost_points += g;
+  s.ghosts_per_second.assign(static_cast<size_t>(std::ceil(num_frames / rate_hz)), 0);
+  for (int f = 0; f < num_frames; ++f) {
+    s.ghost_points += ghosts_per_frame[f];
+    const size_t second =
+        std::min(static_cast<size_t>(f / rate_hz), s.ghosts_per_second.size() - 1);
+    s.ghosts_per_second[second] += ghosts_per_frame[f];
+  }
   if (progress) progress("tracking", 0.0);
   TrackingSummary tracking_summary;
   const std::vector<Track> tracks =
@@ -229,8 +237,12 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
       views += p.num_views();
       residual_sum += p.rms_px;
     }
-  for (const CameraCentroids& camera : centroids)
-    for (const std::vector<Centroid>& frame : camera.frames) s.centroids += frame.size();
+  for (const CameraCentroids& camera : centroids) {
+    s.camera_centroids.push_back(0);
+    for (const std::vector<Centroid>& frame : camera.frames)
+      s.camera_centroids.back() += frame.size();
+    s.centroids += s.camera_centroids.back();
+  }
   s.points_per_frame = num_frames > 0 ? static_cast<double>(points) / num_frames : 0.0;
   s.mean_views_per_point = points > 0 ? static_cast<double>(views) / points : 0.0;
   s.mean_residual_px = points > 0 ? residual_sum / points : 0.0;
@@ -311,6 +323,9 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   } else {
     std::filesystem::remove(rig_changes);  // a stale result of an earlier run with the check on
   }
+  summary.figures_path = paths.results() / "reconstruction.toml";
+  WriteReconstructionToml(summary.figures_path,
+                          ToReconstructionFigures(summary, session.cameras, session.rate_hz));
   return summary;
 }
 

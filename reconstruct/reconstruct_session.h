@@ -59,11 +59,13 @@ struct ReconstructSummary {
   int frames = 0;
   int cameras = 0;
   long centroids = 0;
+  std::vector<long> camera_centroids;  // per rig camera
   double points_per_frame = 0.0;  // triangulated points per frame (mean)
   double mean_views_per_point = 0.0;
   double mean_residual_px = 0.0;  // mean RMS reprojection error of the points, pixels
   CaptureReflectionSummary reflections;
   long ghost_points = 0;  // points dropped as ghosts (reconstruct/ghost_filter.h)
+  std::vector<long> ghosts_per_second;  // ghost points dropped in second 0, 1, ... of the take
   TrackRaySummary track_rays;
   int tracks = 0;  // tracks made by the tracker
   int labelled_tracks = 0;
@@ -83,6 +85,7 @@ struct ReconstructSummary {
   ImageCentroidSummary images;  // blob detection of ReconstructSession (no cameras: none ran)
   BumpCheckSummary bump_check;  // cameras found to move (ran = false: the check was off)
   std::filesystem::path rig_changes_path;  // results/rig_changes.toml (ReconstructSession)
+  std::filesystem::path figures_path;      // results/reconstruction.toml (ReconstructSession)
 };
 
 // Called from the calling thread with the stage name and the fraction of it done (0..1).
@@ -101,7 +104,7 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
 // DIR/results/fills.csv (the gaps filled, none when filling is off), DIR/results/labels.csv (the
 // labelled stretches, none without a marker set) and, with the bumped-camera check on,
 // DIR/results/rig_changes.toml (no [[change]] when no camera moved; with the check off a stale one
-// is removed). rig.toml is never changed. Cameras come in
+// is removed) and DIR/results/reconstruction.toml (the summary's figures). rig.toml is never changed. Cameras come in
 // session.toml's order (camera mask bit c is session camera c). Throws InputError for bad input.
 ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
                                       const ReconstructOptions& options = {},

@@ -88,6 +88,9 @@ struct Scene {
   std::vector<int> segment_parents;        // -1 for a root
   std::vector<float> segment_positions;    // [frame][segment][xyz], origins, metres; may be empty
   std::vector<CameraGlyph> cameras;
+  // The capture volume (report/capture_volume.h): min x, y, z then max x, y, z, metres; empty
+  // when there is none.
+  std::vector<float> volume_box;
 };
 
 struct Report {

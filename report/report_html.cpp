@@ -111,6 +111,8 @@ void WriteScene(JsonWriter& json, const Scene& scene) {
     for (const std::array<float, 3>& corner : camera.corners) WritePoint(json, corner);
     json.EndArray().EndObject();
   }
+  json.EndArray().Key("volume_box").BeginArray();
+  for (float v : scene.volume_box) json.Number(v);
   json.EndArray().EndObject();
 }
 

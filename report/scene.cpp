@@ -98,4 +98,11 @@ void AddCameras(const Rig& rig, double depth_m, Scene* scene) {
   }
 }
 
+void AddCaptureVolume(const CaptureVolume& volume, Scene* scene) {
+  scene->volume_box.clear();
+  if (volume.empty()) return;
+  for (const Eigen::Vector3d* corner : {&volume.min, &volume.max})
+    for (int i = 0; i < 3; ++i) scene->volume_box.push_back(static_cast<float>((*corner)[i]));
+}
+
 }  // namespace hamilton::report

@@ -8,6 +8,7 @@
 #include "core/rig.h"
 #include "core/skeleton.h"
 #include "core/trajectories.h"
+#include "report/capture_volume.h"
 #include "report/report_data.h"
 
 namespace hamilton::report {
@@ -26,5 +27,8 @@ void AddSkeletonMotion(const Skeleton& skeleton, const JointsTake& joints,
 
 // Each camera's centre and image-plane corners at `depth_m` in front of it.
 void AddCameras(const Rig& rig, double depth_m, Scene* scene);
+
+// The capture volume's box (none when it is empty).
+void AddCaptureVolume(const CaptureVolume& volume, Scene* scene);
 
 }  // namespace hamilton::report

@@ -5,6 +5,8 @@
 
 #include "core/error.h"
 #include "core/io/markers_io.h"
+#include "core/io/reconstruction_toml.h"
+#include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
 #include "core/io/toml_util.h"
 #include "report/angles_csv.h"
@@ -13,6 +15,7 @@
 #include "report/fill_status.h"
 #include "report/format.h"
 #include "report/label_table.h"
+#include "report/reconstruction_findings.h"
 #include "report/scene.h"
 #include "report/solve_residuals.h"
 
@@ -149,6 +152,29 @@ Table MarkerTable(const MarkerTrajectories& markers) {
   return table;
 }
 
+// results/reconstruction.toml (reflections, ghosts, swaps) and results/rig_changes.toml.
+void AddFindings(const SessionFiles& files, Section* section) {
+  const fs::path figures_toml = files.paths.results() / "reconstruction.toml";
+  if (fs::exists(figures_toml)) {
+    const ReconstructionFigures figures = ReadReconstructionToml(figures_toml);
+    section->notes.push_back(FindingsNote(figures));
+    section->tables.push_back(FindingsTable(figures));
+    section->tables.push_back(CameraFindingsTable(figures));
+    // A chart of one bar says no more than the table (takes under 2 s).
+    if (figures.ghosts_per_second.size() >= 2) section->charts.push_back(GhostChart(figures));
+  } else {
+    section->notes.push_back(
+        "No results/reconstruction.toml: reflections and ghosts are counted by hamilton "
+        "reconstruct.");
+  }
+  const fs::path changes_toml = files.paths.results() / "rig_changes.toml";
+  if (fs::exists(changes_toml) && files.rig) {
+    const std::vector<RigChange> changes = ReadRigChangesToml(changes_toml);
+    if (!changes.empty())
+      section->tables.push_back(RigChangesTable(changes, *files.rig, files.session.rate_hz));
+  }
+}
+
 Section ReconstructionSection(const SessionFiles& files, const ReportOptions& options) {
   Section section{"reconstruction", "Reconstruction", {}, {}, {}, {}, {}, {}};
   if (!files.markers) {
@@ -173,6 +199,7 @@ Section ReconstructionSection(const SessionFiles& files, const ReportOptions& op
     section.notes.push_back(LabelNote(labels));
     section.tables.push_back(LabelTable(labels, markers.rate_hz));
   }
+  AddFindings(files, &section);
   return section;
 }
 
@@ -227,7 +254,7 @@ std::string ReportOptions::Check() const {
   if (chart_points < 10) return "chart_points must be >= 10";
   if (status_bins < 10) return "status_bins must be >= 10";
   if (!(frustum_depth_m > 0.0)) return "frustum_depth_m must be > 0";
-  return "";
+  return volume.Check();
 }
 
 Report CollectSessionReport(const fs::path& dir, const ReportOptions& options) {
@@ -245,7 +272,14 @@ Report CollectSessionReport(const fs::path& dir, const ReportOptions& options) {
   if (files.skeleton) AddSkeletonModel(*files.skeleton, &report.scene);
   if (files.skeleton && files.joints)
     AddSkeletonMotion(*files.skeleton, *files.joints, files.joints_csv.string(), &report.scene);
-  if (files.rig) AddCameras(*files.rig, options.frustum_depth_m, &report.scene);
+  if (files.rig) {
+    AddCameras(*files.rig, options.frustum_depth_m, &report.scene);
+    const CaptureVolume volume = FindCaptureVolume(*files.rig, options.volume);
+    AddCaptureVolume(volume, &report.scene);
+    for (Section& section : report.sections)
+      if (section.id == "calibration")
+        section.notes.push_back(CaptureVolumeNote(volume, options.volume.min_cameras));
+  }
   return report;
 }
 

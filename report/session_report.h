@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "report/capture_volume.h"
 #include "report/report_data.h"
 
 namespace hamilton::report {
@@ -15,6 +16,7 @@ struct ReportOptions {
   int chart_points = 2000;        // points per series of an overview chart (the 3D keeps all)
   int status_bins = 1500;         // time bins of the marker x time picture
   double frustum_depth_m = 0.25;  // how far in front of a camera its image plane is drawn
+  CaptureVolumeOptions volume;    // the capture volume stated and drawn (report/capture_volume.h)
   // `hamilton evaluate DIR --json` of the session (its figures against DIR/truth), made by the
   // caller, which may use the evaluation library; empty when there is none.
   std::string evaluation_json;

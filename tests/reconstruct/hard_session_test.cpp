@@ -3,11 +3,14 @@
 // evaluate`, against the bars of issue 10 and against the same take without reflections, merges and
 // ghosts.
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/io/c3d.h"
 #include "core/io/labels_csv.h"
+#include "core/io/reconstruction_toml.h"
 #include "core/io/text_io.h"
 #include "reconstruct/reconstruct_session.h"
 #include "synthetic/capture_artifacts.h"
@@ -39,6 +42,41 @@ ReconstructionEvaluation RunSession(const SyntheticSessionOptions& options, cons
   const SessionEvaluation evaluation = EvaluateSessionDir(dir);
   EXPECT_TRUE(evaluation.reconstruction.has_value());
   return evaluation.reconstruction.value_or(ReconstructionEvaluation{});
+}
+
+// Reflection centroids of one camera's capture by the truth (truth/centroid_kinds, which only the
+// test reads).
+long TrueReflectionCentroids(const fs::path& kinds_csv) {
+  std::ifstream in(kinds_csv);
+  std::string line;
+  long reflections = 0;
+  while (std::getline(in, line)) reflections += line.find(",reflection,") != std::string::npos;
+  return reflections;
+}
+
+// results/reconstruction.toml says what the summary says, and per camera what the truth holds:
+// every camera's reflections masked, their centroids removed (markers crossing a masked spot may
+// lose a few more, under 1 % of the camera's centroids).
+void ExpectFiguresFileMatchesTruth(const fs::path& dir, const ReconstructSummary& summary,
+                                   int reflections_per_camera) {
+  const ReconstructionFigures f = ReadReconstructionToml(dir / "results" / "reconstruction.toml");
+  EXPECT_EQ(f.ghost_points, summary.ghost_points);
+  EXPECT_EQ(f.reflections, summary.reflections.reflections);
+  EXPECT_EQ(f.swaps_repaired, summary.swaps_repaired);
+  long ghosts = 0, masked = 0;
+  for (long g : f.ghosts_per_second) ghosts += g;
+  EXPECT_EQ(ghosts, f.ghost_points);
+  EXPECT_EQ(f.ghosts_per_second.size(), 2u);  // a 2 s take
+  ASSERT_EQ(f.cameras.size(), static_cast<size_t>(summary.cameras));
+  for (const CameraReconstructionFigures& c : f.cameras) {
+    const long truth =
+        TrueReflectionCentroids(dir / "truth" / "centroid_kinds" / (c.name + ".csv"));
+    EXPECT_EQ(c.reflections, reflections_per_camera) << c.name;
+    EXPECT_GE(c.masked_centroids, truth) << c.name;
+    EXPECT_LE(c.masked_centroids - truth, c.centroids / 100) << c.name;
+    masked += c.masked_centroids;
+  }
+  EXPECT_EQ(masked, f.masked_centroids);
 }
 
 TEST(HardSession, MeetsTheBarsOfIssue10) {
@@ -79,6 +117,7 @@ TEST(HardSession, MeetsTheBarsOfIssue10) {
   EXPECT_GE(hard_summary.reflections.reflections, 3 * hard.rig.num_cameras);
   EXPECT_EQ(hard_summary.reflections.still_markers, 0);
   EXPECT_GT(hard_summary.ghost_points, 0);
+  ExpectFiguresFileMatchesTruth(dir / "hard", hard_summary, 3);
 }
 
 TEST(HardSession, LabelsCsvRatesEveryLabelledStretch) {

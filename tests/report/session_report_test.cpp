@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/io/reconstruction_toml.h"
+#include "core/io/rig_changes_toml.h"
+#include "core/io/text_io.h"
 #include "tests/report/report_testing.h"
 #include "tests/testing.h"
 
@@ -173,6 +176,38 @@ TEST(CollectSessionReport, TablesTheLabelConfidenceOfLabelsCsv) {
   bool noted = false;
   for (const std::string& note : section.notes)
     noted |= note.find("2 labelled stretches of 2 markers; 1 below 0.5") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(CollectSessionReport, ShowsReflectionsGhostsAndCamerasThatMoved) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  ReconstructionFigures figures;
+  figures.frames = 50;
+  figures.rate_hz = 100.0;
+  figures.reflections = 4;
+  figures.masked_centroids = 180;
+  figures.ghost_points = 7;
+  figures.cameras = {{"cam_01", 400, 3, 140}, {"cam_02", 400, 1, 40}};
+  figures.ghosts_per_second = {7, 0};
+  WriteReconstructionToml(dir / "results" / "reconstruction.toml", figures);
+  RigChange change;
+  change.camera = "cam_02";
+  change.from_frame = 25;
+  change.cam_from_world = ReadRigToml(dir / "rig.toml").cameras[1].cam_from_world;
+  WriteRigChangesToml(dir / "results" / "rig_changes.toml", {change});
+  const Report report = CollectSessionReport(dir);
+  const Section& section = Find(report, "reconstruction");
+  ASSERT_EQ(section.tables.size(), 4u);
+  EXPECT_EQ(section.tables[2].rows[0][2], "3");  // cam_01's reflection spots
+  EXPECT_EQ(section.tables[3].rows[0][0], "cam_02");
+  EXPECT_EQ(section.tables[3].rows[0][3], "0.0000 deg");
+  bool charted = false;
+  for (const Chart& chart : section.charts) charted |= chart.title.find("Ghost") == 0;
+  EXPECT_TRUE(charted);
+  bool noted = false;
+  for (const std::string& note : section.notes)
+    noted |= note.find("4 static spots masked (180 centroids); ghosts: 7") != std::string::npos;
   EXPECT_TRUE(noted);
 }
 

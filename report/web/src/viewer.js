@@ -1,6 +1,7 @@
 // The 3D viewer: markers (coloured by the segment they sit on, unlabelled in grey), the skeleton's
-// segments, the cameras as frustums and the floor grid, every frame of the take; play, pause,
-// scrub, speed, orbit and zoom (three's OrbitControls); a click on a marker selects it.
+// segments, the cameras as frustums, the capture volume as a box and the floor grid, every frame
+// of the take; play, pause, scrub, speed, orbit and zoom (three's OrbitControls); a click on a
+// marker selects it.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { colour, element } from './data.js';
@@ -64,6 +65,13 @@ function cameraFrustums(cameras) {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
   return new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: 0xf0d060 }));
+}
+
+// The capture volume (seen by enough cameras) as a wire box; null when the scene has none.
+function captureVolumeBox(volumeBox) {
+  if (!volumeBox || volumeBox.length !== 6) return null;
+  const box = new THREE.Box3(new THREE.Vector3(...volumeBox.slice(0, 3)), new THREE.Vector3(...volumeBox.slice(3)));
+  return new THREE.Box3Helper(box, 0x4fa3d8);
 }
 
 class Viewer {
@@ -164,6 +172,8 @@ class Viewer {
       this.frustums = cameraFrustums(this.scene.cameras);
       this.world.add(this.frustums);
     }
+    this.volume = captureVolumeBox(this.scene.volume_box);
+    if (this.volume) this.world.add(this.volume);
     this.addMarkers();
     this.addSkeleton();
     this.addTrajectory();
@@ -378,7 +388,7 @@ class Viewer {
   // For tests: the markers present at this frame whose projected centre pixel is drawn (not
   // background), rendered with the skeleton, floor and cameras hidden so that only markers count.
   probeMarkers() {
-    const others = [this.skeleton, this.joints, this.grid, this.frustums, this.trajectory].filter(Boolean);
+    const others = [this.skeleton, this.joints, this.grid, this.frustums, this.volume, this.trajectory].filter(Boolean);
     for (const o of others) o.visible = false;
     this.renderer.render(this.world, this.camera);
     for (const o of others) o.visible = true;
