@@ -24,6 +24,7 @@ constexpr Range kMarkerDiameter{"mm", 1.0, 60.0};
 constexpr Range kSmallLength{"mm", 0.0, 200.0};  // shoulder offset, hand thickness
 constexpr Range kSole{"mm", -50.0, 50.0};
 constexpr Range kTorsion{"rad", -1.6, 1.6};
+constexpr Range kRotation{"rad", -1.0, 1.0};  // the chord's rotation offsets, about 57 degrees
 
 std::string Number(double v) {
   std::ostringstream out;
@@ -99,10 +100,11 @@ void ResolveSide(Resolver& r, const SubjectMeasurements& m, const std::string& s
   out->knee_width_m = r.Required(side + "KneeWidth", kJointWidth) * kMm;
   out->ankle_width_m = r.Required(side + "AnkleWidth", kJointWidth) * kMm;
   out->tibial_torsion_rad = r.Or(side + "TibialTorsion", kTorsion, 0.0, "default", false);
-  for (const char* rotation : {"ThighRotation", "ShankRotation", "AnkleAbAdd"})
-    if (const std::optional<double> v = m.Get(side + rotation); v && *v != 0.0)
-      throw InputError(m.Find(side + rotation)->source, side + rotation,
-                       "only 0 is supported (no rotation offset of the chord construction yet)");
+  out->thigh_rotation_rad = r.Or(side + "ThighRotation", kRotation, 0.0, "default", false);
+  out->shank_rotation_rad = r.Or(side + "ShankRotation", kRotation, 0.0, "default", false);
+  if (const std::optional<double> v = m.Get(side + "AnkleAbAdd"); v && *v != 0.0)
+    throw InputError(m.Find(side + "AnkleAbAdd")->source, side + "AnkleAbAdd",
+                     "only 0 is supported (the ankle ab/adduction offset is not applied yet)");
   out->flat_foot = Flag(r, m, side + "FlatFoot", "FlatFoot");
   out->sole_delta_m = r.Or(side + "SoleDelta", kSole, 0.0, "default", false) * kMm;
   out->shoulder_offset_m = r.Or(side + "ShoulderOffset", kSmallLength, 0.0, "absent") * kMm;

@@ -27,6 +27,8 @@ void WriteSide(std::ostream& out, const std::string& s, const Cgm1Side& side) {
   Key(out, s + "KneeWidth", side.knee_width_m / kMm);
   Key(out, s + "AnkleWidth", side.ankle_width_m / kMm);
   Key(out, s + "TibialTorsion", side.tibial_torsion_rad);
+  Key(out, s + "ThighRotation", side.thigh_rotation_rad);
+  Key(out, s + "ShankRotation", side.shank_rotation_rad);
   Key(out, s + "SoleDelta", side.sole_delta_m / kMm);
   out << s << "FlatFoot = " << (side.flat_foot ? "true" : "false") << "\n";
   Key(out, s + "ShoulderOffset", side.shoulder_offset_m / kMm);
@@ -49,6 +51,8 @@ void ReadSide(const Table& subject, const Table& computed, const std::string& s,
   side->knee_width_m = subject.Double(s + "KneeWidth") * kMm;
   side->ankle_width_m = subject.Double(s + "AnkleWidth") * kMm;
   side->tibial_torsion_rad = subject.Double(s + "TibialTorsion");
+  side->thigh_rotation_rad = subject.OptionalDouble(s + "ThighRotation").value_or(0.0);
+  side->shank_rotation_rad = subject.OptionalDouble(s + "ShankRotation").value_or(0.0);
   side->sole_delta_m = subject.OptionalDouble(s + "SoleDelta").value_or(0.0) * kMm;
   side->flat_foot = subject.OptionalBool(s + "FlatFoot").value_or(false);
   side->shoulder_offset_m = subject.OptionalDouble(s + "ShoulderOffset").value_or(0.0) * kMm;

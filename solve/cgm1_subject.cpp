@@ -15,6 +15,8 @@ std::optional<double> Cgm1Parameter(const Cgm1Subject& subject, const std::strin
   if (key == "KneeWidth") return s.knee_width_m;
   if (key == "AnkleWidth") return s.ankle_width_m;
   if (key == "TibialTorsion") return s.tibial_torsion_rad;
+  if (key == "ThighRotation") return s.thigh_rotation_rad;
+  if (key == "ShankRotation") return s.shank_rotation_rad;
   if (key == "ShoulderOffset") return s.shoulder_offset_m;
   if (key == "ElbowWidth") return s.elbow_width_m;
   if (key == "WristWidth") return s.wrist_width_m;

@@ -18,6 +18,10 @@ struct Cgm1Side {
   double knee_width_m = 0.0;
   double ankle_width_m = 0.0;
   double tibial_torsion_rad = 0.0;  // Vicon's sign convention (LeftTibialTorsion, ...)
+  // The rotation offsets of the knee and ankle chords (LeftThighRotation, LeftShankRotation),
+  // radians, Vicon's sign convention (the model turns the left side's by -1).
+  double thigh_rotation_rad = 0.0;
+  double shank_rotation_rad = 0.0;
   double shoulder_offset_m = 0.0;
   double elbow_width_m = 0.0;
   double wrist_width_m = 0.0;

@@ -49,6 +49,9 @@ struct ModelPoint {
   bool left = true;                 // kDavis, kHarrington
   double fraction = 0.5;            // kInterpolate
   ModelLength length;
+  // kChord: the rotation offset (a measurement, radians, times rotate_sign), or "" for none.
+  std::string rotate_parameter;
+  double rotate_sign = 1.0;
   int line = 0;
 };
 

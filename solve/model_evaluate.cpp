@@ -47,8 +47,12 @@ std::optional<Eigen::Vector3d> EvaluatePoint(const ModelPoint& p, const Cgm1Subj
       for (const Eigen::Vector3d& v : in) sum += v;
       return sum / static_cast<double>(in.size());
     }
-    case PointMethod::kChord:
-      return ChordJointCentre(Length(p.length, subject), in[0], in[1], in[2]);
+    case PointMethod::kChord: {
+      const double rotation =
+          p.rotate_parameter.empty() ? 0.0 : *Cgm1Parameter(subject, p.rotate_parameter);
+      return ChordJointCentre(Length(p.length, subject), in[0], in[1], in[2],
+                              p.rotate_sign * rotation);
+    }
     case PointMethod::kDavis:
       return frame->axes * subject.side(p.left).hip_centre_in_pelvis + frame->origin;
     case PointMethod::kAlongAxis:

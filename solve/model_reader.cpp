@@ -90,6 +90,10 @@ ModelPoint ReadPoint(const Table& t) {
     p.method = PointMethod::kChord;
     p.inputs = {t.String("marker"), t.String("proximal"), t.String("wand")};
     p.length = Length(t);
+    p.rotate_parameter = t.OptionalString("rotate").value_or("");
+    if (!p.rotate_parameter.empty()) CheckParameter(t, "rotate", p.rotate_parameter);
+    p.rotate_sign = t.OptionalDouble("rotate_sign").value_or(1.0);
+    if (p.rotate_sign != 1.0 && p.rotate_sign != -1.0) t.Fail("rotate_sign", "want 1 or -1");
   } else if (method == "davis") {
     p.method = PointMethod::kDavis;
     p.segment = t.String("segment");

@@ -37,12 +37,21 @@ Eigen::Matrix3d AxesFromDirections(const Eigen::Vector3d& a1, const Eigen::Vecto
                                    const AxesOrder& order);
 
 // Kadaba's chord construction (Plug-in Gait's knee and ankle centres): the point J at distance
-// `offset_m` from `joint_marker`, in the plane of joint_marker, `top` (the proximal joint centre)
-// and `stick` (the wand marker), on the side away from the wand, such that (J - joint_marker) is
-// normal to (J - top). For offset >= |top - joint_marker| the centre is taken at offset along the
-// in-plane normal. offset = (joint width + marker diameter) / 2.
+// `offset_m` from `joint_marker`, such that (J - joint_marker) is normal to (J - top), `top` being
+// the proximal joint centre. These J form a circle about the line top - joint_marker; which one is
+// chosen by `rotation_rad` (Plug-in Gait's thigh and shank rotation offsets, with the side's sign):
+// the signed angle, about the bone axis n = unit(top - J), from the projection of (stick - J) to
+// the projection of (joint_marker - J) on the plane normal to n (positive counter-clockwise about
+// n), `stick` being the wand marker. At rotation 0 J is in the plane of joint_marker, top and
+// stick, on the side away from the wand (the closed form); otherwise it is found on the circle by
+// Newton's method continued from the unrotated J in steps of at most 0.1 rad (about 1e-12 rad from
+// the asked angle). When no point of the circle has the asked angle (a wand closer to the bone axis
+// than the circle's radius and a large rotation), the circle point turned by rotation_rad from the
+// unrotated one. For offset >= |top - joint_marker| the centre is taken at offset along the
+// in-plane normal, unrotated. offset = (joint width + marker diameter) / 2. Metres, radians.
 Eigen::Vector3d ChordJointCentre(double offset_m, const Eigen::Vector3d& joint_marker,
-                                 const Eigen::Vector3d& top, const Eigen::Vector3d& stick);
+                                 const Eigen::Vector3d& top, const Eigen::Vector3d& stick,
+                                 double rotation_rad = 0.0);
 
 // Subject values of the Davis (1991) hip regression, metres.
 struct DavisHipInput {

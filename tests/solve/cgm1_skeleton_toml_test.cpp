@@ -19,6 +19,8 @@ Cgm1Side Side(double k, bool is_left) {
   s.knee_width_m = 0.105 + k;
   s.ankle_width_m = 0.055 + k;
   s.tibial_torsion_rad = 0.1 + k;
+  s.thigh_rotation_rad = -0.12 + k;
+  s.shank_rotation_rad = 0.07 + k;
   s.flat_foot = is_left;
   s.shoulder_offset_m = 0.05;
   s.elbow_width_m = 0.08;
@@ -58,6 +60,8 @@ TEST(Cgm1SkeletonToml, RoundTripIsExact) {
     EXPECT_DOUBLE_EQ(b.leg_length_m, a.leg_length_m);
     EXPECT_DOUBLE_EQ(b.knee_width_m, a.knee_width_m);
     EXPECT_EQ(b.tibial_torsion_rad, a.tibial_torsion_rad);
+    EXPECT_EQ(b.thigh_rotation_rad, a.thigh_rotation_rad);
+    EXPECT_EQ(b.shank_rotation_rad, a.shank_rotation_rad);
     EXPECT_EQ(b.flat_foot, a.flat_foot);
     EXPECT_EQ(b.hip_centre_in_pelvis, a.hip_centre_in_pelvis);
     EXPECT_EQ(b.static_plantar_flexion_rad, a.static_plantar_flexion_rad);

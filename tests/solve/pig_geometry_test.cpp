@@ -38,6 +38,72 @@ TEST(PigGeometry, ChordCentreIsAtTheOffsetNormalToTheProximalCentreInThePlane) {
   }
 }
 
+// The rotated chord's definition, computed here another way than in pig_geometry.cpp: the signed
+// angle about the bone axis n = unit(top - j) between the normals of the planes (n, wand - j)
+// and (n, marker - j).
+double PlaneAngle(const Eigen::Vector3d& j, const Eigen::Vector3d& marker,
+                  const Eigen::Vector3d& top, const Eigen::Vector3d& wand) {
+  const Eigen::Vector3d n = (top - j).normalized();
+  const Eigen::Vector3d to_wand = n.cross(wand - j), to_marker = n.cross(marker - j);
+  return std::atan2(n.dot(to_wand.cross(to_marker)), to_wand.dot(to_marker));
+}
+
+// A knee marker, a hip 0.4 m above it and a thigh wand 0.1-0.2 m from the bone axis (farther
+// than the circle of centres, 0.06 m: a real wand's layout).
+struct Limb {
+  Eigen::Vector3d marker, top, wand;
+};
+Limb RandomLimb(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Limb l;
+  l.marker = Random(rng);
+  l.top = l.marker + Eigen::Vector3d(0.05 * u(rng), 0.05 * u(rng), 0.4);
+  const Eigen::Vector3d axis = (l.top - l.marker).normalized();
+  const Eigen::Vector3d side = axis.cross(Random(rng)).normalized();
+  l.wand = l.marker + axis * (0.1 + 0.1 * u(rng)) + side * (0.15 + 0.05 * u(rng));
+  return l;
+}
+
+TEST(PigGeometry, RotatedChordCentreHasTheOffsetTheRightAngleAndTheAskedPlaneAngle) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> rotation(-0.6, 0.6);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Limb l = RandomLimb(rng);
+    const double offset = 0.06, beta = rotation(rng);
+    const Eigen::Vector3d j = ChordJointCentre(offset, l.marker, l.top, l.wand, beta);
+    EXPECT_NEAR((j - l.marker).norm(), offset, kTol);
+    EXPECT_NEAR((j - l.marker).dot(j - l.top), 0.0, kTol);
+    EXPECT_NEAR(PlaneAngle(j, l.marker, l.top, l.wand), beta, 1e-10) << "trial " << trial;
+  }
+}
+
+TEST(PigGeometry, RotatedChordReducesToTheChordAtZeroAndIsContinuous) {
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Limb l = RandomLimb(rng);
+    const Eigen::Vector3d j0 = ChordJointCentre(0.06, l.marker, l.top, l.wand);
+    EXPECT_NEAR(PlaneAngle(j0, l.marker, l.top, l.wand), 0.0, 1e-12);
+    // A tiny rotation moves the centre by about offset x rotation, not to another solution.
+    const Eigen::Vector3d j = ChordJointCentre(0.06, l.marker, l.top, l.wand, 1e-7);
+    EXPECT_LT((j - j0).norm(), 0.06 * 2e-7);
+    EXPECT_GT((j - j0).norm(), 0.0);
+  }
+}
+
+// Vicon's own construction (VCMJointCentre as pyCGM2 transcribes it, Model/modelDecorator.py,
+// which solves a quadratic instead of iterating), run in Python on these numbers (metres,
+// beta = 15 degrees): an independent implementation of the same definition.
+TEST(PigGeometry, RotatedChordMatchesVicons) {
+  const Eigen::Vector3d marker(0.05, 0.0, 0.5), top(0.0, 0.0, 0.95), wand(0.07, 0.03, 0.7);
+  const Eigen::Vector3d j = ChordJointCentre(0.06, marker, top, wand, 15.0 * M_PI / 180.0);
+  const Eigen::Vector3d vicon(0.019790492692706503, -0.05163162417953998, 0.5046433880769674);
+  EXPECT_LT((j - vicon).norm(), 1e-12);
+  const Eigen::Vector3d minus = ChordJointCentre(0.06, marker, top, wand, -30.0 * M_PI / 180.0);
+  const Eigen::Vector3d vicon_minus(-0.008357580123859919, 0.013859838324548235,
+                                    0.5015158244306822);
+  EXPECT_LT((minus - vicon_minus).norm(), 1e-12);
+}
+
 TEST(PigGeometry, AxesFollowTheOrderAndAreRightHanded) {
   const Eigen::Vector3d p1(0, 0, 0), p2(0, 1, 0), p3(0.2, 0.3, 1);
   for (const char* order : {"XYZ", "XZY", "YZX", "YXZ", "ZXY", "ZYX", "ZXiY", "ZYiX", "YZiX"}) {
