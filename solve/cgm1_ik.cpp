@@ -57,10 +57,18 @@ std::vector<IkJointLimit> Cgm1JointLimits(const Model& model, const Cgm1RigidSke
       if (a.segment == s.name) limit.axes = a.axes;
       if (a.segment == s.parent) limit.parent_axes = a.axes;
     }
-    limit.sequence = s.limits->sequence;
-    for (int c = 0; c < 3; ++c) {
-      limit.min_rad[c] = kRadPerDeg * s.limits->min_deg[c];
-      limit.max_rad[c] = kRadPerDeg * s.limits->max_deg[c];
+    if (s.limits->swing_twist) {
+      limit.kind = IkJointLimit::Kind::kSwingTwist;
+      limit.twist_axis = s.limits->twist_axis;
+      limit.swing_max_rad = kRadPerDeg * s.limits->swing_deg;
+      limit.twist_min_rad = kRadPerDeg * s.limits->twist_deg[0];
+      limit.twist_max_rad = kRadPerDeg * s.limits->twist_deg[1];
+    } else {
+      limit.sequence = s.limits->sequence;
+      for (int c = 0; c < 3; ++c) {
+        limit.min_rad[c] = kRadPerDeg * s.limits->min_deg[c];
+        limit.max_rad[c] = kRadPerDeg * s.limits->max_deg[c];
+      }
     }
     out.push_back(limit);
   }

@@ -78,6 +78,8 @@ void RotationPriorResidual(double stiffness_m_per_rad, const Eigen::Quaterniond&
 bool JointLimitResidual(const JointLimitCost& cost, const Eigen::Matrix3d& parent_rotation,
                         const Eigen::Quaterniond& q, Eigen::Vector3d* residual,
                         Eigen::Matrix3d* jacobian) {
+  if (cost.limit().kind == IkJointLimit::Kind::kSwingTwist)
+    return SwingTwistLimitResidual(cost, parent_rotation, q, residual, jacobian);
   using Jet = ceres::Jet<double, 4>;
   Jet coefficients[4];
   for (int i = 0; i < 4; ++i) coefficients[i] = Jet(q.coeffs()[i], i);
@@ -95,6 +97,37 @@ bool JointLimitResidual(const JointLimitCost& cost, const Eigen::Matrix3d& paren
     else
       jacobian->setZero();
   }
+  return active;
+}
+
+bool SwingTwistLimitResidual(const JointLimitCost& cost, const Eigen::Matrix3d& parent_rotation,
+                             const Eigen::Quaterniond& q, Eigen::Vector3d* residual,
+                             Eigen::Matrix3d* jacobian) {
+  const IkJointLimit& limit = cost.limit();
+  const Eigen::Quaterniond relative =
+      cost.segment_axes().conjugate() * q.normalized() * cost.segment_axes();
+  double swing = 0.0, twist = 0.0;
+  SwingTwistAngles(relative, limit.twist_axis, &swing, &twist);
+  const double s = cost.stiffness();
+  *residual =
+      Eigen::Vector3d(s * LimitExcess(swing, -1.0, limit.swing_max_rad),
+                      s * LimitExcess(twist, limit.twist_min_rad, limit.twist_max_rad), 0.0);
+  const bool active = !residual->isZero(0.0);
+  if (jacobian == nullptr) return active;
+  jacobian->setZero();
+  if (!active) return active;
+  const Eigen::Vector3d e = Eigen::Vector3d::Unit(limit.twist_axis);
+  if ((*residual)[0] != 0.0) {
+    const Eigen::Vector3d normal = e.cross(relative * e);
+    if (normal.norm() > 1e-300) jacobian->row(0) = s * normal.normalized().transpose();
+  }
+  const double w = relative.w(), along = relative.vec()[limit.twist_axis];
+  if ((*residual)[1] != 0.0 && w * w + along * along > 0.0) {
+    const Eigen::Vector3d v = relative.vec();
+    jacobian->row(1) =
+        s * (w * w * e + w * v.cross(e) + along * v).transpose() / (w * w + along * along);
+  }
+  *jacobian = *jacobian * limit.axes.transpose() * parent_rotation.transpose();
   return active;
 }
 

@@ -76,11 +76,25 @@ void RotationPriorResidual(double stiffness_m_per_rad, const Eigen::Quaterniond&
                            const Eigen::Matrix3d& parent_rotation, const Eigen::Quaterniond& q,
                            Eigen::Vector3d* residual, Eigen::Matrix3d* jacobian);
 
-// The joint limit cost of solve/joint_limit_cost.h at q (the same functor, differentiated by
-// ceres::Jet with respect to the quaternion's coefficients) and its Jacobian in the tangent space
-// above, (d r / d q) (d q / d w). Returns false (residual and Jacobian zero) inside the limits.
+// The joint limit cost of solve/joint_limit_cost.h at q and its Jacobian in the tangent space
+// above. Euler limits: the same functor, differentiated by ceres::Jet with respect to the
+// quaternion's coefficients, times d q / d w. Swing-twist limits: SwingTwistLimitResidual.
+// Returns false (residual and Jacobian zero) inside the limits.
 bool JointLimitResidual(const JointLimitCost& cost, const Eigen::Matrix3d& parent_rotation,
                         const Eigen::Quaterniond& q, Eigen::Vector3d* residual,
                         Eigen::Matrix3d* jacobian);
+
+// A swing-twist limit's residual (JointLimitCost's, to round-off) with its analytic Jacobian. With
+// A the segment's anatomical axes and q_rel = A^* q A = (w, v), the step w turns q_rel on the left
+// by d = A^T R_wp^T w, so with e the twist axis and b = q_rel e
+//
+//   d swing / d d = unit(e x b)^T                          (cos swing = e . b)
+//   d twist / d d = (w^2 e + w (v x e) + v_e v)^T / (w^2 + v_e^2)   (twist = 2 atan2(v_e, w)),
+//
+// both unchanged by q -> -q; rows times the stiffness, then times A^T R_wp^T. At a swing of
+// exactly pi the swing row is zero (its direction is undefined).
+bool SwingTwistLimitResidual(const JointLimitCost& cost, const Eigen::Matrix3d& parent_rotation,
+                             const Eigen::Quaterniond& q, Eigen::Vector3d* residual,
+                             Eigen::Matrix3d* jacobian);
 
 }  // namespace hamilton

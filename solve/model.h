@@ -78,13 +78,18 @@ struct ModelFrame {
   std::string heel;  // "foot": the heel marker of the static calibration
 };
 
-// A joint's range (IK mode's soft limits, solve/joint_limit_cost.h): the Euler angles of the
-// segment's rotation relative to its parent from the static pose, in the segment's anatomical
-// axes, in an intrinsic Tait-Bryan sequence; degrees.
+// A joint's range (IK mode's soft limits, solve/joint_limit_cost.h) on the segment's rotation
+// relative to its parent from the static pose, in their anatomical axes; degrees. Either the
+// Euler angles in an intrinsic Tait-Bryan sequence, or (swing_twist) a cone of half-angle
+// swing_deg about the segment's twist_axis and a range of the twist about it.
 struct ModelJointLimit {
+  bool swing_twist = false;
   std::string sequence = "YXZ";
   std::array<double, 3> min_deg{-180.0, -180.0, -180.0};
   std::array<double, 3> max_deg{180.0, 180.0, 180.0};
+  double swing_deg = 180.0;
+  std::array<double, 2> twist_deg{-180.0, 180.0};
+  int twist_axis = 2;  // 0 = x, 1 = y, 2 = z
 };
 
 struct ModelSegment {

@@ -186,7 +186,30 @@ std::array<double, 3> Triple(const Table& t, std::string_view key, std::array<do
   return {v[0], v[1], v[2]};
 }
 
+// limits = { swing_deg = 70, twist_deg = [-40, 30], twist_axis = "z" }
+ModelJointLimit ReadSwingTwistLimits(const Table& t) {
+  ModelJointLimit l;
+  l.swing_twist = true;
+  for (const char* key : {"sequence", "min_deg", "max_deg"})
+    if (t.Has(key)) t.Fail(key, "a swing-twist limit has swing_deg, twist_deg and twist_axis only");
+  l.swing_deg = t.OptionalDouble("swing_deg").value_or(180.0);
+  if (!(l.swing_deg > 0.0 && l.swing_deg <= 180.0)) t.Fail("swing_deg", "want (0, 180] degrees");
+  if (t.Has("twist_deg")) {
+    const std::vector<double> v = t.Doubles("twist_deg");
+    if (v.size() != 2) t.Fail("twist_deg", "want [min, max] in degrees");
+    l.twist_deg = {v[0], v[1]};
+  }
+  if (!(l.twist_deg[0] <= l.twist_deg[1]) || l.twist_deg[0] < -180.0 || l.twist_deg[1] > 180.0)
+    t.Fail("twist_deg", "want -180 <= min <= max <= 180");
+  double sign = 1.0;
+  if (t.Has("twist_axis")) l.twist_axis = Axis(t, "twist_axis", &sign);
+  if (sign < 0) t.Fail("twist_axis", "want x, y or z");
+  return l;
+}
+
 ModelJointLimit ReadLimits(const Table& t) {
+  if (t.Has("swing_deg") || t.Has("twist_deg") || t.Has("twist_axis"))
+    return ReadSwingTwistLimits(t);
   ModelJointLimit l;
   l.sequence = t.OptionalString("sequence").value_or("YXZ");
   try {

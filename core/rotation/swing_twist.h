@@ -4,6 +4,8 @@
 // bone along `axis` in its own (child) frame, twist is the roll about the bone and swing tilts the
 // bone's direction: q * axis = swing * axis.
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -22,5 +24,28 @@ struct SwingTwist {
 // q is a half turn about an axis perpendicular to `axis` (w = v . a = 0): then twist is the
 // identity and swing = q. Throws std::invalid_argument for a zero axis.
 SwingTwist DecomposeSwingTwist(const Eigen::Quaterniond& q, const Eigen::Vector3d& axis);
+
+// The two angles of that decomposition about a coordinate axis (`axis` 0 = x, 1 = y, 2 = z of q's
+// input frame), templated for Ceres's jets; q a unit quaternion (w, v). `swing` is the angle
+// between the axis and its image q * axis, 2 atan2(sqrt(|v|^2 - v_a^2), sqrt(w^2 + v_a^2)), in
+// [0, pi]; `twist` is DecomposeSwingTwist's twist_angle, 2 atan2(v_a, w) with w made >= 0 (so q and
+// -q give the same angles), in (-pi, pi]; 0 at the singular half turn (w = v_a = 0). The swing's
+// derivative is infinite at swing 0 and pi (a cost should use it only away from them).
+template <typename T>
+void SwingTwistAngles(const Eigen::Quaternion<T>& q, int axis, T* swing, T* twist) {
+  using std::atan2;
+  using std::sqrt;
+  T w = q.w(), along = q.vec()[axis];
+  if (w < T(0)) {
+    w = -w;
+    along = -along;
+  }
+  const T across2 = q.vec().squaredNorm() - along * along;
+  const T twist_norm2 = w * w + along * along;
+  *swing = T(2) * atan2(across2 > T(0) ? sqrt(across2) : T(0),
+                        twist_norm2 > T(0) ? sqrt(twist_norm2) : T(0));
+  *twist = twist_norm2 > T(0) ? T(2) * atan2(along, w) : T(0);
+  if (*twist <= T(-M_PI)) *twist += T(2 * M_PI);
+}
 
 }  // namespace hamilton

@@ -84,5 +84,57 @@ TEST(SwingTwist, SingularHalfTurnAndNearIt) {
   }
 }
 
+// SwingTwistAngles against the decomposition: the swing's angle and the twist's, for every axis.
+TEST(SwingTwistAngles, AreTheDecompositionsAnglesAndTheSameForMinusQ) {
+  std::mt19937 rng(2);
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Quaterniond q = RandomQuaternion(rng);
+    const Eigen::Quaterniond minus_q(-q.w(), -q.x(), -q.y(), -q.z());
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector3d a = Eigen::Vector3d::Unit(axis);
+      const SwingTwist st = DecomposeSwingTwist(q, a);
+      double swing = 0.0, twist = 0.0, minus_swing = 0.0, minus_twist = 0.0;
+      SwingTwistAngles(q, axis, &swing, &twist);
+      SwingTwistAngles(minus_q, axis, &minus_swing, &minus_twist);
+      EXPECT_NEAR(twist, st.twist_angle, 1e-14);
+      EXPECT_NEAR(swing, 2.0 * std::acos(std::min(1.0, st.swing.w())), 1e-7);  // acos near 1
+      EXPECT_NEAR(std::cos(swing), (q * a).dot(a), 1e-14);  // the axis's angle to its image
+      EXPECT_EQ(minus_swing, swing);
+      EXPECT_EQ(minus_twist, twist);
+    }
+  }
+}
+
+TEST(SwingTwistAngles, NearIdentityHalfTurnsAndTheSingularity) {
+  const int z = 2;
+  double swing = 1.0, twist = 1.0;
+  SwingTwistAngles(Eigen::Quaterniond::Identity(), z, &swing, &twist);
+  EXPECT_EQ(swing, 0.0);
+  EXPECT_EQ(twist, 0.0);
+  for (const double eps : {1e-12, 1e-8, 1e-4}) {  // tiny angles come out exact, not as sqrt(eps)
+    SwingTwistAngles(QuaternionFromAxisAngle(Eigen::Vector3d(1, 0, 0), eps), z, &swing, &twist);
+    EXPECT_NEAR(swing, eps, 1e-15 * eps + 1e-20);
+    EXPECT_EQ(twist, 0.0);
+    SwingTwistAngles(QuaternionFromAxisAngle(Eigen::Vector3d(0, 0, 1), -eps), z, &swing, &twist);
+    EXPECT_EQ(swing, 0.0);
+    EXPECT_NEAR(twist, -eps, 1e-15 * eps);
+  }
+  // A half turn about the axis is a twist of pi (either sign of the quaternion), no swing.
+  for (const double sign : {1.0, -1.0}) {
+    const Eigen::Quaterniond half = QuaternionFromAxisAngle(Eigen::Vector3d(0, 0, 1), sign * kPi);
+    SwingTwistAngles(half, z, &swing, &twist);
+    EXPECT_NEAR(twist, kPi, 1e-15);
+    EXPECT_NEAR(swing, 0.0, 1e-15);
+  }
+  // A half turn about a perpendicular axis: swing pi, twist 0 (the singular case), and near it
+  // the swing stays near pi.
+  SwingTwistAngles(QuaternionFromAxisAngle(Eigen::Vector3d(1, 1, 0), kPi), z, &swing, &twist);
+  EXPECT_NEAR(swing, kPi, 1e-15);
+  EXPECT_EQ(twist, 0.0);
+  SwingTwistAngles(QuaternionFromAxisAngle(Eigen::Vector3d(1, 1, 0), kPi - 1e-6), z, &swing,
+                   &twist);
+  EXPECT_NEAR(swing, kPi - 1e-6, 1e-12);
+}
+
 }  // namespace
 }  // namespace hamilton

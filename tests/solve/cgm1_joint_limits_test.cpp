@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rotation/swing_twist.h"
 #include "solve/marker_frame.h"
 #include "solve/model_reader.h"
 #include "tests/solve/pig_testing.h"
@@ -94,6 +95,83 @@ TEST(Cgm1JointLimits, HiddenForearmStaysWithinItsLimitsAndReturnsWithoutAFlip) {
     std::printf("  frame %3d elbow hidden %6.1f %6.1f %6.1f seen %6.1f %6.1f %6.1f deg\n", f, a[0],
                 a[1], a[2], b[0], b[1], b[2]);
   }
+}
+
+// Swing and twist of a joint (solve/joint_limit_cost.h), degrees.
+Eigen::Vector2d SwingTwistDeg(const IkJointLimit& limit, const Eigen::Quaterniond& q) {
+  const Eigen::Quaterniond axes(limit.axes);
+  double swing = 0.0, twist = 0.0;
+  SwingTwistAngles(Eigen::Quaterniond(axes.conjugate() * q.normalized() * axes), limit.twist_axis,
+                   &swing, &twist);
+  return Eigen::Vector2d(swing, twist) * 180.0 / M_PI;
+}
+
+// How far, in degrees, a joint is beyond a swing-twist limit (negative inside).
+double ExcessDeg(const IkJointLimit& limit, const Eigen::Quaterniond& q) {
+  const Eigen::Vector2d a = SwingTwistDeg(limit, q);
+  constexpr double kDegPerRad = 180.0 / M_PI;
+  return std::max({a[0] - limit.swing_max_rad * kDegPerRad, a[1] - limit.twist_max_rad * kDegPerRad,
+                   limit.twist_min_rad * kDegPerRad - a[1]});
+}
+
+// A swing-twist limit where it is the natural description, the hip: the left thigh relative to
+// the pelvis, with the thigh's and the shank's markers (LTHI, LKNE, LTIB, LANK) hidden for the same
+// second, so that only the foot's markers hold the leg and the knee may swing about the
+// hip-ankle line. The cone about the thigh's long axis (z) is 3 degrees wider than the hip swings
+// in the hidden second with every marker seen, the twist's range that of the whole walk widened
+// by 5 degrees each way. The unlimited hidden hip leaves them; the limited one stays within them.
+TEST(Cgm1JointLimits, HiddenLegStaysWithinTheHipsSwingConeAndTwistRange) {
+  HAMILTON_REQUIRE_SHARED(static_path, testing::kPigStatic);
+  HAMILTON_REQUIRE_SHARED(motion_path, testing::kPigMotion);
+  const Model model = LoadModel("cgm1");
+  const Cgm1Calibration calibration = testing::CalibratePig(model, static_path);
+  const Cgm1RigidSkeleton& rigid = calibration.rigid;
+  const int thigh = *rigid.skeleton.FindSegment("LeftThigh");
+  IkJointLimit limit;
+  limit.kind = IkJointLimit::Kind::kSwingTwist;
+  limit.segment = thigh;
+  limit.twist_axis = 2;  // full ranges until measured: no limit at all
+  for (const AnatomicalAttachment& a : rigid.anatomical)
+    if (a.segment == "LeftThigh") limit.axes = a.axes;
+  MarkerTrajectories walk = C3dToTrajectories(ReadC3d(motion_path));
+  for (std::string& label : walk.labels) label = std::string(BareMarkerLabel(label));
+  SolveOptions free = Cgm1IkSolveOptions();
+  free.ik.joint_limits = {limit};
+  const TakeSolution seen = SolveTake(rigid.skeleton, walk, free);
+  double swing_deg = 0.0, twist_min_deg = 180.0, twist_max_deg = -180.0;
+  for (int f = 0; f < walk.num_frames; ++f) {
+    const Eigen::Vector2d a = SwingTwistDeg(limit, seen.poses[f].rotations[thigh]);
+    if (f >= kHideFrom && f < kHideTo) swing_deg = std::max(swing_deg, a[0]);
+    twist_min_deg = std::min(twist_min_deg, a[1]);
+    twist_max_deg = std::max(twist_max_deg, a[1]);
+  }
+  ASSERT_LT(twist_max_deg - twist_min_deg, 170.0) << "the twist wraps: a range would not do";
+  limit.swing_max_rad = (swing_deg + 3.0) * M_PI / 180.0;
+  limit.twist_min_rad = (twist_min_deg - 5.0) * M_PI / 180.0;
+  limit.twist_max_rad = (twist_max_deg + 5.0) * M_PI / 180.0;
+  ASSERT_EQ(limit.Check(), "");
+  SolveOptions limited = free;
+  limited.ik.joint_limits = {limit};
+  const MarkerTrajectories without_leg = Hide(walk, {"LTHI", "LKNE", "LTIB", "LANK"});
+  const TakeSolution hidden = SolveTake(rigid.skeleton, without_leg, limited);
+  const TakeSolution unlimited = SolveTake(rigid.skeleton, without_leg, free);
+  double free_excess_deg = -180.0, excess_deg = -180.0;
+  for (int f = kHideFrom; f < kHideTo; ++f) {
+    free_excess_deg =
+        std::max(free_excess_deg, ExcessDeg(limit, unlimited.poses[f].rotations[thigh]));
+    excess_deg = std::max(excess_deg, ExcessDeg(limit, hidden.poses[f].rotations[thigh]));
+  }
+  std::printf(
+      "  hip limit: swing %.1f deg, twist [%.1f, %.1f]; hidden, it goes %.1f deg beyond without "
+      "it, %.1f with it\n",
+      swing_deg + 3.0, twist_min_deg - 5.0, twist_max_deg + 5.0, free_excess_deg, excess_deg);
+  EXPECT_GT(free_excess_deg, kLimitSlackDeg) << "the limit was not needed: a weak test";
+  EXPECT_LE(excess_deg, kLimitSlackDeg);
+  for (int f = kHideTo + kSettleFrames; f < walk.num_frames; ++f)
+    EXPECT_LT(hidden.poses[f].rotations[thigh].angularDistance(seen.poses[f].rotations[thigh]) *
+                  180.0 / M_PI,
+              kReturnDeg)
+        << "frame " << f;
 }
 
 }  // namespace

@@ -215,5 +215,64 @@ TEST(JointLimitResidual, MatchesTheCeresLimitAndItsAutomaticDerivative) {
   EXPECT_GT(outside, 10);  // random rotations mostly break a limit this tight
 }
 
+IkJointLimit RandomSwingTwistLimit(std::mt19937& rng, int axis) {
+  IkJointLimit limit;
+  limit.kind = IkJointLimit::Kind::kSwingTwist;
+  limit.segment = 1;
+  limit.twist_axis = axis;
+  limit.swing_max_rad = 50.0 * kDeg;
+  limit.twist_min_rad = -40.0 * kDeg;
+  limit.twist_max_rad = 30.0 * kDeg;
+  limit.parent_axes = testing::RandomRotation(rng, M_PI).toRotationMatrix();
+  limit.axes = testing::RandomRotation(rng, M_PI).toRotationMatrix();
+  return limit;
+}
+
+// The analytic swing-twist Jacobian against the Ceres functor's automatic derivative and against
+// central differences of the residual along the tangent step itself; q and -q alike.
+TEST(SwingTwistLimitResidual, MatchesTheCeresLimitItsAutomaticAndNumericDerivatives) {
+  std::mt19937 rng(27);
+  int swing_out = 0, twist_out = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const IkJointLimit limit = RandomSwingTwistLimit(rng, axis);
+    ASSERT_EQ(limit.Check(), "");
+    const JointLimitCost functor(1.0, limit);
+    const auto cost = JointLimitCost::Create(1.0, limit);
+    for (int trial = 0; trial < 40; ++trial) {
+      Eigen::Quaterniond q = testing::RandomRotation(rng, M_PI);
+      if (trial % 2 == 1) q.coeffs() = -q.coeffs();
+      const Eigen::Matrix3d parent = testing::RandomRotation(rng, M_PI).toRotationMatrix();
+      const testing::QuaternionCostValue theirs = testing::EvaluateQuaternionCost(*cost, q);
+      Eigen::Vector3d ours, minus;
+      Eigen::Matrix3d jacobian, minus_jacobian;
+      const bool active = JointLimitResidual(functor, parent, q, &ours, &jacobian);
+      EXPECT_EQ(active, !theirs.residual.isZero(0.0));
+      swing_out += ours[0] != 0.0;
+      twist_out += ours[1] != 0.0;
+      EXPECT_MATRIX_NEAR(ours, theirs.residual, 1e-12);
+      EXPECT_MATRIX_NEAR(jacobian, ToWorldTangent(theirs.ambient, q, parent), 1e-9);
+      const Eigen::Quaterniond minus_q(-q.w(), -q.x(), -q.y(), -q.z());
+      JointLimitResidual(functor, parent, minus_q, &minus, &minus_jacobian);
+      EXPECT_MATRIX_NEAR(minus, ours, 1e-14);
+      EXPECT_MATRIX_NEAR(minus_jacobian, jacobian, 1e-12);
+      constexpr double kH = 1e-6;
+      for (int c = 0; c < 3; ++c) {
+        Eigen::Vector3d plus_r, minus_r;
+        const Eigen::Vector3d step = kH * Eigen::Vector3d::Unit(c);
+        JointLimitResidual(functor, parent, ApplyWorldRotationStep(parent, step, q), &plus_r,
+                           nullptr);
+        JointLimitResidual(functor, parent, ApplyWorldRotationStep(parent, -step, q), &minus_r,
+                           nullptr);
+        // Where the step crosses a limit the difference is one-sided: skip those columns.
+        if ((plus_r[0] == 0.0) != (minus_r[0] == 0.0) || (plus_r[1] == 0.0) != (minus_r[1] == 0.0))
+          continue;
+        EXPECT_MATRIX_NEAR((plus_r - minus_r) / (2.0 * kH), jacobian.col(c), 1e-7);
+      }
+    }
+  }
+  EXPECT_GT(swing_out, 30);  // random rotations break the cone and the twist range often
+  EXPECT_GT(twist_out, 30);
+}
+
 }  // namespace
 }  // namespace hamilton

@@ -49,13 +49,21 @@ Frame MakeFrame(unsigned seed) {
   return f;
 }
 
-IkOptions Options(const Skeleton& skeleton) {
+// With `cone`, a swing-twist limit on the left hip too.
+IkOptions Options(const Skeleton& skeleton, bool cone = false) {
   IkOptions options;
   IkJointLimit elbow;  // tight enough to be broken by the random pose
   elbow.segment = *skeleton.FindSegment("forearm_l");
   elbow.min_rad = Eigen::Vector3d(-5.0, -5.0, -5.0) * kDeg;
   elbow.max_rad = Eigen::Vector3d(5.0, 5.0, 5.0) * kDeg;
+  IkJointLimit hip;  // a swing-twist limit as tight
+  hip.kind = IkJointLimit::Kind::kSwingTwist;
+  hip.segment = *skeleton.FindSegment("thigh_l");
+  hip.swing_max_rad = 5.0 * kDeg;
+  hip.twist_min_rad = -5.0 * kDeg;
+  hip.twist_max_rad = 5.0 * kDeg;
   options.joint_limits = {elbow};
+  if (cone) options.joint_limits.push_back(hip);
   return options;
 }
 
@@ -140,7 +148,7 @@ Reference CeresNormalEquations(const Frame& f, const IkOptions& options,
 TEST(DenseIkSolver, NormalEquationsMatchTheCeresCostFunctions) {
   for (const unsigned seed : {31u, 32u, 33u}) {
     const Frame f = MakeFrame(seed);
-    const IkOptions options = Options(f.skeleton);
+    const IkOptions options = Options(f.skeleton, /*cone=*/true);
     const DenseIkLayout layout = Layout(f.skeleton, options);
     DenseIkSolver solver(f.skeleton, options, layout);
     const DenseIkSolver::Linearization ours = solver.Linearize(f.observed, f.visible, f.start);
@@ -179,6 +187,28 @@ TEST(DenseIkSolver, StopsWhereTheCeresSolverStops) {
       EXPECT_LT(testing::AngleBetween(dense_pose.rotations[s], ceres_pose.rotations[s]),
                 1e-6 * kDeg)
           << f.skeleton.segments[s].name;
+  }
+}
+
+// With a swing-twist limit broken at the solution too, both reach the same cost (its flat
+// directions then leave the poses apart by up to 1e-7 rad, above the test above's bound: not
+// asserted).
+TEST(DenseIkSolver, ReachesTheCeresSolversCostWithASwingTwistLimit) {
+  for (const unsigned seed : {41u, 42u, 43u}) {
+    const Frame f = MakeFrame(seed);
+    IkOptions options = Options(f.skeleton, /*cone=*/true);
+    options.function_tolerance = 0.0;
+    options.parameter_tolerance = 1e-15;
+    options.max_iterations = 200;
+    SkeletonPose dense_pose = f.start, ceres_pose = f.start;
+    const IkFrameSummary a = IkProblem(f.skeleton, options).Solve(f.observed, dense_pose);
+    options.solver = IkSolver::kCeres;
+    const IkFrameSummary b = IkProblem(f.skeleton, options).Solve(f.observed, ceres_pose);
+    ASSERT_TRUE(a.solved && b.solved);
+    EXPECT_TRUE(a.converged && b.converged);
+    EXPECT_NEAR(a.initial_cost, b.initial_cost, 1e-12 * b.initial_cost);
+    EXPECT_NEAR(a.final_cost, b.final_cost, 1e-9 * b.final_cost);
+    EXPECT_NEAR(a.marker_rmse_m, b.marker_rmse_m, 1e-9);
   }
 }
 

@@ -59,6 +59,53 @@ TEST(JointLimitCost, AnglesAreBetweenTheAnatomicalFrames) {
   EXPECT_NEAR(r[2], -2.0 * 60 * kDeg, 1e-9);
 }
 
+IkJointLimit SwingTwistLimit() {
+  IkJointLimit limit;
+  limit.kind = IkJointLimit::Kind::kSwingTwist;
+  limit.twist_axis = 2;
+  limit.swing_max_rad = 40 * kDeg;
+  limit.twist_min_rad = -20 * kDeg;
+  limit.twist_max_rad = 30 * kDeg;
+  return limit;
+}
+
+TEST(JointLimitCost, SwingTwistIsZeroInsideTheConeAndRangeLinearOutside) {
+  const IkJointLimit limit = SwingTwistLimit();
+  ASSERT_EQ(limit.Check(), "");
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const Eigen::Quaterniond twist(Eigen::AngleAxisd(25 * kDeg, z));
+  // A 35 degree swing in any direction, with a 25 degree twist: inside.
+  for (const double heading : {0.0, 1.0, 2.5, 4.0}) {
+    const Eigen::Vector3d across(std::cos(heading), std::sin(heading), 0.0);
+    const Eigen::Quaterniond swing(Eigen::AngleAxisd(35 * kDeg, across));
+    EXPECT_EQ(Residual(limit, swing * twist), Eigen::Vector3d::Zero()) << heading;
+    // 50 degrees of swing is 10 beyond the cone, whatever the direction; twist 25 - 60 = -35 is
+    // 15 below its range.
+    const Eigen::Quaterniond wide(Eigen::AngleAxisd(50 * kDeg, across));
+    const Eigen::Quaterniond back(Eigen::AngleAxisd(-35 * kDeg, z));
+    const Eigen::Vector3d r = Residual(limit, wide * back);
+    EXPECT_NEAR(r[0], 2.0 * 10 * kDeg, 1e-9) << heading;
+    EXPECT_NEAR(r[1], -2.0 * 15 * kDeg, 1e-9) << heading;
+    EXPECT_EQ(r[2], 0.0);
+    // q and -q: the same rotation, the same residual.
+    const Eigen::Quaterniond q = wide * back;
+    EXPECT_LT((Residual(limit, Eigen::Quaterniond(-q.coeffs())) - r).norm(), 1e-15);
+  }
+}
+
+TEST(JointLimitCost, SwingTwistIsAboutTheSegmentsAnatomicalAxis) {
+  // The segment's anatomical z is its frame's x: a rotation about the frame's x is pure twist,
+  // whatever the parent's axes.
+  IkJointLimit limit = SwingTwistLimit();
+  limit.axes = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  limit.parent_axes =
+      Eigen::AngleAxisd(1.0, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Quaterniond about_x(Eigen::AngleAxisd(50 * kDeg, Eigen::Vector3d::UnitX()));
+  const Eigen::Vector3d r = Residual(limit, about_x);
+  EXPECT_NEAR(r[0], 0.0, 1e-12);
+  EXPECT_NEAR(r[1], 2.0 * 20 * kDeg, 1e-9);
+}
+
 TEST(IkJointLimit, CheckRejectsBadLimits) {
   IkJointLimit limit;
   limit.sequence = "ZXZ";
@@ -69,6 +116,18 @@ TEST(IkJointLimit, CheckRejectsBadLimits) {
   limit.min_rad[1] = 1.0;
   limit.max_rad[1] = 0.0;
   EXPECT_NE(limit.Check(), "");
+  IkJointLimit cone = SwingTwistLimit();
+  cone.sequence = "ZXZ";  // not used by a swing-twist limit
+  EXPECT_EQ(cone.Check(), "");
+  cone.swing_max_rad = 0.0;
+  EXPECT_NE(cone.Check(), "");
+  cone = SwingTwistLimit();
+  cone.twist_min_rad = 1.0;
+  cone.twist_max_rad = 0.5;
+  EXPECT_NE(cone.Check(), "");
+  cone = SwingTwistLimit();
+  cone.twist_axis = 3;
+  EXPECT_NE(cone.Check(), "");
 }
 
 }  // namespace

@@ -164,6 +164,53 @@ TEST(ModelReader, ReadsJointLimitsAndRejectsBadOnes) {
   EXPECT_NE(root.find("joint to limit"), std::string::npos) << root;
 }
 
+TEST(ModelReader, ReadsSwingTwistLimitsAndRejectsBadOnes) {
+  const std::string thigh_frame = "origin = \"LHJC\" }\n";
+  const auto with = [&](const std::string& limits) {
+    return Replace(kValid, thigh_frame, thigh_frame + "limits = " + limits + "\n");
+  };
+  const Model model =
+      ReadModel(Write(with("{ swing_deg = 70, twist_deg = [-40, 30], twist_axis = \"y\" }")));
+  const ModelSegment& thigh = model.segments[model.FindSegment("Thigh")];
+  ASSERT_TRUE(thigh.limits.has_value());
+  EXPECT_TRUE(thigh.limits->swing_twist);
+  EXPECT_DOUBLE_EQ(thigh.limits->swing_deg, 70.0);
+  EXPECT_DOUBLE_EQ(thigh.limits->twist_deg[0], -40.0);
+  EXPECT_DOUBLE_EQ(thigh.limits->twist_deg[1], 30.0);
+  EXPECT_EQ(thigh.limits->twist_axis, 1);
+  const Model cone_only = ReadModel(Write(with("{ swing_deg = 90 }")));
+  const ModelJointLimit& cone = *cone_only.segments[cone_only.FindSegment("Thigh")].limits;
+  EXPECT_EQ(cone.twist_axis, 2);  // z, the long axis of Plug-in Gait's segments, by default
+  EXPECT_DOUBLE_EQ(cone.twist_deg[1], 180.0);
+
+  const std::string mixed = ErrorOf(with("{ swing_deg = 70, min_deg = [0, 0, 0] }"));
+  EXPECT_NE(mixed.find("model.toml"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.find("swing-twist"), std::string::npos) << mixed;
+  EXPECT_NE(ErrorOf(with("{ swing_deg = 0 }")).find("swing_deg"), std::string::npos);
+  EXPECT_NE(ErrorOf(with("{ swing_deg = 70, twist_deg = [30, -40] }")).find("twist_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(with("{ swing_deg = 70, twist_deg = [-40] }")).find("twist_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(with("{ swing_deg = 70, twist_axis = \"-z\" }")).find("twist_axis"),
+            std::string::npos);
+}
+
+TEST(ModelReader, ReadsTheChordsRotationOffset) {
+  const std::string chord = "width = \"LeftKneeWidth\"\n";
+  const Model model = ReadModel(
+      Write(Replace(kValid, chord, chord + "rotate = \"LeftThighRotation\"\nrotate_sign = -1\n")));
+  const ModelPoint& kjc = model.points[model.FindPoint("LKJC")];
+  EXPECT_EQ(kjc.rotate_parameter, "LeftThighRotation");
+  EXPECT_EQ(kjc.rotate_sign, -1.0);
+  EXPECT_NE(ErrorOf(Replace(kValid, chord, chord + "rotate = \"LeftThighRotashun\"\n"))
+                .find("unknown measurement"),
+            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(Replace(kValid, chord, chord + "rotate = \"LeftThighRotation\"\nrotate_sign = 2\n"))
+          .find("rotate_sign"),
+      std::string::npos);
+}
+
 TEST(ModelReader, ShippedModelsAreFoundByName) {
   const Model full = LoadModel("cgm1");
   const Model lower = LoadModel("cgm1-lower");
