@@ -103,6 +103,32 @@ TEST(Cgm1Calibration, BadInputNamesTheKeyOrTheMarkers) {
   EXPECT_NE(e.find("lacks markers the model needs: LTOE, RKNE"), std::string::npos) << e;
 }
 
+TEST(Cgm1Calibration, RotationOffsetsAreAcceptedAndCheckedAnkleAbAddIsRefused) {
+  HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
+  const fs::path subject = testing::TempDir() / "subject.toml";
+  std::ofstream(subject) << "[subject]\nMarkerDiameter = 16\nLeftThighRotation = 0.1\n"
+                            "RightShankRotation = -0.05\n";
+  const Model model = LoadModel("cgm1-lower");
+  const MarkerTrajectories trial = ReadC3dTrajectories(path);
+  const Cgm1Calibration c =
+      CalibrateCgm1(model, trial, path.string(), GatherMeasurements(path, subject));
+  EXPECT_EQ(Used(c.summary, "LeftThighRotation")->value, 0.1);
+  EXPECT_EQ(Used(c.summary, "LeftThighRotation")->source, subject.string());
+  EXPECT_EQ(Used(c.summary, "LeftThighRotation")->unit, "rad");
+  EXPECT_EQ(c.subject.right.shank_rotation_rad, -0.05);
+  EXPECT_EQ(c.subject.left.shank_rotation_rad, 0.0);  // the C3D's PROCESSING value, 0
+  SubjectMeasurements bad = testing::PigSubject(ReadC3d(path));
+  bad.Set("LeftThighRotation", 1.5, "subject.toml");
+  std::string e = ErrorOf([&] { CalibrateCgm1(model, trial, path.string(), bad); });
+  EXPECT_NE(e.find("subject.toml: LeftThighRotation: value 1.5 rad is out of range"),
+            std::string::npos)
+      << e;
+  bad = testing::PigSubject(ReadC3d(path));
+  bad.Set("RightAnkleAbAdd", 0.1, "subject.toml");
+  e = ErrorOf([&] { CalibrateCgm1(model, trial, path.string(), bad); });
+  EXPECT_NE(e.find("subject.toml: RightAnkleAbAdd: only 0 is supported"), std::string::npos) << e;
+}
+
 TEST(Cgm1Calibration, SubjectPrefixedLabelsAreAccepted) {
   HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
   MarkerTrajectories trial = ReadC3dTrajectories(path);

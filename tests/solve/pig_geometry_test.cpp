@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/solve/pig_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -38,16 +39,6 @@ TEST(PigGeometry, ChordCentreIsAtTheOffsetNormalToTheProximalCentreInThePlane) {
   }
 }
 
-// The rotated chord's definition, computed here another way than in pig_geometry.cpp: the signed
-// angle about the bone axis n = unit(top - j) between the normals of the planes (n, wand - j)
-// and (n, marker - j).
-double PlaneAngle(const Eigen::Vector3d& j, const Eigen::Vector3d& marker,
-                  const Eigen::Vector3d& top, const Eigen::Vector3d& wand) {
-  const Eigen::Vector3d n = (top - j).normalized();
-  const Eigen::Vector3d to_wand = n.cross(wand - j), to_marker = n.cross(marker - j);
-  return std::atan2(n.dot(to_wand.cross(to_marker)), to_wand.dot(to_marker));
-}
-
 // A knee marker, a hip 0.4 m above it and a thigh wand 0.1-0.2 m from the bone axis (farther
 // than the circle of centres, 0.06 m: a real wand's layout).
 struct Limb {
@@ -73,7 +64,8 @@ TEST(PigGeometry, RotatedChordCentreHasTheOffsetTheRightAngleAndTheAskedPlaneAng
     const Eigen::Vector3d j = ChordJointCentre(offset, l.marker, l.top, l.wand, beta);
     EXPECT_NEAR((j - l.marker).norm(), offset, kTol);
     EXPECT_NEAR((j - l.marker).dot(j - l.top), 0.0, kTol);
-    EXPECT_NEAR(PlaneAngle(j, l.marker, l.top, l.wand), beta, 1e-10) << "trial " << trial;
+    EXPECT_NEAR(testing::ChordPlaneAngle(j, l.marker, l.top, l.wand), beta, 1e-10)
+        << "trial " << trial;
   }
 }
 
@@ -82,7 +74,7 @@ TEST(PigGeometry, RotatedChordReducesToTheChordAtZeroAndIsContinuous) {
   for (int trial = 0; trial < 50; ++trial) {
     const Limb l = RandomLimb(rng);
     const Eigen::Vector3d j0 = ChordJointCentre(0.06, l.marker, l.top, l.wand);
-    EXPECT_NEAR(PlaneAngle(j0, l.marker, l.top, l.wand), 0.0, 1e-12);
+    EXPECT_NEAR(testing::ChordPlaneAngle(j0, l.marker, l.top, l.wand), 0.0, 1e-12);
     // A tiny rotation moves the centre by about offset x rotation, not to another solution.
     const Eigen::Vector3d j = ChordJointCentre(0.06, l.marker, l.top, l.wand, 1e-7);
     EXPECT_LT((j - j0).norm(), 0.06 * 2e-7);

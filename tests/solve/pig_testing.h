@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/io/c3d.h"
 #include "core/io/subject_io.h"
@@ -46,6 +47,16 @@ inline Cgm1Calibration CalibratePig(const Model& model, const std::filesystem::p
   const C3dFile static_c3d = WithoutStaticOffsets(ReadC3d(static_path));
   return CalibrateCgm1(model, C3dToTrajectories(static_c3d), static_path.string(),
                        PigSubject(static_c3d));
+}
+
+// The rotated chord's plane angle at a centre j (solve/pig_geometry.h's definition), computed
+// another way than pig_geometry.cpp does: the signed angle about the bone axis n = unit(top - j)
+// between the normals of the planes (n, wand - j) and (n, marker - j).
+inline double ChordPlaneAngle(const Eigen::Vector3d& j, const Eigen::Vector3d& marker,
+                              const Eigen::Vector3d& top, const Eigen::Vector3d& wand) {
+  const Eigen::Vector3d n = (top - j).normalized();
+  const Eigen::Vector3d to_wand = n.cross(wand - j), to_marker = n.cross(marker - j);
+  return std::atan2(n.dot(to_wand.cross(to_marker)), to_wand.dot(to_marker));
 }
 
 // RMS and largest absolute difference per component (degrees) over frames where both exist.
