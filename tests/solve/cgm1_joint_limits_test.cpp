@@ -28,6 +28,22 @@ constexpr double kReturnDeg = 0.5;
 // The soft limit gives way by a fraction of a degree under the pull of the hand's marker.
 constexpr double kLimitSlackDeg = 1.0;
 
+// The cgm1 subject calibrated on the Plug-in Gait static trial, and the walk with bare labels.
+struct PigWalk {
+  Model model;
+  Cgm1Calibration calibration;
+  MarkerTrajectories walk;
+};
+PigWalk LoadPigWalk(const std::filesystem::path& static_path,
+                    const std::filesystem::path& motion_path) {
+  PigWalk pig;
+  pig.model = LoadModel("cgm1");
+  pig.calibration = testing::CalibratePig(pig.model, static_path);
+  pig.walk = C3dToTrajectories(ReadC3d(motion_path));
+  for (std::string& label : pig.walk.labels) label = std::string(BareMarkerLabel(label));
+  return pig;
+}
+
 MarkerTrajectories Hide(MarkerTrajectories t, const std::vector<std::string>& names) {
   for (int m = 0; m < t.num_markers(); ++m)
     for (const std::string& name : names)
@@ -47,18 +63,16 @@ Eigen::Vector3d LimitAnglesDeg(const IkJointLimit& limit, const Eigen::Quaternio
 TEST(Cgm1JointLimits, HiddenForearmStaysWithinItsLimitsAndReturnsWithoutAFlip) {
   HAMILTON_REQUIRE_SHARED(static_path, testing::kPigStatic);
   HAMILTON_REQUIRE_SHARED(motion_path, testing::kPigMotion);
-  const Model model = LoadModel("cgm1");
-  const Cgm1Calibration calibration = testing::CalibratePig(model, static_path);
-  const Cgm1RigidSkeleton& rigid = calibration.rigid;
-  const std::vector<IkJointLimit> limits = Cgm1JointLimits(model, rigid);
+  const PigWalk pig = LoadPigWalk(static_path, motion_path);
+  const Cgm1RigidSkeleton& rigid = pig.calibration.rigid;
+  const std::vector<IkJointLimit> limits = Cgm1JointLimits(pig.model, rigid);
   const int forearm = *rigid.skeleton.FindSegment("LeftForeArm");
   const IkJointLimit* elbow = nullptr;
   for (const IkJointLimit& l : limits)
     if (l.segment == forearm) elbow = &l;
   ASSERT_NE(elbow, nullptr) << "cgm1 gives the left elbow no limits";
 
-  MarkerTrajectories walk = C3dToTrajectories(ReadC3d(motion_path));
-  for (std::string& label : walk.labels) label = std::string(BareMarkerLabel(label));
+  const MarkerTrajectories& walk = pig.walk;
   SolveOptions options = Cgm1IkSolveOptions();
   options.ik.joint_limits = limits;
   const TakeSolution seen = SolveTake(rigid.skeleton, walk, options);
@@ -123,9 +137,8 @@ double ExcessDeg(const IkJointLimit& limit, const Eigen::Quaterniond& q) {
 TEST(Cgm1JointLimits, HiddenLegStaysWithinTheHipsSwingConeAndTwistRange) {
   HAMILTON_REQUIRE_SHARED(static_path, testing::kPigStatic);
   HAMILTON_REQUIRE_SHARED(motion_path, testing::kPigMotion);
-  const Model model = LoadModel("cgm1");
-  const Cgm1Calibration calibration = testing::CalibratePig(model, static_path);
-  const Cgm1RigidSkeleton& rigid = calibration.rigid;
+  const PigWalk pig = LoadPigWalk(static_path, motion_path);
+  const Cgm1RigidSkeleton& rigid = pig.calibration.rigid;
   const int thigh = *rigid.skeleton.FindSegment("LeftThigh");
   IkJointLimit limit;
   limit.kind = IkJointLimit::Kind::kSwingTwist;
@@ -133,8 +146,7 @@ TEST(Cgm1JointLimits, HiddenLegStaysWithinTheHipsSwingConeAndTwistRange) {
   limit.twist_axis = 2;  // full ranges until measured: no limit at all
   for (const AnatomicalAttachment& a : rigid.anatomical)
     if (a.segment == "LeftThigh") limit.axes = a.axes;
-  MarkerTrajectories walk = C3dToTrajectories(ReadC3d(motion_path));
-  for (std::string& label : walk.labels) label = std::string(BareMarkerLabel(label));
+  const MarkerTrajectories& walk = pig.walk;
   SolveOptions free = Cgm1IkSolveOptions();
   free.ik.joint_limits = {limit};
   const TakeSolution seen = SolveTake(rigid.skeleton, walk, free);
