@@ -239,13 +239,17 @@ BenchCase PigCase(const std::string& name, const std::string& data) {
 
 // The `small` session reconstructed: `dir` when given (made by `hamilton synth --preset small
 // --out DIR && hamilton run DIR`), else generated, calibrated and reconstructed here (seed 1,
-// `hamilton synth`'s default) in a temporary folder.
+// `hamilton synth`'s default) in a temporary folder, labelled with the true skeleton.
 std::filesystem::path SmallSession(const std::string& dir) {
   if (!dir.empty()) return dir;
   const std::filesystem::path d = std::filesystem::temp_directory_path() / "hamilton_ik_bench";
   std::filesystem::remove_all(d);
   std::fprintf(stderr, "generating, calibrating and reconstructing `small` in %s\n", d.c_str());
   WriteSyntheticSession(GenerateSyntheticSession(SyntheticPreset("small")), d);
+  // The speed is measured on the true skeleton, so that labelling needs no subject calibration
+  // here (`hamilton run` calibrates it from the static take; tests/e2e measures that accuracy).
+  std::filesystem::copy_file(SessionPaths(d).truth() / "skeleton.toml",
+                             SessionPaths(d).skeleton_toml());
   RigCalibrationSummary calibration;
   WriteRigToml(SessionPaths(d).rig_toml(), CalibrateSession(d, {}, &calibration));
   ReconstructSession(d);
