@@ -6,7 +6,7 @@
 // Exit 0 passed, 1 failed, 77 skipped (no Chromium).
 // Usage: node browser_test.mjs --hamilton BIN --node-modules DIR --out DIR [--c3d FILE]
 import { createRequire } from 'node:module';
-import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, readFileSync, renameSync, rmSync } from 'node:fs';
 import { spawnSync } from 'node:child_process';
 import { join, resolve } from 'node:path';
 
@@ -36,10 +36,23 @@ function hamilton(...argv) {
   return run.stdout;
 }
 
-async function openPage(browser, file, name) {
+// `offline`: a folder; every request of the page must be a file inside it, anything else (the
+// network, or a file left behind where the page was made) is refused and reported.
+async function openPage(browser, file, name, { offline = null } = {}) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 900 });
   const problems = [];
+  if (offline) {
+    await page.setRequestInterception(true);
+    page.on('request', (r) => {
+      if (r.url().startsWith(`file://${offline}/`) || r.url().startsWith('data:') || r.url().startsWith('blob:')) {
+        r.continue();
+      } else {
+        problems.push(`request outside the copied folder: ${r.url().slice(0, 120)}`);
+        r.abort();
+      }
+    });
+  }
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url().slice(0, 120)}`));
@@ -148,6 +161,21 @@ try {
   for (const id of ['calibration', 'reconstruction', 'solve', 'truth']) await sectionShot(page, id, join(out, `report-${id}.png`));
   await page.close();
 
+  // The session folder copied elsewhere and the original moved away, opened with no network.
+  const moved = join(out, 'tiny-copied');
+  rmSync(moved, { recursive: true, force: true });
+  cpSync(session, moved, { recursive: true });
+  rmSync(`${session}-away`, { recursive: true, force: true });
+  renameSync(session, `${session}-away`);
+  try {
+    const copied = await openPage(browser, join(moved, 'results', 'report', 'index.html'), 'copied report', { offline: moved });
+    await checkViewer(copied, 'copied report', { markers: true });
+    await checkCharts(copied, 'copied report', { minimum: 3 });
+    await copied.close();
+  } finally {
+    renameSync(`${session}-away`, session);
+  }
+
   // A wand-calibrated take whose gaps are filled: the wand-length histogram, the wand coverage
   // pictures and the filled samples by method.
   const wand = join(out, 'tiny-wand');
@@ -165,7 +193,7 @@ try {
   if (args.c3d && existsSync(args.c3d)) {
     const view = join(out, 'view.html');
     hamilton('view', args.c3d, '--out', view, '--no-open');
-    const viewPage = await openPage(browser, view, 'view');
+    const viewPage = await openPage(browser, view, 'view', { offline: out });
     await checkViewer(viewPage, 'view', { markers: true });
     await checkCharts(viewPage, 'view', { minimum: 5 });
     await viewPage.screenshot({ path: join(out, 'view.png') });
