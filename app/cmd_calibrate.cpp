@@ -86,8 +86,12 @@ void PrintWandSummary(const WandCalibrationSummary& summary, const Rig& rig) {
       "%.4f px), mean ray error %.3f mm\n",
       summary.rms_px, summary.points_used, summary.frames_used, summary.sigma_estimate_px,
       summary.mean_ray_error_mm);
-  std::printf("wand length %.3f mm mean, %.3f mm sd over %d frames (triangulated as free points)\n",
-              summary.wand_length_mean_mm, summary.wand_length_sd_mm, summary.wand_length_frames);
+  if (summary.wand_length_frames > 0)
+    std::printf(
+        "wand length %.3f mm mean, %.3f mm sd over %d frames (triangulated as free points)\n",
+        summary.wand_length_mean_mm, summary.wand_length_sd_mm, summary.wand_length_frames);
+  else
+    std::printf("one-marker wand: no length; the L-frame set the scale\n");
   std::printf("bundle adjustment: %s after %d iterations; calibration took %.2f s\n",
               summary.termination.c_str(), summary.iterations, summary.time_s);
   if (summary.lframe_used) {

@@ -38,6 +38,8 @@ struct SynthFlags {
   int long_occlusions = -1;
   bool fast_gait = false;
   std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES
+  // The wand of the wand take (0: the preset's three-marker wand).
+  int wand_markers = 0;
 };
 
 // The capture-condition flags over the preset's options.
@@ -127,6 +129,7 @@ void RunSynth(const SynthFlags& flags) {
   if (flags.duration_s > 0.0) options.duration_s = flags.duration_s;
   if (flags.calibration_frames > 0) options.calibration.num_frames = flags.calibration_frames;
   if (flags.wand_frames > 0) options.wand.num_frames = flags.wand_frames;
+  if (flags.wand_markers > 0) options.wand.markers_m = StandardWandMarkers(flags.wand_markers);
   ApplyConditionFlags(flags, &options);
   options.motion_start_s = flags.start_s;
   options.board_take = flags.calibration != "wand";
@@ -227,6 +230,10 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_option("--wand-frames", flags->wand_frames,
                   "Frames of the wand take (default: the preset's)")
       ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--wand-markers", flags->wand_markers,
+                  "Markers of the wand: 3 (default: 0, 0.12, 0.50 m), 2 (0, 0.50 m: the ends\n"
+                  "look alike) or 1 (a single marker: the L-frame gives the scale)")
+      ->check(CLI::Range(1, 3));
   cmd->add_option("--reflections", flags->reflections,
                   "Static reflections per camera in the capture take (default: the preset's)")
       ->check(CLI::Range(0, 100));

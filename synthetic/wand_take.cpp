@@ -1,6 +1,7 @@
 #include "synthetic/wand_take.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "synthetic/motion.h"
@@ -34,8 +35,21 @@ std::vector<WandKey> WandKeys(const WandTakeOptions& options, Rng* rng) {
 
 }  // namespace
 
+std::vector<double> StandardWandMarkers(int num_markers) {
+  switch (num_markers) {
+    case 1:
+      return {0.0};
+    case 2:
+      return {0.0, 0.50};
+    case 3:
+      return {0.0, 0.12, 0.50};
+    default:
+      throw std::invalid_argument("StandardWandMarkers: 1, 2 or 3 markers");
+  }
+}
+
 std::string WandTakeOptions::Check() const {
-  if (markers_m.size() < 2) return "markers_m needs at least two markers";
+  if (markers_m.empty()) return "markers_m needs at least one marker";
   for (size_t i = 1; i < markers_m.size(); ++i)
     if (!(markers_m[i] > markers_m[i - 1])) return "markers_m must be strictly increasing";
   if (num_frames < 1) return "num_frames must be at least 1";

@@ -16,8 +16,9 @@
 namespace hamilton {
 
 struct WandTakeOptions {
-  std::vector<double> markers_m = {0.0, 0.12, 0.50};  // along the wand, metres (session.toml)
-  int num_frames = 2400;                              // frames of the take
+  // Along the wand, metres (session.toml); one marker alone, or two or more on a straight wand.
+  std::vector<double> markers_m = {0.0, 0.12, 0.50};
+  int num_frames = 2400;    // frames of the take
   int frames_per_key = 30;  // the wand moves smoothly between random key poses this far apart
   // Key positions of the wand's middle: uniform in a disc of this radius (metres) about the volume
   // centre's vertical axis, at heights uniform in [height_min_m, height_max_m]; key directions
@@ -39,6 +40,10 @@ struct WandTake {
   // source[camera][frame][row]: marker index of the centroid, or kReflectionBlob, ...
   std::vector<std::vector<std::vector<int>>> source;
 };
+
+// The wands `hamilton synth --wand-markers N` waves: 1 a single marker {0}, 2 a 0.5 m
+// two-marker wand {0, 0.5}, 3 the default {0, 0.12, 0.50}. Throws std::invalid_argument otherwise.
+std::vector<double> StandardWandMarkers(int num_markers);
 
 // Throws std::invalid_argument for invalid options or an empty rig. Deterministic in `seed`.
 WandTake GenerateWandTake(const Rig& rig, const WandTakeOptions& options, uint64_t seed);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "calib/pose_averaging.h"
+#include "calib/wand/short_wand.h"
 #include "calib/wand/wand_bundle_adjustment.h"
 #include "calib/wand/wand_statistics.h"
 #include "core/error.h"
@@ -26,14 +27,20 @@ std::string FileOf(const WandCalibrationInput& input) {
   return input.wand_file.empty() ? "camera " + input.name : input.wand_file;
 }
 
-// The frames in which the wand was identified, after the reflections are masked.
+// The frames in which the wand was identified, after the reflections are masked; a one- or
+// two-marker wand as calib/wand/short_wand.h finds it.
 std::map<int, std::vector<Eigen::Vector2d>> IdentifyInTake(
-    const CameraCentroids& take, const ReflectionMask& mask, const std::vector<double>& fractions,
+    const CameraCentroids& take, const ReflectionMask& mask, const std::vector<double>& markers_m,
     const WandIdentificationOptions& options) {
+  const int num_markers = static_cast<int>(markers_m.size());
+  const std::vector<double> fractions =
+      num_markers >= 3 ? WandFractions(markers_m) : std::vector<double>();
   std::map<int, std::vector<Eigen::Vector2d>> sightings;
   for (size_t f = 0; f < take.frames.size(); ++f) {
+    const std::vector<Centroid> blobs = mask.Apply(take.frames[f]);
     std::optional<std::vector<Eigen::Vector2d>> wand =
-        IdentifyWand(mask.Apply(take.frames[f]), fractions, options);
+        num_markers >= 3 ? IdentifyWand(blobs, fractions, options)
+                         : IdentifyShortWand(blobs, num_markers, options);
     if (wand) sightings.emplace(static_cast<int>(f), std::move(*wand));
   }
   return sightings;
@@ -52,9 +59,11 @@ void FirstWands(const std::vector<bool>& active, const WandSightings& sightings,
         TriangulateWandMarker(state->cameras, active, sightings, frame, last);
     if (!first || !end) continue;
     const double seen = (*end - *first).norm();
-    if (!(std::abs(seen - length) <= max_length_error * length)) continue;
+    // A one-marker wand is a point (no length to check, its direction unused).
+    if (last > 0 && !(std::abs(seen - length) <= max_length_error * length)) continue;
     const int wand = static_cast<int>(state->wands.size());
-    state->wands.push_back({*first, (*end - *first) / seen});
+    state->wands.push_back(
+        {*first, last > 0 ? Eigen::Vector3d((*end - *first) / seen) : Eigen::Vector3d::UnitX()});
     for (size_t c = 0; c < state->cameras.size(); ++c) {
       if (!active[c]) continue;
       const auto it = sightings[c].find(frame);
@@ -97,13 +106,12 @@ WandSightings IdentifyAll(const std::vector<WandCalibrationInput>& cameras,
                           const std::vector<double>& markers_m,
                           const WandCalibrationOptions& options, std::vector<ReflectionMask>* masks,
                           std::vector<bool>* active, WandCalibrationSummary* summary) {
-  const std::vector<double> fractions = WandFractions(markers_m);
   WandSightings sightings(cameras.size());
   for (size_t c = 0; c < cameras.size(); ++c) {
     Report(options, "wand identification", static_cast<int>(c), static_cast<int>(cameras.size()));
     masks->push_back(FindStaticReflections(cameras[c].wand, options.reflections));
     sightings[c] =
-        IdentifyInTake(cameras[c].wand, masks->back(), fractions, options.identification);
+        IdentifyInTake(cameras[c].wand, masks->back(), markers_m, options.identification);
     WandCameraSummary& camera = summary->cameras[c];
     camera.reflections = static_cast<int>(masks->back().centers.size());
     camera.frames_identified = static_cast<int>(sightings[c].size());
@@ -179,23 +187,50 @@ BundleAdjustmentSummary Adjust(const std::vector<double>& markers_m,
   return result;
 }
 
-// Moves the rig into the L-frame's world when there is an L-frame take.
-void SetWorldByLFrame(const std::vector<WandCalibrationInput>& inputs,
-                      const std::vector<Eigen::Vector3d>& layout,
-                      const std::vector<ReflectionMask>& masks, const std::vector<bool>& active,
-                      const WandCalibrationOptions& options, WandAdjustmentState* state,
-                      WandCalibrationSummary* summary) {
+// The L-frame take's files of every camera, and the folder (or first file) that names it.
+std::vector<CameraCentroids> LFrameTakes(const std::vector<WandCalibrationInput>& inputs,
+                                         std::string* name) {
   std::vector<CameraCentroids> takes;
   std::string file;
   for (const WandCalibrationInput& input : inputs) {
     takes.push_back(input.lframe);
     if (file.empty() && !input.lframe.frames.empty()) file = input.lframe_file;
   }
-  if (layout.empty() || file.empty()) return;
   const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  *name = folder.empty() ? file : folder.string();
+  if (file.empty()) name->clear();
+  return takes;
+}
+
+// A one-marker wand has no length: the L-frame gives the rig (cameras and wand points) its scale.
+// Throws InputError naming the first camera's L-frame file when there is no L-frame take.
+void ScaleByLFrame(const std::vector<WandCalibrationInput>& inputs,
+                   const std::vector<Eigen::Vector3d>& layout,
+                   const std::vector<ReflectionMask>& masks, const std::vector<bool>& active,
+                   const WandCalibrationOptions& options, WandAdjustmentState* state) {
+  std::string name;
+  const std::vector<CameraCentroids> takes = LFrameTakes(inputs, &name);
+  CheckInput(!layout.empty() && !name.empty(), name.empty() ? inputs.front().lframe_file : name, "",
+             "a one-marker wand has no length: its calibration takes the scale from the L-frame, "
+             "which needs an L-frame take (calibration/lframe/<camera>.csv) and [lframe] "
+             "markers_m");
+  const double scale =
+      LFrameScale(state->cameras, active, takes, masks, layout, name, options.lframe);
+  for (Camera& camera : state->cameras) camera.cam_from_world.translation *= scale;
+  for (WandPose& wand : state->wands) wand.origin *= scale;
+}
+
+// Moves the rig into the L-frame's world when there is an L-frame take.
+void SetWorldByLFrame(const std::vector<WandCalibrationInput>& inputs,
+                      const std::vector<Eigen::Vector3d>& layout,
+                      const std::vector<ReflectionMask>& masks, const std::vector<bool>& active,
+                      const WandCalibrationOptions& options, WandAdjustmentState* state,
+                      WandCalibrationSummary* summary) {
+  std::string name;
+  const std::vector<CameraCentroids> takes = LFrameTakes(inputs, &name);
+  if (layout.empty() || name.empty()) return;
   const Rigid3d root_from_world = RigFromWorldByLFrame(state->cameras, active, takes, masks, layout,
-                                                       folder.empty() ? file : folder.string(),
-                                                       options.lframe, &summary->lframe);
+                                                       name, options.lframe, &summary->lframe);
   for (Camera& camera : state->cameras)
     camera.cam_from_world = camera.cam_from_world * root_from_world;
   summary->lframe_used = true;
@@ -225,6 +260,9 @@ Rig CalibrateWand(const std::vector<double>& markers_m,
   const auto start = std::chrono::steady_clock::now();
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), problem);
+  CheckArgument(!markers_m.empty(), "CalibrateWand: the wand needs at least one marker");
+  for (size_t i = 1; i < markers_m.size(); ++i)
+    CheckArgument(markers_m[i] > markers_m[i - 1], "CalibrateWand: markers_m must increase");
   WandCalibrationSummary local;
   WandCalibrationSummary& s = summary ? *summary : local;
   s = WandCalibrationSummary();
@@ -232,7 +270,7 @@ Rig CalibrateWand(const std::vector<double>& markers_m,
 
   std::vector<ReflectionMask> masks;
   std::vector<bool> active(cameras.size(), false);
-  const WandSightings sightings = IdentifyAll(cameras, markers_m, options, &masks, &active, &s);
+  WandSightings sightings = IdentifyAll(cameras, markers_m, options, &masks, &active, &s);
   CheckEnoughCameras(cameras, active, s);
 
   WandAdjustmentState state;
@@ -245,16 +283,21 @@ Rig CalibrateWand(const std::vector<double>& markers_m,
   Report(options, "relative poses", 0, 0);
   PlaceCameras(cameras, markers_m, options, sightings, &active, &state, &s);
   CheckEnoughCameras(cameras, active, s);
+  if (markers_m.size() == 2)
+    sightings =
+        OrderTwoMarkerSightings(state.cameras, active, sightings, options.pairs.end_margin_px);
 
   std::vector<WandObservation> observations;
   FirstWands(active, sightings, markers_m, options.max_length_error, NumFrames(cameras), &state,
              &observations);
   s.frames_used = static_cast<int>(state.wands.size());
   Adjust(markers_m, options, &observations, &state, &s);
+  if (markers_m.size() == 1) ScaleByLFrame(cameras, lframe_layout, masks, active, options, &state);
   SummariseWandResiduals(observations, markers_m, state, s.num_free_parameters, &s);
   SetWorldByLFrame(cameras, lframe_layout, masks, active, options, &state, &s);
-  SummariseWandLength(state.cameras, active, sightings, static_cast<int>(markers_m.size()) - 1,
-                      NumFrames(cameras), &s);
+  if (markers_m.size() >= 2)
+    SummariseWandLength(state.cameras, active, sightings, static_cast<int>(markers_m.size()) - 1,
+                        NumFrames(cameras), &s);
 
   Rig rig;
   rig.adjusted = true;

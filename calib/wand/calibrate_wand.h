@@ -7,6 +7,10 @@
 // (calib/wand/wand_bundle_adjustment.h), a rejection of outlier centroids and a second adjustment;
 // then the L-frame on the floor sets the world frame (calib/wand/lframe.h). Without an L-frame
 // the root camera's frame is the world frame (not Z-up: `hamilton calibrate` warns).
+// One- and two-marker wands (calib/wand/short_wand.h): the wand is the frame's only blobs; a
+// two-marker wand's ends are ordered by the first poses' epipolar geometry and it is a rigid body
+// of its known length as before; a one-marker wand is a free point per frame, and the L-frame,
+// then required, gives the rig its scale (lframe.h LFrameScale) as well as its world.
 
 #include <filesystem>
 #include <functional>
@@ -79,7 +83,7 @@ struct WandCalibrationSummary {
   double sigma_estimate_px = 0.0;  // sqrt(sum r^2 / (2N - p))
   double mean_ray_error_mm = 0.0;
   // The wand's length (first to last marker) triangulated frame by frame through the calibrated
-  // rig as free points, mm.
+  // rig as free points, mm (none for a one-marker wand: wand_length_frames 0).
   double wand_length_mean_mm = 0.0;
   double wand_length_sd_mm = 0.0;
   int wand_length_frames = 0;
@@ -97,8 +101,9 @@ struct WandCalibrationSummary {
 // Calibrates the rig from the inputs' wand takes (and L-frame takes, when `lframe_layout` is not
 // empty and a camera has L-frame frames). The rig holds the calibrated cameras only. Throws
 // InputError naming a camera's file when fewer than two cameras can be calibrated or the L-frame
-// is not found or ambiguous; std::invalid_argument on bad options or markers_m (at least three
-// markers).
+// is not found or ambiguous, or for a one-marker wand without an L-frame take (naming the first
+// camera's L-frame file); std::invalid_argument on bad options or markers_m (at least one
+// marker, strictly increasing).
 Rig CalibrateWand(const std::vector<double>& markers_m,
                   const std::vector<Eigen::Vector3d>& lframe_layout,
                   const std::vector<WandCalibrationInput>& cameras,

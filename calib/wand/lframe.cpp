@@ -73,36 +73,54 @@ std::vector<Marker3d> TriangulateSteadyBlobs(const std::vector<std::vector<Ray>>
   return markers;
 }
 
-// The largest error between the layout's distances and those of points[assignment].
+// The least-squares scale that takes the distances of points[assignment] to the layout's, or 1
+// when `fit_scale` is false.
+double ScaleOf(const std::vector<Eigen::Vector3d>& layout, const std::vector<Marker3d>& points,
+               const std::vector<int>& assignment, bool fit_scale) {
+  if (!fit_scale) return 1.0;
+  double cross = 0.0, squares = 0.0;
+  for (size_t i = 0; i < assignment.size(); ++i)
+    for (size_t j = i + 1; j < assignment.size(); ++j) {
+      const double d = (points[assignment[i]].point - points[assignment[j]].point).norm();
+      cross += d * (layout[i] - layout[j]).norm();
+      squares += d * d;
+    }
+  return squares > 0.0 ? cross / squares : 1.0;
+}
+
+// The largest error between the layout's distances and those of points[assignment] (times
+// ScaleOf).
 double DistanceError(const std::vector<Eigen::Vector3d>& layout,
-                     const std::vector<Marker3d>& points, const std::vector<int>& assignment) {
+                     const std::vector<Marker3d>& points, const std::vector<int>& assignment,
+                     bool fit_scale) {
+  const double scale = ScaleOf(layout, points, assignment, fit_scale);
   double worst = 0.0;
-  for (size_t i = 0; i < layout.size(); ++i)
-    for (size_t j = i + 1; j < layout.size(); ++j)
+  for (size_t i = 0; i < assignment.size(); ++i)
+    for (size_t j = i + 1; j < assignment.size(); ++j)
       worst = std::max(
-          worst, std::abs((layout[i] - layout[j]).norm() -
-                          (points[assignment[i]].point - points[assignment[j]].point).norm()));
+          worst,
+          std::abs((layout[i] - layout[j]).norm() -
+                   scale * (points[assignment[i]].point - points[assignment[j]].point).norm()));
   return worst;
 }
 
 // Every injective assignment of layout markers to points within the distance tolerance.
 std::vector<std::pair<double, std::vector<int>>> MatchingAssignments(
     const std::vector<Eigen::Vector3d>& layout, const std::vector<Marker3d>& points,
-    double tolerance) {
+    double tolerance, bool fit_scale) {
   std::vector<std::pair<double, std::vector<int>>> found;
   std::vector<int> assignment;
   std::vector<bool> used(points.size(), false);
   std::function<void()> extend = [&] {
     if (assignment.size() == layout.size()) {
-      found.emplace_back(DistanceError(layout, points, assignment), assignment);
+      found.emplace_back(DistanceError(layout, points, assignment, fit_scale), assignment);
       return;
     }
     for (size_t p = 0; p < points.size(); ++p) {
       if (used[p]) continue;
       assignment.push_back(static_cast<int>(p));
       // Prune as soon as one distance is off.
-      if (DistanceError({layout.begin(), layout.begin() + assignment.size()}, points, assignment) <=
-          tolerance) {
+      if (DistanceError(layout, points, assignment, fit_scale) <= tolerance) {
         used[p] = true;
         extend();
         used[p] = false;
@@ -114,24 +132,12 @@ std::vector<std::pair<double, std::vector<int>>> MatchingAssignments(
   return found;
 }
 
-}  // namespace
-
-std::string LFrameOptions::Check() const {
-  if (!(min_share > 0.0 && min_share <= 1.0)) return "LFrameOptions: min_share must be in (0, 1]";
-  if (min_cameras < 2) return "LFrameOptions: min_cameras must be at least 2";
-  if (!(cluster_px > 0.0 && max_ray_distance_m > 0.0 && merge_m > 0.0 &&
-        max_distance_error_m > 0.0))
-    return "LFrameOptions: distances must be positive";
-  return "";
-}
-
-Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vector<bool>& placed,
-                             const std::vector<CameraCentroids>& lframe,
-                             const std::vector<ReflectionMask>& masks,
-                             const std::vector<Eigen::Vector3d>& layout, const std::string& file,
-                             const LFrameOptions& options, LFrameSummary* summary) {
-  const std::string problem = options.Check();
-  CheckArgument(problem.empty(), problem);
+// The markers triangulated from the placed cameras' steady blobs, each seen by enough cameras.
+std::vector<Marker3d> TriangulateLFrame(const std::vector<Camera>& cameras,
+                                        const std::vector<bool>& placed,
+                                        const std::vector<CameraCentroids>& lframe,
+                                        const std::vector<ReflectionMask>& masks,
+                                        const LFrameOptions& options) {
   CheckArgument(cameras.size() == lframe.size() && cameras.size() == masks.size() &&
                     cameras.size() == placed.size(),
                 "RigFromWorldByLFrame: one take, mask and flag per camera");
@@ -152,7 +158,16 @@ Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vect
   std::vector<Marker3d> points;
   for (Marker3d& m : TriangulateSteadyBlobs(rays, options))
     if (static_cast<int>(m.cameras.size()) >= min_cameras) points.push_back(std::move(m));
-  const auto matches = MatchingAssignments(layout, points, options.max_distance_error_m);
+  return points;
+}
+
+// The one assignment of the layout to `points`; throws InputError naming `file` when there is
+// none or more than one.
+std::pair<double, std::vector<int>> UniqueMatch(const std::vector<Eigen::Vector3d>& layout,
+                                                const std::vector<Marker3d>& points,
+                                                const std::string& file,
+                                                const LFrameOptions& options, bool fit_scale) {
+  const auto matches = MatchingAssignments(layout, points, options.max_distance_error_m, fit_scale);
   CheckInput(!matches.empty(), file, "",
              "L-frame not found: no " + std::to_string(layout.size()) + " of the " +
                  std::to_string(points.size()) +
@@ -163,7 +178,30 @@ Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vect
              "the L-frame is ambiguous: " + std::to_string(matches.size()) +
                  " assignments of the triangulated markers match the distances of [lframe] "
                  "markers_m (a symmetric layout, or stray markers near the frame)");
-  const std::vector<int>& assignment = matches.front().second;
+  return matches.front();
+}
+
+}  // namespace
+
+std::string LFrameOptions::Check() const {
+  if (!(min_share > 0.0 && min_share <= 1.0)) return "LFrameOptions: min_share must be in (0, 1]";
+  if (min_cameras < 2) return "LFrameOptions: min_cameras must be at least 2";
+  if (!(cluster_px > 0.0 && max_ray_distance_m > 0.0 && merge_m > 0.0 &&
+        max_distance_error_m > 0.0 && nominal_camera_distance_m > 0.0))
+    return "LFrameOptions: distances must be positive";
+  return "";
+}
+
+Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vector<bool>& placed,
+                             const std::vector<CameraCentroids>& lframe,
+                             const std::vector<ReflectionMask>& masks,
+                             const std::vector<Eigen::Vector3d>& layout, const std::string& file,
+                             const LFrameOptions& options, LFrameSummary* summary) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  const std::vector<Marker3d> points = TriangulateLFrame(cameras, placed, lframe, masks, options);
+  const auto match = UniqueMatch(layout, points, file, options, false);
+  const std::vector<int>& assignment = match.second;
   std::vector<Eigen::Vector3d> observed;
   for (int p : assignment) observed.push_back(points[p].point);
   const std::optional<Rigid3d> rig_from_world = FitRigid(layout, observed);
@@ -174,13 +212,39 @@ Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vect
     summary->cameras_per_marker.clear();
     for (int p : assignment)
       summary->cameras_per_marker.push_back(static_cast<int>(points[p].cameras.size()));
-    summary->max_distance_error_m = matches.front().first;
+    summary->max_distance_error_m = match.first;
     double sum2 = 0.0;
     for (size_t i = 0; i < layout.size(); ++i)
       sum2 += (*rig_from_world * layout[i] - observed[i]).squaredNorm();
     summary->rms_fit_m = std::sqrt(sum2 / layout.size());
   }
   return *rig_from_world;
+}
+
+double LFrameScale(const std::vector<Camera>& cameras, const std::vector<bool>& placed,
+                   const std::vector<CameraCentroids>& lframe,
+                   const std::vector<ReflectionMask>& masks,
+                   const std::vector<Eigen::Vector3d>& layout, const std::string& file,
+                   const LFrameOptions& options) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), problem);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (size_t c = 0; c < cameras.size(); ++c)
+    if (placed[c]) centroid += cameras[c].CenterInWorld(), ++count;
+  CheckArgument(count >= 2, "LFrameScale: at least two placed cameras");
+  centroid /= count;
+  double spread = 0.0;
+  for (size_t c = 0; c < cameras.size(); ++c)
+    if (placed[c]) spread += (cameras[c].CenterInWorld() - centroid).norm() / count;
+  CheckArgument(spread > 0.0, "LFrameScale: the cameras share one centre");
+  // The triangulation's thresholds are metres: scale the rig roughly first.
+  const double rough = options.nominal_camera_distance_m / spread;
+  std::vector<Camera> scaled = cameras;
+  for (Camera& camera : scaled) camera.cam_from_world.translation *= rough;
+  const std::vector<Marker3d> points = TriangulateLFrame(scaled, placed, lframe, masks, options);
+  const auto match = UniqueMatch(layout, points, file, options, true);
+  return rough * ScaleOf(layout, points, match.second, true);
 }
 
 }  // namespace hamilton

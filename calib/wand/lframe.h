@@ -2,7 +2,7 @@
 // The world frame from an L-frame lying on the floor: each camera's steady blobs (present in most
 // frames of the L-frame take, static reflections masked), triangulated across the calibrated
 // cameras, matched to the layout of [lframe] markers_m by their distances, and the rigid fit of the
-// layout onto them.
+// layout onto them; for a rig of unknown scale, the scale from the ratios of those distances.
 
 #include <string>
 #include <vector>
@@ -25,6 +25,9 @@ struct LFrameOptions {
   // Markers seen by fewer cameras are not matched (two rays of different markers may pass close
   // by chance; a third camera rarely agrees), unless fewer cameras are calibrated.
   int min_cameras = 3;
+  // LFrameScale: a rig of unknown scale is first scaled so that its cameras' mean distance from
+  // their centroid is this (metres), for the thresholds above only; a factor of 3 off is harmless.
+  double nominal_camera_distance_m = 4.0;
   std::string Check() const;  // empty when valid
 };
 
@@ -44,5 +47,15 @@ Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vect
                              const std::vector<ReflectionMask>& masks,
                              const std::vector<Eigen::Vector3d>& layout, const std::string& file,
                              const LFrameOptions& options, LFrameSummary* summary = nullptr);
+
+// The scale of a rig calibrated without a length (a one-marker wand): metres per unit of the
+// `cameras`' frame, from the L-frame's markers triangulated and matched to the layout by the
+// ratios of their distances (the least-squares scale of the one assignment within
+// options.max_distance_error_m). Throws InputError naming `file` as RigFromWorldByLFrame does.
+double LFrameScale(const std::vector<Camera>& cameras, const std::vector<bool>& placed,
+                   const std::vector<CameraCentroids>& lframe,
+                   const std::vector<ReflectionMask>& masks,
+                   const std::vector<Eigen::Vector3d>& layout, const std::string& file,
+                   const LFrameOptions& options);
 
 }  // namespace hamilton

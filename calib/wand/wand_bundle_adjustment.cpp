@@ -87,7 +87,12 @@ BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& obs
   }
   for (size_t w = 0; w < num_wands; ++w) {
     if (!wand_used[w]) continue;
-    problem.SetManifold(wands[w].data(), new WandManifold());
+    // A one-marker wand is a point: its direction does not reach the residuals and is held.
+    if (markers_m.size() == 1) {
+      problem.SetManifold(wands[w].data(), new ceres::SubsetManifold(kWandBlockSize, {3, 4, 5}));
+    } else {
+      problem.SetManifold(wands[w].data(), new WandManifold());
+    }
     ordering->AddElementToGroup(wands[w].data(), 0);
   }
 

@@ -3,7 +3,8 @@
 // wand (a rigid 5-DoF body of the known geometry, calib/wand/wand_reprojection_error.h), from the
 // identified marker centroids, with the robust loss and solver settings of
 // BundleAdjustmentOptions. One camera's pose is held (the gauge); the wand's length fixes the
-// scale.
+// scale. A one-marker wand is a free 3D point per frame (its direction held) and leaves the scale
+// free: the damping of Levenberg-Marquardt holds it near its start, the L-frame sets it after.
 
 #include <vector>
 

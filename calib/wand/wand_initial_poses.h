@@ -3,7 +3,9 @@
 // of their wand points (OpenCV's five-point RANSAC on undistorted normalised points) and the
 // relative pose it holds, scaled so that the triangulated wand has its known length; then the
 // maximum spanning tree of the camera graph (calib/camera_graph.h, edges weighted by RANSAC
-// inliers) chains the pair poses from a root camera.
+// inliers) chains the pair poses from a root camera. Two-marker wands (ends not told apart) and
+// one-marker wands (no length: the scale of the first pair is the unit, later pairs follow the
+// cameras placed before them) as calib/wand/short_wand.h says.
 
 #include <map>
 #include <optional>
@@ -25,6 +27,9 @@ struct WandPairOptions {
   int min_shared_frames = 20;        // pairs sharing fewer frames are not used
   double ransac_threshold_px = 4.0;  // epipolar distance, pixels (first intrinsics: generous)
   double ransac_confidence = 0.999;
+  // Two-marker wands: an ordering of the ends is taken when its epipolar distances (summed over
+  // both ends and images) beat the other ordering's by this much, pixels.
+  double end_margin_px = 4.0;
   int max_points = 3000;      // evenly thinned beyond this (RANSAC cost)
   std::string Check() const;  // empty when valid
 };
@@ -36,7 +41,8 @@ struct WandPairPose {
 };
 
 // The pose of camera b relative to camera a from the frames both identified. inliers = 0 when they
-// share too few frames or the estimate fails. `markers_m` gives the wand's length (last - first).
+// share too few frames or the estimate fails. `markers_m` gives the wand's length (last - first);
+// a one-marker wand gives a unit baseline. Two-marker sightings need not agree on the ends' order.
 WandPairPose EstimateWandPairPose(const Camera& a, const Camera& b,
                                   const std::map<int, std::vector<Eigen::Vector2d>>& sightings_a,
                                   const std::map<int, std::vector<Eigen::Vector2d>>& sightings_b,

@@ -54,11 +54,13 @@ Rig CalibrateWandSession(const fs::path& dir, const WandCalibrationOptions& opti
              "no session.toml: is this a session folder?");
   const SessionConfig session = ReadSessionToml(paths.session_toml());
   const std::string session_file = paths.session_toml().string();
-  CheckInput(session.wand_markers_m.size() >= 3, session_file, "[wand].markers_m",
-             session.wand_markers_m.empty()
-                 ? "missing: the wand take (calibration/wand/) needs the wand's marker positions"
-                 : "the wand calibration needs a wand of at least three markers");
+  CheckInput(!session.wand_markers_m.empty(), session_file, "[wand].markers_m",
+             "missing: the wand take (calibration/wand/) needs the wand's marker positions");
   const bool have_lframe = fs::is_directory(paths.lframe_dir());
+  CheckInput(session.wand_markers_m.size() >= 2 || have_lframe, paths.lframe_dir().string(), "",
+             "missing: a one-marker wand ([wand] markers_m has one entry) has no length, so its "
+             "calibration takes the scale from the L-frame: add the L-frame take "
+             "(calibration/lframe/<camera>.csv) and [lframe] markers_m");
   CheckInput(!have_lframe || !session.lframe_markers_m.empty(), session_file, "[lframe].markers_m",
              "missing: the L-frame take (calibration/lframe/) needs the L-frame's marker layout");
   const std::vector<Camera> first = FirstIntrinsics(paths, session, first_intrinsics);

@@ -1,11 +1,14 @@
 // CalibrateWandSession on wand sessions of the synthetic generator (synthetic/, which shares no
 // estimation code with calib/): the calibrated rig against the truth and against an oracle bundle
-// adjustment started at the truth and told every correspondence; and bad wand sessions.
+// adjustment started at the truth and told every correspondence (three-, two- and one-marker
+// wands); and bad wand sessions.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -52,7 +55,9 @@ Rig OracleRig(const SyntheticSession& session) {
   state.cameras = session.rig.cameras;
   for (Camera& camera : state.cameras) camera.num_distortion = 4;
   for (const std::vector<Eigen::Vector3d>& markers : session.wand.markers_in_world)
-    state.wands.push_back({markers.front(), (markers.back() - markers.front()).normalized()});
+    state.wands.push_back({markers.front(), markers.size() > 1
+                                                ? (markers.back() - markers.front()).normalized()
+                                                : Eigen::Vector3d::UnitX()});
   std::vector<WandObservation> observations;
   for (size_t c = 0; c < state.cameras.size(); ++c)
     for (size_t f = 0; f < session.wand.source[c].size(); ++f)
@@ -298,6 +303,126 @@ TEST(WandSession, IntrinsicsTomlIsTheFirstGuess) {
   ASSERT_EQ(rig.cameras.size(), session.rig.cameras.size());
   EXPECT_TRUE(summary.lframe_used);
   EXPECT_LT(FocalError(rig, session.rig), 1e-3);
+}
+
+// One- and two-marker wands on tiny (600 frames, seed 7): the calibration of the session folder,
+// its truth moved out, against the oracle on the same data.
+struct ShortWandRun {
+  SyntheticSession session;
+  WandCalibrationSummary summary;
+  Rig rig;
+  Rig oracle;
+};
+
+const ShortWandRun& ShortWandRunOf(int num_markers) {
+  static std::map<int, std::unique_ptr<ShortWandRun>> runs;
+  std::unique_ptr<ShortWandRun>& run = runs[num_markers];
+  if (run) return *run;
+  SyntheticSessionOptions options = TinyWandOptions(600);
+  options.wand.markers_m = StandardWandMarkers(num_markers);
+  run = std::make_unique<ShortWandRun>();
+  run->session = GenerateSyntheticSession(options);
+  const fs::path dir = testing::TempDir() / ("tiny_wand_" + std::to_string(num_markers));
+  WriteSyntheticSession(run->session, dir);
+  fs::remove_all(dir.parent_path() / (dir.filename().string() + "_truth"));
+  fs::rename(dir / "truth", dir.parent_path() / (dir.filename().string() + "_truth"));
+  run->rig = CalibrateWandSession(dir, WandCalibrationOptions(), &run->summary);
+  run->oracle = OracleRig(run->session);
+  return *run;
+}
+
+// The RMS of the fit at the noise floor (as ReprojectionErrorIsTheNoiseFloor), every camera in.
+void ExpectNoiseFloor(const ShortWandRun& run, int num_markers) {
+  const WandCalibrationSummary& s = run.summary;
+  ASSERT_EQ(run.rig.cameras.size(), run.session.rig.cameras.size());
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_TRUE(s.lframe_used);
+  const double n = s.points_used;
+  const double floor = run.session.options.wand.blobs.noise_px *
+                       std::sqrt((2.0 * n - s.num_free_parameters) / (2.0 * n));
+  std::printf("tiny %d-marker wand: %d centroids, %d wand poses, RMS %.4f px (floor %.4f)\n",
+              num_markers, s.points_used, s.frames_used, s.rms_px, floor);
+  EXPECT_LT(s.rms_px, 1.05 * floor);
+  EXPECT_GT(s.rms_px, 0.9 * floor);
+  EXPECT_GT(s.points_used, 0.5 * num_markers * s.frames_used);
+}
+
+// Mean camera centre error after the similarity (scale, then rigid fit) of the centres onto the
+// truth's, metres; `scale` gets truth / rig.
+double SimilarCenterError(const Rig& rig, const Rig& truth, double* scale) {
+  std::vector<Eigen::Vector3d> estimated, expected;
+  Eigen::Vector3d mean_e = Eigen::Vector3d::Zero(), mean_t = Eigen::Vector3d::Zero();
+  for (const Camera& camera : rig.cameras) {
+    estimated.push_back(camera.CenterInWorld());
+    expected.push_back(truth.cameras[*truth.Find(camera.name)].CenterInWorld());
+    mean_e += estimated.back() / rig.cameras.size();
+    mean_t += expected.back() / rig.cameras.size();
+  }
+  double spread_e = 0.0, spread_t = 0.0;
+  for (size_t i = 0; i < estimated.size(); ++i) {
+    spread_e += (estimated[i] - mean_e).squaredNorm();
+    spread_t += (expected[i] - mean_t).squaredNorm();
+  }
+  *scale = std::sqrt(spread_t / spread_e);
+  for (Eigen::Vector3d& e : estimated) e *= *scale;
+  const Rigid3d truth_from_rig = *FitRigid(estimated, expected);
+  double sum = 0.0;
+  for (size_t i = 0; i < estimated.size(); ++i)
+    sum += (truth_from_rig * estimated[i] - expected[i]).norm();
+  return sum / estimated.size();
+}
+
+TEST(TinyTwoMarkerWand, MatchesTheOracle) {
+  const ShortWandRun& run = ShortWandRunOf(2);
+  ExpectNoiseFloor(run, 2);
+  const double ours = AlignedCenterError(run.rig, run.session.rig);
+  const double best = AlignedCenterError(run.oracle, run.session.rig);
+  const double focal = FocalError(run.rig, run.session.rig);
+  const double focal_best = FocalError(run.oracle, run.session.rig);
+  std::printf(
+      "tiny 2-marker wand: centres %.3f mm (oracle %.3f), focal %.4f %% (oracle %.4f %%), "
+      "wand %.3f +- %.3f mm\n",
+      1000 * ours, 1000 * best, 100 * focal, 100 * focal_best, run.summary.wand_length_mean_mm,
+      run.summary.wand_length_sd_mm);
+  EXPECT_LT(ours, 1.2 * best);
+  EXPECT_LT(focal, 1.2 * focal_best);
+  EXPECT_NEAR(run.summary.wand_length_mean_mm, 500.0, 0.2);
+}
+
+// A one-marker wand: the rig's shape against the oracle's (both up to a similarity: the oracle's
+// scale is free too), and its scale, which only the L-frame gives: each of its markers averages
+// lframe_frames frames of the centroid noise, so a marker moves by about noise / sqrt(frames) / f
+// * 5 m in one view; three of those over the layout's shortest distance (0.2 m) bound the
+// relative error of the scale.
+TEST(TinyOneMarkerWand, MatchesTheOracleUpToTheLFramesScale) {
+  const ShortWandRun& run = ShortWandRunOf(1);
+  ExpectNoiseFloor(run, 1);
+  EXPECT_EQ(run.summary.wand_length_frames, 0);
+  double scale = 0.0, oracle_scale = 0.0;
+  const double ours = SimilarCenterError(run.rig, run.session.rig, &scale);
+  const double best = SimilarCenterError(run.oracle, run.session.rig, &oracle_scale);
+  const double focal = FocalError(run.rig, run.session.rig);
+  const double focal_best = FocalError(run.oracle, run.session.rig);
+  const SyntheticSessionOptions& o = run.session.options;
+  const double tolerance =
+      3.0 * o.wand.blobs.noise_px / std::sqrt(o.lframe_frames) / 1150.0 * 5.0 / 0.2;
+  std::printf(
+      "tiny 1-marker wand: centres %.3f mm after a similarity (oracle %.3f), scale error "
+      "%.4f %% (bound %.4f %%), focal %.4f %% (oracle %.4f %%)\n",
+      1000 * ours, 1000 * best, 100 * (scale - 1.0), 100 * tolerance, 100 * focal,
+      100 * focal_best);
+  EXPECT_LT(ours, 1.2 * best);
+  EXPECT_LT(focal, 1.2 * focal_best);
+  EXPECT_NEAR(scale, 1.0, tolerance);
+}
+
+TEST(WandSession, AOneMarkerWandNeedsTheLFrame) {
+  const fs::path dir = testing::TempDir() / "one_marker";
+  SyntheticSessionOptions options = TinyWandOptions(100);
+  options.wand.markers_m = StandardWandMarkers(1);
+  WriteSyntheticSession(GenerateSyntheticSession(options), dir);
+  fs::remove_all(SessionPaths(dir).lframe_dir());
+  ExpectCalibrationError(dir, SessionPaths(dir).lframe_dir(), "one-marker wand");
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 // RigFromWorldByLFrame on an L-frame take of the synthetic generator seen by a rig given in another
-// frame: the transform comes back within the noise; reflections and stray blobs do not matter.
+// frame: the transform comes back within the noise; reflections and stray blobs do not matter;
+// LFrameScale gives a rig of unknown scale its scale.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "calib/wand/lframe.h"
@@ -39,6 +42,31 @@ TEST(LFrame, RecoversTheWorldFrame) {
   ASSERT_EQ(summary.cameras_per_marker.size(), 4u);
   for (int n : summary.cameras_per_marker) EXPECT_GE(n, 3);
   EXPECT_LT(summary.rms_fit_m, 1e-3);
+}
+
+// A rig of unknown scale (a one-marker wand's): the L-frame's distances give it. The tolerance:
+// each steady blob averages 60 frames of 0.2 px noise, which at 5 m with f ~ 1150 px moves a
+// marker by 0.2 / sqrt(60) / 1150 * 5 m ~ 0.11 mm in one view; three of those over the shortest
+// distance of the layout (0.2 m) bounds the relative error of the scale.
+TEST(LFrame, GivesARigOfUnknownScaleItsScale) {
+  const Rig truth = GenerateSyntheticRig({}, 11);
+  MarkerBlobOptions blobs;
+  Rng rng(11);
+  std::vector<std::vector<Centroid>> reflections;
+  for (const Camera& camera : truth.cameras)
+    reflections.push_back(GenerateReflections(camera, blobs, &rng));
+  const int frames = 60;
+  const std::vector<CameraCentroids> take =
+      GenerateLFrameTake(truth, kLayout, frames, reflections, blobs, 11);
+  for (double units_per_m : {0.27, 1.0, 2.5}) {
+    std::vector<Camera> cameras = truth.cameras;
+    for (Camera& camera : cameras) camera.cam_from_world.translation *= units_per_m;
+    const double scale =
+        LFrameScale(cameras, std::vector<bool>(cameras.size(), true), take,
+                    std::vector<ReflectionMask>(cameras.size()), kLayout, "lframe", {});
+    const double tolerance = 3.0 * blobs.noise_px / std::sqrt(frames) / 1150.0 * 5.0 / 0.2;
+    EXPECT_NEAR(scale * units_per_m, 1.0, tolerance) << units_per_m;
+  }
 }
 
 TEST(LFrame, NoMatchingLayoutNamesTheFile) {
