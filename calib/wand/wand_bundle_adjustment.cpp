@@ -32,6 +32,58 @@ void CheckIndices(const std::vector<WandObservation>& observations, size_t num_m
                 "WandBundleAdjust: fixed_camera out of range");
 }
 
+// The scale gauge of a one-marker wand (nothing in the residuals fixes it): the distance of one
+// camera's centre from the fixed camera's, held at its start (|t| of cam_from_world is that
+// distance when the fixed camera sits at the origin of the world, as the first poses put it; any
+// other world keeps the residual a pure gauge condition all the same). Pixels per metre of
+// change: stiff against the reprojection residuals, which do not resist it.
+class ScaleGaugeError {
+ public:
+  explicit ScaleGaugeError(double distance) : distance_(distance) {}
+  template <typename T>
+  bool operator()(const T* cam_from_world, T* residual) const {
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(cam_from_world + 4);
+    residual[0] = T(kWeight) * (t.norm() - T(distance_));
+    return true;
+  }
+  static constexpr double kWeight = 1e4;
+
+ private:
+  const double distance_;
+};
+
+// A one-marker wand's free points leave the intrinsics a projective ambiguity to trade against;
+// the pixels' aspect ratio, held at its start (fy / fx), removes it (with zero skew, per camera).
+class AspectError {
+ public:
+  explicit AspectError(double ratio) : ratio_(ratio) {}
+  template <typename T>
+  bool operator()(const T* intrinsics, T* residual) const {
+    residual[0] = T(kWeight) * (intrinsics[1] - T(ratio_) * intrinsics[0]);
+    return true;
+  }
+  static constexpr double kWeight = 100.0;
+
+ private:
+  const double ratio_;
+};
+
+// Adds the scale gauge on the first used camera other than the fixed one.
+void AddScaleGauge(const std::vector<bool>& camera_used, int fixed_camera,
+                   std::vector<std::array<double, kPoseBlockSize>>* poses,
+                   ceres::Problem* problem) {
+  for (size_t c = 0; c < camera_used.size(); ++c) {
+    if (!camera_used[c] || static_cast<int>(c) == fixed_camera) continue;
+    double* pose = (*poses)[c].data();
+    const double distance = Eigen::Map<const Eigen::Vector3d>(pose + 4).norm();
+    if (!(distance > 0.0)) continue;
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<ScaleGaugeError, 1, kPoseBlockSize>(
+                                  new ScaleGaugeError(distance)),
+                              nullptr, pose);
+    return;
+  }
+}
+
 }  // namespace
 
 BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& observations,
@@ -73,6 +125,14 @@ BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& obs
     result.termination = "NO_RESIDUALS";
     result.message = "no observations";
     return result;
+  }
+  if (markers_m.size() == 1) {
+    AddScaleGauge(camera_used, state->fixed_camera, &poses, &problem);
+    for (size_t c = 0; c < num_cameras; ++c)
+      if (camera_used[c] && options.refine_intrinsics)
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<AspectError, 1, kNumIntrinsics>(
+                                     new AspectError(intrinsics[c][1] / intrinsics[c][0])),
+                                 nullptr, intrinsics[c].data());
   }
   auto* ordering = new ceres::ParameterBlockOrdering;
   for (size_t c = 0; c < num_cameras; ++c) {

@@ -4,7 +4,8 @@
 // identified marker centroids, with the robust loss and solver settings of
 // BundleAdjustmentOptions. One camera's pose is held (the gauge); the wand's length fixes the
 // scale. A one-marker wand is a free 3D point per frame (its direction held) and leaves the scale
-// free: the damping of Levenberg-Marquardt holds it near its start, the L-frame sets it after.
+// free: one camera's distance from the held camera is kept at its start (a gauge condition), the
+// L-frame sets the scale after.
 
 #include <vector>
 

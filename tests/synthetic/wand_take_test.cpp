@@ -145,5 +145,29 @@ TEST(SyntheticWandTake, BadOptionsAreRefused) {
   EXPECT_THROW(GenerateWandTake(rig, options, 1), std::invalid_argument);
 }
 
+// `hamilton synth --wand-markers N`: one marker alone and the two-marker wand are takes too.
+TEST(SyntheticWandTake, OneAndTwoMarkerWands) {
+  EXPECT_EQ(StandardWandMarkers(1), std::vector<double>{0.0});
+  EXPECT_EQ(StandardWandMarkers(2), (std::vector<double>{0.0, 0.5}));
+  EXPECT_EQ(StandardWandMarkers(3), (std::vector<double>{0.0, 0.12, 0.5}));
+  EXPECT_THROW(StandardWandMarkers(4), std::invalid_argument);
+  const Rig rig = GenerateSyntheticRig({}, 4);
+  for (int n : {1, 2}) {
+    WandTakeOptions options;
+    options.markers_m = StandardWandMarkers(n);
+    options.num_frames = 50;
+    const WandTake take = GenerateWandTake(rig, options, 4);
+    for (const std::vector<Eigen::Vector3d>& markers : take.markers_in_world) {
+      ASSERT_EQ(static_cast<int>(markers.size()), n);
+      if (n == 2) {
+        EXPECT_NEAR((markers[1] - markers[0]).norm(), 0.5, 1e-12);
+      }
+    }
+  }
+  WandTakeOptions none;
+  none.markers_m.clear();
+  EXPECT_NE(none.Check(), "");
+}
+
 }  // namespace
 }  // namespace hamilton
