@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/rotation/conversions.h"
+#include "reconstruct/bump_search.h"
 
 namespace hamilton {
 
@@ -22,7 +23,8 @@ std::string BumpCheckOptions::Check() const {
   if (max_solve_frames < 1) return "bump_check.max_solve_frames must be at least 1";
   if (!(min_inlier_share >= 0.0 && min_inlier_share <= 1.0))
     return "bump_check.min_inlier_share must be in [0, 1]";
-  for (const std::string& problem : {leave_one_out.Check(), steps.Check(), resection.Check()})
+  for (const std::string& problem :
+       {leave_one_out.Check(), steps.Check(), resection.Check(), wide_search.Check()})
     if (!problem.empty()) return problem;
   return "";
 }
@@ -78,6 +80,16 @@ class BumpChecker {
   int LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const;
   // Re-solves camera c from its samples in [begin, end), starting from `previous`.
   CameraChange Resolve(int c, int begin, int end, const Rigid3d& previous) const;
+  // The same beyond the search radius (reconstruct/bump_search.h), from the markers that the
+  // other cameras alone triangulated in those frames.
+  CameraChange ResolveWide(int c, int begin, int end, const Rigid3d& previous) const;
+  // The frames of [begin, end) a re-solve uses (at most max_solve_frames, evenly spread).
+  std::vector<int> SolveFrames(int begin, int end) const;
+  // Whether a re-solved pose explains the step (BumpCheckOptions::min_inlier_share).
+  bool Explained(const CameraChange& change) const {
+    return change.inlier_share >= options_.min_inlier_share &&
+           change.image_move_px >= 0.5 * options_.steps.min_shift;
+  }
   // The steps in camera c's series of sampled medians, and the frames of the series.
   std::vector<SeriesStep> FindCameraSteps(int c, std::vector<int>* series_frames,
                                           double* noise_floor_px) const;
@@ -214,15 +226,63 @@ int BumpChecker::NextKnownChange(int c, int frame) const {
   return next;
 }
 
-CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& previous) const {
-  Camera camera = rig_.cameras[c];
-  camera.cam_from_world = previous;
-  // Every frame of the stretch (at most max_solve_frames, evenly spread).
+std::vector<int> BumpChecker::SolveFrames(int begin, int end) const {
   std::vector<int> frames;
   const int count = end - begin;
   const int used = std::min(count, options_.max_solve_frames);
   for (int i = 0; i < used; ++i)
     frames.push_back(begin + static_cast<int>(static_cast<long>(i) * count / used));
+  return frames;
+}
+
+// The change of camera `c` from `begin` on: from `previous` to `camera`'s pose, solved from
+// `points` by `summary`.
+CameraChange ChangeOf(const Camera& original, const Camera& camera, int c, int begin,
+                      const Rigid3d& previous, const std::vector<Eigen::Vector3d>& points,
+                      const ResectionSummary& summary, double inlier_share) {
+  CameraChange change;
+  change.camera = c;
+  change.name = original.name;
+  change.from_frame = begin;
+  change.cam_from_world = camera.cam_from_world;
+  change.turn_deg =
+      AngularDistance(previous.rotation, camera.cam_from_world.rotation) * 180.0 / M_PI;
+  change.shift_mm = 1000.0 * (camera.CenterInWorld() - previous.InverseTranslation()).norm();
+  change.points = summary.points;
+  change.inlier_share = inlier_share;
+  change.image_move_px = MeanImageMove(original, previous, camera.cam_from_world, points);
+  change.rms_px = summary.rms_px;
+  return change;
+}
+
+CameraChange BumpChecker::ResolveWide(int c, int begin, int end, const Rigid3d& previous) const {
+  Camera camera = rig_.cameras[c];
+  camera.cam_from_world = previous;
+  std::vector<SearchFrame> frames;
+  std::vector<Eigen::Vector3d> points;  // all of them, for the image movement
+  for (const int f : SolveFrames(begin, end)) {
+    SearchFrame& frame = frames.emplace_back();
+    frame.centroids = &centroids_[c].frames[f];
+    for (const FramePoint& point : frames_[f]) {
+      bool seen_by_c = false;
+      for (const auto& view : point.views) seen_by_c = seen_by_c || view.first == c;
+      if (seen_by_c || point.num_views() < 2) continue;
+      frame.points.push_back(point.position);
+      points.push_back(point.position);
+    }
+  }
+  WideSearchSummary wide;
+  camera.cam_from_world =
+      WideSearchResection(camera, frames, options_.wide_search, options_.resection, &wide);
+  const double share =
+      wide.found && wide.centroids > 0 ? static_cast<double>(wide.matched) / wide.centroids : 0.0;
+  return ChangeOf(rig_.cameras[c], camera, c, begin, previous, points, wide.resection, share);
+}
+
+CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& previous) const {
+  Camera camera = rig_.cameras[c];
+  camera.cam_from_world = previous;
+  const std::vector<int> frames = SolveFrames(begin, end);
   const SampleTable table = Sample(frames, c, true);
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> pixels;
@@ -243,19 +303,7 @@ CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& prev
     if (summary.solved && samples > 0)
       inlier_share = static_cast<double>(points.size()) / static_cast<double>(samples);
   }
-  CameraChange change;
-  change.camera = c;
-  change.name = rig_.cameras[c].name;
-  change.from_frame = begin;
-  change.cam_from_world = camera.cam_from_world;
-  change.turn_deg =
-      AngularDistance(previous.rotation, camera.cam_from_world.rotation) * 180.0 / M_PI;
-  change.shift_mm = 1000.0 * (camera.CenterInWorld() - previous.InverseTranslation()).norm();
-  change.points = summary.points;
-  change.inlier_share = inlier_share;
-  change.image_move_px = MeanImageMove(rig_.cameras[c], previous, camera.cam_from_world, points);
-  change.rms_px = summary.rms_px;
-  return change;
+  return ChangeOf(rig_.cameras[c], camera, c, begin, previous, points, summary, inlier_share);
 }
 
 std::vector<SeriesStep> BumpChecker::FindCameraSteps(int c, std::vector<int>* series_frames,
@@ -286,10 +334,15 @@ void BumpChecker::RepairSteps(int c, const std::vector<SeriesStep>& steps,
     if (s + 1 < starts.size()) end = std::min(end, starts[s + 1]);
     const Rigid3d previous = RigAtFrame(rig_, timeline, starts[s] - 1).cameras[c].cam_from_world;
     CameraChange change = Resolve(c, starts[s], end, previous);
+    bool explained = Explained(change);
+    if (!explained && options_.wide_search.enabled) {
+      // Beyond the search radius, perhaps: the wide search from the others' markers.
+      CameraChange wide = ResolveWide(c, starts[s], end, previous);
+      explained = Explained(wide);
+      if (explained) change = wide;
+    }
     change.step_px = steps[s].after - steps[s].before;
     change.z = steps[s].z;
-    const bool explained = change.inlier_share >= options_.min_inlier_share &&
-                           change.image_move_px >= 0.5 * options_.steps.min_shift;
     if (explained) timeline.push_back(change);
     (explained ? repaired : unrepaired)->push_back(change);
   }

@@ -13,7 +13,9 @@
 // small move) drags the other cameras' leave-one-out points along and shows as a smaller step in
 // their residuals too; once it is repaired and the frames reconstructed with the pose valid in each
 // (RigAtFrame), the next round sees the others as they are. The caller repeats until a round finds
-// nothing (reconstruct/reconstruct_session.cpp). See docs/bumped_cameras.md.
+// nothing (reconstruct/reconstruct_session.cpp). A step that the re-solve cannot explain (a knock
+// beyond the leave-one-out search radius) is tried again with the wide search
+// (reconstruct/bump_search.h). See docs/bumped_cameras.md.
 
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@
 #include "core/centroids.h"
 #include "core/io/rig_changes_toml.h"
 #include "core/rig.h"
+#include "reconstruct/bump_search.h"
 #include "reconstruct/camera_resection.h"
 #include "reconstruct/correspondence.h"
 #include "reconstruct/leave_one_out.h"
@@ -51,6 +54,9 @@ struct BumpCheckOptions {
   LeaveOneOutOptions leave_one_out;
   StepDetectionOptions steps;
   ResectionOptions resection;
+  // A step whose re-solve fails the inlier test is tried again with the wide search (a knock
+  // beyond leave_one_out.search_radius_px; reconstruct/bump_search.h).
+  WideSearchOptions wide_search;
   int num_threads = 0;  // 0: all hardware threads
   int max_rounds = 8;   // rounds of check, repair and reconstruction (each repairs one camera)
   // Empty when the options are usable, else what is wrong.

@@ -113,14 +113,17 @@ TEST(BumpCheck, SeveralStepsAndCameras) {
   ExpectFoundAndRepaired(out, 3);
 }
 
-// A knock far beyond the search radius (1.5 deg: ~30 px against 8 px) cannot be matched: no
-// pose is made up for it (the camera's views are simply lost, as with the check off), and a step
-// the check saw is listed as unrepaired, naming the camera.
-TEST(BumpCheck, AMoveBeyondTheSearchRadiusIsNotMadeUp) {
+// A knock far beyond the search radius (1.5 deg: ~30 px against 8 px) cannot be matched by the
+// leave-one-out search: without the wide search no pose is made up for it (the camera's views are
+// simply lost, as with the check off), and a step the check saw is listed as unrepaired, naming
+// the camera.
+TEST(BumpCheck, AMoveBeyondTheSearchRadiusIsNotMadeUpWithoutTheWideSearch) {
   ReconstructOptions off;
   off.bump_check.enabled = false;
+  ReconstructOptions narrow;
+  narrow.bump_check.wide_search.enabled = false;
   const Outcome ignored = ReconstructTiny(5, {{2, 60, 1.5}}, "ignored", off);
-  const Outcome checked = ReconstructTiny(5, {{2, 60, 1.5}}, "checked");
+  const Outcome checked = ReconstructTiny(5, {{2, 60, 1.5}}, "checked", narrow);
   EXPECT_TRUE(checked.summary.bump_check.changes.empty());
   for (const CameraChange& step : checked.summary.bump_check.unrepaired) EXPECT_EQ(step.camera, 2);
   std::printf("1.5 deg: %zu unrepaired steps listed\n",
@@ -128,6 +131,26 @@ TEST(BumpCheck, AMoveBeyondTheSearchRadiusIsNotMadeUp) {
   ASSERT_TRUE(ignored.evaluation.reconstruction && checked.evaluation.reconstruction);
   EXPECT_LE(checked.evaluation.reconstruction->marker_rmse_mm,
             1.001 * ignored.evaluation.reconstruction->marker_rmse_mm);
+}
+
+// The wide search (reconstruct/bump_search.h) repairs the same knock: found, its pose within the
+// bars of the 0.1 deg knock, and the markers as good as without the bump.
+TEST(BumpCheck, AKnockBeyondTheSearchRadiusIsRepairedByTheWideSearch) {
+  const Outcome plain = ReconstructTiny(5, {}, "plain_wide");
+  const Outcome bumped = ReconstructTiny(5, {{2, 60, 1.5}}, "wide");
+  ASSERT_EQ(bumped.summary.bump_check.changes.size(), 1u);
+  const CameraChange& change = bumped.summary.bump_check.changes[0];
+  EXPECT_EQ(change.camera, 2);
+  ExpectFoundAndRepaired(bumped, 1);
+  ASSERT_TRUE(plain.evaluation.reconstruction && bumped.evaluation.reconstruction);
+  const double rmse_plain = plain.evaluation.reconstruction->marker_rmse_mm;
+  const double rmse_bumped = bumped.evaluation.reconstruction->marker_rmse_mm;
+  std::printf(
+      "1.5 deg: found at frame %d (true 60), turn %.5f deg, %zu unrepaired steps, RMSE "
+      "%.4f mm vs %.4f mm without the bump\n",
+      change.from_frame, change.turn_deg, bumped.summary.bump_check.unrepaired.size(), rmse_bumped,
+      rmse_plain);
+  EXPECT_LE(rmse_bumped, 1.02 * rmse_plain);
 }
 
 TEST(BumpCheck, OffMeansNoFileAndNoCheck) {
