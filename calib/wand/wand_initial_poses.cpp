@@ -23,16 +23,26 @@ struct PairPoints {
   std::vector<int> frame;
 };
 
+// The PairPoints of the two sightings, marker by marker; with both_orders (a two-marker wand,
+// whose ends are not told apart) each frame as the four correspondences a0-b0, a1-b1, a0-b1,
+// a1-b0 instead (one of the two orderings is right).
 PairPoints SharedPoints(const Camera& a, const Camera& b,
                         const std::map<int, std::vector<Eigen::Vector2d>>& sightings_a,
-                        const std::map<int, std::vector<Eigen::Vector2d>>& sightings_b) {
+                        const std::map<int, std::vector<Eigen::Vector2d>>& sightings_b,
+                        bool both_orders = false) {
   PairPoints points;
   for (const auto& [frame, pixels_a] : sightings_a) {
     const auto it = sightings_b.find(frame);
     if (it == sightings_b.end()) continue;
-    for (size_t m = 0; m < pixels_a.size(); ++m) {
-      const Eigen::Vector2d na = a.UndistortToNormalized(pixels_a[m]);
-      const Eigen::Vector2d nb = b.UndistortToNormalized(it->second[m]);
+    std::vector<std::pair<size_t, size_t>> pairs;
+    if (both_orders) {
+      pairs = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
+    } else {
+      for (size_t m = 0; m < pixels_a.size(); ++m) pairs.emplace_back(m, m);
+    }
+    for (const auto& [i, j] : pairs) {
+      const Eigen::Vector2d na = a.UndistortToNormalized(pixels_a[i]);
+      const Eigen::Vector2d nb = b.UndistortToNormalized(it->second[j]);
       points.a.emplace_back(na.x(), na.y());
       points.b.emplace_back(nb.x(), nb.y());
       points.frame.push_back(frame);
@@ -70,27 +80,6 @@ std::vector<double> WandLengths(const PairPoints& points, const cv::Mat& mask,
 
 double MeanFocal(const Camera& a, const Camera& b) {
   return 0.25 * (a.fx() + a.fy() + b.fx() + b.fy());
-}
-
-// Every shared frame of a two-marker wand as four correspondences: a0-b0, a1-b1, a0-b1, a1-b0
-// (one of the two orderings is right).
-PairPoints BothOrderPoints(const Camera& a, const Camera& b,
-                           const std::map<int, std::vector<Eigen::Vector2d>>& sightings_a,
-                           const std::map<int, std::vector<Eigen::Vector2d>>& sightings_b) {
-  PairPoints points;
-  for (const auto& [frame, pixels_a] : sightings_a) {
-    const auto it = sightings_b.find(frame);
-    if (it == sightings_b.end()) continue;
-    constexpr std::pair<int, int> kOrders[] = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
-    for (const auto& [i, j] : kOrders) {
-      const Eigen::Vector2d na = a.UndistortToNormalized(pixels_a[i]);
-      const Eigen::Vector2d nb = b.UndistortToNormalized(it->second[j]);
-      points.a.emplace_back(na.x(), na.y());
-      points.b.emplace_back(nb.x(), nb.y());
-      points.frame.push_back(frame);
-    }
-  }
-  return points;
 }
 
 // Thins `points` (groups of `group` consecutive points, one frame each) evenly to at most
@@ -173,7 +162,7 @@ WandPairPose EstimateWandPairPose(const Camera& a, const Camera& b,
   if (num_markers == 2) {
     // The ends of a two-marker wand are not told apart: both orderings go into one RANSAC, whose
     // essential matrix then orders camera b's ends like camera a's.
-    PairPoints both = BothOrderPoints(a, b, sightings_a, sightings_b);
+    PairPoints both = SharedPoints(a, b, sightings_a, sightings_b, true);
     if (static_cast<int>(both.a.size() / 4) < options.min_shared_frames) return result;
     cv::Mat both_mask;
     const cv::Mat E0 = FindEssential(a, b, options, 4, &both, &both_mask);
