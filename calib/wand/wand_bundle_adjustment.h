@@ -3,7 +3,9 @@
 // wand (a rigid 5-DoF body of the known geometry, calib/wand/wand_reprojection_error.h), from the
 // identified marker centroids, with the robust loss and solver settings of
 // BundleAdjustmentOptions. One camera's pose is held (the gauge); the wand's length fixes the
-// scale.
+// scale. A one-marker wand is a free 3D point per frame (its direction held) and leaves the scale
+// free: one camera's distance from the held camera is kept at its start (a gauge condition), the
+// L-frame sets the scale after.
 
 #include <vector>
 
