@@ -9,6 +9,7 @@
 #include "core/io/subject_io.h"
 #include "core/io/text_io.h"
 #include "solve/cgm1_skeleton_toml.h"
+#include "solve/model_alternatives.h"
 #include "solve/model_reader.h"
 #include "solve/rest_pose_calibration.h"
 
@@ -50,8 +51,8 @@ CalibrateSubjectSummary CalibrateSubject(const std::filesystem::path& static_tri
                                          const CalibrateSubjectOptions& options) {
   const std::string problem = options.Check();
   if (!problem.empty()) throw InputError("", "--model", problem);
-  const Model model = LoadModel(options.model);
   const MarkerTrajectories trial = ReadMarkersOnly(static_trial);
+  const Model model = ModelForTrial(LoadModel(options.model), MarkerIndex(trial));
   if (IsRestPoseModel(model)) {
     RestPoseCalibration rest =
         CalibrateRestPoseModel(model, trial, static_trial.string(),

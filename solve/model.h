@@ -49,7 +49,19 @@ struct ModelPoint {
   bool left = true;                 // kDavis, kHarrington
   double fraction = 0.5;            // kInterpolate
   ModelLength length;
+  // kMidpoint: a marker that is the point itself when a trial has it (Plug-in Gait's single
+  // sacral marker SACR for the midpoint of LPSI and RPSI); it may stand in for the `inputs`
+  // markers, which a trial with it may lack (solve/model_alternatives.h). "" when none.
+  std::string or_marker;
   int line = 0;
+};
+
+// A marker that may replace others on their segment: `marker` stands in for `replaces` (all
+// markers of `segment`) when a trial has it and lacks them. From a point's `or_marker`.
+struct MarkerAlternative {
+  std::string marker;
+  std::vector<std::string> replaces;
+  std::string segment;
 };
 
 enum class FrameMethod {
@@ -100,8 +112,9 @@ struct Model {
   std::vector<ModelSegment> segments;
   std::vector<ModelPoint> points;
   std::vector<AngleDefinition> angles;
-  std::vector<std::string> joint_centres;  // points written as virtual points (solved.c3d)
-  std::vector<std::string> markers;        // every segment's markers, in file order
+  std::vector<std::string> joint_centres;       // points written as virtual points (solved.c3d)
+  std::vector<std::string> markers;             // every segment's markers, in file order
+  std::vector<MarkerAlternative> alternatives;  // set by the reader from points' or_marker
   // [template]: where the markers sit on a nominal subject of template_height_m standing in the
   // static pose (a T-pose facing +Y, left towards -X, on the floor about the origin), metres; what
   // labels an unlabelled static take (solve/model_template.h). Empty when the file has none.

@@ -1,5 +1,6 @@
 // The whole-model checks of a model file (solve/model_reader.h): names, references, the segment
 // tree and the evaluation order of points and segments.
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -136,10 +137,40 @@ void CheckAngles(const Model& model) {
       throw InputError(model.file, "[model].joint_centres", "unknown point '" + p + "'");
 }
 
+// The segment carrying every one of `markers` ("" when they are not all on one segment).
+std::string SegmentOfMarkers(const Model& model, const std::vector<std::string>& markers) {
+  for (const ModelSegment& s : model.segments) {
+    bool all = !markers.empty();
+    for (const std::string& m : markers)
+      all = all && std::find(s.markers.begin(), s.markers.end(), m) != s.markers.end();
+    if (all) return s.name;
+  }
+  return "";
+}
+
+// A point's or_marker: a new marker name standing in for the point's `of` markers, which must all
+// sit on one segment (the one the alternative marker then joins).
+void SetAlternatives(Model* model) {
+  model->alternatives.clear();
+  for (const ModelPoint& p : model->points) {
+    if (p.or_marker.empty()) continue;
+    const std::string place = Where("[[point]]", p.name, p.line);
+    if (model->HasMarker(p.or_marker))
+      throw InputError(model->file, place,
+                       "or_marker '" + p.or_marker + "' is already a marker of a segment");
+    const std::string segment = SegmentOfMarkers(*model, p.inputs);
+    if (segment.empty())
+      throw InputError(model->file, place,
+                       "or_marker needs `of` to name markers of one segment, which it replaces");
+    model->alternatives.push_back(MarkerAlternative{p.or_marker, p.inputs, segment});
+  }
+}
+
 }  // namespace
 
 void CheckModel(Model* model) {
   CheckNames(*model);
+  SetAlternatives(model);
   CheckTree(*model);
   CheckAngles(*model);
   const Graph graph = BuildGraph(*model);

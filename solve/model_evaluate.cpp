@@ -29,6 +29,8 @@ double Length(const ModelLength& l, const Cgm1Subject& subject) {
 std::optional<Eigen::Vector3d> EvaluatePoint(const ModelPoint& p, const Cgm1Subject& subject,
                                              const PointSet& points,
                                              const SegmentFrames& segments) {
+  if (!p.or_marker.empty())
+    if (const std::optional<Eigen::Vector3d> m = points.Find(p.or_marker)) return *m;
   std::vector<Eigen::Vector3d> in;
   for (const std::string& name : p.inputs) {
     const std::optional<Eigen::Vector3d> v = points.Find(name);

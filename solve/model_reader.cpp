@@ -86,6 +86,7 @@ ModelPoint ReadPoint(const Table& t) {
     p.method = PointMethod::kMidpoint;
     p.inputs = Names(t, "of", 0);
     if (p.inputs.empty()) t.Fail("of", "want at least one name");
+    p.or_marker = t.OptionalString("or_marker").value_or("");
   } else if (method == "chord") {
     p.method = PointMethod::kChord;
     p.inputs = {t.String("marker"), t.String("proximal"), t.String("wand")};

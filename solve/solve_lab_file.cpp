@@ -10,6 +10,7 @@
 #include "solve/cgm1_ik.h"
 #include "solve/cgm1_skeleton_toml.h"
 #include "solve/marker_frame.h"
+#include "solve/model_alternatives.h"
 #include "solve/model_reader.h"
 
 namespace hamilton {
@@ -84,10 +85,10 @@ LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
   CheckInput(model.has_value(), skeleton.string(), "[model]",
              "not a calibrated subject (write one with hamilton calibrate-subject)");
   const Cgm1SkeletonFile subject = ReadCgm1SkeletonToml(skeleton);
-  const Model model_file = LoadModel(subject.model);
   LabSolveSummary summary;
   const MarkerTrajectories markers = ReadMarkersOnly(motion);
   const MarkerIndex index(markers);
+  const Model model_file = ModelForTrial(LoadModel(subject.model), index);
   CheckInput(index.Missing(model_file.markers).size() < model_file.markers.size(), motion.string(),
              "POINT:LABELS", "no trajectory label matches a marker of the model " + *model);
   if (!subject.rigid.skeleton.segments.empty()) {
