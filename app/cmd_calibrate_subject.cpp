@@ -1,10 +1,12 @@
-// `hamilton calibrate-subject STATIC --model NAME [--subject FILE] --out skeleton.toml`: subject
+// `hamilton calibrate-subject STATIC --model NAME [--subject FILE] [--functional TRIAL...] --out
+// skeleton.toml`: subject
 // calibration from a static trial (solve/calibrate_subject.h); `hamilton calibrate-subject DIR`:
 // the subject step of `hamilton run` alone, on a session (app/session_subject.h).
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/session_subject.h"
@@ -19,6 +21,7 @@ struct CalibrateSubjectFlags {
   std::string model = "cgm1";
   std::string subject;
   std::string out;
+  std::vector<std::string> functional;
 };
 
 void RunOnSession(const std::filesystem::path& dir) {
@@ -37,9 +40,10 @@ void RunOnSession(const std::filesystem::path& dir) {
 
 void RunCalibrateSubject(const CalibrateSubjectFlags& flags) {
   if (std::filesystem::is_directory(flags.static_trial)) {
-    CheckInput(flags.out.empty() && flags.subject.empty(), flags.static_trial, "--out, --subject",
-               "a session folder takes its model, static take and subject.toml from "
-               "session.toml [subject] and writes DIR/skeleton.toml");
+    CheckInput(flags.out.empty() && flags.subject.empty() && flags.functional.empty(),
+               flags.static_trial, "--out, --subject, --functional",
+               "a session folder takes its model, static (and functional) takes and subject.toml "
+               "from session.toml [subject] and writes DIR/skeleton.toml");
     return RunOnSession(flags.static_trial);
   }
   CheckInput(!flags.out.empty(), "", "--out", "required with a static trial file");
@@ -52,6 +56,10 @@ void RunCalibrateSubject(const CalibrateSubjectFlags& flags) {
   }
   CalibrateSubjectOptions options;
   options.model = flags.model;
+  for (const std::string& f : flags.functional) {
+    CheckInput(std::filesystem::is_regular_file(f), f, "--functional", "no such file");
+    options.functional.emplace_back(f);
+  }
   CheckOptions(options);
   const CalibrateSubjectSummary summary =
       CalibrateSubject(flags.static_trial, subject, flags.out, options);
@@ -77,6 +85,9 @@ void RegisterCalibrateSubject(CLI::App& app) {
   cmd->add_option("--model", flags->model, "model: cgm1 (Plug-in Gait, full body) or cgm1-lower")
       ->capture_default_str();
   cmd->add_option("--subject", flags->subject, "subject measurements: subject.toml or FILE.vsk");
+  cmd->add_option("--functional", flags->functional,
+                  "functional trials (.c3d, .trc): the model's score joint centres (hips) by SCoRE")
+      ->expected(1, -1);
   cmd->add_option("--out", flags->out,
                   "the calibrated subject to write (skeleton.toml); required with a file");
   cmd->callback([flags] { RunCalibrateSubject(*flags); });

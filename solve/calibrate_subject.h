@@ -7,14 +7,21 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "solve/cgm1_calibration.h"
+#include "solve/functional_centres.h"
+#include "solve/score_joint_centre.h"
 
 namespace hamilton {
 
 struct CalibrateSubjectOptions {
   std::string model = "cgm1";  // a shipped model (cgm1, cgm1-lower) or a model file
   Cgm1CalibrationOptions cgm1;
+  // Functional trials (C3D/TRC, labelled): the model's `score` points (hips) from SCoRE over them
+  // all (solve/functional_centres.h). Empty: those points use their fallbacks.
+  std::vector<std::filesystem::path> functional;
+  ScoreOptions score;
 
   std::string Check() const;
 };
@@ -22,6 +29,7 @@ struct CalibrateSubjectOptions {
 struct CalibrateSubjectSummary {
   std::string model;
   Cgm1CalibrationSummary calibration;
+  std::vector<FunctionalCentreSummary> functional;  // one per score point of the model
   std::filesystem::path skeleton_path;
   std::string Format() const;
 };

@@ -49,6 +49,7 @@ Cgm1Calibration CalibrateCgm1(const Model& model, const MarkerTrajectories& tria
   ResolveCgm1Measurements(measurements, MeasureStaticGeometry(means), options, &out.subject,
                           &out.summary);
   SetHipCentres(&out.subject);
+  out.subject.functional_centres = options.functional_centres;
   ComputeCgm1StaticOffsets(model, means, file, &out.subject, &out.summary);
   out.rigid = BuildCgm1RigidSkeleton(model, out.subject, means, file);
   out.summary.residuals =

@@ -6,6 +6,7 @@
 // the heel lowered to the toe's height for a flat foot). Static offsets given as inputs
 // (LeftStaticPlantFlex, ...) are ignored and listed.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct Cgm1CalibrationOptions {
   int last_frame = -1;
   // The model's marker diameter when the subject gives none, millimetres (Vicon's default).
   double default_marker_diameter_mm = 14.0;
+  // Joint centres already found by SCoRE (solve/functional_centres.h), by point name, in the
+  // parent segment's frame, metres; they replace those points' fallbacks. Empty: none.
+  std::map<std::string, Eigen::Vector3d> functional_centres;
 
   std::string Check() const;
 };

@@ -86,6 +86,11 @@ void WriteCgm1SkeletonToml(const std::filesystem::path& path, const Cgm1Skeleton
     Key(out, "HeadOffset", s.head_offset_rad);
     WriteComputed(out, "Left", s.left);
     WriteComputed(out, "Right", s.right);
+    if (!s.functional_centres.empty()) {
+      out << "\n[functional]  # SCoRE joint centres in their parent segment's frame, m\n";
+      for (const auto& [point, centre] : s.functional_centres)
+        out << point << " = " << toml_util::FloatArray(centre.data(), 3) << "\n";
+    }
     if (file.rigid.skeleton.segments.empty()) return;
     out << "\n# IK mode: the static pose as a rigid skeleton, and each model segment's anatomical\n"
            "# axes (rows: x, y, z) in the frame of the rigid segment that carries it.\n";
@@ -118,6 +123,13 @@ Cgm1SkeletonFile ReadCgm1SkeletonToml(const std::filesystem::path& path) {
   out.subject.head_offset_rad = computed.OptionalDouble("HeadOffset").value_or(0.0);
   ReadSide(subject, computed, "Left", true, &out.subject.left);
   ReadSide(subject, computed, "Right", false, &out.subject.right);
+  if (const std::optional<Table> functional = root.OptionalSubTable("functional"))
+    for (const auto& [key, value] : functional->table()) {
+      const std::string point(key.str());
+      const std::vector<double> c = functional->Doubles(point);
+      if (c.size() != 3) functional->Fail(point, "want 3 numbers (metres)");
+      out.subject.functional_centres[point] = Eigen::Vector3d(c[0], c[1], c[2]);
+    }
   if (!root.Has("segment")) return out;
   out.rigid.skeleton = ReadSkeletonToml(path);
   for (const Table& t : toml_util::TablesOf(root, "anatomical")) {

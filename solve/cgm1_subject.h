@@ -3,6 +3,7 @@
 // model used (SI units) and what calibration computed from the static trial (hip centres in the
 // pelvis frame, the static foot offsets). This is what direct kinematics needs besides markers.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,10 @@ struct Cgm1Subject {
   double head_offset_rad = 0.0;  // Vicon's HeadOffset (head frame about its y axis); computed
   bool head_flat = false;        // the static head offset ignores head pitch when true
   Cgm1Side left, right;
+  // Joint centres found by SCoRE from functional trials (solve/functional_centres.h), by the
+  // model point's name: the centre in its parent segment's anatomical frame, metres. A point of
+  // method `score` without an entry here is built by its fallback.
+  std::map<std::string, Eigen::Vector3d> functional_centres;
 
   double marker_radius_m() const { return marker_diameter_m / 2.0; }
   const Cgm1Side& side(bool is_left) const { return is_left ? left : right; }

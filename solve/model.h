@@ -38,6 +38,7 @@ enum class PointMethod {
   kPlaneNormal,  // inputs: origin, a, b, c, d; origin + length * unit((b - a) x (d - c))
   kInterpolate,  // inputs: from, to; from + fraction * (to - from)
   kHarrington,   // inputs: LASI, RASI, LPSI, RPSI; the side's Harrington (2007) hip centre
+  kScore,        // `segment` (the parent), `child`: SCoRE from functional trials, else `fallback`
 };
 
 struct ModelPoint {
@@ -53,6 +54,12 @@ struct ModelPoint {
   // sacral marker SACR for the midpoint of LPSI and RPSI); it may stand in for the `inputs`
   // markers, which a trial with it may lack (solve/model_alternatives.h). "" when none.
   std::string or_marker;
+  // kScore: the child segment, the markers that give each segment's motion in a functional trial
+  // (empty: the segment's own markers; a cluster worn for the functional trial may be named), and
+  // the construction used when calibration has no functional centre for this point (one point).
+  std::string child;
+  std::vector<std::string> parent_markers, child_markers;
+  std::vector<ModelPoint> fallback;
   int line = 0;
 };
 

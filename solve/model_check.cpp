@@ -48,14 +48,25 @@ struct Graph {
   }
 };
 
+// A point's inputs and segment; a score point's child segment and markers, and its fallback's.
+void UsePoint(const Graph& g, int node, const ModelPoint& p, std::vector<int>* deps) {
+  for (const std::string& in : p.inputs) g.Use(node, in, false, deps);
+  if (!p.segment.empty()) g.Use(node, p.segment, true, deps);
+  if (p.method != PointMethod::kScore) return;
+  std::vector<int> unused;  // the child's frame is not an input of the point
+  g.Use(node, p.child, true, &unused);
+  if (g.model.segments[g.model.FindSegment(p.child)].parent != p.segment)
+    g.Fail(node, "score: child '" + p.child + "' is not a child of parent '" + p.segment + "'");
+  for (const ModelPoint& f : p.fallback) UsePoint(g, node, f, deps);
+}
+
 Graph BuildGraph(const Model& model) {
   Graph g{model, std::vector<std::vector<int>>(model.points.size()),
           std::vector<std::vector<int>>(model.segments.size())};
   for (size_t i = 0; i < model.points.size(); ++i) {
     const ModelPoint& p = model.points[i];
     const int node = static_cast<int>(i);
-    for (const std::string& in : p.inputs) g.Use(node, in, false, &g.point_deps[i]);
-    if (!p.segment.empty()) g.Use(node, p.segment, true, &g.point_deps[i]);
+    UsePoint(g, node, p, &g.point_deps[i]);
   }
   for (size_t i = 0; i < model.segments.size(); ++i) {
     const ModelFrame& f = model.segments[i].frame;

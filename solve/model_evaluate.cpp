@@ -63,6 +63,11 @@ std::optional<Eigen::Vector3d> EvaluatePoint(const ModelPoint& p, const Cgm1Subj
       return in[0] + p.fraction * (in[1] - in[0]);
     case PointMethod::kHarrington:
       return HarringtonHipCentre(PelvisMarkers{in[0], in[1], in[2], in[3]}, p.left);
+    case PointMethod::kScore: {
+      const auto c = subject.functional_centres.find(p.name);
+      if (c != subject.functional_centres.end()) return frame->axes * c->second + frame->origin;
+      return EvaluatePoint(p.fallback.front(), subject, points, segments);
+    }
   }
   return std::nullopt;
 }

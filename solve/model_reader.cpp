@@ -76,10 +76,12 @@ std::vector<std::string> Names(const Table& t, std::string_view key, size_t coun
   return v;
 }
 
-ModelPoint ReadPoint(const Table& t) {
+void ReadScorePoint(const Table& t, ModelPoint* p);
+
+ModelPoint ReadPointBody(const Table& t, const std::string& name, int line) {
   ModelPoint p;
-  p.name = t.String("name");
-  p.line = toml_util::LineOf(t.table());
+  p.name = name;
+  p.line = line;
   const std::string method = t.String("method");
   double sign = 1.0;
   if (method == "midpoint") {
@@ -122,12 +124,34 @@ ModelPoint ReadPoint(const Table& t) {
     p.method = PointMethod::kHarrington;
     p.inputs = Names(t, "pelvis", 4);
     p.left = IsLeft(t);
+  } else if (method == "score") {
+    ReadScorePoint(t, &p);
   } else {
     t.Fail("method", "unknown method '" + method +
                          "' (midpoint, chord, davis, along_axis, wand_normal, plane_normal, "
-                         "interpolate, harrington)");
+                         "interpolate, harrington, score)");
   }
   return p;
+}
+
+// method = "score": parent, child, optional parent_markers / child_markers, and a fallback point
+// table (any other method) used when calibration had no functional trial.
+void ReadScorePoint(const Table& t, ModelPoint* p) {
+  p->method = PointMethod::kScore;
+  p->segment = t.String("parent");
+  p->child = t.String("child");
+  if (t.Has("parent_markers")) p->parent_markers = t.Strings("parent_markers");
+  if (t.Has("child_markers")) p->child_markers = t.Strings("child_markers");
+  const std::optional<Table> fallback = t.OptionalSubTable("fallback");
+  if (!fallback) t.Fail("fallback", "missing: the construction used without --functional");
+  if (fallback->OptionalString("method").value_or("") == "score")
+    t.Fail("fallback", "a fallback cannot be score itself");
+  ModelPoint f = ReadPointBody(*fallback, p->name, p->line);
+  p->fallback = {f};
+}
+
+ModelPoint ReadPoint(const Table& t) {
+  return ReadPointBody(t, t.String("name"), toml_util::LineOf(t.table()));
 }
 
 ModelFrame ReadFrame(const Table& t) {

@@ -61,6 +61,7 @@ RestPoseCalibration CalibrateRestPoseModel(const Model& model, const MarkerTraje
   Cgm1Subject subject;
   ResolveCgm1Measurements(measurements, MeasureStaticGeometry(means), options, &subject,
                           &out.summary);
+  subject.functional_centres = options.functional_centres;
   PointSet points = means;
   const SegmentFrames frames = EvaluateModel(model, subject, &points);
   out.skeleton = RestSkeleton(model, frames, means, file);
