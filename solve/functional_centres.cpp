@@ -52,10 +52,13 @@ PointSet ChildReference(const std::vector<std::string>& markers, const PointSet&
   for (const FunctionalTrial& t : trials) {
     const MarkerIndex index(t.markers);
     for (int f = 0; f < t.markers.num_frames; ++f) {
-      PointSet frame(t.markers, index, f);
+      const PointSet frame(t.markers, index, f);  // refers to `index`: copied out below
       bool all = true;
       for (const std::string& m : markers) all = all && frame.Has(m);
-      if (all) return frame;
+      if (!all) continue;
+      PointSet out;
+      for (const std::string& m : markers) out.Set(m, frame.At(m));
+      return out;
     }
   }
   return static_means;  // SegmentMotion then fits what it can and the frame count says the rest

@@ -27,7 +27,8 @@ struct ScoreOptions {
   // this. Ehrig et al. (2006) and Camomilla et al. (2006, J Biomech 39:1096) found functional hip
   // centres within about a centimetre only with motion ranges of 20-30 degrees or more; below
   // 20 degrees soft-tissue artefact, which does not average out, moves the centre along the main
-  // axis by several centimetres. A gait trial's hip (abduction about 10-15 degrees) is refused.
+  // axis by several centimetres. (Measured on BTKData's FunctionalWalk, a walk: 21.1 and 17.7
+  // degrees for the left and right hip; a walk is at the margin and no substitute for a star-arc.)
   double min_second_range_deg = 20.0;
   // Fewer frames (with both segments fitted) than this: refused.
   int min_frames = 20;
