@@ -111,6 +111,13 @@ SessionSubjectSummary CalibrateSessionSubject(const fs::path& dir,
   CalibrateSubjectOptions calibrate;
   calibrate.model = session.subject->model;
   calibrate.cgm1 = options.calibration;
+  for (const std::string& f : session.subject->functional) {
+    // A take of centroids would need labelling in motion, which the template (a T-pose) cannot.
+    CheckInput(fs::is_regular_file(dir / f), paths.session_toml().string(), "[subject].functional",
+               "no functional trial '" + f + "' in " + dir.string() +
+                   " (a labelled C3D or TRC file; takes of centroids are not supported yet)");
+    calibrate.functional.push_back(dir / f);
+  }
   const std::optional<fs::path> subject_file = fs::is_regular_file(paths.subject_toml())
                                                    ? std::optional(paths.subject_toml())
                                                    : std::nullopt;

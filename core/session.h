@@ -17,6 +17,9 @@ namespace hamilton {
 struct SessionSubject {
   std::string model;        // a shipped model by name, or a model file (solve/model_reader.h)
   std::string static_take;  // `static`: a folder of <camera>.csv centroids (static/) or a C3D/TRC
+  // `functional`: labelled C3D/TRC motion trials (relative to the session) for the model's SCoRE
+  // joint centres (hips, solve/functional_centres.h). Empty: the model's fallbacks.
+  std::vector<std::string> functional = {};
 };
 
 struct SessionConfig {
@@ -38,7 +41,7 @@ struct SessionConfig {
   // [intrinsics] focal_px: the first focal length guess of every camera (pixels) when
   // calibration/intrinsics.toml is absent.
   std::optional<double> focal_px;
-  // [subject] model, static.
+  // [subject] model, static, functional.
   std::optional<SessionSubject> subject;
 };
 

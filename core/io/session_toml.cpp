@@ -144,6 +144,7 @@ SessionConfig ReadSessionToml(const std::filesystem::path& path) {
     session.subject = SessionSubject{subject->String("model"), subject->String("static")};
     if (session.subject->model.empty()) subject->Fail("model", "must name a model");
     if (session.subject->static_take.empty()) subject->Fail("static", "must name the static take");
+    if (subject->Has("functional")) session.subject->functional = subject->Strings("functional");
   }
   if (const std::optional<Table> intrinsics = root.OptionalSubTable("intrinsics")) {
     session.focal_px = intrinsics->Double("focal_px");
@@ -183,6 +184,12 @@ void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& se
   if (session.subject)
     out << "\n[subject]\nmodel = " << toml_util::Quote(session.subject->model)
         << "\nstatic = " << toml_util::Quote(session.subject->static_take) << "\n";
+  if (session.subject && !session.subject->functional.empty()) {
+    out << "functional = [";
+    for (size_t i = 0; i < session.subject->functional.size(); ++i)
+      out << (i ? ", " : "") << toml_util::Quote(session.subject->functional[i]);
+    out << "]\n";
+  }
   const std::string text = out.str();
   WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
 }

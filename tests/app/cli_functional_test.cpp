@@ -85,5 +85,31 @@ TEST(CliFunctional, ATrialLackingTheSegmentsMarkersExits2NamingIt) {
   EXPECT_NE(missing.output.find("nothing.c3d"), std::string::npos) << missing.output;
 }
 
+// A session's [subject] functional trials: labelled files relative to the session, checked as on
+// the command line.
+TEST(CliFunctional, SessionFunctionalTrialsAreNamedBySessionToml) {
+  HAMILTON_REQUIRE_SHARED(static_trial, kStatic);
+  const fs::path dir = testing::TempDir() / "session";
+  fs::create_directories(dir);
+  fs::copy_file(static_trial, dir / "static.c3d");
+  const std::string head =
+      "[session]\nrate_hz = 100.0\ncameras = [\"a\", \"b\"]\n[subject]\nmodel = "
+      "\"cgm1-lower\"\nstatic = \"static.c3d\"\n";
+  testing::WriteText(dir / "session.toml", head + "functional = [\"gone.c3d\"]\n");
+  const Result gone = Hamilton("calibrate-subject " + dir.string());
+  EXPECT_EQ(gone.status, 2) << gone.output;
+  EXPECT_NE(gone.output.find("session.toml"), std::string::npos) << gone.output;
+  EXPECT_NE(gone.output.find("[subject].functional"), std::string::npos) << gone.output;
+  EXPECT_NE(gone.output.find("gone.c3d"), std::string::npos) << gone.output;
+
+  testing::WriteText(dir / "session.toml", head + "functional = [\"static.c3d\"]\n");
+  const Result thigh = Hamilton("calibrate-subject " + dir.string());
+  EXPECT_EQ(thigh.status, 2) << thigh.output;
+  EXPECT_NE(thigh.output.find((dir / "static.c3d").string()), std::string::npos) << thigh.output;
+  EXPECT_NE(thigh.output.find("needs at least 3 markers moving with LeftThigh"), std::string::npos)
+      << thigh.output;
+  EXPECT_FALSE(fs::exists(dir / "skeleton.toml"));
+}
+
 }  // namespace
 }  // namespace hamilton

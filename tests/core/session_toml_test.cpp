@@ -92,12 +92,13 @@ TEST(SessionToml, SubjectTableRoundTripAndNeedsBothKeys) {
   SessionConfig session;
   session.rate_hz = 120.0;
   session.cameras = {"cam_01", "cam_02"};
-  session.subject = SessionSubject{"humanoid", "static"};
+  session.subject = SessionSubject{"humanoid", "static", {"hipfunc.c3d", "hipfunc2.trc"}};
   WriteSessionToml(dir / "session.toml", session);
   const SessionConfig back = ReadSessionToml(dir / "session.toml");
   ASSERT_TRUE(back.subject.has_value());
   EXPECT_EQ(back.subject->model, "humanoid");
   EXPECT_EQ(back.subject->static_take, "static");
+  EXPECT_EQ(back.subject->functional, (std::vector<std::string>{"hipfunc.c3d", "hipfunc2.trc"}));
   std::ofstream(dir / "bad.toml") << "[session]\nrate_hz = 100.0\ncameras = [\"a\", \"b\"]\n"
                                      "[subject]\nmodel = \"cgm1\"\n";
   try {
