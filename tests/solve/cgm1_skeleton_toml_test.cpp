@@ -65,6 +65,31 @@ TEST(Cgm1SkeletonToml, RoundTripIsExact) {
   }
 }
 
+// SCoRE's centres (solve/functional_centres.h) in [functional], read back exactly; a file
+// without the table has none.
+TEST(Cgm1SkeletonToml, FunctionalCentresRoundTrip) {
+  Cgm1SkeletonFile file;
+  file.model = "cgm1";
+  file.subject.left = Side(0.001, true);
+  file.subject.right = Side(0.002, false);
+  file.subject.functional_centres["LHJC"] = Eigen::Vector3d(-0.0517, 0.0683, -0.0795);
+  file.subject.functional_centres["RHJC"] = Eigen::Vector3d(-0.0521, -0.0679, -0.0801);
+  const std::filesystem::path path = testing::TempDir() / "skeleton.toml";
+  WriteCgm1SkeletonToml(path, file);
+  const Cgm1SkeletonFile back = ReadCgm1SkeletonToml(path);
+  EXPECT_EQ(back.subject.functional_centres, file.subject.functional_centres);
+  file.subject.functional_centres.clear();
+  WriteCgm1SkeletonToml(path, file);
+  EXPECT_TRUE(ReadCgm1SkeletonToml(path).subject.functional_centres.empty());
+  std::ofstream(path, std::ios::app) << "\n[functional]\nLHJC = [0.1, 0.2]\n";
+  try {
+    ReadCgm1SkeletonToml(path);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("LHJC"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Cgm1SkeletonToml, PlainSkeletonHasNoModelAndBadValuesNameTheKey) {
   const std::filesystem::path path = testing::TempDir() / "skeleton.toml";
   std::ofstream(path) << "[[segment]]\nname = \"pelvis\"\noffset = [0.0, 0.0, 1.0]\n";
