@@ -1,21 +1,17 @@
 #include "solve/functional_centres.h"
 
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/rigid_fit.h"
 #include "solve/model_evaluate.h"
+#include "solve/static_trial.h"
 
 namespace hamilton {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 std::string MethodName(PointMethod m) {
   switch (m) {
@@ -71,7 +67,7 @@ void CheckLabels(const FunctionalTrial& t, const MarkerIndex& index,
   if (present < 3)
     throw InputError(t.file, "POINT:LABELS",
                      "SCoRE for " + point + " needs at least 3 markers moving with " + segment +
-                         " (" + Join(markers) + "); the trial has " + std::to_string(present));
+                         " (" + JoinNames(markers) + "); the trial has " + std::to_string(present));
 }
 
 // Both segments' motion over every trial, the frames where both were fitted.
@@ -96,7 +92,7 @@ void PooledMotion(const ModelPoint& p, const std::vector<FunctionalTrial>& trial
 std::string TrialNames(const std::vector<FunctionalTrial>& trials) {
   std::vector<std::string> names;
   for (const FunctionalTrial& t : trials) names.push_back(t.file);
-  return Join(names);
+  return JoinNames(names);
 }
 
 }  // namespace
@@ -152,6 +148,9 @@ std::vector<FunctionalCentreSummary> FindFunctionalCentres(
       CheckInput(frame != frames.end(), TrialNames(trials), "SCoRE " + p.name,
                  "the static trial does not give " + p.segment + "'s frame");
       s.functional = true;
+      const std::optional<Eigen::Vector3d> fallback = points.Find(p.name);
+      s.from_fallback_mm = fallback ? (s.score.centre_in_parent - *fallback).norm() * 1e3
+                                    : std::numeric_limits<double>::quiet_NaN();
       (*centres)[p.name] =
           frame->second.axes.transpose() * (s.score.centre_in_parent - frame->second.origin);
     }
@@ -167,10 +166,10 @@ std::string FormatFunctionalCentres(const std::vector<FunctionalCentreSummary>& 
     if (s.functional)
       std::snprintf(line, sizeof(line),
                     "  %-6s SCoRE (%s / %s): %d frames, residual %.2f mm RMS, rotation ranges "
-                    "%.1f, %.1f, %.1f deg\n",
+                    "%.1f, %.1f, %.1f deg; %.1f mm from %s\n",
                     s.point.c_str(), s.parent.c_str(), s.child.c_str(), s.score.frames,
                     s.score.residual_rms_mm, s.score.range_deg[0], s.score.range_deg[1],
-                    s.score.range_deg[2]);
+                    s.score.range_deg[2], s.from_fallback_mm, s.fallback.c_str());
     else
       std::snprintf(line, sizeof(line), "  %-6s %s, the model's fallback (no functional trial)\n",
                     s.point.c_str(), s.fallback.c_str());

@@ -31,6 +31,9 @@ struct FunctionalCentreSummary {
   bool functional = false;  // false: built by its fallback (no functional trial was given)
   std::string fallback;     // the fallback's method, e.g. "davis"
   ScoreSummary score;       // when functional
+  // How far, at the static pose, the SCoRE centre is from where the fallback puts it, mm; NaN
+  // when the fallback could not be built there.
+  double from_fallback_mm = 0.0;
   std::vector<std::string> parent_markers, child_markers;  // the markers the motion came from
 };
 

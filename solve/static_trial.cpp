@@ -6,15 +6,11 @@
 
 namespace hamilton {
 
-namespace {
-
-std::string Join(const std::vector<std::string>& names) {
+std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
-
-}  // namespace
 
 PointSet StaticMeanPoints(const MarkerTrajectories& trial, const MarkerIndex& index, int first,
                           int last) {
@@ -57,7 +53,7 @@ void CheckStaticMarkers(const MarkerIndex& index, const std::vector<std::string>
   const std::vector<std::string> missing = index.Missing(needed);
   if (!missing.empty())
     throw InputError(file, "POINT:LABELS",
-                     "the static trial lacks markers the model needs: " + Join(missing));
+                     "the static trial lacks markers the model needs: " + JoinNames(missing));
 }
 
 StaticGeometry MeasureStaticGeometry(const PointSet& means) {

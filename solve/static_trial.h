@@ -17,6 +17,9 @@ namespace hamilton {
 int StaticLastFrame(const MarkerTrajectories& trial, const Cgm1CalibrationOptions& options,
                     const std::string& file);
 
+// "a, b, c": names for a message.
+std::string JoinNames(const std::vector<std::string>& names);
+
 // InputError(file, "POINT:LABELS") naming the markers of `needed` the trial lacks.
 void CheckStaticMarkers(const MarkerIndex& index, const std::vector<std::string>& needed,
                         const std::string& file);

@@ -99,6 +99,9 @@ TEST(CalibrateSubject, FunctionalTrialPutsTheHipsAtTheirScoreCentres) {
     EXPECT_TRUE(c.functional) << c.point;
     EXPECT_EQ(c.score.frames, 240);
     EXPECT_LT(c.score.residual_rms_mm, 1e-3);
+    // The humanoid is built with Harrington's hips (synthetic/humanoid_anatomy.h), the fallback.
+    EXPECT_EQ(c.fallback, "harrington");
+    EXPECT_LT(c.from_fallback_mm, 1e-3) << c.point;
   }
   const std::string text = s.Format();
   EXPECT_NE(text.find("LHJC   SCoRE (pelvis / thigh_l)"), std::string::npos) << text;

@@ -11,12 +11,9 @@
 namespace hamilton {
 namespace {
 
-using testing::ComponentError;
-
 // The issue's bars for a rigid-segment IK against Vicon's per-frame Plug-in Gait on the same walk
-// (an independent rigid IK measured 0.7-4.4 sagittal, 0.3-5.6 frontal, 0.8-8.7 transverse, 4.25
-// mm): the difference is soft tissue, which per-frame frames follow and a rigid skeleton cannot.
-constexpr double kSagittalDeg = 5.0, kFrontalDeg = 6.5, kTransverseDeg = 10.0, kPelvisDeg = 2.0;
+// (testing::ExpectWithinIkBars, and the marker residual here): the difference is soft tissue,
+// which per-frame frames follow and a rigid skeleton cannot.
 constexpr double kResidualMm = 5.0;
 
 TEST(Cgm1IkVicon, RigidSkeletonFitsTheWalkWithinTheIssueBars) {
@@ -31,20 +28,10 @@ TEST(Cgm1IkVicon, RigidSkeletonFitsTheWalkWithinTheIssueBars) {
       SolveCgm1Ik(model, calibration.subject, calibration.rigid, C3dToTrajectories(motion));
   std::printf("marker residual %.3f mm RMS, %.2f iterations a frame\n", ik.ik.marker_rmse_mm,
               ik.ik.mean_iterations);
-  const std::vector<ComponentError> errors =
-      testing::CompareWithVicon(ik.kinematics, motion,
-                                {"LPelvisAngles", "RPelvisAngles", "LHipAngles", "RHipAngles",
-                                 "LKneeAngles", "RKneeAngles", "LAnkleAngles", "RAnkleAngles"});
+  const std::vector<testing::ComponentError> errors =
+      testing::CompareWithVicon(ik.kinematics, motion, testing::kIkBarAngles);
   ASSERT_EQ(errors.size(), 24u);
-  for (const ComponentError& e : errors) {
-    std::printf("  %-18s rms %.3f deg  max %.3f deg\n", e.name.c_str(), e.rms, e.max);
-    const char axis = e.name.back();
-    const double bar = e.name.find("Pelvis") != std::string::npos ? kPelvisDeg
-                       : axis == 'x'                              ? kSagittalDeg
-                       : axis == 'y'                              ? kFrontalDeg
-                                                                  : kTransverseDeg;
-    EXPECT_LT(e.rms, bar) << e.name;
-  }
+  testing::ExpectWithinIkBars(errors);
   EXPECT_LT(ik.ik.marker_rmse_mm, kResidualMm);
 }
 

@@ -166,7 +166,6 @@ TEST(ModelForTrialVicon, DirectAnglesWithSacrumEqualThoseWithBothPosteriorMarker
 
 // IK mode: the rigid pelvis carries LASI, RASI and SACR; the IK bars against Vicon's
 // angles still hold (tests/solve/cgm1_ik_test.cpp gives them with LPSI and RPSI).
-constexpr double kSagittalDeg = 5.0, kFrontalDeg = 6.5, kTransverseDeg = 10.0, kPelvisDeg = 2.0;
 constexpr double kResidualMm = 5.0;
 
 TEST(ModelForTrialVicon, IkWithSacrumMeetsTheIkBars) {
@@ -188,19 +187,9 @@ TEST(ModelForTrialVicon, IkWithSacrumMeetsTheIkBars) {
                                       calibration.subject, calibration.rigid, motion);
   std::printf("SACR only: marker residual %.3f mm RMS\n", ik.ik.marker_rmse_mm);
   const std::vector<testing::ComponentError> errors =
-      testing::CompareWithVicon(ik.kinematics, vicon,
-                                {"LPelvisAngles", "RPelvisAngles", "LHipAngles", "RHipAngles",
-                                 "LKneeAngles", "RKneeAngles", "LAnkleAngles", "RAnkleAngles"});
+      testing::CompareWithVicon(ik.kinematics, vicon, testing::kIkBarAngles);
   ASSERT_EQ(errors.size(), 24u);
-  for (const testing::ComponentError& e : errors) {
-    std::printf("  %-18s rms %.3f deg  max %.3f deg\n", e.name.c_str(), e.rms, e.max);
-    const char axis = e.name.back();
-    const double bar = e.name.find("Pelvis") != std::string::npos ? kPelvisDeg
-                       : axis == 'x'                              ? kSagittalDeg
-                       : axis == 'y'                              ? kFrontalDeg
-                                                                  : kTransverseDeg;
-    EXPECT_LT(e.rms, bar) << e.name;
-  }
+  testing::ExpectWithinIkBars(errors);
   EXPECT_LT(ik.ik.marker_rmse_mm, kResidualMm);
 }
 

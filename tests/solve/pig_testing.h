@@ -5,10 +5,12 @@
 // the ones Vicon stored in the motion trial.
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <Eigen/Core>
 
 #include "core/io/c3d.h"
@@ -83,6 +85,27 @@ inline std::vector<ComponentError> CompareWithVicon(const Cgm1Kinematics& result
     }
   }
   return out;
+}
+
+// The lower-body angles the IK bars are about.
+inline const std::vector<std::string> kIkBarAngles = {
+    "LPelvisAngles", "RPelvisAngles", "LHipAngles",   "RHipAngles",
+    "LKneeAngles",   "RKneeAngles",   "LAnkleAngles", "RAnkleAngles"};
+
+// The bars for a rigid-segment IK against Vicon's per-frame Plug-in Gait on the walk (an
+// independent rigid IK measured 0.7-4.4 sagittal, 0.3-5.6 frontal, 0.8-8.7 transverse, 4.25 mm):
+// RMS degrees by component, the pelvis's tighter. Prints every component.
+inline void ExpectWithinIkBars(const std::vector<ComponentError>& errors) {
+  constexpr double kSagittalDeg = 5.0, kFrontalDeg = 6.5, kTransverseDeg = 10.0, kPelvisDeg = 2.0;
+  for (const ComponentError& e : errors) {
+    std::printf("  %-18s rms %.3f deg  max %.3f deg\n", e.name.c_str(), e.rms, e.max);
+    const char axis = e.name.back();
+    const double bar = e.name.find("Pelvis") != std::string::npos ? kPelvisDeg
+                       : axis == 'x'                              ? kSagittalDeg
+                       : axis == 'y'                              ? kFrontalDeg
+                                                                  : kTransverseDeg;
+    EXPECT_LT(e.rms, bar) << e.name;
+  }
 }
 
 }  // namespace hamilton::testing
