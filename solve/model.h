@@ -38,6 +38,7 @@ enum class PointMethod {
   kPlaneNormal,  // inputs: origin, a, b, c, d; origin + length * unit((b - a) x (d - c))
   kInterpolate,  // inputs: from, to; from + fraction * (to - from)
   kHarrington,   // inputs: LASI, RASI, LPSI, RPSI; the side's Harrington (2007) hip centre
+  kScore,        // `segment` (the parent), `child`: SCoRE from functional trials, else `fallback`
 };
 
 struct ModelPoint {
@@ -52,7 +53,25 @@ struct ModelPoint {
   // kChord: the rotation offset (a measurement, radians, times rotate_sign), or "" for none.
   std::string rotate_parameter;
   double rotate_sign = 1.0;
+  // kMidpoint: a marker that is the point itself when a trial has it (Plug-in Gait's single
+  // sacral marker SACR for the midpoint of LPSI and RPSI); it may stand in for the `inputs`
+  // markers, which a trial with it may lack (solve/model_alternatives.h). "" when none.
+  std::string or_marker;
+  // kScore: the child segment, the markers that give each segment's motion in a functional trial
+  // (empty: the segment's own markers; a cluster worn for the functional trial may be named), and
+  // the construction used when calibration has no functional centre for this point (one point).
+  std::string child;
+  std::vector<std::string> parent_markers, child_markers;
+  std::vector<ModelPoint> fallback;
   int line = 0;
+};
+
+// A marker that may replace others on their segment: `marker` stands in for `replaces` (all
+// markers of `segment`) when a trial has it and lacks them. From a point's `or_marker`.
+struct MarkerAlternative {
+  std::string marker;
+  std::vector<std::string> replaces;
+  std::string segment;
 };
 
 enum class FrameMethod {
@@ -108,8 +127,9 @@ struct Model {
   std::vector<ModelSegment> segments;
   std::vector<ModelPoint> points;
   std::vector<AngleDefinition> angles;
-  std::vector<std::string> joint_centres;  // points written as virtual points (solved.c3d)
-  std::vector<std::string> markers;        // every segment's markers, in file order
+  std::vector<std::string> joint_centres;       // points written as virtual points (solved.c3d)
+  std::vector<std::string> markers;             // every segment's markers, in file order
+  std::vector<MarkerAlternative> alternatives;  // set by the reader from points' or_marker
   // [template]: where the markers sit on a nominal subject of template_height_m standing in the
   // static pose (a T-pose facing +Y, left towards -X, on the floor about the origin), metres; what
   // labels an unlabelled static take (solve/model_template.h). Empty when the file has none.

@@ -1,5 +1,6 @@
 // The whole-model checks of a model file (solve/model_reader.h): names, references, the segment
 // tree and the evaluation order of points and segments.
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -47,14 +48,25 @@ struct Graph {
   }
 };
 
+// A point's inputs and segment; a score point's child segment and markers, and its fallback's.
+void UsePoint(const Graph& g, int node, const ModelPoint& p, std::vector<int>* deps) {
+  for (const std::string& in : p.inputs) g.Use(node, in, false, deps);
+  if (!p.segment.empty()) g.Use(node, p.segment, true, deps);
+  if (p.method != PointMethod::kScore) return;
+  std::vector<int> unused;  // the child's frame is not an input of the point
+  g.Use(node, p.child, true, &unused);
+  if (g.model.segments[g.model.FindSegment(p.child)].parent != p.segment)
+    g.Fail(node, "score: child '" + p.child + "' is not a child of parent '" + p.segment + "'");
+  for (const ModelPoint& f : p.fallback) UsePoint(g, node, f, deps);
+}
+
 Graph BuildGraph(const Model& model) {
   Graph g{model, std::vector<std::vector<int>>(model.points.size()),
           std::vector<std::vector<int>>(model.segments.size())};
   for (size_t i = 0; i < model.points.size(); ++i) {
     const ModelPoint& p = model.points[i];
     const int node = static_cast<int>(i);
-    for (const std::string& in : p.inputs) g.Use(node, in, false, &g.point_deps[i]);
-    if (!p.segment.empty()) g.Use(node, p.segment, true, &g.point_deps[i]);
+    UsePoint(g, node, p, &g.point_deps[i]);
   }
   for (size_t i = 0; i < model.segments.size(); ++i) {
     const ModelFrame& f = model.segments[i].frame;
@@ -136,10 +148,40 @@ void CheckAngles(const Model& model) {
       throw InputError(model.file, "[model].joint_centres", "unknown point '" + p + "'");
 }
 
+// The segment carrying every one of `markers` ("" when they are not all on one segment).
+std::string SegmentOfMarkers(const Model& model, const std::vector<std::string>& markers) {
+  for (const ModelSegment& s : model.segments) {
+    bool all = !markers.empty();
+    for (const std::string& m : markers)
+      all = all && std::find(s.markers.begin(), s.markers.end(), m) != s.markers.end();
+    if (all) return s.name;
+  }
+  return "";
+}
+
+// A point's or_marker: a new marker name standing in for the point's `of` markers, which must all
+// sit on one segment (the one the alternative marker then joins).
+void SetAlternatives(Model* model) {
+  model->alternatives.clear();
+  for (const ModelPoint& p : model->points) {
+    if (p.or_marker.empty()) continue;
+    const std::string place = Where("[[point]]", p.name, p.line);
+    if (model->HasMarker(p.or_marker))
+      throw InputError(model->file, place,
+                       "or_marker '" + p.or_marker + "' is already a marker of a segment");
+    const std::string segment = SegmentOfMarkers(*model, p.inputs);
+    if (segment.empty())
+      throw InputError(model->file, place,
+                       "or_marker needs `of` to name markers of one segment, which it replaces");
+    model->alternatives.push_back(MarkerAlternative{p.or_marker, p.inputs, segment});
+  }
+}
+
 }  // namespace
 
 void CheckModel(Model* model) {
   CheckNames(*model);
+  SetAlternatives(model);
   CheckTree(*model);
   CheckAngles(*model);
   const Graph graph = BuildGraph(*model);

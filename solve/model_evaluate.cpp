@@ -29,6 +29,8 @@ double Length(const ModelLength& l, const Cgm1Subject& subject) {
 std::optional<Eigen::Vector3d> EvaluatePoint(const ModelPoint& p, const Cgm1Subject& subject,
                                              const PointSet& points,
                                              const SegmentFrames& segments) {
+  if (!p.or_marker.empty())
+    if (const std::optional<Eigen::Vector3d> m = points.Find(p.or_marker)) return *m;
   std::vector<Eigen::Vector3d> in;
   for (const std::string& name : p.inputs) {
     const std::optional<Eigen::Vector3d> v = points.Find(name);
@@ -65,6 +67,11 @@ std::optional<Eigen::Vector3d> EvaluatePoint(const ModelPoint& p, const Cgm1Subj
       return in[0] + p.fraction * (in[1] - in[0]);
     case PointMethod::kHarrington:
       return HarringtonHipCentre(PelvisMarkers{in[0], in[1], in[2], in[3]}, p.left);
+    case PointMethod::kScore: {
+      const auto c = subject.functional_centres.find(p.name);
+      if (c != subject.functional_centres.end()) return frame->axes * c->second + frame->origin;
+      return EvaluatePoint(p.fallback.front(), subject, points, segments);
+    }
   }
   return std::nullopt;
 }
