@@ -14,9 +14,17 @@
 namespace hamilton {
 
 // [subject]: how `hamilton run` calibrates the subject when the session has no skeleton.toml.
+// [[subject]] (several subjects in the take, docs/two_subjects.md): one table per subject, which
+// also names the subject, the prefix of its labels and its own files (relative to the session;
+// the defaults follow from the name).
 struct SessionSubject {
   std::string model;        // a shipped model by name, or a model file (solve/model_reader.h)
   std::string static_take;  // `static`: a folder of <camera>.csv centroids (static/) or a C3D/TRC
+  // [[subject]] only (empty in a single [subject] table):
+  std::string name = "";          // unique; results/<name>/ and truth/<name>/ hold its files
+  std::string prefix = "";        // of its labels ("S1" gives S1:LASI); default: the name
+  std::string skeleton = "";      // its calibrated skeleton; default skeleton_<name>.toml
+  std::string measurements = "";  // its subject.toml; default subject_<name>.toml
 };
 
 struct SessionConfig {
@@ -40,6 +48,8 @@ struct SessionConfig {
   std::optional<double> focal_px;
   // [subject] model, static.
   std::optional<SessionSubject> subject;
+  // [[subject]]: two or more subjects in the take (then `subject` is empty), in the file's order.
+  std::vector<SessionSubject> subjects;
 };
 
 // Paths inside a session folder, in one place.
@@ -79,6 +89,16 @@ struct SessionPaths {
   }
   std::filesystem::path truth() const { return root / "truth"; }
   std::filesystem::path subject_toml() const { return root / "subject.toml"; }
+  // A subject of [[subject]]: its calibrated skeleton, its measurements, its results folder.
+  std::filesystem::path subject_skeleton(const SessionSubject& s) const {
+    return root / s.skeleton;
+  }
+  std::filesystem::path subject_measurements(const SessionSubject& s) const {
+    return root / s.measurements;
+  }
+  std::filesystem::path subject_results(const SessionSubject& s) const {
+    return results() / s.name;
+  }
   // A static take of centroids: static/<camera>.csv (capture/'s format).
   std::filesystem::path static_csv(const std::string& take, const std::string& camera) const {
     return root / take / (camera + ".csv");

@@ -111,6 +111,40 @@ void WriteBoard(std::ostream& out, const BoardConfig& board) {
   }
 }
 
+// [[subject]]: every subject named, names and prefixes unique, files defaulted from the name.
+std::vector<SessionSubject> ReadSubjects(const Table& root) {
+  std::vector<SessionSubject> subjects;
+  std::set<std::string> names, prefixes;
+  for (const Table& table : toml_util::TablesOf(root, "subject")) {
+    SessionSubject s;
+    s.name = table.String("name");
+    if (s.name.empty() || s.name.find_first_of(": /\\\t") != std::string::npos)
+      table.Fail("name", "must be a non-empty name without ':', '/', '\\' or blanks");
+    if (!names.insert(s.name).second)
+      table.Fail("name", "subject '" + s.name + "' is listed twice");
+    s.model = table.String("model");
+    if (s.model.empty()) table.Fail("model", "must name a model");
+    s.prefix = table.OptionalString("prefix").value_or(s.name);
+    if (s.prefix.empty() || s.prefix.find(':') != std::string::npos)
+      table.Fail("prefix", "must be a non-empty prefix without ':'");
+    if (!prefixes.insert(s.prefix).second)
+      table.Fail("prefix", "prefix '" + s.prefix + "' is used by two subjects");
+    s.static_take = table.OptionalString("static").value_or("static_" + s.name);
+    s.skeleton = table.OptionalString("skeleton").value_or("skeleton_" + s.name + ".toml");
+    s.measurements = table.OptionalString("measurements").value_or("subject_" + s.name + ".toml");
+    subjects.push_back(s);
+  }
+  return subjects;
+}
+
+void WriteSubject(std::ostream& out, const SessionSubject& s) {
+  out << "\n[[subject]]\nname = " << toml_util::Quote(s.name)
+      << "\nprefix = " << toml_util::Quote(s.prefix) << "\nmodel = " << toml_util::Quote(s.model)
+      << "\nstatic = " << toml_util::Quote(s.static_take)
+      << "\nskeleton = " << toml_util::Quote(s.skeleton)
+      << "\nmeasurements = " << toml_util::Quote(s.measurements) << "\n";
+}
+
 }  // namespace
 
 SessionConfig ReadSessionToml(const std::filesystem::path& path) {
@@ -140,7 +174,10 @@ SessionConfig ReadSessionToml(const std::filesystem::path& path) {
   if (root.Has("board")) session.board = ReadBoard(root.SubTable("board"));
   if (root.Has("wand")) session.wand_markers_m = ReadWand(root.SubTable("wand"));
   if (root.Has("lframe")) session.lframe_markers_m = ReadLFrame(root.SubTable("lframe"));
-  if (const std::optional<Table> subject = root.OptionalSubTable("subject")) {
+  const toml::node* subject_node = root.table().get("subject");
+  if (subject_node && subject_node->is_array_of_tables()) {
+    session.subjects = ReadSubjects(root);
+  } else if (const std::optional<Table> subject = root.OptionalSubTable("subject")) {
     session.subject = SessionSubject{subject->String("model"), subject->String("static")};
     if (session.subject->model.empty()) subject->Fail("model", "must name a model");
     if (session.subject->static_take.empty()) subject->Fail("static", "must name the static take");
@@ -183,6 +220,7 @@ void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& se
   if (session.subject)
     out << "\n[subject]\nmodel = " << toml_util::Quote(session.subject->model)
         << "\nstatic = " << toml_util::Quote(session.subject->static_take) << "\n";
+  for (const SessionSubject& subject : session.subjects) WriteSubject(out, subject);
   const std::string text = out.str();
   WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
 }

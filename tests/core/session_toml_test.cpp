@@ -108,6 +108,60 @@ TEST(SessionToml, SubjectTableRoundTripAndNeedsBothKeys) {
   }
 }
 
+// [[subject]] (docs/two_subjects.md): names, prefixes and files round trip; the defaults follow
+// from the name; a single [subject] table still reads as before.
+TEST(SessionToml, SubjectArrayRoundTripsWithDefaultsFromTheName) {
+  const fs::path dir = testing::TempDir();
+  SessionConfig session;
+  session.rate_hz = 120.0;
+  session.cameras = {"cam_01", "cam_02"};
+  session.subjects = {{"humanoid", "static_S1", "S1", "S1", "skeleton_S1.toml", "subject_S1.toml"},
+                      {"cgm1", "trials/s2.c3d", "S2", "Bob", "bob.toml", "bob_subject.toml"}};
+  WriteSessionToml(dir / "session.toml", session);
+  const SessionConfig back = ReadSessionToml(dir / "session.toml");
+  EXPECT_FALSE(back.subject.has_value());
+  ASSERT_EQ(back.subjects.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(back.subjects[k].name, session.subjects[k].name);
+    EXPECT_EQ(back.subjects[k].prefix, session.subjects[k].prefix);
+    EXPECT_EQ(back.subjects[k].model, session.subjects[k].model);
+    EXPECT_EQ(back.subjects[k].static_take, session.subjects[k].static_take);
+    EXPECT_EQ(back.subjects[k].skeleton, session.subjects[k].skeleton);
+    EXPECT_EQ(back.subjects[k].measurements, session.subjects[k].measurements);
+  }
+  WriteText(dir / "short.toml",
+            "[session]\nrate_hz = 100.0\ncameras = [\"a\", \"b\"]\n"
+            "[[subject]]\nname = \"A\"\nmodel = \"cgm1\"\n"
+            "[[subject]]\nname = \"B\"\nmodel = \"cgm1\"\n");
+  const SessionConfig defaults = ReadSessionToml(dir / "short.toml");
+  ASSERT_EQ(defaults.subjects.size(), 2u);
+  EXPECT_EQ(defaults.subjects[1].prefix, "B");
+  EXPECT_EQ(defaults.subjects[1].static_take, "static_B");
+  EXPECT_EQ(defaults.subjects[1].skeleton, "skeleton_B.toml");
+  EXPECT_EQ(defaults.subjects[1].measurements, "subject_B.toml");
+  const SessionPaths paths(dir);
+  EXPECT_EQ(paths.subject_results(defaults.subjects[1]), dir / "results" / "B");
+}
+
+TEST(SessionToml, SubjectArrayBadInputNamesTheTable) {
+  const fs::path dir = testing::TempDir();
+  const std::string head = "[session]\nrate_hz = 100.0\ncameras = [\"a\", \"b\"]\n";
+  const std::string a = "[[subject]]\nname = \"A\"\nmodel = \"cgm1\"\n";
+  WriteText(dir / "twice.toml", head + a + a);
+  ExpectInputError([&] { ReadSessionToml(dir / "twice.toml"); }, dir / "twice.toml",
+                   "[[subject]] 2.name");
+  WriteText(dir / "colon.toml", head + "[[subject]]\nname = \"A:1\"\nmodel = \"cgm1\"\n");
+  ExpectInputError([&] { ReadSessionToml(dir / "colon.toml"); }, dir / "colon.toml",
+                   "[[subject]] 1.name");
+  WriteText(dir / "prefix.toml",
+            head + a + "[[subject]]\nname = \"B\"\nprefix = \"A\"\nmodel = \"cgm1\"\n");
+  ExpectInputError([&] { ReadSessionToml(dir / "prefix.toml"); }, dir / "prefix.toml",
+                   "[[subject]] 2.prefix");
+  WriteText(dir / "model.toml", head + "[[subject]]\nname = \"A\"\n");
+  ExpectInputError([&] { ReadSessionToml(dir / "model.toml"); }, dir / "model.toml",
+                   "[[subject]] 1.model");
+}
+
 TEST(SessionToml, AprilGridTagOrder) {
   const fs::path path = testing::TempDir() / "board.toml";
   const std::string grid =
