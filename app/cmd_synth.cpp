@@ -38,6 +38,8 @@ struct SynthFlags {
   int long_occlusions = -1;
   bool fast_gait = false;
   std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES
+  // Two subjects (docs/two_subjects.md).
+  int subjects = 1;
 };
 
 // The capture-condition flags over the preset's options.
@@ -137,6 +139,10 @@ void RunSynth(const SynthFlags& flags) {
       options.capture.bumps.push_back(
           ParseCameraBump(text, rig, options.rate_hz, options.NumFrames()));
   }
+  // Subjects in the volume at once (docs/two_subjects.md).
+  options.subjects = flags.subjects;
+  CheckInput(flags.subjects == 1 || !flags.images, "--subjects", "",
+             "several subjects are written as centroid files only (no --images)");
   CheckOptions(options);
   if (!flags.motion.empty()) {
     CheckInput(std::filesystem::is_regular_file(flags.motion), flags.motion, "",
@@ -165,6 +171,9 @@ void RunSynth(const SynthFlags& flags) {
   std::printf("  cameras %zu, capture %d frames at %.0f Hz, %zu markers on %zu segments\n",
               session.rig.cameras.size(), session.config.frames, session.config.rate_hz,
               session.humanoid.skeleton.markers.size(), session.humanoid.skeleton.segments.size());
+  if (!session.more_subjects.empty())
+    std::printf("  %d subjects, %zu markers in all (labels S1:..., S2:...), one static take each\n",
+                options.subjects, session.marker_set.markers.size());
   std::printf("  centroids %s %zu; samples seen by >= 2 cameras %.1f %% (>= 3: %.1f %%)\n",
               flags.images ? "in the images" : "written", session.capture.NumCentroids(),
               100.0 * session.capture.ShareSeenBy(2), 100.0 * session.capture.ShareSeenBy(3));
@@ -248,6 +257,12 @@ void RegisterSynth(CLI::App& app) {
                   "number from 1) is turned by DEGREES about its own x axis through its centre;\n"
                   "the capture sees the bumped pose, rig.toml never does (truth/bumps.toml)")
       ->take_all();
+  cmd->add_option("--subjects", flags->subjects,
+                  "Subjects in the volume at once: 2 puts a second performer (its own body and\n"
+                  "static take) on the opposite side of the walk; labels S1:LASI, S2:LASI, ...,\n"
+                  "session.toml [[subject]] tables (docs/two_subjects.md)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4));
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
                 "calibration/floor/<cam>.png; with a wand take calibration/wand/<cam>/NNNNNN.png\n"

@@ -57,11 +57,17 @@ struct BodyInWorld {
   std::vector<Eigen::Vector3d> markers;
   std::vector<WorldCapsule> capsules;
 
-  BodyInWorld(const Humanoid& humanoid, const SkeletonPose& pose) {
-    const std::vector<Rigid3d> world_from_segment = ForwardKinematics(humanoid.skeleton, pose);
-    for (const MarkerAttachment& m : humanoid.skeleton.markers)
-      markers.push_back(world_from_segment[m.segment] * m.offset_in_segment);
-    capsules = CapsulesInWorld(humanoid, world_from_segment);
+  // Every performer's markers and capsules in frame `frame`, performer after performer.
+  BodyInWorld(const std::vector<Performer>& performers, int frame) {
+    for (const Performer& performer : performers) {
+      const Humanoid& humanoid = *performer.humanoid;
+      const std::vector<Rigid3d> world_from_segment =
+          ForwardKinematics(humanoid.skeleton, (*performer.poses)[frame]);
+      for (const MarkerAttachment& m : humanoid.skeleton.markers)
+        markers.push_back(world_from_segment[m.segment] * m.offset_in_segment);
+      const std::vector<WorldCapsule> body = CapsulesInWorld(humanoid, world_from_segment);
+      capsules.insert(capsules.end(), body.begin(), body.end());
+    }
   }
 };
 
@@ -171,15 +177,25 @@ std::vector<std::vector<Eigen::Vector3d>> MarkerPositionsOverTake(
 CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
                                 const std::vector<SkeletonPose>& poses,
                                 const CaptureOptions& options, uint64_t seed) {
+  return GenerateCaptureTake(rig, {Performer{&humanoid, &poses}}, options, seed);
+}
+
+CaptureTake GenerateCaptureTake(const Rig& rig, const std::vector<Performer>& performers,
+                                const CaptureOptions& options, uint64_t seed) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), "CaptureOptions: " + problem);
-  const Skeleton& skeleton = humanoid.skeleton;
-  for (const SkeletonPose& pose : poses)
-    CheckArgument(pose.rotations.size() == skeleton.segments.size(),
-                  "GenerateCaptureTake: a pose does not fit the skeleton");
+  CheckArgument(!performers.empty(), "GenerateCaptureTake: no performer");
+  int num_markers = 0;
+  for (const Performer& performer : performers) {
+    for (const SkeletonPose& pose : *performer.poses)
+      CheckArgument(pose.rotations.size() == performer.humanoid->skeleton.segments.size(),
+                    "GenerateCaptureTake: a pose does not fit the skeleton");
+    CheckArgument(performer.poses->size() == performers.front().poses->size(),
+                  "GenerateCaptureTake: the performers' motions differ in length");
+    num_markers += static_cast<int>(performer.humanoid->skeleton.markers.size());
+  }
   const int num_cameras = static_cast<int>(rig.cameras.size());
-  const int num_markers = static_cast<int>(skeleton.markers.size());
-  const int num_frames = static_cast<int>(poses.size());
+  const int num_frames = static_cast<int>(performers.front().poses->size());
   const std::string bump_problem = CheckCameraBumps(options.bumps, num_cameras);
   CheckArgument(bump_problem.empty(), "CaptureOptions: " + bump_problem);
   Rng dropout_rng = Rng::Stream(seed, "capture_dropout");
@@ -208,7 +224,7 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
   DropoutChains dropout(num_cameras, num_markers, options.dropout_share,
                         options.dropout_mean_run_frames, &dropout_rng);
   for (int frame = 0; frame < num_frames; ++frame) {
-    const BodyInWorld body(humanoid, poses[frame]);
+    const BodyInWorld body(performers, frame);
     for (int c = 0; c < num_cameras; ++c) {
       Camera camera = rig.cameras[c];
       if (!options.bumps.empty()) camera.cam_from_world = PoseAtFrame(rig, options.bumps, c, frame);

@@ -85,4 +85,18 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const Humanoid& humanoid,
                                 const std::vector<SkeletonPose>& poses,
                                 const CaptureOptions& options, uint64_t seed);
 
+// A subject in the volume and its motion, for a take with several subjects.
+struct Performer {
+  const Humanoid* humanoid = nullptr;
+  const std::vector<SkeletonPose>* poses = nullptr;  // one per frame, as many as every performer's
+};
+
+// The take of several subjects at once: each one's body hides markers of all (the capsules of
+// every performer), blobs of different subjects merge as any blobs do. Marker index m counts the
+// performers' markers one performer after the other (performer 0's first). One performer gives
+// exactly the take of the overload above. Throws std::invalid_argument as it does, and for no
+// performer or performers with different numbers of frames.
+CaptureTake GenerateCaptureTake(const Rig& rig, const std::vector<Performer>& performers,
+                                const CaptureOptions& options, uint64_t seed);
+
 }  // namespace hamilton

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
 #include "core/error.h"
@@ -10,6 +11,7 @@
 #include "core/io/subject_io.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
+#include "core/subjects.h"
 #include "synthetic/bvh_motion.h"
 #include "synthetic/capture_artifacts.h"
 #include "synthetic/humanoid_measurements.h"
@@ -48,6 +50,9 @@ std::string SyntheticSessionOptions::Check() const {
   if (!(scale_spread >= 0.0 && scale_spread <= 0.3)) return "scale_spread must be in [0, 0.3]";
   if (!(limb_spread >= 0.0 && limb_spread <= 0.15)) return "limb_spread must be in [0, 0.15]";
   if (model.empty()) return "model must name the subject's model";
+  if (subjects < 1 || subjects > 4) return "subjects must be in [1, 4]";
+  if (subjects > 1 && !(static_take.duration_s > 0.0 && humanoid.medial_markers))
+    return "several subjects need a static take each (static_take.duration_s > 0, medial markers)";
   for (const auto& [what, problem] : {std::pair<const char*, std::string>{"rig", rig.Check()},
                                       {"humanoid", humanoid.Check()},
                                       {"walk", walk.Check()},
@@ -129,6 +134,105 @@ SyntheticSessionOptions SyntheticPreset(const std::string& name) {
   throw InputError("", "--preset", "unknown preset '" + name + "' (presets: " + list + ")");
 }
 
+namespace {
+
+// Subject k's body (k = 0: the body of a single-subject session of the same seed).
+Humanoid MakeSubjectBody(const SyntheticSessionOptions& options, int k) {
+  HumanoidOptions humanoid_options = options.humanoid;
+  if (options.bvh_path.empty()) humanoid_options.root_xy = WalkStartXy(options.walk);
+  if (options.vary_subject) {
+    const std::string stream =
+        k == 0 ? "subject_proportions" : "subject_proportions_" + std::to_string(k + 1);
+    Rng rng = Rng::Stream(options.seed, stream);
+    humanoid_options.scale *= rng.Uniform(1.0 - options.scale_spread, 1.0 + options.scale_spread);
+    humanoid_options.arm_factor = rng.Uniform(1.0 - options.limb_spread, 1.0 + options.limb_spread);
+    humanoid_options.leg_factor = rng.Uniform(1.0 - options.limb_spread, 1.0 + options.limb_spread);
+  }
+  return MakeHumanoid(humanoid_options);
+}
+
+// The motion of `humanoid` from the take's start (the procedural walk or the BVH file), turned by
+// yaw_rad about the vertical through the volume centre, one pose per capture frame; the
+// humanoid's rest position set to the first pose's.
+std::vector<SkeletonPose> MakeSubjectMotion(const SyntheticSessionOptions& options, double yaw_rad,
+                                            Humanoid* humanoid) {
+  const int skipped_frames =
+      static_cast<int>(std::lround(options.motion_start_s * options.rate_hz));
+  const int motion_frames = options.NumFrames() + skipped_frames;
+  std::vector<SkeletonPose> poses;
+  if (options.bvh_path.empty()) {
+    poses = GenerateWalk(*humanoid, options.walk, options.rate_hz, motion_frames);
+  } else {
+    BvhMotionOptions bvh;
+    bvh.tpose_s = options.walk.tpose_s;
+    bvh.blend_s = options.walk.blend_s;
+    bvh.volume_center_xy = options.walk.path_center_xy;
+    bvh.start_s = options.bvh_start_s;
+    poses = MotionFromBvhFile(options.bvh_path, *humanoid, bvh, options.rate_hz, motion_frames);
+  }
+  poses.erase(poses.begin(), poses.begin() + skipped_frames);
+  if (yaw_rad != 0.0) {
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+    const Eigen::Vector3d center(options.walk.path_center_xy.x(), options.walk.path_center_xy.y(),
+                                 0.0);
+    for (SkeletonPose& pose : poses) {
+      pose.root_translation = center + turn * (pose.root_translation - center);
+      pose.rotations[0] = turn * pose.rotations[0];
+    }
+  }
+  // The T-pose frames are the rest pose: the root's rest position is where the motion starts (or,
+  // for a take started in motion, the root's position in its first frame).
+  humanoid->skeleton.segments[0].offset_in_parent = poses.front().root_translation;
+  return poses;
+}
+
+std::string SubjectName(int k) { return "S" + std::to_string(k + 1); }
+
+// Subjects 2, ... of options.subjects: body, motion, static take (the subject alone, its own
+// noise) and measurements.
+std::vector<SyntheticSession::Subject> MakeMoreSubjects(const SyntheticSessionOptions& options,
+                                                        const Rig& rig, bool has_static) {
+  std::vector<SyntheticSession::Subject> subjects;
+  for (int k = 1; k < options.subjects; ++k) {
+    SyntheticSession::Subject s;
+    s.name = SubjectName(k);
+    s.humanoid = MakeSubjectBody(options, k);
+    s.poses = MakeSubjectMotion(options, 2.0 * M_PI * k / options.subjects, &s.humanoid);
+    if (has_static) {
+      s.static_poses = StaticPoses(s.humanoid.skeleton, options.static_take, options.rate_hz);
+      s.static_take = GenerateCaptureTake(rig, s.humanoid, s.static_poses, options.capture,
+                                          options.seed ^ (0x5354415449435eedull + k));
+      s.subject = HumanoidMeasurements(s.humanoid, 2.0 * options.capture.marker_radius_m);
+    }
+    subjects.push_back(std::move(s));
+  }
+  return subjects;
+}
+
+// session.toml's [[subject]] tables, one per subject (S1 first).
+std::vector<SessionSubject> SessionSubjects(const SyntheticSessionOptions& options) {
+  std::vector<SessionSubject> subjects;
+  for (int k = 0; k < options.subjects; ++k) {
+    const std::string name = SubjectName(k);
+    subjects.push_back({options.model, "static_" + name, name, name, "skeleton_" + name + ".toml",
+                        "subject_" + name + ".toml"});
+  }
+  return subjects;
+}
+
+// Every subject's markers in every frame, the marker set's columns (subject after subject).
+std::vector<Eigen::Vector3d> TakeMarkerPositions(const SyntheticSession& session, int frame) {
+  std::vector<Eigen::Vector3d> positions =
+      MarkerPositions(session.humanoid.skeleton, session.poses[frame]);
+  for (const SyntheticSession::Subject& s : session.more_subjects) {
+    const std::vector<Eigen::Vector3d> more = MarkerPositions(s.humanoid.skeleton, s.poses[frame]);
+    positions.insert(positions.end(), more.begin(), more.end());
+  }
+  return positions;
+}
+
+}  // namespace
+
 SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), "SyntheticSessionOptions: " + problem);
@@ -136,35 +240,9 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   session.options = options;
   const int num_frames = options.NumFrames();
   // The motion is generated from its start; the take keeps its last num_frames frames.
-  const int skipped_frames =
-      static_cast<int>(std::lround(options.motion_start_s * options.rate_hz));
-  const int motion_frames = num_frames + skipped_frames;
   session.rig = GenerateSyntheticRig(options.rig, options.seed);
-
-  HumanoidOptions humanoid_options = options.humanoid;
-  if (options.bvh_path.empty()) humanoid_options.root_xy = WalkStartXy(options.walk);
-  if (options.vary_subject) {
-    Rng rng = Rng::Stream(options.seed, "subject_proportions");
-    humanoid_options.scale *= rng.Uniform(1.0 - options.scale_spread, 1.0 + options.scale_spread);
-    humanoid_options.arm_factor = rng.Uniform(1.0 - options.limb_spread, 1.0 + options.limb_spread);
-    humanoid_options.leg_factor = rng.Uniform(1.0 - options.limb_spread, 1.0 + options.limb_spread);
-  }
-  session.humanoid = MakeHumanoid(humanoid_options);
-  if (options.bvh_path.empty()) {
-    session.poses = GenerateWalk(session.humanoid, options.walk, options.rate_hz, motion_frames);
-  } else {
-    BvhMotionOptions bvh;
-    bvh.tpose_s = options.walk.tpose_s;
-    bvh.blend_s = options.walk.blend_s;
-    bvh.volume_center_xy = options.walk.path_center_xy;
-    bvh.start_s = options.bvh_start_s;
-    session.poses =
-        MotionFromBvhFile(options.bvh_path, session.humanoid, bvh, options.rate_hz, motion_frames);
-  }
-  session.poses.erase(session.poses.begin(), session.poses.begin() + skipped_frames);
-  // The T-pose frames are the rest pose: the root's rest position is where the motion starts (or,
-  // for a take started in motion, the root's position in its first frame).
-  session.humanoid.skeleton.segments[0].offset_in_parent = session.poses.front().root_translation;
+  session.humanoid = MakeSubjectBody(options, 0);
+  session.poses = MakeSubjectMotion(options, 0.0, &session.humanoid);
 
   if (options.board_take) {
     session.calibration =
@@ -178,9 +256,17 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
         GenerateLFrameTake(session.rig, options.lframe_markers_m, options.lframe_frames,
                            session.wand.reflections, options.wand.blobs, options.seed);
   }
-  session.capture = GenerateCaptureTake(session.rig, session.humanoid, session.poses,
-                                        options.capture, options.seed);
   const bool has_static = options.static_take.duration_s > 0.0 && options.humanoid.medial_markers;
+  session.more_subjects = MakeMoreSubjects(options, session.rig, has_static);
+  std::vector<Performer> performers = {{&session.humanoid, &session.poses}};
+  std::vector<PrefixedSkeleton> prefixed = {{"", session.humanoid.skeleton}};
+  if (options.subjects > 1) prefixed.front().prefix = SubjectName(0);
+  for (const SyntheticSession::Subject& s : session.more_subjects) {
+    performers.push_back({&s.humanoid, &s.poses});
+    prefixed.push_back({s.name, s.humanoid.skeleton});
+  }
+  session.marker_set = CombineSkeletons(prefixed);
+  session.capture = GenerateCaptureTake(session.rig, performers, options.capture, options.seed);
   if (has_static) {
     session.static_poses =
         StaticPoses(session.humanoid.skeleton, options.static_take, options.rate_hz);
@@ -198,7 +284,9 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   for (const Camera& camera : session.rig.cameras) config.cameras.push_back(camera.name);
   config.image_size = {options.rig.width, options.rig.height};
   if (options.board_take) config.board = options.board;
-  if (has_static) config.subject = SessionSubject{options.model, options.static_take.take};
+  if (has_static && options.subjects == 1)
+    config.subject = SessionSubject{options.model, options.static_take.take};
+  if (has_static && options.subjects > 1) config.subjects = SessionSubjects(options);
   if (options.wand_take) {
     config.wand_markers_m = options.wand.markers_m;
     config.lframe_markers_m = options.lframe_markers_m;
@@ -207,14 +295,14 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
     config.focal_px = focal_sum / session.rig.cameras.size() * options.focal_guess_factor;
   }
 
-  const Skeleton& skeleton = session.humanoid.skeleton;
+  const Skeleton& skeleton = session.marker_set;
   MarkerTrajectories& markers = session.markers;
   markers.rate_hz = options.rate_hz;
   markers.first_frame = 0;
   for (const MarkerAttachment& m : skeleton.markers) markers.labels.push_back(m.name);
   markers.Resize(num_frames);
   for (int frame = 0; frame < num_frames; ++frame) {
-    const std::vector<Eigen::Vector3d> positions = MarkerPositions(skeleton, session.poses[frame]);
+    const std::vector<Eigen::Vector3d> positions = TakeMarkerPositions(session, frame);
     std::vector<uint8_t> mask(positions.size(), 0);
     for (size_t c = 0; c < session.capture.source.size() && c < 7; ++c)
       for (int source : session.capture.source[c][frame])
@@ -249,6 +337,63 @@ void WriteTrueBumps(const fs::path& path, const Rig& rig, const std::vector<Came
   WriteRigChangesToml(path, TrueRigChanges(rig, bumps), header);
 }
 
+namespace {
+
+using Note = std::function<void(const fs::path&)>;
+
+// One subject's files: with a static take (static_take names its folder) its measurements and the
+// take's centroids (also in an image session: its images are not rendered); in `truth` its
+// skeleton.toml, joints.csv and (with a static take) static_joints.csv.
+void WriteSubjectFiles(const SyntheticSession::Subject& subject, const Rig& rig,
+                       const SessionPaths& paths, const fs::path& measurements,
+                       const std::string& static_take, const fs::path& truth, const Note& note) {
+  if (!static_take.empty()) {
+    WriteSubjectToml(measurements, subject.subject,
+                     "the synthetic subject's measurements (synthetic/humanoid_measurements.h)");
+    note(measurements);
+    for (size_t c = 0; c < rig.cameras.size(); ++c) {
+      const fs::path path = paths.static_csv(static_take, rig.cameras[c].name);
+      WriteCentroidCsv(path, subject.static_take.centroids[c]);
+      note(path);
+    }
+  }
+  fs::create_directories(truth);
+  WriteSkeletonToml(truth / "skeleton.toml", subject.humanoid.skeleton);
+  note(truth / "skeleton.toml");
+  JointsTake joints;
+  for (const Segment& s : subject.humanoid.skeleton.segments) joints.segments.push_back(s.name);
+  joints.poses = subject.poses;
+  WriteJointsCsv(truth / "joints.csv", joints);
+  note(truth / "joints.csv");
+  if (!static_take.empty()) {
+    joints.poses = subject.static_poses;
+    WriteJointsCsv(truth / "static_joints.csv", joints);
+    note(truth / "static_joints.csv");
+  }
+}
+
+// Every subject's files: one subject as ever (subject.toml, [subject].static, truth/), several as
+// [[subject]] names them (truth/<name>/).
+void WriteSubjectsFiles(const SyntheticSession& session, const SessionPaths& paths,
+                        const Note& note) {
+  const SyntheticSession::Subject first{
+      "S1",           session.humanoid, session.poses, session.static_poses, session.static_take,
+      session.subject};
+  const SessionConfig& config = session.config;
+  if (config.subjects.empty()) {
+    WriteSubjectFiles(first, session.rig, paths, paths.subject_toml(),
+                      config.subject ? config.subject->static_take : "", paths.truth(), note);
+    return;
+  }
+  for (size_t k = 0; k < config.subjects.size(); ++k) {
+    const SessionSubject& s = config.subjects[k];
+    WriteSubjectFiles(k == 0 ? first : session.more_subjects.at(k - 1), session.rig, paths,
+                      paths.subject_measurements(s), s.static_take, paths.truth() / s.name, note);
+  }
+}
+
+}  // namespace
+
 SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, const fs::path& dir,
                                             const SyntheticWriteOptions& options) {
   const SessionPaths paths(dir);
@@ -258,12 +403,7 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
 
   WriteSessionToml(paths.session_toml(), session.config);
   note(paths.session_toml());
-  const bool has_static = session.config.subject.has_value();
-  if (has_static) {
-    WriteSubjectToml(paths.subject_toml(), session.subject,
-                     "the synthetic subject's measurements (synthetic/humanoid_measurements.h)");
-    note(paths.subject_toml());
-  }
+  WriteSubjectsFiles(session, paths, note);
 
   SyntheticWriteSummary summary;
   for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
@@ -291,42 +431,23 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
     WriteCentroidCsv(paths.capture_csv(name), session.capture.centroids[c]);
     note(paths.capture_csv(name));
   }
-  // The static take's centroids, also in an image session (its images are not rendered).
-  for (size_t c = 0; has_static && c < session.rig.cameras.size(); ++c) {
-    const fs::path path =
-        paths.static_csv(session.config.subject->static_take, session.rig.cameras[c].name);
-    WriteCentroidCsv(path, session.static_take.centroids[c]);
-    note(path);
-  }
   summary.centroids = session.capture.NumCentroids();
 
   const fs::path truth = paths.truth();
   WriteRigToml(truth / "rig.toml", session.rig);
   note(truth / "rig.toml");
-  WriteSkeletonToml(truth / "skeleton.toml", session.humanoid.skeleton);
-  note(truth / "skeleton.toml");
   WriteTrc(truth / "markers.trc", session.markers);
   note(truth / "markers.trc");
-  JointsTake joints;
-  for (const Segment& s : session.humanoid.skeleton.segments) joints.segments.push_back(s.name);
-  joints.poses = session.poses;
-  WriteJointsCsv(truth / "joints.csv", joints);
-  note(truth / "joints.csv");
-  WriteVisibilityCsv(truth / "visibility.csv", session.humanoid.skeleton, session.capture);
+  WriteVisibilityCsv(truth / "visibility.csv", session.marker_set, session.capture);
   note(truth / "visibility.csv");
   for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
     const fs::path kinds = truth / "centroid_kinds" / (session.rig.cameras[c].name + ".csv");
     fs::create_directories(kinds.parent_path());
-    WriteCentroidKindsCsv(kinds, session.humanoid.skeleton, session.capture.source[c]);
+    WriteCentroidKindsCsv(kinds, session.marker_set, session.capture.source[c]);
     note(kinds);
   }
   WriteTrueBumps(truth / "bumps.toml", session.rig, session.options.capture.bumps);
   note(truth / "bumps.toml");
-  if (has_static) {
-    joints.poses = session.static_poses;
-    WriteJointsCsv(truth / "static_joints.csv", joints);
-    note(truth / "static_joints.csv");
-  }
 
   summary.files = written.size();
   for (const fs::path& path : written) summary.bytes += fs::file_size(path);

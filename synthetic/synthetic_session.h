@@ -44,6 +44,13 @@ struct SyntheticSessionOptions {
   StaticTakeOptions static_take;
   std::string model = "humanoid";
   WalkOptions walk;
+  // Subjects in the volume at once (docs/two_subjects.md): 1, or up to 4. Subject k (from 0) has
+  // its own body (proportions drawn from the seed's stream "subject_proportions_<k+1>"; subject 0's
+  // are those of a single-subject session), the same kind of motion generated for that body and
+  // turned by k * 360 / subjects degrees about the vertical through walk.path_center_xy (two
+  // subjects walk the circle on opposite sides), its own static take (static_S<k+1>/, the subject
+  // alone in the volume) and subject_S<k+1>.toml; labels carry the prefix S<k+1>.
+  int subjects = 1;
   // When set, the motion comes from this BVH file (CMU-style joint names, Y up; see
   // synthetic/bvh_motion.h) instead of the procedural walk, after walk.tpose_s of T-pose.
   std::filesystem::path bvh_path;
@@ -101,6 +108,20 @@ struct SyntheticSession {
   WandTake wand;                           // calibration/wand/<camera>.csv (when options.wand_take)
   std::vector<CameraCentroids> lframe;     // calibration/lframe/<camera>.csv (likewise)
   CaptureTake capture;                     // capture/<camera>.csv
+  // With options.subjects > 1: subjects 2, 3, ... (the fields above hold subject 1, "S1"); each as
+  // the fields above (its static take in static_<name>/, measurements in subject_<name>.toml,
+  // truth in truth/<name>/).
+  struct Subject {
+    std::string name;  // S2, ...
+    Humanoid humanoid;
+    std::vector<SkeletonPose> poses, static_poses;
+    CaptureTake static_take;
+    SubjectMeasurements subject;
+  };
+  std::vector<Subject> more_subjects;
+  // The markers of the take as truth/markers.trc labels them: the humanoid's, or with several
+  // subjects every subject's with its prefix (core/subjects.h CombineSkeletons).
+  Skeleton marker_set;
 };
 
 // Throws std::invalid_argument for invalid options, InputError for an unreadable BVH file.

@@ -227,3 +227,65 @@ TEST(SyntheticSession, SmallPresetIsTheDemo) {
 
 }  // namespace
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// Two subjects (docs/two_subjects.md): the first is the single-subject session's body and motion,
+// the second has its own body on the other side of the walk; every marker is in the truth with
+// its prefix and each subject has its own static take, measurements and truth folder.
+TEST(SyntheticSession, TwoSubjects) {
+  SyntheticSessionOptions options = SyntheticPreset("tiny");
+  options.duration_s = 0.5;
+  options.calibration.num_frames = 20;
+  const SyntheticSession one = GenerateSyntheticSession(options);
+  options.subjects = 2;
+  const SyntheticSession two = GenerateSyntheticSession(options);
+  ASSERT_EQ(two.more_subjects.size(), 1u);
+  const SyntheticSession::Subject& s2 = two.more_subjects[0];
+  EXPECT_EQ(s2.name, "S2");
+  // Subject 1 unchanged; subject 2 another body.
+  EXPECT_EQ(two.humanoid.skeleton.segments[3].offset_in_parent,
+            one.humanoid.skeleton.segments[3].offset_in_parent);
+  EXPECT_EQ(two.poses.back().root_translation, one.poses.back().root_translation);
+  EXPECT_GT((s2.humanoid.skeleton.segments[3].offset_in_parent -
+             one.humanoid.skeleton.segments[3].offset_in_parent)
+                .norm(),
+            1e-4);
+  // Half a turn about the volume centre: the pelvises stay at least 1.5 m apart.
+  for (size_t f = 0; f < two.poses.size(); ++f)
+    EXPECT_GT((two.poses[f].root_translation - s2.poses[f].root_translation).head<2>().norm(), 1.5)
+        << f;
+  const size_t n = one.humanoid.skeleton.markers.size();
+  ASSERT_EQ(two.marker_set.markers.size(), 2 * n);
+  EXPECT_EQ(two.markers.labels[0], "S1:" + one.markers.labels[0]);
+  EXPECT_EQ(two.markers.labels[n], "S2:" + one.markers.labels[0]);
+  EXPECT_EQ(two.capture.num_markers, static_cast<int>(2 * n));
+  EXPECT_FALSE(two.config.subject.has_value());
+  ASSERT_EQ(two.config.subjects.size(), 2u);
+  EXPECT_EQ(two.config.subjects[1].static_take, "static_S2");
+  // Subject 2's markers are seen.
+  long seen = 0;
+  for (int f = 0; f < two.capture.num_frames; ++f)
+    for (size_t m = n; m < 2 * n; ++m) seen += two.capture.cameras_seeing[f * 2 * n + m] >= 2;
+  EXPECT_GT(seen, static_cast<long>(0.9 * n * two.capture.num_frames));
+
+  const fs::path dir = testing::TempDir();
+  WriteSyntheticSession(two, dir);
+  for (const char* file : {"static_S1/cam_01.csv", "static_S2/cam_01.csv", "subject_S1.toml",
+                           "subject_S2.toml", "truth/S1/skeleton.toml", "truth/S2/joints.csv",
+                           "truth/S2/static_joints.csv", "truth/markers.trc"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  EXPECT_FALSE(fs::exists(dir / "subject.toml"));
+  EXPECT_FALSE(fs::exists(dir / "truth" / "skeleton.toml"));
+  const SessionConfig config = ReadSessionToml(dir / "session.toml");
+  ASSERT_EQ(config.subjects.size(), 2u);
+  EXPECT_EQ(config.subjects[0].prefix, "S1");
+  EXPECT_EQ(ReadTrc(dir / "truth" / "markers.trc").labels, two.markers.labels);
+  EXPECT_EQ(ReadSkeletonToml(dir / "truth" / "S2" / "skeleton.toml").markers.size(), n);
+  options.subjects = 5;
+  EXPECT_FALSE(options.Check().empty());
+}
+
+}  // namespace
+}  // namespace hamilton
