@@ -65,6 +65,12 @@ double Reconstruct(const fs::path& dir, int* frames) {
       "frames/s) -> results/markers.{c3d,trc}\n",
       summary.frames, summary.markers, summary.labelled ? "labelled" : "unlabelled",
       100.0 * summary.coverage, seconds, summary.frames / seconds);
+  if (!summary.subject_labelling.subjects.empty())
+    std::printf(
+        "             %zu subjects labelled their own markers; %d tracks claimed by more than "
+        "one (%d left unlabelled)\n",
+        summary.subject_labelling.subjects.size(), summary.subject_labelling.contested_tracks,
+        summary.subject_labelling.unresolved_tracks);
   for (const CameraChange& c : summary.bump_check.changes)
     std::printf(
         "             %s moved from frame %d (turned %.4f deg): repaired -> "
@@ -93,11 +99,7 @@ double Solve(const fs::path& dir) {
   return seconds;
 }
 
-void CalibrateSubjectStep(const fs::path& dir) {
-  const auto start = std::chrono::steady_clock::now();
-  const SessionSubjectSummary s = CalibrateSessionSubject(dir);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+void PrintSubject(const fs::path& dir, const SessionSubjectSummary& s, double seconds) {
   if (s.reconstructed)
     std::printf(
         "static       %d frames, %d of %d model markers labelled against the %s template "
@@ -109,9 +111,55 @@ void CalibrateSubjectStep(const fs::path& dir) {
   for (const MarkerResidual& r : s.calibration.calibration.residuals)
     worst_mm = std::max(worst_mm, r.rms_mm);
   std::printf(
-      "subject      model %s, %d static frames, worst marker residual %.2f mm RMS, %.2f s -> "
-      "skeleton.toml\n",
-      s.model.c_str(), s.calibration.calibration.frames_used, worst_mm, seconds);
+      "subject      %s%smodel %s, %d static frames, worst marker residual %.2f mm RMS, %.2f s -> "
+      "%s\n",
+      s.name.c_str(), s.name.empty() ? "" : ": ", s.model.c_str(),
+      s.calibration.calibration.frames_used, worst_mm, seconds,
+      fs::relative(s.skeleton_path, dir).string().c_str());
+}
+
+void CalibrateSubjectStep(const fs::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  const SessionSubjectSummary s = CalibrateSessionSubject(dir);
+  PrintSubject(dir, s,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+// Several subjects (docs/two_subjects.md): each one without a skeleton file calibrated from its
+// static take.
+void CalibrateSubjectsStep(const fs::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<SessionSubjectSummary> subjects = CalibrateSessionSubjects(dir, {}, true);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const SessionSubjectSummary& s : subjects)
+    PrintSubject(dir, s, seconds / static_cast<double>(subjects.size()));
+}
+
+// Each subject with a skeleton file solved into results/<name>/; the seconds of the solves
+// (nullopt: none ran).
+std::optional<double> SolveSubjects(const fs::path& dir, const SessionConfig& session) {
+  const SessionPaths paths(dir);
+  std::optional<double> total;
+  for (const SessionSubject& subject : session.subjects) {
+    if (!fs::exists(paths.subject_skeleton(subject))) {
+      std::printf("solve        %s skipped: no %s\n", subject.name.c_str(),
+                  subject.skeleton.c_str());
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const SolveSessionSummary summary = SolveSessionSubject(
+        dir, paths.subject_skeleton(subject), subject.prefix, paths.subject_results(subject));
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    total = total.value_or(0.0) + seconds;
+    std::printf(
+        "solve        %s: %d frames, marker residual %.3f mm RMS, %.2f s -> "
+        "results/%s/{joints.csv,motion.bvh}\n",
+        subject.name.c_str(), summary.solve.frames, summary.solve.marker_rmse_mm, seconds,
+        subject.name.c_str());
+  }
+  return total;
 }
 
 // The report is the run's last step; the stages' results are written by then, so a report that
@@ -151,9 +199,15 @@ void Run(const RunArgs& args) {
         "calibration/<camera>.mp4) and no rig.toml");
     std::printf("calibrate    skipped: using the existing rig.toml\n");
   }
-  if (!fs::exists(paths.skeleton_toml()) && session.subject) CalibrateSubjectStep(args.dir);
+  if (!session.subjects.empty()) {
+    CalibrateSubjectsStep(args.dir);
+  } else if (!fs::exists(paths.skeleton_toml()) && session.subject) {
+    CalibrateSubjectStep(args.dir);
+  }
   timing.reconstruct_s = Reconstruct(args.dir, &timing.frames);
-  if (fs::exists(paths.skeleton_toml())) {
+  if (!session.subjects.empty()) {
+    timing.solve_s = SolveSubjects(args.dir, session);
+  } else if (fs::exists(paths.skeleton_toml())) {
     timing.solve_s = Solve(args.dir);
   } else {
     std::printf("solve        skipped: no skeleton.toml\n");

@@ -16,7 +16,8 @@ namespace {
 
 // The static take's centroids and the rig, both in session.toml's camera order.
 MarkerTrajectories ReconstructStatic(const SessionPaths& paths, const SessionConfig& session,
-                                     const Skeleton& labels, const ReconstructOptions& options,
+                                     const std::string& static_take, const Skeleton& labels,
+                                     const ReconstructOptions& options,
                                      ReconstructSummary* summary) {
   const Rig file_rig = ReadRigToml(paths.rig_toml());
   Rig rig;
@@ -27,7 +28,7 @@ MarkerTrajectories ReconstructStatic(const SessionPaths& paths, const SessionCon
     CheckInput(index.has_value(), paths.rig_toml().string(), "[" + name + "]",
                "camera '" + name + "' of session.toml is not in the rig");
     rig.cameras.push_back(file_rig.cameras[*index]);
-    const fs::path csv = paths.static_csv(session.subject->static_take, name);
+    const fs::path csv = paths.static_csv(static_take, name);
     CheckInput(fs::is_regular_file(csv), csv.string(), "",
                "the static take named by session.toml [subject].static has no centroids for "
                "camera '" +
@@ -40,11 +41,11 @@ MarkerTrajectories ReconstructStatic(const SessionPaths& paths, const SessionCon
 }
 
 // subject.toml's Height (mm) in metres, else the template's own height.
-double TemplateHeight(const SessionPaths& paths, const Model& model, std::string* source) {
-  if (fs::is_regular_file(paths.subject_toml()))
-    if (const std::optional<double> h = ReadSubjectToml(paths.subject_toml()).Get("Height")) {
-      *source = paths.subject_toml().string() + " [subject].Height";
-      CheckInput(*h > 500.0 && *h < 2500.0, paths.subject_toml().string(), "[subject].Height",
+double TemplateHeight(const fs::path& measurements, const Model& model, std::string* source) {
+  if (fs::is_regular_file(measurements))
+    if (const std::optional<double> h = ReadSubjectToml(measurements).Get("Height")) {
+      *source = measurements.string() + " [subject].Height";
+      CheckInput(*h > 500.0 && *h < 2500.0, measurements.string(), "[subject].Height",
                  "want a height in millimetres, in (500, 2500)");
       return *h / 1000.0;
     }
@@ -72,30 +73,37 @@ std::string SessionSubjectOptions::Check() const {
   return problem.empty() ? calibration.Check() : problem;
 }
 
-SessionSubjectSummary CalibrateSessionSubject(const fs::path& dir,
-                                              const SessionSubjectOptions& options) {
-  const std::string problem = options.Check();
-  CheckArgument(problem.empty(), "SessionSubjectOptions: " + problem);
+namespace {
+
+// Where one subject's files are (relative to nothing: full paths).
+struct SubjectFiles {
+  std::string model;
+  std::string static_take;  // as session.toml names it
+  fs::path measurements;    // subject.toml (may not exist)
+  fs::path skeleton;        // written
+  fs::path static_trc;      // the reconstructed static trial, written
+};
+
+SessionSubjectSummary CalibrateSubjectFiles(const fs::path& dir, const SessionConfig& session,
+                                            const SubjectFiles& files,
+                                            const SessionSubjectOptions& options) {
   const SessionPaths paths(dir);
-  const SessionConfig session = ReadSessionToml(paths.session_toml());
-  CheckInput(session.subject.has_value(), paths.session_toml().string(), "[subject]",
-             "no [subject] table: nothing says which model and static take calibrate the subject");
   SessionSubjectSummary summary;
-  summary.model = session.subject->model;
-  const fs::path named = dir / session.subject->static_take;
-  const Model model = LoadModel(session.subject->model);
+  summary.model = files.model;
+  const fs::path named = dir / files.static_take;
+  const Model model = LoadModel(files.model);
   summary.model_markers = static_cast<int>(model.markers.size());
   if (fs::is_regular_file(named)) {
     summary.static_trial = named;
   } else {
     CheckInput(fs::is_directory(named), paths.session_toml().string(), "[subject].static",
-               "no static take '" + session.subject->static_take + "' in " + dir.string());
+               "no static take '" + files.static_take + "' in " + dir.string());
     summary.reconstructed = true;
-    summary.height_m = TemplateHeight(paths, model, &summary.height_source);
+    summary.height_m = TemplateHeight(files.measurements, model, &summary.height_source);
     const Skeleton labels = TemplateSkeleton(model, summary.height_m);
     ReconstructSummary reconstruction;
-    MarkerTrajectories trial =
-        ReconstructStatic(paths, session, labels, options.reconstruct, &reconstruction);
+    MarkerTrajectories trial = ReconstructStatic(paths, session, files.static_take, labels,
+                                                 options.reconstruct, &reconstruction);
     summary.static_frames = trial.num_frames;
     summary.labelling = reconstruction.labelling;
     for (int m = 0; m < trial.num_markers(); ++m)
@@ -105,19 +113,58 @@ SessionSubjectSummary CalibrateSessionSubject(const fs::path& dir,
           break;
         }
     trial.first_frame = 0;
-    summary.static_trial = paths.results() / "static.trc";
+    summary.static_trial = files.static_trc;
     WriteTrc(summary.static_trial, trial);
   }
   CalibrateSubjectOptions calibrate;
-  calibrate.model = session.subject->model;
+  calibrate.model = files.model;
   calibrate.cgm1 = options.calibration;
-  const std::optional<fs::path> subject_file = fs::is_regular_file(paths.subject_toml())
-                                                   ? std::optional(paths.subject_toml())
-                                                   : std::nullopt;
-  summary.skeleton_path = paths.skeleton_toml();
+  const std::optional<fs::path> subject_file =
+      fs::is_regular_file(files.measurements) ? std::optional(files.measurements) : std::nullopt;
+  summary.skeleton_path = files.skeleton;
   summary.calibration =
       CalibrateSubject(summary.static_trial, subject_file, summary.skeleton_path, calibrate);
   return summary;
+}
+
+}  // namespace
+
+SessionSubjectSummary CalibrateSessionSubject(const fs::path& dir,
+                                              const SessionSubjectOptions& options) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "SessionSubjectOptions: " + problem);
+  const SessionPaths paths(dir);
+  const SessionConfig session = ReadSessionToml(paths.session_toml());
+  CheckInput(session.subject.has_value(), paths.session_toml().string(), "[subject]",
+             "no [subject] table: nothing says which model and static take calibrate the subject");
+  return CalibrateSubjectFiles(
+      dir, session,
+      {session.subject->model, session.subject->static_take, paths.subject_toml(),
+       paths.skeleton_toml(), paths.results() / "static.trc"},
+      options);
+}
+
+std::vector<SessionSubjectSummary> CalibrateSessionSubjects(const fs::path& dir,
+                                                            const SessionSubjectOptions& options,
+                                                            bool only_missing) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "SessionSubjectOptions: " + problem);
+  const SessionPaths paths(dir);
+  const SessionConfig session = ReadSessionToml(paths.session_toml());
+  CheckInput(!session.subjects.empty(), paths.session_toml().string(), "[[subject]]",
+             "no [[subject]] tables");
+  std::vector<SessionSubjectSummary> summaries;
+  for (const SessionSubject& s : session.subjects) {
+    if (only_missing && fs::exists(paths.subject_skeleton(s))) continue;
+    fs::create_directories(paths.subject_results(s));
+    summaries.push_back(
+        CalibrateSubjectFiles(dir, session,
+                              {s.model, s.static_take, paths.subject_measurements(s),
+                               paths.subject_skeleton(s), paths.subject_results(s) / "static.trc"},
+                              options));
+    summaries.back().name = s.name;
+  }
+  return summaries;
 }
 
 }  // namespace hamilton

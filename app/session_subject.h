@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "reconstruct/reconstruct_session.h"
 #include "solve/calibrate_subject.h"
@@ -29,6 +30,7 @@ struct SessionSubjectOptions {
 };
 
 struct SessionSubjectSummary {
+  std::string name;  // [[subject]] name (empty for a single [subject])
   std::string model;
   std::filesystem::path static_trial;  // the labelled static trial calibrated on
   bool reconstructed = false;          // from centroids (else a labelled file was given)
@@ -47,5 +49,13 @@ struct SessionSubjectSummary {
 // that lacks markers the model needs.
 SessionSubjectSummary CalibrateSessionSubject(const std::filesystem::path& dir,
                                               const SessionSubjectOptions& options = {});
+
+// Several subjects (session.toml [[subject]], docs/two_subjects.md): the same steps for every
+// subject (with only_missing, for those whose skeleton file does not exist yet), each with its own
+// static take and measurements, writing results/<name>/static.trc and its skeleton file. Throws
+// InputError as above, and for a session without [[subject]] tables.
+std::vector<SessionSubjectSummary> CalibrateSessionSubjects(
+    const std::filesystem::path& dir, const SessionSubjectOptions& options = {},
+    bool only_missing = false);
 
 }  // namespace hamilton

@@ -134,16 +134,61 @@ void WriteColumn(const std::vector<std::vector<FramePoint>>& frames,
   }
 }
 
+// The label of every track: one subject without a prefix as ever (reconstruct/labelling.h),
+// several each labelling its own (reconstruct/subject_labelling.h); labels index
+// combined.markers.
+std::vector<int> LabelAllTracks(const std::vector<PrefixedSkeleton>& subjects,
+                                const Skeleton& combined,
+                                const std::vector<std::vector<FramePoint>>& frames,
+                                const std::vector<Track>& tracks, double rate_hz,
+                                const ReconstructOptions& options, ReconstructSummary* s) {
+  if (subjects.size() == 1 && subjects.front().prefix.empty())
+    return LabelTracks(combined, frames, tracks, rate_hz, options.labelling, &s->labelling);
+  const std::vector<int> labels =
+      LabelSubjectTracks(subjects, frames, tracks, rate_hz, options.labelling, options.num_threads,
+                         &s->subject_labelling);
+  s->labelling = s->subject_labelling.subjects.front();
+  s->labelling.labelled_tracks =
+      static_cast<int>(std::count_if(labels.begin(), labels.end(), [](int l) { return l >= 0; }));
+  s->labelling.unlabelled_tracks = static_cast<int>(tracks.size()) - s->labelling.labelled_tracks;
+  return labels;
+}
+
 std::string Numbered(char prefix, int i) {
   char name[16];
   std::snprintf(name, sizeof(name), "%c%03d", prefix, i);
   return name;
 }
 
+// The skeletons that label the take: DIR/skeleton.toml (no prefix), or with [[subject]] tables
+// every subject's skeleton file that exists, with its prefix.
+std::vector<PrefixedSkeleton> SessionSkeletons(const SessionPaths& paths,
+                                               const SessionConfig& session) {
+  std::vector<PrefixedSkeleton> subjects;
+  if (session.subjects.empty()) {
+    if (std::filesystem::exists(paths.skeleton_toml()))
+      subjects.push_back({"", ReadSkeletonToml(paths.skeleton_toml())});
+    return subjects;
+  }
+  for (const SessionSubject& subject : session.subjects)
+    if (std::filesystem::exists(paths.subject_skeleton(subject)))
+      subjects.push_back({subject.prefix, ReadSkeletonToml(paths.subject_skeleton(subject))});
+  return subjects;
+}
+
 }  // namespace
 
 MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids>& centroids,
                                double rate_hz, const Skeleton* skeleton,
+                               const ReconstructOptions& options, ReconstructSummary* summary,
+                               const ReconstructProgress& progress) {
+  std::vector<PrefixedSkeleton> subjects;
+  if (skeleton) subjects.push_back({"", *skeleton});
+  return Reconstruct(rig, centroids, rate_hz, subjects, options, summary, progress);
+}
+
+MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                               double rate_hz, const std::vector<PrefixedSkeleton>& subjects,
                                const ReconstructOptions& options, ReconstructSummary* summary,
                                const ReconstructProgress& progress) {
   const std::string problem = options.Check();
@@ -181,11 +226,13 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
   MarkerTrajectories out;
   out.rate_hz = rate_hz;
   long samples = 0;
+  const std::optional<Skeleton> skeleton =
+      subjects.empty() ? std::nullopt : std::optional(CombineSkeletons(subjects));
   const bool labelled = skeleton && !skeleton->markers.empty();
   if (labelled) {
     if (progress) progress("labelling", 0.0);
     const std::vector<int> labels =
-        LabelTracks(*skeleton, frames, tracks, rate_hz, options.labelling, &s.labelling);
+        LabelAllTracks(subjects, *skeleton, frames, tracks, rate_hz, options, &s);
     s.labelled_tracks = s.labelling.labelled_tracks;
     std::vector<std::vector<int>> columns(skeleton->markers.size());
     std::vector<std::vector<int>> unlabelled;
@@ -283,13 +330,9 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   }
   CheckInput(rig.cameras.size() >= 2, paths.session_toml().string(), "[session].cameras",
              "reconstruction needs at least two cameras");
-  std::optional<Skeleton> skeleton;
-  if (std::filesystem::exists(paths.skeleton_toml()))
-    skeleton = ReadSkeletonToml(paths.skeleton_toml());
-
   ReconstructSummary summary;
   MarkerTrajectories trajectories =
-      Reconstruct(rig, centroids, session.rate_hz, skeleton ? &*skeleton : nullptr, options,
+      Reconstruct(rig, centroids, session.rate_hz, SessionSkeletons(paths, session), options,
                   &summary, progress);
   summary.images = images;  // Reconstruct fills the rest of the summary
   trajectories.first_frame = 0;

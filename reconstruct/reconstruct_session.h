@@ -14,6 +14,7 @@
 #include "core/io/labels_csv.h"
 #include "core/rig.h"
 #include "core/skeleton.h"
+#include "core/subjects.h"
 #include "core/trajectories.h"
 #include "reconstruct/blobs/image_centroids.h"
 #include "reconstruct/bump_check.h"
@@ -23,6 +24,7 @@
 #include "reconstruct/ghost_filter.h"
 #include "reconstruct/labelling.h"
 #include "reconstruct/smoothing.h"
+#include "reconstruct/subject_labelling.h"
 #include "reconstruct/swap_repair.h"
 #include "reconstruct/track_linking.h"
 #include "reconstruct/track_rays.h"
@@ -72,6 +74,9 @@ struct ReconstructSummary {
   double coverage = 0.0;        // share of output samples that hold a position
   GapFillSummary gap_fill;
   LabellingSummary labelling;
+  // Several subjects (reconstruct/subject_labelling.h): each one's labelling and the contested
+  // tracks; `labelling` above is then the first subject's.
+  SubjectLabellingSummary subject_labelling;
   int swaps_repaired = 0;
   std::vector<LabelRecord> labels;  // labelled stretches with their confidence (labels.csv)
   bool labelled = false;            // a marker set labelled the output
@@ -96,13 +101,26 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
                                ReconstructSummary* summary = nullptr,
                                const ReconstructProgress& progress = {});
 
+// The same with several subjects in the take (docs/two_subjects.md): each labels its own markers
+// (reconstruct/subject_labelling.h), the output's columns are CombineSkeletons(subjects)'s markers
+// (labels "PREFIX:NAME") and swap repair and label confidence see them all. No subject: unlabelled
+// output; one subject with an empty prefix: exactly the overload above.
+MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                               double rate_hz, const std::vector<PrefixedSkeleton>& subjects,
+                               const ReconstructOptions& options = {},
+                               ReconstructSummary* summary = nullptr,
+                               const ReconstructProgress& progress = {});
+
 // Reads DIR/session.toml, DIR/rig.toml, DIR/capture/<camera>.csv and, when present,
 // DIR/skeleton.toml; writes DIR/results/markers.c3d, DIR/results/markers.trc,
 // DIR/results/fills.csv (the gaps filled, none when filling is off), DIR/results/labels.csv (the
 // labelled stretches, none without a marker set) and, with the bumped-camera check on,
 // DIR/results/rig_changes.toml (no [[change]] when no camera moved; with the check off a stale one
 // is removed). rig.toml is never changed. Cameras come in
-// session.toml's order (camera mask bit c is session camera c). Throws InputError for bad input.
+// session.toml's order (camera mask bit c is session camera c). With session.toml [[subject]]
+// tables, each subject's skeleton file (SessionSubject::skeleton) that exists labels its own
+// markers (subjects without one stay unlabelled) and DIR/skeleton.toml is not read. Throws
+// InputError for bad input.
 ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
                                       const ReconstructOptions& options = {},
                                       const ReconstructProgress& progress = {});

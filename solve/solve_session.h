@@ -36,6 +36,16 @@ SolveSessionSummary SolveSession(const std::filesystem::path& dir,
                                  const SolveSessionOptions& options = {},
                                  const SolveProgress& progress = {});
 
+// One subject of several in the take (docs/two_subjects.md): the columns of the session's markers
+// labelled "PREFIX:..." solved with the skeleton at skeleton_path; joints.csv and motion.bvh
+// written into out_dir (results/<name>/). Throws as SolveSession.
+SolveSessionSummary SolveSessionSubject(const std::filesystem::path& dir,
+                                        const std::filesystem::path& skeleton_path,
+                                        const std::string& prefix,
+                                        const std::filesystem::path& out_dir,
+                                        const SolveSessionOptions& options = {},
+                                        const SolveProgress& progress = {});
+
 // The trajectories file SolveSession reads in `dir` (results/markers.c3d, else
 // results/markers.trc); throws InputError when neither exists.
 std::filesystem::path SessionMarkersPath(const std::filesystem::path& dir);

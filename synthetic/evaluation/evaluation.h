@@ -136,6 +136,27 @@ struct TimingEvaluation {
   std::optional<double> realtime_factor;  // take duration / (reconstruct_s + solve_s)
 };
 
+// One subject of several in the take (session.toml [[subject]], docs/two_subjects.md): the
+// figures above over that subject's columns alone (output and truth labels "PREFIX:..."), its
+// solve (results/<name>/joints.csv against truth/<name>/joints.csv) and skeleton (its skeleton
+// file against truth/<name>/skeleton.toml).
+struct SubjectEvaluation {
+  std::string name;
+  std::string prefix;
+  std::optional<ReconstructionEvaluation> reconstruction;
+  // Valid output samples with this subject's labels that lie within the label gate of another
+  // subject's true marker in that frame: labels taken across subjects.
+  long cross_subject_samples = 0;
+  std::optional<SolveEvaluation> solve;
+  std::optional<SkeletonEvaluation> skeleton;
+};
+
+// Valid samples of `output` whose label has prefix `prefix` and that lie within options'
+// label_gate_m of a true marker (in `truth`, same frame numbers) of another subject (a label
+// without that prefix).
+long CountCrossSubjectSamples(const MarkerTrajectories& output, const MarkerTrajectories& truth,
+                              const std::string& prefix, const EvaluationOptions& options = {});
+
 struct SessionEvaluation {
   std::optional<CalibrationEvaluation> calibration;
   std::optional<ReconstructionEvaluation> reconstruction;
@@ -145,6 +166,8 @@ struct SessionEvaluation {
   std::optional<RigChangeEvaluation> rig_changes;
   // DIR/skeleton.toml against truth/skeleton.toml, when both exist (zero errors for a copy).
   std::optional<SkeletonEvaluation> skeleton;
+  // With session.toml [[subject]] tables: each subject's figures (JSON: "subjects", only then).
+  std::vector<SubjectEvaluation> subjects;
   TimingEvaluation timing;
 };
 
@@ -173,6 +196,17 @@ SolveEvaluation EvaluateSolve(const Skeleton& skeleton, const JointsTake& solved
 // InputError when DIR/truth is missing or a file is malformed.
 SessionEvaluation EvaluateSessionDir(const std::filesystem::path& dir,
                                      const EvaluationOptions& options = {});
+
+// The subjects of a session with [[subject]] tables (none without): `observed` and `truth` are
+// the whole take's output and truth/markers.trc, `truth_views` as for EvaluateReconstruction.
+std::vector<SubjectEvaluation> EvaluateSessionSubjects(const std::filesystem::path& dir,
+                                                       const MarkerTrajectories* observed,
+                                                       const MarkerTrajectories* truth,
+                                                       const std::vector<int>& truth_views,
+                                                       const EvaluationOptions& options = {});
+// ",\n  \"subjects\": {...}" for EvaluationToJson (empty without subjects), and the table's rows.
+std::string SubjectsToJson(const std::vector<SubjectEvaluation>& subjects);
+std::string SubjectsToTable(const std::vector<SubjectEvaluation>& subjects);
 
 // One JSON object with the keys DESIGN.md lists (null where a stage did not run).
 std::string EvaluationToJson(const SessionEvaluation& evaluation);

@@ -146,14 +146,14 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
 
   const fs::path results = paths.results();
   const fs::path markers = paths.markers();
-  std::optional<MarkerTrajectories> observed;
+  std::optional<MarkerTrajectories> observed, truth_markers;
+  std::vector<int> views;
   if (fs::exists(markers) && fs::exists(truth / "markers.trc")) {
     observed = ReadMarkerTrajectories(markers);
-    const MarkerTrajectories truth_markers = ReadTrc(truth / "markers.trc");
-    std::vector<int> views;
+    truth_markers = ReadTrc(truth / "markers.trc");
     if (fs::exists(truth / "visibility.csv"))
-      views = ReadVisibility(truth / "visibility.csv", truth_markers);
-    evaluation.reconstruction = EvaluateReconstruction(*observed, truth_markers, views, options);
+      views = ReadVisibility(truth / "visibility.csv", *truth_markers);
+    evaluation.reconstruction = EvaluateReconstruction(*observed, *truth_markers, views, options);
     if (std::filesystem::exists(paths.labels_csv())) {
       const std::vector<LabelRecord> labels = ReadLabelsCsv(paths.labels_csv());
       evaluation.reconstruction->swaps_repaired =
@@ -174,6 +174,9 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
         EvaluateSolve(ReadSkeletonToml(skeleton_path), ReadJointsCsv(results / "joints.csv"),
                       ReadJointsCsv(truth / "joints.csv"), *observed);
   }
+  evaluation.subjects =
+      EvaluateSessionSubjects(dir, observed ? &*observed : nullptr,
+                              truth_markers ? &*truth_markers : nullptr, views, options);
   evaluation.rig_changes = EvaluateSessionRigChanges(paths);
   if (fs::exists(results / "timing.toml")) evaluation.timing = ReadTiming(results / "timing.toml");
   return evaluation;
@@ -234,7 +237,8 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
       << ", \"reconstruct_s\": " << Optional(t.reconstruct_s)
       << ", \"solve_s\": " << Optional(t.solve_s)
       << ", \"frames\": " << (t.frames > 0 ? std::to_string(t.frames) : "null")
-      << ", \"realtime_factor\": " << Optional(t.realtime_factor) << "}\n";
+      << ", \"realtime_factor\": " << Optional(t.realtime_factor) << "}"
+      << SubjectsToJson(e.subjects) << "\n";
   out << "}\n";
   return out.str();
 }
@@ -321,6 +325,7 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     if (t.realtime_factor)
       row("real-time factor (reconstruct + solve)", Number(*t.realtime_factor, 2) + " x");
   }
+  out << SubjectsToTable(e.subjects);
   return out.str();
 }
 
