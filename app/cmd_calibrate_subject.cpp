@@ -8,6 +8,8 @@
 
 #include "app/commands.h"
 #include "app/session_subject.h"
+#include "core/io/text_io.h"
+#include "core/session.h"
 #include "solve/calibrate_subject.h"
 
 namespace hamilton::app {
@@ -21,10 +23,8 @@ struct CalibrateSubjectFlags {
   std::string out;
 };
 
-void RunOnSession(const std::filesystem::path& dir) {
-  CheckInput(std::filesystem::is_regular_file(dir / "session.toml"), dir.string(), "",
-             "not a session folder (no session.toml)");
-  const SessionSubjectSummary s = CalibrateSessionSubject(dir);
+void PrintSessionSubject(const SessionSubjectSummary& s) {
+  if (!s.name.empty()) std::printf("subject %s\n", s.name.c_str());
   if (s.reconstructed)
     std::printf(
         "static take: %d frames, %d of %d model markers labelled against the %s template "
@@ -33,6 +33,15 @@ void RunOnSession(const std::filesystem::path& dir) {
         s.height_source.c_str(), s.static_trial.string().c_str());
   std::printf("%s", s.calibration.Format().c_str());
   std::printf("wrote %s\n", s.skeleton_path.string().c_str());
+}
+
+// One [subject], or every [[subject]] of the session (docs/two_subjects.md).
+void RunOnSession(const std::filesystem::path& dir) {
+  CheckInput(std::filesystem::is_regular_file(dir / "session.toml"), dir.string(), "",
+             "not a session folder (no session.toml)");
+  if (ReadSessionToml(dir / "session.toml").subjects.empty())
+    return PrintSessionSubject(CalibrateSessionSubject(dir));
+  for (const SessionSubjectSummary& s : CalibrateSessionSubjects(dir)) PrintSessionSubject(s);
 }
 
 void RunCalibrateSubject(const CalibrateSubjectFlags& flags) {

@@ -10,6 +10,8 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/io/text_io.h"
+#include "core/session.h"
 #include "solve/cgm1_ik.h"
 #include "solve/solve_lab_file.h"
 #include "solve/solve_session.h"
@@ -85,6 +87,8 @@ void RunSolveLabFile(const SolveFlags& flags) {
   std::printf("wrote %s\n", summary.solved_path.string().c_str());
 }
 
+void PrintSolved(const SolveSessionSummary& summary);
+
 void RunSolve(const SolveFlags& flags) {
   if (std::filesystem::is_regular_file(flags.dir)) return RunSolveLabFile(flags);
   const std::filesystem::path dir(flags.dir);
@@ -104,7 +108,20 @@ void RunSolve(const SolveFlags& flags) {
       ProgressLine("solve: frame %d / %d (%d %%)", done, total, percent);
     };
   }
-  const SolveSessionSummary summary = SolveSession(dir, options, progress);
+  const SessionPaths paths(dir);
+  const std::vector<SessionSubject> subjects = std::filesystem::exists(paths.session_toml())
+                                                   ? ReadSessionToml(paths.session_toml()).subjects
+                                                   : std::vector<SessionSubject>{};
+  if (subjects.empty()) return PrintSolved(SolveSession(dir, options, progress));
+  // Several subjects (docs/two_subjects.md): each one's columns into results/<name>/.
+  for (const SessionSubject& s : subjects) {
+    std::printf("subject %s\n", s.name.c_str());
+    PrintSolved(SolveSessionSubject(dir, paths.subject_skeleton(s), s.prefix,
+                                    paths.subject_results(s), options, progress));
+  }
+}
+
+void PrintSolved(const SolveSessionSummary& summary) {
   ClearProgressLine();
   std::printf("solved %s\n", summary.markers_path.string().c_str());
   std::printf("%s", summary.solve.Format().c_str());

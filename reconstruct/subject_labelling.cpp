@@ -42,6 +42,52 @@ double ClaimMismatch(const Skeleton& skeleton, const std::vector<Eigen::Vector3d
   return count > 0 ? std::sqrt(sum / count) : kUnmeasured;
 }
 
+// The combined label of every track from each subject's labels (labels[k][t]); contested tracks
+// to the best measurable claim. lost[k] gets the tracks subject k claimed and another won.
+std::vector<int> JoinClaims(const std::vector<PrefixedSkeleton>& subjects,
+                            const std::vector<std::vector<int>>& labels,
+                            const std::vector<std::vector<FramePoint>>& frames,
+                            const std::vector<Track>& tracks, SubjectLabellingSummary* s,
+                            std::vector<std::vector<int>>* lost) {
+  const int num_subjects = static_cast<int>(subjects.size());
+  std::vector<int> first_marker(num_subjects, 0);  // of each subject in the combined skeleton
+  for (int k = 1; k < num_subjects; ++k)
+    first_marker[k] =
+        first_marker[k - 1] + static_cast<int>(subjects[k - 1].skeleton.markers.size());
+  std::vector<std::vector<Eigen::Vector3d>> rest(num_subjects);
+  for (int k = 0; k < num_subjects; ++k)
+    rest[k] = MarkerPositions(subjects[k].skeleton, SkeletonPose::Rest(subjects[k].skeleton));
+  s->contested_tracks = s->unresolved_tracks = 0;
+  lost->assign(num_subjects, {});
+  std::vector<int> combined(tracks.size(), -1);
+  for (size_t t = 0; t < tracks.size(); ++t) {
+    std::vector<int> claims;
+    for (int k = 0; k < num_subjects; ++k)
+      if (labels[k][t] >= 0) claims.push_back(k);
+    if (claims.empty()) continue;
+    if (claims.size() == 1) {
+      combined[t] = first_marker[claims[0]] + labels[claims[0]][t];
+      continue;
+    }
+    ++s->contested_tracks;
+    double best = kUnmeasured;
+    int winner = -1;
+    for (int k : claims) {
+      const double e = ClaimMismatch(subjects[k].skeleton, rest[k], labels[k], frames, tracks,
+                                     static_cast<int>(t), labels[k][t]);
+      if (e < best) best = e, winner = k;
+    }
+    if (winner < 0) {
+      ++s->unresolved_tracks;
+      continue;
+    }
+    combined[t] = first_marker[winner] + labels[winner][t];
+    for (int k : claims)
+      if (k != winner) (*lost)[k].push_back(static_cast<int>(t));
+  }
+  return combined;
+}
+
 }  // namespace
 
 std::vector<int> LabelSubjectTracks(const std::vector<PrefixedSkeleton>& subjects,
@@ -60,42 +106,36 @@ std::vector<int> LabelSubjectTracks(const std::vector<PrefixedSkeleton>& subject
   SubjectLabellingSummary s;
   s.subjects.resize(num_subjects);
   std::vector<std::vector<int>> labels(num_subjects);
-  ParallelFor(num_subjects, ThreadCount(num_threads, num_subjects), [&](long k, int) {
-    LabellingOptions own = options;
-    own.auto_min_share *=
-        static_cast<double>(subjects[k].skeleton.markers.size()) / static_cast<double>(all_markers);
-    labels[k] = LabelTracks(subjects[k].skeleton, frames, tracks, rate_hz, own, &s.subjects[k]);
-  });
-
-  std::vector<int> first_marker(num_subjects, 0);  // of each subject in the combined skeleton
-  for (int k = 1; k < num_subjects; ++k)
-    first_marker[k] =
-        first_marker[k - 1] + static_cast<int>(subjects[k - 1].skeleton.markers.size());
-  std::vector<std::vector<Eigen::Vector3d>> rest(num_subjects);
-  for (int k = 0; k < num_subjects; ++k)
-    rest[k] = MarkerPositions(subjects[k].skeleton, SkeletonPose::Rest(subjects[k].skeleton));
-
-  std::vector<int> combined(tracks.size(), -1);
-  for (size_t t = 0; t < tracks.size(); ++t) {
-    std::vector<int> claims;
+  // Each subject's tracks: all, less those another subject won from it in an earlier round
+  // (emptied, so that its labelling never sees them).
+  std::vector<std::vector<Track>> own(num_subjects, tracks);
+  std::vector<char> run(num_subjects, 1);
+  std::vector<int> combined;
+  for (int round = 0;; ++round) {
+    std::vector<int> to_run;
     for (int k = 0; k < num_subjects; ++k)
-      if (labels[k][t] >= 0) claims.push_back(k);
-    if (claims.empty()) continue;
-    if (claims.size() == 1) {
-      combined[t] = first_marker[claims[0]] + labels[claims[0]][t];
-      continue;
+      if (run[k]) to_run.push_back(k);
+    ParallelFor(static_cast<long>(to_run.size()), ThreadCount(num_threads, to_run.size()),
+                [&](long i, int) {
+                  const int k = to_run[i];
+                  LabellingOptions o = options;
+                  o.auto_min_share *= static_cast<double>(subjects[k].skeleton.markers.size()) /
+                                      static_cast<double>(all_markers);
+                  labels[k] =
+                      LabelTracks(subjects[k].skeleton, frames, own[k], rate_hz, o, &s.subjects[k]);
+                });
+    std::vector<std::vector<int>> lost;
+    combined = JoinClaims(subjects, labels, frames, tracks, &s, &lost);
+    // A subject that lost tracks labels again without them (it may have taken another subject's
+    // body for its own), at most once per subject.
+    bool again = false;
+    for (int k = 0; k < num_subjects; ++k) {
+      run[k] = !lost[k].empty() && round < num_subjects;
+      for (int t : lost[k]) own[k][t].points.clear();
+      again = again || run[k];
     }
-    ++s.contested_tracks;
-    double best = kUnmeasured;
-    for (int k : claims) {
-      const double e = ClaimMismatch(subjects[k].skeleton, rest[k], labels[k], frames, tracks,
-                                     static_cast<int>(t), labels[k][t]);
-      if (e < best) {
-        best = e;
-        combined[t] = first_marker[k] + labels[k][t];
-      }
-    }
-    if (combined[t] < 0) ++s.unresolved_tracks;
+    if (!again) break;
+    ++s.relabelled;
   }
   if (summary) *summary = s;
   return combined;

@@ -8,7 +8,10 @@
 //     segment (as the claiming subject labelled them) and the skeleton's rest distances; a claim
 //     with no segment mate seen cannot be measured and loses to one that can; when none can, the
 //     track stays unlabelled;
-//   - a track claimed by none stays unlabelled.
+//   - a track claimed by none stays unlabelled;
+//   - a subject that lost tracks labels the take again without them (so that a subject that took
+//     another's body for its own, two bodies of nearly the same proportions, looks for its own),
+//     and the claims are joined again; at most as many rounds as subjects.
 // Labels index the markers of CombineSkeletons(subjects) (core/subjects.h): subject after subject.
 
 #include <vector>
@@ -24,6 +27,7 @@ struct SubjectLabellingSummary {
   std::vector<LabellingSummary> subjects;  // LabelTracks' summary per subject, in their order
   int contested_tracks = 0;                // tracks claimed by more than one subject
   int unresolved_tracks = 0;               // of them, left unlabelled (no claim measurable)
+  int relabelled = 0;  // rounds in which subjects that lost tracks labelled again without them
 };
 
 // The label of every track (index into the combined skeleton's markers, or -1). kAuto's

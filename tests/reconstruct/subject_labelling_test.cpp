@@ -83,8 +83,9 @@ TEST(SubjectLabelling, PointsOfASubjectWithoutSkeletonStayUnlabelled) {
   EXPECT_EQ(summary.subject_labelling.subjects.size(), 1u);
 }
 
-// Two subjects claiming the same tracks (the same skeleton twice): every contested track goes to
-// one of them only, so no two labels share a track, and the fits are measured.
+// Two subjects claiming the same tracks (the same skeleton twice, so the fits tie and the first
+// claim wins): every track goes to the first subject with its own label; the second labels the
+// take again without them, finds nothing, and nothing is contested any more.
 TEST(SubjectLabelling, ContestedTracksGoToOneSubject) {
   SyntheticSessionOptions options = SyntheticPreset("tiny");
   options.duration_s = 0.5;
@@ -104,9 +105,12 @@ TEST(SubjectLabelling, ContestedTracksGoToOneSubject) {
   const std::vector<int> labels = LabelSubjectTracks({{"A", skeleton}, {"B", skeleton}}, frames,
                                                      tracks, options.rate_hz, {}, 1, &summary);
   const int n = static_cast<int>(skeleton.markers.size());
-  EXPECT_EQ(summary.contested_tracks, n);
+  EXPECT_EQ(summary.relabelled, 1);
+  EXPECT_EQ(summary.contested_tracks, 0);
   EXPECT_EQ(summary.unresolved_tracks, 0);
-  for (int t = 0; t < n; ++t) EXPECT_EQ(labels[t] % n, t) << t;  // the right marker, one subject
+  ASSERT_EQ(summary.subjects.size(), 2u);
+  EXPECT_EQ(summary.subjects[1].labelled_tracks, 0);
+  for (int t = 0; t < n; ++t) EXPECT_EQ(labels[t], t) << t;
   EXPECT_THROW(LabelSubjectTracks({}, frames, tracks, options.rate_hz, {}), std::invalid_argument);
 }
 
