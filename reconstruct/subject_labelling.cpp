@@ -1,7 +1,9 @@
 #include "reconstruct/subject_labelling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -42,6 +44,27 @@ double ClaimMismatch(const Skeleton& skeleton, const std::vector<Eigen::Vector3d
   return count > 0 ? std::sqrt(sum / count) : kUnmeasured;
 }
 
+// The mean over track t's frames of its distance to the nearest point of a track that `combined`
+// gives to subject k (labels in [first, end)); kUnmeasured when no such track is seen with it.
+double NearestOwnDistance(const std::vector<int>& combined, int first, int end,
+                          const std::vector<std::vector<FramePoint>>& frames,
+                          const std::vector<Track>& tracks, int t) {
+  const Track& track = tracks[t];
+  double sum = 0.0;
+  long count = 0;
+  for (int f = track.first_frame; f <= track.last_frame(); ++f) {
+    if (!track.Has(f)) continue;
+    double nearest = kUnmeasured;
+    for (size_t u = 0; u < tracks.size(); ++u)
+      if (combined[u] >= first && combined[u] < end && tracks[u].Has(f))
+        nearest = std::min(nearest, (frames[f][tracks[u].PointAt(f)].position -
+                                     frames[f][track.PointAt(f)].position)
+                                        .norm());
+    if (nearest < kUnmeasured) sum += nearest, ++count;
+  }
+  return count > 0 ? sum / count : kUnmeasured;
+}
+
 // The combined label of every track from each subject's labels (labels[k][t]); contested tracks
 // to the best measurable claim. lost[k] gets the tracks subject k claimed and another won.
 std::vector<int> JoinClaims(const std::vector<PrefixedSkeleton>& subjects,
@@ -60,6 +83,7 @@ std::vector<int> JoinClaims(const std::vector<PrefixedSkeleton>& subjects,
   s->contested_tracks = s->unresolved_tracks = 0;
   lost->assign(num_subjects, {});
   std::vector<int> combined(tracks.size(), -1);
+  std::vector<std::pair<int, std::vector<int>>> unmeasured;  // tracks and their claims
   for (size_t t = 0; t < tracks.size(); ++t) {
     std::vector<int> claims;
     for (int k = 0; k < num_subjects; ++k)
@@ -78,12 +102,31 @@ std::vector<int> JoinClaims(const std::vector<PrefixedSkeleton>& subjects,
       if (e < best) best = e, winner = k;
     }
     if (winner < 0) {
-      ++s->unresolved_tracks;
+      unmeasured.push_back({static_cast<int>(t), claims});
       continue;
     }
     combined[t] = first_marker[winner] + labels[winner][t];
     for (int k : claims)
       if (k != winner) (*lost)[k].push_back(static_cast<int>(t));
+  }
+  // Claims no rigidity measures (a label alone on its segment, or no mate in view): to the
+  // subject whose other markers lie nearest.
+  const std::vector<int> decided = combined;
+  for (const auto& [t, claims] : unmeasured) {
+    double best = kUnmeasured;
+    int winner = -1;
+    for (int k : claims) {
+      const int end = first_marker[k] + static_cast<int>(subjects[k].skeleton.markers.size());
+      const double d = NearestOwnDistance(decided, first_marker[k], end, frames, tracks, t);
+      if (d < best) best = d, winner = k;
+    }
+    if (winner < 0) {
+      ++s->unresolved_tracks;
+      continue;
+    }
+    combined[t] = first_marker[winner] + labels[winner][t];
+    for (int k : claims)
+      if (k != winner) (*lost)[k].push_back(t);
   }
   return combined;
 }

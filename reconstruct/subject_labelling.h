@@ -7,7 +7,8 @@
 //     frames, of the differences between its distances to the markers of the claimed label's
 //     segment (as the claiming subject labelled them) and the skeleton's rest distances; a claim
 //     with no segment mate seen cannot be measured and loses to one that can; when none can, the
-//     track stays unlabelled;
+//     track goes to the claiming subject whose other markers (as decided so far) lie nearest to it
+//     (mean over its frames), and stays unlabelled when no claiming subject has any in view;
 //   - a track claimed by none stays unlabelled;
 //   - a subject that lost tracks labels the take again without them (so that a subject that took
 //     another's body for its own, two bodies of nearly the same proportions, looks for its own),

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/text_io.h"
+#include "core/io/trc.h"
 #include "reconstruct/reconstruct_session.h"
 #include "synthetic/evaluation/evaluation.h"
 #include "synthetic/synthetic_session.h"
@@ -84,7 +85,8 @@ TEST(SubjectLabelling, PointsOfASubjectWithoutSkeletonStayUnlabelled) {
 }
 
 // Two subjects claiming the same tracks (the same skeleton twice, so the fits tie and the first
-// claim wins): every track goes to the first subject with its own label; the second labels the
+// claim wins; markers alone on their segment go to the subject whose other markers lie nearest,
+// the first): every track goes to the first subject with its own label; the second labels the
 // take again without them, finds nothing, and nothing is contested any more.
 TEST(SubjectLabelling, ContestedTracksGoToOneSubject) {
   SyntheticSessionOptions options = SyntheticPreset("tiny");
