@@ -52,4 +52,12 @@ MarkerTrajectories SelectSubject(const MarkerTrajectories& trajectories,
   return SelectMarkers(trajectories, keep);
 }
 
+MarkerTrajectories SelectSubjectUnprefixed(const MarkerTrajectories& trajectories,
+                                           const std::string& prefix) {
+  MarkerTrajectories own = SelectSubject(trajectories, prefix);
+  if (!prefix.empty())
+    for (std::string& label : own.labels) label = label.substr(prefix.size() + 1);
+  return own;
+}
+
 }  // namespace hamilton

@@ -37,4 +37,9 @@ Skeleton CombineSkeletons(const std::vector<PrefixedSkeleton>& subjects);
 // (SelectMarkers).
 MarkerTrajectories SelectSubject(const MarkerTrajectories& trajectories, const std::string& prefix);
 
+// SelectSubject with the prefix taken off the labels ("S1:LASI" -> "LASI"): the subject's columns
+// named as its own skeleton names its markers.
+MarkerTrajectories SelectSubjectUnprefixed(const MarkerTrajectories& trajectories,
+                                           const std::string& prefix);
+
 }  // namespace hamilton

@@ -42,7 +42,7 @@ SolveSessionSummary SolveInto(const std::filesystem::path& dir,
   SolveSessionSummary summary;
   summary.markers_path = SessionMarkersPath(dir);
   MarkerTrajectories trajectories = ReadMarkerTrajectories(summary.markers_path);
-  if (prefix) trajectories = SelectSubject(trajectories, *prefix);
+  if (prefix) trajectories = SelectSubjectUnprefixed(trajectories, *prefix);
   CheckInput(trajectories.num_frames > 0, summary.markers_path.string(), "", "no frames");
   CheckInput(trajectories.rate_hz > 0.0, summary.markers_path.string(), "",
              "the frame rate must be positive");

@@ -84,7 +84,8 @@ std::vector<SubjectEvaluation> EvaluateSessionSubjects(const fs::path& dir,
     const fs::path joints = paths.subject_results(subject) / "joints.csv";
     if (own && fs::exists(skeleton) && fs::exists(joints) && fs::exists(true_dir / "joints.csv"))
       e.solve = EvaluateSolve(ReadSkeletonToml(skeleton), ReadJointsCsv(joints),
-                              ReadJointsCsv(true_dir / "joints.csv"), *own);
+                              ReadJointsCsv(true_dir / "joints.csv"),
+                              SelectSubjectUnprefixed(*observed, subject.prefix));
     evaluations.push_back(std::move(e));
   }
   return evaluations;

@@ -68,6 +68,8 @@ TEST(Subjects, SelectSubjectKeepsItsColumnsInOrder) {
   EXPECT_EQ(s1.At(1, 1).x(), 2.0);
   EXPECT_FALSE(s1.Valid(0, 0));
   EXPECT_EQ(SelectSubject(t, "S3").num_markers(), 0);
+  EXPECT_EQ(SelectSubjectUnprefixed(t, "S1").labels, (std::vector<std::string>{"LASI", "RASI"}));
+  EXPECT_EQ(SelectSubjectUnprefixed(t, "").labels, (std::vector<std::string>{"U001"}));
 }
 
 }  // namespace
