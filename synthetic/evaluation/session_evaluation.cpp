@@ -128,6 +128,15 @@ void RigChangesTable(const std::optional<RigChangeEvaluation>& e,
   row("bumped camera centre error max (mm)", Number(e->position_error_mm_max, 3));
 }
 
+// The first rows of a reconstruction's table (the whole take's and each subject's).
+void ReconstructionRows(const ReconstructionEvaluation& r,
+                        const std::function<void(const std::string&, const std::string&)>& row) {
+  row("marker RMSE (mm)", Number(r.marker_rmse_mm, 3));
+  row("coverage (seen by >= 2 cameras)", Number(100.0 * r.coverage, 2) + " %");
+  row("label accuracy", Number(100.0 * r.label_accuracy, 3) + " %");
+  row("label swaps", std::to_string(r.swaps));
+}
+
 }  // namespace
 
 SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOptions& options) {
@@ -265,10 +274,7 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
   out << "reconstruction\n";
   if (e.reconstruction) {
     const ReconstructionEvaluation& r = *e.reconstruction;
-    row("marker RMSE (mm)", Number(r.marker_rmse_mm, 3));
-    row("coverage (seen by >= 2 cameras)", Number(100.0 * r.coverage, 2) + " %");
-    row("label accuracy", Number(100.0 * r.label_accuracy, 3) + " %");
-    row("label swaps", std::to_string(r.swaps));
+    ReconstructionRows(r, row);
     row("ghost share (output samples)", Number(100.0 * r.ghost_share, 3) + " %");
     if (r.swaps_repaired >= 0) row("swaps repaired", std::to_string(r.swaps_repaired));
     if (!r.matched_by_name) row("(tracks matched to truth by position)", "");
@@ -358,6 +364,60 @@ TimingEvaluation ReadTiming(const fs::path& path) {
   if (timing.frames > 0 && timing.rate_hz > 0 && processing > 0)
     timing.realtime_factor = (timing.frames / timing.rate_hz) / processing;
   return timing;
+}
+
+std::string SubjectsToJson(const std::vector<SubjectEvaluation>& subjects) {
+  if (subjects.empty()) return "";
+  std::ostringstream out;
+  out << ",\n  \"subjects\": {";
+  for (size_t i = 0; i < subjects.size(); ++i) {
+    const SubjectEvaluation& e = subjects[i];
+    out << (i ? ", " : "") << "\"" << e.name << "\": {\"reconstruction\": ";
+    if (e.reconstruction) {
+      const ReconstructionEvaluation& r = *e.reconstruction;
+      out << "{\"marker_rmse_mm\": " << Number(r.marker_rmse_mm, 4)
+          << ", \"coverage\": " << Number(r.coverage, 6)
+          << ", \"label_accuracy\": " << Number(r.label_accuracy, 6) << ", \"swaps\": " << r.swaps
+          << ", \"ghost_share\": " << Number(r.ghost_share, 6)
+          << ", \"cross_subject_samples\": " << e.cross_subject_samples
+          << ", \"output_samples\": " << r.output_samples << "}";
+    } else {
+      out << "null";
+    }
+    out << ", \"solve\": ";
+    if (e.solve)
+      out << "{\"joint_angle_rmse_deg\": " << Number(e.solve->joint_angle_rmse_deg, 4)
+          << ", \"joint_angle_max_deg\": " << Number(e.solve->joint_angle_max_deg, 4)
+          << ", \"marker_residual_rmse_mm\": " << Number(e.solve->marker_residual_rmse_mm, 4)
+          << "}";
+    else
+      out << "null";
+    out << ", \"segment_length_error_mm_rms\": "
+        << (e.skeleton ? Number(e.skeleton->segment_length_rms_mm, 4) : "null") << "}";
+  }
+  out << "}";
+  return out.str();
+}
+
+std::string SubjectsToTable(const std::vector<SubjectEvaluation>& subjects) {
+  std::ostringstream out;
+  auto row = [&out](const std::string& name, const std::string& value) {
+    out << "  " << std::left << std::setw(40) << name << value << "\n";
+  };
+  for (const SubjectEvaluation& e : subjects) {
+    out << "subject " << e.name << " (labels " << e.prefix << ":...)\n";
+    if (e.reconstruction) {
+      ReconstructionRows(*e.reconstruction, row);
+      row("samples on another subject's markers", std::to_string(e.cross_subject_samples));
+    }
+    if (e.solve) {
+      row("joint angle RMSE (deg)", Number(e.solve->joint_angle_rmse_deg, 3));
+      row("marker residual RMSE (mm)", Number(e.solve->marker_residual_rmse_mm, 3));
+    }
+    if (e.skeleton)
+      row("segment length error (mm) RMS", Number(e.skeleton->segment_length_rms_mm, 3));
+  }
+  return out.str();
 }
 
 }  // namespace hamilton

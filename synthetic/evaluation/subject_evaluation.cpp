@@ -1,7 +1,5 @@
 // Per-subject figures of a take with several subjects (evaluation.h SubjectEvaluation).
-#include <cmath>
-#include <iomanip>
-#include <sstream>
+#include <algorithm>
 
 #include "core/session.h"
 #include "core/subjects.h"
@@ -25,13 +23,6 @@ std::vector<int> SubjectViews(const MarkerTrajectories& truth, const std::vector
   for (int f = 0; f < truth.num_frames; ++f)
     for (int m : keep) out.push_back(views[truth.Index(f, m)]);
   return out;
-}
-
-std::string Fixed(double value, int decimals) {
-  if (!std::isfinite(value)) return "null";
-  std::ostringstream out;
-  out << std::setprecision(decimals) << std::fixed << value;
-  return out.str();
 }
 
 }  // namespace
@@ -89,63 +80,6 @@ std::vector<SubjectEvaluation> EvaluateSessionSubjects(const fs::path& dir,
     evaluations.push_back(std::move(e));
   }
   return evaluations;
-}
-
-std::string SubjectsToJson(const std::vector<SubjectEvaluation>& subjects) {
-  if (subjects.empty()) return "";
-  std::ostringstream out;
-  out << ",\n  \"subjects\": {";
-  for (size_t i = 0; i < subjects.size(); ++i) {
-    const SubjectEvaluation& e = subjects[i];
-    out << (i ? ", " : "") << "\"" << e.name << "\": {\"reconstruction\": ";
-    if (e.reconstruction) {
-      const ReconstructionEvaluation& r = *e.reconstruction;
-      out << "{\"marker_rmse_mm\": " << Fixed(r.marker_rmse_mm, 4)
-          << ", \"coverage\": " << Fixed(r.coverage, 6)
-          << ", \"label_accuracy\": " << Fixed(r.label_accuracy, 6) << ", \"swaps\": " << r.swaps
-          << ", \"ghost_share\": " << Fixed(r.ghost_share, 6)
-          << ", \"cross_subject_samples\": " << e.cross_subject_samples
-          << ", \"output_samples\": " << r.output_samples << "}";
-    } else {
-      out << "null";
-    }
-    out << ", \"solve\": ";
-    if (e.solve)
-      out << "{\"joint_angle_rmse_deg\": " << Fixed(e.solve->joint_angle_rmse_deg, 4)
-          << ", \"joint_angle_max_deg\": " << Fixed(e.solve->joint_angle_max_deg, 4)
-          << ", \"marker_residual_rmse_mm\": " << Fixed(e.solve->marker_residual_rmse_mm, 4) << "}";
-    else
-      out << "null";
-    out << ", \"segment_length_error_mm_rms\": "
-        << (e.skeleton ? Fixed(e.skeleton->segment_length_rms_mm, 4) : "null") << "}";
-  }
-  out << "}";
-  return out.str();
-}
-
-std::string SubjectsToTable(const std::vector<SubjectEvaluation>& subjects) {
-  std::ostringstream out;
-  auto row = [&out](const std::string& name, const std::string& value) {
-    out << "  " << std::left << std::setw(40) << name << value << "\n";
-  };
-  for (const SubjectEvaluation& e : subjects) {
-    out << "subject " << e.name << " (labels " << e.prefix << ":...)\n";
-    if (e.reconstruction) {
-      const ReconstructionEvaluation& r = *e.reconstruction;
-      row("marker RMSE (mm)", Fixed(r.marker_rmse_mm, 3));
-      row("coverage (seen by >= 2 cameras)", Fixed(100.0 * r.coverage, 2) + " %");
-      row("label accuracy", Fixed(100.0 * r.label_accuracy, 3) + " %");
-      row("label swaps", std::to_string(r.swaps));
-      row("samples on another subject's markers", std::to_string(e.cross_subject_samples));
-    }
-    if (e.solve) {
-      row("joint angle RMSE (deg)", Fixed(e.solve->joint_angle_rmse_deg, 3));
-      row("marker residual RMSE (mm)", Fixed(e.solve->marker_residual_rmse_mm, 3));
-    }
-    if (e.skeleton)
-      row("segment length error (mm) RMS", Fixed(e.skeleton->segment_length_rms_mm, 3));
-  }
-  return out.str();
 }
 
 }  // namespace hamilton
