@@ -6,3 +6,5 @@ foreach(test_source ${app_tests})
   add_dependencies(app_${name} hamilton)
   target_compile_definitions(app_${name} PRIVATE HAMILTON_PROGRAM="$<TARGET_FILE:hamilton>")
 endforeach()
+# The two-subject run is scored through the evaluation library, as `hamilton evaluate` does.
+target_link_libraries(app_cli_two_subjects_test PRIVATE hamilton_synthetic)
