@@ -14,25 +14,44 @@ namespace hamilton {
 
 namespace fs = std::filesystem;
 
-void WriteFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
-                         bool binary) {
+namespace {
+
+fs::path TemporaryBeside(const fs::path& path) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   std::random_device device;
-  const fs::path temporary = path.string() + ".tmp-" + std::to_string(device() % 1000000000u);
-  try {
-    {
-      std::ofstream out(temporary, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-      if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
-      write(out);
-      out.flush();
-      if (!out) throw std::runtime_error(path.string() + ": write failed (disk full?)");
-    }
-    fs::rename(temporary, path);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
+  return path.string() + ".tmp-" + std::to_string(device() % 1000000000u);
+}
+
+}  // namespace
+
+void WriteFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
+                         bool binary) {
+  AtomicFileStream file(path, binary);
+  write(file.stream());
+  file.Commit();
+}
+
+AtomicFileStream::AtomicFileStream(const fs::path& path, bool binary)
+    : path_(path), temporary_(TemporaryBeside(path)) {
+  const std::ios::openmode mode = std::ios::out | std::ios::trunc;
+  out_.open(temporary_, binary ? mode | std::ios::binary : mode);
+  if (!out_) throw std::runtime_error(path.string() + ": cannot open for writing");
+}
+
+AtomicFileStream::~AtomicFileStream() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  fs::remove(temporary_, ignored);
+}
+
+void AtomicFileStream::Commit() {
+  out_.flush();
+  if (!out_) throw std::runtime_error(path_.string() + ": write failed (disk full?)");
+  out_.close();
+  if (out_.fail()) throw std::runtime_error(path_.string() + ": write failed (disk full?)");
+  fs::rename(temporary_, path_);
+  committed_ = true;
 }
 
 std::string ReadFileToString(const fs::path& path) {
