@@ -28,6 +28,10 @@ struct DataLayout {
   size_t num_frames = 0;
   size_t frame_bytes = 0;
   bool unsigned_analog = false;
+  // Where the bytes of a chunk (core/io/c3d_stream.h) start in the file and which frame they
+  // start with: for the positions in error messages.
+  size_t file_offset = 0;
+  size_t first_frame = 0;
 };
 
 bool UnsignedAnalog(const C3dFile& file) {
@@ -110,7 +114,9 @@ void ResolveScale(const ByteReader& r, C3dFile& file) {
     r.Fail(20, "the frame rate is not a finite non-negative number");
 }
 
-DataLayout ResolveLayout(const ByteReader& r, const C3dLayout& layout, C3dFile& file) {
+// `file_size`: the whole file's size, when `r` holds only its first bytes (a streaming read).
+DataLayout ResolveLayout(const ByteReader& r, const C3dLayout& layout, C3dFile& file,
+                         size_t file_size) {
   ResolveScale(r, file);
   file.num_points = layout.header_points;
   if (const C3dParameter* used = file.Find("POINT", "USED");
@@ -145,11 +151,11 @@ DataLayout ResolveLayout(const ByteReader& r, const C3dLayout& layout, C3dFile& 
     return data;
   }
   const size_t available =
-      data.data_offset < r.size() ? (r.size() - data.data_offset) / data.frame_bytes : 0;
+      data.data_offset < file_size ? (file_size - data.data_offset) / data.frame_bytes : 0;
   if (static_cast<unsigned long long>(frames) > available) {
     const size_t end = data.data_offset + available * data.frame_bytes;
-    if (end != r.size())
-      r.Fail(std::min(end, r.size()),
+    if (end != file_size)
+      r.Fail(std::min(end, file_size),
              "the file ends inside frame " + std::to_string(available + 1) + " of " +
                  std::to_string(frames) + " (" + std::to_string(data.frame_bytes) +
                  " bytes a frame from byte " + std::to_string(data.data_offset) + ")");
@@ -196,8 +202,9 @@ void DecodeFrames(const ByteReader& r, const DataLayout& layout, C3dFile& file) 
         DecodeResidualWord(w >= 0.0f && w < 32768.0f ? static_cast<int>(w) : -1, abs_scale, point);
         if (point.Valid() &&
             !(std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z)))
-          r.Fail(static_cast<size_t>(p - r.data()),
-                 "frame " + std::to_string(f + 1) + " point " + std::to_string(m + 1) +
+          r.Fail(layout.file_offset + static_cast<size_t>(p - r.data()),
+                 "frame " + std::to_string(layout.first_frame + f + 1) + " point " +
+                     std::to_string(m + 1) +
                      ": a valid sample with a coordinate that is not a finite number");
         p += 16;
       } else {
@@ -231,6 +238,20 @@ void DecodeFrames(const ByteReader& r, const DataLayout& layout, C3dFile& file) 
     DecodeFrames<kProcessor, false>(r, layout, file);
 }
 
+void DecodeAllFrames(const ByteReader& r, const DataLayout& layout, C3dFile& file) {
+  switch (file.processor) {
+    case C3dProcessor::kIntel:
+      DecodeFrames<C3dProcessor::kIntel>(r, layout, file);
+      break;
+    case C3dProcessor::kDec:
+      DecodeFrames<C3dProcessor::kDec>(r, layout, file);
+      break;
+    case C3dProcessor::kMips:
+      DecodeFrames<C3dProcessor::kMips>(r, layout, file);
+      break;
+  }
+}
+
 // Keeps the blocks after the data when another group's DATA_START points at them.
 void KeepTrailingData(const ByteReader& r, const DataLayout& layout, C3dFile& file) {
   const size_t data_end = layout.data_offset + layout.num_frames * layout.frame_bytes;
@@ -261,7 +282,7 @@ C3dFile ParseC3d(std::span<const uint8_t> bytes, const std::string& name_for_err
   const ByteReader header_reader(bytes, name_for_errors, C3dProcessor::kIntel);
   const C3dLayout layout = c3d_internal::ParseHeaderAndParameters(header_reader, file);
   const ByteReader r(bytes, name_for_errors, file.processor);
-  const DataLayout data = ResolveLayout(r, layout, file);
+  const DataLayout data = ResolveLayout(r, layout, file, bytes.size());
   file.num_frames = static_cast<int>(data.num_frames);
   if (data.frame_bytes > 0) {
     // Sizes are bounded by the file's size (ResolveLayout checked the frames are present).
@@ -270,21 +291,42 @@ C3dFile ParseC3d(std::span<const uint8_t> bytes, const std::string& name_for_err
     file.analog.reserve(data.num_frames * static_cast<size_t>(file.num_analog_channels) *
                         static_cast<size_t>(file.analog_samples_per_frame));
     c3d_internal::AdviseHugePages(file.analog.data(), file.analog.capacity() * sizeof(float));
-    switch (file.processor) {
-      case C3dProcessor::kIntel:
-        DecodeFrames<C3dProcessor::kIntel>(r, data, file);
-        break;
-      case C3dProcessor::kDec:
-        DecodeFrames<C3dProcessor::kDec>(r, data, file);
-        break;
-      case C3dProcessor::kMips:
-        DecodeFrames<C3dProcessor::kMips>(r, data, file);
-        break;
-    }
+    DecodeAllFrames(r, data, file);
   }
   KeepTrailingData(r, data, file);
   return file;
 }
+
+namespace c3d_internal {
+
+C3dFile ParseC3dMetadata(std::span<const uint8_t> prefix, size_t file_size,
+                         const std::string& name_for_errors, C3dDataLayout* data_layout) {
+  C3dFile file;
+  const ByteReader header_reader(prefix, name_for_errors, C3dProcessor::kIntel);
+  const C3dLayout layout = c3d_internal::ParseHeaderAndParameters(header_reader, file);
+  const ByteReader r(prefix, name_for_errors, file.processor);
+  const DataLayout data = ResolveLayout(r, layout, file, file_size);
+  file.num_frames = static_cast<int>(data.num_frames);
+  *data_layout = {data.data_offset, data.frame_bytes, data.num_frames, data.unsigned_analog};
+  return file;
+}
+
+void DecodeFrameChunk(std::span<const uint8_t> bytes, const std::string& name_for_errors,
+                      const C3dDataLayout& layout, size_t first_frame, C3dFile* chunk) {
+  DataLayout data;
+  data.num_frames = layout.frame_bytes > 0 ? bytes.size() / layout.frame_bytes : 0;
+  data.frame_bytes = layout.frame_bytes;
+  data.unsigned_analog = layout.unsigned_analog;
+  data.file_offset = layout.data_offset + first_frame * layout.frame_bytes;
+  data.first_frame = first_frame;
+  chunk->points.clear();
+  chunk->analog.clear();
+  chunk->num_frames = static_cast<int>(data.num_frames);
+  const ByteReader r(bytes, name_for_errors, chunk->processor);
+  DecodeAllFrames(r, data, *chunk);
+}
+
+}  // namespace c3d_internal
 
 C3dFile ReadC3d(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
@@ -345,8 +387,8 @@ void CheckCounts(const C3dFile& file) {
 }
 
 // Header, parameters and counts that do not fit the header's 16-bit words go to TRIAL and
-// POINT:FRAMES as current writers store them.
-C3dFile Metadata(const C3dFile& file) {
+// POINT:FRAMES as current writers store them (always with long_frames).
+C3dFile Metadata(const C3dFile& file, bool long_frames = false) {
   C3dFile meta;
   meta.processor = file.processor;
   meta.scale = file.scale;
@@ -361,14 +403,14 @@ C3dFile Metadata(const C3dFile& file) {
   meta.analog_samples_per_frame = file.analog_samples_per_frame;
   meta.trailing_block = file.trailing_block;
   const long long last = static_cast<long long>(file.first_frame) + file.num_frames - 1;
-  if (last < kMaxHeaderFrame && file.first_frame < kMaxHeaderFrame) return meta;
+  if (!long_frames && last < kMaxHeaderFrame && file.first_frame < kMaxHeaderFrame) return meta;
   const auto words = [](long long frame) {
     return std::vector<int16_t>{static_cast<int16_t>(static_cast<uint16_t>(frame & 0xFFFF)),
                                 static_cast<int16_t>(static_cast<uint16_t>(frame >> 16))};
   };
   meta.Set("TRIAL", C3dParameter::Int16s("ACTUAL_START_FIELD", words(file.first_frame), {2}));
   meta.Set("TRIAL", C3dParameter::Int16s("ACTUAL_END_FIELD", words(last), {2}));
-  if (file.num_frames > kMaxHeaderFrame)
+  if (long_frames || file.num_frames > kMaxHeaderFrame)
     meta.Set("POINT", C3dParameter::Floats("FRAMES", {static_cast<float>(file.num_frames)}));
   else
     meta.Set("POINT",
@@ -439,6 +481,37 @@ void EncodeFrames(const C3dFile& file, uint8_t* p) {
 
 }  // namespace
 
+namespace c3d_internal {
+
+void EncodeFrameData(const C3dFile& file, uint8_t* out) {
+  switch (file.processor) {
+    case C3dProcessor::kIntel:
+      EncodeFrames<C3dProcessor::kIntel>(file, out);
+      break;
+    case C3dProcessor::kDec:
+      EncodeFrames<C3dProcessor::kDec>(file, out);
+      break;
+    case C3dProcessor::kMips:
+      EncodeFrames<C3dProcessor::kMips>(file, out);
+      break;
+  }
+}
+
+std::vector<uint8_t> SerializeHeaderAndParameters(const C3dFile& file) {
+  CheckArgument(file.trailing_data.empty() && file.num_analog_channels == 0,
+                "C3D: a streamed file holds points only");
+  const C3dFile meta = Metadata(file, /*long_frames=*/true);
+  const size_t parameter_bytes = c3d_internal::ParameterSectionSize(meta);
+  const int data_start_block = static_cast<int>(2 + parameter_bytes / kBlockSize);
+  std::vector<uint8_t> bytes;
+  ByteWriter out(bytes, file.processor);
+  c3d_internal::WriteHeader(meta, 2, data_start_block, out);
+  c3d_internal::WriteParameters(meta, data_start_block, 0, out);
+  return bytes;
+}
+
+}  // namespace c3d_internal
+
 std::vector<uint8_t> SerializeC3d(const C3dFile& file) {
   CheckCounts(file);
   const C3dFile meta = Metadata(file);
@@ -464,17 +537,7 @@ std::vector<uint8_t> SerializeC3d(const C3dFile& file) {
   c3d_internal::WriteParameters(meta, data_start_block, trailing_shift, out);
   const size_t data_offset = out.Grow(data_bytes);  // within the reserved capacity
   uint8_t* data = bytes.data() + data_offset;
-  switch (file.processor) {
-    case C3dProcessor::kIntel:
-      EncodeFrames<C3dProcessor::kIntel>(file, data);
-      break;
-    case C3dProcessor::kDec:
-      EncodeFrames<C3dProcessor::kDec>(file, data);
-      break;
-    case C3dProcessor::kMips:
-      EncodeFrames<C3dProcessor::kMips>(file, data);
-      break;
-  }
+  c3d_internal::EncodeFrameData(file, data);
   out.PadToBlock();
   out.Bytes(file.trailing_data.data(), file.trailing_data.size());
   return bytes;

@@ -226,4 +226,31 @@ void WriteParameters(const C3dFile& file, int data_start_block, int trailing_shi
 // The size in bytes of the parameter section WriteParameters writes (whole blocks).
 size_t ParameterSectionSize(const C3dFile& file);
 
+// The frames of `file` (file.num_frames of them, points and analog samples) encoded in its
+// processor type and storage into `out` (frame_bytes * num_frames bytes), as SerializeC3d does.
+// Throws std::invalid_argument for a value that cannot be stored.
+void EncodeFrameData(const C3dFile& file, uint8_t* out);
+// The header and the parameter section of a points-only file (no analog, no trailing data) for
+// file.num_frames frames, with the frame count always in TRIAL:ACTUAL_*_FIELD and POINT:FRAMES (a
+// float) as well as the header, so that the section's size does not depend on the count: a
+// streaming writer writes it first and patches it in place at the end (core/io/c3d_stream.h).
+std::vector<uint8_t> SerializeHeaderAndParameters(const C3dFile& file);
+
+// Where a file's frames lie, for a streaming reader.
+struct C3dDataLayout {
+  size_t data_offset = 0;  // byte offset of the first frame
+  size_t frame_bytes = 0;  // bytes a frame (points and analog)
+  size_t num_frames = 0;   // whole frames the file holds (as ParseC3d would read)
+  bool unsigned_analog = false;
+};
+// The header and parameters of a file of `file_size` bytes from its first bytes `prefix` (at least
+// up to the data), with the counts resolved as ParseC3d resolves them; no samples.
+C3dFile ParseC3dMetadata(std::span<const uint8_t> prefix, size_t file_size,
+                         const std::string& name_for_errors, C3dDataLayout* layout);
+// Decodes the whole frames in `bytes` (they start at frame `first_frame`, 0-based, of the file)
+// into chunk->points and chunk->analog (replaced; chunk holds the file's metadata) and sets
+// chunk->num_frames. InputError positions are the file's bytes.
+void DecodeFrameChunk(std::span<const uint8_t> bytes, const std::string& name_for_errors,
+                      const C3dDataLayout& layout, size_t first_frame, C3dFile* chunk);
+
 }  // namespace hamilton::c3d_internal
