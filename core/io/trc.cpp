@@ -231,24 +231,29 @@ void CheckWritable(const MarkerTrajectories& t) {
 
 }  // namespace
 
-std::string FormatTrc(const MarkerTrajectories& t, const TrcWriteOptions& options) {
-  CheckWritable(t);
+std::string FormatTrcHeader(const MarkerTrajectories& t, const std::string& num_frames,
+                            const TrcWriteOptions& options) {
   std::ostringstream out;
   const std::string rate = FormatNumber(t.rate_hz, -1);
-  const std::string frames = std::to_string(t.num_frames);
   out << "PathFileType\t4\t(X/Y/Z)\t" << options.path_file_name << "\n";
   for (size_t i = 0; i < std::size(kHeaderKeys); ++i) out << (i ? "\t" : "") << kHeaderKeys[i];
   out << "\n"
-      << rate << "\t" << rate << "\t" << frames << "\t" << t.labels.size() << "\tmm\t" << rate
-      << "\t" << (t.first_frame + 1) << "\t" << frames << "\n";
+      << rate << "\t" << rate << "\t" << num_frames << "\t" << t.labels.size() << "\tmm\t" << rate
+      << "\t" << (t.first_frame + 1) << "\t" << num_frames << "\n";
   out << "Frame#\tTime";
   for (const std::string& label : t.labels) out << "\t" << label << "\t\t";
   out << "\n\t";
   for (size_t m = 1; m <= t.labels.size(); ++m) out << "\tX" << m << "\tY" << m << "\tZ" << m;
   out << "\n\n";
+  return out.str();
+}
+
+void AppendTrcRows(const MarkerTrajectories& t, int first_frame, const TrcWriteOptions& options,
+                   std::ostream& out) {
+  CheckWritable(t);
   const int markers = t.num_markers();
   for (int f = 0; f < t.num_frames; ++f) {
-    out << (t.first_frame + f + 1) << "\t" << FormatNumber((t.first_frame + f) / t.rate_hz, 6);
+    out << (first_frame + f + 1) << "\t" << FormatNumber((first_frame + f) / t.rate_hz, 6);
     for (int m = 0; m < markers; ++m) {
       const Eigen::Vector3d& p = t.At(f, m);
       if (!t.Valid(f, m) || !p.allFinite()) {
@@ -261,6 +266,13 @@ std::string FormatTrc(const MarkerTrajectories& t, const TrcWriteOptions& option
     }
     out << "\n";
   }
+}
+
+std::string FormatTrc(const MarkerTrajectories& t, const TrcWriteOptions& options) {
+  CheckWritable(t);
+  std::ostringstream out;
+  out << FormatTrcHeader(t, std::to_string(t.num_frames), options);
+  AppendTrcRows(t, t.first_frame, options, out);
   return out.str();
 }
 

@@ -25,6 +25,7 @@
 // empty cells for missing samples (residual < 0 or a non-finite position). Written atomically.
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "core/trajectories.h"
@@ -52,5 +53,15 @@ void WriteTrc(const std::filesystem::path& path, const MarkerTrajectories& traje
 
 // The text WriteTrc writes.
 std::string FormatTrc(const MarkerTrajectories& trajectories, const TrcWriteOptions& options = {});
+
+// Its two parts, for writers that stream (core/io/trc_stream.h): the five header lines of
+// `trajectories` (labels, rate, first_frame; its samples are not used) with `num_frames` as the
+// NumFrames and OrigNumFrames text, and the data rows of its frames, numbered from first_frame
+// (0-based; the rows say first_frame + 1, ...). AppendTrcRows throws std::invalid_argument as
+// WriteTrc does.
+std::string FormatTrcHeader(const MarkerTrajectories& trajectories, const std::string& num_frames,
+                            const TrcWriteOptions& options = {});
+void AppendTrcRows(const MarkerTrajectories& trajectories, int first_frame,
+                   const TrcWriteOptions& options, std::ostream& out);
 
 }  // namespace hamilton
