@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/centroid_stream.h"
 #include "core/io/csv.h"
 #include "core/io/text_io.h"
 
@@ -36,22 +37,7 @@ CameraCentroids ReadCentroidCsv(const std::filesystem::path& path, int num_frame
 void WriteCentroidCsv(const std::filesystem::path& path, const CameraCentroids& centroids) {
   WriteFileAtomically(path, [&](std::ostream& out) {
     std::string buffer = "frame,x,y,radius\n";
-    for (size_t frame = 0; frame < centroids.frames.size(); ++frame) {
-      for (const Centroid& c : centroids.frames[frame]) {
-        csv::AppendInt(buffer, static_cast<long long>(frame));
-        buffer += ',';
-        csv::AppendDouble(buffer, c.pixel.x());
-        buffer += ',';
-        csv::AppendDouble(buffer, c.pixel.y());
-        buffer += ',';
-        if (c.radius >= 0.0) csv::AppendDouble(buffer, c.radius);
-        buffer += '\n';
-      }
-      if (buffer.size() > (1 << 20)) {
-        out << buffer;
-        buffer.clear();
-      }
-    }
+    AppendCentroidRows(0, centroids, &buffer, out);
     out << buffer;
   });
 }

@@ -59,9 +59,9 @@ bool ParseInt(std::string_view field, long long* value) {
   return result.ec == std::errc() && result.ptr == field.data() + field.size();
 }
 
-CsvReader::CsvReader(std::string file, std::string_view text)
-    : file_(std::move(file)), text_(text) {
-  if (text_.substr(0, 3) == "\xEF\xBB\xBF") position_ = 3;
+CsvReader::CsvReader(std::string file, std::string_view text, int lines_before)
+    : file_(std::move(file)), text_(text), line_number_(lines_before) {
+  if (lines_before == 0 && text_.substr(0, 3) == "\xEF\xBB\xBF") position_ = 3;
 }
 
 bool CsvReader::Next() {

@@ -26,8 +26,10 @@ bool ParseInt(std::string_view field, long long* value);
 // fields. Blank lines are skipped, "\r\n" line ends and a UTF-8 byte-order mark are accepted.
 class CsvReader {
  public:
-  // `file` names the file in error messages; `text` must outlive the reader.
-  CsvReader(std::string file, std::string_view text);
+  // `file` names the file in error messages; `text` must outlive the reader. A text that is a
+  // later piece of the file (a streaming read) gives the lines before it, so that errors name the
+  // file's line.
+  CsvReader(std::string file, std::string_view text, int lines_before = 0);
 
   // Moves to the next non-blank line; false at the end of the text.
   bool Next();
