@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "synthetic/long_take.h"
 #include "synthetic/render/board_render.h"
 #include "synthetic/render/capture_render.h"
 #include "synthetic/render/wand_render.h"
@@ -38,6 +39,7 @@ struct SynthFlags {
   int long_occlusions = -1;
   bool fast_gait = false;
   std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES
+  bool long_take = false;          // --long: the capture take written a chunk at a time
 };
 
 // The capture-condition flags over the preset's options.
@@ -120,6 +122,26 @@ void RenderImages(const SyntheticSession& session, const std::filesystem::path& 
               calibration.seconds + capture.seconds);
 }
 
+// `--long`: the capture take written a minute at a time (synthetic/long_take.h).
+void RunLongSynth(const SynthFlags& flags, const SyntheticSessionOptions& options) {
+  CheckInput(!flags.images && flags.motion.empty() && flags.start_s == 0.0 && flags.bumps.empty(),
+             "", "--long",
+             "a long take is written as centroids of the procedural walk from its start (no "
+             "--images, --motion, --start or --bump)");
+  const auto start = std::chrono::steady_clock::now();
+  const LongTakeSummary written = WriteLongSyntheticSession(options, flags.out);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("synthetic session '%s' (preset %s, seed %llu, long take) in %s\n",
+              options.name.c_str(), flags.preset.c_str(),
+              static_cast<unsigned long long>(options.seed), flags.out.c_str());
+  std::printf("  capture %d frames at %.0f Hz in %d chunks: %zu centroids, %.1f MB of CSV\n",
+              written.frames, options.rate_hz, written.chunks, written.centroids,
+              written.capture_bytes / 1e6);
+  std::printf("  truth/: rig, skeleton and bumps only (no per-frame truth for a long take)\n");
+  std::printf("  written in %.2f s\n", seconds);
+}
+
 void RunSynth(const SynthFlags& flags) {
   SyntheticSessionOptions options = SyntheticPreset(flags.preset);
   options.seed = flags.seed;
@@ -148,6 +170,10 @@ void RunSynth(const SynthFlags& flags) {
   CheckInput(!std::filesystem::exists(out) || std::filesystem::is_directory(out), flags.out, "",
              "--out exists and is not a folder");
 
+  if (flags.long_take) {
+    RunLongSynth(flags, options);
+    return;
+  }
   const auto start = std::chrono::steady_clock::now();
   const SyntheticSession session = GenerateSyntheticSession(options);
   const auto generated = std::chrono::steady_clock::now();
@@ -248,6 +274,9 @@ void RegisterSynth(CLI::App& app) {
                   "number from 1) is turned by DEGREES about its own x axis through its centre;\n"
                   "the capture sees the bumped pose, rig.toml never does (truth/bumps.toml)")
       ->take_all();
+  cmd->add_flag("--long", flags->long_take,
+                "write the capture take a minute at a time without holding it (hour-long takes;\n"
+                "truth/ then holds no per-frame truth; docs/streaming.md)");
   cmd->add_flag("--images", flags->images,
                 "Render camera images (capture/<cam>/NNNNNN.png, calibration/<cam>/NNNNNN.png,\n"
                 "calibration/floor/<cam>.png; with a wand take calibration/wand/<cam>/NNNNNN.png\n"

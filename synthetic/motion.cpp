@@ -170,10 +170,15 @@ void SetLimbs(const Skeleton& skeleton, const WalkOptions& options, double phase
 
 std::vector<SkeletonPose> GenerateWalk(const Humanoid& humanoid, const WalkOptions& options,
                                        double rate_hz, int num_frames) {
+  return GenerateWalkFrames(humanoid, options, rate_hz, 0, num_frames);
+}
+
+std::vector<SkeletonPose> GenerateWalkFrames(const Humanoid& humanoid, const WalkOptions& options,
+                                             double rate_hz, int first_frame, int num_frames) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), "WalkOptions: " + problem);
-  CheckArgument(rate_hz > 0.0 && num_frames >= 0,
-                "GenerateWalk: need rate_hz > 0, num_frames >= 0");
+  CheckArgument(rate_hz > 0.0 && num_frames >= 0 && first_frame >= 0,
+                "GenerateWalk: need rate_hz > 0, num_frames >= 0, first_frame >= 0");
   const Skeleton& skeleton = humanoid.skeleton;
   const int pelvis = SegmentIndex(skeleton, "pelvis");
   const SkeletonPose rest = SkeletonPose::Rest(skeleton);
@@ -182,7 +187,7 @@ std::vector<SkeletonPose> GenerateWalk(const Humanoid& humanoid, const WalkOptio
 
   std::vector<SkeletonPose> poses;
   poses.reserve(num_frames);
-  for (int frame = 0; frame < num_frames; ++frame) {
+  for (int frame = first_frame; frame < first_frame + num_frames; ++frame) {
     const double x = (frame / rate_hz - options.tpose_s) / options.blend_s;
     const double w = Smoothstep(x);
     SkeletonPose pose = rest;

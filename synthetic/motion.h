@@ -46,6 +46,12 @@ Eigen::Vector2d WalkStartXy(const WalkOptions& options);
 std::vector<SkeletonPose> GenerateWalk(const Humanoid& humanoid, const WalkOptions& options,
                                        double rate_hz, int num_frames);
 
+// Frames [first_frame, first_frame + num_frames) of the same walk (GenerateWalk is first_frame
+// 0), so that a long take is generated a piece at a time. Each piece keeps its quaternions
+// continuous within itself; across pieces the caller flips them (EnforceHemisphereContinuity).
+std::vector<SkeletonPose> GenerateWalkFrames(const Humanoid& humanoid, const WalkOptions& options,
+                                             double rate_hz, int first_frame, int num_frames);
+
 // Flips quaternions so that each stays in the hemisphere of its predecessor (q_t . q_{t-1} >= 0).
 void EnforceHemisphereContinuity(std::vector<SkeletonPose>* poses);
 

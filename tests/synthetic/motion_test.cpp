@@ -121,6 +121,23 @@ TEST(SyntheticMotion, StraightLine) {
   EXPECT_GT(poses.back().root_translation.y(), poses.front().root_translation.y() + 1.0);
 }
 
+// A piece of the walk is the same frames of the whole walk (up to the quaternions' sign, which
+// each piece keeps continuous within itself), so a long take can be generated piece by piece.
+TEST(SyntheticMotion, WalkFramesArePiecesOfTheWalk) {
+  const WalkOptions options;
+  HumanoidOptions humanoid_options;
+  humanoid_options.root_xy = WalkStartXy(options);
+  const Humanoid humanoid = MakeHumanoid(humanoid_options);
+  const std::vector<SkeletonPose> whole = GenerateWalk(humanoid, options, 120.0, 300);
+  const std::vector<SkeletonPose> piece = GenerateWalkFrames(humanoid, options, 120.0, 170, 130);
+  ASSERT_EQ(piece.size(), 130u);
+  for (size_t f = 0; f < piece.size(); ++f) {
+    EXPECT_EQ(piece[f].root_translation, whole[170 + f].root_translation) << f;
+    for (size_t s = 0; s < piece[f].rotations.size(); ++s)
+      EXPECT_NEAR(std::abs(piece[f].rotations[s].dot(whole[170 + f].rotations[s])), 1.0, 1e-12);
+  }
+}
+
 TEST(SyntheticMotion, OptionsAreChecked) {
   WalkOptions options;
   EXPECT_EQ(options.Check(), "");
