@@ -14,6 +14,7 @@
 #include "core/io/frame_source.h"
 #include "reconstruct/blobs/image_centroids.h"
 #include "reconstruct/reconstruct_session.h"
+#include "reconstruct/windowed_session.h"
 
 namespace hamilton::app {
 
@@ -39,6 +40,7 @@ struct ReconstructArgs {
   bool no_ghost_filter = false;
   bool no_swap_repair = false;
   bool no_bump_check = false;
+  WindowOptions window;  // long takes window by window (docs/streaming.md)
 };
 
 // The bumped-camera check: the cameras found to move and their re-solved poses.
@@ -174,10 +176,17 @@ void Run(const ReconstructArgs& args) {
   }
   // Cameras recorded as images or videos get their blobs detected first (ReconstructSession:
   // ReconstructSummary::images says what was detected).
-  const ReconstructSummary summary = ReconstructSession(dir, options, progress);
+  const WindowedSessionSummary windowed =
+      ReconstructSessionWindowed(dir, options, args.window, progress);
   ClearProgressLine();
-  PrintDetected(summary.images);
-  PrintSummary(summary);
+  PrintDetected(windowed.reconstruct.images);
+  if (windowed.windows > 1)
+    std::printf("windows                %d of %.0f s (%.1f s read on each side)\n",
+                windowed.windows, args.window.window_s, args.window.overlap_s);
+  else if (!windowed.whole_take_reason.empty())
+    std::printf("note: a take longer than --window %.0f s, reconstructed whole in memory (%s)\n",
+                args.window.window_s, windowed.whole_take_reason.c_str());
+  PrintSummary(windowed.reconstruct);
 }
 
 }  // namespace
@@ -260,6 +269,16 @@ void RegisterReconstruct(CLI::App& app) {
   cmd->add_flag("--no-bump-check", args->no_bump_check,
                 "do not look for cameras that moved during the take (by default they are found,\n"
                 "re-solved and listed in results/rig_changes.toml; rig.toml is never changed)");
+  cmd->add_option("--window", args->window.window_s,
+                  "takes longer than this (seconds) are reconstructed window by window in bounded\n"
+                  "memory, with skeleton.toml's marker set (docs/streaming.md)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--overlap", args->window.overlap_s,
+                  "seconds read before and after each window (tracking and labelling look past\n"
+                  "its boundaries)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { Run(*args); });
 }
 

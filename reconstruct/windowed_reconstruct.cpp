@@ -1,0 +1,152 @@
+#include "reconstruct/windowed_reconstruct.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace hamilton {
+
+std::string WindowOptions::Check() const {
+  if (!(window_s > 0.0 && window_s <= 1e6)) return "window_s must be in (0, 1e6] seconds";
+  if (!(overlap_s >= 0.0 && overlap_s <= window_s))
+    return "overlap_s must be in [0, window_s] seconds";
+  return "";
+}
+
+int WindowOptions::WindowFrames(double rate_hz) const {
+  return std::max(1, static_cast<int>(std::lround(window_s * rate_hz)));
+}
+
+int WindowOptions::OverlapFrames(double rate_hz) const {
+  return static_cast<int>(std::lround(overlap_s * rate_hz));
+}
+
+namespace {
+
+// Sums of the per-point means of the windows, to weight them by the points of each.
+struct PointTotals {
+  double points = 0.0, views = 0.0, residual = 0.0, samples = 0.0;
+  long valid = 0, slots = 0;  // output samples present / all, over the cores
+};
+
+void AddCounts(const ReconstructSummary& w, ReconstructSummary* total, PointTotals* points) {
+  const double window_points = w.points_per_frame * w.frames;
+  points->points += window_points;
+  points->views += w.mean_views_per_point * window_points;
+  points->residual += w.mean_residual_px * window_points;
+  points->samples += w.labelled_share * window_points;
+  total->reflections.reflections += w.reflections.reflections;
+  total->reflections.still_markers += w.reflections.still_markers;
+  total->reflections.masked_centroids += w.reflections.masked_centroids;
+  total->ghost_points += w.ghost_points;
+  total->track_rays.points_dropped += w.track_rays.points_dropped;
+  total->track_rays.tracks_dropped += w.track_rays.tracks_dropped;
+  total->track_rays.tracks_split += w.track_rays.tracks_split;
+  total->tracks += w.tracks;
+  total->labelled_tracks += w.labelled_tracks;
+  total->swaps_repaired += w.swaps_repaired;
+  GapFillSummary& fill = total->gap_fill;
+  fill.gaps_left += w.gap_fill.gaps_left;
+}
+
+void AddBumpCheck(const BumpCheckSummary& w, const WindowSpan& span, BumpCheckSummary* total) {
+  if (!w.ran) return;
+  if (!total->ran) total->noise_floor_px = w.noise_floor_px;  // the first window's
+  total->ran = true;
+  total->rounds = std::max(total->rounds, w.rounds);
+  total->frames_sampled += w.frames_sampled;
+  total->seconds += w.seconds;
+  for (const CameraChange& c : WindowChangesInCore(w.changes, span)) total->changes.push_back(c);
+  for (const CameraChange& c : WindowChangesInCore(w.unrepaired, span))
+    total->unrepaired.push_back(c);
+}
+
+// The fills' counts from the stitched records.
+void CountFills(GapFillSummary* fill) {
+  fill->gaps_filled = static_cast<int>(fill->fills.size());
+  fill->samples_filled = 0;
+  for (int& n : fill->gaps_by_method) n = 0;
+  for (int& n : fill->samples_by_method) n = 0;
+  for (const FillRecord& r : fill->fills) {
+    const int samples = r.last_frame - r.first_frame + 1;
+    fill->samples_filled += samples;
+    FillMethod method;
+    if (!ParseFillMethod(r.method, &method)) continue;
+    ++fill->gaps_by_method[static_cast<int>(method)];
+    fill->samples_by_method[static_cast<int>(method)] += samples;
+  }
+}
+
+void Finalise(const PointTotals& p, ReconstructSummary* s) {
+  s->points_per_frame = s->frames > 0 ? p.points / s->frames : 0.0;  // overlaps counted twice
+  s->mean_views_per_point = p.points > 0 ? p.views / p.points : 0.0;
+  s->mean_residual_px = p.points > 0 ? p.residual / p.points : 0.0;
+  s->labelled_share = p.points > 0 ? p.samples / p.points : 0.0;
+  s->coverage = p.slots > 0 ? static_cast<double>(p.valid) / p.slots : 0.0;
+  CountFills(&s->gap_fill);
+}
+
+long CountCentroids(const std::vector<CameraCentroids>& centroids, int first, int count) {
+  long n = 0;
+  for (const CameraCentroids& camera : centroids)
+    for (int f = first; f < first + count; ++f) n += static_cast<long>(camera.frames[f].size());
+  return n;
+}
+
+void CountSamples(const MarkerTrajectories& chunk, PointTotals* p) {
+  for (float r : chunk.residuals) p->valid += r >= 0.0f ? 1 : 0;
+  p->slots += static_cast<long>(chunk.residuals.size());
+}
+
+}  // namespace
+
+ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double rate_hz,
+                                       const Skeleton& skeleton, const CentroidRange& centroids,
+                                       const TrajectoryChunkSink& sink,
+                                       const ReconstructOptions& options,
+                                       const WindowOptions& window,
+                                       const ReconstructProgress& progress) {
+  const std::string problem = window.Check();
+  CheckArgument(problem.empty(), "WindowOptions: " + problem);
+  CheckArgument(!skeleton.markers.empty() && options.drop_unlabelled,
+                "ReconstructWindowed: needs a marker set and drop_unlabelled (fixed columns)");
+  CheckArgument(rate_hz > 0.0 && num_frames >= 0,
+                "ReconstructWindowed: need rate_hz > 0, num_frames >= 0");
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<WindowSpan> spans =
+      TakeWindows(num_frames, window.WindowFrames(rate_hz), window.OverlapFrames(rate_hz));
+  ReconstructSummary total;
+  total.frames = num_frames;
+  total.cameras = static_cast<int>(rig.cameras.size());
+  total.labelled = true;
+  PointTotals points;
+  for (size_t k = 0; k < spans.size(); ++k) {
+    const WindowSpan& span = spans[k];
+    if (progress) progress("windows", static_cast<double>(k) / spans.size());
+    const std::vector<CameraCentroids> read =
+        centroids(span.read_first, span.read_end - span.read_first);
+    const Rig window_rig = RigAtFrame(rig, total.bump_check.changes, span.read_first);
+    ReconstructSummary w;
+    const MarkerTrajectories out = Reconstruct(window_rig, read, rate_hz, &skeleton, options, &w);
+    total.centroids += CountCentroids(read, span.core_first - span.read_first, span.core_frames());
+    if (k == 0) total.labelling = w.labelling;
+    AddCounts(w, &total, &points);
+    AddBumpCheck(w.bump_check, span, &total.bump_check);
+    AppendWindowLabels(w.labels, span, &total.labels);
+    AppendWindowFills(w.gap_fill.fills, span, &total.gap_fill.fills);
+    MarkerTrajectories chunk =
+        SliceFrames(out, span.core_first - span.read_first, span.core_frames());
+    chunk.first_frame = span.core_first;
+    CountSamples(chunk, &points);
+    total.markers = chunk.num_markers();
+    sink(chunk);
+  }
+  Finalise(points, &total);
+  total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  total.frames_per_second = total.seconds > 0.0 ? num_frames / total.seconds : 0.0;
+  if (progress) progress("windows", 1.0);
+  return total;
+}
+
+}  // namespace hamilton
