@@ -11,13 +11,6 @@ namespace hamilton {
 
 namespace {
 
-struct Cell {
-  int frames = 0;  // frames with a blob in the cell
-  int last_frame = -1;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  int blobs = 0;
-};
-
 int64_t Key(int64_t x, int64_t y) { return (x << 32) ^ (y & 0xffffffff); }
 
 }  // namespace
@@ -45,40 +38,53 @@ std::vector<Centroid> ReflectionMask::Apply(const std::vector<Centroid>& frame) 
 
 ReflectionMask FindStaticReflections(const CameraCentroids& take,
                                      const ReflectionMaskOptions& options) {
+  StaticSpotGrid grid(options);
+  grid.Add(0, take);
+  return grid.Mask(static_cast<int>(take.frames.size()));
+}
+
+StaticSpotGrid::StaticSpotGrid(const ReflectionMaskOptions& options) : options_(options) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), problem);
-  std::unordered_map<int64_t, Cell> cells;
-  for (size_t f = 0; f < take.frames.size(); ++f)
-    for (const Centroid& c : take.frames[f]) {
-      const int64_t x = static_cast<int64_t>(std::floor(c.pixel.x() / options.cell_px));
-      const int64_t y = static_cast<int64_t>(std::floor(c.pixel.y() / options.cell_px));
-      Cell& cell = cells[Key(x, y)];
-      if (cell.last_frame != static_cast<int>(f)) ++cell.frames;
-      cell.last_frame = static_cast<int>(f);
+}
+
+void StaticSpotGrid::Add(int first_frame, const CameraCentroids& frames) {
+  for (size_t i = 0; i < frames.frames.size(); ++i) {
+    const int f = first_frame + static_cast<int>(i);
+    for (const Centroid& c : frames.frames[i]) {
+      const int64_t x = static_cast<int64_t>(std::floor(c.pixel.x() / options_.cell_px));
+      const int64_t y = static_cast<int64_t>(std::floor(c.pixel.y() / options_.cell_px));
+      Cell& cell = cells_[Key(x, y)];
+      if (cell.last_frame != f) ++cell.frames;
+      cell.last_frame = f;
       cell.sum += c.pixel;
       ++cell.blobs;
     }
+  }
+}
+
+ReflectionMask StaticSpotGrid::Mask(int num_frames) const {
   ReflectionMask mask;
-  mask.radius_px = options.mask_radius_px;
-  const double min_frames = options.min_share * static_cast<double>(take.frames.size());
+  mask.radius_px = options_.mask_radius_px;
+  const double min_frames = options_.min_share * static_cast<double>(num_frames);
   // Cells in key order, so that the mask does not depend on the hash map's order.
   std::vector<int64_t> keys;
-  for (const auto& entry : cells) keys.push_back(entry.first);
+  for (const auto& entry : cells_) keys.push_back(entry.first);
   std::sort(keys.begin(), keys.end());
   for (const int64_t key : keys) {
-    const Cell& cell = cells.at(key);
+    const Cell& cell = cells_.at(key);
     if (cell.blobs == 0) continue;
     const Eigen::Vector2d center = cell.sum / cell.blobs;
-    const int64_t x = static_cast<int64_t>(std::floor(center.x() / options.cell_px));
-    const int64_t y = static_cast<int64_t>(std::floor(center.y() / options.cell_px));
+    const int64_t x = static_cast<int64_t>(std::floor(center.x() / options_.cell_px));
+    const int64_t y = static_cast<int64_t>(std::floor(center.y() / options_.cell_px));
     // The 3 x 3 block around the cell: a reflection's noise may spread it over a cell border.
     int frames = 0;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int blobs = 0;
     for (int64_t dx = -1; dx <= 1; ++dx)
       for (int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells.find(Key(x + dx, y + dy));
-        if (it == cells.end()) continue;
+        const auto it = cells_.find(Key(x + dx, y + dy));
+        if (it == cells_.end()) continue;
         frames += it->second.frames;
         sum += it->second.sum;
         blobs += it->second.blobs;
@@ -87,7 +93,7 @@ ReflectionMask FindStaticReflections(const CameraCentroids& take,
     const Eigen::Vector2d mean = sum / blobs;
     bool known = false;
     for (const Eigen::Vector2d& c : mask.centers)
-      known = known || (c - mean).norm() < options.cell_px;
+      known = known || (c - mean).norm() < options_.cell_px;
     if (!known) mask.centers.push_back(mean);
   }
   return mask;

@@ -4,7 +4,9 @@
 // in a grid; a 3 x 3 block of cells that holds a blob in at least min_share of the frames is a
 // reflection, masked at its mean position.
 
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,5 +33,27 @@ struct ReflectionMask {
 // Throws std::invalid_argument on invalid options.
 ReflectionMask FindStaticReflections(const CameraCentroids& take,
                                      const ReflectionMaskOptions& options);
+
+// The same a piece of the take at a time, for takes too long to hold (docs/streaming.md): the grid
+// is bounded by the image, not by the take. Adding every frame in order and calling Mask() gives
+// FindStaticReflections' mask exactly.
+class StaticSpotGrid {
+ public:
+  explicit StaticSpotGrid(const ReflectionMaskOptions& options);
+  // Adds frames first_frame, first_frame + 1, ... (frames must come in increasing order).
+  void Add(int first_frame, const CameraCentroids& frames);
+  // The mask of the frames added, for a take of num_frames frames.
+  ReflectionMask Mask(int num_frames) const;
+
+ private:
+  struct Cell {
+    int frames = 0;  // frames with a blob in the cell
+    int last_frame = -1;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int blobs = 0;
+  };
+  ReflectionMaskOptions options_;
+  std::unordered_map<int64_t, Cell> cells_;
+};
 
 }  // namespace hamilton

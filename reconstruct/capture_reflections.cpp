@@ -43,7 +43,16 @@ std::vector<ReflectionMask> FindCaptureReflections(const Rig& rig,
   if (!options.enabled) return spots;
   for (size_t c = 0; c < centroids.size(); ++c)
     spots[c] = FindStaticReflections(centroids[c], options.mask);
-  std::vector<ReflectionMask> masks(centroids.size());
+  return MasksFromStaticSpots(rig, spots, options, summary);
+}
+
+std::vector<ReflectionMask> MasksFromStaticSpots(const Rig& rig,
+                                                 const std::vector<ReflectionMask>& spots,
+                                                 const CaptureReflectionOptions& options,
+                                                 CaptureReflectionSummary* summary) {
+  CheckArgument(spots.size() == rig.cameras.size(),
+                "MasksFromStaticSpots: one spot list per rig camera is needed");
+  std::vector<ReflectionMask> masks(spots.size());
   CaptureReflectionSummary s;
   for (size_t c = 0; c < spots.size(); ++c) {
     masks[c].radius_px = spots[c].radius_px;

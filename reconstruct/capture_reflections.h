@@ -39,6 +39,14 @@ std::vector<ReflectionMask> FindCaptureReflections(const Rig& rig,
                                                    const CaptureReflectionOptions& options,
                                                    CaptureReflectionSummary* summary = nullptr);
 
+// The masks from each camera's static spots (FindStaticReflections or StaticSpotGrid of
+// centroids[c] with options.mask): the spots that meet another camera's are still markers and
+// stay unmasked. FindCaptureReflections is FindStaticReflections per camera, then this.
+std::vector<ReflectionMask> MasksFromStaticSpots(const Rig& rig,
+                                                 const std::vector<ReflectionMask>& spots,
+                                                 const CaptureReflectionOptions& options,
+                                                 CaptureReflectionSummary* summary = nullptr);
+
 // The centroids that the masks leave, camera by camera (masks[c] for centroids[c]).
 std::vector<CameraCentroids> ApplyReflectionMasks(const std::vector<CameraCentroids>& centroids,
                                                   const std::vector<ReflectionMask>& masks,

@@ -36,9 +36,6 @@ void AddCounts(const ReconstructSummary& w, ReconstructSummary* total, PointTota
   points->views += w.mean_views_per_point * window_points;
   points->residual += w.mean_residual_px * window_points;
   points->samples += w.labelled_share * window_points;
-  total->reflections.reflections += w.reflections.reflections;
-  total->reflections.still_markers += w.reflections.still_markers;
-  total->reflections.masked_centroids += w.reflections.masked_centroids;
   total->ghost_points += w.ghost_points;
   total->track_rays.points_dropped += w.track_rays.points_dropped;
   total->track_rays.tracks_dropped += w.track_rays.tracks_dropped;
@@ -94,6 +91,24 @@ long CountCentroids(const std::vector<CameraCentroids>& centroids, int first, in
   return n;
 }
 
+// The first pass: the static reflections of the whole take, a window's core at a time.
+std::vector<ReflectionMask> TakeReflectionMasks(const Rig& rig, int num_frames,
+                                                const std::vector<WindowSpan>& spans,
+                                                const OpenCentroids& open,
+                                                const CaptureReflectionOptions& options,
+                                                CaptureReflectionSummary* summary) {
+  std::vector<ReflectionMask> spots(rig.cameras.size());
+  if (!options.enabled) return spots;
+  std::vector<StaticSpotGrid> grids(rig.cameras.size(), StaticSpotGrid(options.mask));
+  const CentroidRange read = open();
+  for (const WindowSpan& span : spans) {
+    const std::vector<CameraCentroids> core = read(span.core_first, span.core_frames());
+    for (size_t c = 0; c < grids.size(); ++c) grids[c].Add(span.core_first, core[c]);
+  }
+  for (size_t c = 0; c < grids.size(); ++c) spots[c] = grids[c].Mask(num_frames);
+  return MasksFromStaticSpots(rig, spots, options, summary);
+}
+
 void CountSamples(const MarkerTrajectories& chunk, PointTotals* p) {
   for (float r : chunk.residuals) p->valid += r >= 0.0f ? 1 : 0;
   p->slots += static_cast<long>(chunk.residuals.size());
@@ -102,7 +117,7 @@ void CountSamples(const MarkerTrajectories& chunk, PointTotals* p) {
 }  // namespace
 
 ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double rate_hz,
-                                       const Skeleton& skeleton, const CentroidRange& centroids,
+                                       const Skeleton& skeleton, const OpenCentroids& centroids,
                                        const TrajectoryChunkSink& sink,
                                        const ReconstructOptions& options,
                                        const WindowOptions& window,
@@ -120,23 +135,32 @@ ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double ra
   total.frames = num_frames;
   total.cameras = static_cast<int>(rig.cameras.size());
   total.labelled = true;
+  if (progress) progress("reflections", 0.0);
+  const std::vector<ReflectionMask> masks = TakeReflectionMasks(
+      rig, num_frames, spans, centroids, options.reflections, &total.reflections);
+  ReconstructOptions window_options = options;
+  window_options.reflections.enabled = false;  // masked with the take's masks instead
   PointTotals points;
+  const CentroidRange read = centroids();
   for (size_t k = 0; k < spans.size(); ++k) {
     const WindowSpan& span = spans[k];
     if (progress) progress("windows", static_cast<double>(k) / spans.size());
-    const std::vector<CameraCentroids> read =
-        centroids(span.read_first, span.read_end - span.read_first);
+    const std::vector<CameraCentroids> raw = read(span.read_first, span.read_end - span.read_first);
+    const std::vector<CameraCentroids> masked = ApplyReflectionMasks(raw, masks);
+    const int core_offset = span.core_first - span.read_first;
+    total.centroids += CountCentroids(raw, core_offset, span.core_frames());
+    total.reflections.masked_centroids += CountCentroids(raw, core_offset, span.core_frames()) -
+                                          CountCentroids(masked, core_offset, span.core_frames());
     const Rig window_rig = RigAtFrame(rig, total.bump_check.changes, span.read_first);
     ReconstructSummary w;
-    const MarkerTrajectories out = Reconstruct(window_rig, read, rate_hz, &skeleton, options, &w);
-    total.centroids += CountCentroids(read, span.core_first - span.read_first, span.core_frames());
+    const MarkerTrajectories out =
+        Reconstruct(window_rig, masked, rate_hz, &skeleton, window_options, &w);
     if (k == 0) total.labelling = w.labelling;
     AddCounts(w, &total, &points);
     AddBumpCheck(w.bump_check, span, &total.bump_check);
     AppendWindowLabels(w.labels, span, &total.labels);
     AppendWindowFills(w.gap_fill.fills, span, &total.gap_fill.fills);
-    MarkerTrajectories chunk =
-        SliceFrames(out, span.core_first - span.read_first, span.core_frames());
+    MarkerTrajectories chunk = SliceFrames(out, core_offset, span.core_frames());
     chunk.first_frame = span.core_first;
     CountSamples(chunk, &points);
     total.markers = chunk.num_markers();

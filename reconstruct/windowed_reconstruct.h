@@ -11,8 +11,10 @@
 // the overlap buys is that tracking and labelling near a boundary see the frames beyond it, so
 // that a window's core gets the labels and points the whole-take run gives (tests/reconstruct/
 // windowed_reconstruct_test.cpp compares the two). Statistics over the take (reflection masks,
-// the bump check's noise floors) are each window's own; a camera change found in a window's core
-// is carried into every later window's rig.
+// the bump check's noise floors) are each window's own, except the static reflections: a first
+// pass over the whole take finds them (core/reflection_mask.h StaticSpotGrid, bounded by the
+// image), so the masks are the whole-take run's. A camera change found in a window's core is
+// carried into every later window's rig.
 
 #include <functional>
 #include <string>
@@ -40,8 +42,12 @@ struct WindowOptions {
   int OverlapFrames(double rate_hz) const;
 };
 
-// Frames [first, first + count) of every rig camera (centroids[c] of rig camera c).
+// Frames [first, first + count) of every rig camera (centroids[c] of rig camera c), asked for in
+// increasing ranges (a range may overlap the one before).
 using CentroidRange = std::function<std::vector<CameraCentroids>(int first, int count)>;
+// Opens the take's centroids for one pass from its first frame (a take is read twice: once for
+// the reflection masks, once to reconstruct).
+using OpenCentroids = std::function<CentroidRange()>;
 // Receives a window's core frames, in take order; chunk.first_frame is the take frame of its first
 // sample.
 using TrajectoryChunkSink = std::function<void(const MarkerTrajectories& chunk)>;
@@ -49,10 +55,11 @@ using TrajectoryChunkSink = std::function<void(const MarkerTrajectories& chunk)>
 // Reconstructs a take of num_frames frames window by window. `skeleton` must hold markers and
 // options.drop_unlabelled be true (std::invalid_argument otherwise). The summary adds the windows'
 // counts (overlap frames count in both windows they belong to; means are weighted by the frames
-// each window reconstructed); labels, fills and camera changes are in take frames, stitched;
-// labelling is the first window's; seconds and frames_per_second are the whole run's.
+// each window reconstructed); centroids, coverage and the reflections are the take's; labels,
+// fills and camera changes are in take frames, stitched; labelling is the first window's; seconds
+// and frames_per_second are the whole run's, reading included.
 ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double rate_hz,
-                                       const Skeleton& skeleton, const CentroidRange& centroids,
+                                       const Skeleton& skeleton, const OpenCentroids& centroids,
                                        const TrajectoryChunkSink& sink,
                                        const ReconstructOptions& options = {},
                                        const WindowOptions& window = {},

@@ -109,18 +109,21 @@ ReconstructSummary ReconstructTakeWindowed(const SessionPaths& paths, const Sess
   const Skeleton skeleton = ReadSkeletonToml(paths.skeleton_toml());
   CheckInput(!skeleton.markers.empty(), paths.skeleton_toml().string(), "",
              "a take reconstructed window by window needs the skeleton's marker set");
-  std::vector<std::unique_ptr<CentroidStreamReader>> readers;
-  for (const std::string& name : session.cameras)
-    readers.push_back(std::make_unique<CentroidStreamReader>(paths.capture_csv(name), frames));
-  const CentroidRange read = [&](int first, int count) {
-    std::vector<CameraCentroids> out;
-    for (auto& reader : readers) out.push_back(reader->Read(first, count));
-    return out;
+  // Each pass reads the files from their start with readers of its own.
+  const OpenCentroids open = [&]() -> CentroidRange {
+    auto readers = std::make_shared<std::vector<std::unique_ptr<CentroidStreamReader>>>();
+    for (const std::string& name : session.cameras)
+      readers->push_back(std::make_unique<CentroidStreamReader>(paths.capture_csv(name), frames));
+    return [readers](int first, int count) {
+      std::vector<CameraCentroids> out;
+      for (auto& reader : *readers) out.push_back(reader->Read(first, count));
+      return out;
+    };
   };
   std::filesystem::create_directories(paths.results());
   StreamingResults results(paths);
   ReconstructSummary summary = ReconstructWindowed(
-      rig, frames, session.rate_hz, skeleton, read,
+      rig, frames, session.rate_hz, skeleton, open,
       [&](const MarkerTrajectories& chunk) { results.Append(chunk); }, options, window, progress);
   results.Finish();
   WriteRecords(paths, rig, &summary);

@@ -1,6 +1,8 @@
 // FindStaticReflections: a blob at the same place in most frames is masked, moving blobs are not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/reflection_mask.h"
 
 namespace hamilton {
@@ -37,6 +39,30 @@ TEST(ReflectionMask, ABlobInFewFramesIsNotAReflection) {
   ReflectionMaskOptions options;
   options.min_share = 0.0;
   EXPECT_THROW(FindStaticReflections(take, options), std::invalid_argument);
+}
+
+// A take added to StaticSpotGrid in pieces gives FindStaticReflections' mask exactly; a spot
+// present in 60 % of the take but in few frames of a piece is still found.
+TEST(ReflectionMask, SpotGridInPiecesIsTheWholeTakesMask) {
+  CameraCentroids take;
+  for (int f = 0; f < 300; ++f) {
+    std::vector<Centroid>& frame = take.frames.emplace_back();
+    frame.push_back({Eigen::Vector2d(3.0 * f, 2.0 * f + 10.0), 2.0});
+    if (f < 180) frame.push_back({Eigen::Vector2d(700.2 + 0.01 * (f % 7), 80.9), 2.5});
+  }
+  const ReflectionMask whole = FindStaticReflections(take, {});
+  ASSERT_EQ(whole.centers.size(), 1u);
+  StaticSpotGrid grid({});
+  for (int first = 0; first < 300; first += 70) {
+    CameraCentroids piece;
+    piece.frames.assign(take.frames.begin() + first,
+                        take.frames.begin() + std::min(300, first + 70));
+    grid.Add(first, piece);
+  }
+  const ReflectionMask pieces = grid.Mask(300);
+  ASSERT_EQ(pieces.centers.size(), 1u);
+  EXPECT_EQ(pieces.centers[0], whole.centers[0]);
+  EXPECT_EQ(pieces.radius_px, whole.radius_px);
 }
 
 }  // namespace

@@ -42,12 +42,14 @@ MarkerTrajectories Windowed(const Take& take, const WindowOptions& window,
                             ReconstructSummary* summary, std::vector<int>* chunk_firsts) {
   const int frames = static_cast<int>(take.centroids[0].frames.size());
   MarkerTrajectories joined;
-  const CentroidRange read = [&](int first, int count) {
-    std::vector<CameraCentroids> out(take.centroids.size());
-    for (size_t c = 0; c < out.size(); ++c)
-      out[c].frames.assign(take.centroids[c].frames.begin() + first,
-                           take.centroids[c].frames.begin() + first + count);
-    return out;
+  const OpenCentroids open = [&]() -> CentroidRange {
+    return [&](int first, int count) {
+      std::vector<CameraCentroids> out(take.centroids.size());
+      for (size_t c = 0; c < out.size(); ++c)
+        out[c].frames.assign(take.centroids[c].frames.begin() + first,
+                             take.centroids[c].frames.begin() + first + count);
+      return out;
+    };
   };
   const TrajectoryChunkSink sink = [&](const MarkerTrajectories& chunk) {
     chunk_firsts->push_back(chunk.first_frame);
@@ -62,7 +64,7 @@ MarkerTrajectories Windowed(const Take& take, const WindowOptions& window,
                                chunk.camera_masks.end());
   };
   *summary =
-      ReconstructWindowed(take.rig, frames, take.rate_hz, take.skeleton, read, sink, {}, window);
+      ReconstructWindowed(take.rig, frames, take.rate_hz, take.skeleton, open, sink, {}, window);
   return joined;
 }
 
@@ -111,6 +113,9 @@ TEST(WindowedReconstruct, SmallWindowsGiveTheWholeTakesLabelsAndPoints) {
   EXPECT_EQ(summary.frames, whole_summary.frames);
   EXPECT_EQ(summary.centroids, whole_summary.centroids);
   EXPECT_NEAR(summary.coverage, whole_summary.coverage, 1e-12);
+  // The take's static spots (here markers standing still in the T-pose), found in a first pass.
+  EXPECT_EQ(summary.reflections.reflections, whole_summary.reflections.reflections);
+  EXPECT_EQ(summary.reflections.masked_centroids, whole_summary.reflections.masked_centroids);
 }
 
 TEST(WindowedReconstruct, MarkerHiddenAcrossABoundaryKeepsItsLabel) {

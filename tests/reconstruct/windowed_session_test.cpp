@@ -17,10 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // `tiny` with the true rig and, when `skeleton`, the true skeleton (this tests the windowing).
-fs::path TinySession(const std::string& name, bool skeleton = true) {
+fs::path TinySession(const fs::path& dir, bool skeleton = true) {
   SyntheticSessionOptions options = SyntheticPreset("tiny");
   options.seed = 5;
-  const fs::path dir = testing::TempDir() / name;
   WriteSyntheticSession(GenerateSyntheticSession(options), dir);
   fs::copy_file(dir / "truth" / "rig.toml", dir / "rig.toml");
   if (skeleton) fs::copy_file(dir / "truth" / "skeleton.toml", dir / "skeleton.toml");
@@ -42,7 +41,8 @@ WindowOptions SmallWindows() {
 }
 
 TEST(WindowedSession, LongTakeWindowByWindowGivesTheWholeTakesResults) {
-  const fs::path whole = TinySession("whole"), windowed = TinySession("windowed");
+  const fs::path temp = testing::TempDir();  // one per test: a second call would empty it
+  const fs::path whole = TinySession(temp / "whole"), windowed = TinySession(temp / "windowed");
   const ReconstructSummary expected = ReconstructSession(whole);
   const WindowedSessionSummary got = ReconstructSessionWindowed(windowed, {}, SmallWindows());
   EXPECT_EQ(got.windows, 3);
@@ -69,7 +69,8 @@ TEST(WindowedSession, LongTakeWindowByWindowGivesTheWholeTakesResults) {
 }
 
 TEST(WindowedSession, TakeWithinTheWindowIsByteForByteReconstructSession) {
-  const fs::path whole = TinySession("whole"), windowed = TinySession("windowed");
+  const fs::path temp = testing::TempDir();  // one per test: a second call would empty it
+  const fs::path whole = TinySession(temp / "whole"), windowed = TinySession(temp / "windowed");
   ReconstructSession(whole);
   const WindowedSessionSummary got = ReconstructSessionWindowed(windowed);  // 60 s windows
   EXPECT_EQ(got.windows, 1);
@@ -79,7 +80,7 @@ TEST(WindowedSession, TakeWithinTheWindowIsByteForByteReconstructSession) {
 }
 
 TEST(WindowedSession, LongTakeWithoutAMarkerSetGoesTheWholeTakeWay) {
-  const fs::path dir = TinySession("unlabelled", /*skeleton=*/false);
+  const fs::path dir = TinySession(testing::TempDir() / "unlabelled", /*skeleton=*/false);
   const WindowedSessionSummary got = ReconstructSessionWindowed(dir, {}, SmallWindows());
   EXPECT_EQ(got.windows, 1);
   EXPECT_NE(got.whole_take_reason.find("skeleton.toml"), std::string::npos)
