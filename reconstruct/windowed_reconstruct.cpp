@@ -102,11 +102,19 @@ std::vector<ReflectionMask> TakeReflectionMasks(const Rig& rig, int num_frames,
   std::vector<StaticSpotGrid> grids(rig.cameras.size(), StaticSpotGrid(options.mask));
   const CentroidRange read = open();
   for (const WindowSpan& span : spans) {
-    const std::vector<CameraCentroids> core = read(span.core_first, span.core_frames());
+    const std::vector<CameraCentroids> core =
+        read(span.core_first, span.core_frames(), span.core_end);
     for (size_t c = 0; c < grids.size(); ++c) grids[c].Add(span.core_first, core[c]);
   }
   for (size_t c = 0; c < grids.size(); ++c) spots[c] = grids[c].Mask(num_frames);
   return MasksFromStaticSpots(rig, spots, options, summary);
+}
+
+void ApplyMasksInPlace(const std::vector<ReflectionMask>& masks,
+                       std::vector<CameraCentroids>* centroids) {
+  for (size_t c = 0; c < centroids->size(); ++c)
+    if (!masks[c].centers.empty())
+      for (std::vector<Centroid>& frame : (*centroids)[c].frames) frame = masks[c].Apply(frame);
 }
 
 void CountSamples(const MarkerTrajectories& chunk, PointTotals* p) {
@@ -145,16 +153,19 @@ ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double ra
   for (size_t k = 0; k < spans.size(); ++k) {
     const WindowSpan& span = spans[k];
     if (progress) progress("windows", static_cast<double>(k) / spans.size());
-    const std::vector<CameraCentroids> raw = read(span.read_first, span.read_end - span.read_first);
-    const std::vector<CameraCentroids> masked = ApplyReflectionMasks(raw, masks);
+    const int next_first = k + 1 < spans.size() ? spans[k + 1].read_first : num_frames;
+    std::vector<CameraCentroids> window_centroids =
+        read(span.read_first, span.read_end - span.read_first, next_first);
     const int core_offset = span.core_first - span.read_first;
-    total.centroids += CountCentroids(raw, core_offset, span.core_frames());
-    total.reflections.masked_centroids += CountCentroids(raw, core_offset, span.core_frames()) -
-                                          CountCentroids(masked, core_offset, span.core_frames());
+    const long core_centroids = CountCentroids(window_centroids, core_offset, span.core_frames());
+    ApplyMasksInPlace(masks, &window_centroids);  // one copy of the window, not two
+    total.centroids += core_centroids;
+    total.reflections.masked_centroids +=
+        core_centroids - CountCentroids(window_centroids, core_offset, span.core_frames());
     const Rig window_rig = RigAtFrame(rig, total.bump_check.changes, span.read_first);
     ReconstructSummary w;
     const MarkerTrajectories out =
-        Reconstruct(window_rig, masked, rate_hz, &skeleton, window_options, &w);
+        Reconstruct(window_rig, window_centroids, rate_hz, &skeleton, window_options, &w);
     if (k == 0) total.labelling = w.labelling;
     AddCounts(w, &total, &points);
     AddBumpCheck(w.bump_check, span, &total.bump_check);

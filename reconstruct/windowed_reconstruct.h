@@ -43,8 +43,11 @@ struct WindowOptions {
 };
 
 // Frames [first, first + count) of every rig camera (centroids[c] of rig camera c), asked for in
-// increasing ranges (a range may overlap the one before).
-using CentroidRange = std::function<std::vector<CameraCentroids>(int first, int count)>;
+// increasing ranges; no later call asks for a frame before next_first (a range may overlap the
+// one before from there on), so a source may hand the frames before it over instead of keeping
+// them.
+using CentroidRange =
+    std::function<std::vector<CameraCentroids>(int first, int count, int next_first)>;
 // Opens the take's centroids for one pass from its first frame (a take is read twice: once for
 // the reflection masks, once to reconstruct).
 using OpenCentroids = std::function<CentroidRange()>;

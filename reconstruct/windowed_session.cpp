@@ -114,9 +114,9 @@ ReconstructSummary ReconstructTakeWindowed(const SessionPaths& paths, const Sess
     auto readers = std::make_shared<std::vector<std::unique_ptr<CentroidStreamReader>>>();
     for (const std::string& name : session.cameras)
       readers->push_back(std::make_unique<CentroidStreamReader>(paths.capture_csv(name), frames));
-    return [readers](int first, int count) {
+    return [readers](int first, int count, int next_first) {
       std::vector<CameraCentroids> out;
-      for (auto& reader : *readers) out.push_back(reader->Read(first, count));
+      for (auto& reader : *readers) out.push_back(reader->Read(first, count, next_first));
       return out;
     };
   };

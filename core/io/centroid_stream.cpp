@@ -71,16 +71,20 @@ void CentroidStreamReader::Forget(int before_frame) {
   }
 }
 
-CameraCentroids CentroidStreamReader::Read(int first_frame, int count) {
+CameraCentroids CentroidStreamReader::Read(int first_frame, int count, int keep_from) {
   CheckArgument(first_frame >= buffer_first_ && count >= 0,
                 "CentroidStreamReader: ranges must not go back");
-  Forget(first_frame);
   const int end = first_frame + count;
+  if (keep_from < 0) keep_from = first_frame;
+  CheckArgument(keep_from >= first_frame, "CentroidStreamReader: keep_from before the range");
+  Forget(first_frame);
   while (!at_end() && last_frame_ < end) ReadBlock();
   CameraCentroids out;
   out.frames.resize(static_cast<size_t>(count));
+  const int handed = std::min(keep_from, end) - first_frame;  // frames no later call asks for
   for (int f = 0; f < count && static_cast<size_t>(f) < buffer_.size(); ++f)
-    out.frames[f] = buffer_[f];
+    out.frames[f] = f < handed ? std::move(buffer_[f]) : buffer_[f];
+  Forget(std::min(keep_from, end));
   return out;
 }
 

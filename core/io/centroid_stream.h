@@ -27,8 +27,9 @@ class CentroidStreamReader {
   CentroidStreamReader(const std::filesystem::path& path, int num_frames,
                        size_t block_bytes = size_t{1} << 20);
   // Frames [first_frame, first_frame + count) (frames without rows are empty). first_frame must not
-  // be below an earlier call's first_frame.
-  CameraCentroids Read(int first_frame, int count);
+  // be below an earlier call's keep_from: the frames before keep_from are handed over (moved out),
+  // the others copied and kept for the next call. keep_from -1: first_frame (all kept).
+  CameraCentroids Read(int first_frame, int count, int keep_from = -1);
   // 1 + the largest frame with a row read so far (the file's frame count once at_end()).
   int frames_seen() const { return last_frame_ + 1; }
   bool at_end() const { return eof_ && pending_.empty(); }
@@ -36,8 +37,8 @@ class CentroidStreamReader {
   void ReadToEnd(int keep_from);
 
  private:
-  void ReadBlock();  // parses the next block of whole lines into buffer_
-  void Forget(int before_frame);
+  void ReadBlock();               // parses the next block of whole lines into buffer_
+  void Forget(int before_frame);  // drops the frames before before_frame
 
   std::string path_;
   std::ifstream in_;

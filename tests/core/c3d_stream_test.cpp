@@ -7,6 +7,7 @@
 
 #include "core/io/c3d.h"
 #include "core/io/c3d_stream.h"
+#include "tests/core/trajectories_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -16,23 +17,7 @@ namespace fs = std::filesystem;
 
 // Residuals up to 2.55 mm, so that WriteC3dTrajectories chooses the stream's 0.01 mm step too.
 MarkerTrajectories RandomTrajectories(int markers, int frames, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
-  std::uniform_real_distribution<float> residual(0.0001f, 0.00254f);
-  std::uniform_int_distribution<int> mask(0, 127);
-  MarkerTrajectories t;
-  t.rate_hz = 240.0;
-  t.first_frame = 0;
-  for (int m = 0; m < markers; ++m) t.labels.push_back("M" + std::to_string(m));
-  t.Resize(frames);
-  for (int f = 0; f < frames; ++f)
-    for (int m = 0; m < markers; ++m) {
-      const int kind = (f * 7 + m * 3) % 10;
-      if (kind == 0) continue;  // missing
-      const Eigen::Vector3d p(coordinate(rng), coordinate(rng), coordinate(rng) + 3.0);
-      t.Set(f, m, p, kind == 1 ? 0.0f : residual(rng), static_cast<uint8_t>(mask(rng)));
-    }
-  return t;
+  return testing::RandomTrajectories(markers, frames, seed, 0.00254f, 0);
 }
 
 MarkerTrajectories Frames(const MarkerTrajectories& t, int first, int count) {

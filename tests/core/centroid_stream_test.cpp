@@ -63,6 +63,17 @@ TEST(CentroidStream, OverlappingRangesReadAsTheWholeFile) {
   EXPECT_EQ(reader.frames_seen(), static_cast<int>(whole.frames.size()));
 }
 
+// Frames before keep_from are handed over and forgotten; the ones after it are kept.
+TEST(CentroidStream, HandsOverTheFramesNoLaterRangeNeeds) {
+  const fs::path path = testing::TempDir() / "cam.csv";
+  WriteCentroidCsv(path, RandomCentroids(100, 6));
+  const CameraCentroids whole = ReadCentroidCsv(path, 100);
+  CentroidStreamReader reader(path, 100);
+  ExpectSameFrames(whole, 0, reader.Read(0, 60, 50));
+  ExpectSameFrames(whole, 50, reader.Read(50, 50, 100));
+  EXPECT_THROW(reader.Read(40, 10), std::invalid_argument);  // handed over already
+}
+
 TEST(CentroidStream, ReadToEndCountsTheFrames) {
   const fs::path path = testing::TempDir() / "cam.csv";
   CameraCentroids c = RandomCentroids(40, 2);

@@ -43,7 +43,7 @@ MarkerTrajectories Windowed(const Take& take, const WindowOptions& window,
   const int frames = static_cast<int>(take.centroids[0].frames.size());
   MarkerTrajectories joined;
   const OpenCentroids open = [&]() -> CentroidRange {
-    return [&](int first, int count) {
+    return [&](int first, int count, int /*next_first*/) {
       std::vector<CameraCentroids> out(take.centroids.size());
       for (size_t c = 0; c < out.size(); ++c)
         out[c].frames.assign(take.centroids[c].frames.begin() + first,
