@@ -214,8 +214,12 @@ std::vector<SessionSubject> SessionSubjects(const SyntheticSessionOptions& optio
   std::vector<SessionSubject> subjects;
   for (int k = 0; k < options.subjects; ++k) {
     const std::string name = SubjectName(k);
-    subjects.push_back({options.model, "static_" + name, name, name, "skeleton_" + name + ".toml",
-                        "subject_" + name + ".toml"});
+    subjects.push_back({.model = options.model,
+                        .static_take = "static_" + name,
+                        .name = name,
+                        .prefix = name,
+                        .skeleton = "skeleton_" + name + ".toml",
+                        .measurements = "subject_" + name + ".toml"});
   }
   return subjects;
 }
