@@ -116,8 +116,9 @@ TEST(SessionToml, SubjectArrayRoundTripsWithDefaultsFromTheName) {
   SessionConfig session;
   session.rate_hz = 120.0;
   session.cameras = {"cam_01", "cam_02"};
-  session.subjects = {{"humanoid", "static_S1", "S1", "S1", "skeleton_S1.toml", "subject_S1.toml"},
-                      {"cgm1", "trials/s2.c3d", "S2", "Bob", "bob.toml", "bob_subject.toml"}};
+  session.subjects = {
+      {"humanoid", "static_S1", {}, "S1", "S1", "skeleton_S1.toml", "subject_S1.toml"},
+      {"cgm1", "trials/s2.c3d", {"s2_hips.c3d"}, "S2", "Bob", "bob.toml", "bob_subject.toml"}};
   WriteSessionToml(dir / "session.toml", session);
   const SessionConfig back = ReadSessionToml(dir / "session.toml");
   EXPECT_FALSE(back.subject.has_value());
@@ -129,6 +130,7 @@ TEST(SessionToml, SubjectArrayRoundTripsWithDefaultsFromTheName) {
     EXPECT_EQ(back.subjects[k].static_take, session.subjects[k].static_take);
     EXPECT_EQ(back.subjects[k].skeleton, session.subjects[k].skeleton);
     EXPECT_EQ(back.subjects[k].measurements, session.subjects[k].measurements);
+    EXPECT_EQ(back.subjects[k].functional, session.subjects[k].functional);
   }
   WriteText(dir / "short.toml",
             "[session]\nrate_hz = 100.0\ncameras = [\"a\", \"b\"]\n"
