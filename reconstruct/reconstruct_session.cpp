@@ -3,20 +3,16 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
 #include "core/io/c3d.h"
-#include "core/io/fills_csv.h"
-#include "core/io/labels_csv.h"
-#include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "core/parallel.h"
 #include "core/session.h"
 #include "reconstruct/label_confidence.h"
-#include "reconstruct/reconstruction_figures.h"
+#include "reconstruct/session_records.h"
 #include "reconstruct/undistort.h"
 
 namespace hamilton {
@@ -217,13 +213,8 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
   if (options.bump_check.enabled)
     s.bump_check = CheckAndRepairBumps(rig, masked, options, progress, &frames, &ghosts_per_frame);
   s.ghost_points = 0;
-  s.ghosts_per_second.assign(static_cast<size_t>(std::ceil(num_frames / rate_hz)), 0);
-  for (int f = 0; f < num_frames; ++f) {
-    s.ghost_points += ghosts_per_frame[f];
-    const size_t second =
-        std::min(static_cast<size_t>(f / rate_hz), s.ghosts_per_second.size() - 1);
-    s.ghosts_per_second[second] += ghosts_per_frame[f];
-  }
+  for (int g : ghosts_per_frame) s.ghost_points += g;
+  s.ghosts_per_frame = ghosts_per_frame;
   if (progress) progress("tracking", 0.0);
   TrackingSummary tracking_summary;
   const std::vector<Track> tracks =
@@ -349,26 +340,9 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   summary.images = images;  // Reconstruct fills the rest of the summary
   trajectories.first_frame = 0;
   std::filesystem::create_directories(paths.results());
-  summary.c3d_path = paths.markers_c3d();
-  summary.trc_path = paths.markers_trc();
-  WriteC3dTrajectories(summary.c3d_path, trajectories);
-  WriteTrc(summary.trc_path, trajectories);
-  summary.fills_path = paths.fills_csv();
-  WriteFillsCsv(summary.fills_path, summary.gap_fill.fills);
-  summary.labels_path = paths.labels_csv();
-  WriteLabelsCsv(summary.labels_path, summary.labels);
-  const std::filesystem::path rig_changes = paths.results() / "rig_changes.toml";
-  if (summary.bump_check.ran) {
-    summary.rig_changes_path = rig_changes;
-    WriteRigChangesToml(rig_changes, ToRigChanges(rig, summary.bump_check.changes),
-                        "cameras that moved during the capture, found by hamilton reconstruct;\n"
-                        "rig.toml is unchanged (docs/bumped_cameras.md)");
-  } else {
-    std::filesystem::remove(rig_changes);  // a stale result of an earlier run with the check on
-  }
-  summary.figures_path = paths.results() / "reconstruction.toml";
-  WriteReconstructionToml(summary.figures_path,
-                          ToReconstructionFigures(summary, session.cameras, session.rate_hz));
+  WriteC3dTrajectories(paths.markers_c3d(), trajectories);
+  WriteTrc(paths.markers_trc(), trajectories);
+  WriteReconstructionRecords(paths, session, rig, &summary);
   return summary;
 }
 

@@ -66,8 +66,8 @@ struct ReconstructSummary {
   double mean_views_per_point = 0.0;
   double mean_residual_px = 0.0;  // mean RMS reprojection error of the points, pixels
   CaptureReflectionSummary reflections;
-  long ghost_points = 0;                // points dropped as ghosts (reconstruct/ghost_filter.h)
-  std::vector<long> ghosts_per_second;  // ghost points dropped in second 0, 1, ... of the take
+  long ghost_points = 0;              // points dropped as ghosts (reconstruct/ghost_filter.h)
+  std::vector<int> ghosts_per_frame;  // ghost points dropped in each frame of the take
   TrackRaySummary track_rays;
   int tracks = 0;  // tracks made by the tracker
   int labelled_tracks = 0;

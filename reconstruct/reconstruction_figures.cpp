@@ -1,6 +1,9 @@
 // Summary -> results/reconstruction.toml figures (reconstruct/reconstruction_figures.h).
 #include "reconstruct/reconstruction_figures.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
 
 namespace hamilton {
@@ -50,7 +53,13 @@ ReconstructionFigures ToReconstructionFigures(const ReconstructSummary& s,
     f.cameras.push_back({camera_names[c], At(s.camera_centroids, c, n, "centroid"),
                          At(s.reflections.camera_reflections, c, n, "reflection"),
                          At(s.reflections.camera_masked_centroids, c, n, "masked-centroid")});
-  f.ghosts_per_second = s.ghosts_per_second;
+  if (!s.ghosts_per_frame.empty() && rate_hz > 0.0) {
+    f.ghosts_per_second.assign(static_cast<size_t>(std::ceil(s.ghosts_per_frame.size() / rate_hz)),
+                               0);
+    for (size_t frame = 0; frame < s.ghosts_per_frame.size(); ++frame)
+      f.ghosts_per_second[std::min(static_cast<size_t>(frame / rate_hz),
+                                   f.ghosts_per_second.size() - 1)] += s.ghosts_per_frame[frame];
+  }
   return f;
 }
 

@@ -36,7 +36,6 @@ void AddCounts(const ReconstructSummary& w, ReconstructSummary* total, PointTota
   points->views += w.mean_views_per_point * window_points;
   points->residual += w.mean_residual_px * window_points;
   points->samples += w.labelled_share * window_points;
-  total->ghost_points += w.ghost_points;
   total->track_rays.points_dropped += w.track_rays.points_dropped;
   total->track_rays.tracks_dropped += w.track_rays.tracks_dropped;
   total->track_rays.tracks_split += w.track_rays.tracks_split;
@@ -84,11 +83,38 @@ void Finalise(const PointTotals& p, ReconstructSummary* s) {
   CountFills(&s->gap_fill);
 }
 
-long CountCentroids(const std::vector<CameraCentroids>& centroids, int first, int count) {
-  long n = 0;
-  for (const CameraCentroids& camera : centroids)
-    for (int f = first; f < first + count; ++f) n += static_cast<long>(camera.frames[f].size());
+// Each camera's centroids in frames [first, first + count).
+std::vector<long> CountCentroids(const std::vector<CameraCentroids>& centroids, int first,
+                                 int count) {
+  std::vector<long> n(centroids.size(), 0);
+  for (size_t c = 0; c < centroids.size(); ++c)
+    for (int f = first; f < first + count; ++f)
+      n[c] += static_cast<long>(centroids[c].frames[f].size());
   return n;
+}
+
+// Adds a window core's per-camera centroids read and masked to the take's.
+void AddCentroidCounts(const std::vector<long>& read, const std::vector<long>& kept,
+                       ReconstructSummary* total) {
+  std::vector<long>& masked = total->reflections.camera_masked_centroids;
+  total->camera_centroids.resize(read.size(), 0);
+  masked.resize(read.size(), 0);
+  for (size_t c = 0; c < read.size(); ++c) {
+    total->camera_centroids[c] += read[c];
+    total->centroids += read[c];
+    masked[c] += read[c] - kept[c];
+    total->reflections.masked_centroids += read[c] - kept[c];
+  }
+}
+
+// The ghosts of a window's core frames (the overlap's are the neighbouring cores').
+void AddCoreGhosts(const std::vector<int>& window_ghosts, int core_offset, int core_frames,
+                   ReconstructSummary* total) {
+  for (int f = core_offset; f < core_offset + core_frames; ++f) {
+    const int ghosts = f < static_cast<int>(window_ghosts.size()) ? window_ghosts[f] : 0;
+    total->ghosts_per_frame.push_back(ghosts);
+    total->ghost_points += ghosts;
+  }
 }
 
 // The first pass: the static reflections of the whole take, a window's core at a time.
@@ -157,17 +183,18 @@ ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double ra
     std::vector<CameraCentroids> window_centroids =
         read(span.read_first, span.read_end - span.read_first, next_first);
     const int core_offset = span.core_first - span.read_first;
-    const long core_centroids = CountCentroids(window_centroids, core_offset, span.core_frames());
+    const std::vector<long> core_read =
+        CountCentroids(window_centroids, core_offset, span.core_frames());
     ApplyMasksInPlace(masks, &window_centroids);  // one copy of the window, not two
-    total.centroids += core_centroids;
-    total.reflections.masked_centroids +=
-        core_centroids - CountCentroids(window_centroids, core_offset, span.core_frames());
+    AddCentroidCounts(core_read, CountCentroids(window_centroids, core_offset, span.core_frames()),
+                      &total);
     const Rig window_rig = RigAtFrame(rig, total.bump_check.changes, span.read_first);
     ReconstructSummary w;
     const MarkerTrajectories out =
         Reconstruct(window_rig, window_centroids, rate_hz, &skeleton, window_options, &w);
     if (k == 0) total.labelling = w.labelling;
     AddCounts(w, &total, &points);
+    AddCoreGhosts(w.ghosts_per_frame, core_offset, span.core_frames(), &total);
     AddBumpCheck(w.bump_check, span, &total.bump_check);
     AppendWindowLabels(w.labels, span, &total.labels);
     AppendWindowFills(w.gap_fill.fills, span, &total.gap_fill.fills);

@@ -7,12 +7,10 @@
 #include "core/error.h"
 #include "core/io/c3d_stream.h"
 #include "core/io/centroid_stream.h"
-#include "core/io/fills_csv.h"
-#include "core/io/labels_csv.h"
-#include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
 #include "core/io/trc_stream.h"
 #include "core/session.h"
+#include "reconstruct/session_records.h"
 
 namespace hamilton {
 
@@ -64,28 +62,6 @@ class StreamingResults {
   std::unique_ptr<TrcStreamWriter> trc_;
 };
 
-void WriteRecords(const SessionPaths& paths, const Rig& rig, ReconstructSummary* summary) {
-  summary->c3d_path = paths.markers_c3d();
-  summary->trc_path = paths.markers_trc();
-  summary->fills_path = paths.fills_csv();
-  WriteFillsCsv(summary->fills_path, summary->gap_fill.fills);
-  summary->labels_path = paths.labels_csv();
-  WriteLabelsCsv(summary->labels_path, summary->labels);
-  const std::filesystem::path rig_changes = paths.results() / "rig_changes.toml";
-  if (!summary->bump_check.ran) {
-    std::filesystem::remove(rig_changes);  // a stale result of an earlier run with the check on
-    return;
-  }
-  summary->rig_changes_path = rig_changes;
-  WriteRigChangesToml(rig_changes, ToRigChanges(rig, summary->bump_check.changes),
-                      "cameras that moved during the capture, found by hamilton reconstruct\n"
-                      "window by window; rig.toml is unchanged (docs/bumped_cameras.md)");
-}
-
-}  // namespace
-
-namespace {
-
 // Why the take goes the whole-take way; "" when it can go window by window.
 std::string WholeTakeReason(const SessionPaths& paths, const SessionConfig& session,
                             const ReconstructOptions& options) {
@@ -126,7 +102,7 @@ ReconstructSummary ReconstructTakeWindowed(const SessionPaths& paths, const Sess
       rig, frames, session.rate_hz, skeleton, open,
       [&](const MarkerTrajectories& chunk) { results.Append(chunk); }, options, window, progress);
   results.Finish();
-  WriteRecords(paths, rig, &summary);
+  WriteReconstructionRecords(paths, session, rig, &summary);
   return summary;
 }
 

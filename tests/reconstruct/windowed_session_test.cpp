@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/io/c3d.h"
+#include "core/io/reconstruction_toml.h"
 #include "core/io/trc.h"
 #include "reconstruct/windowed_session.h"
 #include "synthetic/synthetic_session.h"
@@ -66,6 +67,23 @@ TEST(WindowedSession, LongTakeWindowByWindowGivesTheWholeTakesResults) {
   EXPECT_TRUE(fs::exists(windowed / "results" / "labels.csv"));
   EXPECT_TRUE(fs::exists(windowed / "results" / "fills.csv"));
   EXPECT_TRUE(fs::exists(windowed / "results" / "rig_changes.toml"));
+  // What was found is counted over the window cores, so it is the whole take's.
+  const ReconstructionFigures a = ReadReconstructionToml(whole / "results" / "reconstruction.toml");
+  const ReconstructionFigures b =
+      ReadReconstructionToml(windowed / "results" / "reconstruction.toml");
+  EXPECT_EQ(b.frames, a.frames);
+  EXPECT_EQ(b.centroids, a.centroids);
+  EXPECT_EQ(b.reflections, a.reflections);
+  EXPECT_EQ(b.masked_centroids, a.masked_centroids);
+  EXPECT_EQ(b.ghost_points, a.ghost_points);
+  EXPECT_EQ(b.ghosts_per_second, a.ghosts_per_second);
+  ASSERT_EQ(b.cameras.size(), a.cameras.size());
+  for (size_t c = 0; c < a.cameras.size(); ++c) {
+    EXPECT_EQ(b.cameras[c].name, a.cameras[c].name);
+    EXPECT_EQ(b.cameras[c].centroids, a.cameras[c].centroids);
+    EXPECT_EQ(b.cameras[c].reflections, a.cameras[c].reflections);
+    EXPECT_EQ(b.cameras[c].masked_centroids, a.cameras[c].masked_centroids);
+  }
 }
 
 TEST(WindowedSession, TakeWithinTheWindowIsByteForByteReconstructSession) {
