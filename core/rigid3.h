@@ -32,4 +32,17 @@ struct Rigid3d {
   Eigen::Vector3d InverseTranslation() const { return -(rotation.conjugate() * translation); }
 };
 
+// [v]_x, the matrix of v x (.): Skew(v) * w == v.cross(w).
+inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
+// The essential matrix of a relative pose, [t]_x R: x_b^T E x_a = 0 for the normalised image
+// points x_a, x_b of one world point in cameras a and b.
+inline Eigen::Matrix3d EssentialMatrix(const Rigid3d& b_from_a) {
+  return Skew(b_from_a.translation) * b_from_a.RotationMatrix();
+}
+
 }  // namespace hamilton

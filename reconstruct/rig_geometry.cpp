@@ -15,10 +15,7 @@ RigGeometry ComputeRigGeometry(const Rig& rig) {
     for (int b = a + 1; b < n; ++b) {
       const Rigid3d b_from_a =
           rig.cameras[b].cam_from_world * rig.cameras[a].cam_from_world.Inverse();
-      const Eigen::Vector3d& t = b_from_a.translation;
-      Eigen::Matrix3d cross;
-      cross << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-      geometry.essential[static_cast<size_t>(a) * n + b] = cross * b_from_a.RotationMatrix();
+      geometry.essential[static_cast<size_t>(a) * n + b] = EssentialMatrix(b_from_a);
     }
   return geometry;
 }

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/rigid3.h"
 #include "core/skeleton.h"
 #include "solve/joint_limit_cost.h"
 
@@ -49,13 +50,6 @@ void ComputeChainFrames(const Skeleton& skeleton, const Eigen::Vector3d& root_tr
 Eigen::Matrix<double, 3, Eigen::Dynamic> MarkerJacobian(const Skeleton& skeleton,
                                                         const ChainFrames& frames, int marker,
                                                         Eigen::Vector3d* position);
-
-// [v]_x: the matrix of v x (.).
-inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
 
 // q <- exp(R_wp^T w) q, normalised: the step of the tangent space above.
 Eigen::Quaterniond ApplyWorldRotationStep(const Eigen::Matrix3d& parent_rotation,

@@ -8,12 +8,6 @@ namespace hamilton {
 
 namespace {
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
 Eigen::Vector3d Homogeneous(const Camera& camera, const Eigen::Vector2d& pixel) {
   return camera.UndistortToNormalized(pixel).homogeneous();
 }
@@ -41,10 +35,6 @@ std::optional<std::vector<Eigen::Vector2d>> IdentifyShortWand(
   if (num_markers == 2 && (markers[1] - markers[0]).norm() < options.min_length_px)
     return std::nullopt;
   return markers;
-}
-
-Eigen::Matrix3d EssentialFromPose(const Rigid3d& b_from_a) {
-  return Skew(b_from_a.translation) * b_from_a.rotation.toRotationMatrix();
 }
 
 std::optional<bool> EndsSwapped(const Camera& a, const Camera& b, const Eigen::Matrix3d& E,
@@ -98,7 +88,7 @@ WandSightings OrderTwoMarkerSightings(const std::vector<Camera>& cameras,
       if (r == static_cast<int>(c)) continue;
       const Rigid3d c_from_r = cameras[c].cam_from_world * cameras[r].cam_from_world.Inverse();
       const std::optional<bool> swap =
-          EndsSwapped(cameras[r], cameras[c], EssentialFromPose(c_from_r), sightings[r].at(frame),
+          EndsSwapped(cameras[r], cameras[c], EssentialMatrix(c_from_r), sightings[r].at(frame),
                       ends, margin_px);
       if (swap)
         ordered[c].emplace(frame, *swap ? std::vector<Eigen::Vector2d>{ends[1], ends[0]} : ends);

@@ -26,9 +26,6 @@ namespace hamilton {
 std::optional<std::vector<Eigen::Vector2d>> IdentifyShortWand(
     const std::vector<Centroid>& blobs, int num_markers, const WandIdentificationOptions& options);
 
-// The essential matrix E of a relative pose: x_b^T E x_a = 0 for normalised points.
-Eigen::Matrix3d EssentialFromPose(const Rigid3d& b_from_a);
-
 // Whether camera b's two ends must be swapped to match camera a's (end i of a is end i of b):
 // the ordering whose epipolar distances under `E` (pixels, summed over both ends and both images)
 // are smaller, when they are smaller by at least `margin_px`; nullopt when the two orderings are

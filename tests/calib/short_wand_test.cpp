@@ -55,7 +55,7 @@ TEST(ShortWand, TheWandIsTheFramesOnlyBlobs) {
 TEST(ShortWand, EndsAreSwappedWhenTheyDisagree) {
   const std::vector<Camera> cameras = Ring(2);
   const Rigid3d b_from_a = cameras[1].cam_from_world * cameras[0].cam_from_world.Inverse();
-  const Eigen::Matrix3d E = EssentialFromPose(b_from_a);
+  const Eigen::Matrix3d E = EssentialMatrix(b_from_a);
   const Eigen::Vector3d p0(0.1, -0.2, 1.1), p1 = p0 + 0.5 * Eigen::Vector3d(0.6, 0.0, 0.8);
   const auto a = Project(cameras[0], p0, p1);
   const auto b = Project(cameras[1], p0, p1);

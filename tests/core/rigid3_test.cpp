@@ -27,5 +27,26 @@ TEST(Rigid3d, CompositionAppliesRightOperandFirst) {
   EXPECT_MATRIX_NEAR((c_from_b * b_from_a) * p, Eigen::Vector3d(1, 1, 1), 1e-12);
 }
 
+TEST(Rigid3d, SkewIsTheCrossProduct) {
+  const Eigen::Vector3d v(0.3, -1.2, 2.5), w(-0.7, 0.4, 1.1);
+  EXPECT_MATRIX_NEAR(Skew(v) * w, v.cross(w), 1e-15);
+  EXPECT_MATRIX_NEAR(Skew(v).transpose(), -Skew(v), 0.0);
+}
+
+TEST(Rigid3d, EssentialMatrixHoldsTheEpipolarConstraint) {
+  const Rigid3d b_from_a(
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 1, -0.3).normalized())),
+      Eigen::Vector3d(-1.5, 0.2, 0.4));
+  const Eigen::Matrix3d E = EssentialMatrix(b_from_a);
+  for (const Eigen::Vector3d& in_a : {Eigen::Vector3d(0.1, 0.2, 3.0),
+                                      Eigen::Vector3d(-0.8, 0.5, 4.5), Eigen::Vector3d(1, 1, 2)}) {
+    const Eigen::Vector3d in_b = b_from_a * in_a;
+    const Eigen::Vector3d xa = in_a / in_a.z(), xb = in_b / in_b.z();
+    EXPECT_NEAR(xb.dot(E * xa), 0.0, 1e-14);
+    // Off the epipolar line: not zero.
+    EXPECT_GT(std::abs((xb + Eigen::Vector3d(0.05, 0.0, 0.0)).dot(E * xa)), 1e-4);
+  }
+}
+
 }  // namespace
 }  // namespace hamilton
