@@ -68,6 +68,8 @@ std::string WholeTakeReason(const SessionPaths& paths, const SessionConfig& sess
   for (const std::string& name : session.cameras)
     if (!std::filesystem::exists(paths.capture_csv(name)))
       return "capture/" + name + ".csv is still to be detected from images";
+  if (!session.subjects.empty())
+    return "several subjects ([[subject]]): their labels are not stitched across windows yet";
   if (!std::filesystem::exists(paths.skeleton_toml()))
     return "no skeleton.toml: unlabelled columns differ between windows";
   if (!options.drop_unlabelled)
