@@ -43,7 +43,8 @@ struct SynthFlags {
   int wand_markers = 0;
   // Two subjects (docs/two_subjects.md).
   int subjects = 1;
-  bool long_take = false;  // --long: the capture take written a chunk at a time
+  bool long_take = false;   // --long: the capture take written a chunk at a time
+  bool functional = false;  // --functional: a range-of-motion take of the hips and knees
 };
 
 // The capture-condition flags over the preset's options.
@@ -166,6 +167,7 @@ void RunSynth(const SynthFlags& flags) {
   }
   // Subjects in the volume at once (docs/two_subjects.md).
   options.subjects = flags.subjects;
+  options.functional_take.enabled = flags.functional;
   CheckInput(flags.subjects == 1 || !flags.images, "--subjects", "",
              "several subjects are written as centroid files only (no --images)");
   CheckOptions(options);
@@ -181,6 +183,7 @@ void RunSynth(const SynthFlags& flags) {
 
   if (flags.long_take) {
     CheckInput(flags.subjects == 1, "--long", "", "a long take holds one subject (no --subjects)");
+    CheckInput(!flags.functional, "--long", "", "a long take has no functional take");
     RunLongSynth(flags, options);
     return;
   }
@@ -220,6 +223,12 @@ void RunSynth(const SynthFlags& flags) {
         "  wand take %d frames, %zu centroids; L-frame %d frames; first focal guess %.1f px\n",
         options.wand.num_frames, written.wand_centroids, options.lframe_frames,
         session.config.focal_px.value_or(0.0));
+  if (options.functional_take.enabled)
+    std::printf(
+        "  functional take %zu frames (%.2f s): star-arcs, circumduction and knee flexion "
+        "of each leg -> %s/<cam>.csv\n",
+        session.functional_poses.size(), options.functional_take.DurationS(),
+        options.functional_take.take.c_str());
   for (const CameraBump& bump : options.capture.bumps)
     std::printf("  %s bumped by %g deg (about its x axis) from frame %d: truth/bumps.toml\n",
                 session.rig.cameras[bump.camera].name.c_str(), bump.degrees, bump.from_frame);
@@ -297,6 +306,11 @@ void RegisterSynth(CLI::App& app) {
                   "session.toml [[subject]] tables (docs/two_subjects.md)")
       ->capture_default_str()
       ->check(CLI::Range(1, 4));
+  cmd->add_flag("--functional", flags->functional,
+                "also record a functional take (functional/<cam>.csv, named by session.toml\n"
+                "[subject].functional): each hip through five 30-deg star-arcs and a 25-deg\n"
+                "circumduction, each knee flexed to 70 deg twice; `hamilton run` then finds the\n"
+                "hips and knees by SCoRE (docs/subject_calibration.md)");
   cmd->add_flag("--long", flags->long_take,
                 "write the capture take a minute at a time without holding it (hour-long takes;\n"
                 "truth/ then holds no per-frame truth; docs/streaming.md)");

@@ -53,6 +53,11 @@ std::string SyntheticSessionOptions::Check() const {
   if (subjects < 1 || subjects > 4) return "subjects must be in [1, 4]";
   if (subjects > 1 && !(static_take.duration_s > 0.0 && humanoid.medial_markers))
     return "several subjects need a static take each (static_take.duration_s > 0, medial markers)";
+  if (functional_take.enabled &&
+      !(subjects == 1 && static_take.duration_s > 0.0 && humanoid.medial_markers))
+    return "a functional take needs one subject with a static take (and the medial markers)";
+  if (functional_take.enabled && functional_take.take == static_take.take)
+    return "the functional take's folder must differ from the static take's";
   for (const auto& [what, problem] : {std::pair<const char*, std::string>{"rig", rig.Check()},
                                       {"humanoid", humanoid.Check()},
                                       {"walk", walk.Check()},
@@ -60,7 +65,8 @@ std::string SyntheticSessionOptions::Check() const {
                                       {"calibration", calibration.Check()},
                                       {"capture", capture.Check()},
                                       {"wand", wand.Check()},
-                                      {"static_take", static_take.Check()}})
+                                      {"static_take", static_take.Check()},
+                                      {"functional_take", functional_take.Check()}})
     if (!problem.empty()) return std::string(what) + ": " + problem;
   return "";
 }
@@ -280,6 +286,13 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
                             options.seed ^ 0x5354415449435eedull);
     session.subject = HumanoidMeasurements(session.humanoid, 2.0 * options.capture.marker_radius_m);
   }
+  if (options.functional_take.enabled) {
+    session.functional_poses =
+        FunctionalPoses(session.humanoid.skeleton, options.functional_take, options.rate_hz);
+    session.functional_take =
+        GenerateCaptureTake(session.rig, session.humanoid, session.functional_poses,
+                            options.capture, options.seed ^ 0x46554e4354494f4eull);
+  }
 
   SessionConfig& config = session.config;
   config.name = options.name;
@@ -290,6 +303,7 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
   if (options.board_take) config.board = options.board;
   if (has_static && options.subjects == 1)
     config.subject = SessionSubject{options.model, options.static_take.take};
+  if (options.functional_take.enabled) config.subject->functional = {options.functional_take.take};
   if (has_static && options.subjects > 1) config.subjects = SessionSubjects(options);
   if (options.wand_take) {
     config.wand_markers_m = options.wand.markers_m;
@@ -396,6 +410,23 @@ void WriteSubjectsFiles(const SyntheticSession& session, const SessionPaths& pat
   }
 }
 
+// The functional take's centroids (also in an image session, as the static take's) and its true
+// poses, truth/functional_joints.csv.
+void WriteFunctionalTake(const SyntheticSession& session, const SessionPaths& paths,
+                         const Note& note) {
+  for (size_t c = 0; c < session.rig.cameras.size(); ++c) {
+    const fs::path path =
+        paths.static_csv(session.options.functional_take.take, session.rig.cameras[c].name);
+    WriteCentroidCsv(path, session.functional_take.centroids[c]);
+    note(path);
+  }
+  JointsTake joints;
+  for (const Segment& s : session.humanoid.skeleton.segments) joints.segments.push_back(s.name);
+  joints.poses = session.functional_poses;
+  WriteJointsCsv(paths.truth() / "functional_joints.csv", joints);
+  note(paths.truth() / "functional_joints.csv");
+}
+
 }  // namespace
 
 SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, const fs::path& dir,
@@ -408,6 +439,7 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
   WriteSessionToml(paths.session_toml(), session.config);
   note(paths.session_toml());
   WriteSubjectsFiles(session, paths, note);
+  if (session.options.functional_take.enabled) WriteFunctionalTake(session, paths, note);
 
   SyntheticWriteSummary summary;
   for (size_t c = 0; c < session.rig.cameras.size(); ++c) {

@@ -17,6 +17,7 @@
 #include "core/trajectories.h"
 #include "synthetic/board_take.h"
 #include "synthetic/capture.h"
+#include "synthetic/functional_take.h"
 #include "synthetic/humanoid.h"
 #include "synthetic/motion.h"
 #include "synthetic/rig_generator.h"
@@ -42,6 +43,10 @@ struct SyntheticSessionOptions {
   // them, and subject.toml holds the lab's measurements (synthetic/humanoid_measurements.h), when
   // the humanoid carries the medial markers its model needs and static.duration_s > 0.
   StaticTakeOptions static_take;
+  // A functional (range-of-motion) take of the hips and knees beside the static take,
+  // <functional_take.take>/<camera>.csv, named by session.toml [subject].functional, with its
+  // true poses in truth/functional_joints.csv (functional_take.enabled; one subject only).
+  FunctionalTakeOptions functional_take;
   std::string model = "humanoid";
   WalkOptions walk;
   // Subjects in the volume at once (docs/two_subjects.md): 1, or up to 4. Subject k (from 0) has
@@ -95,19 +100,21 @@ void ApplyHardConditions(SyntheticSessionOptions* options);
 
 struct SyntheticSession {
   SyntheticSessionOptions options;
-  SessionConfig config;                    // session.toml
-  Rig rig;                                 // the true rig (truth/rig.toml)
-  Humanoid humanoid;                       // the true subject: truth/skeleton.toml
-  std::vector<SkeletonPose> poses;         // the true motion, one pose per capture frame
-  std::vector<SkeletonPose> static_poses;  // the static take's (truth/static_joints.csv)
-  CaptureTake static_take;                 // static/<camera>.csv (empty without a static take)
-  SubjectMeasurements subject;             // subject.toml (empty without a static take)
-  MarkerTrajectories markers;              // the true marker positions (truth/markers.trc)
-  BoardTake calibration;                   // calibration/<camera>.corners.csv
-  BoardTake floor;                         // calibration/floor/<camera>.corners.csv
-  WandTake wand;                           // calibration/wand/<camera>.csv (when options.wand_take)
-  std::vector<CameraCentroids> lframe;     // calibration/lframe/<camera>.csv (likewise)
-  CaptureTake capture;                     // capture/<camera>.csv
+  SessionConfig config;                        // session.toml
+  Rig rig;                                     // the true rig (truth/rig.toml)
+  Humanoid humanoid;                           // the true subject: truth/skeleton.toml
+  std::vector<SkeletonPose> poses;             // the true motion, one pose per capture frame
+  std::vector<SkeletonPose> static_poses;      // the static take's (truth/static_joints.csv)
+  CaptureTake static_take;                     // static/<camera>.csv (empty without a static take)
+  std::vector<SkeletonPose> functional_poses;  // truth/functional_joints.csv (when enabled)
+  CaptureTake functional_take;                 // functional/<camera>.csv (likewise)
+  SubjectMeasurements subject;                 // subject.toml (empty without a static take)
+  MarkerTrajectories markers;                  // the true marker positions (truth/markers.trc)
+  BoardTake calibration;                       // calibration/<camera>.corners.csv
+  BoardTake floor;                             // calibration/floor/<camera>.corners.csv
+  WandTake wand;                        // calibration/wand/<camera>.csv (when options.wand_take)
+  std::vector<CameraCentroids> lframe;  // calibration/lframe/<camera>.csv (likewise)
+  CaptureTake capture;                  // capture/<camera>.csv
   // With options.subjects > 1: subjects 2, 3, ... (the fields above hold subject 1, "S1"); each as
   // the fields above (its static take in static_<name>/, measurements in subject_<name>.toml,
   // truth in truth/<name>/).
