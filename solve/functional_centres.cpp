@@ -95,6 +95,43 @@ std::string TrialNames(const std::vector<FunctionalTrial>& trials) {
   return JoinNames(names);
 }
 
+// One score point over the trials: its centre in `centres` (parent frame) unless a hinge's trials
+// do not flex it. The static pose is evaluated with the centres found so far, so that a knee's
+// parent frame (the thigh's, its origin the hip) has the functional hip.
+void ScorePoint(const Model& model, const ModelPoint& p, const Cgm1Subject& subject,
+                const PointSet& static_means, const std::vector<FunctionalTrial>& trials,
+                const ScoreOptions& options, std::map<std::string, Eigen::Vector3d>* centres,
+                FunctionalCentreSummary* s) {
+  Cgm1Subject so_far = subject;
+  so_far.functional_centres = *centres;
+  PointSet points = static_means;
+  const SegmentFrames frames = EvaluateModel(model, so_far, &points);
+  const std::optional<Eigen::Vector3d> fallback = points.Find(p.name);
+  std::vector<Rigid3d> parent, child;
+  PooledMotion(p, trials, *s, static_means, ChildReference(s->child_markers, static_means, trials),
+               &parent, &child);
+  if (p.hinge) {
+    CheckInput(fallback.has_value(), TrialNames(trials), "SCoRE " + p.name,
+               "the static trial does not give the fallback " + p.name + " (the hinge's guess)");
+    s->score = ScoreHingeCentre(parent, child, *fallback, options);
+    if (!s->score.ok) {  // a trial of the hips alone: the knee keeps its fallback
+      s->not_functional_because = s->score.message;
+      return;
+    }
+  } else {
+    s->score = ScoreJointCentre(parent, child, options);
+    if (!s->score.ok) throw InputError(TrialNames(trials), "SCoRE " + p.name, s->score.message);
+  }
+  const auto frame = frames.find(p.segment);
+  CheckInput(frame != frames.end(), TrialNames(trials), "SCoRE " + p.name,
+             "the static trial does not give " + p.segment + "'s frame");
+  s->functional = true;
+  s->from_fallback_mm = fallback ? (s->score.centre_in_parent - *fallback).norm() * 1e3
+                                 : std::numeric_limits<double>::quiet_NaN();
+  (*centres)[p.name] =
+      frame->second.axes.transpose() * (s->score.centre_in_parent - frame->second.origin);
+}
+
 }  // namespace
 
 std::vector<std::optional<Rigid3d>> SegmentMotion(const MarkerTrajectories& trial,
@@ -126,34 +163,19 @@ std::vector<FunctionalCentreSummary> FindFunctionalCentres(
     const Model& model, const Cgm1Subject& subject, const PointSet& static_means,
     const std::vector<FunctionalTrial>& trials, const ScoreOptions& options,
     std::map<std::string, Eigen::Vector3d>* centres) {
-  PointSet points = static_means;
-  const SegmentFrames frames = EvaluateModel(model, subject, &points);
   std::vector<FunctionalCentreSummary> out;
-  for (const ModelPoint& p : model.points) {
-    if (p.method != PointMethod::kScore) continue;
+  for (int node : model.order) {  // each point after what it uses
+    if (node < 0 || model.points[node].method != PointMethod::kScore) continue;
+    const ModelPoint& p = model.points[node];
     FunctionalCentreSummary s;
     s.point = p.name;
     s.parent = p.segment;
     s.child = p.child;
+    s.hinge = p.hinge;
     s.fallback = MethodName(p.fallback[0].method);
     s.parent_markers = ScoreMarkers(model, p, true);
     s.child_markers = ScoreMarkers(model, p, false);
-    if (!trials.empty()) {
-      std::vector<Rigid3d> parent, child;
-      PooledMotion(p, trials, s, static_means,
-                   ChildReference(s.child_markers, static_means, trials), &parent, &child);
-      s.score = ScoreJointCentre(parent, child, options);
-      if (!s.score.ok) throw InputError(TrialNames(trials), "SCoRE " + p.name, s.score.message);
-      const auto frame = frames.find(p.segment);
-      CheckInput(frame != frames.end(), TrialNames(trials), "SCoRE " + p.name,
-                 "the static trial does not give " + p.segment + "'s frame");
-      s.functional = true;
-      const std::optional<Eigen::Vector3d> fallback = points.Find(p.name);
-      s.from_fallback_mm = fallback ? (s.score.centre_in_parent - *fallback).norm() * 1e3
-                                    : std::numeric_limits<double>::quiet_NaN();
-      (*centres)[p.name] =
-          frame->second.axes.transpose() * (s.score.centre_in_parent - frame->second.origin);
-    }
+    if (!trials.empty()) ScorePoint(model, p, subject, static_means, trials, options, centres, &s);
     out.push_back(s);
   }
   return out;
@@ -162,14 +184,18 @@ std::vector<FunctionalCentreSummary> FindFunctionalCentres(
 std::string FormatFunctionalCentres(const std::vector<FunctionalCentreSummary>& summaries) {
   std::ostringstream out;
   for (const FunctionalCentreSummary& s : summaries) {
-    char line[300];
+    char line[400];
     if (s.functional)
       std::snprintf(line, sizeof(line),
-                    "  %-6s SCoRE (%s / %s): %d frames, residual %.2f mm RMS, rotation ranges "
+                    "  %-6s SCoRE%s (%s / %s): %d frames, residual %.2f mm RMS, rotation ranges "
                     "%.1f, %.1f, %.1f deg; %.1f mm from %s\n",
-                    s.point.c_str(), s.parent.c_str(), s.child.c_str(), s.score.frames,
-                    s.score.residual_rms_mm, s.score.range_deg[0], s.score.range_deg[1],
-                    s.score.range_deg[2], s.from_fallback_mm, s.fallback.c_str());
+                    s.point.c_str(), s.hinge ? " hinge" : "", s.parent.c_str(), s.child.c_str(),
+                    s.score.frames, s.score.residual_rms_mm, s.score.range_deg[0],
+                    s.score.range_deg[1], s.score.range_deg[2], s.from_fallback_mm,
+                    s.fallback.c_str());
+    else if (!s.not_functional_because.empty())
+      std::snprintf(line, sizeof(line), "  %-6s %s, the model's fallback (functional trials: %s)\n",
+                    s.point.c_str(), s.fallback.c_str(), s.not_functional_because.c_str());
     else
       std::snprintf(line, sizeof(line), "  %-6s %s, the model's fallback (no functional trial)\n",
                     s.point.c_str(), s.fallback.c_str());

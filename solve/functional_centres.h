@@ -29,8 +29,11 @@ struct FunctionalTrial {
 struct FunctionalCentreSummary {
   std::string point, parent, child;
   bool functional = false;  // false: built by its fallback (no functional trial was given)
-  std::string fallback;     // the fallback's method, e.g. "davis"
-  ScoreSummary score;       // when functional
+  bool hinge = false;       // the model's `hinge`: ScoreHingeCentre (a knee)
+  // A hinge whose trials do not flex it keeps its fallback: why (empty otherwise).
+  std::string not_functional_because;
+  std::string fallback;  // the fallback's method, e.g. "davis"
+  ScoreSummary score;    // when functional
   // How far, at the static pose, the SCoRE centre is from where the fallback puts it, mm; NaN
   // when the fallback could not be built there.
   double from_fallback_mm = 0.0;
@@ -54,7 +57,9 @@ std::vector<std::string> ScoreMarkers(const Model& model, const ModelPoint& poin
 // pose), `subject` its resolved measurements (to build the parent's anatomical frame there).
 // Returns the centres by point name (parent anatomical frame, metres) in `centres` and one summary
 // per score point. InputError naming the trials when a segment lacks three markers in them, or
-// when their motion is too small (options) to fix the centre.
+// when their motion is too small (options) to fix the centre; a hinge point (a knee) with too
+// little flexion keeps its fallback instead, and its summary says why. Points are found in the
+// model's order, each in the static pose built with the centres found before it.
 std::vector<FunctionalCentreSummary> FindFunctionalCentres(
     const Model& model, const Cgm1Subject& subject, const PointSet& static_means,
     const std::vector<FunctionalTrial>& trials, const ScoreOptions& options,

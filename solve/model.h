@@ -53,6 +53,10 @@ struct ModelPoint {
   // kChord: the rotation offset (a measurement, radians, times rotate_sign), or "" for none.
   std::string rotate_parameter;
   double rotate_sign = 1.0;
+  // kChord: the ankle ab/adduction offset turning the centre about the marker (a computed
+  // measurement, radians, times abadd_sign; solve/pig_geometry.h AbAddRotatedCentre), or "".
+  std::string abadd_parameter;
+  double abadd_sign = 1.0;
   // kMidpoint: a marker that is the point itself when a trial has it (Plug-in Gait's single
   // sacral marker SACR for the midpoint of LPSI and RPSI); it may stand in for the `inputs`
   // markers, which a trial with it may lack (solve/model_alternatives.h). "" when none.
@@ -63,6 +67,9 @@ struct ModelPoint {
   std::string child;
   std::vector<std::string> parent_markers, child_markers;
   std::vector<ModelPoint> fallback;
+  // kScore `hinge = true` (a knee): the functional axis, the centre on it nearest the fallback's
+  // (solve/score_joint_centre.h ScoreHingeCentre); trials that do not flex it leave the fallback.
+  bool hinge = false;
   int line = 0;
 };
 

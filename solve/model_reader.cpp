@@ -97,6 +97,10 @@ ModelPoint ReadPointBody(const Table& t, const std::string& name, int line) {
     if (!p.rotate_parameter.empty()) CheckParameter(t, "rotate", p.rotate_parameter);
     p.rotate_sign = t.OptionalDouble("rotate_sign").value_or(1.0);
     if (p.rotate_sign != 1.0 && p.rotate_sign != -1.0) t.Fail("rotate_sign", "want 1 or -1");
+    p.abadd_parameter = t.OptionalString("abadd").value_or("");
+    if (!p.abadd_parameter.empty()) CheckParameter(t, "abadd", p.abadd_parameter);
+    p.abadd_sign = t.OptionalDouble("abadd_sign").value_or(1.0);
+    if (p.abadd_sign != 1.0 && p.abadd_sign != -1.0) t.Fail("abadd_sign", "want 1 or -1");
   } else if (method == "davis") {
     p.method = PointMethod::kDavis;
     p.segment = t.String("segment");
@@ -146,6 +150,7 @@ void ReadScorePoint(const Table& t, ModelPoint* p) {
   p->child = t.String("child");
   if (t.Has("parent_markers")) p->parent_markers = t.Strings("parent_markers");
   if (t.Has("child_markers")) p->child_markers = t.Strings("child_markers");
+  p->hinge = t.OptionalBool("hinge").value_or(false);
   const std::optional<Table> fallback = t.OptionalSubTable("fallback");
   if (!fallback) t.Fail("fallback", "missing: the construction used without --functional");
   if (fallback->OptionalString("method").value_or("") == "score")

@@ -44,6 +44,8 @@ std::string ScoreOptions::Check() const {
   if (!(min_second_range_deg >= 0.0 && min_second_range_deg < 180.0))
     return "min_second_range_deg must be in [0, 180)";
   if (min_frames < 3) return "min_frames must be >= 3";
+  if (!(min_hinge_range_deg >= 0.0 && min_hinge_range_deg < 180.0))
+    return "min_hinge_range_deg must be in [0, 180)";
   return "";
 }
 
@@ -74,8 +76,11 @@ std::array<double, 3> PrincipalRotationRanges(const std::vector<Eigen::Quaternio
   return range;
 }
 
-ScoreSummary ScoreJointCentre(const std::vector<Rigid3d>& parent, const std::vector<Rigid3d>& child,
-                              const ScoreOptions& options) {
+namespace {
+
+// Frames and principal ranges; a message when the frames are too few.
+ScoreSummary MeasureMotion(const std::vector<Rigid3d>& parent, const std::vector<Rigid3d>& child,
+                           const ScoreOptions& options) {
   if (const std::string problem = options.Check(); !problem.empty())
     throw std::invalid_argument("ScoreOptions: " + problem);
   if (parent.size() != child.size())
@@ -86,22 +91,36 @@ ScoreSummary ScoreJointCentre(const std::vector<Rigid3d>& parent, const std::vec
   for (size_t f = 0; f < parent.size(); ++f)
     relative.push_back(parent[f].rotation.conjugate() * child[f].rotation);
   out.range_deg = PrincipalRotationRanges(relative);
-  if (out.frames < options.min_frames) {
+  if (out.frames < options.min_frames)
     out.message = std::to_string(out.frames) + " frames with both segments (want at least " +
                   std::to_string(options.min_frames) + ")";
+  return out;
+}
+
+// True, with the refusal in out->message, when `range_deg` is below `min_deg`; `need` says what
+// is needed, with a %.0f for min_deg.
+bool TooLittle(double range_deg, double min_deg, const char* need, ScoreSummary* out) {
+  if (range_deg >= min_deg) return false;
+  char what[200], text[320];
+  std::snprintf(what, sizeof(what), need, min_deg);
+  std::snprintf(text, sizeof(text),
+                "too little motion: rotation ranges %.1f, %.1f, %.1f degrees; %s",
+                out->range_deg[0], out->range_deg[1], out->range_deg[2], what);
+  out->message = text;
+  return true;
+}
+
+}  // namespace
+
+ScoreSummary ScoreJointCentre(const std::vector<Rigid3d>& parent, const std::vector<Rigid3d>& child,
+                              const ScoreOptions& options) {
+  ScoreSummary out = MeasureMotion(parent, child, options);
+  if (!out.message.empty()) return out;
+  if (TooLittle(out.range_deg[1], options.min_second_range_deg,
+                "the second must be at least %.0f degrees to fix the centre (move the joint about "
+                "two axes, e.g. a star-arc or circumduction of the hip)",
+                &out))
     return out;
-  }
-  if (out.range_deg[1] < options.min_second_range_deg) {
-    char text[200];
-    std::snprintf(text, sizeof(text),
-                  "too little motion: rotation ranges %.1f, %.1f, %.1f degrees; the second must be "
-                  "at least %.0f degrees to fix the centre (move the joint about two axes, e.g. a "
-                  "star-arc or circumduction of the hip)",
-                  out.range_deg[0], out.range_deg[1], out.range_deg[2],
-                  options.min_second_range_deg);
-    out.message = text;
-    return out;
-  }
   Eigen::MatrixXd a;
   Eigen::VectorXd b;
   BuildSystem(parent, child, &a, &b);
@@ -109,6 +128,36 @@ ScoreSummary ScoreJointCentre(const std::vector<Rigid3d>& parent, const std::vec
   out.centre_in_parent = x.head<3>();
   out.centre_in_child = x.tail<3>();
   out.residual_rms_mm = ResidualRmsMm(parent, child, out.centre_in_parent, out.centre_in_child);
+  out.ok = true;
+  return out;
+}
+
+ScoreSummary ScoreHingeCentre(const std::vector<Rigid3d>& parent, const std::vector<Rigid3d>& child,
+                              const Eigen::Vector3d& near_in_parent, const ScoreOptions& options,
+                              Eigen::Vector3d* axis_in_parent) {
+  ScoreSummary out = MeasureMotion(parent, child, options);
+  if (!out.message.empty()) return out;
+  if (TooLittle(out.range_deg[0], options.min_hinge_range_deg,
+                "a hinge's first must be at least %.0f degrees to fix its axis (flex and extend "
+                "the joint)",
+                &out))
+    return out;
+  Eigen::MatrixXd a;
+  Eigen::VectorXd b;
+  BuildSystem(parent, child, &a, &b);
+  // Singular values come largest first: the last is the axis direction, left out of the solve.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int k = 0; k < 5; ++k)
+    x += svd.matrixU().col(k).dot(b) / svd.singularValues()(k) * svd.matrixV().col(k);
+  const Eigen::Matrix<double, 6, 1> v = svd.matrixV().col(5);
+  // Slide along the axis (both segments' centres move together) to the point nearest the guess.
+  const double t = v.head<3>().dot(near_in_parent - x.head<3>()) / v.head<3>().squaredNorm();
+  x += t * v;
+  out.centre_in_parent = x.head<3>();
+  out.centre_in_child = x.tail<3>();
+  out.residual_rms_mm = ResidualRmsMm(parent, child, out.centre_in_parent, out.centre_in_child);
+  if (axis_in_parent) *axis_in_parent = v.head<3>().normalized();
   out.ok = true;
   return out;
 }

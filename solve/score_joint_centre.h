@@ -11,6 +11,12 @@
 // it free altogether. What fixes the centre along the main axis of motion is rotation about a
 // second axis, so the motion is measured by the principal ranges of the relative rotation (below)
 // and the estimate refused when the second range is under ScoreOptions::min_second_range_deg.
+//
+// A hinge (a knee: ScoreHingeCentre) is the case where that second range is small by anatomy:
+// the least-squares system is then (nearly) singular along one direction, the flexion axis (its
+// null vector is the axis in both segments' frames, as SARA finds it, Ehrig et al. 2007, J Biomech
+// 40:2150), and the motion fixes the centre only across the axis. Where along the axis is the
+// model's to say: the point of the axis nearest a given point (the model's fallback centre).
 
 #include <array>
 #include <string>
@@ -32,6 +38,10 @@ struct ScoreOptions {
   double min_second_range_deg = 20.0;
   // Fewer frames (with both segments fitted) than this: refused.
   int min_frames = 20;
+  // A hinge (ScoreHingeCentre): refused when the first principal range (degrees, peak to peak,
+  // the flexion) is below this. With markers 5-20 cm from the axis and ~1 mm of noise, 30 degrees
+  // of flexion fixes the axis's position within a millimetre or two over a few hundred frames.
+  double min_hinge_range_deg = 30.0;
 
   std::string Check() const;  // empty when usable
 };
@@ -57,6 +67,17 @@ struct ScoreSummary {
 ScoreSummary ScoreJointCentre(const std::vector<Rigid3d>& world_from_parent,
                               const std::vector<Rigid3d>& world_from_child,
                               const ScoreOptions& options = {});
+
+// A hinge's centre: SCoRE's system solved across the axis (the direction of its smallest singular
+// value dropped) and the centre slid along the axis to the point nearest `near_in_parent`
+// (parent frame, metres; the model's fallback centre). `axis_in_parent` gets the unit axis.
+// Refused (!ok) with fewer than options.min_frames frames or a first range below
+// options.min_hinge_range_deg; the second range is not asked for. Throws as ScoreJointCentre.
+ScoreSummary ScoreHingeCentre(const std::vector<Rigid3d>& world_from_parent,
+                              const std::vector<Rigid3d>& world_from_child,
+                              const Eigen::Vector3d& near_in_parent,
+                              const ScoreOptions& options = {},
+                              Eigen::Vector3d* axis_in_parent = nullptr);
 
 // The principal ranges (ScoreSummary::range_deg) of a set of rotations, degrees.
 std::array<double, 3> PrincipalRotationRanges(const std::vector<Eigen::Quaterniond>& rotations);

@@ -13,6 +13,7 @@
 
 #include "core/rigid_fit.h"
 #include "core/rotation/conversions.h"
+#include "tests/solve/score_testing.h"
 
 namespace hamilton {
 namespace {
@@ -84,34 +85,16 @@ Trial MakeTrial(const std::vector<Eigen::Quaterniond>& hip, double sigma_m, unsi
   return t;
 }
 
-// First-order noise of a point carried by a rigid fit of n markers with isotropic noise sigma, per
-// component: the translation sigma / sqrt(n), plus the rotation's noise (at most sigma /
-// sqrt(lambda_2 + lambda_3) radians, the smallest moment of the markers about an axis through
-// their centroid) times the point's distance from the centroid.
 double CarriedPointSigma(const Body& body, const Eigen::Vector3d& point, double sigma) {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& m : body.markers) centroid += m;
-  centroid /= static_cast<double>(body.markers.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& m : body.markers)
-    scatter += (m - centroid) * (m - centroid).transpose();
-  const Eigen::Vector3d lambda =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
-  const double n = static_cast<double>(body.markers.size());
-  const double lever = (point - centroid).norm();
-  return sigma * std::sqrt(1.0 / n + lever * lever / (lambda(0) + lambda(1)));
+  return testing::CarriedPointSigma(body.markers, point, sigma);
 }
 
-// sqrt(trace((A^T A)^-1)) restricted to the parent's centre, A from the true transforms: how much
-// a unit per-component noise of the right-hand side moves the parent centre (3D norm, RMS).
 double ParentCentreGain(const Trial& t) {
-  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-  for (size_t f = 0; f < t.parent_true.size(); ++f) {
-    Eigen::Matrix<double, 3, 6> a;
-    a << t.parent_true[f].RotationMatrix(), -t.child_true[f].RotationMatrix();
-    ata += a.transpose() * a;
-  }
-  return std::sqrt(ata.inverse().topLeftCorner<3, 3>().trace());
+  return testing::ScoreCentreGain(t.parent_true, t.child_true, false);
+}
+
+double HingeCentreGain(const Trial& t) {
+  return testing::ScoreCentreGain(t.parent_true, t.child_true, true);
 }
 
 TEST(ScoreJointCentre, StarArcFindsTheHipCentreWithinTheNoiseBound) {
@@ -178,6 +161,51 @@ TEST(ScoreJointCentre, JustAboveTheThresholdIsAccepted) {
   EXPECT_FALSE(ScoreJointCentre(below.parent_true, below.child_true, options).ok);
 }
 
+// A knee: flexion about the thigh's x axis only, 80 degrees peak to peak. SCoRE alone refuses it
+// (RefusesAHingeStillnessAndTooFewFrames); the hinge finds the axis, and the centre is the point of
+// it nearest the guess: a guess off the axis sideways comes back onto the true centre, a guess
+// moved along the axis stays moved (the motion cannot say where along the axis the centre is).
+TEST(ScoreHingeCentre, FindsTheAxisAndTakesThePositionAlongItFromTheGuess) {
+  constexpr double kSigma = 0.001;
+  const Trial t = MakeTrial(Hinge(40.0, 200), kSigma, 11);
+  const double sigma_b = std::hypot(CarriedPointSigma(kPelvis, kHipInPelvis, kSigma),
+                                    CarriedPointSigma(kThigh, Eigen::Vector3d::Zero(), kSigma));
+  const double bound = 4.0 * sigma_b * HingeCentreGain(t);
+  Eigen::Vector3d axis;
+  const Eigen::Vector3d sideways(0.0, 0.015, -0.02);  // 25 mm off, across the x axis
+  const ScoreSummary s =
+      ScoreHingeCentre(t.parent_fit, t.child_fit, kHipInPelvis + sideways, ScoreOptions{}, &axis);
+  ASSERT_TRUE(s.ok) << s.message;
+  const double error = (s.centre_in_parent - kHipInPelvis).norm();
+  const double axis_error_deg = std::acos(std::min(1.0, std::abs(axis.x()))) / kRad;
+  std::printf("hinge centre error %.3f mm (bound %.3f mm), axis %.3f deg off; residual %.3f mm\n",
+              error * 1e3, bound * 1e3, axis_error_deg, s.residual_rms_mm);
+  EXPECT_LT(error, bound);
+  EXPECT_LT(axis_error_deg, 2.0);
+  EXPECT_NEAR(s.range_deg[0], 80.0, 1.0);
+
+  const Eigen::Vector3d along(0.03, 0.0, 0.0);
+  const ScoreSummary moved = ScoreHingeCentre(t.parent_fit, t.child_fit, kHipInPelvis + along);
+  ASSERT_TRUE(moved.ok);
+  // The axis's direction error (a few tenths of a degree) tilts the 30 mm slide by under a mm.
+  EXPECT_LT((moved.centre_in_parent - kHipInPelvis - along).norm(),
+            bound + 0.03 * axis_error_deg * 2.0 * kRad);
+}
+
+TEST(ScoreHingeCentre, NoiseFreeHingeIsExactAndTooLittleFlexionIsRefused) {
+  const Trial t = MakeTrial(Hinge(40.0, 100), 0.0, 12);
+  const ScoreSummary s = ScoreHingeCentre(t.parent_true, t.child_true,
+                                          kHipInPelvis + Eigen::Vector3d(0.0, 0.04, 0.01));
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_LT((s.centre_in_parent - kHipInPelvis).norm(), 1e-9);
+  EXPECT_LT(s.centre_in_child.norm(), 1e-9);
+
+  const Trial small = MakeTrial(Hinge(10.0, 100), 0.0, 13);  // 20 degrees peak to peak
+  const ScoreSummary refused = ScoreHingeCentre(small.parent_true, small.child_true, kHipInPelvis);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.message.find("hinge"), std::string::npos) << refused.message;
+}
+
 TEST(PrincipalRotationRanges, ExtentAboutEachPrincipalAxis) {
   std::vector<Eigen::Quaterniond> q;
   for (int i = 0; i <= 40; ++i)
@@ -196,6 +224,9 @@ TEST(ScoreOptions, CheckNamesTheBadField) {
   o = ScoreOptions{};
   o.min_second_range_deg = -1.0;
   EXPECT_NE(o.Check().find("min_second_range_deg"), std::string::npos);
+  o = ScoreOptions{};
+  o.min_hinge_range_deg = 180.0;
+  EXPECT_NE(o.Check().find("min_hinge_range_deg"), std::string::npos);
 }
 
 }  // namespace
