@@ -34,6 +34,10 @@ void PrintSessionSubject(const SessionSubjectSummary& s) {
         "(height %.3f m from %s) -> %s\n",
         s.static_frames, s.labelled_markers, s.model_markers, s.model.c_str(), s.height_m,
         s.height_source.c_str(), s.static_trial.string().c_str());
+  for (const SessionFunctionalTake& f : s.functional_takes)
+    std::printf("functional take %s: %d frames, %d markers labelled, %.1f %% of samples -> %s\n",
+                f.take.c_str(), f.frames, f.labelled_markers, 100.0 * f.coverage,
+                f.trial.string().c_str());
   std::printf("%s", s.calibration.Format().c_str());
   std::printf("wrote %s\n", s.skeleton_path.string().c_str());
 }

@@ -107,6 +107,12 @@ void PrintSubject(const fs::path& dir, const SessionSubjectSummary& s, double se
         s.static_frames, s.labelled_markers, s.model_markers, s.model.c_str(), s.height_m,
         s.height_source.c_str(), s.labelling.tpose_matched, 1000.0 * s.labelling.tpose_rms_m,
         fs::relative(s.static_trial, dir).string().c_str());
+  for (const SessionFunctionalTake& f : s.functional_takes)
+    std::printf(
+        "functional   %d frames, %d markers labelled against the static take's skeleton, %.1f %% "
+        "of samples present -> %s\n",
+        f.frames, f.labelled_markers, 100.0 * f.coverage,
+        fs::relative(f.trial, dir).string().c_str());
   double worst_mm = 0.0;
   for (const MarkerResidual& r : s.calibration.calibration.residuals)
     worst_mm = std::max(worst_mm, r.rms_mm);

@@ -14,11 +14,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The static take's centroids and the rig, both in session.toml's camera order.
-MarkerTrajectories ReconstructStatic(const SessionPaths& paths, const SessionConfig& session,
-                                     const std::string& static_take, const Skeleton& labels,
-                                     const ReconstructOptions& options,
-                                     ReconstructSummary* summary) {
+// A take of centroids (the static take, a functional take: `key` names it in session.toml) and
+// the rig, both in session.toml's camera order.
+MarkerTrajectories ReconstructTake(const SessionPaths& paths, const SessionConfig& session,
+                                   const std::string& take, const std::string& key,
+                                   const Skeleton& labels, const ReconstructOptions& options,
+                                   ReconstructSummary* summary) {
   const Rig file_rig = ReadRigToml(paths.rig_toml());
   Rig rig;
   std::vector<CameraCentroids> centroids;
@@ -28,11 +29,10 @@ MarkerTrajectories ReconstructStatic(const SessionPaths& paths, const SessionCon
     CheckInput(index.has_value(), paths.rig_toml().string(), "[" + name + "]",
                "camera '" + name + "' of session.toml is not in the rig");
     rig.cameras.push_back(file_rig.cameras[*index]);
-    const fs::path csv = paths.static_csv(static_take, name);
-    CheckInput(fs::is_regular_file(csv), csv.string(), "",
-               "the static take named by session.toml [subject].static has no centroids for "
-               "camera '" +
-                   name + "'");
+    const fs::path csv = paths.static_csv(take, name);
+    CheckInput(
+        fs::is_regular_file(csv), csv.string(), "",
+        "the take named by session.toml " + key + " has no centroids for camera '" + name + "'");
     centroids.push_back(ReadCentroidCsv(csv, 0));
     frames = std::max(frames, centroids.back().frames.size());
   }
@@ -69,8 +69,9 @@ SessionSubjectOptions::SessionSubjectOptions() {
 }
 
 std::string SessionSubjectOptions::Check() const {
-  const std::string problem = reconstruct.Check();
-  return problem.empty() ? calibration.Check() : problem;
+  if (std::string problem = reconstruct.Check(); !problem.empty()) return problem;
+  if (std::string problem = functional.Check(); !problem.empty()) return "functional: " + problem;
+  return calibration.Check();
 }
 
 namespace {
@@ -84,6 +85,62 @@ struct SubjectFiles {
   fs::path static_trc;                  // the reconstructed static trial, written
   std::vector<std::string> functional;  // SCoRE trials, relative to the session
 };
+
+int MarkersSeen(const MarkerTrajectories& trial) {
+  int seen = 0;
+  for (int m = 0; m < trial.num_markers(); ++m)
+    for (int f = 0; f < trial.num_frames; ++f)
+      if (trial.Valid(f, m)) {
+        ++seen;
+        break;
+      }
+  return seen;
+}
+
+// The functional trials of [subject].functional: labelled files as they are; take folders of
+// centroids reconstructed and labelled against the skeleton calibrated from the static trial
+// alone (the model's fallback centres; written beside the static trial as static_skeleton.toml),
+// as a lab labels its motion trials with the subject calibrated on the static one, and written
+// as <take>.trc beside the static trial.
+std::vector<fs::path> FunctionalTrials(const fs::path& dir, const SessionConfig& session,
+                                       const SubjectFiles& files,
+                                       const std::optional<fs::path>& subject_file,
+                                       const CalibrateSubjectOptions& calibrate,
+                                       const SessionSubjectOptions& options,
+                                       SessionSubjectSummary* summary) {
+  const SessionPaths paths(dir);
+  std::vector<fs::path> trials;
+  std::optional<Skeleton> labels;
+  for (const std::string& f : files.functional) {
+    if (fs::is_regular_file(dir / f)) {
+      trials.push_back(dir / f);
+      continue;
+    }
+    CheckInput(fs::is_directory(dir / f), paths.session_toml().string(), "[subject].functional",
+               "no functional trial '" + f + "' in " + dir.string() +
+                   " (a take folder of <camera>.csv centroids, or a labelled C3D or TRC file)");
+    const fs::path results = files.static_trc.parent_path();
+    if (!labels) {
+      const fs::path first = results / "static_skeleton.toml";
+      CalibrateSubject(summary->static_trial, subject_file, first, calibrate);
+      labels = ReadSkeletonToml(first);
+    }
+    ReconstructSummary reconstruction;
+    MarkerTrajectories trial = ReconstructTake(paths, session, f, "[subject].functional", *labels,
+                                               options.functional, &reconstruction);
+    trial.first_frame = 0;
+    SessionFunctionalTake take;
+    take.take = f;
+    take.frames = trial.num_frames;
+    take.labelled_markers = MarkersSeen(trial);
+    take.coverage = reconstruction.coverage;
+    take.trial = results / (fs::path(f).filename().string() + ".trc");
+    WriteTrc(take.trial, trial);
+    trials.push_back(take.trial);
+    summary->functional_takes.push_back(take);
+  }
+  return trials;
+}
 
 SessionSubjectSummary CalibrateSubjectFiles(const fs::path& dir, const SessionConfig& session,
                                             const SubjectFiles& files,
@@ -103,16 +160,12 @@ SessionSubjectSummary CalibrateSubjectFiles(const fs::path& dir, const SessionCo
     summary.height_m = TemplateHeight(files.measurements, model, &summary.height_source);
     const Skeleton labels = TemplateSkeleton(model, summary.height_m);
     ReconstructSummary reconstruction;
-    MarkerTrajectories trial = ReconstructStatic(paths, session, files.static_take, labels,
-                                                 options.reconstruct, &reconstruction);
+    MarkerTrajectories trial =
+        ReconstructTake(paths, session, files.static_take, "[subject].static", labels,
+                        options.reconstruct, &reconstruction);
     summary.static_frames = trial.num_frames;
     summary.labelling = reconstruction.labelling;
-    for (int m = 0; m < trial.num_markers(); ++m)
-      for (int f = 0; f < trial.num_frames; ++f)
-        if (trial.Valid(f, m)) {
-          ++summary.labelled_markers;
-          break;
-        }
+    summary.labelled_markers = MarkersSeen(trial);
     trial.first_frame = 0;
     summary.static_trial = files.static_trc;
     WriteTrc(summary.static_trial, trial);
@@ -120,15 +173,10 @@ SessionSubjectSummary CalibrateSubjectFiles(const fs::path& dir, const SessionCo
   CalibrateSubjectOptions calibrate;
   calibrate.model = files.model;
   calibrate.cgm1 = options.calibration;
-  for (const std::string& f : files.functional) {
-    // A take of centroids would need labelling in motion, which the template (a T-pose) cannot.
-    CheckInput(fs::is_regular_file(dir / f), paths.session_toml().string(), "[subject].functional",
-               "no functional trial '" + f + "' in " + dir.string() +
-                   " (a labelled C3D or TRC file; takes of centroids are not supported yet)");
-    calibrate.functional.push_back(dir / f);
-  }
   const std::optional<fs::path> subject_file =
       fs::is_regular_file(files.measurements) ? std::optional(files.measurements) : std::nullopt;
+  calibrate.functional =
+      FunctionalTrials(dir, session, files, subject_file, calibrate, options, &summary);
   summary.skeleton_path = files.skeleton;
   summary.calibration =
       CalibrateSubject(summary.static_trial, subject_file, summary.skeleton_path, calibrate);

@@ -7,8 +7,11 @@
 //      the session's rig.toml and labelled against the model's nominal marker template scaled by
 //      the subject's Height (solve/model_template.h), written to results/static.trc; or a
 //      labelled C3D/TRC file named by [subject].static (relative to the session);
-//   2. subject calibration (solve/calibrate_subject.h) with the model and DIR/subject.toml;
-//   3. DIR/skeleton.toml, written atomically, only when both succeeded.
+//   2. subject calibration (solve/calibrate_subject.h) with the model and DIR/subject.toml, and
+//      the functional trials of [subject].functional (SCoRE): labelled files, or take folders of
+//      centroids reconstructed and labelled against the skeleton calibrated from the static
+//      trial alone (results/static_skeleton.toml), written to results/<take>.trc;
+//   3. DIR/skeleton.toml, written atomically, only when all succeeded.
 // It spans two stages (reconstruct, solve), so it lives with the program, as a library that tests
 // call too.
 
@@ -23,10 +26,22 @@ namespace hamilton {
 
 struct SessionSubjectOptions {
   ReconstructOptions reconstruct;  // of the static take; its labelling fits the template
+  // Of a functional take of centroids ([subject].functional names a take folder): labelled, as
+  // the capture is, against the skeleton calibrated from the static take alone.
+  ReconstructOptions functional;
   Cgm1CalibrationOptions calibration;
 
   SessionSubjectOptions();
   std::string Check() const;
+};
+
+// A functional take of centroids, reconstructed.
+struct SessionFunctionalTake {
+  std::string take;             // as session.toml names it
+  std::filesystem::path trial;  // the labelled trial written (beside the static trial)
+  int frames = 0;
+  int labelled_markers = 0;  // skeleton markers that got a trajectory
+  double coverage = 0.0;     // share of the output samples that hold a position
 };
 
 struct SessionSubjectSummary {
@@ -40,6 +55,7 @@ struct SessionSubjectSummary {
   int labelled_markers = 0;  // template markers that got a trajectory
   int model_markers = 0;
   LabellingSummary labelling;
+  std::vector<SessionFunctionalTake> functional_takes;
   CalibrateSubjectSummary calibration;
   std::filesystem::path skeleton_path;
 };

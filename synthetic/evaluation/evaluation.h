@@ -4,7 +4,9 @@
 // The figures and their definitions are those of `hamilton evaluate` in ../shared/DESIGN.md; the
 // choices DESIGN.md leaves open are written next to each field.
 
+#include <array>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,6 +113,7 @@ struct RigChangeEvaluation {
 };
 
 // The calibrated skeleton (DIR/skeleton.toml) against truth/skeleton.toml.
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 struct SkeletonEvaluation {
   // Segment lengths: for every non-root segment of both (by name, with the same parent), the
   // distance from its parent's joint to its own (|offset_in_parent|), calibrated - true, mm.
@@ -125,6 +128,12 @@ struct SkeletonEvaluation {
   int markers = 0;
   std::vector<std::string> segment_names;  // compared, with their errors (mm)
   std::vector<double> segment_errors_mm;
+  // Joint centres of the hips and knees (the origins of thigh_l, thigh_r, shank_l, shank_r; NaN
+  // where either skeleton lacks one): the distance, mm, between the calibrated and the true
+  // centre, each relative to the mean of the markers its parent segment carries in both (a
+  // centre is found from its parent's markers; the rest frames of both are parallel to the world).
+  std::array<double, 2> hip_centre_error_mm{kNoValue, kNoValue};   // left, right
+  std::array<double, 2> knee_centre_error_mm{kNoValue, kNoValue};  // left, right
 };
 
 SkeletonEvaluation EvaluateSkeleton(const Skeleton& calibrated, const Skeleton& truth);

@@ -236,10 +236,15 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
         << ", \"max\": " << Number(k.segment_length_max_mm) << ", \"segments\": " << k.segments
         << "}, \"marker_offset_error_mm\": {\"rms\": " << Number(k.marker_offset_rms_mm)
         << ", \"max\": " << Number(k.marker_offset_max_mm) << ", \"markers\": " << k.markers
-        << "}},\n";
+        << "}, \"hip_centre_error_mm\": {\"left\": " << Number(k.hip_centre_error_mm[0])
+        << ", \"right\": " << Number(k.hip_centre_error_mm[1])
+        << "}, \"knee_centre_error_mm\": {\"left\": " << Number(k.knee_centre_error_mm[0])
+        << ", \"right\": " << Number(k.knee_centre_error_mm[1]) << "}},\n";
   } else {
     out << ", \"segment_length_error_mm\": {\"rms\": null, \"max\": null}, "
-           "\"marker_offset_error_mm\": {\"rms\": null, \"max\": null}},\n";
+           "\"marker_offset_error_mm\": {\"rms\": null, \"max\": null}, "
+           "\"hip_centre_error_mm\": {\"left\": null, \"right\": null}, "
+           "\"knee_centre_error_mm\": {\"left\": null, \"right\": null}},\n";
   }
   const TimingEvaluation& t = e.timing;
   out << "  \"timing\": {\"calibrate_s\": " << Optional(t.calibrate_s)
@@ -314,6 +319,10 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     row("marker offset error (mm) RMS/max", Number(k.marker_offset_rms_mm, 3) + " / " +
                                                 Number(k.marker_offset_max_mm, 3) + "  (" +
                                                 std::to_string(k.markers) + " markers)");
+    row("hip centre error (mm) L/R",
+        Number(k.hip_centre_error_mm[0], 3) + " / " + Number(k.hip_centre_error_mm[1], 3));
+    row("knee centre error (mm) L/R",
+        Number(k.knee_centre_error_mm[0], 3) + " / " + Number(k.knee_centre_error_mm[1], 3));
   }
   const TimingEvaluation& t = e.timing;
   if (t.frames > 0) {

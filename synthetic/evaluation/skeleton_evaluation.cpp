@@ -5,6 +5,41 @@
 
 namespace hamilton {
 
+namespace {
+
+// The rest-pose origin of `segment` relative to the mean offset of the markers its parent carries
+// in both skeletons (parent frame, metres); nullopt when a skeleton lacks it or its parent has no
+// such marker.
+std::optional<Eigen::Vector3d> CentreFromParentMarkers(const Skeleton& skeleton,
+                                                       const Skeleton& other,
+                                                       const std::string& segment) {
+  const std::optional<int> s = skeleton.FindSegment(segment);
+  if (!s || skeleton.segments[*s].parent < 0) return std::nullopt;
+  const int parent = skeleton.segments[*s].parent;
+  const std::string& parent_name = skeleton.segments[parent].name;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const MarkerAttachment& m : skeleton.markers) {
+    const std::optional<int> o = other.FindMarker(m.name);
+    if (m.segment != parent || !o || other.segments[other.markers[*o].segment].name != parent_name)
+      continue;
+    sum += m.offset_in_segment;
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return skeleton.segments[*s].offset_in_parent - sum / n;
+}
+
+double CentreErrorMm(const Skeleton& calibrated, const Skeleton& truth,
+                     const std::string& segment) {
+  const std::optional<Eigen::Vector3d> c = CentreFromParentMarkers(calibrated, truth, segment);
+  const std::optional<Eigen::Vector3d> t = CentreFromParentMarkers(truth, calibrated, segment);
+  if (!c || !t) return kNoValue;
+  return 1e3 * (*c - *t).norm();
+}
+
+}  // namespace
+
 SkeletonEvaluation EvaluateSkeleton(const Skeleton& calibrated, const Skeleton& truth) {
   SkeletonEvaluation e;
   double length_squared = 0.0, offset_squared = 0.0;
@@ -30,6 +65,10 @@ SkeletonEvaluation EvaluateSkeleton(const Skeleton& calibrated, const Skeleton& 
     offset_squared += error_mm * error_mm;
     e.marker_offset_max_mm = std::max(e.marker_offset_max_mm, error_mm);
     ++e.markers;
+  }
+  for (int side = 0; side < 2; ++side) {
+    e.hip_centre_error_mm[side] = CentreErrorMm(calibrated, truth, side ? "thigh_r" : "thigh_l");
+    e.knee_centre_error_mm[side] = CentreErrorMm(calibrated, truth, side ? "shank_r" : "shank_l");
   }
   if (e.segments > 0) e.segment_length_rms_mm = std::sqrt(length_squared / e.segments);
   if (e.markers > 0) e.marker_offset_rms_mm = std::sqrt(offset_squared / e.markers);
