@@ -102,9 +102,6 @@ void ResolveSide(Resolver& r, const SubjectMeasurements& m, const std::string& s
   out->tibial_torsion_rad = r.Or(side + "TibialTorsion", kTorsion, 0.0, "default", false);
   out->thigh_rotation_rad = r.Or(side + "ThighRotation", kRotation, 0.0, "default", false);
   out->shank_rotation_rad = r.Or(side + "ShankRotation", kRotation, 0.0, "default", false);
-  if (const std::optional<double> v = m.Get(side + "AnkleAbAdd"); v && *v != 0.0)
-    throw InputError(m.Find(side + "AnkleAbAdd")->source, side + "AnkleAbAdd",
-                     "only 0 is supported (the ankle ab/adduction offset is not applied yet)");
   out->flat_foot = Flag(r, m, side + "FlatFoot", "FlatFoot");
   out->sole_delta_m = r.Or(side + "SoleDelta", kSole, 0.0, "default", false) * kMm;
   out->shoulder_offset_m = r.Or(side + "ShoulderOffset", kSmallLength, 0.0, "absent") * kMm;
@@ -116,9 +113,9 @@ void ResolveSide(Resolver& r, const SubjectMeasurements& m, const std::string& s
 }  // namespace
 
 const std::vector<std::string>& Cgm1ComputedParameterNames() {
-  static const std::vector<std::string> names = {"LeftStaticPlantFlex", "RightStaticPlantFlex",
-                                                 "LeftStaticRotOff",    "RightStaticRotOff",
-                                                 "HeadOffset",          "PelvisLength"};
+  static const std::vector<std::string> names = {
+      "LeftStaticPlantFlex", "RightStaticPlantFlex", "LeftStaticRotOff", "RightStaticRotOff",
+      "LeftAnkleAbAdd",      "RightAnkleAbAdd",      "HeadOffset",       "PelvisLength"};
   return names;
 }
 

@@ -40,6 +40,7 @@ void WriteSide(std::ostream& out, const std::string& s, const Cgm1Side& side) {
 void WriteComputed(std::ostream& out, const std::string& s, const Cgm1Side& side) {
   Key(out, s + "StaticPlantFlex", side.static_plantar_flexion_rad);
   Key(out, s + "StaticRotOff", side.static_rotation_offset_rad);
+  Key(out, s + "AnkleAbAdd", side.ankle_abadd_rad);
   out << s << "HipCentreInPelvis = " << toml_util::FloatArray(side.hip_centre_in_pelvis.data(), 3)
       << "\n";
 }
@@ -61,6 +62,7 @@ void ReadSide(const Table& subject, const Table& computed, const std::string& s,
   side->hand_thickness_m = subject.OptionalDouble(s + "HandThickness").value_or(0.0) * kMm;
   side->static_plantar_flexion_rad = computed.Double(s + "StaticPlantFlex");
   side->static_rotation_offset_rad = computed.Double(s + "StaticRotOff");
+  side->ankle_abadd_rad = computed.OptionalDouble(s + "AnkleAbAdd").value_or(0.0);  // older files
   // Inverse of the sign convention of ComputeCgm1FootOffsets: R_y(-plantar) R_x(-+rotation).
   const double y = -side->static_plantar_flexion_rad;
   const double x = is_left ? -side->static_rotation_offset_rad : side->static_rotation_offset_rad;

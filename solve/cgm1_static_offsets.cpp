@@ -49,6 +49,33 @@ void FootOffset(const ModelSegment& segment, const SegmentFrames& segments, cons
       {name + "StaticRotOff", side.static_rotation_offset_rad, "rad", "static trial"});
 }
 
+// The ankle's ab/adduction offset of a foot frame's side (pyCGM2 cgm.py getAbdAddAnkleJointOffset,
+// getViconAnkleAbAddOffset): the foot's `to` point is the ankle centre, a chord from the ankle
+// marker; the shank is the segment the foot's flexion axis comes from (or the one that segment is
+// `like`). A = ANK - AJC in the shank's axes: left atan2(-z.A, y.A), right atan2(-z.A, -y.A);
+// Vicon's sign turns the left one. Not computed (0) for a model without that construction.
+void AnkleAbAddOffset(const Model& model, const ModelSegment& foot, const SegmentFrames& segments,
+                      const PointSet& points, Cgm1Subject* subject,
+                      Cgm1CalibrationSummary* summary) {
+  const ModelFrame& f = foot.frame;
+  const int ajc = f.points.size() == 2 ? model.FindPoint(f.points[1]) : -1;
+  const int along = model.FindSegment(f.along);
+  if (ajc < 0 || along < 0 || model.points[ajc].method != PointMethod::kChord) return;
+  const ModelFrame& shank_frame = model.segments[along].frame;
+  const std::string shank = shank_frame.method == FrameMethod::kLike ? shank_frame.like : f.along;
+  const auto axes = segments.find(shank);
+  const std::optional<Eigen::Vector3d> centre = points.Find(f.points[1]);
+  const std::optional<Eigen::Vector3d> marker = points.Find(model.points[ajc].inputs[0]);
+  if (axes == segments.end() || !centre || !marker) return;
+  const Eigen::Vector3d a = *marker - *centre;
+  const Eigen::Matrix3d& r = axes->second.axes;
+  const double angle = std::atan2(-r.col(2).dot(a), (f.left ? 1.0 : -1.0) * r.col(1).dot(a));
+  Cgm1Side& side = subject->side(f.left);
+  side.ankle_abadd_rad = f.left ? -angle : angle;
+  summary->computed.push_back({std::string(f.left ? "Left" : "Right") + "AnkleAbAdd",
+                               side.ankle_abadd_rad, "rad", "static trial"});
+}
+
 // Plug-in Gait's "head level" option: with HeadFlat the static pitch of the head becomes its
 // offset; otherwise the offset is zero and the pitch is only reported.
 void HeadOffset(const ModelSegment& segment, const SegmentFrames& segments, Cgm1Subject* subject,
@@ -81,10 +108,14 @@ void ComputeCgm1StaticOffsets(const Model& model, const PointSet& means, const s
   Cgm1Subject uncorrected = *subject;
   uncorrected.left.foot_offset = uncorrected.right.foot_offset = Eigen::Matrix3d::Identity();
   uncorrected.head_offset_rad = 0.0;
+  uncorrected.left.ankle_abadd_rad = uncorrected.right.ankle_abadd_rad = 0.0;
   PointSet points = means;
   const SegmentFrames segments = EvaluateModel(model, uncorrected, &points);
   for (const ModelSegment& s : model.segments) {
-    if (s.frame.static_offset == "foot") FootOffset(s, segments, points, file, subject, summary);
+    if (s.frame.static_offset == "foot") {
+      FootOffset(s, segments, points, file, subject, summary);
+      AnkleAbAddOffset(model, s, segments, points, subject, summary);
+    }
     if (s.frame.static_offset == "head") HeadOffset(s, segments, subject, summary);
   }
 }

@@ -17,6 +17,7 @@ std::optional<double> Cgm1Parameter(const Cgm1Subject& subject, const std::strin
   if (key == "TibialTorsion") return s.tibial_torsion_rad;
   if (key == "ThighRotation") return s.thigh_rotation_rad;
   if (key == "ShankRotation") return s.shank_rotation_rad;
+  if (key == "AnkleAbAdd") return s.ankle_abadd_rad;
   if (key == "ShoulderOffset") return s.shoulder_offset_m;
   if (key == "ElbowWidth") return s.elbow_width_m;
   if (key == "WristWidth") return s.wrist_width_m;

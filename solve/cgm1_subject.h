@@ -38,6 +38,11 @@ struct Cgm1Side {
   // The same two angles as Vicon reports them (LeftStaticPlantFlex, LeftStaticRotOff), radians.
   double static_plantar_flexion_rad = 0.0;
   double static_rotation_offset_rad = 0.0;
+  // The ankle's ab/adduction offset (LeftAnkleAbAdd), radians, Vicon's signs: the angle, about
+  // the shank's x axis at the static pose, from its y axis (the ankle's flexion axis) to the
+  // direction from the ankle centre to the ankle marker (pyCGM2's getAbdAddAnkleJointOffset).
+  // Zero by construction when the static ankle centre is the chord (the chord's right angle).
+  double ankle_abadd_rad = 0.0;
 };
 
 struct Cgm1Subject {

@@ -52,8 +52,11 @@ std::optional<Eigen::Vector3d> EvaluatePoint(const ModelPoint& p, const Cgm1Subj
     case PointMethod::kChord: {
       const double rotation =
           p.rotate_parameter.empty() ? 0.0 : *Cgm1Parameter(subject, p.rotate_parameter);
-      return ChordJointCentre(Length(p.length, subject), in[0], in[1], in[2],
-                              p.rotate_sign * rotation);
+      const Eigen::Vector3d centre = ChordJointCentre(Length(p.length, subject), in[0], in[1],
+                                                      in[2], p.rotate_sign * rotation);
+      if (p.abadd_parameter.empty()) return centre;
+      return AbAddRotatedCentre(centre, in[1], in[0],
+                                p.abadd_sign * *Cgm1Parameter(subject, p.abadd_parameter));
     }
     case PointMethod::kDavis:
       return frame->axes * subject.side(p.left).hip_centre_in_pelvis + frame->origin;

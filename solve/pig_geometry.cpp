@@ -114,6 +114,14 @@ bool SolveChordAngle(const ChordCircle& circle, const Eigen::Vector3d& joint_mar
 // b = h sqrt(1 - h^2/|X|^2) has |J - joint| = h and (J - joint).(J - top) = 0: the closed form of
 // the chord construction for a zero rotation offset (Vicon's VCM joint centre). A rotation turns
 // J about X on the circle of such points until the plane angle is the rotation.
+Eigen::Vector3d AbAddRotatedCentre(const Eigen::Vector3d& centre, const Eigen::Vector3d& top,
+                                   const Eigen::Vector3d& joint_marker, double angle_rad) {
+  if (angle_rad == 0.0) return centre;
+  const Eigen::Vector3d z = (top - centre).normalized();
+  const Eigen::Vector3d axis = z.cross((joint_marker - centre).normalized()).normalized();
+  return joint_marker + Eigen::AngleAxisd(angle_rad, axis) * (centre - joint_marker);
+}
+
 Eigen::Vector3d ChordJointCentre(double offset_m, const Eigen::Vector3d& joint_marker,
                                  const Eigen::Vector3d& top, const Eigen::Vector3d& stick,
                                  double rotation_rad) {

@@ -53,6 +53,13 @@ Eigen::Vector3d ChordJointCentre(double offset_m, const Eigen::Vector3d& joint_m
                                  const Eigen::Vector3d& top, const Eigen::Vector3d& stick,
                                  double rotation_rad = 0.0);
 
+// Plug-in Gait's ankle ab/adduction offset applied to a joint centre J of the chord (pyCGM2 cgm.py
+// _rotateAjc): J turned by angle_rad about the axis through joint_marker along unit(top - J) x
+// unit(joint_marker - J) (normal to the plane of the bone axis and the marker), so that
+// |J - joint_marker| is kept. The identity at angle 0. Metres, radians.
+Eigen::Vector3d AbAddRotatedCentre(const Eigen::Vector3d& centre, const Eigen::Vector3d& top,
+                                   const Eigen::Vector3d& joint_marker, double angle_rad);
+
 // Subject values of the Davis (1991) hip regression, metres.
 struct DavisHipInput {
   double mean_leg_length_m = 0.0;           // mean of left and right leg lengths

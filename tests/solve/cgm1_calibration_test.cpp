@@ -1,5 +1,8 @@
 #include "solve/cgm1_calibration.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -103,7 +106,7 @@ TEST(Cgm1Calibration, BadInputNamesTheKeyOrTheMarkers) {
   EXPECT_NE(e.find("lacks markers the model needs: LTOE, RKNE"), std::string::npos) << e;
 }
 
-TEST(Cgm1Calibration, RotationOffsetsAreAcceptedAndCheckedAnkleAbAddIsRefused) {
+TEST(Cgm1Calibration, RotationOffsetsAreAcceptedAndCheckedAnkleAbAddIsComputed) {
   HAMILTON_REQUIRE_SHARED(path, testing::kPigStatic);
   const fs::path subject = testing::TempDir() / "subject.toml";
   std::ofstream(subject) << "[subject]\nMarkerDiameter = 16\nLeftThighRotation = 0.1\n"
@@ -123,10 +126,19 @@ TEST(Cgm1Calibration, RotationOffsetsAreAcceptedAndCheckedAnkleAbAddIsRefused) {
   EXPECT_NE(e.find("subject.toml: LeftThighRotation: value 1.5 rad is out of range"),
             std::string::npos)
       << e;
-  bad = testing::PigSubject(ReadC3d(path));
-  bad.Set("RightAnkleAbAdd", 0.1, "subject.toml");
-  e = ErrorOf([&] { CalibrateCgm1(model, trial, path.string(), bad); });
-  EXPECT_NE(e.find("subject.toml: RightAnkleAbAdd: only 0 is supported"), std::string::npos) << e;
+  // The ankle's ab/adduction offset is computed from the static trial (Plug-in Gait does), so a
+  // given one is ignored and listed. With the chord's ankle centre it is 0 by construction (the
+  // chord puts ANK - AJC at a right angle to the shank's axis), as Vicon stored in this file.
+  SubjectMeasurements given = testing::PigSubject(ReadC3d(path));
+  given.Set("RightAnkleAbAdd", 0.1, "subject.toml");
+  const Cgm1Calibration computed = CalibrateCgm1(model, trial, path.string(), given);
+  const auto& ignored = computed.summary.ignored_inputs;
+  EXPECT_NE(std::find(ignored.begin(), ignored.end(), "RightAnkleAbAdd"), ignored.end());
+  for (bool left : {true, false}) {
+    const double abadd = computed.subject.side(left).ankle_abadd_rad;
+    std::printf("%s AnkleAbAdd %.3g rad (Vicon's PROCESSING: 0)\n", left ? "Left" : "Right", abadd);
+    EXPECT_LT(std::abs(abadd), 1e-9);
+  }
 }
 
 TEST(Cgm1Calibration, SubjectPrefixedLabelsAreAccepted) {

@@ -82,6 +82,24 @@ TEST(PigGeometry, RotatedChordReducesToTheChordAtZeroAndIsContinuous) {
   }
 }
 
+// The ankle ab/adduction offset (pyCGM2's _rotateAjc): the centre turns about the marker, in the
+// plane of the bone axis and the marker, by the asked angle; 0 is the identity.
+TEST(PigGeometry, AbAddRotationTurnsTheCentreAboutTheMarkerInTheFrontalPlane) {
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Limb l = RandomLimb(rng);
+    const Eigen::Vector3d j = ChordJointCentre(0.04, l.marker, l.top, l.wand);
+    EXPECT_EQ(AbAddRotatedCentre(j, l.top, l.marker, 0.0), j);
+    const double angle = 0.2 * (trial % 5 - 2);
+    const Eigen::Vector3d r = AbAddRotatedCentre(j, l.top, l.marker, angle);
+    EXPECT_NEAR((r - l.marker).norm(), (j - l.marker).norm(), kTol);
+    const Eigen::Vector3d axis = (l.top - j).normalized().cross((l.marker - j).normalized());
+    EXPECT_NEAR((r - j).dot(axis), 0.0, kTol);  // it stays in the plane of the axis and marker
+    const Eigen::Vector3d a = j - l.marker, b = r - l.marker;
+    EXPECT_NEAR(std::atan2(a.cross(b).dot(axis.normalized()), a.dot(b)), angle, 1e-9);
+  }
+}
+
 // Vicon's own construction (VCMJointCentre as pyCGM2 transcribes it, Model/modelDecorator.py,
 // which solves a quadratic instead of iterating), run in Python on these numbers (metres,
 // beta = 15 degrees): an independent implementation of the same definition.
