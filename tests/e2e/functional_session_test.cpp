@@ -42,10 +42,9 @@ double FunctionalNoiseM(const SyntheticSession& session, const MarkerTrajectorie
 TEST(FunctionalSession, TheTakeIsLabelledAndPutsHipsAndKneesWithinTheNoise) {
   SyntheticSessionOptions options = SyntheticPreset("tiny");
   options.functional_take.enabled = true;
-  // A shorter protocol than the default (the same motions, faster), so the test stays quick.
-  options.functional_take.arc_s = 0.3;
-  options.functional_take.circumduction_s = 0.6;
-  options.functional_take.knee_s = 0.4;
+  // At tiny's 120 Hz the swinging foot moves up to 3 cm a frame and the tracker loses it; the
+  // protocol is a fast one, and a lab records it at the capture's usual 240 Hz.
+  options.rate_hz = 240.0;
   const SyntheticSession session = GenerateSyntheticSession(options);
   const fs::path dir = testing::TempDir() / "session";
   WriteSyntheticSession(session, dir);

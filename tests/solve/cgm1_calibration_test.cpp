@@ -41,8 +41,8 @@ TEST(Cgm1Calibration, StaticOffsetsMatchTheOnesViconComputed) {
                                           path.string(), testing::PigSubject(zeroed));
   // Computed from our copy, whose stored offsets are zero; compared with the original's.
   const SubjectMeasurements vicon = SubjectFromC3dProcessing(original, "original");
-  for (const char* name :
-       {"LeftStaticPlantFlex", "RightStaticPlantFlex", "LeftStaticRotOff", "RightStaticRotOff"}) {
+  for (const char* name : {"LeftStaticPlantFlex", "RightStaticPlantFlex", "LeftStaticRotOff",
+                           "RightStaticRotOff", "LeftAnkleAbAdd", "RightAnkleAbAdd"}) {
     double ours = NAN;
     for (const UsedMeasurement& m : c.summary.computed)
       if (m.name == name) ours = m.value;
@@ -50,7 +50,8 @@ TEST(Cgm1Calibration, StaticOffsetsMatchTheOnesViconComputed) {
     EXPECT_NEAR(ours, *vicon.Get(name), 1e-5) << name;
   }
   EXPECT_EQ(c.summary.frames_used, 94);
-  EXPECT_EQ(c.summary.ignored_inputs.size(), 6u);  // the four offsets, HeadOffset, PelvisLength
+  // The six offsets, HeadOffset, PelvisLength: Vicon's PROCESSING holds what it computed.
+  EXPECT_EQ(c.summary.ignored_inputs.size(), 8u);
 }
 
 TEST(Cgm1Calibration, SubjectFileWinsOverProcessingAndSourcesAreReported) {
