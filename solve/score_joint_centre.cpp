@@ -110,6 +110,15 @@ bool TooLittle(double range_deg, double min_deg, const char* need, ScoreSummary*
   return true;
 }
 
+// The solution [c_p; c_c] and its residual into `out`, which becomes ok.
+void Accept(const std::vector<Rigid3d>& parent, const std::vector<Rigid3d>& child,
+            const Eigen::Matrix<double, 6, 1>& x, ScoreSummary* out) {
+  out->centre_in_parent = x.head<3>();
+  out->centre_in_child = x.tail<3>();
+  out->residual_rms_mm = ResidualRmsMm(parent, child, out->centre_in_parent, out->centre_in_child);
+  out->ok = true;
+}
+
 }  // namespace
 
 ScoreSummary ScoreJointCentre(const std::vector<Rigid3d>& parent, const std::vector<Rigid3d>& child,
@@ -124,11 +133,7 @@ ScoreSummary ScoreJointCentre(const std::vector<Rigid3d>& parent, const std::vec
   Eigen::MatrixXd a;
   Eigen::VectorXd b;
   BuildSystem(parent, child, &a, &b);
-  const Eigen::Matrix<double, 6, 1> x = a.colPivHouseholderQr().solve(b);
-  out.centre_in_parent = x.head<3>();
-  out.centre_in_child = x.tail<3>();
-  out.residual_rms_mm = ResidualRmsMm(parent, child, out.centre_in_parent, out.centre_in_child);
-  out.ok = true;
+  Accept(parent, child, a.colPivHouseholderQr().solve(b), &out);
   return out;
 }
 
@@ -153,12 +158,8 @@ ScoreSummary ScoreHingeCentre(const std::vector<Rigid3d>& parent, const std::vec
   const Eigen::Matrix<double, 6, 1> v = svd.matrixV().col(5);
   // Slide along the axis (both segments' centres move together) to the point nearest the guess.
   const double t = v.head<3>().dot(near_in_parent - x.head<3>()) / v.head<3>().squaredNorm();
-  x += t * v;
-  out.centre_in_parent = x.head<3>();
-  out.centre_in_child = x.tail<3>();
-  out.residual_rms_mm = ResidualRmsMm(parent, child, out.centre_in_parent, out.centre_in_child);
+  Accept(parent, child, x + t * v, &out);
   if (axis_in_parent) *axis_in_parent = v.head<3>().normalized();
-  out.ok = true;
   return out;
 }
 
