@@ -32,6 +32,12 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # report/: the page's compressed point tracks
+# core/io/grey_png.h inflates PNG frames with libdeflate; core/io/grey_video.h decodes grey videos
+# with FFmpeg's libraries directly (both are Debian packages OpenCV itself links).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+pkg_check_modules(SPNG IMPORTED_TARGET spng)  # optional: bench/decode_bench's libspng row
 
 include(cmake/HamiltonHelpers.cmake)
 

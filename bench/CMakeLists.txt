@@ -15,3 +15,8 @@ target_compile_definitions(report_bench PRIVATE
   HAMILTON_REPORT_NODE_MODULES="${HAMILTON_REPORT_NODE_MODULES}"
   HAMILTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(report_bench hamilton_report_web)
+# decode_bench compares libspng too when Debian's libspng-dev is installed.
+if(SPNG_FOUND)
+  target_link_libraries(decode_bench PRIVATE PkgConfig::SPNG)
+  target_compile_definitions(decode_bench PRIVATE HAMILTON_HAVE_SPNG)
+endif()

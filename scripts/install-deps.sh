@@ -5,7 +5,10 @@ PACKAGES="ca-certificates cmake ninja-build g++ make pkg-config ccache
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libapriltag-dev libflann-dev
   clang libclang-rt-14-dev slurm-wlm munge
   libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
+  libdeflate-dev libavformat-dev libavcodec-dev libavutil-dev libspng-dev
   nodejs chromium fonts-dejavu-core"
+# libdeflate and FFmpeg's libraries decode capture frames (core/io/grey_png.h, grey_video.h);
+# libspng only for bench/decode_bench's comparison row.
 # nodejs and npm build the HTML report's JavaScript (npm ci in report/web, from the build);
 # chromium runs the report's browser test headless. A Node.js from elsewhere that brings its own
 # npm is kept: Debian's npm is added only when there is no npm at all.

@@ -9,6 +9,8 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/error.h"
+#include "core/io/grey_png.h"
+#include "core/io/grey_video.h"
 
 namespace hamilton {
 
@@ -107,6 +109,11 @@ cv::Mat ToGrey8(const cv::Mat& image) {
 }
 
 cv::Mat ReadGreyImage(const fs::path& path) {
+  if (HasExtension(path, {".png"})) {
+    thread_local GreyPngDecoder decoder;  // its buffers serve every frame this thread reads
+    cv::Mat grey;
+    if (decoder.Decode(path, &grey)) return grey;
+  }
   cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
   CheckInput(!image.empty(), path.string(), "", "missing or unreadable image");
   return image;
@@ -120,6 +127,11 @@ std::array<int, 2> FrameSize(const FrameSource& source) {
   }
   // The first decoded frame, not the header: FFmpeg may turn frames by the container's rotation
   // tag (phone videos), after which the header's width and height are swapped.
+  if (std::unique_ptr<GreyVideoReader> reader = GreyVideoReader::Open(source.path)) {
+    cv::Mat frame;
+    CheckInput(reader->Read(&frame), source.path.string(), "", "the video has no frames");
+    return {frame.cols, frame.rows};
+  }
   cv::VideoCapture capture = OpenVideo(source.path);
   cv::Mat frame;
   CheckInput(capture.read(frame) && !frame.empty(), source.path.string(), "",
@@ -158,17 +170,29 @@ int ForEachFrame(const FrameSource& source, const FrameVisitor& visit, int strid
     }
     return visited;
   }
-  cv::VideoCapture capture = OpenVideo(source.path);
-  cv::Mat frame_image;
   int frame = 0;
-  for (; max_frames == 0 || frame < max_frames; ++frame) {
-    if (!wanted(frame)) {
-      if (!capture.grab()) break;  // decodes without converting the picture
-      continue;
+  if (std::unique_ptr<GreyVideoReader> reader = GreyVideoReader::Open(source.path)) {
+    cv::Mat grey;
+    for (; (max_frames == 0 || frame < max_frames) && reader->Read(&grey); ++frame) {
+      if (!wanted(frame)) continue;
+      ++visited;
+      if (!visit(frame, grey)) {
+        ++frame;
+        break;
+      }
     }
-    if (!capture.read(frame_image) || frame_image.empty()) break;
-    ++visited;
-    if (!visit(frame, ToGrey8(frame_image))) break;
+  } else {
+    cv::VideoCapture capture = OpenVideo(source.path);
+    cv::Mat frame_image;
+    for (; max_frames == 0 || frame < max_frames; ++frame) {
+      if (!wanted(frame)) {
+        if (!capture.grab()) break;  // decodes without converting the picture
+        continue;
+      }
+      if (!capture.read(frame_image) || frame_image.empty()) break;
+      ++visited;
+      if (!visit(frame, ToGrey8(frame_image))) break;
+    }
   }
   CheckInput(frame > 0, source.path.string(), "", "the video has no frames");
   return visited;

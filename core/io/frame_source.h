@@ -57,7 +57,9 @@ std::optional<FrameSource> FindFrameSource(const std::filesystem::path& folder,
 // anything else. Colour uses OpenCV's BGR weights, 16 bits are scaled by 1/257.
 cv::Mat ToGrey8(const cv::Mat& image);
 
-// Reads an image file as 8-bit grey; throws InputError naming the file when it cannot.
+// Reads an image file as 8-bit grey (8-bit grey PNGs through core/io/grey_png.h, everything else
+// through cv::imread, the same pixels either way); throws InputError naming the file when it
+// cannot.
 cv::Mat ReadGreyImage(const std::filesystem::path& path);
 
 // The width and height of the source's frames (its first image or decoded video frame). Throws
@@ -71,8 +73,9 @@ int ApproximateFrameCount(const FrameSource& source, int stride = 1, int max_fra
 
 // Calls visit(frame index, 8-bit grey image) for every `stride`-th frame in order (frame indices
 // divisible by `stride`), until `visit` returns false or the frames end; `max_frames` > 0 stops
-// before that frame index. Returns the number of frames visited. Throws InputError naming the file
-// for an unreadable image, a video OpenCV cannot open, or a video with no frame at all.
+// before that frame index. The image handed to `visit` is valid during the call only (a video's
+// frame is the decoder's buffer). Returns the number of frames visited. Throws InputError naming
+// the file for an unreadable image, a video OpenCV cannot open, or a video with no frame at all.
 using FrameVisitor = std::function<bool(int frame, const cv::Mat& grey)>;
 int ForEachFrame(const FrameSource& source, const FrameVisitor& visit, int stride = 1,
                  int max_frames = 0);

@@ -1,1 +1,1 @@
-hamilton_add_tests(core LIBS hamilton_core nlohmann_json::nlohmann_json)
+hamilton_add_tests(core LIBS hamilton_core nlohmann_json::nlohmann_json ZLIB::ZLIB)
