@@ -20,7 +20,7 @@ fi
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DHAMILTON_BUILD_FUZZ=ON -DHAMILTON_BUILD_TESTS=OFF -DHAMILTON_BUILD_BENCH=OFF >/dev/null
-cmake --build "$BUILD" -j "$(nproc)" --target c3d_fuzz trc_fuzz bvh_fuzz toml_fuzz
+cmake --build "$BUILD" -j "$(nproc)" --target c3d_fuzz trc_fuzz bvh_fuzz toml_fuzz png_fuzz
 
 # Seeds: the real files of each format under 1 MB (libFuzzer reads the seed folder; new inputs go
 # to a scratch corpus folder, never into ../shared/data).
@@ -39,7 +39,10 @@ seed c3d '*.c3d'
 seed trc '*.trc'
 seed bvh '*.bvh'
 seed toml '*.toml'
-for name in c3d trc bvh toml; do
+# PNG: no PNG among the real files; two small committed seeds (a mode byte, then the file).
+mkdir -p "$RUN/png-seeds" "$RUN/png-corpus"
+cp "$ROOT"/tests/data/png/*.bin "$RUN/png-seeds/"
+for name in c3d trc bvh toml png; do
   echo "fuzz.sh: ${name}_fuzz for ${SECONDS_EACH} s on $(ls "$RUN/$name-seeds" | wc -l) seeds"
   (cd "$RUN" && "$BUILD/fuzz/${name}_fuzz" -max_total_time="$SECONDS_EACH" -rss_limit_mb=4096 \
      -print_final_stats=1 "$RUN/$name-corpus" "$RUN/$name-seeds" > "$RUN/$name.log" 2>&1) || {

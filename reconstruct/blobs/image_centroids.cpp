@@ -64,7 +64,8 @@ std::vector<fs::path> ImageFrames(const FrameSource& source, int max_frames, int
   return files;
 }
 
-// Images decode in parallel over frames: decoding (PNG: ~10 ms a megapixel frame) is the cost.
+// Images decode in parallel over frames: decoding (PNG: ~4 ms a megapixel frame, docs/images.md)
+// is the cost.
 Take DetectImages(const FrameSource& source, int max_frames, int required,
                   const BlobOptions& options, int num_threads,
                   const std::function<void()>& frame_done) {
