@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <Eigen/Core>
 
+#include "core/error.h"
+
 namespace hamilton::testing {
 
 // A fresh, empty folder for the running test (removed at the start of the next run of that test).
@@ -15,6 +17,21 @@ std::filesystem::path TempDir();
 // The absolute path of `relative` inside ../shared/data, or an empty path when that folder is
 // absent.
 std::filesystem::path SharedData(const std::string& relative);
+
+}  // namespace hamilton::testing
+
+namespace hamilton::testing {
+
+// The message of the InputError that f() throws, or "" when it throws none.
+template <typename F>
+std::string InputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace hamilton::testing
 

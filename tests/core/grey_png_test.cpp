@@ -132,15 +132,7 @@ fs::path Save(const std::vector<std::uint8_t>& bytes, const std::string& name) {
   return path;
 }
 
-template <typename F>
-std::string InputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::InputErrorOf;
 
 TEST(GreyPng, EveryRowFilterAsLibpngDecodesIt) {
   const cv::Mat image = Picture(37, 23, 1);
