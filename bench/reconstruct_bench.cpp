@@ -1,17 +1,20 @@
 // Reconstruct speed on one core (issue 12): frames per second of `small` (8 cameras, 45 markers,
-// 240 Hz) through Hamilton's reconstruction, stage by stage, next to the peer: OpenCV's
-// cv::undistortPoints + cv::triangulatePoints with the true correspondence given (the peer's
-// input, read from the generator's truth by the bench alone; Hamilton never sees it). The peer
-// triangulates each marker from the first two cameras that hold its centroid, one
-// triangulatePoints call per camera pair and frame. All on the calling thread, CPU time of that
-// thread; each figure is the median of --repeats passes over the take. Stages: reading the
-// centroid files, undistortion (UndistortFrame), correspondence and triangulation
-// (FindCorrespondences), the whole Reconstruct call (undistortion, correspondence, tracking,
-// labelling, smoothing, gap filling; "rest" is the whole minus the two before) and writing the
-// C3D and TRC files. Run:
+// 240 Hz) and `hard` (the same rig, 6 s of a fast gait with reflections, spurious blobs, merges
+// and long occlusions) through Hamilton's reconstruction, stage by stage, next to the peer:
+// OpenCV's cv::undistortPoints + cv::triangulatePoints with the true correspondence given (the
+// peer's input, read from the generator's truth by the bench alone; Hamilton never sees it). The
+// peer triangulates each marker from the first two cameras that hold its centroid, one
+// triangulatePoints call per camera pair and frame. Hamilton's correspondence is measured both
+// ways: predicted (reconstruct/predicted_matching.h, the default) and full (the combinatorial
+// epipolar matcher on every frame), each with the ghost filter, and the whole Reconstruct call
+// both ways; the predicted points are compared with the full matcher's. Then the solve (the dense
+// IK, solve/solve_take.h, of the reconstructed take) and reconstruct + solve together as frames/s
+// and as a real-time factor at the take's rate. All on the calling thread, CPU time of that
+// thread; each figure is the median of --repeats passes over the take. Run:
 //   taskset -c 1 env HAMILTON_THREADS=1 build/bench/reconstruct_bench --repeats 5
-// The session is generated (seed --seed) and calibrated once into --dir, reused when its rig.toml
-// exists. Figures: docs/reconstruct_speed.md.
+// Sessions are generated (seed --seed) into --dir/<preset> once and reused when their rig.toml
+// exists: `small` calibrated from its board take, `hard` on its true rig (its calibration is not
+// what is measured); both labelled with the true skeleton. Figures: docs/reconstruct_speed.md.
 
 #include <algorithm>
 #include <cmath>
@@ -35,8 +38,11 @@
 #include "core/io/trc.h"
 #include "core/session.h"
 #include "reconstruct/correspondence.h"
+#include "reconstruct/predicted_matching.h"
 #include "reconstruct/reconstruct_session.h"
 #include "reconstruct/undistort.h"
+#include "solve/solve_session.h"
+#include "solve/solve_take.h"
 #include "synthetic/capture.h"
 #include "synthetic/synthetic_session.h"
 
@@ -56,16 +62,24 @@ double MedianSeconds(int repeats, const std::function<void()>& run) {
 }
 
 void PrintRow(const char* stage, double seconds, int frames) {
-  std::printf("%-34s %10.2f %10.2f %12.0f\n", stage, 1e3 * seconds, 1e6 * seconds / frames,
+  std::printf("%-40s %10.2f %10.2f %12.0f\n", stage, 1e3 * seconds, 1e6 * seconds / frames,
               frames / seconds);
 }
 
-// The session folder: written and calibrated unless its rig.toml exists.
-void PrepareSession(const SyntheticSession& session, const std::filesystem::path& dir) {
+// The session folder: written unless its rig.toml exists, then calibrated (`small`) or given its
+// true rig (`hard`), and the true skeleton as skeleton.toml (subject calibration is not timed).
+void PrepareSession(const SyntheticSession& session, bool calibrate,
+                    const std::filesystem::path& dir) {
   const SessionPaths paths(dir);
   if (std::filesystem::exists(paths.rig_toml())) return;
-  std::fprintf(stderr, "writing and calibrating `small` in %s\n", dir.c_str());
+  std::fprintf(stderr, "writing %s\n", dir.c_str());
   WriteSyntheticSession(session, dir);
+  std::filesystem::copy_file(paths.truth() / "skeleton.toml", paths.skeleton_toml(),
+                             std::filesystem::copy_options::overwrite_existing);
+  if (!calibrate) {
+    std::filesystem::copy_file(paths.truth() / "rig.toml", paths.rig_toml());
+    return;
+  }
   RigCalibrationSummary calibration;
   WriteRigToml(paths.rig_toml(), CalibrateSession(dir, {}, &calibration));
 }
@@ -138,11 +152,67 @@ void PeerFrame(const std::vector<PeerCamera>& cameras, const CaptureTake& captur
   }
 }
 
-void Bench(const std::filesystem::path& dir, uint64_t seed, int repeats) {
-  SyntheticSessionOptions synthetic = SyntheticPreset("small");
+// The points of every frame, in stretches as Reconstruct makes them, from undistorted frames.
+std::vector<std::vector<FramePoint>> MatchTake(const Rig& rig, const std::vector<FrameViews>& views,
+                                               const ReconstructOptions& options,
+                                               PredictedMatchingSummary* summary) {
+  const RigGeometry geometry = ComputeRigGeometry(rig);  // once a take, as Reconstruct does
+  std::vector<std::vector<FramePoint>> frames(views.size());
+  const int stretch = options.predicted_matching.stretch_frames;
+  *summary = {};
+  for (size_t first = 0; first < views.size(); first += stretch) {
+    PredictedMatcher matcher(options.correspondence, options.ghosts, options.predicted_matching);
+    for (size_t f = first; f < std::min(views.size(), first + stretch); ++f) {
+      int ghosts = 0;
+      if (options.predicted_matching.enabled) {
+        frames[f] = matcher.Next(rig, geometry, views[f], &ghosts);
+      } else {
+        frames[f] = FindCorrespondences(rig, geometry, views[f], options.correspondence);
+        DropGhostPoints(rig, options.ghosts, &frames[f]);
+      }
+    }
+    summary->Add(matcher.summary());
+  }
+  return frames;
+}
+
+// How the predicted points compare with the full matcher's, frame by frame: frames with the same
+// views (as sets of points), and the largest distance between points of the same views.
+void ComparePoints(const std::vector<std::vector<FramePoint>>& predicted,
+                   const std::vector<std::vector<FramePoint>>& full) {
+  int same = 0;
+  long points = 0, missing = 0, extra = 0;
+  double max_m = 0.0;
+  for (size_t f = 0; f < full.size(); ++f) {
+    std::map<std::vector<std::pair<int, int>>, Eigen::Vector3d> by_views;
+    for (const FramePoint& p : full[f]) by_views[p.views] = p.position;
+    int found = 0;
+    for (const FramePoint& p : predicted[f]) {
+      const auto it = by_views.find(p.views);
+      if (it == by_views.end()) {
+        ++extra;
+        continue;
+      }
+      ++found;
+      max_m = std::max(max_m, (it->second - p.position).norm());
+    }
+    missing += static_cast<long>(full[f].size()) - found;
+    points += static_cast<long>(full[f].size());
+    same +=
+        found == static_cast<int>(full[f].size()) && found == static_cast<int>(predicted[f].size());
+  }
+  std::printf(
+      "predicted vs full: %d of %zu frames with the same points; of %ld full points %ld "
+      "missing, %ld predicted points not among them; max distance %.2g m\n",
+      same, full.size(), points, missing, extra, max_m);
+}
+
+void Bench(const std::string& preset, const std::filesystem::path& dir, uint64_t seed,
+           int repeats) {
+  SyntheticSessionOptions synthetic = SyntheticPreset(preset);
   synthetic.seed = seed;
   const SyntheticSession truth_session = GenerateSyntheticSession(synthetic);
-  PrepareSession(truth_session, dir);
+  PrepareSession(truth_session, preset == "small", dir);
   const SessionPaths paths(dir);
   const SessionConfig session = ReadSessionToml(paths.session_toml());
   const Rig rig = ReadRigToml(paths.rig_toml(), session.cameras);
@@ -156,26 +226,38 @@ void Bench(const std::filesystem::path& dir, uint64_t seed, int repeats) {
       centroids.push_back(ReadCentroidCsv(paths.capture_csv(name), frames));
   });
   std::vector<FrameViews> undistorted(frames);
-  const double undistort = MedianSeconds(repeats, [&] {
-    std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
+  std::vector<const std::vector<Centroid>*> lists(rig.cameras.size());
+  const double undistort_before = MedianSeconds(repeats, [&] {
     for (int f = 0; f < frames; ++f) {
-      for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
-      undistorted[f] = UndistortFrame(rig, views);
+      for (size_t c = 0; c < rig.cameras.size(); ++c) lists[c] = &centroids[c].frames[f];
+      undistorted[f] = UndistortFrame(rig, lists);
     }
   });
-  long points = 0;
-  const double correspondence = MedianSeconds(repeats, [&] {
-    points = 0;
-    const RigGeometry geometry = ComputeRigGeometry(rig);  // once a take, as Reconstruct does
-    for (int f = 0; f < frames; ++f)
-      points += FindCorrespondences(rig, geometry, undistorted[f]).size();
+  const double undistort = MedianSeconds(repeats, [&] {
+    const RigUndistorter undistorter(rig);  // once a take, as Reconstruct does
+    for (int f = 0; f < frames; ++f) {
+      for (size_t c = 0; c < rig.cameras.size(); ++c) lists[c] = &centroids[c].frames[f];
+      undistorter.Undistort(lists, &undistorted[f]);
+    }
   });
-  ReconstructOptions options;
-  options.num_threads = 1;
+  ReconstructOptions predicted_options, full_options;
+  predicted_options.num_threads = full_options.num_threads = 1;
+  full_options.predicted_matching.enabled = false;
+  PredictedMatchingSummary predicted_summary, unused;
+  std::vector<std::vector<FramePoint>> predicted_points, full_points;
+  const double full = MedianSeconds(
+      repeats, [&] { full_points = MatchTake(rig, undistorted, full_options, &unused); });
+  const double predicted = MedianSeconds(repeats, [&] {
+    predicted_points = MatchTake(rig, undistorted, predicted_options, &predicted_summary);
+  });
   MarkerTrajectories trajectories;
   ReconstructSummary summary;
+  const double whole_full = MedianSeconds(repeats, [&] {
+    trajectories = Reconstruct(rig, centroids, session.rate_hz, &skeleton, full_options, &summary);
+  });
   const double whole = MedianSeconds(repeats, [&] {
-    trajectories = Reconstruct(rig, centroids, session.rate_hz, &skeleton, options, &summary);
+    trajectories =
+        Reconstruct(rig, centroids, session.rate_hz, &skeleton, predicted_options, &summary);
   });
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "hamilton_recbench";
   std::filesystem::create_directories(out);
@@ -183,6 +265,9 @@ void Bench(const std::filesystem::path& dir, uint64_t seed, int repeats) {
     WriteC3dTrajectories(out / "markers.c3d", trajectories);
     WriteTrc(out / "markers.trc", trajectories);
   });
+  const SolveOptions solve_options = SolveSessionOptions{}.solve;
+  const double solve =
+      MedianSeconds(repeats, [&] { SolveTake(skeleton, trajectories, solve_options); });
   const std::vector<PeerCamera> peer_cameras = PeerCameras(rig);
   double sum_m2 = 0.0;
   long peer_points = 0;
@@ -194,19 +279,34 @@ void Bench(const std::filesystem::path& dir, uint64_t seed, int repeats) {
                 &peer_points);
   });
 
-  std::printf("small: %d frames, %d cameras, %ld centroids; median of %d passes, one thread\n",
-              frames, summary.cameras, summary.centroids, repeats);
-  std::printf("%-34s %10s %10s %12s\n", "stage", "ms", "us/frame", "frames/s");
+  std::printf("%s: %d frames, %d cameras, %ld centroids; median of %d passes, one thread\n",
+              preset.c_str(), frames, summary.cameras, summary.centroids, repeats);
+  std::printf("%-40s %10s %10s %12s\n", "stage", "ms", "us/frame", "frames/s");
   PrintRow("read capture/*.csv", read, frames);
-  PrintRow("undistort", undistort, frames);
-  PrintRow("correspondence + triangulation", correspondence, frames);
-  PrintRow("rest (tracking, labelling, ...)", whole - undistort - correspondence, frames);
-  PrintRow("Reconstruct (all of the above - read)", whole, frames);
+  PrintRow("undistort, per frame (before)", undistort_before, frames);
+  PrintRow("undistort, tables once a take", undistort, frames);
+  PrintRow("correspondence full + ghost filter", full, frames);
+  PrintRow("correspondence predicted + ghost filter", predicted, frames);
+  PrintRow("rest (reflections, tracking, labelling...)", whole - undistort - predicted, frames);
+  PrintRow("Reconstruct, full matcher", whole_full, frames);
+  PrintRow("Reconstruct, predicted (default)", whole, frames);
   PrintRow("write markers.c3d + .trc", write, frames);
   PrintRow("peer: undistortPoints+triangulate", peer, frames);
+  PrintRow("solve (dense IK)", solve, frames);
+  PrintRow("Reconstruct predicted + solve", whole + solve, frames);
+  std::printf("real-time factor at %.0f Hz: reconstruct + solve %.1f x (full matcher: %.1f x)\n",
+              session.rate_hz, frames / session.rate_hz / (whole + solve),
+              frames / session.rate_hz / (whole_full + solve));
+  const long all = predicted_summary.predicted_points + predicted_summary.full_points;
+  std::printf(
+      "predicted matching: %.1f %% of %ld points from predictions, %ld ambiguous and %ld "
+      "unverified predictions left to the full matcher\n",
+      100.0 * predicted_summary.predicted_points / std::max(1L, all), all,
+      predicted_summary.ambiguous, predicted_summary.unverified);
+  ComparePoints(predicted_points, full_points);
   std::printf("Hamilton: %.2f points/frame, %.3f px mean residual, coverage %.4f\n",
-              static_cast<double>(points) / frames, summary.mean_residual_px, summary.coverage);
-  std::printf("peer: %.2f points/frame (true correspondence), RMSE %.3f mm against truth\n",
+              summary.points_per_frame, summary.mean_residual_px, summary.coverage);
+  std::printf("peer: %.2f points/frame (true correspondence), RMSE %.3f mm against truth\n\n",
               static_cast<double>(peer_points) / frames,
               1e3 * std::sqrt(sum_m2 / std::max(1L, peer_points)));
 }
@@ -220,13 +320,17 @@ int main(int argc, char** argv) {
       (std::filesystem::temp_directory_path() / "hamilton_reconstruct_bench").string();
   uint64_t seed = 1;
   int repeats = 5;
-  app.add_option("--dir", dir, "session folder (made and calibrated here unless it has rig.toml)")
+  std::vector<std::string> presets = {"small", "hard"};
+  app.add_option("--dir", dir,
+                 "sessions' folder (<dir>/<preset>, made here unless it has rig.toml)")
       ->capture_default_str();
+  app.add_option("--presets", presets, "synthetic presets to measure")->capture_default_str();
   app.add_option("--seed", seed, "seed of the `small` session")->capture_default_str();
   app.add_option("--repeats", repeats, "passes over the take; the median is printed")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  hamilton::Bench(dir, seed, repeats);
+  for (const std::string& preset : presets)
+    hamilton::Bench(preset, std::filesystem::path(dir) / preset, seed, repeats);
   return 0;
 }

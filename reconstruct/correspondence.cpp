@@ -8,6 +8,8 @@
 #include <queue>
 #include <set>
 
+#include "reconstruct/pixel_index.h"
+
 namespace hamilton {
 
 std::string CorrespondenceOptions::Check() const {
@@ -26,42 +28,6 @@ namespace {
 struct Candidate {
   std::vector<std::pair<int, int>> views;  // sorted by camera, one centroid per camera
   TriangulatedPoint point;
-};
-
-// One camera's centroids sorted by pixel x, for the nearest centroid within a radius without a
-// scan of them all.
-class PixelIndex {
- public:
-  void Build(const std::vector<Eigen::Vector2d>& pixels) {
-    order_.clear();  // non-finite pixels match nothing, as in a scan
-    for (size_t k = 0; k < pixels.size(); ++k)
-      if (pixels[k].allFinite()) order_.push_back(static_cast<int>(k));
-    std::sort(order_.begin(), order_.end(),
-              [&](int i, int j) { return pixels[i].x() < pixels[j].x(); });
-    xs_.resize(order_.size());
-    for (size_t k = 0; k < order_.size(); ++k) xs_[k] = pixels[order_[k]].x();
-  }
-  // The index of the nearest pixel within `radius` of `query` (ties: the highest index, as a scan
-  // in index order keeping the last best would choose), or -1.
-  int Nearest(const std::vector<Eigen::Vector2d>& pixels, const Eigen::Vector2d& query,
-              double radius) const {
-    double best = radius * radius;
-    int best_index = -1;
-    const auto first = std::lower_bound(xs_.begin(), xs_.end(), query.x() - radius);
-    for (auto it = first; it != xs_.end() && *it <= query.x() + radius; ++it) {
-      const int k = order_[it - xs_.begin()];
-      const double d2 = (pixels[k] - query).squaredNorm();
-      if (d2 < best || (d2 == best && k > best_index)) {
-        best = d2;
-        best_index = k;
-      }
-    }
-    return best_index;
-  }
-
- private:
-  std::vector<int> order_;  // centroid indices by increasing x
-  std::vector<double> xs_;  // their x
 };
 
 class Matcher {
@@ -87,15 +53,15 @@ class Matcher {
               std::vector<std::pair<int, int>>* views) const;
   // Triangulates the views, dropping the worst while it is beyond the residual bound. False when
   // fewer than two views remain or the RMS bound fails.
-  bool Evaluate(Candidate* candidate) const;
-  std::vector<PointView> ToPointViews(const std::vector<std::pair<int, int>>& views) const;
+  bool Evaluate(Candidate* candidate);
   FramePoint ToFramePoint(const Candidate& candidate) const;
 
   const Rig& rig_;
   const RigGeometry& geometry_;
   const FrameViews& frame_;
   const CorrespondenceOptions& options_;
-  std::vector<PixelIndex> by_x_;  // per camera
+  std::vector<PixelIndex> by_x_;        // per camera
+  std::vector<PointView> point_views_;  // Evaluate's buffer
 };
 
 std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) const {
@@ -123,7 +89,7 @@ int Matcher::NearestCentroid(int c, const Eigen::Vector3d& point) const {
   if (!(p.z() > options_.triangulation.min_depth_m)) return -1;
   Eigen::Vector2d pixel;
   ProjectPointInCamera(rig_.cameras[c].intrinsics.data(), p.data(), pixel.data());
-  return by_x_[c].Nearest(frame_.views[c].pixels, pixel, options_.support_radius_px);
+  return by_x_[c].Nearest(pixel, options_.support_radius_px);
 }
 
 void Matcher::Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::Vector3d& point,
@@ -142,32 +108,9 @@ void Matcher::Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::
   }
 }
 
-std::vector<PointView> Matcher::ToPointViews(const std::vector<std::pair<int, int>>& views) const {
-  std::vector<PointView> out;
-  out.reserve(views.size());
-  for (const auto& [c, k] : views)
-    out.push_back({c, frame_.views[c].pixels[k], frame_.views[c].normalized[k]});
-  return out;
-}
-
-bool Matcher::Evaluate(Candidate* candidate) const {
-  while (candidate->views.size() >= 2) {
-    const std::optional<TriangulatedPoint> point =
-        Triangulate(rig_, ToPointViews(candidate->views), options_.triangulation);
-    if (!point) return false;
-    const auto worst = std::max_element(point->residuals_px.begin(), point->residuals_px.end());
-    if (*worst > options_.max_view_residual_px) {
-      if (candidate->views.size() == 2) return false;
-      candidate->views.erase(candidate->views.begin() + (worst - point->residuals_px.begin()));
-      continue;
-    }
-    candidate->point = *point;
-    const double bound =
-        candidate->views.size() == 2 ? options_.two_view_max_rms_px : options_.max_rms_px;
-    return static_cast<int>(candidate->views.size()) >= options_.min_views &&
-           point->rms_px <= bound;
-  }
-  return false;
+bool Matcher::Evaluate(Candidate* candidate) {
+  return VerifyViews(rig_, geometry_, frame_, options_, &candidate->views, &point_views_,
+                     &candidate->point);
 }
 
 FramePoint Matcher::ToFramePoint(const Candidate& candidate) const {
@@ -293,6 +236,26 @@ std::vector<FramePoint> Matcher::Run() {
 }
 
 }  // namespace
+
+bool VerifyViews(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
+                 const CorrespondenceOptions& options, std::vector<std::pair<int, int>>* views,
+                 std::vector<PointView>* buffer, TriangulatedPoint* point) {
+  while (views->size() >= 2) {
+    buffer->clear();
+    for (const auto& [c, k] : *views)
+      buffer->push_back({c, frame.views[c].pixels[k], frame.views[c].normalized[k]});
+    if (!Triangulate(rig, geometry, *buffer, options.triangulation, point)) return false;
+    const auto worst = std::max_element(point->residuals_px.begin(), point->residuals_px.end());
+    if (*worst > options.max_view_residual_px) {
+      if (views->size() == 2) return false;
+      views->erase(views->begin() + (worst - point->residuals_px.begin()));
+      continue;
+    }
+    const double bound = views->size() == 2 ? options.two_view_max_rms_px : options.max_rms_px;
+    return static_cast<int>(views->size()) >= options.min_views && point->rms_px <= bound;
+  }
+  return false;
+}
 
 std::vector<FramePoint> FindCorrespondences(const Rig& rig, const RigGeometry& geometry,
                                             const FrameViews& frame,

@@ -56,4 +56,12 @@ std::vector<FramePoint> FindCorrespondences(const Rig& rig, const RigGeometry& g
                                             const FrameViews& frame,
                                             const CorrespondenceOptions& options = {});
 
+// The verification of one candidate, as FindCorrespondences does it: triangulates `views`
+// ((camera, centroid) of `frame`, sorted by camera), dropping the view of the largest residual
+// while it exceeds max_view_residual_px; true when at least min_views remain within the RMS bound
+// (two_view_max_rms_px for two views). *point: the last triangulation; *buffer: scratch.
+bool VerifyViews(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
+                 const CorrespondenceOptions& options, std::vector<std::pair<int, int>>* views,
+                 std::vector<PointView>* buffer, TriangulatedPoint* point);
+
 }  // namespace hamilton

@@ -21,7 +21,7 @@ std::string ReconstructOptions::Check() const {
   for (const std::string& problem :
        {reflections.Check(), correspondence.Check(), ghosts.Check(), tracking.Check(),
         track_rays.Check(), labelling.Check(), swaps.Check(), linking.Check(), smoothing.Check(),
-        gap_fill.Check(), images.Check(), bump_check.Check()})
+        gap_fill.Check(), images.Check(), bump_check.Check(), predicted_matching.Check()})
     if (!problem.empty()) return problem;
   if (num_threads < 0) return "num_threads must not be negative";
   return "";
@@ -29,43 +29,89 @@ std::string ReconstructOptions::Check() const {
 
 namespace {
 
-// Correspondence of frames [first_frame, frames->size()), on several threads, each with the rig
-// valid in it (`changes`: cameras that moved), then the ghost points dropped (ghosts_per_frame[f]:
-// how many in frame f); progress from the calling thread.
-void FindAllPoints(const Rig& base_rig, const std::vector<CameraChange>& changes,
-                   const std::vector<CameraCentroids>& centroids, int first_frame,
-                   const ReconstructOptions& options, const ReconstructProgress& progress,
-                   std::vector<std::vector<FramePoint>>* frames,
-                   std::vector<int>* ghosts_per_frame) {
+// A rig valid from a frame on, with what the correspondence computes of it once.
+struct RigEpoch {
+  RigEpoch(int from, Rig r)
+      : from_frame(from), rig(std::move(r)), geometry(ComputeRigGeometry(rig)), undistorter(rig) {}
+  int from_frame = 0;
+  Rig rig;
+  RigGeometry geometry;
+  RigUndistorter undistorter;
+};
+
+// The points of frames [first, last) in order, each with the rig valid in it (the last epoch
+// starting at or before it), ghosts dropped (ghosts_per_frame[f]: how many in frame f): the
+// predicted matcher from a fresh start, or the full matcher on every frame. `on_frame` is called
+// after each frame.
+PredictedMatchingSummary FindStretchPoints(const std::vector<RigEpoch>& epochs,
+                                           const std::vector<CameraCentroids>& centroids, int first,
+                                           int last, const ReconstructOptions& options,
+                                           const std::function<void()>& on_frame,
+                                           std::vector<std::vector<FramePoint>>* frames,
+                                           std::vector<int>* ghosts_per_frame) {
+  PredictedMatcher matcher(options.correspondence, options.ghosts, options.predicted_matching);
+  FrameViews views;  // reused from frame to frame
+  std::vector<const std::vector<Centroid>*> lists(centroids.size());
+  for (int f = first; f < last; ++f) {
+    size_t e = epochs.size() - 1;
+    while (e > 0 && epochs[e].from_frame > f) --e;
+    const RigEpoch& epoch = epochs[e];
+    for (size_t c = 0; c < centroids.size(); ++c) lists[c] = &centroids[c].frames[f];
+    epoch.undistorter.Undistort(lists, &views);
+    if (options.predicted_matching.enabled) {
+      (*frames)[f] = matcher.Next(epoch.rig, epoch.geometry, views, &(*ghosts_per_frame)[f]);
+    } else {
+      (*frames)[f] = FindCorrespondences(epoch.rig, epoch.geometry, views, options.correspondence);
+      (*ghosts_per_frame)[f] = DropGhostPoints(epoch.rig, options.ghosts, &(*frames)[f]);
+    }
+    on_frame();
+  }
+  return matcher.summary();
+}
+
+// Correspondence of frames [first_frame, frames->size()), in stretches on several threads (the
+// stretches, not the threads, decide the result), each frame with the rig valid in it (`changes`:
+// cameras that moved), then the ghost points dropped (ghosts_per_frame[f]: how many in frame f);
+// progress from the calling thread.
+PredictedMatchingSummary FindAllPoints(const Rig& base_rig,
+                                       const std::vector<CameraChange>& changes,
+                                       const std::vector<CameraCentroids>& centroids,
+                                       int first_frame, const ReconstructOptions& options,
+                                       const ReconstructProgress& progress,
+                                       std::vector<std::vector<FramePoint>>* frames,
+                                       std::vector<int>* ghosts_per_frame) {
   const int num_frames = static_cast<int>(frames->size()) - first_frame;
   // One rig per stretch between changes: frame f uses the last one starting at or before it.
-  std::vector<std::pair<int, Rig>> epochs = {{0, RigAtFrame(base_rig, changes, 0)}};
+  std::vector<RigEpoch> epochs;
+  epochs.emplace_back(0, RigAtFrame(base_rig, changes, 0));
   for (const CameraChange& change : changes)
     epochs.emplace_back(change.from_frame, RigAtFrame(base_rig, changes, change.from_frame));
+  // The full matcher has no state from frame to frame: 16 frames a job, as many as pay for a
+  // thread.
+  const int stretch =
+      options.predicted_matching.enabled ? options.predicted_matching.stretch_frames : 16;
+  const long jobs = (num_frames + stretch - 1) / stretch;
+  std::vector<PredictedMatchingSummary> summaries(jobs);
   std::atomic<int> done{0};
   int last_reported = 0;
-  // At least 16 frames a thread: fewer do not pay for starting one.
-  const int threads = ThreadCount(options.num_threads, num_frames / 16);
-  std::vector<RigGeometry> geometries;  // the rig's geometry once for each stretch
-  for (const auto& epoch : epochs) geometries.push_back(ComputeRigGeometry(epoch.second));
-  ParallelFor(num_frames, threads, [&](long i, int thread) {
-    const int f = first_frame + static_cast<int>(i);
-    size_t e = epochs.size() - 1;
-    while (e > 0 && epochs[e].first > f) --e;
-    const Rig& rig = epochs[e].second;
-    std::vector<const std::vector<Centroid>*> views(rig.cameras.size());
-    for (size_t c = 0; c < rig.cameras.size(); ++c) views[c] = &centroids[c].frames[f];
-    (*frames)[f] =
-        FindCorrespondences(rig, geometries[e], UndistortFrame(rig, views), options.correspondence);
-    (*ghosts_per_frame)[f] = DropGhostPoints(rig, options.ghosts, &(*frames)[f]);
-    const int count = ++done;
+  ParallelFor(jobs, ThreadCount(options.num_threads, jobs), [&](long job, int thread) {
+    const int first = first_frame + static_cast<int>(job) * stretch;
+    const int last = std::min(first + stretch, first_frame + num_frames);
     // Progress from the calling thread (thread 0) alone, about every 1 %.
-    if (thread == 0 && progress && count - last_reported >= std::max(1, num_frames / 100)) {
-      last_reported = count;
-      progress("correspondence", static_cast<double>(count) / num_frames);
-    }
+    const auto on_frame = [&] {
+      const int count = ++done;
+      if (thread == 0 && progress && count - last_reported >= std::max(1, num_frames / 100)) {
+        last_reported = count;
+        progress("correspondence", static_cast<double>(count) / num_frames);
+      }
+    };
+    summaries[job] = FindStretchPoints(epochs, centroids, first, last, options, on_frame, frames,
+                                       ghosts_per_frame);
   });
   if (progress) progress("correspondence", 1.0);
+  PredictedMatchingSummary summary;
+  for (const PredictedMatchingSummary& s : summaries) summary.Add(s);
+  return summary;
 }
 
 // Rounds of the bumped-camera check (reconstruct/bump_check.h): each repairs the camera with the
@@ -209,7 +255,8 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
       ApplyReflectionMasks(centroids, masks, &s.reflections);
   std::vector<std::vector<FramePoint>> frames(num_frames);
   std::vector<int> ghosts_per_frame(num_frames, 0);
-  FindAllPoints(rig, {}, masked, 0, options, progress, &frames, &ghosts_per_frame);
+  s.predicted_matching =
+      FindAllPoints(rig, {}, masked, 0, options, progress, &frames, &ghosts_per_frame);
   if (options.bump_check.enabled)
     s.bump_check = CheckAndRepairBumps(rig, masked, options, progress, &frames, &ghosts_per_frame);
   s.ghost_points = 0;

@@ -23,6 +23,7 @@
 #include "reconstruct/gap_fill.h"
 #include "reconstruct/ghost_filter.h"
 #include "reconstruct/labelling.h"
+#include "reconstruct/predicted_matching.h"
 #include "reconstruct/smoothing.h"
 #include "reconstruct/subject_labelling.h"
 #include "reconstruct/swap_repair.h"
@@ -35,6 +36,9 @@ namespace hamilton {
 struct ReconstructOptions {
   CaptureReflectionOptions reflections;  // static reflections masked before correspondence
   CorrespondenceOptions correspondence;
+  // Prediction-driven correspondence (reconstruct/predicted_matching.h), the full matcher for
+  // what no prediction explains; enabled = false: the full matcher on every frame.
+  PredictedMatchingOptions predicted_matching;
   GhostFilterOptions ghosts;  // after correspondence, frame by frame
   TrackingOptions tracking;
   TrackRayOptions track_rays;  // rays to start and to continue a track
@@ -66,6 +70,9 @@ struct ReconstructSummary {
   double mean_views_per_point = 0.0;
   double mean_residual_px = 0.0;  // mean RMS reprojection error of the points, pixels
   CaptureReflectionSummary reflections;
+  // Points kept from predictions and found by the full matcher (whole take, before the
+  // bumped-camera check's rounds); all zero with predicted matching off.
+  PredictedMatchingSummary predicted_matching;
   long ghost_points = 0;              // points dropped as ghosts (reconstruct/ghost_filter.h)
   std::vector<int> ghosts_per_frame;  // ghost points dropped in each frame of the take
   TrackRaySummary track_rays;

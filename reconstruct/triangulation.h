@@ -1,7 +1,7 @@
 #pragma once
-// Triangulation of one 3D point from two or more calibrated views: a linear (DLT) estimate in
-// normalised image coordinates, refined by Gauss-Newton on the pixel reprojection error through the
-// full camera model (distortion included).
+// Triangulation of one 3D point from two or more calibrated views: a linear estimate in
+// normalised image coordinates (the DLT system solved in closed form), refined by Gauss-Newton on
+// the pixel reprojection error through the full camera model (distortion included).
 
 #include <optional>
 #include <string>
@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/rig.h"
+#include "reconstruct/rig_geometry.h"
 
 namespace hamilton {
 
@@ -53,8 +54,13 @@ std::optional<TriangulatedPoint> EvaluatePoint(const Rig& rig, const std::vector
                                                const Eigen::Vector3d& point_in_world,
                                                const TriangulationOptions& options);
 
-// DLT, refinement and evaluation in one call; nullopt on failure.
+// Linear estimate, refinement and evaluation in one call; nullopt on failure.
 std::optional<TriangulatedPoint> Triangulate(const Rig& rig, const std::vector<PointView>& views,
                                              const TriangulationOptions& options = {});
+// The same with the rig's poses as matrices computed once (ComputeRigGeometry(rig)), into *out
+// (its residual buffer reused: no allocation once it is large enough). False on failure (*out is
+// then unspecified).
+bool Triangulate(const Rig& rig, const RigGeometry& geometry, const std::vector<PointView>& views,
+                 const TriangulationOptions& options, TriangulatedPoint* out);
 
 }  // namespace hamilton

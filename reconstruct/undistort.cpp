@@ -41,4 +41,33 @@ FrameViews UndistortFrame(const Rig& rig,
   return frame;
 }
 
+RigUndistorter::RigUndistorter(const Rig& rig, const UndistortTableOptions& options) {
+  for (const Camera& camera : rig.cameras) {
+    tables_.emplace_back(camera, options);
+    world_from_cam_.push_back(camera.cam_from_world.RotationMatrix().transpose());
+  }
+}
+
+void RigUndistorter::Undistort(const std::vector<const std::vector<Centroid>*>& centroids,
+                               FrameViews* frame) const {
+  CheckArgument(centroids.size() == tables_.size(),
+                "RigUndistorter: one centroid list per rig camera is needed");
+  frame->views.resize(tables_.size());
+  for (size_t c = 0; c < tables_.size(); ++c) {
+    ViewCentroids& view = frame->views[c];
+    const size_t n = centroids[c] ? centroids[c]->size() : 0;
+    view.pixels.resize(n);
+    view.normalized.resize(n);
+    view.rays_in_world.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+      const Eigen::Vector2d& pixel = (*centroids[c])[k].pixel;
+      const Eigen::Vector2d x = tables_[c].Undistort(pixel);
+      view.pixels[k] = pixel;
+      view.normalized[k] = x;
+      view.rays_in_world[k] =
+          (world_from_cam_[c] * Eigen::Vector3d(x.x(), x.y(), 1.0)).normalized();
+    }
+  }
+}
+
 }  // namespace hamilton

@@ -10,6 +10,7 @@
 #include "core/camera.h"
 #include "core/centroids.h"
 #include "core/rig.h"
+#include "reconstruct/undistort_table.h"
 
 namespace hamilton {
 
@@ -33,5 +34,21 @@ ViewCentroids UndistortCentroids(const Camera& camera, const std::vector<Centroi
 // Undistorts one frame: centroids[c] lists the centroids of rig camera c (nullptr: none).
 FrameViews UndistortFrame(const Rig& rig,
                           const std::vector<const std::vector<Centroid>*>& centroids);
+
+// The undistortion of a whole take: each camera's table of the inverse distortion
+// (reconstruct/undistort_table.h) and its world_from_cam rotation, computed once for many frames.
+// Results agree with UndistortFrame to ~1e-12 px (NaN where UndistortFrame gives NaN).
+class RigUndistorter {
+ public:
+  explicit RigUndistorter(const Rig& rig, const UndistortTableOptions& options = {});
+  // As UndistortFrame(rig, centroids), into *frame: its buffers are reused, so a frame of no more
+  // centroids than an earlier one allocates nothing.
+  void Undistort(const std::vector<const std::vector<Centroid>*>& centroids,
+                 FrameViews* frame) const;
+
+ private:
+  std::vector<UndistortTable> tables_;
+  std::vector<Eigen::Matrix3d> world_from_cam_;
+};
 
 }  // namespace hamilton

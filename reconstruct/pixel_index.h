@@ -1,0 +1,28 @@
+#pragma once
+// One camera's centroids in one frame sorted by pixel x: the nearest centroid within a radius of a
+// query pixel, and how many lie within it, without a scan of them all. Rebuilt every frame into
+// the same buffers (no allocation once they are large enough).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace hamilton {
+
+class PixelIndex {
+ public:
+  // Indexes `pixels` (kept by reference until the next Build); non-finite pixels match nothing,
+  // as in a scan.
+  void Build(const std::vector<Eigen::Vector2d>& pixels);
+  // The index of the nearest pixel within `radius` of `query` (ties: the highest index, as a scan
+  // in index order keeping the last best would choose), or -1. *count (when given): how many
+  // pixels lie within `radius`.
+  int Nearest(const Eigen::Vector2d& query, double radius, int* count = nullptr) const;
+
+ private:
+  const std::vector<Eigen::Vector2d>* pixels_ = nullptr;
+  std::vector<int> order_;  // centroid indices by increasing x
+  std::vector<double> xs_;  // their x
+};
+
+}  // namespace hamilton

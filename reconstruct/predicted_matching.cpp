@@ -1,0 +1,231 @@
+#include "reconstruct/predicted_matching.h"
+
+#include <algorithm>
+
+namespace hamilton {
+
+std::string PredictedMatchingOptions::Check() const {
+  if (!(gate_px > 0.0)) return "predicted_matching.gate_px must be positive";
+  if (min_views < 3) return "predicted_matching.min_views must be at least 3";
+  if (!(max_step_m > 0.0)) return "predicted_matching.max_step_m must be positive";
+  if (stretch_frames < 1) return "predicted_matching.stretch_frames must be at least 1";
+  return "";
+}
+
+void PredictedMatchingSummary::Add(const PredictedMatchingSummary& other) {
+  predicted_points += other.predicted_points;
+  full_points += other.full_points;
+  ambiguous += other.ambiguous;
+  unverified += other.unverified;
+}
+
+namespace {
+
+constexpr int kNone = -1;
+constexpr int kTwo = -2;  // two centroids in a gate, or two predictions on one centroid
+
+}  // namespace
+
+PredictedMatcher::PredictedMatcher(const CorrespondenceOptions& correspondence,
+                                   const GhostFilterOptions& ghosts,
+                                   const PredictedMatchingOptions& options)
+    : correspondence_(correspondence), ghosts_(ghosts), options_(options) {}
+
+int PredictedMatcher::Lookup(const Rig& rig, const RigGeometry& geometry, int c,
+                             const Eigen::Vector3d& point, double radius) const {
+  const Eigen::Vector3d p = geometry.rotations[c] * point + geometry.translations[c];
+  if (!(p.z() > correspondence_.triangulation.min_depth_m)) return kNone;
+  Eigen::Vector2d pixel;
+  ProjectPointInCamera(rig.cameras[c].intrinsics.data(), p.data(), pixel.data());
+  int count = 0;
+  const int k = index_[c].Nearest(pixel, radius, &count);
+  return count > 1 ? kTwo : k;
+}
+
+void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
+                               const FrameViews& frame) {
+  const int n = static_cast<int>(frame.views.size());
+  size_t used = 0;
+  for (int m = 0; m < static_cast<int>(markers_.size()); ++m) {
+    if (!markers_[m].has_velocity) continue;
+    if (predictions_.size() <= used) predictions_.emplace_back();
+    Prediction& prediction = predictions_[used++];
+    prediction.marker = m;
+    prediction.views.clear();
+    prediction.rejected = false;
+    const Eigen::Vector3d predicted = markers_[m].position + markers_[m].velocity;
+    for (int c = 0; c < n && !prediction.rejected; ++c) {
+      const int k = Lookup(rig, geometry, c, predicted, options_.gate_px);
+      if (k == kTwo) prediction.rejected = true;
+      if (k >= 0) prediction.views.emplace_back(c, k);
+    }
+    if (prediction.rejected) {
+      ++summary_.ambiguous;
+      prediction.views.clear();
+    }
+  }
+  predictions_.resize(used);
+  // Two predictions on one centroid: both are left to the full matcher.
+  for (int p = 0; p < static_cast<int>(predictions_.size()); ++p)
+    for (const auto& [c, k] : predictions_[p].views) {
+      int& owner = owner_[c][k];
+      owner = owner == kNone ? p : kTwo;
+    }
+  for (Prediction& prediction : predictions_) {
+    if (prediction.rejected) continue;
+    for (const auto& [c, k] : prediction.views)
+      if (owner_[c][k] == kTwo) prediction.rejected = true;
+    if (prediction.rejected) ++summary_.ambiguous;
+  }
+}
+
+bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
+                              Prediction* prediction, FramePoint* point) {
+  if (static_cast<int>(prediction->views.size()) < options_.min_views) return false;
+  TriangulatedPoint triangulated;
+  if (!VerifyViews(rig, geometry, frame, correspondence_, &prediction->views, &point_views_,
+                   &triangulated) ||
+      static_cast<int>(prediction->views.size()) < options_.min_views) {
+    ++summary_.unverified;
+    return false;
+  }
+  // The refined point must find exactly its views within the support radius, and nothing else
+  // in any other camera: else the full matcher, which weighs every candidate, decides.
+  size_t v = 0;
+  const std::vector<std::pair<int, int>>& views = prediction->views;
+  for (int c = 0; c < static_cast<int>(frame.views.size()); ++c) {
+    const int k =
+        Lookup(rig, geometry, c, triangulated.point_in_world, correspondence_.support_radius_px);
+    const bool has_view = v < views.size() && views[v].first == c;
+    const int expected = has_view ? views[v].second : kNone;
+    if (has_view) ++v;
+    if (k != expected) {
+      ++(k == kTwo ? summary_.ambiguous : summary_.unverified);
+      return false;
+    }
+  }
+  point->position = triangulated.point_in_world;
+  point->rms_px = triangulated.rms_px;
+  point->rms_ray_distance_m = triangulated.rms_ray_distance_m;
+  point->views = views;
+  return true;
+}
+
+void PredictedMatcher::MatchLeftovers(const Rig& rig, const RigGeometry& geometry,
+                                      const FrameViews& frame, std::vector<FramePoint>* points) {
+  const int n = static_cast<int>(frame.views.size());
+  leftovers_.views.resize(n);
+  leftover_index_.resize(n);
+  int cameras_with_leftovers = 0;
+  for (int c = 0; c < n; ++c) {
+    const ViewCentroids& view = frame.views[c];
+    ViewCentroids& left = leftovers_.views[c];
+    left.pixels.clear();
+    left.normalized.clear();
+    left.rays_in_world.clear();
+    leftover_index_[c].clear();
+    for (int k = 0; k < view.size(); ++k) {
+      if (owner_[c][k] != kNone) continue;
+      left.pixels.push_back(view.pixels[k]);
+      left.normalized.push_back(view.normalized[k]);
+      left.rays_in_world.push_back(view.rays_in_world[k]);
+      leftover_index_[c].push_back(k);
+    }
+    if (left.size() > 0) ++cameras_with_leftovers;
+  }
+  if (cameras_with_leftovers < 2) return;
+  for (FramePoint& point : FindCorrespondences(rig, geometry, leftovers_, correspondence_)) {
+    for (auto& [c, k] : point.views) k = leftover_index_[c][k];
+    points->push_back(std::move(point));
+    ++summary_.full_points;
+  }
+}
+
+void PredictedMatcher::Remember(const std::vector<FramePoint>& points) {
+  std::vector<Marker> next(points.size());
+  std::vector<char> continued(markers_.size(), 0);
+  std::vector<int> unlinked;
+  for (size_t i = 0; i < points.size(); ++i) {
+    next[i].position = points[i].position;
+    const auto [c, k] = points[i].views.front();
+    const int p = owner_[c][k];
+    if (p < 0) {
+      unlinked.push_back(static_cast<int>(i));
+      continue;
+    }
+    const Marker& before = markers_[predictions_[p].marker];
+    continued[predictions_[p].marker] = 1;
+    next[i].velocity = points[i].position - before.position;
+    next[i].has_velocity = true;
+  }
+  // The full matcher's points: the nearest previous point no prediction continued, if near.
+  for (int i : unlinked) {
+    int best = -1;
+    double best_d2 = options_.max_step_m * options_.max_step_m;
+    for (size_t m = 0; m < markers_.size(); ++m) {
+      if (continued[m]) continue;
+      const double d2 = (markers_[m].position - points[i].position).squaredNorm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = static_cast<int>(m);
+      }
+    }
+    if (best < 0) continue;
+    continued[best] = 1;
+    next[i].velocity = points[i].position - markers_[best].position;
+    next[i].has_velocity = true;
+  }
+  markers_ = std::move(next);
+}
+
+std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry& geometry,
+                                               const FrameViews& frame, int* ghosts) {
+  const int n = static_cast<int>(frame.views.size());
+  index_.resize(n);
+  owner_.resize(n);
+  for (int c = 0; c < n; ++c) {
+    index_[c].Build(frame.views[c].pixels);
+    owner_[c].assign(frame.views[c].size(), kNone);
+  }
+  Predict(rig, geometry, frame);
+  std::vector<FramePoint> points;
+  std::vector<int> kept;  // prediction of each point
+  for (int p = 0; p < static_cast<int>(predictions_.size()); ++p) {
+    Prediction& prediction = predictions_[p];
+    if (prediction.rejected) continue;
+    FramePoint point;
+    if (!Verify(rig, geometry, frame, &prediction, &point)) {
+      prediction.rejected = true;
+      continue;
+    }
+    points.push_back(std::move(point));
+    kept.push_back(p);
+  }
+  // The kept points own their centroids; a centroid two of them found goes back, with both.
+  for (std::vector<int>& owners : owner_) std::fill(owners.begin(), owners.end(), kNone);
+  for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    for (const auto& [c, k] : points[i].views) owner_[c][k] = owner_[c][k] == kNone ? i : kTwo;
+  std::vector<char> drop(points.size(), 0);
+  for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    for (const auto& [c, k] : points[i].views) drop[i] |= owner_[c][k] == kTwo;
+  for (std::vector<int>& owners : owner_) std::fill(owners.begin(), owners.end(), kNone);
+  size_t out = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (drop[i]) {
+      ++summary_.ambiguous;
+      continue;
+    }
+    for (const auto& [c, k] : points[i].views) owner_[c][k] = kept[i];
+    if (out != i) points[out] = std::move(points[i]);
+    ++out;
+  }
+  points.resize(out);
+  summary_.predicted_points += static_cast<long>(out);
+  MatchLeftovers(rig, geometry, frame, &points);
+  const int dropped = DropGhostPoints(rig, ghosts_, &points);
+  if (ghosts) *ghosts = dropped;
+  Remember(points);
+  return points;
+}
+
+}  // namespace hamilton
