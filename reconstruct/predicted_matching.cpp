@@ -32,14 +32,13 @@ PredictedMatcher::PredictedMatcher(const CorrespondenceOptions& correspondence,
     : correspondence_(correspondence), ghosts_(ghosts), options_(options) {}
 
 int PredictedMatcher::Lookup(const Rig& rig, const RigGeometry& geometry, int c,
-                             const Eigen::Vector3d& point, double radius) const {
+                             const Eigen::Vector3d& point, double radius, int* count) const {
+  *count = 0;
   const Eigen::Vector3d p = geometry.rotations[c] * point + geometry.translations[c];
   if (!(p.z() > correspondence_.triangulation.min_depth_m)) return kNone;
   Eigen::Vector2d pixel;
   ProjectPointInCamera(rig.cameras[c].intrinsics.data(), p.data(), pixel.data());
-  int count = 0;
-  const int k = index_[c].Nearest(pixel, radius, &count);
-  return count > 1 ? kTwo : k;
+  return index_[c].Nearest(pixel, radius, count);
 }
 
 void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
@@ -55,8 +54,9 @@ void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
     prediction.rejected = false;
     const Eigen::Vector3d predicted = markers_[m].position + markers_[m].velocity;
     for (int c = 0; c < n && !prediction.rejected; ++c) {
-      const int k = Lookup(rig, geometry, c, predicted, options_.gate_px);
-      if (k == kTwo) prediction.rejected = true;
+      int count = 0;
+      const int k = Lookup(rig, geometry, c, predicted, options_.gate_px, &count);
+      if (count > 1) prediction.rejected = true;
       if (k >= 0) prediction.views.emplace_back(c, k);
     }
     if (prediction.rejected) {
@@ -89,18 +89,20 @@ bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const
     ++summary_.unverified;
     return false;
   }
-  // The refined point must find exactly its views within the support radius, and nothing else
-  // in any other camera: else the full matcher, which weighs every candidate, decides.
+  // The refined point's projection must find its views as the full matcher's gathering would
+  // (the nearest centroid within the support radius), and no centroid in the other cameras: else
+  // the full matcher, which weighs every candidate, decides.
   size_t v = 0;
   const std::vector<std::pair<int, int>>& views = prediction->views;
   for (int c = 0; c < static_cast<int>(frame.views.size()); ++c) {
-    const int k =
-        Lookup(rig, geometry, c, triangulated.point_in_world, correspondence_.support_radius_px);
+    int count = 0;
+    const int k = Lookup(rig, geometry, c, triangulated.point_in_world,
+                         correspondence_.support_radius_px, &count);
     const bool has_view = v < views.size() && views[v].first == c;
     const int expected = has_view ? views[v].second : kNone;
     if (has_view) ++v;
     if (k != expected) {
-      ++(k == kTwo ? summary_.ambiguous : summary_.unverified);
+      ++summary_.unverified;
       return false;
     }
   }

@@ -4,8 +4,8 @@
 // projected into every camera and takes the one centroid within a gate there; the views are
 // triangulated and verified with the full matcher's own gates (reconstruct/correspondence.h:
 // residual per view, RMS bounds), and kept only when the refined point's projection finds exactly
-// these centroids within the support radius, and no other one, in every camera. Whatever is
-// ambiguous (two centroids within a gate or the support radius, two predictions on one centroid),
+// these centroids as the nearest within the support radius, and none in the other cameras. Whatever
+// is ambiguous (two centroids within a prediction's gate, two predictions on one centroid),
 // unverified or unpredicted (new markers, returns after occlusion) goes through the full matcher
 // (FindCorrespondences) on the centroids that no prediction kept. Ghosts are then dropped
 // (reconstruct/ghost_filter.h) over the frame's points, and the points left predict the next frame.
@@ -28,8 +28,9 @@ struct PredictedMatchingOptions {
   bool enabled = true;  // false: the full matcher on every frame
   // A prediction's projection takes the centroid within this radius (pixels); two centroids within
   // it make the prediction ambiguous. Covers the prediction's error (centroid noise and
-  // acceleration: well under a pixel at 240 Hz) with room.
-  double gate_px = 3.0;
+  // acceleration: well under a pixel at 240 Hz) with room; a prediction farther off finds nothing
+  // and is left to the full matcher.
+  double gate_px = 2.0;
   // Views a predicted point needs (at least 3: two-view points have no independent check and are
   // left to the full matcher, which weighs them against every other candidate).
   int min_views = 3;
@@ -80,10 +81,10 @@ class PredictedMatcher {
   // Triangulates and verifies the prediction; fills *point when it is kept.
   bool Verify(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
               Prediction* prediction, FramePoint* point);
-  // The nearest centroid within `radius` of the point's projection in camera c, -1 for none, -2
-  // when more than one lies within it.
+  // The nearest centroid within `radius` of the point's projection in camera c (-1: none);
+  // *count: how many lie within it.
   int Lookup(const Rig& rig, const RigGeometry& geometry, int c, const Eigen::Vector3d& point,
-             double radius) const;
+             double radius, int* count) const;
   // The full matcher on the centroids no kept prediction uses; appends its points.
   void MatchLeftovers(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
                       std::vector<FramePoint>* points);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <flann/flann.hpp>
 
@@ -39,11 +40,43 @@ struct Pair {
   double ratio = 0.0;  // distance / gate
 };
 
-// Nearest points of `frame` to `queries`, k per query: FLANN k-d tree, exact search.
+// Frames of at most this many (points x queries) are searched exhaustively: for a body's markers
+// that is several times faster than building a k-d tree per frame, with the same result.
+constexpr size_t kExhaustiveSearchMax = 8192;
+
+// The k nearest points of `frame` to `query`, nearest first (equal distances: lower index
+// first), by exhaustive search; into (*indices, *squared_distances), resized to k.
+void NearestExhaustive(const std::vector<FramePoint>& frame, const Eigen::Vector3d& query, int k,
+                       std::vector<int>* indices, std::vector<double>* squared_distances) {
+  indices->assign(k, -1);
+  squared_distances->assign(k, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < static_cast<int>(frame.size()); ++i) {
+    const double d2 = (frame[i].position - query).squaredNorm();
+    if (!(d2 < squared_distances->back())) continue;
+    int slot = k - 1;  // insertion into the sorted k best
+    while (slot > 0 && d2 < (*squared_distances)[slot - 1]) {
+      (*squared_distances)[slot] = (*squared_distances)[slot - 1];
+      (*indices)[slot] = (*indices)[slot - 1];
+      --slot;
+    }
+    (*squared_distances)[slot] = d2;
+    (*indices)[slot] = i;
+  }
+}
+
+// Nearest points of `frame` to `queries`, k per query: exhaustive for small frames, else a FLANN
+// k-d tree with exact search.
 void NearestPoints(const std::vector<FramePoint>& frame,
                    const std::vector<Eigen::Vector3d>& queries, int k,
                    std::vector<std::vector<int>>* indices,
                    std::vector<std::vector<double>>* squared_distances) {
+  if (frame.size() * queries.size() <= kExhaustiveSearchMax) {
+    indices->resize(queries.size());
+    squared_distances->resize(queries.size());
+    for (size_t q = 0; q < queries.size(); ++q)
+      NearestExhaustive(frame, queries[q], k, &(*indices)[q], &(*squared_distances)[q]);
+    return;
+  }
   std::vector<double> data(frame.size() * 3);
   for (size_t i = 0; i < frame.size(); ++i)
     for (int d = 0; d < 3; ++d) data[3 * i + d] = frame[i].position[d];
@@ -68,6 +101,8 @@ std::vector<Track> TrackPoints(const std::vector<std::vector<FramePoint>>& frame
   const double dt = 1.0 / rate_hz;
   std::vector<Track> tracks;
   std::vector<ActiveTrack> active;
+  std::vector<std::vector<int>> indices;  // nearest points of each prediction, reused
+  std::vector<std::vector<double>> d2;
   for (int f = 0; f < static_cast<int>(frames.size()); ++f) {
     const std::vector<FramePoint>& points = frames[f];
     // Tracks that coasted too long end.
@@ -89,8 +124,6 @@ std::vector<Track> TrackPoints(const std::vector<std::vector<FramePoint>>& frame
           gates.push_back(options.min_gate_m + options.max_speed_mps * elapsed);
         }
       }
-      std::vector<std::vector<int>> indices;
-      std::vector<std::vector<double>> d2;
       NearestPoints(points, predictions, std::min<int>(4, static_cast<int>(points.size())),
                     &indices, &d2);
       // Established tracks (with a velocity) choose first, then newborn ones.

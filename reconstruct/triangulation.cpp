@@ -112,9 +112,11 @@ bool Refine(const Rig& rig, const Poses& poses, const std::vector<PointView>& vi
       jtj.noalias() += j.transpose() * j;
       jtr.noalias() += j.transpose() * r;
     }
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(jtj);
-    if (ldlt.info() != Eigen::Success) return false;
-    const Eigen::Vector3d step = -ldlt.solve(jtr);
+    // The 3 x 3 normal equations by the closed-form inverse (cofactors): faster than a
+    // factorisation at this size; a singular or indefinite J^T J fails.
+    const double det = jtj.determinant();
+    if (!(det > 0.0)) return false;
+    const Eigen::Vector3d step = -(jtj.inverse() * jtr);
     if (!step.allFinite()) return false;
     x += step;
     if (step.norm() < options.step_tolerance_m) break;

@@ -1,0 +1,53 @@
+#include "reconstruct/pixel_index.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace hamilton {
+namespace {
+
+// The nearest within a radius as a scan in index order keeping the last best chooses, and the
+// count within the radius.
+int Scan(const std::vector<Eigen::Vector2d>& pixels, const Eigen::Vector2d& query, double radius,
+         int* count) {
+  double best = radius * radius;
+  int best_index = -1;
+  *count = 0;
+  for (int k = 0; k < static_cast<int>(pixels.size()); ++k) {
+    const double d2 = (pixels[k] - query).squaredNorm();
+    if (!(d2 <= radius * radius)) continue;
+    ++*count;
+    if (d2 <= best) {
+      best = d2;
+      best_index = k;
+    }
+  }
+  return best_index;
+}
+
+TEST(PixelIndex, AgreesWithAScan) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<Eigen::Vector2d> pixels;
+  for (int i = 0; i < 300; ++i) pixels.emplace_back(u(rng), u(rng));
+  pixels.push_back(pixels[5]);    // a tie: the higher index wins
+  pixels.emplace_back(NAN, 4.0);  // matches nothing
+  PixelIndex index;
+  index.Build(pixels);
+  for (int q = 0; q < 2000; ++q) {
+    const Eigen::Vector2d query(u(rng), u(rng));
+    int count = 0, expected_count = 0;
+    const int k = index.Nearest(query, 3.0, &count);
+    EXPECT_EQ(k, Scan(pixels, query, 3.0, &expected_count));
+    EXPECT_EQ(count, expected_count);
+  }
+  int count = 0;
+  EXPECT_EQ(index.Nearest(pixels[5], 0.5, &count), 300);
+  EXPECT_EQ(count, 2);
+  EXPECT_EQ(index.Nearest(Eigen::Vector2d(-50.0, -50.0), 3.0), -1);
+}
+
+}  // namespace
+}  // namespace hamilton
