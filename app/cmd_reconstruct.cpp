@@ -40,6 +40,7 @@ struct ReconstructArgs {
   bool no_ghost_filter = false;
   bool no_swap_repair = false;
   bool no_bump_check = false;
+  bool full_matcher = false;  // the full epipolar matcher on every frame (docs/predicted_matching.md)
   WindowOptions window;  // long takes window by window (docs/streaming.md)
 };
 
@@ -168,6 +169,7 @@ void Run(const ReconstructArgs& args) {
   options.ghosts.enabled = !args.no_ghost_filter;
   options.swaps.enabled = !args.no_swap_repair;
   options.bump_check.enabled = !args.no_bump_check;
+  options.predicted_matching.enabled = !args.full_matcher;
   CheckOptions(options);
   ReconstructProgress progress;
   if (ShowProgress()) {
@@ -267,6 +269,9 @@ void RegisterReconstruct(CLI::App& app) {
                 "blobs: keep markers cut by the image border (their centroids are biased)");
   cmd->add_flag("--redetect", args->redetect,
                 "detect the blobs again even where capture/<camera>.csv exists");
+  cmd->add_flag("--full-matcher", args->full_matcher,
+                "match every frame with the full epipolar matcher instead of from the previous\n"
+                "frames' markers (slower; docs/predicted_matching.md)");
   cmd->add_flag("--no-bump-check", args->no_bump_check,
                 "do not look for cameras that moved during the take (by default they are found,\n"
                 "re-solved and listed in results/rig_changes.toml; rig.toml is never changed)");
