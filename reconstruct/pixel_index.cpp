@@ -1,29 +1,64 @@
 #include "reconstruct/pixel_index.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hamilton {
 
+namespace {
+
+constexpr double kRowHeightPx = 8.0;
+constexpr int kMaxRows = 4096;
+
+}  // namespace
+
 void PixelIndex::Build(const std::vector<Eigen::Vector2d>& pixels) {
   pixels_ = &pixels;
+  double y_min = 0.0, y_max = 0.0;
+  bool any = false;
+  for (const Eigen::Vector2d& p : pixels) {
+    if (!p.allFinite()) continue;
+    y_min = any ? std::min(y_min, p.y()) : p.y();
+    y_max = any ? std::max(y_max, p.y()) : p.y();
+    any = true;
+  }
+  rows_ = 0;
   order_.clear();
+  if (!any) return;
+  y0_ = y_min;
+  row_height_ = std::max(kRowHeightPx, (y_max - y_min) / (kMaxRows - 1));
+  rows_ = static_cast<int>((y_max - y_min) / row_height_) + 1;
+  starts_.assign(rows_ + 1, 0);
+  const auto row = [&](const Eigen::Vector2d& p) {
+    return std::min(rows_ - 1, static_cast<int>((p.y() - y0_) / row_height_));
+  };
+  for (const Eigen::Vector2d& p : pixels)
+    if (p.allFinite()) ++starts_[row(p) + 1];
+  for (int r = 0; r < rows_; ++r) starts_[r + 1] += starts_[r];
+  order_.resize(starts_[rows_]);
+  // Counting sort: each row filled from its start, in index order.
+  std::vector<int>& next = cursor_;
+  next.assign(starts_.begin(), starts_.end() - 1);
   for (size_t k = 0; k < pixels.size(); ++k)
-    if (pixels[k].allFinite()) order_.push_back(static_cast<int>(k));
-  std::sort(order_.begin(), order_.end(),
-            [&](int i, int j) { return pixels[i].x() < pixels[j].x(); });
-  xs_.resize(order_.size());
-  for (size_t k = 0; k < order_.size(); ++k) xs_[k] = pixels[order_[k]].x();
+    if (pixels[k].allFinite()) order_[next[row(pixels[k])]++] = static_cast<int>(k);
 }
 
 int PixelIndex::Nearest(const Eigen::Vector2d& query, double radius, int* count) const {
+  if (count) *count = 0;
+  if (rows_ == 0 || !query.allFinite() || !(radius >= 0.0)) return -1;
+  const double top = (query.y() - radius - y0_) / row_height_;
+  const double bottom = (query.y() + radius - y0_) / row_height_;
+  if (bottom < 0.0 || top >= rows_) return -1;
+  const int first = std::max(0, static_cast<int>(std::floor(top)));
+  const int last = std::min(rows_ - 1, static_cast<int>(std::floor(bottom)));
   const double radius2 = radius * radius;
   double best = radius2;
   int best_index = -1, within = 0;
-  const auto first = std::lower_bound(xs_.begin(), xs_.end(), query.x() - radius);
-  for (auto it = first; it != xs_.end() && *it <= query.x() + radius; ++it) {
-    const int k = order_[it - xs_.begin()];
+  for (int i = starts_[first]; i < starts_[last + 1]; ++i) {
+    const int k = order_[i];
     const double d2 = ((*pixels_)[k] - query).squaredNorm();
-    if (d2 <= radius2) ++within;
+    if (!(d2 <= radius2)) continue;
+    ++within;
     if (d2 < best || (d2 == best && k > best_index)) {
       best = d2;
       best_index = k;

@@ -1,7 +1,8 @@
 #pragma once
-// One camera's centroids in one frame sorted by pixel x: the nearest centroid within a radius of a
-// query pixel, and how many lie within it, without a scan of them all. Rebuilt every frame into
-// the same buffers (no allocation once they are large enough).
+// One camera's centroids in one frame bucketed by rows of pixels (y): the nearest centroid within
+// a radius of a query pixel, and how many lie within it, from the one or two rows the radius
+// reaches instead of a scan of them all. Rebuilt every frame into the same buffers (no allocation
+// once they are large enough).
 
 #include <vector>
 
@@ -21,8 +22,12 @@ class PixelIndex {
 
  private:
   const std::vector<Eigen::Vector2d>* pixels_ = nullptr;
-  std::vector<int> order_;  // centroid indices by increasing x
-  std::vector<double> xs_;  // their x
+  double y0_ = 0.0;          // y of the first row's top
+  double row_height_ = 8.0;  // pixels (more when the pixels spread over more than 4096 rows)
+  int rows_ = 0;
+  std::vector<int> starts_;  // row r holds order_[starts_[r], starts_[r + 1])
+  std::vector<int> order_;   // centroid indices by row
+  std::vector<int> cursor_;  // Build's scratch
 };
 
 }  // namespace hamilton

@@ -43,10 +43,33 @@ TEST(PixelIndex, AgreesWithAScan) {
     EXPECT_EQ(k, Scan(pixels, query, 3.0, &expected_count));
     EXPECT_EQ(count, expected_count);
   }
+  for (int q = 0; q < 2000; ++q) {  // radii across several rows of the index
+    const Eigen::Vector2d query(u(rng), u(rng));
+    const double radius = 0.2 * u(rng);
+    int count = 0, expected_count = 0;
+    EXPECT_EQ(index.Nearest(query, radius, &count), Scan(pixels, query, radius, &expected_count));
+    EXPECT_EQ(count, expected_count);
+  }
   int count = 0;
   EXPECT_EQ(index.Nearest(pixels[5], 0.5, &count), 300);
   EXPECT_EQ(count, 2);
   EXPECT_EQ(index.Nearest(Eigen::Vector2d(-50.0, -50.0), 3.0), -1);
+  EXPECT_EQ(index.Nearest(Eigen::Vector2d(NAN, 5.0), 3.0, &count), -1);
+  EXPECT_EQ(count, 0);
+}
+
+// Pixels spread far beyond an image (a diverged undistortion, a far reflection) and frames with
+// no pixel at all.
+TEST(PixelIndex, WideSpreadAndEmpty) {
+  std::vector<Eigen::Vector2d> pixels = {{0.0, -1e7}, {10.0, 3.0}, {11.0, 3.5}, {0.0, 1e7}};
+  PixelIndex index;
+  index.Build(pixels);
+  EXPECT_EQ(index.Nearest(Eigen::Vector2d(10.6, 3.3), 1.0), 2);
+  EXPECT_EQ(index.Nearest(Eigen::Vector2d(0.0, 1e7 - 1.0), 2.0), 3);
+  EXPECT_EQ(index.Nearest(Eigen::Vector2d(0.0, -1e7), 0.0), 0);
+  pixels.clear();
+  index.Build(pixels);
+  EXPECT_EQ(index.Nearest(Eigen::Vector2d(0.0, 0.0), 5.0), -1);
 }
 
 }  // namespace
