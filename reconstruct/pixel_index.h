@@ -1,0 +1,33 @@
+#pragma once
+// One camera's centroids in one frame bucketed by rows of pixels (y): the nearest centroid within
+// a radius of a query pixel, and how many lie within it, from the one or two rows the radius
+// reaches instead of a scan of them all. Rebuilt every frame into the same buffers (no allocation
+// once they are large enough).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace hamilton {
+
+class PixelIndex {
+ public:
+  // Indexes `pixels` (kept by reference until the next Build); non-finite pixels match nothing,
+  // as in a scan.
+  void Build(const std::vector<Eigen::Vector2d>& pixels);
+  // The index of the nearest pixel within `radius` of `query` (ties: the highest index, as a scan
+  // in index order keeping the last best would choose), or -1. *count (when given): how many
+  // pixels lie within `radius`.
+  int Nearest(const Eigen::Vector2d& query, double radius, int* count = nullptr) const;
+
+ private:
+  const std::vector<Eigen::Vector2d>* pixels_ = nullptr;
+  double y0_ = 0.0;          // y of the first row's top
+  double row_height_ = 8.0;  // pixels (more when the pixels spread over more than 4096 rows)
+  int rows_ = 0;
+  std::vector<int> starts_;  // row r holds order_[starts_[r], starts_[r + 1])
+  std::vector<int> order_;   // centroid indices by row
+  std::vector<int> cursor_;  // Build's scratch
+};
+
+}  // namespace hamilton
