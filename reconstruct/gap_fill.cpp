@@ -17,6 +17,8 @@ const char* FillMethodName(FillMethod method) {
       return "pattern";
     case FillMethod::kRigid:
       return "rigid";
+    case FillMethod::kModel:
+      return "model";
   }
   return "unknown";
 }
@@ -67,7 +69,8 @@ std::vector<std::vector<int>> Bodies(const MarkerTrajectories& x,
 // The positions step `method` gives the gap a+1 .. b-1 of marker m, empty when it cannot fill it.
 std::vector<Eigen::Vector3d> FillOne(const MarkerTrajectories& x, int m, int a, int b,
                                      FillMethod method, const GapFillOptions& options, int donor,
-                                     const std::vector<int>& body) {
+                                     const std::vector<int>& body,
+                                     const MarkerTrajectories* model) {
   switch (method) {
     case FillMethod::kSpline:
     case FillMethod::kQuintic:
@@ -79,15 +82,22 @@ std::vector<Eigen::Vector3d> FillOne(const MarkerTrajectories& x, int m, int a, 
       if (!options.segments.empty() && body.empty()) return {};  // on no listed segment
       return gap_fill::FillRigid(x, m, a, b, body, options.selection_frames,
                                  options.rigid_auto_spread_m);
+    case FillMethod::kModel:
+      if (model == nullptr) return {};
+      return gap_fill::FollowSource(x, m, a, b, *model, m);
   }
   return {};
 }
 
 }  // namespace
 
-GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& options) {
+GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& options,
+                        const MarkerTrajectories* model) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), problem);
+  CheckArgument(model == nullptr || (model->labels == trajectories->labels &&
+                                     model->num_frames == trajectories->num_frames),
+                "gap_fill: the model positions must have the trajectories' labels and frames");
   GapFillSummary summary;
   if (options.steps.empty()) return summary;
   MarkerTrajectories& out = *trajectories;
@@ -107,7 +117,7 @@ GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& 
       for (const FillStep& step : options.steps) {
         if (gap > step.max_gap_frames) continue;
         const std::vector<Eigen::Vector3d> p =
-            FillOne(x, m, a, b, step.method, options, donor, bodies[m]);
+            FillOne(x, m, a, b, step.method, options, donor, bodies[m], model);
         if (p.empty()) continue;
         for (int g = a + 1; g < b; ++g) out.Set(g, m, p[g - a - 1], 0.0f, 0);
         const int method = static_cast<int>(step.method);

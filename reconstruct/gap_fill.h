@@ -20,6 +20,13 @@
 //    `rigid_auto_spread_m` over the selection window). For each gap frame the body's Kabsch fit
 //    (core/rigid_fit.h) from the frame before the gap and from the frame after carries the
 //    marker's position there into the gap frame; the two are blended linearly across the gap.
+//  - model: the gap follows where the solved skeleton puts the marker (the IK pose of each frame,
+//    solved without the gapped samples: solve/model_fill.h), plus the offset between the measured
+//    and the model position, going linearly from its value at the gap's first end to its value at
+//    the other (pattern fill with the model as the donor), so that the filled curve meets the
+//    measured samples at both ends. The model positions come from the caller (reconstruct does
+//    not solve): without them, or where the model does not hold the marker at a, b and every gap
+//    frame (a label the skeleton does not know, an unsolved frame), the step cannot fill the gap.
 //
 // Steps are tried in order for every gap: the first whose max_gap_frames admits the gap and that
 // can fill it does; no gap longer than every step's maximum is ever touched. Fills read the
@@ -33,10 +40,11 @@
 
 namespace hamilton {
 
-enum class FillMethod { kSpline, kQuintic, kPattern, kRigid };
-constexpr int kNumFillMethods = 4;
+enum class FillMethod { kSpline, kQuintic, kPattern, kRigid, kModel };
+constexpr int kNumFillMethods = 5;
 
-// "spline", "quintic", "pattern", "rigid": the names of fills.csv and of `hamilton fill --method`.
+// "spline", "quintic", "pattern", "rigid", "model": the names of fills.csv and of `hamilton fill
+// --method`.
 const char* FillMethodName(FillMethod method);
 // False for an unknown name.
 bool ParseFillMethod(const std::string& name, FillMethod* method);
@@ -73,8 +81,12 @@ struct GapFillSummary {
   std::vector<FillRecord> fills;
 };
 
-// Fills the gaps of every marker of `trajectories` in place. Throws std::invalid_argument when
-// options.Check() fails or `donor` is not a label of the trajectories.
-GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& options);
+// Fills the gaps of every marker of `trajectories` in place. `model`, for the model step: each
+// marker's model position (metres) in every frame, the same labels and frames as the trajectories,
+// missing where the model does not hold it; null: the model step fills nothing. Throws
+// std::invalid_argument when options.Check() fails, `donor` is not a label of the trajectories or
+// `model` does not have their labels and frames.
+GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& options,
+                        const MarkerTrajectories* model = nullptr);
 
 }  // namespace hamilton

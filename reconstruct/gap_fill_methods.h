@@ -20,6 +20,12 @@ std::vector<Eigen::Vector3d> FillHermite(const MarkerTrajectories& x, int m, int
 std::vector<Eigen::Vector3d> FillPattern(const MarkerTrajectories& x, int m, int a, int b,
                                          int donor, int window);
 
+// The gap following column `column` of `source` (same frames as x), offset so that it meets x's
+// marker m at a and b: source(g) + (1 - s) (x_m(a) - source(a)) + s (x_m(b) - source(b)),
+// s = (g - a) / (b - a). Empty when `source` is not valid in that column over a .. b.
+std::vector<Eigen::Vector3d> FollowSource(const MarkerTrajectories& x, int m, int a, int b,
+                                          const MarkerTrajectories& source, int column);
+
 // Rigid-body fill from the markers of `body` (m itself and invalid ones are skipped); an empty
 // body: the markers whose distance to m keeps an RMS change below auto_spread_m over `window`.
 std::vector<Eigen::Vector3d> FillRigid(const MarkerTrajectories& x, int m, int a, int b,

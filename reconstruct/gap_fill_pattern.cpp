@@ -1,5 +1,5 @@
-// Pattern gap filling: the gap follows a donor marker (reconstruct/gap_fill.h), and the donor
-// choice shared with the rigid-body fill.
+// Pattern gap filling: the gap follows a donor marker (reconstruct/gap_fill.h), the donor choice
+// shared with the rigid-body fill, and the offset blend shared with the model fill.
 
 #include <cmath>
 #include <limits>
@@ -45,15 +45,20 @@ std::vector<Eigen::Vector3d> FillPattern(const MarkerTrajectories& x, int m, int
     if (donor < 0) return {};
   }
   if (donor == m) return {};
+  return FollowSource(x, m, a, b, x, donor);
+}
+
+std::vector<Eigen::Vector3d> FollowSource(const MarkerTrajectories& x, int m, int a, int b,
+                                          const MarkerTrajectories& source, int column) {
   for (int f = a; f <= b; ++f)
-    if (!x.Valid(f, donor)) return {};
-  const Eigen::Vector3d offset_a = x.At(a, m) - x.At(a, donor);
-  const Eigen::Vector3d offset_b = x.At(b, m) - x.At(b, donor);
+    if (!source.Valid(f, column)) return {};
+  const Eigen::Vector3d offset_a = x.At(a, m) - source.At(a, column);
+  const Eigen::Vector3d offset_b = x.At(b, m) - source.At(b, column);
   std::vector<Eigen::Vector3d> out;
   const double span = b - a;
   for (int g = a + 1; g < b; ++g) {
     const double s = (g - a) / span;
-    out.push_back(x.At(g, donor) + (1.0 - s) * offset_a + s * offset_b);
+    out.push_back(source.At(g, column) + (1.0 - s) * offset_a + s * offset_b);
   }
   return out;
 }

@@ -74,7 +74,7 @@ TEST(GapFill, MethodNamesAndChecks) {
     EXPECT_EQ(static_cast<int>(parsed), i);
   }
   FillMethod parsed;
-  EXPECT_FALSE(ParseFillMethod("model", &parsed));
+  EXPECT_FALSE(ParseFillMethod("kalman", &parsed));
   GapFillOptions options;
   options.steps = {{FillMethod::kSpline, 0}};
   EXPECT_NE(options.Check(), "");

@@ -1,0 +1,48 @@
+#pragma once
+// The model step of gap filling (FillMethod::kModel, reconstruct/gap_fill.h): where a solved
+// skeleton puts every labelled marker in every frame. The take is solved with the dense IK of
+// solve/solve_take.h (its warm start from the previous frames, its priors and joint limits) from
+// the samples the trajectories hold, so a gapped marker is absent from the frames of its gap and
+// the pose there comes from the other markers; each marker's model position is then
+// MarkerPositions(skeleton, pose) (core/skeleton.h). reconstruct's FillGaps blends it onto the
+// measured samples at both ends of each gap. Nothing here is a fill itself: app/ hands these
+// positions to FillGaps (reconstruct must not include solve).
+
+#include <filesystem>
+#include <string>
+
+#include "core/skeleton.h"
+#include "core/trajectories.h"
+#include "solve/solve_take.h"
+
+namespace hamilton {
+
+struct ModelFillOptions {
+  SolveOptions solve;  // the IK of the take (hamilton solve's defaults)
+  // Empty when the options are usable, else what is wrong.
+  std::string Check() const;
+};
+
+struct ModelPositions {
+  // The trajectories' labels and frames (first_frame, rate_hz): each marker's model position in
+  // metres, with residual 0 (a model value, not a measurement); missing where the skeleton has no
+  // marker of that label or the frame was not solved (fewer than IkOptions::min_visible_markers).
+  MarkerTrajectories positions;
+  SolveSummary solve;     // the IK of the take
+  int model_markers = 0;  // trajectories whose label the skeleton knows
+};
+
+// Throws std::invalid_argument for invalid options or skeleton.
+ModelPositions SolveModelPositions(const Skeleton& skeleton, const MarkerTrajectories& trajectories,
+                                   const ModelFillOptions& options = {},
+                                   const SolveProgress& progress = {});
+
+// From a skeleton.toml: a plain skeleton (as `hamilton solve DIR` reads it), or a calibrated
+// subject of a model (docs/models.md), whose rigid skeleton of the static pose is solved with the
+// model's joint limits (solve/cgm1_ik.h), labels matched without their subject prefix. InputError
+// naming the file for an unreadable skeleton or a calibrated subject without its rigid skeleton.
+ModelPositions SolveModelPositions(const std::filesystem::path& skeleton_toml,
+                                   const MarkerTrajectories& trajectories,
+                                   const SolveProgress& progress = {});
+
+}  // namespace hamilton
