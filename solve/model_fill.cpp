@@ -1,9 +1,12 @@
 #include "solve/model_fill.h"
 
+#include <limits>
+
 #include "core/error.h"
 #include "core/io/text_io.h"
 #include "solve/cgm1_ik.h"
 #include "solve/cgm1_skeleton_toml.h"
+#include "solve/ik_problem.h"
 #include "solve/marker_frame.h"
 #include "solve/model_reader.h"
 
@@ -30,6 +33,42 @@ MarkerTrajectories PositionsOf(const Skeleton& skeleton, const MarkerTrajectorie
   return out;
 }
 
+// True when marker column m is measured at f and missing at a neighbouring frame: f ends a gap.
+bool EndsAGap(const MarkerTrajectories& t, int f, int m) {
+  return t.Valid(f, m) &&
+         ((f > 0 && !t.Valid(f - 1, m)) || (f + 1 < t.num_frames && !t.Valid(f + 1, m)));
+}
+
+// At the frames that end a gap of a marker, its model position from the pose solved without it,
+// as inside the gap: with it, the pose leans toward the measured sample by the marker's share of
+// the fit, so that the model would jump where the gap begins and ends by as much as the
+// marker's misfit (skin motion against a rigid segment: millimetres on real data), which the
+// offset blend would carry into the whole gap.
+void RefitGapEnds(const Skeleton& skeleton, const MarkerTrajectories& t,
+                  const std::vector<int>& match, const TakeSolution& solution,
+                  const SolveOptions& options, MarkerTrajectories* out) {
+  IkProblem ik(skeleton, options.ik);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Eigen::Vector3d> observed(skeleton.markers.size());
+  for (int f = 0; f < t.num_frames; ++f) {
+    if (!solution.frames[f].solved) continue;
+    for (int m = 0; m < t.num_markers(); ++m) {
+      if (match[m] < 0 || !EndsAGap(t, f, m)) continue;
+      std::fill(observed.begin(), observed.end(), Eigen::Vector3d(nan, nan, nan));
+      for (int i = 0; i < t.num_markers(); ++i)
+        if (i != m && match[i] >= 0 && t.Valid(f, i)) observed[match[i]] = t.At(f, i);
+      SkeletonPose pose = solution.poses[f];
+      bool solved = true;
+      for (int r = 0; r <= options.restart_refinements && solved; ++r)
+        solved = ik.Solve(observed, pose, options.first_frame_max_iterations).solved;
+      if (solved)
+        out->Set(f, m, MarkerPositions(skeleton, pose)[match[m]], 0.0f);
+      else
+        out->Set(f, m, Eigen::Vector3d(nan, nan, nan), -1.0f);
+    }
+  }
+}
+
 }  // namespace
 
 ModelPositions SolveModelPositions(const Skeleton& skeleton, const MarkerTrajectories& trajectories,
@@ -40,6 +79,7 @@ ModelPositions SolveModelPositions(const Skeleton& skeleton, const MarkerTraject
   const TakeSolution solution = SolveTake(skeleton, trajectories, options.solve, progress);
   ModelPositions out;
   out.positions = PositionsOf(skeleton, trajectories, match, solution);
+  RefitGapEnds(skeleton, trajectories, match, solution, options.solve, &out.positions);
   out.solve = solution.summary;
   for (int m : match) out.model_markers += m >= 0 ? 1 : 0;
   return out;

@@ -4,8 +4,10 @@
 // solve/solve_take.h (its warm start from the previous frames, its priors and joint limits) from
 // the samples the trajectories hold, so a gapped marker is absent from the frames of its gap and
 // the pose there comes from the other markers; each marker's model position is then
-// MarkerPositions(skeleton, pose) (core/skeleton.h). reconstruct's FillGaps blends it onto the
-// measured samples at both ends of each gap. Nothing here is a fill itself: app/ hands these
+// MarkerPositions(skeleton, pose) (core/skeleton.h). At the measured samples that end a gap, the
+// frame is solved once more without that marker, so that the model there is what it is inside
+// the gap (the pose not pulled toward the marker); reconstruct's FillGaps blends the model onto
+// the measured samples at both ends of each gap. Nothing here is a fill itself: app/ hands these
 // positions to FillGaps (reconstruct must not include solve).
 
 #include <filesystem>
