@@ -8,13 +8,14 @@
 #include "app/commands.h"
 #include "app/fill_summary.h"
 #include "reconstruct/fill_file.h"
+#include "solve/model_fill.h"
 
 namespace hamilton::app {
 
 namespace {
 
 struct FillArgs {
-  std::string input, output, skeleton, donor;
+  std::string input, output, skeleton, donor, model;
   std::vector<std::string> methods = {"spline"};
   std::vector<double> max_gap_s = {0.1};
   std::vector<std::string> segments;
@@ -22,14 +23,26 @@ struct FillArgs {
 };
 
 void Run(const FillArgs& args) {
+  // A model alone has no subject's dimensions or marker offsets: those come from a static trial.
+  CheckInput(args.model.empty(), "", "--model",
+             "the model '" + args.model +
+                 "' needs a calibrated subject: calibrate one from the static trial first "
+                 "(hamilton calibrate-subject STATIC --model " +
+                 args.model + " --out skeleton.toml) and pass --skeleton skeleton.toml");
   FillFileOptions options;
   options.methods.clear();
   for (const std::string& name : args.methods) {
     FillMethod method;
     CheckInput(ParseFillMethod(name, &method), "", "--method",
-               "unknown method '" + name + "' (spline, quintic, pattern or rigid)");
+               "unknown method '" + name + "' (spline, quintic, pattern, rigid or model)");
     options.methods.push_back(method);
   }
+  ModelPositions model;  // the model method's IK, for the summary
+  if (!args.skeleton.empty())
+    options.model = [&](const MarkerTrajectories& t) {
+      model = SolveModelPositions(args.skeleton, t);
+      return model.positions;
+    };
   options.max_gap_s = args.max_gap_s;
   options.skeleton = args.skeleton;
   options.donor = args.donor;
@@ -42,6 +55,12 @@ void Run(const FillArgs& args) {
   for (size_t i = 0; i < options.methods.size(); ++i)
     std::printf("  %-20s gaps up to %d frames\n", FillMethodName(options.methods[i]),
                 s.max_gap_frames[i]);
+  if (model.positions.num_frames > 0)
+    std::printf(
+        "model                  %d markers on the skeleton, %d of %d frames solved, "
+        "marker residual %.3f mm RMS\n",
+        model.model_markers, model.solve.solved_frames, model.solve.frames,
+        model.solve.marker_rmse_mm);
   std::printf("gaps filled            %d (%d samples)\n", s.gap_fill.gaps_filled,
               s.gap_fill.samples_filled);
   PrintFillsByMethod(s.gap_fill);
@@ -58,14 +77,15 @@ void RegisterFill(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "fill",
       "Fill the gaps of a labelled C3D or TRC (a lab's export or Hamilton's results) by spline,\n"
-      "quintic, pattern or rigid-body fill; writes OUT (filled samples: residual 0) and OUT's\n"
+      "quintic, pattern, rigid-body or model-based fill (the IK pose of a calibrated subject); "
+      "writes OUT (filled samples: residual 0) and OUT's\n"
       "fills.csv (OUT with the extension .fills.csv). See docs/gap_filling.md");
   cmd->add_option("IN", args->input, "labelled marker file (.c3d or .trc)")->required();
   cmd->add_option("OUT", args->output, "filled marker file (.c3d or .trc); written atomically")
       ->required();
   cmd->add_option("--method", args->methods,
-                  "spline, quintic, pattern or rigid; several (--method rigid,spline) are tried "
-                  "in order for every gap")
+                  "spline, quintic, pattern, rigid or model; several (--method rigid,model,spline) "
+                  "are tried in order for every gap")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--max-gap", args->max_gap_s,
@@ -74,8 +94,12 @@ void RegisterFill(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--skeleton", args->skeleton,
-                  "rigid: skeleton.toml whose markers' segments give the rigid groups")
+                  "rigid: skeleton.toml whose markers' segments give the rigid groups; model: the "
+                  "skeleton (or calibrated subject) whose IK pose fills the gaps")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--model", args->model,
+                  "model: a model by name is not enough (an error that says to calibrate the "
+                  "subject first); give --skeleton");
   cmd->add_option("--segment", args->segments,
                   "rigid: NAME:M1,M2,M3[,...] markers of one rigid segment (repeatable)");
   cmd->add_option("--donor", args->donor,

@@ -1,5 +1,6 @@
 #include "reconstruct/fill_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -99,7 +100,12 @@ FillFileSummary FillMarkerFile(const std::filesystem::path& input,
   if (!options.skeleton.empty())
     for (std::vector<std::string>& group : SkeletonSegments(options.skeleton))
       fill.segments.push_back(std::move(group));
-  s.gap_fill = FillGaps(&t, fill);
+  const bool model_step = std::find(options.methods.begin(), options.methods.end(),
+                                    FillMethod::kModel) != options.methods.end();
+  CheckInput(!model_step || options.model, in, "--method",
+             "model needs the subject's skeleton: --skeleton skeleton.toml");
+  const MarkerTrajectories model = model_step ? options.model(t) : MarkerTrajectories{};
+  s.gap_fill = FillGaps(&t, fill, model_step ? &model : nullptr);
   s.markers = t.num_markers();
   s.frames = t.num_frames;
   s.rate_hz = t.rate_hz;

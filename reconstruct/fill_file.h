@@ -5,6 +5,7 @@
 // and OUT's fills.csv beside it (FillsCsvPath) lists every filled run and its method.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,16 @@ struct FillFileOptions {
   // Longest gap per method, seconds: one value for every method or one per method.
   std::vector<double> max_gap_s = {0.1};
   // Rigid: skeleton.toml whose marker-to-segment table gives the groups (empty: none) ...
+  // (the model method solves the same skeleton, through `model` below)
   std::filesystem::path skeleton;
   // ... and/or explicit groups (--segment NAME:M1,M2,M3): labels of one rigid segment each.
   std::vector<std::vector<std::string>> segments;
   // Pattern: the donor marker of every gap; empty: chosen per gap.
   std::string donor;
+  // Model: given the file's marker trajectories, each marker's model position in every frame
+  // (FillGaps's `model`). app/ supplies it from the solver (solve/model_fill.h), which reconstruct
+  // must not include; the model method needs it.
+  std::function<MarkerTrajectories(const MarkerTrajectories&)> model;
   // context_frames, selection_frames, rigid_auto_spread_m (steps, segments and donor come from
   // the fields above).
   GapFillOptions gap_fill;
@@ -47,8 +53,8 @@ std::filesystem::path FillsCsvPath(const std::filesystem::path& output);
 std::vector<std::string> ParseSegmentOption(const std::string& text, const std::string& option);
 
 // Fills IN's gaps and writes OUT and FillsCsvPath(OUT). InputError (naming the file and the
-// marker or option) for unreadable input, a donor or segment marker the file does not have, or a
-// maximum gap shorter than one frame.
+// marker or option) for unreadable input, a donor or segment marker the file does not have, a
+// maximum gap shorter than one frame, or the model method without `model`.
 FillFileSummary FillMarkerFile(const std::filesystem::path& input,
                                const std::filesystem::path& output, const FillFileOptions& options);
 

@@ -1,5 +1,6 @@
 // The `hamilton` program as a user meets it: exit statuses, messages that name the file and the
 // place, and outputs left untouched when a command fails.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_toml.h"
+#include "core/io/markers_io.h"
 #include "core/io/trc.h"
 #include "tests/app/cli_testing.h"
 #include "tests/testing.h"
@@ -170,6 +172,9 @@ TEST(Cli, FillAndFilterALabelledTrc) {
   EXPECT_EQ(donor.status, 2) << donor.output;
   EXPECT_NE(donor.output.find("RASI"), std::string::npos) << donor.output;
   EXPECT_EQ(Hamilton("fill " + in + " " + out + " --method model").status, 2);
+  const Result model = Hamilton("fill " + in + " " + out + " --method model --model cgm1");
+  EXPECT_EQ(model.status, 2) << model.output;
+  EXPECT_NE(model.output.find("calibrate-subject"), std::string::npos) << model.output;
   const Result filter = Hamilton("filter " + in + " " + out + " --butterworth 6");
   EXPECT_EQ(filter.status, 0) << filter.output;
   EXPECT_NE(filter.output.find("runs filtered          3"), std::string::npos) << filter.output;
@@ -179,6 +184,35 @@ TEST(Cli, FillAndFilterALabelledTrc) {
   const Result high = Hamilton("filter " + in + " " + out + " --butterworth 50");
   EXPECT_EQ(high.status, 2) << high.output;
   EXPECT_NE(high.output.find("in.trc"), std::string::npos) << high.output;
+}
+
+// The model fill on a lab's trial (docs/gap_filling.md): Plug-in Gait's subject calibrated from
+// its static trial, a 0.5 s gap cut into a head marker of the motion trial (a segment with three
+// other markers, as the bar of issue 10 asks).
+TEST(Cli, FillByTheModelOfACalibratedSubject) {
+  HAMILTON_REQUIRE_SHARED(static_trial, "c3d/btk-pig/PiG_Calibration-FlatFoot-Full.c3d");
+  HAMILTON_REQUIRE_SHARED(motion, "c3d/btk-pig/PiG_Motion-FlatFoot-Full.c3d");
+  const fs::path dir = testing::TempDir();
+  const std::string skeleton = (dir / "skeleton.toml").string();
+  const Result calibrated =
+      Hamilton("calibrate-subject " + static_trial.string() + " --model cgm1 --out " + skeleton);
+  ASSERT_EQ(calibrated.status, 0) << calibrated.output;
+  const MarkerTrajectories truth = ReadMarkersOnly(motion);
+  MarkerTrajectories cut = truth;
+  int head = 0;
+  while (cut.labels[head] != "LFHD") ++head;
+  for (int f = 100; f < 150; ++f) cut.Set(f, head, Eigen::Vector3d::Constant(NAN), -1.0f);
+  WriteTrc(dir / "in.trc", cut);
+  const Result fill =
+      Hamilton("fill " + (dir / "in.trc").string() + " " + (dir / "out.trc").string() +
+               " --method model --max-gap 0.5 --skeleton " + skeleton);
+  ASSERT_EQ(fill.status, 0) << fill.output;
+  EXPECT_NE(fill.output.find("filled by model"), std::string::npos) << fill.output;
+  const MarkerTrajectories out = ReadMarkerTrajectories(dir / "out.trc");
+  double sum = 0.0;
+  for (int f = 100; f < 150; ++f) sum += (out.At(f, head) - truth.At(f, head)).squaredNorm();
+  // The bar of issue 10: within 5 mm RMS at 0.5 s.
+  EXPECT_LT(std::sqrt(sum / 50.0), 0.005);
 }
 
 TEST(Cli, InfoOnASessionFolder) {
