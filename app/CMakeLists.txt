@@ -12,15 +12,22 @@ target_include_directories(hamilton_session_subject PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(hamilton_session_subject PUBLIC hamilton_reconstruct hamilton_solve)
 hamilton_set_warnings(hamilton_session_subject)
 
+# The gap filling of a session, whose model pass spans reconstruct and solve, likewise.
+add_library(hamilton_session_fill STATIC session_fill.cpp)
+target_include_directories(hamilton_session_fill PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hamilton_session_fill PUBLIC hamilton_reconstruct hamilton_solve)
+hamilton_set_warnings(hamilton_session_fill)
+
 include(GNUInstallDirs)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script.cpp
-                             ${CMAKE_CURRENT_SOURCE_DIR}/session_subject.cpp)
+                             ${CMAKE_CURRENT_SOURCE_DIR}/session_subject.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/session_fill.cpp)
 add_executable(hamilton ${app_sources})
 target_link_libraries(hamilton PRIVATE hamilton_core hamilton_synthetic hamilton_calib
                                        hamilton_reconstruct hamilton_solve hamilton_batch
-                                       hamilton_session_subject
+                                       hamilton_session_subject hamilton_session_fill
                                        hamilton_report
                                        CLI11::CLI11 Threads::Threads)
 hamilton_set_warnings(hamilton)

@@ -10,8 +10,10 @@
 
 #include "app/commands.h"
 #include "app/fill_summary.h"
+#include "app/session_fill.h"
 #include "core/error.h"
 #include "core/io/frame_source.h"
+#include "core/io/text_io.h"
 #include "reconstruct/blobs/image_centroids.h"
 #include "reconstruct/reconstruct_session.h"
 #include "reconstruct/windowed_session.h"
@@ -154,6 +156,10 @@ void Run(const ReconstructArgs& args) {
                "unknown method '" + args.fill_method + "' (spline, quintic, pattern or rigid)");
     step.max_gap_frames = args.fill_gaps;
     options.gap_fill.steps = {step};
+  } else if (const SessionPaths paths(dir); std::filesystem::exists(paths.session_toml())) {
+    // session.toml's [fill], but for its model step, which `hamilton run` takes after solve
+    options.gap_fill =
+        SessionGapFillOptions(ReadSessionToml(paths.session_toml()), paths.session_toml());
   }
   options.smoothing.half_window_s = args.smooth_s;
   options.drop_unlabelled = !args.keep_unlabelled;
@@ -224,8 +230,8 @@ void RegisterReconstruct(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fill-gaps", args->fill_gaps,
-                  "fill gaps up to this many frames (0: none; --fill-method); filled samples "
-                  "get residual 0")
+                  "fill gaps up to this many frames (--fill-method; 0: session.toml's [fill] "
+                  "steps, none without it); filled samples get residual 0")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fill-method", args->fill_method,

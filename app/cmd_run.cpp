@@ -2,6 +2,8 @@
 // (when it has no skeleton.toml but a [subject] table: app/session_subject.h), reconstruct, solve
 // (when it has a skeleton.toml), each with its default options, and record the time of each stage
 // in DIR/results/timing.toml for `hamilton evaluate`; then the HTML report (app/cmd_report.cpp).
+// Gap filling follows session.toml's [fill] (app/session_fill.h): reconstruct fills what its steps
+// can, and a `model` step fills after solve.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +12,8 @@
 
 #include "app/calibration_figures.h"
 #include "app/commands.h"
+#include "app/fill_summary.h"
+#include "app/session_fill.h"
 #include "app/session_subject.h"
 #include "calib/calibrate_rig.h"
 #include "calib/session_corners.h"
@@ -49,14 +53,16 @@ double Calibrate(const fs::path& dir) {
 }
 
 // Returns the seconds taken; `frames` gets the take's length (session.toml may leave it out).
-double Reconstruct(const fs::path& dir, int* frames) {
+double Reconstruct(const fs::path& dir, const GapFillOptions& fill, int* frames) {
   ReconstructProgress progress;
   if (ShowProgress())
     progress = [](const std::string& stage, double fraction) {
       ProgressLine("reconstruct: %s %3.0f %%", stage.c_str(), 100.0 * fraction);
     };
   const auto start = std::chrono::steady_clock::now();
-  const ReconstructSummary summary = ReconstructSession(dir, {}, progress);
+  ReconstructOptions options;
+  options.gap_fill = fill;
+  const ReconstructSummary summary = ReconstructSession(dir, options, progress);
   ClearProgressLine();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -65,6 +71,7 @@ double Reconstruct(const fs::path& dir, int* frames) {
       "frames/s) -> results/markers.{c3d,trc}\n",
       summary.frames, summary.markers, summary.labelled ? "labelled" : "unlabelled",
       100.0 * summary.coverage, seconds, summary.frames / seconds);
+  PrintFillsByMethod(summary.gap_fill);
   if (!summary.subject_labelling.subjects.empty())
     std::printf(
         "             %zu subjects labelled their own markers; %d tracks claimed by more than "
@@ -162,6 +169,25 @@ std::optional<double> SolveSubjects(const fs::path& dir, const SessionConfig& se
   return total;
 }
 
+// The model step of [fill] after solve (app/session_fill.h); prints every fill of the take.
+void ModelFillStep(const fs::path& dir, const SessionConfig& session, const GapFillOptions& fill) {
+  if (!session.subjects.empty() || !fs::exists(SessionPaths(dir).skeleton_toml())) {
+    std::printf("fill         model step skipped: %s\n",
+                session.subjects.empty() ? "no skeleton.toml" : "not done for several subjects");
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const SessionModelFillSummary s = FillSessionGapsWithModel(dir, fill);
+  std::printf(
+      "fill         %d gaps (%d samples) filled again with the model step (IK of the measured "
+      "samples: %d "
+      "frames solved, %.3f mm RMS), %.2f s -> results/{markers.c3d,markers.trc,fills.csv}\n",
+      s.gap_fill.gaps_filled, s.gap_fill.samples_filled, s.model.solve.solved_frames,
+      s.model.solve.marker_rmse_mm,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  PrintFillsByMethod(s.gap_fill);
+}
+
 // The report is the run's last step; the stages' results are written by then, so a report that
 // cannot be written (no JavaScript bundle in this build, say) is told on stderr and not fatal.
 void WriteReportStep(const fs::path& dir) {
@@ -204,7 +230,8 @@ void Run(const RunArgs& args) {
   } else if (!fs::exists(paths.skeleton_toml()) && session.subject) {
     CalibrateSubjectStep(args.dir);
   }
-  timing.reconstruct_s = Reconstruct(args.dir, &timing.frames);
+  const GapFillOptions fill = SessionGapFillOptions(session, paths.session_toml());
+  timing.reconstruct_s = Reconstruct(args.dir, fill, &timing.frames);
   if (!session.subjects.empty()) {
     timing.solve_s = SolveSubjects(args.dir, session);
   } else if (fs::exists(paths.skeleton_toml())) {
@@ -212,6 +239,7 @@ void Run(const RunArgs& args) {
   } else {
     std::printf("solve        skipped: no skeleton.toml\n");
   }
+  if (HasModelStep(fill)) ModelFillStep(args.dir, session, fill);
   WriteTiming(paths.results() / "timing.toml", timing);
   const double processing = timing.reconstruct_s.value_or(0) + timing.solve_s.value_or(0);
   std::printf("take %.2f s (%d frames at %.0f Hz); reconstruct + solve %.2f s: %.2f x real time\n",

@@ -30,6 +30,15 @@ struct SessionSubject {
   std::string measurements = "";  // its subject.toml; default subject_<name>.toml
 };
 
+// [fill]: gap filling in `hamilton reconstruct` and `hamilton run` (docs/gap_filling.md): the
+// methods tried in order for every gap ("spline", "quintic", "pattern", "rigid", "model"; checked
+// where they are used) and the longest gap of each, seconds: one value for every method or one
+// per method, all positive.
+struct SessionFill {
+  std::vector<std::string> methods;
+  std::vector<double> max_gap_s;
+};
+
 struct SessionConfig {
   std::string name;
   double rate_hz = 0.0;  // capture frame rate
@@ -53,6 +62,8 @@ struct SessionConfig {
   std::optional<SessionSubject> subject;
   // [[subject]]: two or more subjects in the take (then `subject` is empty), in the file's order.
   std::vector<SessionSubject> subjects;
+  // [fill] method, max_gap_s; absent: no gap filling unless a command asks for it.
+  std::optional<SessionFill> fill;
 };
 
 // Paths inside a session folder, in one place.

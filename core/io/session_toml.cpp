@@ -138,6 +138,25 @@ std::vector<SessionSubject> ReadSubjects(const Table& root) {
   return subjects;
 }
 
+// [fill]: methods in order, and one longest gap (seconds) for all or one per method.
+SessionFill ReadFill(const Table& table) {
+  SessionFill fill{table.Strings("method"), table.Doubles("max_gap_s")};
+  if (fill.methods.empty()) table.Fail("method", "list at least one gap-filling method");
+  if (fill.max_gap_s.size() != 1 && fill.max_gap_s.size() != fill.methods.size())
+    table.Fail("max_gap_s", "give one longest gap for every method or one per method");
+  for (double s : fill.max_gap_s)
+    if (!(s > 0.0)) table.Fail("max_gap_s", "must be positive (seconds)");
+  return fill;
+}
+
+void WriteFill(std::ostream& out, const SessionFill& fill) {
+  out << "\n[fill]\nmethod = [";
+  for (size_t i = 0; i < fill.methods.size(); ++i)
+    out << (i ? ", " : "") << toml_util::Quote(fill.methods[i]);
+  out << "]\nmax_gap_s = " << toml_util::FloatArray(fill.max_gap_s.data(), fill.max_gap_s.size())
+      << "\n";
+}
+
 // `functional = [...]` of a subject's table, when it names trials.
 void WriteFunctional(std::ostream& out, const SessionSubject& s) {
   if (s.functional.empty()) return;
@@ -198,6 +217,8 @@ SessionConfig ReadSessionToml(const std::filesystem::path& path) {
     session.focal_px = intrinsics->Double("focal_px");
     if (!(*session.focal_px > 0.0)) intrinsics->Fail("focal_px", "must be positive (pixels)");
   }
+  if (const std::optional<Table> fill = root.OptionalSubTable("fill"))
+    session.fill = ReadFill(*fill);
   return session;
 }
 
@@ -234,6 +255,7 @@ void WriteSessionToml(const std::filesystem::path& path, const SessionConfig& se
         << "\nstatic = " << toml_util::Quote(session.subject->static_take) << "\n";
   if (session.subject) WriteFunctional(out, *session.subject);
   for (const SessionSubject& subject : session.subjects) WriteSubject(out, subject);
+  if (session.fill) WriteFill(out, *session.fill);
   const std::string text = out.str();
   WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
 }

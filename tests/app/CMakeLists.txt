@@ -8,3 +8,5 @@ foreach(test_source ${app_tests})
 endforeach()
 # The two-subject run is scored through the evaluation library, as `hamilton evaluate` does.
 target_link_libraries(app_cli_two_subjects_test PRIVATE hamilton_synthetic)
+# The session's gap filling is a library of the program (app/session_fill.h).
+target_link_libraries(app_session_fill_test PRIVATE hamilton_session_fill hamilton_synthetic)

@@ -87,6 +87,29 @@ TEST(SessionToml, WandLFrameAndIntrinsicsRoundTrip) {
   EXPECT_EQ(*back.focal_px, 1187.5);
 }
 
+// [fill] (docs/gap_filling.md): methods in order, one longest gap for all or one per method.
+TEST(SessionToml, FillTableRoundTripAndBadInput) {
+  const fs::path dir = testing::TempDir();
+  SessionConfig session;
+  session.rate_hz = 120.0;
+  session.cameras = {"cam_01", "cam_02"};
+  session.fill = SessionFill{{"rigid", "model", "spline"}, {0.5, 1.0, 0.1}};
+  WriteSessionToml(dir / "session.toml", session);
+  const SessionConfig back = ReadSessionToml(dir / "session.toml");
+  ASSERT_TRUE(back.fill.has_value());
+  EXPECT_EQ(back.fill->methods, session.fill->methods);
+  EXPECT_EQ(back.fill->max_gap_s, session.fill->max_gap_s);
+  EXPECT_FALSE(ReadSessionToml(dir / "session.toml").subject.has_value());
+  const std::string head = "[session]\nrate_hz = 100.0\ncameras = [\"a\", \"b\"]\n[fill]\n";
+  const fs::path path = dir / "bad.toml";
+  WriteText(path, head + "method = [\"spline\", \"model\"]\nmax_gap_s = [0.1, 0.2, 0.3]\n");
+  ExpectInputError([&] { ReadSessionToml(path); }, path, "[fill].max_gap_s");
+  WriteText(path, head + "method = [\"spline\"]\nmax_gap_s = [-0.1]\n");
+  ExpectInputError([&] { ReadSessionToml(path); }, path, "[fill].max_gap_s");
+  WriteText(path, head + "method = []\nmax_gap_s = [0.1]\n");
+  ExpectInputError([&] { ReadSessionToml(path); }, path, "[fill].method");
+}
+
 TEST(SessionToml, SubjectTableRoundTripAndNeedsBothKeys) {
   const fs::path dir = testing::TempDir();
   SessionConfig session;
