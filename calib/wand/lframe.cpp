@@ -18,9 +18,9 @@ struct SteadyBlob {
   Eigen::Vector2d Mean() const { return sum / frames; }
 };
 
-// The blobs of one camera that stay put over the take (their mean pixel).
-std::vector<Eigen::Vector2d> SteadyBlobs(const CameraCentroids& take, const ReflectionMask& mask,
-                                         const LFrameOptions& options) {
+// The blobs of one camera that stay put over the take (their mean pixel and frame count).
+std::vector<SteadyBlob> SteadyBlobs(const CameraCentroids& take, const ReflectionMask& mask,
+                                    const LFrameOptions& options) {
   std::vector<SteadyBlob> blobs;
   for (const std::vector<Centroid>& frame : take.frames)
     for (const Centroid& c : mask.Apply(frame)) {
@@ -31,18 +31,28 @@ std::vector<Eigen::Vector2d> SteadyBlobs(const CameraCentroids& take, const Refl
       match->sum += c.pixel;
       ++match->frames;
     }
-  std::vector<Eigen::Vector2d> steady;
+  std::vector<SteadyBlob> steady;
   for (const SteadyBlob& b : blobs)
     if (b.frames >= options.min_share * static_cast<double>(take.frames.size()))
-      steady.push_back(b.Mean());
+      steady.push_back(b);
   return steady;
 }
 
 struct Marker3d {
   Eigen::Vector3d point;
   std::vector<Ray> rays;
-  std::vector<int> cameras;
+  std::vector<int> cameras;  // per ray: its camera
+  std::vector<int> blobs;    // per ray: its steady blob in that camera
 };
+
+// Adds ray `r` of camera `camera` (its steady blob `blob`) to `marker` unless it holds it already.
+void AddRay(int camera, int blob, const Ray& r, Marker3d* marker) {
+  for (const Ray& known : marker->rays)
+    if (known.direction == r.direction) return;
+  marker->rays.push_back(r);
+  marker->cameras.push_back(camera);
+  marker->blobs.push_back(blob);
+}
 
 // Pairs of rays from two cameras that pass close to each other, merged into markers.
 std::vector<Marker3d> TriangulateSteadyBlobs(const std::vector<std::vector<Ray>>& rays,
@@ -50,24 +60,21 @@ std::vector<Marker3d> TriangulateSteadyBlobs(const std::vector<std::vector<Ray>>
   std::vector<Marker3d> markers;
   for (size_t a = 0; a < rays.size(); ++a)
     for (size_t b = a + 1; b < rays.size(); ++b)
-      for (const Ray& ra : rays[a])
-        for (const Ray& rb : rays[b]) {
+      for (size_t i = 0; i < rays[a].size(); ++i)
+        for (size_t j = 0; j < rays[b].size(); ++j) {
+          const Ray& ra = rays[a][i];
+          const Ray& rb = rays[b][j];
           const std::optional<Eigen::Vector3d> p = NearestPointToRays({ra, rb});
           if (!p || DistanceToRay(ra, *p) > 0.5 * options.max_ray_distance_m) continue;
           Marker3d* match = nullptr;
           for (Marker3d& m : markers)
             if ((m.point - *p).norm() < options.merge_m) match = &m;
           if (!match) {
-            markers.push_back({*p, {}, {}});
+            markers.push_back({*p, {}, {}, {}});
             match = &markers.back();
           }
-          for (const auto& [camera, ray] : {std::pair{a, ra}, std::pair{b, rb}}) {
-            bool known = false;
-            for (const Ray& r : match->rays) known = known || r.direction == ray.direction;
-            if (known) continue;
-            match->rays.push_back(ray);
-            match->cameras.push_back(static_cast<int>(camera));
-          }
+          AddRay(static_cast<int>(a), static_cast<int>(i), ra, match);
+          AddRay(static_cast<int>(b), static_cast<int>(j), rb, match);
           match->point = NearestPointToRays(match->rays).value_or(match->point);
         }
   return markers;
@@ -132,21 +139,25 @@ std::vector<std::pair<double, std::vector<int>>> MatchingAssignments(
   return found;
 }
 
-// The markers triangulated from the placed cameras' steady blobs, each seen by enough cameras.
+// The markers triangulated from the placed cameras' steady blobs, each seen by enough cameras;
+// `steady` gets every camera's steady blobs (what Marker3d::blobs index).
 std::vector<Marker3d> TriangulateLFrame(const std::vector<Camera>& cameras,
                                         const std::vector<bool>& placed,
                                         const std::vector<CameraCentroids>& lframe,
                                         const std::vector<ReflectionMask>& masks,
-                                        const LFrameOptions& options) {
+                                        const LFrameOptions& options,
+                                        std::vector<std::vector<SteadyBlob>>* steady) {
   CheckArgument(cameras.size() == lframe.size() && cameras.size() == masks.size() &&
                     cameras.size() == placed.size(),
                 "RigFromWorldByLFrame: one take, mask and flag per camera");
   std::vector<std::vector<Ray>> rays(cameras.size());
+  steady->assign(cameras.size(), {});
   for (size_t c = 0; c < cameras.size(); ++c) {
     if (!placed[c]) continue;
     const Rigid3d rig_from_cam = cameras[c].cam_from_world.Inverse();
-    for (const Eigen::Vector2d& pixel : SteadyBlobs(lframe[c], masks[c], options)) {
-      const Eigen::Vector2d n = cameras[c].UndistortToNormalized(pixel);
+    (*steady)[c] = SteadyBlobs(lframe[c], masks[c], options);
+    for (const SteadyBlob& blob : (*steady)[c]) {
+      const Eigen::Vector2d n = cameras[c].UndistortToNormalized(blob.Mean());
       rays[c].push_back(
           {rig_from_cam.translation,
            (rig_from_cam.rotation * Eigen::Vector3d(n.x(), n.y(), 1.0)).normalized()});
@@ -181,6 +192,31 @@ std::pair<double, std::vector<int>> UniqueMatch(const std::vector<Eigen::Vector3
   return matches.front();
 }
 
+// The match's figures and the steady blobs behind it (one per camera and layout marker).
+void Summarise(const std::vector<Eigen::Vector3d>& layout, const std::vector<Marker3d>& points,
+               const std::vector<std::vector<SteadyBlob>>& steady,
+               const std::pair<double, std::vector<int>>& match, const Rigid3d& rig_from_world,
+               LFrameSummary* summary) {
+  *summary = LFrameSummary();
+  summary->num_points = static_cast<int>(points.size());
+  summary->max_distance_error_m = match.first;
+  double sum2 = 0.0;
+  for (size_t i = 0; i < layout.size(); ++i) {
+    const Marker3d& marker = points[match.second[i]];
+    summary->cameras_per_marker.push_back(static_cast<int>(marker.cameras.size()));
+    sum2 += (rig_from_world * layout[i] - marker.point).squaredNorm();
+    std::vector<bool> seen(steady.size(), false);
+    for (size_t r = 0; r < marker.cameras.size(); ++r) {
+      const int c = marker.cameras[r];
+      if (seen[c]) continue;  // two blobs of one camera: the first
+      seen[c] = true;
+      const SteadyBlob& blob = steady[c][marker.blobs[r]];
+      summary->sightings.push_back({c, static_cast<int>(i), blob.Mean(), blob.frames});
+    }
+  }
+  summary->rms_fit_m = std::sqrt(sum2 / layout.size());
+}
+
 }  // namespace
 
 std::string LFrameOptions::Check() const {
@@ -199,25 +235,16 @@ Rigid3d RigFromWorldByLFrame(const std::vector<Camera>& cameras, const std::vect
                              const LFrameOptions& options, LFrameSummary* summary) {
   const std::string problem = options.Check();
   CheckArgument(problem.empty(), problem);
-  const std::vector<Marker3d> points = TriangulateLFrame(cameras, placed, lframe, masks, options);
+  std::vector<std::vector<SteadyBlob>> steady;
+  const std::vector<Marker3d> points =
+      TriangulateLFrame(cameras, placed, lframe, masks, options, &steady);
   const auto match = UniqueMatch(layout, points, file, options, false);
-  const std::vector<int>& assignment = match.second;
   std::vector<Eigen::Vector3d> observed;
-  for (int p : assignment) observed.push_back(points[p].point);
+  for (int p : match.second) observed.push_back(points[p].point);
   const std::optional<Rigid3d> rig_from_world = FitRigid(layout, observed);
   CheckInput(rig_from_world.has_value(), file, "",
              "the L-frame's markers are collinear: its frame is undetermined");
-  if (summary) {
-    summary->num_points = static_cast<int>(points.size());
-    summary->cameras_per_marker.clear();
-    for (int p : assignment)
-      summary->cameras_per_marker.push_back(static_cast<int>(points[p].cameras.size()));
-    summary->max_distance_error_m = match.first;
-    double sum2 = 0.0;
-    for (size_t i = 0; i < layout.size(); ++i)
-      sum2 += (*rig_from_world * layout[i] - observed[i]).squaredNorm();
-    summary->rms_fit_m = std::sqrt(sum2 / layout.size());
-  }
+  if (summary) Summarise(layout, points, steady, match, *rig_from_world, summary);
   return *rig_from_world;
 }
 
@@ -242,7 +269,9 @@ double LFrameScale(const std::vector<Camera>& cameras, const std::vector<bool>& 
   const double rough = options.nominal_camera_distance_m / spread;
   std::vector<Camera> scaled = cameras;
   for (Camera& camera : scaled) camera.cam_from_world.translation *= rough;
-  const std::vector<Marker3d> points = TriangulateLFrame(scaled, placed, lframe, masks, options);
+  std::vector<std::vector<SteadyBlob>> steady;
+  const std::vector<Marker3d> points =
+      TriangulateLFrame(scaled, placed, lframe, masks, options, &steady);
   const auto match = UniqueMatch(layout, points, file, options, true);
   return rough * ScaleOf(layout, points, match.second, true);
 }

@@ -31,11 +31,22 @@ struct LFrameOptions {
   std::string Check() const;  // empty when valid
 };
 
+// One camera's view of one L-frame marker: the mean of its steady centroids over the take.
+struct LFrameSighting {
+  int camera = 0;                                   // index into the cameras
+  int marker = 0;                                   // index into the layout ([lframe] markers_m)
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // distorted, pixel-centre convention
+  int frames = 0;                                   // centroids averaged
+};
+
 struct LFrameSummary {
   int num_points = 0;                   // markers triangulated (before matching)
   std::vector<int> cameras_per_marker;  // how many cameras saw each layout marker
   double max_distance_error_m = 0.0;    // of the matched layout
   double rms_fit_m = 0.0;               // of the rigid fit
+  // The steady blobs behind the match, every camera's view of every layout marker it saw (the
+  // control points of a one-marker wand's adjustment, calib/wand/wand_bundle_adjustment.h).
+  std::vector<LFrameSighting> sightings;
 };
 
 // rig_from_world: the L-frame's frame (the world) in the frame the `cameras` are given in

@@ -2,6 +2,7 @@
 // frame: the transform comes back within the noise; reflections and stray blobs do not matter;
 // LFrameScale gives a rig of unknown scale its scale.
 #include <cmath>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -42,6 +43,18 @@ TEST(LFrame, RecoversTheWorldFrame) {
   ASSERT_EQ(summary.cameras_per_marker.size(), 4u);
   for (int n : summary.cameras_per_marker) EXPECT_GE(n, 3);
   EXPECT_LT(summary.rms_fit_m, 1e-3);
+  // The steady blobs behind the match: at most one per camera and marker, each the mean of its
+  // frames, within 5 sigma of the mean's noise (0.2 px / sqrt(frames) per axis; the Rayleigh tail
+  // beyond 5 sigma is exp(-12.5)) of the truth.
+  ASSERT_GE(summary.sightings.size(), 3u * 4u);
+  std::set<std::pair<int, int>> seen;
+  for (const LFrameSighting& s : summary.sightings) {
+    EXPECT_TRUE(seen.insert({s.camera, s.marker}).second) << s.camera << " " << s.marker;
+    EXPECT_GE(s.frames, 30);
+    const Eigen::Vector2d truth_pixel = *truth.cameras[s.camera].Project(kLayout[s.marker]);
+    EXPECT_LT((s.pixel - truth_pixel).norm(), 5.0 * blobs.noise_px / std::sqrt(s.frames))
+        << s.camera << " " << s.marker;
+  }
 }
 
 // A rig of unknown scale (a one-marker wand's): the L-frame's distances give it. The tolerance:
