@@ -17,7 +17,8 @@ namespace {
 using WandManifold = ceres::ProductManifold<ceres::EuclideanManifold<3>, ceres::SphereManifold<3>>;
 using WandBlock = std::array<double, kWandBlockSize>;
 
-void CheckIndices(const std::vector<WandObservation>& observations, size_t num_markers,
+void CheckIndices(const std::vector<WandObservation>& observations,
+                  const std::vector<ControlPointObservation>& controls, size_t num_markers,
                   const WandAdjustmentState& state) {
   const int num_cameras = static_cast<int>(state.cameras.size());
   const int num_wands = static_cast<int>(state.wands.size());
@@ -28,8 +29,32 @@ void CheckIndices(const std::vector<WandObservation>& observations, size_t num_m
     CheckArgument(o.marker >= 0 && o.marker < static_cast<int>(num_markers),
                   "WandBundleAdjust: marker index out of range");
   }
-  CheckArgument(state.fixed_camera >= 0 && state.fixed_camera < num_cameras,
-                "WandBundleAdjust: fixed_camera out of range");
+  for (const ControlPointObservation& o : controls)
+    CheckArgument(o.camera >= 0 && o.camera < num_cameras && o.frames >= 1,
+                  "WandBundleAdjust: control point camera out of range or no frames");
+  CheckArgument(
+      state.fixed_camera >= (controls.empty() ? 0 : -1) && state.fixed_camera < num_cameras,
+      "WandBundleAdjust: fixed_camera out of range (-1 only with control points)");
+}
+
+// The control points' residuals: board-corner residuals (calib/reprojection_error.h) of a world
+// point on an L-frame held at the identity (its layout is the world), the cost scaled by the
+// centroids each averages. `world_from_lframe` must outlive the solve.
+void AddControlPoints(const std::vector<ControlPointObservation>& controls,
+                      std::vector<std::array<double, kNumIntrinsics>>* intrinsics,
+                      std::vector<std::array<double, kPoseBlockSize>>* poses,
+                      std::array<double, kPoseBlockSize>* world_from_lframe,
+                      std::vector<bool>* camera_used, ceres::Problem* problem) {
+  if (controls.empty()) return;
+  *world_from_lframe = PoseBlockFromRigid(Rigid3d());
+  for (const ControlPointObservation& o : controls) {
+    problem->AddResidualBlock(
+        BoardCornerReprojectionError::Create(o.point_in_world, o.pixel),
+        new ceres::ScaledLoss(nullptr, static_cast<double>(o.frames), ceres::TAKE_OWNERSHIP),
+        (*intrinsics)[o.camera].data(), (*poses)[o.camera].data(), world_from_lframe->data());
+    (*camera_used)[o.camera] = true;
+  }
+  problem->SetParameterBlockConstant(world_from_lframe->data());
 }
 
 // The scale gauge of a one-marker wand (nothing in the residuals fixes it): the distance of one
@@ -84,15 +109,46 @@ void AddScaleGauge(const std::vector<bool>& camera_used, int fixed_camera,
   }
 }
 
+// Holds every used camera's aspect ratio (AspectError) at its start.
+void AddAspectConditions(const std::vector<bool>& camera_used,
+                         std::vector<std::array<double, kNumIntrinsics>>* intrinsics,
+                         ceres::Problem* problem) {
+  for (size_t c = 0; c < camera_used.size(); ++c) {
+    if (!camera_used[c]) continue;
+    double* block = (*intrinsics)[c].data();
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<AspectError, 1, kNumIntrinsics>(
+                                  new AspectError(block[1] / block[0])),
+                              nullptr, block);
+  }
+}
+
+// The wand blocks' manifolds (a point's direction held) and their elimination group.
+void ConfigureWands(const std::vector<bool>& wand_used, bool point,
+                    std::vector<std::array<double, kWandBlockSize>>* wands,
+                    ceres::ParameterBlockOrdering* ordering, ceres::Problem* problem) {
+  for (size_t w = 0; w < wand_used.size(); ++w) {
+    if (!wand_used[w]) continue;
+    double* block = (*wands)[w].data();
+    // A one-marker wand is a point: its direction does not reach the residuals and is held.
+    if (point) {
+      problem->SetManifold(block, new ceres::SubsetManifold(kWandBlockSize, {3, 4, 5}));
+    } else {
+      problem->SetManifold(block, new WandManifold());
+    }
+    ordering->AddElementToGroup(block, 0);
+  }
+}
+
 }  // namespace
 
 BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& observations,
                                          const std::vector<double>& markers_m,
                                          const BundleAdjustmentOptions& options,
-                                         WandAdjustmentState* state) {
+                                         WandAdjustmentState* state,
+                                         const std::vector<ControlPointObservation>& controls) {
   const std::string problem_text = options.Check();
   CheckArgument(problem_text.empty(), problem_text);
-  CheckIndices(observations, markers_m.size(), *state);
+  CheckIndices(observations, controls, markers_m.size(), *state);
   const size_t num_cameras = state->cameras.size();
   const size_t num_wands = state->wands.size();
   // Ceres works on copies: `state` changes only when the solution is usable.
@@ -120,6 +176,8 @@ BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& obs
     camera_used[o.camera] = true;
     wand_used[o.wand] = true;
   }
+  std::array<double, kPoseBlockSize> world_from_lframe;
+  AddControlPoints(controls, &intrinsics, &poses, &world_from_lframe, &camera_used, &problem);
   BundleAdjustmentSummary result;
   if (problem.NumResidualBlocks() == 0) {
     result.termination = "NO_RESIDUALS";
@@ -127,12 +185,8 @@ BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& obs
     return result;
   }
   if (markers_m.size() == 1) {
-    AddScaleGauge(camera_used, state->fixed_camera, &poses, &problem);
-    for (size_t c = 0; c < num_cameras; ++c)
-      if (camera_used[c] && options.refine_intrinsics)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<AspectError, 1, kNumIntrinsics>(
-                                     new AspectError(intrinsics[c][1] / intrinsics[c][0])),
-                                 nullptr, intrinsics[c].data());
+    if (controls.empty()) AddScaleGauge(camera_used, state->fixed_camera, &poses, &problem);
+    if (options.refine_intrinsics) AddAspectConditions(camera_used, &intrinsics, &problem);
   }
   auto* ordering = new ceres::ParameterBlockOrdering;
   for (size_t c = 0; c < num_cameras; ++c) {
@@ -145,16 +199,8 @@ BundleAdjustmentSummary WandBundleAdjust(const std::vector<WandObservation>& obs
     ordering->AddElementToGroup(intrinsics[c].data(), 1);
     ordering->AddElementToGroup(poses[c].data(), 1);
   }
-  for (size_t w = 0; w < num_wands; ++w) {
-    if (!wand_used[w]) continue;
-    // A one-marker wand is a point: its direction does not reach the residuals and is held.
-    if (markers_m.size() == 1) {
-      problem.SetManifold(wands[w].data(), new ceres::SubsetManifold(kWandBlockSize, {3, 4, 5}));
-    } else {
-      problem.SetManifold(wands[w].data(), new WandManifold());
-    }
-    ordering->AddElementToGroup(wands[w].data(), 0);
-  }
+  if (!controls.empty()) ordering->AddElementToGroup(world_from_lframe.data(), 1);
+  ConfigureWands(wand_used, markers_m.size() == 1, &wands, ordering, &problem);
 
   result = SolveBundleAdjustment(options, ordering, &problem);
   if (!result.usable) return result;
