@@ -97,4 +97,54 @@ WandSightings OrderTwoMarkerSightings(const std::vector<Camera>& cameras,
   return ordered;
 }
 
+namespace {
+
+// The index of the blob of `blobs` nearest to `pixel` within radius_px with no other within twice
+// that, or -1.
+int LoneBlobNear(const std::vector<Centroid>& blobs, const Eigen::Vector2d& pixel,
+                 double radius_px) {
+  int found = -1;
+  for (size_t i = 0; i < blobs.size(); ++i) {
+    const double d = (blobs[i].pixel - pixel).norm();
+    if (d >= 2.0 * radius_px) continue;
+    if (found >= 0) return -1;  // a second blob close by: ambiguous
+    found = static_cast<int>(i);
+  }
+  if (found >= 0 && (blobs[found].pixel - pixel).norm() > radius_px) return -1;
+  return found;
+}
+
+}  // namespace
+
+std::vector<WandObservation> ReidentifyPoints(const std::vector<Camera>& cameras,
+                                              const std::vector<bool>& active,
+                                              const std::vector<const CameraCentroids*>& takes,
+                                              const std::vector<ReflectionMask>& masks,
+                                              const std::vector<WandPose>& points,
+                                              const std::vector<int>& frames, double radius_px) {
+  CheckArgument(active.size() == cameras.size() && takes.size() == cameras.size() &&
+                    masks.size() == cameras.size() && frames.size() == points.size(),
+                "ReidentifyPoints: one take, mask and flag per camera, one frame per point");
+  std::vector<WandObservation> observations;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    if (!active[c]) continue;
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (frames[i] < 0 || frames[i] >= static_cast<int>(takes[c]->frames.size())) continue;
+      const std::optional<Eigen::Vector2d> pixel = cameras[c].Project(points[i].origin);
+      if (!pixel) continue;
+      const std::vector<Centroid> blobs = masks[c].Apply(takes[c]->frames[frames[i]]);
+      const int k = LoneBlobNear(blobs, *pixel, radius_px);
+      if (k >= 0)
+        observations.push_back({static_cast<int>(c), static_cast<int>(i), 0, blobs[k].pixel});
+    }
+  }
+  // A point seen by one camera alone has no depth: left out.
+  std::vector<int> views(points.size(), 0);
+  for (const WandObservation& o : observations) ++views[o.wand];
+  std::vector<WandObservation> kept;
+  for (const WandObservation& o : observations)
+    if (views[o.wand] >= 2) kept.push_back(o);
+  return kept;
+}
+
 }  // namespace hamilton

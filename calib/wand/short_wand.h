@@ -4,7 +4,9 @@
 // exactly as many as it has markers (frames with spurious blobs or a lost marker are dropped).
 // A two-marker wand's ends look alike, so which blob is which end is decided by epipolar
 // geometry: between a pair of cameras by the essential matrix of both orderings (the RANSAC keeps
-// the consistent half), across the rig by the first poses (calib/wand/calibrate_wand.h).
+// the consistent half), across the rig by the first poses (calib/wand/calibrate_wand.h). A
+// one-marker wand's frames with a spurious blob come back once the cameras are calibrated: the
+// blob at the projection of the point the other cameras place (ReidentifyPoints).
 
 #include <map>
 #include <optional>
@@ -13,10 +15,12 @@
 
 #include <Eigen/Core>
 
+#include "calib/wand/wand_bundle_adjustment.h"
 #include "calib/wand/wand_identification.h"
 #include "calib/wand/wand_initial_poses.h"
 #include "core/camera.h"
 #include "core/centroids.h"
+#include "core/reflection_mask.h"
 
 namespace hamilton {
 
@@ -47,5 +51,17 @@ std::map<int, std::vector<Eigen::Vector2d>> OrderEndsLike(
 WandSightings OrderTwoMarkerSightings(const std::vector<Camera>& cameras,
                                       const std::vector<bool>& active,
                                       const WandSightings& sightings, double margin_px);
+
+// A one-marker wand's observations under calibrated cameras: for each point (points[i], seen in
+// frame frames[i]) and each active camera, the blob of takes[c] (masks[c] applied) nearest to its
+// projection, when it lies within radius_px and no other blob within twice that (a spurious blob
+// far from the marker no longer costs the frame); points that only one camera then sees are left
+// out. Observations carry the point's index as wand.
+std::vector<WandObservation> ReidentifyPoints(const std::vector<Camera>& cameras,
+                                              const std::vector<bool>& active,
+                                              const std::vector<const CameraCentroids*>& takes,
+                                              const std::vector<ReflectionMask>& masks,
+                                              const std::vector<WandPose>& points,
+                                              const std::vector<int>& frames, double radius_px);
 
 }  // namespace hamilton

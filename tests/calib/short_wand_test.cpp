@@ -1,6 +1,7 @@
 // One- and two-marker wands (calib/wand/short_wand.h): the wand is the frame's only blobs, and a
 // two-marker wand's ends are put in one order across cameras by epipolar geometry, except when the
-// wand lies in an epipolar plane and the two orders cannot be told apart.
+// wand lies in an epipolar plane and the two orders cannot be told apart; a one-marker wand's
+// points are found again beside spurious blobs once the cameras are calibrated.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -110,6 +111,50 @@ TEST(ShortWand, OneOrderAcrossTheRig) {
     }
   }
   EXPECT_GT(kept, 0.9 * num_frames * (cameras.size() - 1));
+}
+
+// Three cameras, three points (frames 0, 1, 2 of the takes): frame 0 has a spurious blob far from
+// the marker in camera 0 (the marker is found), frame 1 one within twice the radius in camera 0
+// (ambiguous: camera 0 drops it, the others keep it), frame 2 the marker 1.5 radii off in cameras
+// 1 and 2 (beyond the radius: only camera 0 sees it, so the point is left out).
+TEST(ShortWand, OneMarkerPointsAreFoundAgainBesideSpuriousBlobs) {
+  const std::vector<Camera> cameras = Ring(3);
+  const std::vector<WandPose> points = {
+      {Eigen::Vector3d(0.1, 0.2, 1.0), Eigen::Vector3d::UnitX()},
+      {Eigen::Vector3d(-0.3, 0.1, 1.4), Eigen::Vector3d::UnitX()},
+      {Eigen::Vector3d(0.2, -0.2, 0.8), Eigen::Vector3d::UnitX()}};
+  const double radius = 1.0;
+  std::vector<CameraCentroids> takes(3);
+  for (int c = 0; c < 3; ++c) {
+    takes[c].frames.resize(3);
+    for (int f = 0; f < 3; ++f) {
+      Eigen::Vector2d pixel = *cameras[c].Project(points[f].origin);
+      if (f == 2 && c > 0) pixel.x() += 1.5 * radius;
+      takes[c].frames[f].push_back(Blob(pixel.x(), pixel.y()));
+    }
+  }
+  const Eigen::Vector2d marker0 = takes[0].frames[0][0].pixel;
+  takes[0].frames[0].push_back(Blob(marker0.x() + 50.0, marker0.y()));
+  const Eigen::Vector2d marker1 = takes[0].frames[1][0].pixel;
+  takes[0].frames[1].push_back(Blob(marker1.x() + 1.5 * radius, marker1.y()));
+  const std::vector<const CameraCentroids*> pointers = {&takes[0], &takes[1], &takes[2]};
+  const std::vector<WandObservation> found =
+      ReidentifyPoints(cameras, {true, true, true}, pointers, std::vector<ReflectionMask>(3),
+                       points, {0, 1, 2}, radius);
+  std::vector<std::vector<int>> seen(3);  // seen[point]: the cameras
+  for (const WandObservation& o : found) {
+    EXPECT_EQ(o.marker, 0);
+    EXPECT_LT((o.pixel - *cameras[o.camera].Project(points[o.wand].origin)).norm(), 1e-9);
+    seen[o.wand].push_back(o.camera);
+  }
+  EXPECT_EQ(seen[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(seen[1], (std::vector<int>{1, 2}));
+  EXPECT_TRUE(seen[2].empty());
+  // An inactive camera contributes nothing.
+  for (const WandObservation& o :
+       ReidentifyPoints(cameras, {true, false, true}, pointers, std::vector<ReflectionMask>(3),
+                        points, {0, 1, 2}, radius))
+    EXPECT_NE(o.camera, 1);
 }
 
 }  // namespace
