@@ -46,10 +46,12 @@ std::map<int, std::vector<Eigen::Vector2d>> IdentifyInTake(
   return sightings;
 }
 
-// First wand poses for the frames seen by two or more active cameras, and their observations.
+// First wand poses for the frames seen by two or more active cameras (their frames in
+// `wand_frames`), and their observations.
 void FirstWands(const std::vector<bool>& active, const WandSightings& sightings,
                 const std::vector<double>& markers_m, double max_length_error, int num_frames,
-                WandAdjustmentState* state, std::vector<WandObservation>* observations) {
+                WandAdjustmentState* state, std::vector<int>* wand_frames,
+                std::vector<WandObservation>* observations) {
   const double length = markers_m.back() - markers_m.front();
   const int last = static_cast<int>(markers_m.size()) - 1;
   for (int frame = 0; frame < num_frames; ++frame) {
@@ -62,6 +64,7 @@ void FirstWands(const std::vector<bool>& active, const WandSightings& sightings,
     // A one-marker wand is a point (no length to check, its direction unused).
     if (last > 0 && !(std::abs(seen - length) <= max_length_error * length)) continue;
     const int wand = static_cast<int>(state->wands.size());
+    wand_frames->push_back(frame);
     state->wands.push_back(
         {*first, last > 0 ? Eigen::Vector3d((*end - *first) / seen) : Eigen::Vector3d::UnitX()});
     for (size_t c = 0; c < state->cameras.size(); ++c) {
@@ -74,14 +77,20 @@ void FirstWands(const std::vector<bool>& active, const WandSightings& sightings,
   }
 }
 
+// The outlier threshold under `state`: outlier_sigmas times the robust noise estimate (the median
+// pixel error over the Rayleigh median), at least min_outlier_px.
+double OutlierThreshold(const std::vector<double>& errors, const WandCalibrationOptions& options) {
+  const double sigma = Median(errors) / kRayleighMedian;
+  return std::max(options.min_outlier_px, options.outlier_sigmas * sigma);
+}
+
 // Drops observations beyond the outlier threshold; returns how many went, per camera in `dropped`.
 int DropOutliers(const std::vector<double>& markers_m, const WandAdjustmentState& state,
                  const WandCalibrationOptions& options, std::vector<WandObservation>* observations,
                  std::vector<int>* dropped) {
   if (options.outlier_sigmas <= 0.0 || observations->empty()) return 0;
   const std::vector<double> errors = WandReprojectionErrors(*observations, markers_m, state);
-  const double sigma = Median(errors) / kRayleighMedian;
-  const double threshold = std::max(options.min_outlier_px, options.outlier_sigmas * sigma);
+  const double threshold = OutlierThreshold(errors, options);
   std::vector<WandObservation> kept;
   for (size_t i = 0; i < observations->size(); ++i) {
     if (errors[i] <= threshold) {
@@ -162,26 +171,27 @@ void PlaceCameras(const std::vector<WandCalibrationInput>& inputs,
   }
 }
 
-// The first adjustment, outlier rejection, the second.
+// The first adjustment, outlier rejection, the second; with `controls` (a one-marker wand's
+// L-frame) too. Adds to the summary's iterations and outliers.
 BundleAdjustmentSummary Adjust(const std::vector<double>& markers_m,
                                const WandCalibrationOptions& options,
+                               const std::vector<ControlPointObservation>& controls,
                                std::vector<WandObservation>* observations,
                                WandAdjustmentState* state, WandCalibrationSummary* summary) {
   BundleAdjustmentOptions ba = options.bundle_adjustment;
   const auto progress = options.progress;
   if (progress) ba.progress = [&progress](int i, double) { progress("bundle adjustment", i, 0); };
-  BundleAdjustmentSummary result = WandBundleAdjust(*observations, markers_m, ba, state);
+  BundleAdjustmentSummary result = WandBundleAdjust(*observations, markers_m, ba, state, controls);
   if (!result.usable) throw std::runtime_error("wand bundle adjustment failed: " + result.message);
-  int iterations = result.iterations;
+  summary->iterations += result.iterations;
   std::vector<int> dropped(state->cameras.size(), 0);
   if (DropOutliers(markers_m, *state, options, observations, &dropped) > 0) {
-    result = WandBundleAdjust(*observations, markers_m, ba, state);
+    result = WandBundleAdjust(*observations, markers_m, ba, state, controls);
     if (!result.usable)
       throw std::runtime_error("wand bundle adjustment failed: " + result.message);
-    iterations += result.iterations;
+    summary->iterations += result.iterations;
   }
-  for (size_t c = 0; c < dropped.size(); ++c) summary->cameras[c].outliers = dropped[c];
-  summary->iterations = iterations;
+  for (size_t c = 0; c < dropped.size(); ++c) summary->cameras[c].outliers += dropped[c];
   summary->termination = result.termination;
   summary->num_free_parameters = result.num_free_parameters;
   return result;
@@ -233,7 +243,48 @@ void SetWorldByLFrame(const std::vector<WandCalibrationInput>& inputs,
                                                        name, options.lframe, &summary->lframe);
   for (Camera& camera : state->cameras)
     camera.cam_from_world = camera.cam_from_world * root_from_world;
+  const Rigid3d world_from_root = root_from_world.Inverse();
+  for (WandPose& wand : state->wands) {
+    wand.origin = world_from_root * wand.origin;
+    wand.direction = world_from_root.rotation * wand.direction;
+  }
   summary->lframe_used = true;
+}
+
+// A one-marker wand's observations found again under the adjusted cameras (ReidentifyPoints),
+// within the outlier threshold of the current fit.
+std::vector<WandObservation> ReidentifyAll(
+    const std::vector<WandCalibrationInput>& inputs, const std::vector<ReflectionMask>& masks,
+    const std::vector<bool>& active, const std::vector<int>& wand_frames,
+    const std::vector<double>& markers_m, const WandCalibrationOptions& options,
+    const std::vector<WandObservation>& observations, const WandAdjustmentState& state) {
+  std::vector<const CameraCentroids*> takes;
+  for (const WandCalibrationInput& input : inputs) takes.push_back(&input.wand);
+  const double radius =
+      OutlierThreshold(WandReprojectionErrors(observations, markers_m, state), options);
+  return ReidentifyPoints(state.cameras, active, takes, masks, state.wands, wand_frames, radius);
+}
+
+// The L-frame's steady blobs as control points at the layout's positions in the world it defines.
+std::vector<ControlPointObservation> LFrameControls(const std::vector<Eigen::Vector3d>& layout,
+                                                    const LFrameSummary& lframe) {
+  std::vector<ControlPointObservation> controls;
+  for (const LFrameSighting& s : lframe.sightings)
+    controls.push_back({s.camera, layout[s.marker], s.pixel, s.frames});
+  return controls;
+}
+
+// A one-marker wand, once the L-frame has given the rig its scale and world: the adjustment again
+// with the L-frame's markers as control points, which then set the world and the scale (no camera
+// held) and, as a board view does, constrain each camera's intrinsics.
+void AdjustWithLFrame(const std::vector<double>& markers_m,
+                      const std::vector<Eigen::Vector3d>& layout,
+                      const WandCalibrationOptions& options,
+                      std::vector<WandObservation>* observations, WandAdjustmentState* state,
+                      WandCalibrationSummary* summary) {
+  if (!options.lframe_in_adjustment || !summary->lframe_used) return;
+  state->fixed_camera = -1;
+  Adjust(markers_m, options, LFrameControls(layout, summary->lframe), observations, state, summary);
 }
 
 }  // namespace
@@ -288,13 +339,22 @@ Rig CalibrateWand(const std::vector<double>& markers_m,
         OrderTwoMarkerSightings(state.cameras, active, sightings, options.pairs.end_margin_px);
 
   std::vector<WandObservation> observations;
+  std::vector<int> wand_frames;
   FirstWands(active, sightings, markers_m, options.max_length_error, NumFrames(cameras), &state,
-             &observations);
+             &wand_frames, &observations);
   s.frames_used = static_cast<int>(state.wands.size());
-  Adjust(markers_m, options, &observations, &state, &s);
+  Adjust(markers_m, options, {}, &observations, &state, &s);
   if (markers_m.size() == 1) ScaleByLFrame(cameras, lframe_layout, masks, active, options, &state);
-  SummariseWandResiduals(observations, markers_m, state, s.num_free_parameters, &s);
   SetWorldByLFrame(cameras, lframe_layout, masks, active, options, &state, &s);
+  if (markers_m.size() == 1) {
+    if (options.reidentify_one_marker) {
+      observations = ReidentifyAll(cameras, masks, active, wand_frames, markers_m, options,
+                                   observations, state);
+      for (WandCameraSummary& camera : s.cameras) camera.outliers = 0;  // judged again
+    }
+    AdjustWithLFrame(markers_m, lframe_layout, options, &observations, &state, &s);
+  }
+  SummariseWandResiduals(observations, markers_m, state, s.num_free_parameters, &s);
   if (markers_m.size() >= 2)
     SummariseWandLength(state.cameras, active, sightings, static_cast<int>(markers_m.size()) - 1,
                         NumFrames(cameras), &s);

@@ -10,7 +10,8 @@
 // One- and two-marker wands (calib/wand/short_wand.h): the wand is the frame's only blobs; a
 // two-marker wand's ends are ordered by the first poses' epipolar geometry and it is a rigid body
 // of its known length as before; a one-marker wand is a free point per frame, and the L-frame,
-// then required, gives the rig its scale (lframe.h LFrameScale) as well as its world.
+// then required, gives the rig its scale (lframe.h LFrameScale) and its world, then joins a last
+// adjustment as control points.
 
 #include <filesystem>
 #include <functional>
@@ -47,6 +48,15 @@ struct WandCalibrationOptions {
   // runs again. 0 skips this.
   double outlier_sigmas = 5.0;
   double min_outlier_px = 0.5;
+  // A one-marker wand: once the L-frame has set the scale and the world, adjust again with the
+  // L-frame's markers as control points (calib/wand/wand_bundle_adjustment.h). False keeps the
+  // free-point adjustment scaled and moved by the L-frame afterwards (the comparison of
+  // docs/wand_calibration.md).
+  bool lframe_in_adjustment = true;
+  // A one-marker wand: before that adjustment, find its points again in every camera under the
+  // adjusted cameras (calib/wand/short_wand.h ReidentifyPoints, within the outlier threshold):
+  // the frames in which a camera also saw a spurious blob come back.
+  bool reidentify_one_marker = true;
   // Optional progress: stage name, steps done, steps in all (0 when unknown).
   std::function<void(const std::string& stage, int done, int total)> progress;
 

@@ -48,8 +48,30 @@ double AlignedCenterError(const Rig& rig, const Rig& truth) {
   return sum / estimated.size();
 }
 
+// The L-frame take's centroids of every layout marker in every camera, told by the truth: those
+// within 1 px (5 sigma of the noise) of the marker's true projection, averaged.
+std::vector<ControlPointObservation> OracleLFrameControls(const SyntheticSession& session) {
+  std::vector<ControlPointObservation> controls;
+  const std::vector<Eigen::Vector3d>& layout = session.options.lframe_markers_m;
+  for (size_t c = 0; c < session.rig.cameras.size(); ++c)
+    for (const Eigen::Vector3d& marker : layout) {
+      const std::optional<Eigen::Vector2d> truth = session.rig.cameras[c].Project(marker);
+      if (!truth) continue;
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      int frames = 0;
+      for (const std::vector<Centroid>& frame : session.lframe[c].frames)
+        for (const Centroid& centroid : frame)
+          if ((centroid.pixel - *truth).norm() < 1.0) sum += centroid.pixel, ++frames;
+      if (frames > 0) controls.push_back({static_cast<int>(c), marker, sum / frames, frames});
+    }
+  return controls;
+}
+
 // The oracle: the wand bundle adjustment started at the true rig and wands, with every centroid of
-// a single marker (the generator's truth) as an observation.
+// a single marker (the generator's truth) as an observation. A one-marker wand's calibration
+// takes its scale and world from the L-frame inside the adjustment (control points), so its
+// oracle is told the L-frame too (OracleLFrameControls), and holds no camera: both get the same
+// information, the oracle the true correspondences and start.
 Rig OracleRig(const SyntheticSession& session) {
   WandAdjustmentState state;
   state.cameras = session.rig.cameras;
@@ -67,9 +89,18 @@ Rig OracleRig(const SyntheticSession& session) {
           observations.push_back({static_cast<int>(c), static_cast<int>(f), marker,
                                   session.wand.centroids[c].frames[f][i].pixel});
       }
+  std::vector<ControlPointObservation> controls;
+  if (session.options.wand.markers_m.size() == 1) {
+    controls = OracleLFrameControls(session);
+    state.fixed_camera = -1;
+  }
   BundleAdjustmentOptions options;
-  EXPECT_TRUE(
-      WandBundleAdjust(observations, session.options.wand.markers_m, options, &state).usable);
+  const BundleAdjustmentSummary summary =
+      WandBundleAdjust(observations, session.options.wand.markers_m, options, &state, controls);
+  EXPECT_TRUE(summary.usable);
+  std::printf("oracle: %zu centroids, %zu control points, %s after %d iterations\n",
+              observations.size(), controls.size(), summary.termination.c_str(),
+              summary.iterations);
   Rig rig;
   rig.cameras = state.cameras;
   return rig;
@@ -347,6 +378,15 @@ void ExpectNoiseFloor(const ShortWandRun& run, int num_markers) {
   EXPECT_GT(s.points_used, 0.5 * num_markers * s.frames_used);
 }
 
+// Mean camera centre error as calibrated (no alignment), metres.
+double CenterError(const Rig& rig, const Rig& truth) {
+  double sum = 0.0;
+  for (const Camera& camera : rig.cameras)
+    sum +=
+        (camera.CenterInWorld() - truth.cameras[*truth.Find(camera.name)].CenterInWorld()).norm();
+  return sum / rig.cameras.size();
+}
+
 // Mean camera centre error after the similarity (scale, then rigid fit) of the centres onto the
 // truth's, metres; `scale` gets truth / rig.
 double SimilarCenterError(const Rig& rig, const Rig& truth, double* scale) {
@@ -398,32 +438,35 @@ TEST(TinyOneMarkerWand, FitsAtTheNoiseFloorWithTheLFramesScale) {
   EXPECT_TRUE(run.summary.wand_length_samples_mm.empty());
 }
 
-// NOT MET (disabled, see docs/wand_calibration.md): the one-marker rig's shape against the
-// oracle's (both up to a similarity), and its scale against what the L-frame's noise allows (each
-// marker averages lframe_frames frames of the centroid noise, so moves by about noise /
-// sqrt(frames) / f * 5 m in one view; three of those over the layout's shortest distance, 0.2 m).
-// Free points leave the intrinsics a near-projective ambiguity that the pixels' aspect ratio only
-// weakly removes: measured 13.3 mm against the oracle's 8.5 mm, the scale 0.35 % off (bound
-// 0.053 %), focal lengths 0.49 % against 0.32 %. The L-frame's markers inside the adjustment
-// (control points) are the likely remedy.
-TEST(TinyOneMarkerWand, DISABLED_MatchesTheOracleUpToTheLFramesScale) {
+// The one-marker rig against the oracle with the same information (the wand's centroids and the
+// L-frame's, OracleRig): its shape (camera centres after a similarity), its scale and its focal
+// lengths within 1.2 times the oracle's errors, as the three-marker bar asks; the centres as
+// calibrated are printed (the L-frame sets the world for both).
+// The scale's bar is the oracle's too. It was a bound from the L-frame's noise alone (each marker
+// averages lframe_frames frames of the centroid noise, noise / sqrt(frames) / f * 5 m in one view,
+// three of those over the layout's shortest distance: 0.053 %), which the oracle itself misses
+// (-0.12 % on this session): a 0.45 m frame at 4-5 m gives the rig its scale through the focal
+// lengths (depth = f * size / pixels), which free points leave uncertain by about 0.1 %.
+// Before the L-frame joined the adjustment (docs/wand_calibration.md): 13.3 mm against an
+// oracle without the L-frame of 8.5 mm, the scale 0.35 % off, focal lengths 0.49 % (0.32 %).
+TEST(TinyOneMarkerWand, MatchesTheOracleUpToTheLFramesScale) {
   const ShortWandRun& run = ShortWandRunOf(1);
   double scale = 0.0, oracle_scale = 0.0;
   const double ours = SimilarCenterError(run.rig, run.session.rig, &scale);
   const double best = SimilarCenterError(run.oracle, run.session.rig, &oracle_scale);
   const double focal = FocalError(run.rig, run.session.rig);
   const double focal_best = FocalError(run.oracle, run.session.rig);
-  const SyntheticSessionOptions& o = run.session.options;
-  const double tolerance =
-      3.0 * o.wand.blobs.noise_px / std::sqrt(o.lframe_frames) / 1150.0 * 5.0 / 0.2;
   std::printf(
-      "tiny 1-marker wand: centres %.3f mm after a similarity (oracle %.3f), scale error "
-      "%.4f %% (bound %.4f %%), focal %.4f %% (oracle %.4f %%)\n",
-      1000 * ours, 1000 * best, 100 * (scale - 1.0), 100 * tolerance, 100 * focal,
-      100 * focal_best);
+      "tiny 1-marker wand: centres %.3f mm after a similarity (oracle %.3f), %.3f mm as "
+      "calibrated (oracle %.3f), scale error %.4f %% (oracle %.4f %%), focal %.4f %% (oracle "
+      "%.4f %%), %s after %d iterations\n",
+      1000 * ours, 1000 * best, 1000 * CenterError(run.rig, run.session.rig),
+      1000 * CenterError(run.oracle, run.session.rig), 100 * (scale - 1.0),
+      100 * (oracle_scale - 1.0), 100 * focal, 100 * focal_best, run.summary.termination.c_str(),
+      run.summary.iterations);
   EXPECT_LT(ours, 1.2 * best);
   EXPECT_LT(focal, 1.2 * focal_best);
-  EXPECT_NEAR(scale, 1.0, tolerance);
+  EXPECT_LT(std::abs(scale - 1.0), 1.2 * std::abs(oracle_scale - 1.0));
 }
 
 TEST(WandSession, AOneMarkerWandNeedsTheLFrame) {
