@@ -179,6 +179,8 @@ BundleAdjustmentSummary Adjust(const std::vector<double>& markers_m,
                                std::vector<WandObservation>* observations,
                                WandAdjustmentState* state, WandCalibrationSummary* summary) {
   BundleAdjustmentOptions ba = options.bundle_adjustment;
+  if (markers_m.size() == 1 && controls.empty() && options.lframe_in_adjustment)
+    ba.max_iterations = std::min(ba.max_iterations, options.one_marker_free_iterations);
   const auto progress = options.progress;
   if (progress) ba.progress = [&progress](int i, double) { progress("bundle adjustment", i, 0); };
   BundleAdjustmentSummary result = WandBundleAdjust(*observations, markers_m, ba, state, controls);
@@ -299,6 +301,8 @@ std::string WandCalibrationOptions::Check() const {
     return "WandCalibrationOptions: min_frames_per_camera must be at least 5";
   if (!(max_length_error > 0.0 && max_length_error < 1.0))
     return "WandCalibrationOptions: max_length_error must be in (0, 1)";
+  if (one_marker_free_iterations < 1)
+    return "WandCalibrationOptions: one_marker_free_iterations must be at least 1";
   if (!(outlier_sigmas >= 0.0 && min_outlier_px >= 0.0))
     return "WandCalibrationOptions: outlier thresholds must not be negative";
   return "";

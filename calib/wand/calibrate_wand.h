@@ -53,6 +53,12 @@ struct WandCalibrationOptions {
   // free-point adjustment scaled and moved by the L-frame afterwards (the comparison of
   // docs/wand_calibration.md).
   bool lframe_in_adjustment = true;
+  // With it, the free-point adjustments before it stop after this many iterations each: they only
+  // bring the rig near enough for the L-frame's matching, and in their flat valley (the
+  // intrinsics' near-projective ambiguity) Ceres would spend hundreds of iterations, logging
+  // failed Cholesky factorizations, on what the control points then settle (tiny, seed 7: 404
+  // iterations in all before this cap, about 105 with it).
+  int one_marker_free_iterations = 50;
   // A one-marker wand: before that adjustment, find its points again in every camera under the
   // adjusted cameras (calib/wand/short_wand.h ReidentifyPoints, within the outlier threshold):
   // the frames in which a camera also saw a spurious blob come back.
