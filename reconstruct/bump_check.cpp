@@ -377,6 +377,10 @@ BumpCheckSummary BumpChecker::Run() {
       }
   }
   if (best >= 0) RepairSteps(best, best_steps, best_frames, &summary.changes, &summary.unrepaired);
+  if (options_.defer_beside_repair && !summary.changes.empty()) {
+    summary.deferred = std::move(summary.unrepaired);
+    summary.unrepaired.clear();
+  }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

@@ -59,6 +59,13 @@ struct BumpCheckOptions {
   WideSearchOptions wide_search;
   int num_threads = 0;  // 0: all hardware threads
   int max_rounds = 8;   // rounds of check, repair and reconstruction (each repairs one camera)
+  // A round that repairs a step of a camera leaves that camera's other steps of the round that no
+  // pose explains to the next round, which measures the camera's residuals again through the
+  // repaired pose; there a real one is found again (and listed as unrepaired if still
+  // unexplained). After a knock beyond the search radius the round's series, measured through
+  // the old pose, matched wrong centroids after the knock and shows spurious steps around it
+  // (docs/bumped_cameras.md). False lists them as unrepaired at once.
+  bool defer_beside_repair = true;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
@@ -88,6 +95,9 @@ struct BumpCheckSummary {
   // Steps found whose re-solve failed the inlier test (the camera moved beyond what the search
   // radius can match, or the step is no move): not in `changes`, the frames keep the old pose.
   std::vector<CameraChange> unrepaired;
+  // Steps of the repaired camera that no pose explained, left to the next round
+  // (BumpCheckOptions::defer_beside_repair).
+  std::vector<CameraChange> deferred;
   double seconds = 0.0;  // the check, the repairs and the reconstruction of frames again
 };
 

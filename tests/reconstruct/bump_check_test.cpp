@@ -165,5 +165,26 @@ TEST(BumpCheck, OffMeansNoFileAndNoCheck) {
   EXPECT_NE(bad.Check(), "");
 }
 
+// A 2 deg knock (tiny seed 5: beyond the search radius, repaired by the wide search): the round's
+// residual series, measured through the old pose, matched wrong centroids after the knock and
+// shows a spurious step beside the real one. Listed at once it is an unrepaired warning
+// (defer_beside_repair false); left to the next round, which measures the camera again through
+// the repaired pose, it is not found again: one change and no warning.
+TEST(BumpCheck, SpuriousStepsBesideARepairedKnockAreNotListed) {
+  ReconstructOptions at_once;
+  at_once.bump_check.defer_beside_repair = false;
+  const Outcome listed = ReconstructTiny(5, {{2, 60, 2.0}}, "spurious_listed", at_once);
+  EXPECT_EQ(listed.summary.bump_check.changes.size(), 1u);
+  EXPECT_GE(listed.summary.bump_check.unrepaired.size(), 1u);  // the cause is present
+  const Outcome deferred = ReconstructTiny(5, {{2, 60, 2.0}}, "spurious_deferred");
+  ASSERT_EQ(deferred.summary.bump_check.changes.size(), 1u);
+  EXPECT_EQ(deferred.summary.bump_check.changes[0].camera, 2);
+  EXPECT_TRUE(deferred.summary.bump_check.unrepaired.empty());
+  ExpectFoundAndRepaired(deferred, 1);
+  std::printf("2 deg: %zu unrepaired steps listed at once, %zu with them left to the next round\n",
+              listed.summary.bump_check.unrepaired.size(),
+              deferred.summary.bump_check.unrepaired.size());
+}
+
 }  // namespace
 }  // namespace hamilton
