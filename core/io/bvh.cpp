@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/bvh_internal.h"
 #include "core/io/text_lines.h"
 #include "core/rotation/conversions.h"
 #include "core/rotation/euler.h"
@@ -392,6 +393,10 @@ std::string FormatFixed(double value, int precision) {
   return std::string(buffer, result.ptr);
 }
 
+}  // namespace
+
+namespace bvh_internal {
+
 void CheckWritable(const BvhMotion& motion, int precision) {
   CheckArgument(precision >= 0 && precision <= 17, "WriteBvh: precision must be in [0, 17]");
   CheckArgument(!motion.joints.empty(), "WriteBvh: the motion has no joints");
@@ -480,43 +485,43 @@ void WriteHierarchy(const BvhMotion& motion, const std::vector<std::pair<int, in
   close_to(0);
 }
 
-void WriteMotion(const BvhMotion& motion, const std::vector<std::pair<int, int>>& order,
-                 int precision, std::ostream& out) {
+std::string MotionHeader(long long num_frames, double frame_time_s) {
   char buffer[64];
-  const auto time = std::to_chars(buffer, buffer + sizeof(buffer), motion.frame_time_s);
-  out << "MOTION\nFrames: " << motion.num_frames()
-      << "\nFrame Time: " << std::string(buffer, time.ptr) << "\n";
-  std::vector<Eigen::Vector3d> previous(motion.joints.size());
-  std::string line;
-  for (int f = 0; f < motion.num_frames(); ++f) {
-    line.clear();
-    for (const auto& entry : order) {
-      const size_t j = static_cast<size_t>(entry.first);
-      const BvhJoint& joint = motion.joints[j];
-      if (joint.channels.empty()) continue;
-      const std::vector<int> axes = RotationAxes(joint.channels);
-      Eigen::Vector3d angles = Eigen::Vector3d::Zero();
-      if (!axes.empty()) {
-        const EulerSequence seq = ChannelSequence(axes);
-        const Eigen::Quaterniond& q = motion.rotations[static_cast<size_t>(f)][j];
-        angles =
-            f == 0 ? EulerFromQuaternion(q, seq) : EulerFromQuaternionNear(q, seq, previous[j]);
-        previous[j] = angles;
-      }
-      const Eigen::Vector3d& translation = motion.translations[static_cast<size_t>(f)][j];
-      int rotation_count = 0;
-      for (BvhChannel c : joint.channels) {
-        const double value =
-            IsRotation(c) ? angles[rotation_count++] / kDegToRad : translation[Axis(c)];
-        if (!line.empty()) line += ' ';
-        line += FormatFixed(value, precision);
-      }
-    }
-    out << line << "\n";
-  }
+  const auto time = std::to_chars(buffer, buffer + sizeof(buffer), frame_time_s);
+  return "MOTION\nFrames: " + std::to_string(num_frames) +
+         "\nFrame Time: " + std::string(buffer, time.ptr) + "\n";
 }
 
-}  // namespace
+void AppendFrameLine(const BvhMotion& motion, const std::vector<std::pair<int, int>>& order,
+                     int frame, bool first, int precision, std::vector<Eigen::Vector3d>& previous,
+                     std::string& line) {
+  const size_t f = static_cast<size_t>(frame);
+  const size_t start = line.size();
+  for (const auto& entry : order) {
+    const size_t j = static_cast<size_t>(entry.first);
+    const BvhJoint& joint = motion.joints[j];
+    if (joint.channels.empty()) continue;
+    const std::vector<int> axes = RotationAxes(joint.channels);
+    Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+    if (!axes.empty()) {
+      const EulerSequence seq = ChannelSequence(axes);
+      const Eigen::Quaterniond& q = motion.rotations[f][j];
+      angles = first ? EulerFromQuaternion(q, seq) : EulerFromQuaternionNear(q, seq, previous[j]);
+      previous[j] = angles;
+    }
+    const Eigen::Vector3d& translation = motion.translations[f][j];
+    int rotation_count = 0;
+    for (BvhChannel c : joint.channels) {
+      const double value =
+          IsRotation(c) ? angles[rotation_count++] / kDegToRad : translation[Axis(c)];
+      if (line.size() > start) line += ' ';
+      line += FormatFixed(value, precision);
+    }
+  }
+  line += '\n';
+}
+
+}  // namespace bvh_internal
 
 BvhMotion ParseBvh(const std::string& text, const std::string& file_name) {
   const Lexer lexer(text);
@@ -532,11 +537,19 @@ BvhMotion ReadBvh(const std::filesystem::path& path) {
 }
 
 std::string FormatBvh(const BvhMotion& motion, int precision) {
+  using namespace bvh_internal;
   CheckWritable(motion, precision);
   const std::vector<std::pair<int, int>> order = DepthFirst(motion.joints);
   std::ostringstream out;
   WriteHierarchy(motion, order, precision, out);
-  WriteMotion(motion, order, precision, out);
+  out << MotionHeader(motion.num_frames(), motion.frame_time_s);
+  std::vector<Eigen::Vector3d> previous(motion.joints.size());
+  std::string line;
+  for (int f = 0; f < motion.num_frames(); ++f) {
+    line.clear();
+    AppendFrameLine(motion, order, f, f == 0, precision, previous, line);
+    out << line;
+  }
   return out.str();
 }
 

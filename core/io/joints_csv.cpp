@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
+#include "core/io/joints_stream.h"
 #include "core/io/text_io.h"
 
 namespace hamilton {
@@ -89,31 +90,8 @@ JointsTake ReadJointsCsv(const std::filesystem::path& path) {
 
 void WriteJointsCsv(const std::filesystem::path& path, const JointsTake& take) {
   std::string buffer = "frame,joint,w,x,y,z\n";
-  for (size_t frame = 0; frame < take.poses.size(); ++frame) {
-    const SkeletonPose& pose = take.poses[frame];
-    CheckArgument(pose.rotations.size() == take.segments.size(),
-                  "WriteJointsCsv: frame " + std::to_string(frame) + " has " +
-                      std::to_string(pose.rotations.size()) + " rotations for " +
-                      std::to_string(take.segments.size()) + " segments");
-    csv::AppendInt(buffer, static_cast<long long>(frame));
-    buffer += ",root";
-    for (int i = 0; i < 3; ++i) {
-      buffer += ',';
-      csv::AppendDouble(buffer, pose.root_translation[i]);
-    }
-    buffer += '\n';
-    for (size_t s = 0; s < take.segments.size(); ++s) {
-      const Eigen::Quaterniond& q = pose.rotations[s];
-      csv::AppendInt(buffer, static_cast<long long>(frame));
-      buffer += ',';
-      buffer += take.segments[s];
-      for (double v : {q.w(), q.x(), q.y(), q.z()}) {
-        buffer += ',';
-        csv::AppendDouble(buffer, v);
-      }
-      buffer += '\n';
-    }
-  }
+  for (size_t frame = 0; frame < take.poses.size(); ++frame)
+    AppendJointsCsvRows(take.segments, take.poses[frame], static_cast<long long>(frame), buffer);
   WriteFileAtomically(path, [&](std::ostream& out) { out << buffer; });
 }
 

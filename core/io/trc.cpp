@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/text_lines.h"
+#include "core/io/trc_internal.h"
 
 namespace hamilton {
 
@@ -61,11 +62,6 @@ std::optional<double> ParseDouble(std::string_view cell) {
   return value;
 }
 
-struct Lines {
-  std::vector<std::string_view> lines;
-  explicit Lines(std::string_view text) : lines(SplitLines(text)) {}
-};
-
 std::string LinePlace(size_t index) { return "line " + std::to_string(index + 1); }
 
 double UnitScale(std::string_view units, const std::string& file, size_t line) {
@@ -77,18 +73,23 @@ double UnitScale(std::string_view units, const std::string& file, size_t line) {
                    "unknown Units '" + std::string(units) + "' (expected mm, cm or m)");
 }
 
-struct TrcHeader {
-  double rate_hz = 0.0;
-  double scale_to_m = 1e-3;
-};
+// Throws the InputError for data row `line_index`. The row checks below build their messages only
+// when they fail (a row holds thousands of cells).
+[[noreturn]] void FailRow(const std::string& file, size_t line_index, const std::string& what) {
+  throw InputError(file, LinePlace(line_index), what);
+}
 
-TrcHeader ParseHeader(const Lines& lines, const std::string& file) {
-  CheckInput(!lines.lines.empty() && Trim(lines.lines[0]).substr(0, 12) == "PathFileType", file,
-             "line 1", "not a TRC file: expected 'PathFileType' on the first line");
-  CheckInput(lines.lines.size() >= 5, file, LinePlace(lines.lines.size()),
+}  // namespace
+
+namespace trc_internal {
+
+TrcHeader ParseHeader(const std::vector<std::string_view>& lines, const std::string& file) {
+  CheckInput(!lines.empty() && Trim(lines[0]).substr(0, 12) == "PathFileType", file, "line 1",
+             "not a TRC file: expected 'PathFileType' on the first line");
+  CheckInput(lines.size() >= 5, file, LinePlace(lines.size()),
              "truncated header: a TRC file has five header lines before the data");
-  const std::vector<std::string_view> keys = SplitWords(lines.lines[1]);
-  const std::vector<std::string_view> values = SplitWords(lines.lines[2]);
+  const std::vector<std::string_view> keys = SplitWords(lines[1]);
+  const std::vector<std::string_view> values = SplitWords(lines[2]);
   CheckInput(values.size() >= keys.size(), file, "line 3",
              "the header has " + std::to_string(keys.size()) + " keys on line 2 but " +
                  std::to_string(values.size()) + " values");
@@ -104,18 +105,25 @@ TrcHeader ParseHeader(const Lines& lines, const std::string& file) {
              "DataRate '" + std::string(header["DataRate"]) + "' is not a positive number");
   result.rate_hz = *rate;
   result.scale_to_m = UnitScale(header["Units"], file, 2);
+  const std::vector<std::string_view> names = SplitCells(lines[3]);
+  CheckInput(names.size() >= 2 && ToLower(names[0]) == "frame#" && ToLower(names[1]) == "time",
+             file, "line 4", "expected the names row to start with 'Frame#' and 'Time'");
+  for (size_t i = 2; i < names.size(); ++i) {
+    if (names[i].empty()) continue;
+    CheckInput(names[i].find('\r') == std::string_view::npos, file, "line 4",
+               "a marker name holds a carriage return");
+    result.labels.emplace_back(names[i]);
+  }
   return result;
 }
 
-bool Blank(std::string_view line) { return Trim(line).empty(); }
-
-// Throws the InputError for data row `line_index`. The row checks below build their messages only
-// when they fail (a row holds thousands of cells).
-[[noreturn]] void FailRow(const std::string& file, size_t line_index, const std::string& what) {
-  throw InputError(file, LinePlace(line_index), what);
+bool IsDataLine(std::string_view line, size_t line_index) {
+  if (Trim(line).empty()) return false;
+  // Line 5 is the X1 Y1 Z1 row (some writers leave it out: then it is data).
+  if (line_index == 4) return ParseDouble(SplitWords(line).front()).has_value();
+  return true;
 }
 
-// Reads one data row into frame `frame` of `out`.
 void ParseRow(std::string_view line, size_t line_index, int frame, double scale_to_m,
               const std::string& file, MarkerTrajectories* out, int* frame_number) {
   const std::vector<std::string_view> cells = SplitCells(line);
@@ -152,41 +160,26 @@ void ParseRow(std::string_view line, size_t line_index, int frame, double scale_
   }
 }
 
-}  // namespace
+}  // namespace trc_internal
 
 MarkerTrajectories ParseTrc(const std::string& text, const std::string& file_name) {
-  const Lines lines(text);
+  using namespace trc_internal;
+  const std::vector<std::string_view> lines = SplitLines(text);
   const TrcHeader header = ParseHeader(lines, file_name);
 
   MarkerTrajectories out;
   out.rate_hz = header.rate_hz;
-  const std::vector<std::string_view> names = SplitCells(lines.lines[3]);
-  CheckInput(names.size() >= 2 && ToLower(names[0]) == "frame#" && ToLower(names[1]) == "time",
-             file_name, "line 4", "expected the names row to start with 'Frame#' and 'Time'");
-  for (size_t i = 2; i < names.size(); ++i) {
-    if (names[i].empty()) continue;
-    CheckInput(names[i].find('\r') == std::string_view::npos, file_name, "line 4",
-               "a marker name holds a carriage return");
-    out.labels.emplace_back(names[i]);
-  }
-
-  // Line 5 is the X1 Y1 Z1 row (some writers leave it out: then it is data); the data are the
-  // non-blank lines after it.
+  out.labels = header.labels;
+  // The data are the non-blank lines after the header (IsDataLine).
   std::vector<size_t> rows;
-  for (size_t i = 4; i < lines.lines.size(); ++i) {
-    if (Blank(lines.lines[i])) continue;
-    if (i == 4) {
-      const std::vector<std::string_view> cells = SplitWords(lines.lines[i]);
-      if (!ParseDouble(cells.front()).has_value()) continue;
-    }
-    rows.push_back(i);
-  }
+  for (size_t i = 4; i < lines.size(); ++i)
+    if (IsDataLine(lines[i], i)) rows.push_back(i);
   CheckInput(rows.size() < static_cast<size_t>(std::numeric_limits<int>::max()), file_name, "",
              "too many rows");
   out.Resize(static_cast<int>(rows.size()));
   for (size_t r = 0; r < rows.size(); ++r) {
     int frame_number = 0;
-    ParseRow(lines.lines[rows[r]], rows[r], static_cast<int>(r), header.scale_to_m, file_name, &out,
+    ParseRow(lines[rows[r]], rows[r], static_cast<int>(r), header.scale_to_m, file_name, &out,
              &frame_number);
     // TRC frame numbers count from 1, Hamilton's from 0 (as the C3D reader does).
     if (r == 0) out.first_frame = std::max(frame_number - 1, 0);

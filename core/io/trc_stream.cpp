@@ -1,6 +1,9 @@
 #include "core/io/trc_stream.h"
 
+#include <algorithm>
+
 #include "core/error.h"
+#include "core/io/trc_internal.h"
 
 namespace hamilton {
 
@@ -45,6 +48,67 @@ void TrcStreamWriter::Finish() {
   file_.stream().seekp(0);
   file_.stream() << header;
   file_.Commit();
+}
+
+TrcStreamReader::TrcStreamReader(const std::filesystem::path& path)
+    : file_(path.string()), in_(path, std::ios::binary) {
+  if (!in_ || std::filesystem::is_directory(path))
+    throw InputError(file_, "", "cannot open the file");
+  std::vector<std::string> head;
+  std::string line;
+  while (head.size() < 5 && NextLine(&line)) head.push_back(line);
+  const std::vector<std::string_view> views(head.begin(), head.end());
+  const trc_internal::TrcHeader header = trc_internal::ParseHeader(views, file_);
+  rate_hz_ = header.rate_hz;
+  scale_to_m_ = header.scale_to_m;
+  labels_ = header.labels;
+  has_pending_ = trc_internal::IsDataLine(head[4], 4);
+  if (has_pending_) pending_ = head[4];
+}
+
+// The next line without its line end (LF or CRLF; a UTF-8 byte-order mark skipped), as
+// SplitLines cuts a whole text.
+bool TrcStreamReader::NextLine(std::string* line) {
+  if (!std::getline(in_, *line)) return false;
+  if (next_line_ == 0 && line->rfind("\xEF\xBB\xBF", 0) == 0) line->erase(0, 3);
+  if (!line->empty() && line->back() == '\r') line->pop_back();
+  ++next_line_;
+  return true;
+}
+
+MarkerTrajectories TrcStreamReader::Read(int max_frames) {
+  CheckArgument(max_frames > 0, "TrcStreamReader: max_frames must be positive");
+  MarkerTrajectories out;
+  out.rate_hz = rate_hz_;
+  out.labels = labels_;
+  out.Resize(max_frames);
+  int frames = 0;
+  std::string line;
+  while (frames < max_frames) {
+    size_t index = 4;
+    if (has_pending_) {
+      line = std::move(pending_);
+      has_pending_ = false;
+    } else {
+      if (!NextLine(&line)) break;
+      index = next_line_ - 1;
+      if (!trc_internal::IsDataLine(line, index)) continue;
+    }
+    int frame_number = 0;
+    trc_internal::ParseRow(line, index, frames, scale_to_m_, file_, &out, &frame_number);
+    // TRC frame numbers count from 1, Hamilton's from 0 (as ReadTrc numbers them).
+    if (frames_read_ == 0 && frames == 0) first_frame_ = std::max(frame_number - 1, 0);
+    ++frames;
+  }
+  // The rows read are the first `frames` of the buffer (frame-major samples): keep those.
+  const size_t samples = static_cast<size_t>(frames) * labels_.size();
+  out.num_frames = frames;
+  out.positions.resize(samples);
+  out.residuals.resize(samples);
+  out.camera_masks.resize(samples);
+  out.first_frame = first_frame_ + frames_read_;
+  frames_read_ += frames;
+  return out;
 }
 
 }  // namespace hamilton

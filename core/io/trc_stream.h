@@ -5,8 +5,13 @@
 // split the header's values on runs of blanks and tabs (OpenSim's TRCFileAdapter and ours), so
 // the blanks are harmless. Written through a temporary file renamed over the target by Finish()
 // (core/io/atomic_file.h).
+//
+// TrcStreamReader reads a TRC file's header, then its rows a chunk at a time: the chunks, one after
+// the other, hold what ReadTrc reads of the whole file (same labels, samples, first_frame, and the
+// same InputError naming the line for a bad row).
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -37,6 +42,33 @@ class TrcStreamWriter {
   std::string header_;
   int frames_ = 0;
   bool finished_ = false;
+};
+
+class TrcStreamReader {
+ public:
+  // Reads the five header lines; throws InputError(file, "line N", ...) as ReadTrc does.
+  explicit TrcStreamReader(const std::filesystem::path& path);
+  const std::vector<std::string>& labels() const { return labels_; }
+  double rate_hz() const { return rate_hz_; }
+  int frames_read() const { return frames_read_; }
+  // The next min(max_frames, rows left) rows, in metres (residual 0, camera mask 0), first_frame
+  // set to their 0-based frame number (the first row's frame number - 1, then consecutive, as
+  // ReadTrc numbers them); num_frames 0 at the end of the file.
+  MarkerTrajectories Read(int max_frames);
+
+ private:
+  bool NextLine(std::string* line);
+
+  std::string file_;
+  std::ifstream in_;
+  std::vector<std::string> labels_;
+  double rate_hz_ = 0.0;
+  double scale_to_m_ = 1e-3;
+  size_t next_line_ = 0;  // 0-based index of the next line NextLine returns
+  std::string pending_;   // a data line read with the header (line 5 when it is data)
+  bool has_pending_ = false;
+  int first_frame_ = 0;
+  int frames_read_ = 0;
 };
 
 }  // namespace hamilton
