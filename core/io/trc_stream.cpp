@@ -1,6 +1,7 @@
 #include "core/io/trc_stream.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "core/error.h"
 #include "core/io/trc_internal.h"
@@ -14,6 +15,16 @@ std::string FrameCountField(int frames) {
   CheckArgument(text.size() <= kTrcFrameCountWidth, "TrcStreamWriter: too many frames");
   text.resize(kTrcFrameCountWidth, ' ');
   return text;
+}
+
+// Adds missing samples up to `frames` frames (frame-major: the frames held stay as they are).
+void GrowFrames(int frames, MarkerTrajectories& t) {
+  const size_t samples = static_cast<size_t>(frames) * t.labels.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  t.positions.resize(samples, Eigen::Vector3d(nan, nan, nan));
+  t.residuals.resize(samples, -1.0f);
+  t.camera_masks.resize(samples, 0);
+  t.num_frames = frames;
 }
 
 }  // namespace
@@ -81,7 +92,9 @@ MarkerTrajectories TrcStreamReader::Read(int max_frames) {
   MarkerTrajectories out;
   out.rate_hz = rate_hz_;
   out.labels = labels_;
-  out.Resize(max_frames);
+  // The rows are counted only as they are read: the buffer grows by doubling, from at most 1024
+  // frames, rather than being sized for max_frames.
+  out.Resize(std::min(max_frames, 1024));
   int frames = 0;
   std::string line;
   while (frames < max_frames) {
@@ -94,6 +107,7 @@ MarkerTrajectories TrcStreamReader::Read(int max_frames) {
       index = next_line_ - 1;
       if (!trc_internal::IsDataLine(line, index)) continue;
     }
+    if (frames == out.num_frames) GrowFrames(std::min(max_frames, 2 * frames), out);
     int frame_number = 0;
     trc_internal::ParseRow(line, index, frames, scale_to_m_, file_, &out, &frame_number);
     // TRC frame numbers count from 1, Hamilton's from 0 (as ReadTrc numbers them).

@@ -3,8 +3,11 @@
 // (residual 0), the others measured with a residual in [0.1 mm, max_residual_m) and a camera mask.
 
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "core/trajectories.h"
 
@@ -29,6 +32,43 @@ inline MarkerTrajectories RandomTrajectories(int markers, int frames, uint32_t s
       t.Set(f, m, p, kind == 1 ? 0.0f : residual(rng), static_cast<uint8_t>(mask(rng)));
     }
   return t;
+}
+
+// The chunks of a stream reader (C3dStreamReader, TrcStreamReader, MarkerStreamReader: Read(n)
+// until an empty chunk) joined into one take; each chunk's first_frame is checked to follow the
+// last.
+template <typename Reader>
+MarkerTrajectories ReadInChunks(Reader& reader, int chunk_frames) {
+  MarkerTrajectories all;
+  for (MarkerTrajectories chunk = reader.Read(chunk_frames); chunk.num_frames > 0;
+       chunk = reader.Read(chunk_frames)) {
+    if (all.labels.empty()) {
+      all.labels = chunk.labels;
+      all.rate_hz = chunk.rate_hz;
+      all.first_frame = chunk.first_frame;
+    }
+    EXPECT_EQ(chunk.first_frame, all.first_frame + all.num_frames);
+    EXPECT_LE(chunk.num_frames, chunk_frames);
+    all.num_frames += chunk.num_frames;
+    all.positions.insert(all.positions.end(), chunk.positions.begin(), chunk.positions.end());
+    all.residuals.insert(all.residuals.end(), chunk.residuals.begin(), chunk.residuals.end());
+    all.camera_masks.insert(all.camera_masks.end(), chunk.camera_masks.begin(),
+                            chunk.camera_masks.end());
+  }
+  return all;
+}
+
+// Every field and every sample the same, bit for bit (NaN positions of missing samples included).
+inline void ExpectSameTrajectories(const MarkerTrajectories& a, const MarkerTrajectories& b) {
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.rate_hz, b.rate_hz);
+  EXPECT_EQ(a.first_frame, b.first_frame);
+  ASSERT_EQ(a.num_frames, b.num_frames);
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(),
+                           a.positions.size() * sizeof(Eigen::Vector3d)));
+  EXPECT_EQ(a.residuals, b.residuals);
+  EXPECT_EQ(a.camera_masks, b.camera_masks);
 }
 
 }  // namespace hamilton::testing

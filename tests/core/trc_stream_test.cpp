@@ -1,11 +1,15 @@
 // TrcStreamWriter: chunked writes are WriteTrc's bytes but for the padded frame count, which is
-// patched at Finish and read back by ReadTrc; temporary file + rename.
+// patched at Finish and read back by ReadTrc; temporary file + rename. TrcStreamReader: its chunks
+// joined are what ReadTrc reads, on the TRC files of ../shared/data/trc and on the header's odd
+// cases; a bad row names the same line.
 
 #include <fstream>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/io/trc.h"
 #include "core/io/trc_stream.h"
+#include "tests/core/trajectories_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -101,6 +105,90 @@ TEST(TrcStream, WritesThroughATemporaryFileRenamedAtFinish) {
   writer.Finish();
   EXPECT_EQ(ReadTrc(path).num_frames, 4);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+void ExpectStreamReadsAsReadTrc(const fs::path& path, int chunk_frames) {
+  SCOPED_TRACE(path.string() + ", chunks of " + std::to_string(chunk_frames));
+  const MarkerTrajectories whole = ReadTrc(path);
+  TrcStreamReader reader(path);
+  EXPECT_EQ(reader.labels(), whole.labels);
+  EXPECT_EQ(reader.rate_hz(), whole.rate_hz);
+  const MarkerTrajectories streamed = testing::ReadInChunks(reader, chunk_frames);
+  testing::ExpectSameTrajectories(streamed, whole);
+  EXPECT_EQ(reader.frames_read(), whole.num_frames);
+}
+
+TEST(TrcStreamReader, ReadsTheSharedTrcFilesAsReadTrc) {
+  for (const char* name : {"trc/Gait.trc", "trc/rajagopal_motion_capture_walk.trc",
+                           "trc/MOTEK/T.trc", "trc/MOTEK/ballet_reduced.trc"}) {
+    HAMILTON_REQUIRE_SHARED(path, name);
+    for (int chunk : {1, 97, 1 << 20}) ExpectStreamReadsAsReadTrc(path, chunk);
+  }
+}
+
+TEST(TrcStreamReader, ReadsWhatItsWriterWrote) {
+  const MarkerTrajectories t = Walk(95);
+  const fs::path path = testing::TempDir() / "markers.trc";
+  WriteInChunks(path, t, 40);
+  ExpectStreamReadsAsReadTrc(path, 13);
+  TrcStreamReader reader(path);
+  EXPECT_EQ(testing::ReadInChunks(reader, 13).first_frame, 5);
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+TEST(TrcStreamReader, HeaderOddities) {
+  // A byte-order mark and CRLF line ends; no X1 Y1 Z1 row (line 5 is data); blank lines; cm.
+  const fs::path path = testing::TempDir() / "odd.trc";
+  WriteText(path,
+            "\xEF\xBB\xBFPathFileType\t4\t(X/Y/Z)\todd.trc\r\n"
+            "DataRate\tUnits\r\n100\tcm\r\n"
+            "Frame#\tTime\tA\t\t\tB\r\n"
+            "3\t0.02\t1\t2\t3\t4\t5\t6\r\n\r\n"
+            "4\t0.03\t\t\t\t4\t5\t6\r\n"
+            "5\t0.04\t1\t2\t3\r\n");
+  ExpectStreamReadsAsReadTrc(path, 1);
+  ExpectStreamReadsAsReadTrc(path, 2);
+  TrcStreamReader reader(path);
+  const MarkerTrajectories t = reader.Read(10);
+  ASSERT_EQ(t.num_frames, 3);
+  EXPECT_EQ(t.first_frame, 2);
+  EXPECT_FALSE(t.Valid(1, 0));
+  EXPECT_FALSE(t.Valid(2, 1));
+  EXPECT_NEAR(t.At(0, 1).z(), 0.06, 1e-12);
+  EXPECT_EQ(reader.Read(10).num_frames, 0);
+}
+
+TEST(TrcStreamReader, ABadRowNamesItsLineAsReadTrcDoes) {
+  const fs::path path = testing::TempDir() / "bad.trc";
+  WriteText(path,
+            "PathFileType\t4\t(X/Y/Z)\tbad.trc\nDataRate\tUnits\n100\tmm\n"
+            "Frame#\tTime\tA\n\tX1\tY1\tZ1\n\n1\t0\t1\t2\t3\n2\t0.01\t1\tx\t3\n");
+  std::string whole_error, stream_error;
+  try {
+    ReadTrc(path);
+  } catch (const InputError& e) {
+    whole_error = e.what();
+  }
+  TrcStreamReader reader(path);
+  EXPECT_EQ(reader.Read(1).num_frames, 1);
+  try {
+    reader.Read(1);
+  } catch (const InputError& e) {
+    stream_error = e.what();
+  }
+  EXPECT_NE(whole_error.find("line 8"), std::string::npos) << whole_error;
+  EXPECT_EQ(stream_error, whole_error);
+}
+
+TEST(TrcStreamReader, ATruncatedHeaderIsAnInputError) {
+  const fs::path path = testing::TempDir() / "short.trc";
+  WriteText(path, "PathFileType\t4\t(X/Y/Z)\tshort.trc\nDataRate\tUnits\n100\tmm\n");
+  EXPECT_THROW(TrcStreamReader reader(path), InputError);
+  EXPECT_THROW(TrcStreamReader reader(testing::TempDir() / "absent.trc"), InputError);
 }
 
 }  // namespace
