@@ -29,6 +29,7 @@ struct SolveFlags {
   int max_iterations = 50;
   int first_frame_iterations = 200;
   bool no_bvh = false;
+  int chunk_frames = SolveSessionOptions().chunk_frames;
   std::string skeleton;  // lab-file mode
   std::string out;
   std::string method = "direct";
@@ -96,6 +97,7 @@ void RunSolve(const SolveFlags& flags) {
   SolveSessionOptions options;
   options.solve = SessionSolveOptions(flags);
   options.write_bvh = !flags.no_bvh;
+  options.chunk_frames = flags.chunk_frames;
   CheckOptions(options);
 
   SolveProgress progress;
@@ -171,6 +173,11 @@ void RegisterSolve(CLI::App& app) {
                   "iterations of the first solved frame")
       ->capture_default_str();
   cmd->add_flag("--no-bvh", flags->no_bvh, "do not write results/motion.bvh");
+  cmd->add_option("--chunk-frames", flags->chunk_frames,
+                  "frames read, solved and written at a time (memory grows with it, not with the "
+                  "take; the results do not depend on it; docs/streaming.md)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->callback([flags, cmd] {
     for (const char* name :
          {"--loss", "--loss-scale-mm", "--prior-mm-per-rad", "--rest-prior-mm-per-rad",

@@ -1,6 +1,7 @@
 #pragma once
 // `hamilton solve DIR`: reads a session's skeleton and labelled markers, solves the IK of the take
-// and writes the results.
+// and writes the results, a chunk of frames at a time (docs/streaming.md: memory does not grow
+// with the take; the files are those of a whole-take solve, byte for byte).
 //
 //   in:  DIR/skeleton.toml; DIR/results/markers.c3d, or DIR/results/markers.trc when there is no
 //   C3D
@@ -19,6 +20,9 @@ struct SolveSessionOptions {
   SolveOptions solve;
   BvhExportOptions bvh;
   bool write_bvh = true;
+  // Frames read, solved and written at a time (docs/streaming.md): memory grows with this, not
+  // with the take. The outputs do not depend on it.
+  int chunk_frames = 2400;
 
   std::string Check() const;
 };

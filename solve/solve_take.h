@@ -49,7 +49,8 @@ struct SolveSummary {
   // frames, millimetres; and the worst frame's RMS.
   double marker_rmse_mm = 0.0;
   double max_frame_marker_rmse_mm = 0.0;
-  std::vector<int> iterations;  // per frame (0 for unsolved frames)
+  std::vector<int> iterations;  // per frame (0 for unsolved frames); SolveTake only
+  int max_iterations = 0;
   double mean_iterations = 0.0;
   double solve_time_s = 0.0;  // wall-clock time of the IK, file I/O excluded
   double fps = 0.0;           // frames / solve_time_s

@@ -1,6 +1,9 @@
 #include "solve/solve_session.h"
 
+#include <fstream>
+#include <functional>
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -99,6 +102,78 @@ TEST(SolveSession, RefusesMarkersThatMatchNoSkeletonLabel) {
   std::filesystem::create_directories(dir / "results");
   WriteTrc(dir / "results" / "markers.trc", t);
   EXPECT_THROW(SolveSession(dir), InputError);
+  // Nothing written: the streaming writers' temporary files are gone too.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "results"),
+                          std::filesystem::directory_iterator()),
+            1);
+}
+
+std::string Bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A noisy 50-frame take whose first frames and a stretch in the middle have no markers (the warm
+// start, the held poses and the lead-in all cross chunk boundaries), labels prefixed by `prefix`.
+MarkerTrajectories TakeWithGaps(const Skeleton& skeleton, const std::string& prefix = "") {
+  std::mt19937 rng(64);
+  const std::vector<SkeletonPose> truth = testing::SmoothMotion(skeleton, 50, rng);
+  MarkerTrajectories t = testing::Trajectories(skeleton, truth, rng, 0.0005);
+  for (int f : {0, 1, 2, 20, 21, 22})
+    for (int m = 0; m < t.num_markers(); ++m) t.Set(f, m, Eigen::Vector3d::Constant(NAN), -1.0f);
+  for (std::string& label : t.labels) label = prefix + label;
+  return t;
+}
+
+// joints.csv and motion.bvh of `solve` with chunks of 7 frames and with the whole take in one.
+void ExpectChunkedBytesAreWholeBytes(
+    const std::filesystem::path& out_dir,
+    const std::function<SolveSessionSummary(const SolveSessionOptions&)>& solve) {
+  SolveSessionOptions whole, chunked;
+  whole.chunk_frames = 1 << 20;
+  chunked.chunk_frames = 7;
+  const SolveSessionSummary a = solve(whole);
+  const std::string joints = Bytes(out_dir / "joints.csv"), bvh = Bytes(out_dir / "motion.bvh");
+  const SolveSessionSummary b = solve(chunked);
+  EXPECT_EQ(a.solve.solved_frames, 50 - 6);
+  EXPECT_EQ(b.solve.solved_frames, a.solve.solved_frames);
+  EXPECT_EQ(b.solve.marker_rmse_mm, a.solve.marker_rmse_mm);
+  EXPECT_EQ(Bytes(out_dir / "joints.csv"), joints);
+  EXPECT_EQ(Bytes(out_dir / "motion.bvh"), bvh);
+  EXPECT_EQ(ReadJointsCsv(out_dir / "joints.csv").poses.size(), 50u);
+  EXPECT_EQ(ReadBvh(out_dir / "motion.bvh").num_frames(), 50);
+}
+
+TEST(SolveSession, ChunkedGivesTheWholeTakesBytesFromC3dAndTrc) {
+  const std::filesystem::path dir = testing::TempDir();
+  const Skeleton skeleton = testing::TestSkeleton();
+  WriteSkeletonToml(dir / "skeleton.toml", skeleton);
+  WriteC3dTrajectories(dir / "results" / "markers.c3d", TakeWithGaps(skeleton));
+  const auto solve = [&](const SolveSessionOptions& o) { return SolveSession(dir, o); };
+  ExpectChunkedBytesAreWholeBytes(dir / "results", solve);
+  std::filesystem::remove(dir / "results" / "markers.c3d");
+  WriteTrc(dir / "results" / "markers.trc", TakeWithGaps(skeleton));
+  ExpectChunkedBytesAreWholeBytes(dir / "results", solve);
+}
+
+TEST(SolveSession, ChunkedGivesTheWholeTakesBytesForOneSubjectOfSeveral) {
+  const std::filesystem::path dir = testing::TempDir();
+  const Skeleton skeleton = testing::TestSkeleton();
+  WriteSkeletonToml(dir / "s1.toml", skeleton);
+  WriteC3dTrajectories(dir / "results" / "markers.c3d", TakeWithGaps(skeleton, "S1:"));
+  const auto solve = [&](const SolveSessionOptions& o) {
+    return SolveSessionSubject(dir, dir / "s1.toml", "S1", dir / "results" / "s1", o);
+  };
+  ExpectChunkedBytesAreWholeBytes(dir / "results" / "s1", solve);
+}
+
+TEST(SolveSessionOptions, ChunkFramesMustBePositive) {
+  SolveSessionOptions options;
+  EXPECT_EQ(options.Check(), "");
+  options.chunk_frames = 0;
+  EXPECT_NE(options.Check(), "");
 }
 
 }  // namespace
