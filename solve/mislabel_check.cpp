@@ -6,23 +6,20 @@
 #include <map>
 #include <sstream>
 
+#include "core/error.h"
 #include "solve/marker_frame.h"
 
 namespace hamilton {
 
 namespace {
 
-// Two trajectory columns of one segment and the distance the skeleton puts between them.
-struct RigidPair {
-  int a = 0, b = 0;
-  double distance = 0.0;
-};
+using RigidPair = MislabelFinder::RigidPair;
 
 std::vector<std::vector<RigidPair>> SegmentPairs(const Skeleton& skeleton,
-                                                 const MarkerTrajectories& markers) {
+                                                 const std::vector<std::string>& labels) {
   std::map<std::string, int, std::less<>> column;
-  for (int m = 0; m < markers.num_markers(); ++m)
-    column.emplace(std::string(BareMarkerLabel(markers.labels[m])), m);
+  for (size_t m = 0; m < labels.size(); ++m)
+    column.emplace(std::string(BareMarkerLabel(labels[m])), static_cast<int>(m));
   std::vector<std::vector<std::pair<int, Eigen::Vector3d>>> members(skeleton.segments.size());
   for (const MarkerAttachment& m : skeleton.markers)
     if (auto it = column.find(m.name); it != column.end())
@@ -84,34 +81,83 @@ std::string MislabelCheckOptions::Check() const {
   return {};
 }
 
-std::vector<SuspectLabel> FindMislabelledMarkers(const Skeleton& skeleton,
-                                                 const MarkerTrajectories& markers,
-                                                 const MislabelCheckOptions& options) {
-  const std::vector<std::vector<RigidPair>> pairs = SegmentPairs(skeleton, markers);
-  const size_t n = static_cast<size_t>(markers.num_markers());
-  std::vector<double> blamed(static_cast<size_t>(markers.num_frames) * n, 0.0);
-  for (int f = 0; f < markers.num_frames; ++f)
-    for (const std::vector<RigidPair>& segment : pairs)
-      BlameFrame(markers, f, segment, options.gate_m, &blamed);
-  std::vector<SuspectLabel> suspects;
-  for (size_t m = 0; m < n; ++m) {
-    for (int f = 0; f < markers.num_frames;) {
-      if (blamed[f * n + m] <= 0.0) {
-        ++f;
+MislabelFinder::MislabelFinder(const Skeleton& skeleton, const std::vector<std::string>& labels,
+                               const MislabelCheckOptions& options)
+    : options_(options),
+      pairs_(SegmentPairs(skeleton, labels)),
+      blamed_(labels.size(), 0.0),
+      open_(labels.size()) {
+  last_.labels = labels;
+  for (size_t m = 0; m < labels.size(); ++m) open_[m] = {labels[m], -1, -1, 0.0};
+}
+
+void MislabelFinder::Add(const MarkerTrajectories& chunk) {
+  CheckArgument(chunk.labels == last_.labels, "MislabelFinder: the chunk's columns differ");
+  if (chunk.num_frames == 0) return;
+  // The chunk after the frame before it (whose markers and blame the first frame's blame reads).
+  const int offset = frames_ > 0 ? 1 : 0;
+  MarkerTrajectories joined;
+  if (offset > 0) {
+    joined = last_;
+    AppendFrames(chunk, &joined);
+  }
+  const MarkerTrajectories& t = offset > 0 ? joined : chunk;
+  const size_t n = static_cast<size_t>(t.num_markers());
+  std::vector<double> blamed(static_cast<size_t>(t.num_frames) * n, 0.0);
+  if (offset > 0) std::copy(blamed_.begin(), blamed_.end(), blamed.begin());
+  for (int f = offset; f < t.num_frames; ++f)
+    for (const std::vector<RigidPair>& segment : pairs_)
+      BlameFrame(t, f, segment, options_.gate_m, &blamed);
+  Runs(blamed, offset, chunk.num_frames);
+  last_.Resize(1);
+  for (int m = 0; m < t.num_markers(); ++m)
+    if (t.Valid(t.num_frames - 1, m)) last_.Set(0, m, t.At(t.num_frames - 1, m), 0.0f);
+  blamed_.assign(blamed.end() - static_cast<std::ptrdiff_t>(n), blamed.end());
+  frames_ += chunk.num_frames;
+}
+
+// Extends, opens and closes each marker's runs of blamed frames over rows [first_row, first_row +
+// rows) of `blamed` (take frames frames_, ...).
+void MislabelFinder::Runs(const std::vector<double>& blamed, int first_row, int rows) {
+  const size_t n = open_.size();
+  for (size_t m = 0; m < n; ++m)
+    for (int r = 0; r < rows; ++r) {
+      const double e = blamed[static_cast<size_t>(first_row + r) * n + m];
+      SuspectLabel& run = open_[m];
+      if (e <= 0.0) {
+        CloseRun(m);
         continue;
       }
-      SuspectLabel s{markers.labels[m], f, f, 0.0};
-      for (; f < markers.num_frames && blamed[f * n + m] > 0.0; ++f) {
-        s.last_frame = f;
-        s.max_error_m = std::max(s.max_error_m, blamed[f * n + m]);
-      }
-      if (s.last_frame - s.first_frame + 1 >= options.min_frames) suspects.push_back(s);
+      if (run.first_frame < 0) run.first_frame = frames_ + r;
+      run.last_frame = frames_ + r;
+      run.max_error_m = std::max(run.max_error_m, e);
     }
-  }
+}
+
+void MislabelFinder::CloseRun(size_t m) {
+  SuspectLabel& run = open_[m];
+  if (run.first_frame < 0) return;
+  if (run.last_frame - run.first_frame + 1 >= options_.min_frames) suspects_.push_back(run);
+  run = {run.marker, -1, -1, 0.0};
+}
+
+std::vector<SuspectLabel> MislabelFinder::Result() const {
+  std::vector<SuspectLabel> suspects = suspects_;
+  for (const SuspectLabel& run : open_)
+    if (run.first_frame >= 0 && run.last_frame - run.first_frame + 1 >= options_.min_frames)
+      suspects.push_back(run);
   std::sort(suspects.begin(), suspects.end(), [](const SuspectLabel& a, const SuspectLabel& b) {
     return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.marker < b.marker;
   });
   return suspects;
+}
+
+std::vector<SuspectLabel> FindMislabelledMarkers(const Skeleton& skeleton,
+                                                 const MarkerTrajectories& markers,
+                                                 const MislabelCheckOptions& options) {
+  MislabelFinder finder(skeleton, markers.labels, options);
+  finder.Add(markers);
+  return finder.Result();
 }
 
 std::string FormatSuspectLabels(const std::vector<SuspectLabel>& suspects, int first_frame,

@@ -37,6 +37,37 @@ std::vector<SuspectLabel> FindMislabelledMarkers(const Skeleton& skeleton,
                                                  const MarkerTrajectories& markers,
                                                  const MislabelCheckOptions& options = {});
 
+// The same over a take read a chunk of frames at a time (docs/streaming.md): it keeps the frame
+// before the chunk (its markers and blame, which the next frame's blame looks at) and the runs
+// still open, so memory does not grow with the take. Result() gives FindMislabelledMarkers's
+// suspects.
+class MislabelFinder {
+ public:
+  // Two trajectory columns of one segment and the distance the skeleton puts between them.
+  struct RigidPair {
+    int a = 0, b = 0;
+    double distance = 0.0;
+  };
+
+  // `labels`: the take's columns (every chunk has them). The skeleton must outlive the finder.
+  MislabelFinder(const Skeleton& skeleton, const std::vector<std::string>& labels,
+                 const MislabelCheckOptions& options = {});
+  void Add(const MarkerTrajectories& chunk);
+  std::vector<SuspectLabel> Result() const;
+
+ private:
+  void Runs(const std::vector<double>& blamed, int first_row, int rows);
+  void CloseRun(size_t marker);
+
+  MislabelCheckOptions options_;
+  std::vector<std::vector<RigidPair>> pairs_;  // per segment
+  MarkerTrajectories last_;                    // the last frame added (none before the first)
+  std::vector<double> blamed_;                 // its blame per marker
+  std::vector<SuspectLabel> open_;  // per marker: its run still open (first_frame < 0: none)
+  std::vector<SuspectLabel> suspects_;
+  int frames_ = 0;
+};
+
 // "LKNE looks mislabelled in frames 120-135 (its distances to LTHI off by up to 84 mm)" lines.
 std::string FormatSuspectLabels(const std::vector<SuspectLabel>& suspects, int first_frame,
                                 const std::string& file);

@@ -25,46 +25,53 @@ ProgressionFrame FrameAlong(int axis, bool forward, bool from_displacement) {
   return out;
 }
 
-// LASI's displacement between its first and last valid samples.
-std::optional<Eigen::Vector3d> Displacement(const MarkerTrajectories& t, int m) {
-  int first = -1, last = -1;
-  for (int f = 0; f < t.num_frames; ++f) {
-    if (!t.Valid(f, m)) continue;
-    if (first < 0) first = f;
-    last = f;
-  }
-  if (first < 0) return std::nullopt;
-  return t.At(last, m) - t.At(first, m);
-}
-
-std::optional<ProgressionFrame> FromPelvis(const MarkerTrajectories& t, const MarkerIndex& index) {
-  const int lasi = index.Find("LASI"), rasi = index.Find("RASI");
-  const int lpsi = index.Find("LPSI"), rpsi = index.Find("RPSI");
-  if (lasi < 0 || rasi < 0 || lpsi < 0 || rpsi < 0) return std::nullopt;
-  for (int f = 0; f < t.num_frames; ++f) {
-    if (!t.Valid(f, lasi) || !t.Valid(f, rasi) || !t.Valid(f, lpsi) || !t.Valid(f, rpsi)) continue;
-    Eigen::Vector3d front = (t.At(f, lasi) + t.At(f, rasi)) / 2.0;
-    const Eigen::Vector3d back = (t.At(f, lpsi) + t.At(f, rpsi)) / 2.0;
-    front.z() = back.z();
-    const Eigen::Vector3d forward = (front - back).normalized();
-    const int axis = std::abs(forward.x()) >= std::abs(forward.y()) ? 0 : 1;
-    return FrameAlong(axis, forward[axis] > 0.0, false);
-  }
-  return std::nullopt;
+// The progression frame from the pelvis's forward direction (PSIS to ASIS) in frame f of t, when
+// the four markers are there.
+std::optional<ProgressionFrame> FromPelvis(const MarkerTrajectories& t, int f, int lasi, int rasi,
+                                           int lpsi, int rpsi) {
+  if (!t.Valid(f, lasi) || !t.Valid(f, rasi) || !t.Valid(f, lpsi) || !t.Valid(f, rpsi))
+    return std::nullopt;
+  Eigen::Vector3d front = (t.At(f, lasi) + t.At(f, rasi)) / 2.0;
+  const Eigen::Vector3d back = (t.At(f, lpsi) + t.At(f, rpsi)) / 2.0;
+  front.z() = back.z();
+  const Eigen::Vector3d forward = (front - back).normalized();
+  const int axis = std::abs(forward.x()) >= std::abs(forward.y()) ? 0 : 1;
+  return FrameAlong(axis, forward[axis] > 0.0, false);
 }
 
 }  // namespace
 
-ProgressionFrame FindProgressionFrame(const MarkerTrajectories& t, const MarkerIndex& index) {
-  const int lasi = index.Find("LASI");
-  if (lasi >= 0) {
-    if (const std::optional<Eigen::Vector3d> d = Displacement(t, lasi)) {
-      const int axis = std::abs(d->x()) >= std::abs(d->y()) ? 0 : 1;
-      if (std::abs((*d)[axis]) > kMinDisplacementM) return FrameAlong(axis, (*d)[axis] > 0.0, true);
+ProgressionFinder::ProgressionFinder(const MarkerIndex& index)
+    : lasi_(index.Find("LASI")),
+      rasi_(index.Find("RASI")),
+      lpsi_(index.Find("LPSI")),
+      rpsi_(index.Find("RPSI")) {}
+
+void ProgressionFinder::Add(const MarkerTrajectories& t) {
+  const bool pelvis = lasi_ >= 0 && rasi_ >= 0 && lpsi_ >= 0 && rpsi_ >= 0;
+  for (int f = 0; f < t.num_frames; ++f) {
+    if (lasi_ >= 0 && t.Valid(f, lasi_)) {
+      if (!lasi_first_) lasi_first_ = t.At(f, lasi_);
+      lasi_last_ = t.At(f, lasi_);
     }
+    if (pelvis && !from_pelvis_) from_pelvis_ = FromPelvis(t, f, lasi_, rasi_, lpsi_, rpsi_);
   }
-  if (const std::optional<ProgressionFrame> p = FromPelvis(t, index)) return *p;
+}
+
+ProgressionFrame ProgressionFinder::Result() const {
+  if (lasi_first_) {  // LASI's displacement between its first and last valid samples
+    const Eigen::Vector3d d = *lasi_last_ - *lasi_first_;
+    const int axis = std::abs(d.x()) >= std::abs(d.y()) ? 0 : 1;
+    if (std::abs(d[axis]) > kMinDisplacementM) return FrameAlong(axis, d[axis] > 0.0, true);
+  }
+  if (from_pelvis_) return *from_pelvis_;
   return ProgressionFrame{};
+}
+
+ProgressionFrame FindProgressionFrame(const MarkerTrajectories& t, const MarkerIndex& index) {
+  ProgressionFinder finder(index);
+  finder.Add(t);
+  return finder.Result();
 }
 
 }  // namespace hamilton

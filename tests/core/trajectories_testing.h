@@ -34,6 +34,19 @@ inline MarkerTrajectories RandomTrajectories(int markers, int frames, uint32_t s
   return t;
 }
 
+// Frames [first, first + count) of t, first_frame moved with them: a chunk of a take.
+inline MarkerTrajectories Frames(const MarkerTrajectories& t, int first, int count) {
+  MarkerTrajectories part = t;
+  part.first_frame = t.first_frame + first;
+  part.Resize(count);
+  for (int f = 0; f < count; ++f)
+    for (int m = 0; m < t.num_markers(); ++m)
+      if (t.Valid(first + f, m))
+        part.Set(f, m, t.At(first + f, m), t.residuals[t.Index(first + f, m)],
+                 t.camera_masks[t.Index(first + f, m)]);
+  return part;
+}
+
 // The chunks of a stream reader (C3dStreamReader, TrcStreamReader, MarkerStreamReader: Read(n)
 // until an empty chunk) joined into one take; each chunk's first_frame is checked to follow the
 // last.
@@ -49,11 +62,7 @@ MarkerTrajectories ReadInChunks(Reader& reader, int chunk_frames) {
     }
     EXPECT_EQ(chunk.first_frame, all.first_frame + all.num_frames);
     EXPECT_LE(chunk.num_frames, chunk_frames);
-    all.num_frames += chunk.num_frames;
-    all.positions.insert(all.positions.end(), chunk.positions.begin(), chunk.positions.end());
-    all.residuals.insert(all.residuals.end(), chunk.residuals.begin(), chunk.residuals.end());
-    all.camera_masks.insert(all.camera_masks.end(), chunk.camera_masks.begin(),
-                            chunk.camera_masks.end());
+    AppendFrames(chunk, &all);
   }
   return all;
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "solve/model_reader.h"
+#include "tests/core/trajectories_testing.h"
 #include "tests/solve/pig_testing.h"
 #include "tests/solve/solve_testing.h"
 #include "tests/testing.h"
@@ -75,6 +76,37 @@ TEST(MislabelCheck, OnTwoMarkerSegmentTheMarkerThatJumpedIsBlamed) {
   EXPECT_EQ(s[0].marker, "shank_l_m1");
   EXPECT_EQ(s[0].first_frame, 30);
   EXPECT_EQ(s[0].last_frame, 39);
+}
+
+// MislabelFinder fed chunks of `chunk` frames: FindMislabelledMarkers's suspects.
+void ExpectChunkedFindsTheSame(const Skeleton& skeleton, const MarkerTrajectories& t, int chunk) {
+  MislabelFinder finder(skeleton, t.labels);
+  for (int f = 0; f < t.num_frames; f += chunk)
+    finder.Add(testing::Frames(t, f, std::min(chunk, t.num_frames - f)));
+  const std::vector<SuspectLabel> whole = FindMislabelledMarkers(skeleton, t);
+  const std::vector<SuspectLabel> chunked = finder.Result();
+  ASSERT_EQ(chunked.size(), whole.size()) << "chunks of " << chunk;
+  ASSERT_FALSE(whole.empty());
+  for (size_t i = 0; i < whole.size(); ++i) {
+    EXPECT_EQ(chunked[i].marker, whole[i].marker);
+    EXPECT_EQ(chunked[i].first_frame, whole[i].first_frame);
+    EXPECT_EQ(chunked[i].last_frame, whole[i].last_frame);
+    EXPECT_EQ(chunked[i].max_error_m, whole[i].max_error_m);
+  }
+}
+
+// Runs cut by chunk boundaries, and the two-marker blame that looks at the frame before.
+TEST(MislabelCheck, InChunksFindsWhatTheWholeTakeFinds) {
+  std::mt19937 rng(6);
+  Skeleton skeleton = testing::TestSkeleton();
+  std::erase_if(skeleton.markers, [](const MarkerAttachment& m) { return m.name == "shank_l_m3"; });
+  MarkerTrajectories t =
+      testing::Trajectories(skeleton, testing::SmoothMotion(skeleton, 120, rng), rng, 0.002);
+  ExchangeLabels(&t, "thigh_l_m1", "thigh_r_m1", 50, 69);
+  const int shank = Column(t, "shank_l_m1"), foot = Column(t, "foot_l_m1");
+  for (int f = 30; f <= 39; ++f) t.positions[t.Index(f, shank)] = t.At(f, foot);
+  for (int f = 110; f < 120; ++f) t.positions[t.Index(f, shank)] = t.At(f, foot);  // to the end
+  for (int chunk : {1, 7, 31, 120}) ExpectChunkedFindsTheSame(skeleton, t, chunk);
 }
 
 TEST(MislabelCheck, OptionsAreChecked) {

@@ -9,23 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/core/trajectories_testing.h"
 #include "tests/solve/solve_testing.h"
 #include "tests/testing.h"
 
 namespace hamilton {
 namespace {
-
-// Frames [first, first + count) of t.
-MarkerTrajectories Frames(const MarkerTrajectories& t, int first, int count) {
-  MarkerTrajectories part = t;
-  part.first_frame = t.first_frame + first;
-  part.Resize(count);
-  for (int f = 0; f < count; ++f)
-    for (int m = 0; m < t.num_markers(); ++m)
-      if (t.Valid(first + f, m))
-        part.Set(f, m, t.At(first + f, m), t.residuals[t.Index(first + f, m)]);
-  return part;
-}
 
 // A noisy take with no marker in frames 0-4 (before the first solvable frame) and 30-31 (a gap),
 // those of them that it has.
@@ -49,7 +38,7 @@ Chunked SolveInChunks(const Skeleton& skeleton, const MarkerTrajectories& t, int
   TakeSolver solver(skeleton, t.labels);
   Chunked out;
   for (int f = 0; f < t.num_frames; f += chunk) {
-    solver.Solve(Frames(t, f, std::min(chunk, t.num_frames - f)), &out.poses, &out.frames);
+    solver.Solve(testing::Frames(t, f, std::min(chunk, t.num_frames - f)), &out.poses, &out.frames);
     EXPECT_LE(out.poses.size(), static_cast<size_t>(f + chunk));
     EXPECT_EQ(out.poses.size(), out.frames.size());
   }
@@ -101,9 +90,9 @@ TEST(TakeSolver, FramesBeforeTheFirstSolvableOneAreHeldUntilItComes) {
   TakeSolver solver(skeleton, t.labels);
   std::vector<SkeletonPose> poses;
   std::vector<IkFrameSummary> frames;
-  solver.Solve(Frames(t, 0, 4), &poses, &frames);
+  solver.Solve(testing::Frames(t, 0, 4), &poses, &frames);
   EXPECT_TRUE(poses.empty());
-  solver.Solve(Frames(t, 4, 2), &poses, &frames);  // frame 5 is the first solvable one
+  solver.Solve(testing::Frames(t, 4, 2), &poses, &frames);  // frame 5 is the first solvable one
   ASSERT_EQ(poses.size(), 6u);
   for (int f = 0; f < 5; ++f) {
     EXPECT_FALSE(frames[f].solved);
@@ -115,7 +104,7 @@ TEST(TakeSolver, FramesBeforeTheFirstSolvableOneAreHeldUntilItComes) {
 TEST(TakeSolver, ATakeWithNoSolvableFrameGivesItsFramesAtFinish) {
   const Skeleton skeleton = testing::TestSkeleton();
   const MarkerTrajectories t = TakeWithGaps(skeleton, 12);
-  const MarkerTrajectories empty = Frames(t, 0, 5);
+  const MarkerTrajectories empty = testing::Frames(t, 0, 5);
   TakeSolver solver(skeleton, t.labels);
   std::vector<SkeletonPose> poses;
   std::vector<IkFrameSummary> frames;
