@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # Bounded memory of long takes (docs/streaming.md): synthesises `small`-rig takes of 1, 10 and 60
 # minutes (8 cameras x 45 markers x 240 Hz) with `hamilton synth --long`, runs `hamilton
-# reconstruct` on each (window by window: 60 s windows, 2 s overlaps) and prints the peak resident
-# memory (getrusage ru_maxrss of the child), the wall time and the CPU time (user + system of the
-# child: on a shared machine the one that shows whether time is linear in length) of every step.
-# Peer: the whole-take path (`--window` longer than the take) on the takes up to PEER_MAX_MINUTES.
+# reconstruct` on each (window by window: 60 s windows, 2 s overlaps), then `hamilton solve` (a
+# chunk of frames at a time), and prints the peak resident memory (getrusage ru_maxrss of the
+# child), the wall time and the CPU time (user + system of the child: on a shared machine the one
+# that shows whether time is linear in length) of every step.
+# Peers: the whole-take reconstruction (`--window` longer than the take) on the takes up to
+# PEER_MAX_MINUTES; with PEER_HAMILTON (a build that solves the whole take in memory, e.g. one of
+# a commit before the streaming solve), its `solve` on the same markers, and whether its
+# joints.csv and motion.bvh are byte for byte those of the streaming solve.
 #
 #   bench/stream_bench.sh [MINUTES...]        default: 1 10 60
 #   HAMILTON=build/app/hamilton WORK=/tmp/stream_bench THREADS=1 PEER_MAX_MINUTES=10
+#   PEER_HAMILTON=/path/to/old/hamilton PEER_SOLVE_MAX_MINUTES=10
 #
 # The takes are several GB of CSV (about 3 GB for 60 min): each is deleted once measured
 # (KEEP=1 keeps them). The calibration and the subject are estimated once, on the 1-minute
@@ -19,27 +24,13 @@ HAMILTON=${HAMILTON:-build/app/hamilton}
 WORK=${WORK:-/tmp/hamilton_stream_bench}
 THREADS=${THREADS:-1}
 PEER_MAX_MINUTES=${PEER_MAX_MINUTES:-10}
+PEER_HAMILTON=${PEER_HAMILTON:-}
+PEER_SOLVE_MAX_MINUTES=${PEER_SOLVE_MAX_MINUTES:-10}
 MINUTES=("$@")
 [ ${#MINUTES[@]} -eq 0 ] && MINUTES=(1 10 60)
 
 # measure LABEL COMMAND...: runs COMMAND, prints LABEL, wall and CPU seconds, the child's peak RSS.
-measure() {
-  local label=$1
-  shift
-  python3 - "$label" "$@" <<'PY'
-import resource, subprocess, sys, time
-label, command = sys.argv[1], sys.argv[2:]
-start = time.monotonic()
-done = subprocess.run(command, stdout=subprocess.DEVNULL)
-wall = time.monotonic() - start
-usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-peak_mb = usage.ru_maxrss / 1024.0  # kB on Linux
-cpu = usage.ru_utime + usage.ru_stime
-print(f"{label:<38} {wall:8.1f} s wall {cpu:8.1f} s CPU {peak_mb:8.1f} MB peak RSS" +
-      ("" if done.returncode == 0 else f"  (exit {done.returncode})"), flush=True)
-sys.exit(done.returncode)
-PY
-}
+measure() { python3 "$(dirname "$0")/measure_child.py" "$@"; }
 
 mkdir -p "$WORK"
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg); threads $THREADS"
@@ -63,6 +54,20 @@ for minutes in "${MINUTES[@]}"; do
     "$HAMILTON" reconstruct "$dir" --threads "$THREADS"
   echo "  markers.c3d $(du -h "$dir/results/markers.c3d" | cut -f1)," \
        "markers.trc $(du -h "$dir/results/markers.trc" | cut -f1)"
+  measure "solve ${minutes} min (chunks)" "$HAMILTON" solve "$dir"
+  echo "  joints.csv $(du -h "$dir/results/joints.csv" | cut -f1)," \
+       "motion.bvh $(du -h "$dir/results/motion.bvh" | cut -f1)"
+  if [ -n "$PEER_HAMILTON" ] && [ "$minutes" -le "$PEER_SOLVE_MAX_MINUTES" ]; then
+    for f in joints.csv motion.bvh; do mv "$dir/results/$f" "$dir/results/$f.stream"; done
+    measure "solve ${minutes} min (peer: whole take)" "$PEER_HAMILTON" solve "$dir"
+    for f in joints.csv motion.bvh; do
+      if cmp -s "$dir/results/$f" "$dir/results/$f.stream"; then
+        echo "  $f: the same bytes as the peer's"
+      else
+        echo "  $f: DIFFERS from the peer's"
+      fi
+    done
+  fi
   if [ "$minutes" -le "$PEER_MAX_MINUTES" ]; then
     measure "reconstruct ${minutes} min (whole take)" \
       "$HAMILTON" reconstruct "$dir" --threads "$THREADS" --window 1e6 --overlap 0

@@ -3,13 +3,12 @@
 
 #include "core/io/bvh_stream.h"
 
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "core/io/bvh.h"
+#include "tests/core/text_io_test_util.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -52,13 +51,6 @@ BvhMotion Frames(const BvhMotion& motion, int first, int count) {
   return part;
 }
 
-std::string Text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(BvhStream, ChunksGiveWriteBvhsBytes) {
   const BvhMotion motion = Spin(60);
   const fs::path dir = testing::TempDir();
@@ -69,11 +61,12 @@ TEST(BvhStream, ChunksGiveWriteBvhsBytes) {
       writer.Append(Frames(motion, f, std::min(chunk, motion.num_frames() - f)));
     writer.Finish();
     EXPECT_EQ(writer.frames_written(), 60);
-    EXPECT_EQ(Text(dir / "streamed.bvh"), Text(dir / "whole.bvh")) << "chunks of " << chunk;
+    EXPECT_EQ(testing::ReadText(dir / "streamed.bvh"), testing::ReadText(dir / "whole.bvh"))
+        << "chunks of " << chunk;
   }
   // The continuity the chunks had to carry: the root's Z angle goes on past 180 degrees.
   EXPECT_EQ(ReadBvh(dir / "streamed.bvh").num_frames(), 60);
-  EXPECT_NE(Text(dir / "whole.bvh").find(" 590.000000 "), std::string::npos);
+  EXPECT_NE(testing::ReadText(dir / "whole.bvh").find(" 590.000000 "), std::string::npos);
 }
 
 TEST(BvhStream, NoFramesGiveWriteBvhsBytes) {
@@ -82,7 +75,7 @@ TEST(BvhStream, NoFramesGiveWriteBvhsBytes) {
   WriteBvh(dir / "whole.bvh", motion);
   BvhStreamWriter writer(dir / "streamed.bvh", motion);
   writer.Finish();
-  EXPECT_EQ(Text(dir / "streamed.bvh"), Text(dir / "whole.bvh"));
+  EXPECT_EQ(testing::ReadText(dir / "streamed.bvh"), testing::ReadText(dir / "whole.bvh"));
 }
 
 TEST(BvhStream, NothingAtTheTargetBeforeFinishAndNoScratchAfter) {

@@ -20,23 +20,11 @@ MarkerTrajectories RandomTrajectories(int markers, int frames, uint32_t seed) {
   return testing::RandomTrajectories(markers, frames, seed, 0.00254f, 0);
 }
 
-MarkerTrajectories Frames(const MarkerTrajectories& t, int first, int count) {
-  MarkerTrajectories out = t;
-  out.first_frame = t.first_frame + first;
-  out.Resize(count);
-  for (int f = 0; f < count; ++f)
-    for (int m = 0; m < t.num_markers(); ++m)
-      if (t.Valid(first + f, m))
-        out.Set(f, m, t.At(first + f, m), t.residuals[t.Index(first + f, m)],
-                t.camera_masks[t.Index(first + f, m)]);
-  return out;
-}
-
 // Writes `t` through a stream writer in chunks of `chunk` frames.
 void WriteInChunks(const fs::path& path, const MarkerTrajectories& t, int chunk) {
   C3dStreamWriter writer(path, t.labels, t.rate_hz, t.first_frame);
   for (int f = 0; f < t.num_frames; f += chunk)
-    writer.Append(Frames(t, f, std::min(chunk, t.num_frames - f)));
+    writer.Append(testing::Frames(t, f, std::min(chunk, t.num_frames - f)));
   EXPECT_EQ(writer.frames_written(), t.num_frames);
   writer.Finish();
 }

@@ -3,13 +3,12 @@
 
 #include "core/io/joints_stream.h"
 
-#include <fstream>
 #include <random>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "core/io/text_io.h"
+#include "tests/core/text_io_test_util.h"
 #include "tests/testing.h"
 
 namespace hamilton {
@@ -32,13 +31,6 @@ JointsTake RandomTake(int frames) {
   return take;
 }
 
-std::string Text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(JointsCsvStream, ChunksGiveWriteJointsCsvsBytes) {
   const JointsTake take = RandomTake(23);
   const fs::path dir = testing::TempDir();
@@ -51,7 +43,8 @@ TEST(JointsCsvStream, ChunksGiveWriteJointsCsvsBytes) {
     }
     writer.Finish();
     EXPECT_EQ(writer.frames_written(), 23);
-    EXPECT_EQ(Text(dir / "streamed.csv"), Text(dir / "whole.csv")) << "chunks of " << chunk;
+    EXPECT_EQ(testing::ReadText(dir / "streamed.csv"), testing::ReadText(dir / "whole.csv"))
+        << "chunks of " << chunk;
   }
 }
 

@@ -3,7 +3,6 @@
 #include <fstream>
 #include <functional>
 #include <random>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +11,7 @@
 #include "core/io/c3d.h"
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
+#include "tests/core/text_io_test_util.h"
 #include "tests/solve/solve_testing.h"
 #include "tests/testing.h"
 
@@ -108,13 +108,6 @@ TEST(SolveSession, RefusesMarkersThatMatchNoSkeletonLabel) {
             1);
 }
 
-std::string Bytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A noisy 50-frame take whose first frames and a stretch in the middle have no markers (the warm
 // start, the held poses and the lead-in all cross chunk boundaries), labels prefixed by `prefix`.
 MarkerTrajectories TakeWithGaps(const Skeleton& skeleton, const std::string& prefix = "") {
@@ -135,13 +128,14 @@ void ExpectChunkedBytesAreWholeBytes(
   whole.chunk_frames = 1 << 20;
   chunked.chunk_frames = 7;
   const SolveSessionSummary a = solve(whole);
-  const std::string joints = Bytes(out_dir / "joints.csv"), bvh = Bytes(out_dir / "motion.bvh");
+  const std::string joints = testing::ReadText(out_dir / "joints.csv"),
+                    bvh = testing::ReadText(out_dir / "motion.bvh");
   const SolveSessionSummary b = solve(chunked);
   EXPECT_EQ(a.solve.solved_frames, 50 - 6);
   EXPECT_EQ(b.solve.solved_frames, a.solve.solved_frames);
   EXPECT_EQ(b.solve.marker_rmse_mm, a.solve.marker_rmse_mm);
-  EXPECT_EQ(Bytes(out_dir / "joints.csv"), joints);
-  EXPECT_EQ(Bytes(out_dir / "motion.bvh"), bvh);
+  EXPECT_EQ(testing::ReadText(out_dir / "joints.csv"), joints);
+  EXPECT_EQ(testing::ReadText(out_dir / "motion.bvh"), bvh);
   EXPECT_EQ(ReadJointsCsv(out_dir / "joints.csv").poses.size(), 50u);
   EXPECT_EQ(ReadBvh(out_dir / "motion.bvh").num_frames(), 50);
 }
