@@ -104,7 +104,11 @@ void RunSolve(const SolveFlags& flags) {
   int last_percent = -1;
   if (ShowProgress()) {
     progress = [&last_percent](int done, int total) {
-      const int percent = total > 0 ? 100 * done / total : 100;
+      if (total <= 0) {  // a TRC's frame count is known at its end only
+        if (done % 240 == 0) ProgressLine("solve: frame %d", done);
+        return;
+      }
+      const int percent = 100 * done / total;
       if (percent == last_percent) return;
       last_percent = percent;
       ProgressLine("solve: frame %d / %d (%d %%)", done, total, percent);

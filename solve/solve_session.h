@@ -34,8 +34,9 @@ struct SolveSessionSummary {
   SolveSummary solve;
 };
 
-// Throws InputError naming the file for a missing or bad input, std::invalid_argument for invalid
-// options, std::runtime_error when a result cannot be written.
+// `progress` gets (frames done, frames in the take), the latter 0 when the file does not say
+// before its end (a TRC). Throws InputError naming the file for a missing or bad input,
+// std::invalid_argument for invalid options, std::runtime_error when a result cannot be written.
 SolveSessionSummary SolveSession(const std::filesystem::path& dir,
                                  const SolveSessionOptions& options = {},
                                  const SolveProgress& progress = {});
