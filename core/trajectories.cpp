@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "core/error.h"
-
 namespace hamilton {
 
 MarkerGaps CountGaps(const MarkerTrajectories& trajectories, int marker) {
@@ -27,15 +25,6 @@ namespace hamilton {
 
 void TrajectoriesYUpToZUp(MarkerTrajectories* trajectories) {
   for (Eigen::Vector3d& p : trajectories->positions) p = Eigen::Vector3d(p.x(), -p.z(), p.y());
-}
-
-void AppendFrames(const MarkerTrajectories& chunk, MarkerTrajectories* take) {
-  CheckArgument(chunk.labels == take->labels, "AppendFrames: the chunk's labels differ");
-  take->num_frames += chunk.num_frames;
-  take->positions.insert(take->positions.end(), chunk.positions.begin(), chunk.positions.end());
-  take->residuals.insert(take->residuals.end(), chunk.residuals.begin(), chunk.residuals.end());
-  take->camera_masks.insert(take->camera_masks.end(), chunk.camera_masks.begin(),
-                            chunk.camera_masks.end());
 }
 
 MarkerTrajectories SelectMarkers(const MarkerTrajectories& trajectories,

@@ -60,10 +60,6 @@ struct MarkerGaps {
 };
 MarkerGaps CountGaps(const MarkerTrajectories& trajectories, int marker);
 
-// Appends the frames of `chunk` (the same labels) after those of *take: takes read a chunk at a
-// time (docs/streaming.md). Throws std::invalid_argument when the labels differ.
-void AppendFrames(const MarkerTrajectories& chunk, MarkerTrajectories* take);
-
 // The markers `keep` (indices into trajectories.labels, in that order), every frame of them.
 MarkerTrajectories SelectMarkers(const MarkerTrajectories& trajectories,
                                  const std::vector<int>& keep);

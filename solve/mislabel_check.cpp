@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/trajectory_chunks.h"
 #include "solve/marker_frame.h"
 
 namespace hamilton {

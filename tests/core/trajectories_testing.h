@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/trajectories.h"
+#include "core/trajectory_chunks.h"
 
 namespace hamilton::testing {
 
