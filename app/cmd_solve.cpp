@@ -29,6 +29,7 @@ struct SolveFlags {
   int max_iterations = 50;
   int first_frame_iterations = 200;
   bool no_bvh = false;
+  int chunk_frames = SolveSessionOptions().chunk_frames;
   std::string skeleton;  // lab-file mode
   std::string out;
   std::string method = "direct";
@@ -96,13 +97,18 @@ void RunSolve(const SolveFlags& flags) {
   SolveSessionOptions options;
   options.solve = SessionSolveOptions(flags);
   options.write_bvh = !flags.no_bvh;
+  options.chunk_frames = flags.chunk_frames;
   CheckOptions(options);
 
   SolveProgress progress;
   int last_percent = -1;
   if (ShowProgress()) {
     progress = [&last_percent](int done, int total) {
-      const int percent = total > 0 ? 100 * done / total : 100;
+      if (total <= 0) {  // a TRC's frame count is known at its end only
+        if (done % 240 == 0) ProgressLine("solve: frame %d", done);
+        return;
+      }
+      const int percent = 100 * done / total;
       if (percent == last_percent) return;
       last_percent = percent;
       ProgressLine("solve: frame %d / %d (%d %%)", done, total, percent);
@@ -171,6 +177,11 @@ void RegisterSolve(CLI::App& app) {
                   "iterations of the first solved frame")
       ->capture_default_str();
   cmd->add_flag("--no-bvh", flags->no_bvh, "do not write results/motion.bvh");
+  cmd->add_option("--chunk-frames", flags->chunk_frames,
+                  "frames read, solved and written at a time (memory grows with it, not with the "
+                  "take; the results do not depend on it; docs/streaming.md)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->callback([flags, cmd] {
     for (const char* name :
          {"--loss", "--loss-scale-mm", "--prior-mm-per-rad", "--rest-prior-mm-per-rad",
