@@ -12,6 +12,8 @@ namespace hamilton {
 
 namespace {
 
+constexpr std::size_t kMaxDeflateRatio = 1032;
+constexpr std::size_t kMaxPixels = std::size_t{1} << 30;  // OpenCV's CV_IO_MAX_IMAGE_PIXELS
 constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 std::uint32_t BigEndian32(const std::uint8_t* p) {
@@ -132,8 +134,8 @@ bool GreyPngDecoder::Decode(const std::uint8_t* data, std::size_t size, const st
       CheckInput(length == 13 && !seen_header, name, At(pos), "bad PNG IHDR chunk");
       const std::uint32_t w = BigEndian32(body);
       const std::uint32_t h = BigEndian32(body + 4);
-      CheckInput(w > 0 && h > 0 && w < (1u << 24) && h < (1u << 24), name, At(pos),
-                 "PNG image size out of range");
+      CheckInput(w > 0 && h > 0 && w < (1u << 31) && h < (1u << 31), name, At(pos),
+                 "PNG image size out of range (the standard allows 1 to 2^31 - 1)");
       width = static_cast<int>(w);
       height = static_cast<int>(h);
       const int depth = body[8];
@@ -157,7 +159,14 @@ bool GreyPngDecoder::Decode(const std::uint8_t* data, std::size_t size, const st
   CheckInput(seen_header, name, At(8), "PNG file without an IHDR chunk");
   CheckInput(!deflated_.empty(), name, At(pos), "PNG file without image data (no IDAT chunk)");
   const std::size_t stride = static_cast<std::size_t>(width) + 1;
-  filtered_.resize(stride * static_cast<std::size_t>(height));
+  const std::size_t rows_bytes = stride * static_cast<std::size_t>(height);
+  // Deflate expands at most 1032:1, so image data too short for the rows is damaged or cut; and
+  // above OpenCV's own limit (2^30 pixels) the file is not a capture frame: either way cv::imread
+  // decides, without this decoder allocating what the header claims.
+  if (rows_bytes / kMaxDeflateRatio > deflated_.size() + 1 ||
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) > kMaxPixels)
+    return false;
+  filtered_.resize(rows_bytes);
   std::size_t inflated = 0;
   const libdeflate_result result = libdeflate_zlib_decompress(
       inflater_, deflated_.data(), deflated_.size(), filtered_.data(), filtered_.size(), &inflated);

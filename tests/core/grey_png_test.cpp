@@ -217,6 +217,16 @@ TEST(GreyPng, DamagedFilesNameThePlace) {
   EXPECT_NE(error.find("cut.png"), std::string::npos) << error;
   EXPECT_NE(error.find("truncated"), std::string::npos) << error;
 
+  // A header that claims far more rows than the image data can hold (deflate expands at most
+  // 1032:1): left to cv::imread, nothing allocated for the claim.
+  std::vector<std::uint8_t> claims = good;
+  for (int i = 0; i < 8; ++i) claims[16 + i] = i % 4 == 1 ? 0x7f : 0;  // 2^23 x 2^23 pixels
+  const std::uint32_t crc = static_cast<std::uint32_t>(crc32(0, claims.data() + 12, 17));
+  for (int i = 0; i < 4; ++i) claims[29 + i] = static_cast<std::uint8_t>(crc >> (24 - 8 * i));
+  decoded = cv::Mat();
+  EXPECT_FALSE(decoder.Decode(Save(claims, "claims.png"), &decoded));
+  EXPECT_TRUE(decoded.empty());
+
   error = InputErrorOf([&] { decoder.Decode(Save({'G', 'I', 'F', '8'}, "gif.png"), &decoded); });
   EXPECT_NE(error.find("not a PNG"), std::string::npos) << error;
 
