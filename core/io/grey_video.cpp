@@ -1,9 +1,12 @@
 #include "core/io/grey_video.h"
 
+#include <mutex>
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/display.h>
+#include <libavutil/log.h>
 }
 
 namespace hamilton {
@@ -19,10 +22,19 @@ bool IsRotated(const AVStream* stream) {
   return angle == angle && angle != 0.0;  // a NaN angle (a degenerate matrix) counts as none
 }
 
+// Library code prints nothing: FFmpeg's own messages (a damaged file's "moov atom not found")
+// are silenced, as OpenCV silences them for cv::VideoCapture; what is wrong with a file reaches
+// the user as the InputError of cv::VideoCapture's path, which a refused file falls back to.
+void SilenceFfmpeg() {
+  static std::once_flag once;
+  std::call_once(once, [] { av_log_set_level(AV_LOG_QUIET); });
+}
+
 }  // namespace
 
 std::unique_ptr<GreyVideoReader> GreyVideoReader::Open(const std::filesystem::path& path,
                                                        int decoder_threads) {
+  SilenceFfmpeg();
   std::unique_ptr<GreyVideoReader> reader(new GreyVideoReader());
   if (avformat_open_input(&reader->format_, path.c_str(), nullptr, nullptr) < 0) return nullptr;
   if (avformat_find_stream_info(reader->format_, nullptr) < 0) return nullptr;

@@ -37,15 +37,7 @@ void WriteVideo(const fs::path& path, int fourcc, int frames, bool colour) {
   }
 }
 
-template <typename F>
-std::string InputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::InputErrorOf;
 
 TEST(FrameSource, Extensions) {
   EXPECT_TRUE(LooksLikeVideo("take.MP4"));
