@@ -11,7 +11,8 @@
 
 namespace hamilton::testing {
 
-// A fresh, empty folder for the running test (removed at the start of the next run of that test).
+// A fresh, empty folder for the running test (removed at the start of the next run of that test);
+// called from a suite's SetUpTestSuite, a folder of that suite and this process.
 std::filesystem::path TempDir();
 
 // The absolute path of `relative` inside ../shared/data, or an empty path when that folder is
