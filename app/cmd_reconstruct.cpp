@@ -42,7 +42,8 @@ struct ReconstructArgs {
   bool no_ghost_filter = false;
   bool no_swap_repair = false;
   bool no_bump_check = false;
-  bool full_matcher = false;  // the full epipolar matcher on every frame (docs/predicted_matching.md)
+  bool full_matcher =
+      false;             // the full epipolar matcher on every frame (docs/predicted_matching.md)
   WindowOptions window;  // long takes window by window (docs/streaming.md)
 };
 
