@@ -1,7 +1,5 @@
 #include "core/io/grey_video.h"
 
-#include <mutex>
-
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -22,13 +20,11 @@ bool IsRotated(const AVStream* stream) {
   return angle == angle && angle != 0.0;  // a NaN angle (a degenerate matrix) counts as none
 }
 
-// Library code prints nothing: FFmpeg's own messages (a damaged file's "moov atom not found")
-// are silenced, as OpenCV silences them for cv::VideoCapture; what is wrong with a file reaches
-// the user as the InputError of cv::VideoCapture's path, which a refused file falls back to.
-void SilenceFfmpeg() {
-  static std::once_flag once;
-  std::call_once(once, [] { av_log_set_level(AV_LOG_QUIET); });
-}
+// Library code prints nothing: FFmpeg's own messages (a damaged file's "EBML header parsing
+// failed") are silenced before every open, since OpenCV resets FFmpeg's log level each time it
+// opens a file of its own; what is wrong with a file reaches the user as the InputError of
+// cv::VideoCapture's path, which a refused file falls back to.
+void SilenceFfmpeg() { av_log_set_level(AV_LOG_QUIET); }
 
 }  // namespace
 
@@ -65,10 +61,6 @@ GreyVideoReader::~GreyVideoReader() {
 
 int GreyVideoReader::width() const { return codec_->width; }
 int GreyVideoReader::height() const { return codec_->height; }
-
-long GreyVideoReader::frame_count_hint() const {
-  return static_cast<long>(format_->streams[stream_]->nb_frames);
-}
 
 // Feeds packets until the decoder gives a frame; false at the end.
 bool GreyVideoReader::ReceiveFrame() {

@@ -36,8 +36,6 @@ class GreyVideoReader {
 
   int width() const;
   int height() const;
-  // The container's frame count (may be approximate or 0 when absent).
-  long frame_count_hint() const;
 
  private:
   GreyVideoReader() = default;
