@@ -46,7 +46,7 @@ for name in c3d trc bvh toml png; do
   echo "fuzz.sh: ${name}_fuzz for ${SECONDS_EACH} s on $(ls "$RUN/$name-seeds" | wc -l) seeds"
   (cd "$RUN" && "$BUILD/fuzz/${name}_fuzz" -max_total_time="$SECONDS_EACH" -rss_limit_mb=4096 \
      -print_final_stats=1 "$RUN/$name-corpus" "$RUN/$name-seeds" > "$RUN/$name.log" 2>&1) || {
-    echo "fuzz.sh: ${name}_fuzz found a problem:"; tail -40 "$RUN/$name.log"; exit 1; }
+    echo "fuzz.sh: ${name}_fuzz found a problem:"; tail -n 40 "$RUN/$name.log"; exit 1; }
   grep -E "^stat::number_of_executed_units" "$RUN/$name.log" | sed "s/^stat::number_of_executed_units:/fuzz.sh: ${name}_fuzz runs:/"
 done
 echo "fuzz.sh: every fuzz target ran ${SECONDS_EACH} s without a finding"

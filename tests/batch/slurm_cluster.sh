@@ -99,5 +99,5 @@ for attempt in 0 1 2 3 4; do
   [ "$status" -eq 2 ] || break
 done
 echo "slurm_cluster.sh: the node did not come up; logs:" >&2
-tail -20 "$DIR/slurmctld.log" "$DIR/slurmd.log" >&2 || true
+tail -n 20 "$DIR/slurmctld.log" "$DIR/slurmd.log" >&2 || true
 exit 1
