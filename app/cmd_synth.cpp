@@ -1,4 +1,5 @@
 // `hamilton synth`: writes a synthetic session folder with exact ground truth (synthetic/).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "synthetic/humanoid.h"
 #include "synthetic/long_take.h"
 #include "synthetic/render/board_render.h"
 #include "synthetic/render/capture_render.h"
@@ -38,7 +40,8 @@ struct SynthFlags {
   std::string merge;
   int long_occlusions = -1;
   bool fast_gait = false;
-  std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES
+  std::vector<std::string> bumps;               // --bump CAMERA:TIME:DEGREES
+  std::vector<std::string> segment_occlusions;  // --segment-occlusion SEGMENT:TIME:SECONDS
   // The wand of the wand take (0: the preset's three-marker wand).
   int wand_markers = 0;
   // Two subjects (docs/two_subjects.md).
@@ -63,6 +66,29 @@ void ApplyConditionFlags(const SynthFlags& flags, SyntheticSessionOptions* optio
     const CaptureOptions kept = options->capture;
     ApplyHardConditions(options);
     options->capture = kept;
+  }
+}
+
+// --segment-occlusion SEGMENT:TIME:SECONDS (synthetic/segment_occlusion.h); an unknown segment is
+// named here, as bad input, with the segments there are.
+void AddSegmentOcclusions(const std::vector<std::string>& texts, SyntheticSessionOptions* options) {
+  const Skeleton skeleton = MakeHumanoid(options->humanoid).skeleton;
+  for (const std::string& text : texts) {
+    SegmentOcclusion occlusion = ParseSegmentOcclusion(text);
+    if (!skeleton.FindSegment(occlusion.segment)) {
+      std::string names;
+      for (const Segment& s : skeleton.segments)
+        if (std::any_of(skeleton.markers.begin(), skeleton.markers.end(),
+                        [&](const MarkerAttachment& m) {
+                          return skeleton.segments[m.segment].name == s.name;
+                        }))
+          names += (names.empty() ? "" : ", ") + s.name;
+      throw InputError("", "--segment-occlusion " + text,
+                       "no segment '" + occlusion.segment + "' with markers (" + names + ")");
+    }
+    CheckInput(occlusion.time_s * options->rate_hz < options->NumFrames(), "",
+               "--segment-occlusion " + text, "TIME is past the end of the capture");
+    options->segment_occlusions.push_back(occlusion);
   }
 }
 
@@ -129,7 +155,8 @@ void RenderImages(const SyntheticSession& session, const std::filesystem::path& 
 
 // `--long`: the capture take written a minute at a time (synthetic/long_take.h).
 void RunLongSynth(const SynthFlags& flags, const SyntheticSessionOptions& options) {
-  CheckInput(!flags.images && flags.motion.empty() && flags.start_s == 0.0 && flags.bumps.empty(),
+  CheckInput(!flags.images && flags.motion.empty() && flags.start_s == 0.0 && flags.bumps.empty() &&
+                 flags.segment_occlusions.empty(),
              "", "--long",
              "a long take is written as centroids of the procedural walk from its start (no "
              "--images, --motion, --start or --bump)");
@@ -165,6 +192,7 @@ void RunSynth(const SynthFlags& flags) {
       options.capture.bumps.push_back(
           ParseCameraBump(text, rig, options.rate_hz, options.NumFrames()));
   }
+  AddSegmentOcclusions(flags.segment_occlusions, &options);
   // Subjects in the volume at once (docs/two_subjects.md).
   options.subjects = flags.subjects;
   options.functional_take.enabled = flags.functional;
@@ -299,6 +327,11 @@ void RegisterSynth(CLI::App& app) {
                   "CAMERA:TIME:DEGREES (repeatable): from TIME seconds on, the camera (name or\n"
                   "number from 1) is turned by DEGREES about its own x axis through its centre;\n"
                   "the capture sees the bumped pose, rig.toml never does (truth/bumps.toml)")
+      ->take_all();
+  cmd->add_option("--segment-occlusion", flags->segment_occlusions,
+                  "SEGMENT:TIME:SECONDS (repeatable): every marker of SEGMENT (of the first\n"
+                  "subject, e.g. foot_l, forearm_r) hidden from every camera for SECONDS from\n"
+                  "TIME on (truth/segment_occlusions.csv; docs/model_labelling.md)")
       ->take_all();
   cmd->add_option("--subjects", flags->subjects,
                   "Subjects in the volume at once: 2 puts a second performer (its own body and\n"

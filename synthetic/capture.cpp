@@ -149,6 +149,9 @@ std::string CaptureOptions::Check() const {
   if (long_occlusions < 0) return "long_occlusions must not be negative";
   if (long_occlusion_min_frames < 1 || long_occlusion_max_frames < long_occlusion_min_frames)
     return "long occlusions need 1 <= long_occlusion_min_frames <= long_occlusion_max_frames";
+  for (const LongOcclusion& b : blackouts)
+    if (b.marker < 0 || b.first_frame < 0 || b.last_frame < b.first_frame || b.camera != -1)
+      return "a blackout needs a marker index, 0 <= first_frame <= last_frame and camera -1";
   return CheckCameraBumps(bumps);
 }
 
@@ -204,9 +207,10 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const std::vector<Performer>& pe
   Rng shuffle_rng = Rng::Stream(seed, "capture_shuffle");
   Rng reflection_rng = Rng::Stream(seed, "capture_reflection_presence");
   Rng occlusion_rng = Rng::Stream(seed, "capture_long_occlusions");
-  const std::vector<LongOcclusion> occlusions = ScheduleLongOcclusions(
+  std::vector<LongOcclusion> occlusions = ScheduleLongOcclusions(
       options.long_occlusions, options.long_occlusion_min_frames, options.long_occlusion_max_frames,
       num_markers, num_cameras, num_frames, &occlusion_rng);
+  occlusions.insert(occlusions.end(), options.blackouts.begin(), options.blackouts.end());
   const std::vector<std::vector<Centroid>> reflections = GenerateCaptureReflections(
       rig, options.reflections_per_camera, options.reflection_radius_px, seed);
 

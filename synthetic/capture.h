@@ -13,6 +13,7 @@
 #include "core/rig.h"
 #include "core/skeleton.h"
 #include "synthetic/camera_bumps.h"
+#include "synthetic/capture_artifacts.h"
 #include "synthetic/humanoid.h"
 
 namespace hamilton {
@@ -45,6 +46,9 @@ struct CaptureOptions {
   int long_occlusions = 0;
   int long_occlusion_min_frames = 60;
   int long_occlusion_max_frames = 240;
+  // Markers hidden from every camera over given frames (camera -1; whole-segment occlusions,
+  // synthetic/segment_occlusion.h), besides the random long occlusions. None by default.
+  std::vector<LongOcclusion> blackouts;
   // Cameras knocked during the take (synthetic/camera_bumps.h): their centroids from a bump's frame
   // on are projected through the bumped pose. None by default.
   std::vector<CameraBump> bumps;

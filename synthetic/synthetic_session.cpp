@@ -58,6 +58,9 @@ std::string SyntheticSessionOptions::Check() const {
     return "a functional take needs one subject with a static take (and the medial markers)";
   if (functional_take.enabled && functional_take.take == static_take.take)
     return "the functional take's folder must differ from the static take's";
+  for (const SegmentOcclusion& o : segment_occlusions)
+    if (const std::string problem = o.Check(); !problem.empty())
+      return "segment occlusion of '" + o.segment + "': " + problem;
   for (const auto& [what, problem] : {std::pair<const char*, std::string>{"rig", rig.Check()},
                                       {"humanoid", humanoid.Check()},
                                       {"walk", walk.Check()},
@@ -276,7 +279,12 @@ SyntheticSession GenerateSyntheticSession(const SyntheticSessionOptions& options
     prefixed.push_back({s.name, s.humanoid.skeleton});
   }
   session.marker_set = CombineSkeletons(prefixed);
-  session.capture = GenerateCaptureTake(session.rig, performers, options.capture, options.seed);
+  session.segment_blackouts = SegmentBlackouts(
+      session.humanoid.skeleton, options.segment_occlusions, options.rate_hz, num_frames);
+  CaptureOptions capture = options.capture;
+  capture.blackouts.insert(capture.blackouts.end(), session.segment_blackouts.begin(),
+                           session.segment_blackouts.end());
+  session.capture = GenerateCaptureTake(session.rig, performers, capture, options.seed);
   if (has_static) {
     session.static_poses =
         StaticPoses(session.humanoid.skeleton, options.static_take, options.rate_hz);
@@ -484,6 +492,11 @@ SyntheticWriteSummary WriteSyntheticSession(const SyntheticSession& session, con
   }
   WriteTrueBumps(truth / "bumps.toml", session.rig, session.options.capture.bumps);
   note(truth / "bumps.toml");
+  if (!session.segment_blackouts.empty()) {
+    WriteSegmentOcclusionsCsv(truth / "segment_occlusions.csv", session.marker_set,
+                              session.segment_blackouts);
+    note(truth / "segment_occlusions.csv");
+  }
 
   summary.files = written.size();
   for (const fs::path& path : written) summary.bytes += fs::file_size(path);

@@ -21,6 +21,7 @@
 #include "synthetic/humanoid.h"
 #include "synthetic/motion.h"
 #include "synthetic/rig_generator.h"
+#include "synthetic/segment_occlusion.h"
 #include "synthetic/static_take.h"
 #include "synthetic/wand_take.h"
 
@@ -67,6 +68,9 @@ struct SyntheticSessionOptions {
   BoardConfig board = DefaultSyntheticBoard();
   BoardTakeOptions calibration;
   CaptureOptions capture;
+  // Whole-segment occlusions of the capture take (synthetic/segment_occlusion.h), segments of the
+  // first subject, recorded in truth/segment_occlusions.csv. None by default.
+  std::vector<SegmentOcclusion> segment_occlusions;
   // Which calibration takes the session holds: the moving board and its floor view, a wand take
   // and an L-frame on the floor, or both.
   bool board_take = true;
@@ -115,6 +119,8 @@ struct SyntheticSession {
   WandTake wand;                        // calibration/wand/<camera>.csv (when options.wand_take)
   std::vector<CameraCentroids> lframe;  // calibration/lframe/<camera>.csv (likewise)
   CaptureTake capture;                  // capture/<camera>.csv
+  // The markers the segment occlusions hid (truth/segment_occlusions.csv).
+  std::vector<LongOcclusion> segment_blackouts;
   // With options.subjects > 1: subjects 2, 3, ... (the fields above hold subject 1, "S1"); each as
   // the fields above (its static take in static_<name>/, measurements in subject_<name>.toml,
   // truth in truth/<name>/).
