@@ -16,6 +16,7 @@
 #include "core/rig.h"
 #include "core/skeleton.h"
 #include "core/trajectories.h"
+#include "synthetic/evaluation/returning_evaluation.h"
 
 namespace hamilton {
 
@@ -173,6 +174,9 @@ struct SessionEvaluation {
   // When results/rig_changes.toml and truth/bumps.toml both exist (JSON:
   // reconstruction.rig_changes).
   std::optional<RigChangeEvaluation> rig_changes;
+  // When truth/segment_occlusions.csv exists: the hidden markers over the second after each
+  // blackout (JSON: reconstruction.returning).
+  std::optional<ReturningEvaluation> returning;
   // DIR/skeleton.toml against truth/skeleton.toml, when both exist (zero errors for a copy).
   std::optional<SkeletonEvaluation> skeleton;
   // With session.toml [[subject]] tables: each subject's figures (JSON: "subjects", only then).

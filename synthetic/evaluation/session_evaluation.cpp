@@ -187,6 +187,13 @@ SessionEvaluation EvaluateSessionDir(const fs::path& dir, const EvaluationOption
       EvaluateSessionSubjects(dir, observed ? &*observed : nullptr,
                               truth_markers ? &*truth_markers : nullptr, views, options);
   evaluation.rig_changes = EvaluateSessionRigChanges(paths);
+  if (observed && fs::exists(truth / "segment_occlusions.csv")) {
+    const double rate_hz = observed->rate_hz > 0.0 ? observed->rate_hz : truth_markers->rate_hz;
+    evaluation.returning = EvaluateReturning(
+        *observed, *truth_markers, views,
+        ReadSegmentOcclusionsCsv(truth / "segment_occlusions.csv"),
+        std::max(1, static_cast<int>(std::lround(rate_hz))), options.label_gate_m);
+  }
   if (fs::exists(results / "timing.toml")) evaluation.timing = ReadTiming(results / "timing.toml");
   return evaluation;
 }
@@ -214,7 +221,8 @@ std::string EvaluationToJson(const SessionEvaluation& e) {
         << (r.swaps_repaired >= 0 ? std::to_string(r.swaps_repaired) : "null")
         << ", \"matched_by_name\": " << (r.matched_by_name ? "true" : "false")
         << ", \"output_samples\": " << r.output_samples
-        << ", \"truth_samples\": " << r.truth_samples << RigChangesJson(e.rig_changes) << "},\n";
+        << ", \"truth_samples\": " << r.truth_samples << RigChangesJson(e.rig_changes)
+        << ReturningJson(e.returning ? &*e.returning : nullptr) << "},\n";
   } else {
     out << "  \"reconstruction\": {\"marker_rmse_mm\": null, \"coverage\": null, "
            "\"label_accuracy\": null, \"swaps\": null, \"ghost_share\": null, "
@@ -284,6 +292,7 @@ std::string EvaluationToTable(const SessionEvaluation& e) {
     if (r.swaps_repaired >= 0) row("swaps repaired", std::to_string(r.swaps_repaired));
     if (!r.matched_by_name) row("(tracks matched to truth by position)", "");
     RigChangesTable(e.rig_changes, row);
+    if (e.returning) ReturningRows(*e.returning, row);
   } else {
     row("(not run)", "");
   }
