@@ -96,6 +96,8 @@ struct SessionPaths {
   std::filesystem::path markers_trc() const { return results() / "markers.trc"; }
   std::filesystem::path fills_csv() const { return results() / "fills.csv"; }
   std::filesystem::path labels_csv() const { return results() / "labels.csv"; }
+  // The tracks the labeller left unlabelled (reconstruct/reconstruct_session.h).
+  std::filesystem::path unlabelled_c3d() const { return results() / "unlabelled.c3d"; }
   // The labelled markers a later step reads: results/markers.c3d when it exists, else
   // results/markers.trc (which may not exist either).
   std::filesystem::path markers() const {

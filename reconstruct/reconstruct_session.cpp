@@ -161,6 +161,12 @@ uint8_t CameraMask(const FramePoint& point) {
   return mask;
 }
 
+std::string Numbered(char prefix, int i) {
+  char name[16];
+  std::snprintf(name, sizeof(name), "%c%03d", prefix, i);
+  return name;
+}
+
 // Writes the samples of `track_ids` into column m.
 void WriteColumn(const std::vector<std::vector<FramePoint>>& frames,
                  const std::vector<Track>& tracks, const std::vector<int>& track_ids, int m,
@@ -176,6 +182,22 @@ void WriteColumn(const std::vector<std::vector<FramePoint>>& frames,
       ++*samples;
     }
   }
+}
+
+// The tracks no label took, one per column ("U001", ...), smoothed as the output is.
+MarkerTrajectories UnlabelledTracks(const std::vector<std::vector<FramePoint>>& frames,
+                                    const std::vector<Track>& tracks,
+                                    const std::vector<std::vector<int>>& unlabelled, double rate_hz,
+                                    const SmoothingOptions& smoothing) {
+  MarkerTrajectories out;
+  out.rate_hz = rate_hz;
+  for (size_t u = 0; u < unlabelled.size(); ++u) out.labels.push_back(Numbered('U', u + 1));
+  out.Resize(static_cast<int>(frames.size()));
+  long samples = 0;
+  for (size_t u = 0; u < unlabelled.size(); ++u)
+    WriteColumn(frames, tracks, unlabelled[u], static_cast<int>(u), &out, &samples);
+  SmoothTrajectories(&out, smoothing);
+  return out;
 }
 
 // The label of every track: one subject without a prefix as ever (reconstruct/labelling.h),
@@ -198,12 +220,6 @@ std::vector<int> LabelAllTracks(const std::vector<PrefixedSkeleton>& subjects,
   return labels;
 }
 
-std::string Numbered(char prefix, int i) {
-  char name[16];
-  std::snprintf(name, sizeof(name), "%c%03d", prefix, i);
-  return name;
-}
-
 // The skeletons that label the take: DIR/skeleton.toml (no prefix), or with [[subject]] tables
 // every subject's skeleton file that exists, with its prefix.
 std::vector<PrefixedSkeleton> SessionSkeletons(const SessionPaths& paths,
@@ -218,6 +234,16 @@ std::vector<PrefixedSkeleton> SessionSkeletons(const SessionPaths& paths,
     if (std::filesystem::exists(paths.subject_skeleton(subject)))
       subjects.push_back({subject.prefix, ReadSkeletonToml(paths.subject_skeleton(subject))});
   return subjects;
+}
+
+// results/unlabelled.c3d with the tracks no label took; none: no file (a stale one removed).
+void WriteUnlabelledTracks(const std::filesystem::path& path, MarkerTrajectories* unlabelled) {
+  if (unlabelled->num_markers() == 0) {
+    std::filesystem::remove(path);
+    return;
+  }
+  unlabelled->first_frame = 0;
+  WriteC3dTrajectories(path, *unlabelled);
 }
 
 }  // namespace
@@ -287,10 +313,13 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
       if (labels[t] >= 0) {
         columns[labels[t]].push_back(static_cast<int>(t));
         stretches.push_back({labels[t], tracks[t].first_frame, tracks[t].last_frame(), false});
-      } else if (!options.drop_unlabelled &&
-                 tracks[t].NumObserved() >= options.labelling.min_track_frames) {
+      } else if (tracks[t].NumObserved() >= options.labelling.min_track_frames) {
         unlabelled.push_back({static_cast<int>(t)});
       }
+    }
+    if (options.drop_unlabelled) {
+      s.unlabelled = UnlabelledTracks(frames, tracks, unlabelled, rate_hz, options.smoothing);
+      unlabelled.clear();
     }
     for (const MarkerAttachment& m : skeleton->markers) out.labels.push_back(m.name);
     for (size_t u = 0; u < unlabelled.size(); ++u) out.labels.push_back(Numbered('U', u + 1));
@@ -389,6 +418,7 @@ ReconstructSummary ReconstructSession(const std::filesystem::path& dir,
   std::filesystem::create_directories(paths.results());
   WriteC3dTrajectories(paths.markers_c3d(), trajectories);
   WriteTrc(paths.markers_trc(), trajectories);
+  WriteUnlabelledTracks(paths.unlabelled_c3d(), &summary.unlabelled);
   WriteReconstructionRecords(paths, session, rig, &summary);
   return summary;
 }

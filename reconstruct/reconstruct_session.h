@@ -88,8 +88,12 @@ struct ReconstructSummary {
   SubjectLabellingSummary subject_labelling;
   int swaps_repaired = 0;
   std::vector<LabelRecord> labels;  // labelled stretches with their confidence (labels.csv)
-  bool labelled = false;            // a marker set labelled the output
-  double seconds = 0.0;  // wall time of the reconstruction (reading and writing excluded)
+  // With a marker set and drop_unlabelled: the tracks (of min_track_frames or more) no label took,
+  // one per column U001, ..., smoothed as the output (results/unlabelled.c3d, for the relabelling
+  // from the solved skeleton, reconstruct/model_labelling.h).
+  MarkerTrajectories unlabelled;
+  bool labelled = false;  // a marker set labelled the output
+  double seconds = 0.0;   // wall time of the reconstruction (reading and writing excluded)
   double frames_per_second = 0.0;
   std::filesystem::path c3d_path, trc_path;  // written files (ReconstructSession)
   std::filesystem::path fills_path;          // results/fills.csv (ReconstructSession)
@@ -127,7 +131,8 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
 // labelled stretches, none without a marker set) and, with the bumped-camera check on,
 // DIR/results/rig_changes.toml (no [[change]] when no camera moved; with the check off a stale one
 // is removed) and DIR/results/reconstruction.toml (the summary's figures). rig.toml is never
-// changed. Cameras come in session.toml's order (camera mask bit c is session camera c). With
+// changed; with a marker set, DIR/results/unlabelled.c3d holds the unlabelled tracks (none: no
+// file). Cameras come in session.toml's order (camera mask bit c is session camera c). With
 // session.toml [[subject]] tables, each subject's skeleton file (SessionSubject::skeleton) that
 // exists labels its own markers (subjects without one stay unlabelled) and DIR/skeleton.toml is
 // not read. Throws InputError for bad input.
