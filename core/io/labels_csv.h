@@ -4,7 +4,9 @@
 // in [0, 1] (how much better the label fits than the next best; docs/labelling.md defines it), and
 // flags separated by ';' (empty when none): `swap_repaired` (the stretch had another label and the
 // swap detector gave it this one), `unverified` (no marker of the label's segment was seen with it,
-// so nothing measured the fit: confidence 0). Written atomically.
+// so nothing measured the fit: confidence 0), `model_labelled` (the stretch took its label from
+// the solved skeleton's predicted path, reconstruct/model_labelling.h; the confidence is the
+// model's). Written atomically.
 
 #include <filesystem>
 #include <string>
@@ -14,6 +16,7 @@ namespace hamilton {
 
 constexpr const char* kSwapRepairedFlag = "swap_repaired";
 constexpr const char* kUnverifiedFlag = "unverified";
+constexpr const char* kModelLabelledFlag = "model_labelled";
 
 struct LabelRecord {
   std::string marker;
