@@ -18,16 +18,24 @@ target_include_directories(hamilton_session_fill PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hamilton_session_fill PUBLIC hamilton_reconstruct hamilton_solve)
 hamilton_set_warnings(hamilton_session_fill)
 
+# The labelling from the solved pose after solve (app/session_relabel.h), likewise.
+add_library(hamilton_session_relabel STATIC session_relabel.cpp)
+target_include_directories(hamilton_session_relabel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hamilton_session_relabel PUBLIC hamilton_session_fill)
+hamilton_set_warnings(hamilton_session_relabel)
+
 include(GNUInstallDirs)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/session_subject.cpp
-                             ${CMAKE_CURRENT_SOURCE_DIR}/session_fill.cpp)
+                             ${CMAKE_CURRENT_SOURCE_DIR}/session_fill.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/session_relabel.cpp)
 add_executable(hamilton ${app_sources})
 target_link_libraries(hamilton PRIVATE hamilton_core hamilton_synthetic hamilton_calib
                                        hamilton_reconstruct hamilton_solve hamilton_batch
                                        hamilton_session_subject hamilton_session_fill
+                                       hamilton_session_relabel
                                        hamilton_report
                                        CLI11::CLI11 Threads::Threads)
 hamilton_set_warnings(hamilton)

@@ -3,7 +3,9 @@
 // (when it has a skeleton.toml), each with its default options, and record the time of each stage
 // in DIR/results/timing.toml for `hamilton evaluate`; then the HTML report (app/cmd_report.cpp).
 // Gap filling follows session.toml's [fill] (app/session_fill.h): reconstruct fills what its steps
-// can, and a `model` step fills after solve.
+// can, and a `model` step fills after solve. With a skeleton, the stretches the labeller left
+// unlabelled or unsure are labelled from the solved pose after solve (app/session_relabel.h) and
+// the take solved again when one took a label.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include "app/commands.h"
 #include "app/fill_summary.h"
 #include "app/session_fill.h"
+#include "app/session_relabel.h"
 #include "app/session_subject.h"
 #include "calib/calibrate_rig.h"
 #include "calib/session_corners.h"
@@ -31,8 +34,9 @@ namespace {
 
 struct RunArgs {
   fs::path dir;
-  bool keep_rig = false;   // use an existing rig.toml instead of calibrating
-  bool no_report = false;  // skip results/report/index.html
+  bool keep_rig = false;            // use an existing rig.toml instead of calibrating
+  bool no_report = false;           // skip results/report/index.html
+  bool no_model_labelling = false;  // skip the labelling from the solved pose
 };
 
 double Calibrate(const fs::path& dir) {
@@ -175,6 +179,24 @@ std::optional<double> SolveSubjects(const fs::path& dir, const SessionConfig& se
   return total;
 }
 
+// The labelling from the solved pose (app/session_relabel.h); the seconds it took, and in
+// *changed whether a stretch took a label.
+double ModelLabellingStep(const fs::path& dir, const GapFillOptions& fill, bool* changed) {
+  const auto start = std::chrono::steady_clock::now();
+  const SessionRelabelSummary s = RelabelSessionFromModel(dir, fill);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const ModelLabellingSummary& l = s.labelling;
+  std::printf(
+      "labels       from the solved pose (%d rounds, %d frames, %.3f mm RMS): %d of %d stretches "
+      "took a label (%d unlabelled tracks, %d relabelled, %d confirmed; %ld samples), %d beyond "
+      "the gate, %d unsure, %.2f s -> results/{markers.c3d,markers.trc,labels.csv}\n",
+      s.rounds, s.solved_frames, s.marker_rmse_mm, l.labelled + l.relabelled + l.kept, l.candidates,
+      l.labelled, l.relabelled, l.kept, l.samples, l.outside_gate, l.ambiguous, seconds);
+  *changed = s.Changed();
+  return seconds;
+}
+
 // The model step of [fill] after solve (app/session_fill.h); prints every fill of the take.
 void ModelFillStep(const fs::path& dir, const SessionConfig& session, const GapFillOptions& fill) {
   if (!session.subjects.empty() || !fs::exists(SessionPaths(dir).skeleton_toml())) {
@@ -245,6 +267,12 @@ void Run(const RunArgs& args) {
   } else {
     std::printf("solve        skipped: no skeleton.toml\n");
   }
+  bool relabelled = false;
+  if (timing.solve_s && !args.no_model_labelling && fs::exists(paths.markers_c3d()))
+    *timing.reconstruct_s += ModelLabellingStep(args.dir, fill, &relabelled);
+  if (relabelled)
+    *timing.solve_s +=
+        session.subjects.empty() ? Solve(args.dir) : SolveSubjects(args.dir, session).value_or(0.0);
   if (HasModelStep(fill)) ModelFillStep(args.dir, session, fill);
   WriteTiming(paths.results() / "timing.toml", timing);
   const double processing = timing.reconstruct_s.value_or(0) + timing.solve_s.value_or(0);
@@ -269,6 +297,9 @@ void RegisterRun(CLI::App& app) {
   cmd->add_flag("--keep-rig", args->keep_rig,
                 "use the session's rig.toml when there is one instead of calibrating again");
   cmd->add_flag("--no-report", args->no_report, "do not write results/report/index.html");
+  cmd->add_flag("--no-model-labelling", args->no_model_labelling,
+                "do not label the unlabelled and unsure stretches from the solved pose after\n"
+                "solve (docs/model_labelling.md)");
   cmd->callback([args] { Run(*args); });
 }
 

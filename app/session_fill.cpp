@@ -59,8 +59,10 @@ void RemoveFills(const std::vector<FillRecord>& fills, const fs::path& fills_pat
   }
 }
 
-// reconstruction.toml's fill counts and coverage, when the file exists.
-void UpdateFigures(const fs::path& path, const MarkerTrajectories& t, const GapFillSummary& s) {
+}  // namespace
+
+void UpdateReconstructionFillFigures(const fs::path& path, const MarkerTrajectories& t,
+                                     const GapFillSummary& s) {
   if (!fs::exists(path)) return;
   ReconstructionFigures figures = ReadReconstructionToml(path);
   figures.gaps_filled = s.gaps_filled;
@@ -70,8 +72,6 @@ void UpdateFigures(const fs::path& path, const MarkerTrajectories& t, const GapF
   figures.coverage = t.residuals.empty() ? 0.0 : static_cast<double>(valid) / t.residuals.size();
   WriteReconstructionToml(path, figures);
 }
-
-}  // namespace
 
 SessionModelFillSummary FillSessionGapsWithModel(const fs::path& dir, const GapFillOptions& options,
                                                  const SolveProgress& progress) {
@@ -92,7 +92,7 @@ SessionModelFillSummary FillSessionGapsWithModel(const fs::path& dir, const GapF
   WriteC3dTrajectories(paths.markers_c3d(), t);
   WriteTrc(paths.markers_trc(), t);
   WriteFillsCsv(paths.fills_csv(), summary.gap_fill.fills);
-  UpdateFigures(paths.results() / "reconstruction.toml", t, summary.gap_fill);
+  UpdateReconstructionFillFigures(paths.results() / "reconstruction.toml", t, summary.gap_fill);
   return summary;
 }
 

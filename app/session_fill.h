@@ -31,6 +31,11 @@ GapFillOptions SessionGapFillOptions(const SessionConfig& session,
 // True when a step of `options` is the model's.
 bool HasModelStep(const GapFillOptions& options);
 
+// results/reconstruction.toml's fill counts and coverage after `t` was filled again (`s`), when
+// the file exists.
+void UpdateReconstructionFillFigures(const std::filesystem::path& path, const MarkerTrajectories& t,
+                                     const GapFillSummary& s);
+
 struct SessionModelFillSummary {
   GapFillSummary gap_fill;  // every fill of the take (the first pass's recomputed)
   int first_pass_runs = 0;  // rows of fills.csv taken out before filling again

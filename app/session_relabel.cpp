@@ -1,0 +1,137 @@
+#include "app/session_relabel.h"
+
+#include <algorithm>
+
+#include "app/session_fill.h"
+#include "core/error.h"
+#include "core/io/c3d.h"
+#include "core/io/fills_csv.h"
+#include "core/io/labels_csv.h"
+#include "core/io/text_io.h"
+#include "core/io/trc.h"
+#include "core/session.h"
+#include "core/subjects.h"
+#include "solve/model_fill.h"
+
+namespace hamilton {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void AddSolve(const ModelPositions& model, int subject, SessionRelabelSummary* s) {
+  s->subjects = std::max(s->subjects, subject + 1);
+  if (subject > 0) return;
+  s->solved_frames = model.solve.solved_frames;
+  s->marker_rmse_mm = model.solve.marker_rmse_mm;
+}
+
+void AddRound(const ModelLabellingSummary& round, ModelLabellingSummary* total) {
+  if (total->candidates == 0) total->candidates = round.candidates;
+  total->labelled += round.labelled;
+  total->relabelled += round.relabelled;
+  total->kept += round.kept;
+  total->samples += round.samples;
+  total->outside_gate = round.outside_gate;
+  total->ambiguous = round.ambiguous;
+}
+
+// Every marker's predicted position (missing where no skeleton knows it): one skeleton.toml, or
+// each [[subject]]'s skeleton file on its own columns (labels without their prefix).
+MarkerTrajectories Predictions(const SessionPaths& paths, const SessionConfig& session,
+                               const MarkerTrajectories& measured, const SolveProgress& progress,
+                               SessionRelabelSummary* s) {
+  if (session.subjects.empty()) {
+    CheckInput(fs::exists(paths.skeleton_toml()), paths.skeleton_toml().string(), "",
+               "labelling from the model needs the subject's skeleton.toml");
+    ModelPositions model = SolveModelPositions(paths.skeleton_toml(), measured, progress);
+    AddSolve(model, 0, s);
+    return std::move(model.positions);
+  }
+  MarkerTrajectories predictions = measured;
+  predictions.Resize(measured.num_frames);
+  int solved = 0;
+  for (const SessionSubject& subject : session.subjects) {
+    if (!fs::exists(paths.subject_skeleton(subject))) continue;
+    std::vector<int> columns;
+    for (int m = 0; m < measured.num_markers(); ++m)
+      if (HasSubjectPrefix(measured.labels[m], subject.prefix)) columns.push_back(m);
+    const ModelPositions model =
+        SolveModelPositions(paths.subject_skeleton(subject),
+                            SelectSubjectUnprefixed(measured, subject.prefix), progress);
+    AddSolve(model, solved++, s);
+    for (int f = 0; f < measured.num_frames; ++f)
+      for (size_t i = 0; i < columns.size(); ++i)
+        if (model.positions.Valid(f, static_cast<int>(i)))
+          predictions.Set(f, columns[i], model.positions.At(f, static_cast<int>(i)), 0.0f);
+  }
+  CheckInput(solved > 0, paths.session_toml().string(), "[[subject]]",
+             "labelling from the model needs a subject's skeleton file");
+  return predictions;
+}
+
+// results/unlabelled.c3d, or no columns when there is none.
+MarkerTrajectories ReadUnlabelled(const SessionPaths& paths, const MarkerTrajectories& markers) {
+  MarkerTrajectories unlabelled;
+  unlabelled.rate_hz = markers.rate_hz;
+  unlabelled.num_frames = markers.num_frames;
+  if (!fs::exists(paths.unlabelled_c3d())) return unlabelled;
+  unlabelled = ReadC3dTrajectories(paths.unlabelled_c3d());
+  CheckInput(unlabelled.num_frames == markers.num_frames, paths.unlabelled_c3d().string(), "",
+             "has " + std::to_string(unlabelled.num_frames) + " frames, the markers " +
+                 std::to_string(markers.num_frames) + " (reconstruct again)");
+  unlabelled.first_frame = markers.first_frame;
+  return unlabelled;
+}
+
+void WriteResults(const SessionPaths& paths, const MarkerTrajectories& markers,
+                  const MarkerTrajectories& unlabelled, const std::vector<LabelRecord>& labels,
+                  const GapFillSummary& fill) {
+  WriteC3dTrajectories(paths.markers_c3d(), markers);
+  WriteTrc(paths.markers_trc(), markers);
+  WriteFillsCsv(paths.fills_csv(), fill.fills);
+  WriteLabelsCsv(paths.labels_csv(), labels);
+  if (unlabelled.num_markers() > 0)
+    WriteC3dTrajectories(paths.unlabelled_c3d(), unlabelled);
+  else
+    fs::remove(paths.unlabelled_c3d());
+  UpdateReconstructionFillFigures(paths.results() / "reconstruction.toml", markers, fill);
+}
+
+}  // namespace
+
+std::string SessionRelabelOptions::Check() const {
+  if (max_rounds < 1) return "max_rounds must be at least 1";
+  return labelling.Check();
+}
+
+SessionRelabelSummary RelabelSessionFromModel(const fs::path& dir, const GapFillOptions& fill,
+                                              const SessionRelabelOptions& options,
+                                              const SolveProgress& progress) {
+  const std::string problem = options.Check();
+  CheckArgument(problem.empty(), "SessionRelabelOptions: " + problem);
+  const SessionPaths paths(dir);
+  const SessionConfig session = ReadSessionToml(paths.session_toml());
+  CheckInput(fs::exists(paths.markers_c3d()), paths.markers_c3d().string(), "",
+             "no markers to label (run hamilton reconstruct first)");
+  MarkerTrajectories markers = ReadC3dTrajectories(paths.markers_c3d());
+  RemoveFilledSamples(&markers);
+  MarkerTrajectories unlabelled = ReadUnlabelled(paths, markers);
+  std::vector<LabelRecord> labels = fs::exists(paths.labels_csv())
+                                        ? ReadLabelsCsv(paths.labels_csv())
+                                        : std::vector<LabelRecord>{};
+  SessionRelabelSummary summary;
+  while (summary.rounds < options.max_rounds) {
+    ++summary.rounds;
+    const MarkerTrajectories predictions = Predictions(paths, session, markers, progress, &summary);
+    const ModelLabellingSummary round =
+        LabelFromModel(predictions, options.labelling, &markers, &unlabelled, &labels);
+    AddRound(round, &summary.labelling);
+    if (round.labelled + round.relabelled == 0) break;
+  }
+  summary.gap_fill = FillGaps(&markers, fill);
+  WriteResults(paths, markers, unlabelled, labels, summary.gap_fill);
+  return summary;
+}
+
+}  // namespace hamilton
