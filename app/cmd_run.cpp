@@ -190,9 +190,11 @@ double ModelLabellingStep(const fs::path& dir, const GapFillOptions& fill, bool*
   std::printf(
       "labels       from the solved pose (%d rounds, %d frames, %.3f mm RMS): %d of %d stretches "
       "took a label (%d unlabelled tracks, %d relabelled, %d confirmed; %ld samples), %d beyond "
-      "the gate, %d unsure, %.2f s -> results/{markers.c3d,markers.trc,labels.csv}\n",
+      "the gate, %d unsure; %d of %d exchanges kept; %.2f s -> "
+      "results/{markers.c3d,markers.trc,labels.csv}\n",
       s.rounds, s.solved_frames, s.marker_rmse_mm, l.labelled + l.relabelled + l.kept, l.candidates,
-      l.labelled, l.relabelled, l.kept, l.samples, l.outside_gate, l.ambiguous, seconds);
+      l.labelled, l.relabelled, l.kept, l.samples, l.outside_gate, l.ambiguous, s.swaps_repaired,
+      s.swap_hypotheses, seconds);
   *changed = s.Changed();
   return seconds;
 }

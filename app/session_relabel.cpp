@@ -70,6 +70,32 @@ MarkerTrajectories Predictions(const SessionPaths& paths, const SessionConfig& s
   return predictions;
 }
 
+// The exchanges the model finds (reconstruct/model_swap_check.h), each tested by one IK of the
+// exchanged take; returns the predictions of the take as it is then.
+MarkerTrajectories RepairSwapsFromModel(const SessionPaths& paths, const SessionConfig& session,
+                                        const ModelSwapOptions& options,
+                                        MarkerTrajectories predictions,
+                                        const SolveProgress& progress, MarkerTrajectories* markers,
+                                        std::vector<LabelRecord>* labels,
+                                        SessionRelabelSummary* s) {
+  std::vector<SwapRepair> kept;
+  for (const SwapHypothesis& h : FindSwapHypotheses(*markers, predictions, options)) {
+    MarkerTrajectories trial = *markers;
+    const SwapRepair& e = h.exchange;
+    ExchangeColumns(e.label_a, e.label_b, e.first_frame, e.last_frame, &trial);
+    SessionRelabelSummary scratch;
+    MarkerTrajectories trial_predictions = Predictions(paths, session, trial, progress, &scratch);
+    ++s->swap_hypotheses;
+    if (!(PairRms(trial, trial_predictions, e) < options.improvement * h.rms_m)) continue;
+    *markers = std::move(trial);
+    predictions = std::move(trial_predictions);
+    kept.push_back(e);
+  }
+  s->swaps_repaired += static_cast<int>(kept.size());
+  ApplyExchangesToRecords(kept, markers->labels, labels);
+  return predictions;
+}
+
 // results/unlabelled.c3d, or no columns when there is none.
 MarkerTrajectories ReadUnlabelled(const SessionPaths& paths, const MarkerTrajectories& markers) {
   MarkerTrajectories unlabelled;
@@ -102,7 +128,8 @@ void WriteResults(const SessionPaths& paths, const MarkerTrajectories& markers,
 
 std::string SessionRelabelOptions::Check() const {
   if (max_rounds < 1) return "max_rounds must be at least 1";
-  return labelling.Check();
+  const std::string problem = swaps.Check();
+  return problem.empty() ? labelling.Check() : problem;
 }
 
 SessionRelabelSummary RelabelSessionFromModel(const fs::path& dir, const GapFillOptions& fill,
@@ -123,7 +150,10 @@ SessionRelabelSummary RelabelSessionFromModel(const fs::path& dir, const GapFill
   SessionRelabelSummary summary;
   while (summary.rounds < options.max_rounds) {
     ++summary.rounds;
-    const MarkerTrajectories predictions = Predictions(paths, session, markers, progress, &summary);
+    MarkerTrajectories predictions = Predictions(paths, session, markers, progress, &summary);
+    if (summary.rounds == 1)
+      predictions = RepairSwapsFromModel(paths, session, options.swaps, std::move(predictions),
+                                         progress, &markers, &labels, &summary);
     const ModelLabellingSummary round =
         LabelFromModel(predictions, options.labelling, &markers, &unlabelled, &labels);
     AddRound(round, &summary.labelling);

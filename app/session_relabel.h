@@ -12,6 +12,9 @@
 //      (reconstruct/model_labelling.h);
 //      1 and 2 again, up to max_rounds, while stretches take labels: a segment's first returning
 //      markers labelled pin its pose, so that the others' predictions are closer the next time;
+//      before the first labelling, pairs of labels that came back together and misfit the
+//      predictions are exchanged when the IK of the exchanged take fits them clearly better
+//      (reconstruct/model_swap_check.h: a swap the rigidity test cannot see);
 //   3. the gaps filled again with the session's [fill] steps but `model` (which `hamilton run`
 //      runs after this, app/session_fill.h), and results/markers.c3d, markers.trc, fills.csv,
 //      labels.csv, unlabelled.c3d and reconstruction.toml's fill figures rewritten (atomically).
@@ -22,12 +25,14 @@
 
 #include "reconstruct/gap_fill.h"
 #include "reconstruct/model_labelling.h"
+#include "reconstruct/model_swap_check.h"
 #include "solve/solve_take.h"
 
 namespace hamilton {
 
 struct SessionRelabelOptions {
   ModelLabellingOptions labelling;
+  ModelSwapOptions swaps;
   int max_rounds = 3;  // solve-and-label rounds at most (each one IK of the take)
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
@@ -38,11 +43,13 @@ struct SessionRelabelSummary {
   // ambiguous of the last.
   ModelLabellingSummary labelling;
   int rounds = 0;
+  int swap_hypotheses = 0;      // exchanges tested (one IK each)
+  int swaps_repaired = 0;       // exchanges kept
   int subjects = 0;             // skeletons that predicted
   int solved_frames = 0;        // frames the IK solved (the first subject's, last round)
   double marker_rmse_mm = 0.0;  // its marker residual
   GapFillSummary gap_fill;      // the gaps filled again
-  bool Changed() const { return labelling.labelled + labelling.relabelled > 0; }
+  bool Changed() const { return labelling.labelled + labelling.relabelled + swaps_repaired > 0; }
 };
 
 // The steps above on the session `dir`; `fill` is SessionGapFillOptions's. InputError naming the

@@ -11,4 +11,4 @@ target_link_libraries(app_cli_two_subjects_test PRIVATE hamilton_synthetic)
 # The session's gap filling is a library of the program (app/session_fill.h).
 target_link_libraries(app_session_fill_test PRIVATE hamilton_session_fill hamilton_synthetic)
 # The labelling from the solved pose likewise (app/session_relabel.h).
-target_link_libraries(app_session_relabel_test PRIVATE hamilton_session_relabel)
+target_link_libraries(app_session_relabel_test PRIVATE hamilton_session_relabel hamilton_synthetic)

@@ -1,8 +1,6 @@
-// Labelling from the solved pose in a session (app/session_relabel.h): a walk whose left foot
-// (all three of its markers) is hidden for a second comes back as unlabelled tracks; the take
-// solved from the labelled markers predicts where the foot's markers are, and each track takes
-// its marker's label; a spurious track beside the foot takes none. With two subjects, each
-// subject's skeleton labels its own points.
+// Labelling from the solved pose in a session (app/session_relabel.h), on a synthetic walk whose
+// markers are hidden and come back as reconstruct leaves them: exchanged, or as unlabelled
+// tracks beside a spurious one. With two subjects, each subject's skeleton labels its own points.
 #include "app/session_relabel.h"
 
 #include <filesystem>
@@ -26,8 +24,6 @@ using testing::LabelIndex;
 
 constexpr int kFrames = 240;  // 2 s at 120 Hz
 constexpr int kHiddenFrom = 60, kBackAt = 180;
-
-const std::vector<std::string> kFoot = {"LHEE", "LTOE", "LMT5"};
 
 void Hide(MarkerTrajectories* t, int m, int first, int last) {
   for (int f = first; f <= last; ++f) t->Set(f, m, Eigen::Vector3d::Constant(NAN), -1.0f);
@@ -89,22 +85,32 @@ void ExpectReturned(const MarkerTrajectories& out, const MarkerTrajectories& mea
   EXPECT_FALSE(out.Valid(kBackAt - 1, m)) << label;  // no fill asked for
 }
 
-TEST(SessionRelabel, ReturningFootTakesItsLabelsGhostDoesNot) {
+// The right forearm hidden for a second (frames 60..179), as on the hard preset with segment
+// occlusions: its two wrist markers come back labelled but exchanged (the rigidity test cannot
+// see it with the forearm marker missing), the forearm marker comes back unlabelled, and a
+// spurious track runs 7 cm from it. The exchange test puts the wrists right, the forearm marker
+// takes its label from the pose they pin, the spurious track takes none.
+TEST(SessionRelabel, ReturningForearmPutRightGhostNotTaken) {
   const testing::SyntheticWalk walk = testing::MakeSyntheticWalk(kFrames, 120.0, 0.0005, 11);
-  std::vector<int> foot;
-  for (const std::string& name : kFoot) foot.push_back(LabelIndex(walk.measured, name));
-  Take take = HideAndReturn(walk.measured, foot);
-  // A spurious track 7 cm above the heel's true path.
-  const int ghost = take.unlabelled.num_markers();
-  take.unlabelled.labels.push_back("U_ghost");
-  MarkerTrajectories grown = take.unlabelled;
-  grown.Resize(kFrames);
-  for (int f = 0; f < kFrames; ++f)
-    for (int u = 0; u < ghost; ++u)
-      if (take.unlabelled.Valid(f, u)) grown.Set(f, u, take.unlabelled.At(f, u), 0.0005f, 3);
-  for (int f = kBackAt; f < kFrames; ++f)
-    grown.Set(f, ghost, walk.truth.At(f, foot[0]) + Eigen::Vector3d(0, 0, 0.07), 0.0005f, 3);
-  take.unlabelled = grown;
+  const int frm = LabelIndex(walk.measured, "RFRM"), wra = LabelIndex(walk.measured, "RWRA"),
+            wrb = LabelIndex(walk.measured, "RWRB");
+  Take take = HideAndReturn(walk.measured, {frm, wra, wrb});
+  for (int f = kBackAt; f < kFrames; ++f) {  // the wrists back, exchanged
+    take.markers.Set(f, wra, walk.measured.At(f, wrb), 0.0005f, 3);
+    take.markers.Set(f, wrb, walk.measured.At(f, wra), 0.0005f, 3);
+  }
+  take.labels.push_back({"RWRA", kBackAt, kFrames - 1, 0.99, {}});
+  take.labels.push_back({"RWRB", kBackAt, kFrames - 1, 0.99, {}});
+  // Unlabelled: RFRM (U001) and the spurious track (U002).
+  MarkerTrajectories unlabelled;
+  unlabelled.rate_hz = 120.0;
+  unlabelled.labels = {"U001", "U002"};
+  unlabelled.Resize(kFrames);
+  for (int f = kBackAt; f < kFrames; ++f) {
+    unlabelled.Set(f, 0, walk.measured.At(f, frm), 0.0005f, 3);
+    unlabelled.Set(f, 1, walk.truth.At(f, frm) + Eigen::Vector3d(0, 0, 0.07), 0.0005f, 3);
+  }
+  take.unlabelled = unlabelled;
   const fs::path dir = testing::TempDir();
   WriteTake(dir, Session(), take);
   WriteSkeletonToml(dir / "skeleton.toml", walk.humanoid.skeleton);
@@ -112,25 +118,24 @@ TEST(SessionRelabel, ReturningFootTakesItsLabelsGhostDoesNot) {
   const SessionRelabelSummary s = RelabelSessionFromModel(dir, {});
   EXPECT_EQ(s.subjects, 1);
   EXPECT_EQ(s.solved_frames, kFrames);
-  EXPECT_EQ(s.labelling.candidates, 4);
-  EXPECT_EQ(s.labelling.labelled, 3);
+  EXPECT_EQ(s.swaps_repaired, 1);
+  EXPECT_EQ(s.labelling.labelled, 1);
   EXPECT_TRUE(s.Changed());
   const MarkerTrajectories out = ReadC3dTrajectories(dir / "results" / "markers.c3d");
-  for (const std::string& name : kFoot) ExpectReturned(out, walk.measured, name);
-  const std::vector<LabelRecord> labels = ReadLabelsCsv(dir / "results" / "labels.csv");
-  int model_labelled = 0;
-  for (const LabelRecord& r : labels) {
+  for (const char* name : {"RFRM", "RWRA", "RWRB"}) ExpectReturned(out, walk.measured, name);
+  int model_labelled = 0, swap_repaired = 0;
+  for (const LabelRecord& r : ReadLabelsCsv(dir / "results" / "labels.csv")) {
     if (!r.HasFlag(kModelLabelledFlag)) continue;
     ++model_labelled;
-    EXPECT_NE(std::find(kFoot.begin(), kFoot.end(), r.marker), kFoot.end()) << r.marker;
-    EXPECT_EQ(r.first_frame, kBackAt);
-    EXPECT_EQ(r.last_frame, kFrames - 1);
-    EXPECT_GE(r.confidence, 0.5);
+    swap_repaired += r.HasFlag(kSwapRepairedFlag) ? 1 : 0;
+    EXPECT_EQ(r.first_frame, kBackAt) << r.marker;
+    EXPECT_EQ(r.last_frame, kFrames - 1) << r.marker;
   }
   EXPECT_EQ(model_labelled, 3);
+  EXPECT_EQ(swap_repaired, 2);
   const MarkerTrajectories left = ReadC3dTrajectories(dir / "results" / "unlabelled.c3d");
   ASSERT_EQ(left.num_markers(), 1);
-  EXPECT_EQ(left.labels[0], "U_ghost");
+  EXPECT_EQ(left.labels[0], "U002");
 }
 
 TEST(SessionRelabel, EachSubjectLabelsItsOwnPoints) {
