@@ -122,7 +122,7 @@ void ReturningRows(const ReturningEvaluation& e,
           " fully back in " + std::to_string(e.window_frames) + " frames");
   row("returning coverage / label accuracy",
       Fixed(100.0 * e.coverage, 2) + " % / " + Fixed(100.0 * e.label_accuracy, 3) + " %");
-  row("returning samples taken by another label", std::to_string(e.taken_by_other_label));
+  row("returning samples under another label", std::to_string(e.taken_by_other_label));
 }
 
 }  // namespace hamilton

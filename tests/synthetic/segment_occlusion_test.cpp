@@ -62,7 +62,9 @@ TEST(SegmentOcclusion, NoCameraSeesTheSegmentOverItsFrames) {
     int seen_before = 0, seen_after = 0;
     for (int f = 0; f < session.capture.num_frames; ++f) {
       const int cameras = session.capture.cameras_seeing[static_cast<size_t>(f) * n + b.marker];
-      if (f >= b.first_frame && f <= b.last_frame) EXPECT_EQ(cameras, 0) << f;
+      if (f >= b.first_frame && f <= b.last_frame) {
+        EXPECT_EQ(cameras, 0) << f;
+      }
       if (f < b.first_frame) seen_before += cameras >= 2;
       if (f > b.last_frame) seen_after += cameras >= 2;
     }
