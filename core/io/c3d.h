@@ -183,6 +183,15 @@ MarkerTrajectories C3dToTrajectories(const C3dFile& file);
 // than 65535 frames are written as current writers do (header frame fields saturate, POINT:FRAMES
 // as a float, TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD as two 16-bit words).
 C3dFile C3dFromTrajectories(const MarkerTrajectories& trajectories);
+// The largest residual, in mm, of the trajectories' valid samples (0 when none), from which
+// C3dFromTrajectories sets POINT:SCALE. Throws std::invalid_argument for a valid sample that is
+// not finite.
+float C3dMaxResidualMm(const MarkerTrajectories& trajectories);
+// C3dFromTrajectories's file without its samples, for `num_frames` frames of the trajectories'
+// labels, rate and first frame (their samples are not read) whose largest valid residual is
+// max_residual_mm: what a streaming writer that knows the take's count writes before the frames.
+C3dFile C3dMetadataFromTrajectories(const MarkerTrajectories& trajectories, int num_frames,
+                                    float max_residual_mm);
 
 // Metres per unit of POINT:UNITS ("mm", "cm" or "m"); InputError for other units.
 double C3dPointMetresPerUnit(const C3dFile& file);

@@ -86,7 +86,7 @@ MarkerTrajectories C3dToTrajectories(const C3dFile& file) {
   return t;
 }
 
-C3dFile C3dFromTrajectories(const MarkerTrajectories& t) {
+float C3dMaxResidualMm(const MarkerTrajectories& t) {
   CheckTrajectories(t);
   float max_residual_mm = 0.0f;
   const size_t n = t.positions.size();
@@ -99,24 +99,20 @@ C3dFile C3dFromTrajectories(const MarkerTrajectories& t) {
       throw std::invalid_argument("C3D: a residual that is not finite");
     max_residual_mm = std::max(max_residual_mm, t.residuals[i] * 1000.0f);
   }
+  return max_residual_mm;
+}
+
+C3dFile C3dMetadataFromTrajectories(const MarkerTrajectories& t, int num_frames,
+                                    float max_residual_mm) {
+  CheckTrajectories(t);
+  CheckArgument(num_frames >= 0, "C3dMetadataFromTrajectories: negative frame count");
   C3dFile file;
   file.processor = C3dProcessor::kIntel;
   file.scale = -std::max(0.01f, max_residual_mm / 255.0f);
   file.frame_rate_hz = static_cast<float>(t.rate_hz);
   file.first_frame = t.first_frame + 1;
-  file.num_frames = t.num_frames;
+  file.num_frames = num_frames;
   file.num_points = t.num_markers();
-  file.points.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    C3dPoint& p = file.points[i];
-    if (!(t.residuals[i] >= 0.0f)) continue;  // missing: zeros, residual -1
-    const Eigen::Vector3d mm = t.positions[i] * 1000.0;
-    p.x = static_cast<float>(mm.x());
-    p.y = static_cast<float>(mm.y());
-    p.z = static_cast<float>(mm.z());
-    p.residual = t.residuals[i] * 1000.0f;
-    p.camera_mask = static_cast<uint8_t>(t.camera_masks[i] & 0x7F);
-  }
   const auto u16 = [](long long v) {
     return static_cast<int16_t>(static_cast<uint16_t>(std::clamp<long long>(v, 0, 0xFFFF)));
   };
@@ -133,6 +129,23 @@ C3dFile C3dFromTrajectories(const MarkerTrajectories& t) {
   file.Set("ANALOG", C3dParameter::Floats("RATE", {file.frame_rate_hz}));
   file.Set("MANUFACTURER", C3dParameter::Strings("COMPANY", {"Hamilton"}, true));
   file.Set("MANUFACTURER", C3dParameter::Strings("SOFTWARE", {"hamilton"}, true));
+  return file;
+}
+
+C3dFile C3dFromTrajectories(const MarkerTrajectories& t) {
+  C3dFile file = C3dMetadataFromTrajectories(t, t.num_frames, C3dMaxResidualMm(t));
+  const size_t n = t.positions.size();
+  file.points.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    C3dPoint& p = file.points[i];
+    if (!(t.residuals[i] >= 0.0f)) continue;  // missing: zeros, residual -1
+    const Eigen::Vector3d mm = t.positions[i] * 1000.0;
+    p.x = static_cast<float>(mm.x());
+    p.y = static_cast<float>(mm.y());
+    p.z = static_cast<float>(mm.z());
+    p.residual = t.residuals[i] * 1000.0f;
+    p.camera_mask = static_cast<uint8_t>(t.camera_masks[i] & 0x7F);
+  }
   return file;
 }
 

@@ -497,10 +497,10 @@ void EncodeFrameData(const C3dFile& file, uint8_t* out) {
   }
 }
 
-std::vector<uint8_t> SerializeHeaderAndParameters(const C3dFile& file) {
+std::vector<uint8_t> SerializeHeaderAndParameters(const C3dFile& file, bool patchable) {
   CheckArgument(file.trailing_data.empty() && file.num_analog_channels == 0,
                 "C3D: a streamed file holds points only");
-  const C3dFile meta = Metadata(file, /*long_frames=*/true);
+  const C3dFile meta = Metadata(file, /*long_frames=*/patchable);
   const size_t parameter_bytes = c3d_internal::ParameterSectionSize(meta);
   const int data_start_block = static_cast<int>(2 + parameter_bytes / kBlockSize);
   std::vector<uint8_t> bytes;

@@ -231,10 +231,11 @@ size_t ParameterSectionSize(const C3dFile& file);
 // Throws std::invalid_argument for a value that cannot be stored.
 void EncodeFrameData(const C3dFile& file, uint8_t* out);
 // The header and the parameter section of a points-only file (no analog, no trailing data) for
-// file.num_frames frames, with the frame count always in TRIAL:ACTUAL_*_FIELD and POINT:FRAMES (a
-// float) as well as the header, so that the section's size does not depend on the count: a
-// streaming writer writes it first and patches it in place at the end (core/io/c3d_stream.h).
-std::vector<uint8_t> SerializeHeaderAndParameters(const C3dFile& file);
+// file.num_frames frames. `patchable`: with the frame count always in TRIAL:ACTUAL_*_FIELD and
+// POINT:FRAMES (a float) as well as the header, so that the section's size does not depend on the
+// count: a streaming writer writes it first and patches it in place at the end
+// (core/io/c3d_stream.h). Otherwise SerializeC3d's bytes before the frames.
+std::vector<uint8_t> SerializeHeaderAndParameters(const C3dFile& file, bool patchable = true);
 
 // Where a file's frames lie, for a streaming reader.
 struct C3dDataLayout {

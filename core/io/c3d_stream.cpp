@@ -21,6 +21,15 @@ void WriteBytes(std::ostream& out, const std::vector<uint8_t>& bytes) {
 
 size_t FrameBytes(const C3dFile& file) { return static_cast<size_t>(file.num_points) * 16; }
 
+// Encodes the frames of `chunk` with residuals in steps of |scale| and writes them to `out`.
+void WriteFrames(const MarkerTrajectories& chunk, float scale, std::ostream& out) {
+  C3dFile frames = C3dFromTrajectories(chunk);
+  frames.scale = scale;  // the residual words in the file's steps
+  std::vector<uint8_t> bytes(FrameBytes(frames) * static_cast<size_t>(frames.num_frames));
+  c3d_internal::EncodeFrameData(frames, bytes.data());
+  WriteBytes(out, bytes);
+}
+
 }  // namespace
 
 std::string C3dStreamOptions::Check() const {
@@ -51,11 +60,7 @@ C3dStreamWriter::C3dStreamWriter(const std::filesystem::path& path,
 void C3dStreamWriter::Append(const MarkerTrajectories& chunk) {
   CheckArgument(!finished_, "C3dStreamWriter: Append after Finish");
   CheckArgument(chunk.labels == labels_, "C3dStreamWriter: the chunk's labels differ");
-  C3dFile frames = C3dFromTrajectories(chunk);
-  frames.scale = meta_.scale;  // the residual words in the file's steps
-  std::vector<uint8_t> bytes(FrameBytes(frames) * static_cast<size_t>(frames.num_frames));
-  c3d_internal::EncodeFrameData(frames, bytes.data());
-  WriteBytes(file_.stream(), bytes);
+  WriteFrames(chunk, meta_.scale, file_.stream());
   frames_ += chunk.num_frames;
 }
 
@@ -70,6 +75,29 @@ void C3dStreamWriter::Finish() {
   CheckArgument(header.size() == header_bytes_, "C3dStreamWriter: the header changed size");
   file_.stream().seekp(0);
   WriteBytes(file_.stream(), header);
+  file_.Commit();
+}
+
+C3dCountedWriter::C3dCountedWriter(const std::filesystem::path& path, C3dFile metadata)
+    : file_(path, /*binary=*/true), meta_(std::move(metadata)), labels_(meta_.PointLabels()) {
+  CheckArgument(meta_.points.empty() && meta_.analog.empty(),
+                "C3dCountedWriter: the metadata holds samples");
+  WriteBytes(file_.stream(), c3d_internal::SerializeHeaderAndParameters(meta_, false));
+}
+
+void C3dCountedWriter::Append(const MarkerTrajectories& chunk) {
+  CheckArgument(chunk.labels == labels_, "C3dCountedWriter: the chunk's labels differ");
+  CheckArgument(chunk.num_frames <= meta_.num_frames - frames_,
+                "C3dCountedWriter: more frames than the file's count");
+  WriteFrames(chunk, meta_.scale, file_.stream());
+  frames_ += chunk.num_frames;
+}
+
+void C3dCountedWriter::Finish() {
+  CheckArgument(frames_ == meta_.num_frames, "C3dCountedWriter: fewer frames than the count");
+  const size_t data_bytes = FrameBytes(meta_) * static_cast<size_t>(frames_);
+  WriteBytes(file_.stream(),
+             std::vector<uint8_t>((kBlockSize - data_bytes % kBlockSize) % kBlockSize, 0));
   file_.Commit();
 }
 

@@ -61,6 +61,31 @@ class C3dStreamWriter {
   bool finished_ = false;
 };
 
+// C3dCountedWriter writes, a chunk of frames at a time, the very bytes WriteC3d writes of a
+// points-only file whose frame count and POINT:SCALE are known before its first frame: a take's
+// second pass, after a first pass counted its frames and found its largest residual (solved.c3d of
+// solve/solve_lab_file.h). Through a temporary file beside the target, as C3dStreamWriter.
+class C3dCountedWriter {
+ public:
+  // `metadata`: the file without samples (num_frames, num_points, scale and parameters set, e.g.
+  // by C3dMetadataFromTrajectories; no analog channels, no trailing data). Throws
+  // std::invalid_argument for such a file, std::runtime_error when the file cannot be opened.
+  C3dCountedWriter(const std::filesystem::path& path, C3dFile metadata);
+  // Appends every frame of `chunk` (its labels the file's POINT:LABELS), its residuals in the
+  // file's POINT:SCALE. Throws std::invalid_argument past the file's frame count.
+  void Append(const MarkerTrajectories& chunk);
+  // Pads the last block and renames the file over the target. Throws std::invalid_argument when
+  // fewer frames than the count were appended, std::runtime_error on I/O failure.
+  void Finish();
+  int frames_written() const { return frames_; }
+
+ private:
+  AtomicFileStream file_;
+  C3dFile meta_;
+  std::vector<std::string> labels_;
+  int frames_ = 0;
+};
+
 class C3dStreamReader {
  public:
   // Reads the header and parameters; throws InputError naming the file and the byte on bad input.

@@ -1,6 +1,7 @@
 // C3dStreamWriter and C3dStreamReader: chunked writes read back by the whole-file reader, the
 // frame count patched into the header (also past 65535 frames), temporary file + rename, and
 // chunked reads of the real files of ../shared/data/c3d equal to the whole-file reader's.
+// C3dCountedWriter: WriteC3dTrajectories's bytes, in chunks, also past 65535 frames.
 
 #include <fstream>
 #include <random>
@@ -173,6 +174,48 @@ TEST(C3dStream, StreamedFileReadsBackInChunks) {
   const fs::path path = testing::TempDir() / "round.c3d";
   WriteInChunks(path, t, 50);
   ExpectChunkedReadEqualsWholeRead(path, 31);
+}
+
+// Writes `t` through a counted writer in chunks of `chunk` frames.
+void WriteCountedInChunks(const fs::path& path, const MarkerTrajectories& t, int chunk) {
+  C3dCountedWriter writer(path, C3dMetadataFromTrajectories(t, t.num_frames, C3dMaxResidualMm(t)));
+  for (int f = 0; f < t.num_frames; f += chunk)
+    writer.Append(testing::Frames(t, f, std::min(chunk, t.num_frames - f)));
+  EXPECT_EQ(writer.frames_written(), t.num_frames);
+  writer.Finish();
+}
+
+TEST(C3dCountedWriter, WritesTheWholeFileWritersBytesInChunks) {
+  const fs::path dir = testing::TempDir();
+  // Residuals up to 4 mm: a POINT:SCALE above the 0.01 mm floor, from the largest residual.
+  const MarkerTrajectories t = testing::RandomTrajectories(5, 301, 3, 0.004f, 12);
+  WriteC3dTrajectories(dir / "whole.c3d", t);
+  for (int chunk : {1, 7, 301, 1000}) {
+    WriteCountedInChunks(dir / "counted.c3d", t, chunk);
+    EXPECT_EQ(FileBytes(dir / "counted.c3d"), FileBytes(dir / "whole.c3d")) << chunk;
+  }
+}
+
+TEST(C3dCountedWriter, WritesTheWholeFileWritersBytesPast65535Frames) {
+  const fs::path dir = testing::TempDir();
+  const MarkerTrajectories t = RandomTrajectories(1, 70000, 4);
+  WriteC3dTrajectories(dir / "whole.c3d", t);
+  WriteCountedInChunks(dir / "counted.c3d", t, 30000);
+  EXPECT_EQ(FileBytes(dir / "counted.c3d"), FileBytes(dir / "whole.c3d"));
+}
+
+TEST(C3dCountedWriter, RefusesOtherCountsAndLabelsAndLeavesNoFile) {
+  const fs::path dir = testing::TempDir();
+  const MarkerTrajectories t = RandomTrajectories(3, 10, 5);
+  {
+    C3dCountedWriter writer(dir / "short.c3d", C3dMetadataFromTrajectories(t, 11, 1.0f));
+    writer.Append(t);
+    EXPECT_THROW(writer.Finish(), std::invalid_argument);  // 10 of 11 frames
+    EXPECT_THROW(writer.Append(RandomTrajectories(3, 2, 5)), std::invalid_argument);  // 12
+    EXPECT_THROW(writer.Append(RandomTrajectories(2, 1, 5)), std::invalid_argument);  // labels
+  }
+  EXPECT_FALSE(fs::exists(dir / "short.c3d"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0);
 }
 
 }  // namespace
