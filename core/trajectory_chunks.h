@@ -9,4 +9,8 @@ namespace hamilton {
 // std::invalid_argument when the labels differ.
 void AppendFrames(const MarkerTrajectories& chunk, MarkerTrajectories* take);
 
+// Removes the first `frames` frames of *take (its first_frame moves past them) and returns them.
+// Throws std::invalid_argument when it has fewer.
+MarkerTrajectories TakeFirstFrames(int frames, MarkerTrajectories* take);
+
 }  // namespace hamilton
