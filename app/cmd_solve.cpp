@@ -80,6 +80,7 @@ void RunSolveLabFile(const SolveFlags& flags) {
   LabSolveOptions options;
   options.method = flags.method;
   options.ik = SolveOptionsFromFlags(flags, Cgm1IkSolveOptions());
+  options.chunk_frames = flags.chunk_frames;
   CheckOptions(options);
   const LabSolveSummary summary = SolveLabFile(flags.dir, flags.skeleton, flags.out, options);
   std::fputs(summary.warnings.c_str(), stderr);
@@ -178,8 +179,9 @@ void RegisterSolve(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-bvh", flags->no_bvh, "do not write results/motion.bvh");
   cmd->add_option("--chunk-frames", flags->chunk_frames,
-                  "frames read, solved and written at a time (memory grows with it, not with the "
-                  "take; the results do not depend on it; docs/streaming.md)")
+                  "frames read, solved and written at a time, of a session or a trial file "
+                  "(memory grows with it, not with the take; the results do not depend on it; "
+                  "docs/streaming.md)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->callback([flags, cmd] {

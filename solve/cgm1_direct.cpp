@@ -71,22 +71,35 @@ Cgm1Kinematics EmptyKinematics(const Model& model, int frames) {
   return out;
 }
 
-Cgm1Kinematics SolveCgm1Direct(const Model& model, const Cgm1Subject& subject,
-                               const MarkerTrajectories& t) {
-  const MarkerIndex index(t);
-  Cgm1Kinematics out = EmptyKinematics(model, t.num_frames);
-  out.progression = FindProgressionFrame(t, index);
-  std::vector<Eigen::Vector3d> previous(model.angles.size(), Eigen::Vector3d::Zero());
-  const std::string root = model.segments.empty() ? "" : model.segments.front().name;
+Cgm1DirectStream::Cgm1DirectStream(const Model& model, const Cgm1Subject& subject,
+                                   const MarkerIndex& index, const ProgressionFrame& progression)
+    : model_(model),
+      subject_(subject),
+      index_(index),
+      progression_(progression),
+      previous_(model.angles.size(), Eigen::Vector3d::Zero()) {}
+
+Cgm1Kinematics Cgm1DirectStream::Solve(const MarkerTrajectories& t) {
+  Cgm1Kinematics out = EmptyKinematics(model_, t.num_frames);
+  out.progression = progression_;
+  const std::string root = model_.segments.empty() ? "" : model_.segments.front().name;
   for (int f = 0; f < t.num_frames; ++f) {
-    PointSet points(t, index, f);
-    const SegmentFrames segments = EvaluateModel(model, subject, &points);
+    PointSet points(t, index_, f);
+    const SegmentFrames segments = EvaluateModel(model_, subject_, &points);
     if (segments.count(root)) ++out.summary.frames_with_pelvis;
-    StoreModelAngles(model, segments, f, &previous, &out);
+    StoreModelAngles(model_, segments, f, &previous_, &out);
     for (size_t i = 0; i < out.point_names.size(); ++i)
       if (const std::optional<Eigen::Vector3d> c = points.Find(out.point_names[i]))
         out.points[static_cast<size_t>(f) * out.point_names.size() + i] = *c;
   }
+  return out;
+}
+
+Cgm1Kinematics SolveCgm1Direct(const Model& model, const Cgm1Subject& subject,
+                               const MarkerTrajectories& t) {
+  const MarkerIndex index(t);
+  Cgm1Kinematics out =
+      Cgm1DirectStream(model, subject, index, FindProgressionFrame(t, index)).Solve(t);
   ListModelMarkers(model, t, index, &out.summary);
   return out;
 }

@@ -53,6 +53,28 @@ void ListModelMarkers(const Model& model, const MarkerTrajectories& trajectories
 // An empty result sized for `frames` frames of the model's angles and joint centres (NaN).
 Cgm1Kinematics EmptyKinematics(const Model& model, int frames);
 
+// Direct kinematics of a take fed a chunk of frames at a time (docs/streaming.md): each frame
+// depends on its own markers only, except the angles' wrapping toward the previous frame's, which
+// is carried across chunks. Fed a take in any chunks, it gives SolveCgm1Direct's angles and
+// points, bit for bit. The model, subject and index must outlive it.
+class Cgm1DirectStream {
+ public:
+  // `index`: the take's columns (every chunk has them); `progression`: the take's
+  // (ProgressionFinder over a first pass).
+  Cgm1DirectStream(const Model& model, const Cgm1Subject& subject, const MarkerIndex& index,
+                   const ProgressionFrame& progression);
+  // The chunk's kinematics, its frames numbered from 0; summary.frames and frames_with_pelvis
+  // count the chunk's frames (no marker lists).
+  Cgm1Kinematics Solve(const MarkerTrajectories& chunk);
+
+ private:
+  const Model& model_;
+  const Cgm1Subject& subject_;
+  const MarkerIndex& index_;
+  ProgressionFrame progression_;
+  std::vector<Eigen::Vector3d> previous_;
+};
+
 // The model's points and frames on every frame, its angles and joint centres.
 Cgm1Kinematics SolveCgm1Direct(const Model& model, const Cgm1Subject& subject,
                                const MarkerTrajectories& trajectories);

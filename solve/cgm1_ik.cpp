@@ -43,6 +43,35 @@ SegmentFrames FittedFrames(const Model& model, const Cgm1Subject& subject,
   return frames;
 }
 
+// The trajectories with their labels' subject prefixes removed.
+MarkerTrajectories Bare(MarkerTrajectories t) {
+  for (std::string& label : t.labels) label = std::string(BareMarkerLabel(label));
+  return t;
+}
+
+std::vector<std::string> BareLabels(std::vector<std::string> labels) {
+  for (std::string& label : labels) label = std::string(BareMarkerLabel(label));
+  return labels;
+}
+
+SolveOptions Limited(const Model& model, const Cgm1RigidSkeleton& rigid, SolveOptions options) {
+  if (options.ik.joint_limits.empty()) options.ik.joint_limits = Cgm1JointLimits(model, rigid);
+  return options;
+}
+
+// Frame f of *k from the solved pose: the angles (wrapped toward *previous) and joint centres.
+void StoreFittedFrame(const Model& model, const Cgm1Subject& subject,
+                      const Cgm1RigidSkeleton& rigid, const std::vector<int>& centres,
+                      const SkeletonPose& pose, int f, std::vector<Eigen::Vector3d>* previous,
+                      Cgm1Kinematics* k) {
+  const std::vector<Rigid3d> world = ForwardKinematics(rigid.skeleton, pose);
+  StoreModelAngles(model, FittedFrames(model, subject, rigid, pose), f, previous, k);
+  ++k->summary.frames_with_pelvis;
+  for (size_t i = 0; i < centres.size(); ++i)
+    if (centres[i] >= 0)
+      k->points[static_cast<size_t>(f) * centres.size() + i] = world[centres[i]].translation;
+}
+
 }  // namespace
 
 std::vector<IkJointLimit> Cgm1JointLimits(const Model& model, const Cgm1RigidSkeleton& rigid) {
@@ -85,12 +114,9 @@ SolveOptions Cgm1IkSolveOptions() {
 Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
                          const Cgm1RigidSkeleton& rigid, const MarkerTrajectories& trajectories,
                          const SolveOptions& options) {
-  MarkerTrajectories bare = trajectories;
-  for (std::string& label : bare.labels) label = std::string(BareMarkerLabel(label));
+  const MarkerTrajectories bare = Bare(trajectories);
   const MarkerIndex index(bare);
-  SolveOptions limited = options;
-  if (limited.ik.joint_limits.empty()) limited.ik.joint_limits = Cgm1JointLimits(model, rigid);
-  const TakeSolution solution = SolveTake(rigid.skeleton, bare, limited);
+  const TakeSolution solution = SolveTake(rigid.skeleton, bare, Limited(model, rigid, options));
   Cgm1IkResult out;
   out.ik = solution.summary;
   out.kinematics = EmptyKinematics(model, bare.num_frames);
@@ -98,17 +124,47 @@ Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
   k.progression = FindProgressionFrame(bare, index);
   const std::vector<int> centres = JointCentreSegments(model, rigid);
   std::vector<Eigen::Vector3d> previous(model.angles.size(), Eigen::Vector3d::Zero());
-  for (int f = 0; f < bare.num_frames; ++f) {
-    if (!solution.frames[f].solved) continue;
-    const std::vector<Rigid3d> world = ForwardKinematics(rigid.skeleton, solution.poses[f]);
-    StoreModelAngles(model, FittedFrames(model, subject, rigid, solution.poses[f]), f, &previous,
-                     &k);
-    ++k.summary.frames_with_pelvis;
-    for (size_t i = 0; i < centres.size(); ++i)
-      if (centres[i] >= 0) k.points[f * centres.size() + i] = world[centres[i]].translation;
-  }
+  for (int f = 0; f < bare.num_frames; ++f)
+    if (solution.frames[f].solved)
+      StoreFittedFrame(model, subject, rigid, centres, solution.poses[f], f, &previous, &k);
   ListModelMarkers(model, bare, index, &k.summary);
   return out;
+}
+
+Cgm1IkStream::Cgm1IkStream(const Model& model, const Cgm1Subject& subject,
+                           const Cgm1RigidSkeleton& rigid, const std::vector<std::string>& labels,
+                           const ProgressionFrame& progression, const SolveOptions& options)
+    : model_(model),
+      subject_(subject),
+      rigid_(rigid),
+      progression_(progression),
+      centres_(JointCentreSegments(model, rigid)),
+      solver_(rigid.skeleton, BareLabels(labels), Limited(model, rigid, options)),
+      previous_(model.angles.size(), Eigen::Vector3d::Zero()) {}
+
+Cgm1Kinematics Cgm1IkStream::Kinematics(const std::vector<SkeletonPose>& poses,
+                                        const std::vector<IkFrameSummary>& frames) {
+  Cgm1Kinematics k = EmptyKinematics(model_, static_cast<int>(poses.size()));
+  k.progression = progression_;
+  for (size_t f = 0; f < poses.size(); ++f)
+    if (frames[f].solved)
+      StoreFittedFrame(model_, subject_, rigid_, centres_, poses[f], static_cast<int>(f),
+                       &previous_, &k);
+  return k;
+}
+
+Cgm1Kinematics Cgm1IkStream::Solve(const MarkerTrajectories& chunk) {
+  std::vector<SkeletonPose> poses;
+  std::vector<IkFrameSummary> frames;
+  solver_.Solve(Bare(chunk), &poses, &frames);
+  return Kinematics(poses, frames);
+}
+
+Cgm1Kinematics Cgm1IkStream::Finish(SolveSummary* summary) {
+  std::vector<SkeletonPose> poses;
+  std::vector<IkFrameSummary> frames;
+  *summary = solver_.Finish(&poses, &frames);
+  return Kinematics(poses, frames);
 }
 
 }  // namespace hamilton

@@ -9,6 +9,7 @@
 #include "solve/cgm1_direct.h"
 #include "solve/cgm1_rigid_skeleton.h"
 #include "solve/solve_take.h"
+#include "solve/take_solver.h"
 
 namespace hamilton {
 
@@ -40,5 +41,36 @@ std::vector<IkJointLimit> Cgm1JointLimits(const Model& model, const Cgm1RigidSke
 Cgm1IkResult SolveCgm1Ik(const Model& model, const Cgm1Subject& subject,
                          const Cgm1RigidSkeleton& rigid, const MarkerTrajectories& trajectories,
                          const SolveOptions& options = Cgm1IkSolveOptions());
+
+// IK mode fed a take a chunk of frames at a time (docs/streaming.md): TakeSolver (the warm start
+// carried across chunks) and the angles' wrapping toward the previous solved frame's. Fed a take
+// in any chunks, it gives SolveCgm1Ik's angles and points, bit for bit. A chunk's kinematics
+// come out once their poses are final: the frames before the first solvable one are held until
+// it comes, so Solve() may return fewer frames than it was given (and Finish() the rest). The
+// model, subject and rigid skeleton must outlive it.
+class Cgm1IkStream {
+ public:
+  // `labels`: the take's columns; `progression`: the take's (ProgressionFinder over a first pass).
+  Cgm1IkStream(const Model& model, const Cgm1Subject& subject, const Cgm1RigidSkeleton& rigid,
+               const std::vector<std::string>& labels, const ProgressionFrame& progression,
+               const SolveOptions& options = Cgm1IkSolveOptions());
+  // The kinematics of the take's next frames whose poses are final (numbered from 0 in the
+  // result, in take order after those returned before); summary.frames: their count.
+  Cgm1Kinematics Solve(const MarkerTrajectories& chunk);
+  // The frames still held, and the IK's summary (SolveSummary::iterations left empty).
+  Cgm1Kinematics Finish(SolveSummary* summary);
+
+ private:
+  Cgm1Kinematics Kinematics(const std::vector<SkeletonPose>& poses,
+                            const std::vector<IkFrameSummary>& frames);
+
+  const Model& model_;
+  const Cgm1Subject& subject_;
+  const Cgm1RigidSkeleton& rigid_;
+  ProgressionFrame progression_;
+  std::vector<int> centres_;
+  TakeSolver solver_;
+  std::vector<Eigen::Vector3d> previous_;
+};
 
 }  // namespace hamilton
