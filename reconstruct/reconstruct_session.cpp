@@ -164,7 +164,7 @@ uint8_t CameraMask(const FramePoint& point) {
 // Writes the samples of `track_ids` into column m.
 void WriteColumn(const std::vector<std::vector<FramePoint>>& frames,
                  const std::vector<Track>& tracks, const std::vector<int>& track_ids, int m,
-                 MarkerTrajectories* out, long* samples) {
+                 MarkerTrajectories* out, std::vector<FramePointCounts>* counts) {
   for (int t : track_ids) {
     const Track& track = tracks[t];
     for (int f = track.first_frame; f <= track.last_frame(); ++f) {
@@ -173,7 +173,7 @@ void WriteColumn(const std::vector<std::vector<FramePoint>>& frames,
       // C3D's residual: > 0 for a measured sample, in metres here.
       const float residual = std::max(1e-7f, static_cast<float>(p.rms_ray_distance_m));
       out->Set(f, m, p.position, residual, CameraMask(p));
-      ++*samples;
+      ++(*counts)[f].samples;
     }
   }
 }
@@ -264,14 +264,16 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
   s.ghosts_per_frame = ghosts_per_frame;
   if (progress) progress("tracking", 0.0);
   TrackingSummary tracking_summary;
+  const std::vector<Track> tracked =
+      TrackPoints(frames, rate_hz, options.tracking, &tracking_summary);
+  for (const Track& t : tracked) s.track_first_frames.push_back(t.first_frame);
   const std::vector<Track> tracks =
-      ApplyTrackRayRules(TrackPoints(frames, rate_hz, options.tracking, &tracking_summary), frames,
-                         options.track_rays, &s.track_rays);
+      ApplyTrackRayRules(tracked, frames, options.track_rays, &s.track_rays);
   s.tracks = tracking_summary.tracks;
+  s.frame_points.assign(num_frames, FramePointCounts{});
 
   MarkerTrajectories out;
   out.rate_hz = rate_hz;
-  long samples = 0;
   const std::optional<Skeleton> skeleton =
       subjects.empty() ? std::nullopt : std::optional(CombineSkeletons(subjects));
   const bool labelled = skeleton && !skeleton->markers.empty();
@@ -286,6 +288,7 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
     for (size_t t = 0; t < tracks.size(); ++t) {
       if (labels[t] >= 0) {
         columns[labels[t]].push_back(static_cast<int>(t));
+        s.labelled_track_first_frames.push_back(tracks[t].first_frame);
         stretches.push_back({labels[t], tracks[t].first_frame, tracks[t].last_frame(), false});
       } else if (!options.drop_unlabelled &&
                  tracks[t].NumObserved() >= options.labelling.min_track_frames) {
@@ -296,10 +299,10 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
     for (size_t u = 0; u < unlabelled.size(); ++u) out.labels.push_back(Numbered('U', u + 1));
     out.Resize(num_frames);
     for (size_t m = 0; m < columns.size(); ++m)
-      WriteColumn(frames, tracks, columns[m], static_cast<int>(m), &out, &samples);
+      WriteColumn(frames, tracks, columns[m], static_cast<int>(m), &out, &s.frame_points);
     for (size_t u = 0; u < unlabelled.size(); ++u)
       WriteColumn(frames, tracks, unlabelled[u], static_cast<int>(columns.size() + u), &out,
-                  &samples);
+                  &s.frame_points);
     s.labels =
         RepairSwapsAndRateLabels(*skeleton, options.swaps, stretches, &out, &s.swaps_repaired);
   } else {
@@ -309,19 +312,25 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
     for (size_t m = 0; m < columns.size(); ++m) out.labels.push_back(Numbered('M', m + 1));
     out.Resize(num_frames);
     for (size_t m = 0; m < columns.size(); ++m)
-      WriteColumn(frames, tracks, columns[m], static_cast<int>(m), &out, &samples);
+      WriteColumn(frames, tracks, columns[m], static_cast<int>(m), &out, &s.frame_points);
   }
   SmoothTrajectories(&out, options.smoothing);
   s.gap_fill = FillGaps(&out, options.gap_fill);
 
-  long points = 0, views = 0;
+  long points = 0, views = 0, samples = 0;
   double residual_sum = 0.0;
-  for (const std::vector<FramePoint>& frame : frames)
-    for (const FramePoint& p : frame) {
-      ++points;
-      views += p.num_views();
+  for (int f = 0; f < num_frames; ++f) {
+    FramePointCounts& counts = s.frame_points[f];
+    for (const FramePoint& p : frames[f]) {
+      ++counts.points;
+      counts.views += p.num_views();
+      counts.residual_px += p.rms_px;
       residual_sum += p.rms_px;
     }
+    points += counts.points;
+    views += counts.views;
+    samples += counts.samples;
+  }
   for (const CameraCentroids& camera : centroids) {
     s.camera_centroids.push_back(0);
     for (const std::vector<Centroid>& frame : camera.frames)

@@ -61,6 +61,14 @@ struct ReconstructOptions {
   std::string Check() const;
 };
 
+// One frame's triangulated points: what ReconstructSummary's point means average.
+struct FramePointCounts {
+  int points = 0;
+  int views = 0;             // summed over the points
+  double residual_px = 0.0;  // their RMS reprojection errors summed, pixels
+  int samples = 0;           // points that ended in an output marker
+};
+
 struct ReconstructSummary {
   int frames = 0;
   int cameras = 0;
@@ -78,6 +86,11 @@ struct ReconstructSummary {
   TrackRaySummary track_rays;
   int tracks = 0;  // tracks made by the tracker
   int labelled_tracks = 0;
+  // Per frame (frame_points) and per track (the first frames of the tracker's tracks and of the
+  // labelled ones): what the counts above add up, so that a windowed run counts each frame and
+  // each track once (reconstruct/windowed_reconstruct.h).
+  std::vector<FramePointCounts> frame_points;
+  std::vector<int> track_first_frames, labelled_track_first_frames;
   double labelled_share = 0.0;  // share of triangulated points that ended in an output marker
   int markers = 0;              // output trajectories
   double coverage = 0.0;        // share of output samples that hold a position

@@ -1,5 +1,6 @@
 #include "reconstruct/windowed_reconstruct.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -24,23 +25,36 @@ int WindowOptions::OverlapFrames(double rate_hz) const {
 
 namespace {
 
-// Sums of the per-point means of the windows, to weight them by the points of each.
+// The point counts of the cores, each frame once.
 struct PointTotals {
-  double points = 0.0, views = 0.0, residual = 0.0, samples = 0.0;
+  long points = 0, views = 0, samples = 0;
+  double residual = 0.0;
   long valid = 0, slots = 0;  // output samples present / all, over the cores
 };
 
-void AddCounts(const ReconstructSummary& w, ReconstructSummary* total, PointTotals* points) {
-  const double window_points = w.points_per_frame * w.frames;
-  points->points += window_points;
-  points->views += w.mean_views_per_point * window_points;
-  points->residual += w.mean_residual_px * window_points;
-  points->samples += w.labelled_share * window_points;
+// The window's tracks (first frames in window frames) that start in its core: a track that
+// crosses a boundary is counted once, by the window where it starts.
+int CountCoreTracks(const std::vector<int>& first_frames, int core_offset, int core_frames) {
+  return static_cast<int>(std::count_if(first_frames.begin(), first_frames.end(), [&](int f) {
+    return f >= core_offset && f < core_offset + core_frames;
+  }));
+}
+
+void AddCounts(const ReconstructSummary& w, int core_offset, int core_frames,
+               ReconstructSummary* total, PointTotals* points) {
+  for (int f = core_offset; f < core_offset + core_frames; ++f) {
+    const FramePointCounts& counts = w.frame_points[f];
+    points->points += counts.points;
+    points->views += counts.views;
+    points->residual += counts.residual_px;
+    points->samples += counts.samples;
+  }
   total->track_rays.points_dropped += w.track_rays.points_dropped;
   total->track_rays.tracks_dropped += w.track_rays.tracks_dropped;
   total->track_rays.tracks_split += w.track_rays.tracks_split;
-  total->tracks += w.tracks;
-  total->labelled_tracks += w.labelled_tracks;
+  total->tracks += CountCoreTracks(w.track_first_frames, core_offset, core_frames);
+  total->labelled_tracks +=
+      CountCoreTracks(w.labelled_track_first_frames, core_offset, core_frames);
   total->swaps_repaired += w.swaps_repaired;
   GapFillSummary& fill = total->gap_fill;
   fill.gaps_left += w.gap_fill.gaps_left;
@@ -75,10 +89,11 @@ void CountFills(GapFillSummary* fill) {
 }
 
 void Finalise(const PointTotals& p, ReconstructSummary* s) {
-  s->points_per_frame = s->frames > 0 ? p.points / s->frames : 0.0;  // overlaps counted twice
-  s->mean_views_per_point = p.points > 0 ? p.views / p.points : 0.0;
-  s->mean_residual_px = p.points > 0 ? p.residual / p.points : 0.0;
-  s->labelled_share = p.points > 0 ? p.samples / p.points : 0.0;
+  const double points = static_cast<double>(p.points);
+  s->points_per_frame = s->frames > 0 ? points / s->frames : 0.0;
+  s->mean_views_per_point = p.points > 0 ? static_cast<double>(p.views) / points : 0.0;
+  s->mean_residual_px = p.points > 0 ? p.residual / points : 0.0;
+  s->labelled_share = p.points > 0 ? static_cast<double>(p.samples) / points : 0.0;
   s->coverage = p.slots > 0 ? static_cast<double>(p.valid) / p.slots : 0.0;
   CountFills(&s->gap_fill);
 }
@@ -193,7 +208,7 @@ ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double ra
     const MarkerTrajectories out =
         Reconstruct(window_rig, window_centroids, rate_hz, &skeleton, window_options, &w);
     if (k == 0) total.labelling = w.labelling;
-    AddCounts(w, &total, &points);
+    AddCounts(w, core_offset, span.core_frames(), &total, &points);
     AddCoreGhosts(w.ghosts_per_frame, core_offset, span.core_frames(), &total);
     AddBumpCheck(w.bump_check, span, &total.bump_check);
     AppendWindowLabels(w.labels, span, &total.labels);

@@ -56,11 +56,14 @@ using OpenCentroids = std::function<CentroidRange()>;
 using TrajectoryChunkSink = std::function<void(const MarkerTrajectories& chunk)>;
 
 // Reconstructs a take of num_frames frames window by window. `skeleton` must hold markers and
-// options.drop_unlabelled be true (std::invalid_argument otherwise). The summary adds the windows'
-// counts (overlap frames count in both windows they belong to; means are weighted by the frames
-// each window reconstructed); centroids, coverage and the reflections are the take's; labels,
-// fills and camera changes are in take frames, stitched; labelling is the first window's; seconds
-// and frames_per_second are the whole run's, reading included.
+// options.drop_unlabelled be true (std::invalid_argument otherwise). The summary counts each
+// frame once, from the windows' cores: centroids, coverage, ghosts and the points and their means
+// (FramePointCounts of the core frames); the reflections are the take's; a track (and a labelled
+// one) is counted by the window whose core holds its first frame, so a track that crosses a
+// boundary counts once (the per-frame and per-track lists themselves are left empty: they grow
+// with the take). The track-ray, swap and gap counts add the windows' (overlaps included).
+// Labels, fills and camera changes are in take frames, stitched; labelling is the first window's;
+// seconds and frames_per_second are the whole run's, reading included.
 ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double rate_hz,
                                        const Skeleton& skeleton, const OpenCentroids& centroids,
                                        const TrajectoryChunkSink& sink,

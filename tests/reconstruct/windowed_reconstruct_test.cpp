@@ -1,5 +1,6 @@
 // ReconstructWindowed: a short take cut into small windows gives the labels and points of the
-// whole-take run, also for a marker hidden from every camera across a window boundary.
+// whole-take run, and its summary the whole-take run's counts (each frame and track once), also
+// for a marker hidden from every camera across a window boundary.
 
 #include <algorithm>
 #include <set>
@@ -116,6 +117,15 @@ TEST(WindowedReconstruct, SmallWindowsGiveTheWholeTakesLabelsAndPoints) {
   // The take's static spots (here markers standing still in the T-pose), found in a first pass.
   EXPECT_EQ(summary.reflections.reflections, whole_summary.reflections.reflections);
   EXPECT_EQ(summary.reflections.masked_centroids, whole_summary.reflections.masked_centroids);
+  // Each frame and each track counted once: the whole take's counts (the means summed in another
+  // order, so to rounding).
+  EXPECT_EQ(summary.tracks, whole_summary.tracks);
+  EXPECT_EQ(summary.labelled_tracks, whole_summary.labelled_tracks);
+  EXPECT_NEAR(summary.points_per_frame, whole_summary.points_per_frame, 1e-12);
+  EXPECT_NEAR(summary.mean_views_per_point, whole_summary.mean_views_per_point, 1e-12);
+  EXPECT_NEAR(summary.mean_residual_px, whole_summary.mean_residual_px, 1e-12);
+  EXPECT_NEAR(summary.labelled_share, whole_summary.labelled_share, 1e-12);
+  EXPECT_EQ(summary.ghost_points, whole_summary.ghost_points);
 }
 
 TEST(WindowedReconstruct, MarkerHiddenAcrossABoundaryKeepsItsLabel) {
