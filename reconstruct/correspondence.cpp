@@ -4,8 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
-#include <queue>
 #include <set>
 
 #include "reconstruct/pixel_index.h"
@@ -30,13 +30,41 @@ struct Candidate {
   TriangulatedPoint point;
 };
 
+// Orders candidates for the greedy selection: more views first, then lower RMS.
+struct WorseCandidate {
+  bool operator()(const Candidate& x, const Candidate& y) const {
+    if (x.views.size() != y.views.size()) return x.views.size() < y.views.size();
+    return x.point.rms_px > y.point.rms_px;
+  }
+};
+
+}  // namespace
+
+// Everything a frame's matching needs besides its input, kept from frame to frame.
+struct FullMatcher::Buffers {
+  std::vector<PixelIndex> by_x;        // per camera
+  std::vector<PointView> point_views;  // Evaluate's buffer
+  // covered[covered_start[a * n + b] + i * nb + j]: the pair (a, i), (b, j) (a < b) is already
+  // part of a gathered candidate.
+  std::vector<char> covered;
+  std::vector<size_t> covered_start;
+  std::vector<std::vector<Eigen::Vector3d>> homogeneous;  // per camera
+  // A max-heap by WorseCandidate (std::push_heap / std::pop_heap, as std::priority_queue).
+  std::vector<Candidate> queue;
+  std::vector<std::array<int, 4>> two_view_seeds;
+  std::vector<std::vector<char>> used;  // [camera][centroid]
+  Candidate candidate, again;           // the seed loop's scratch
+};
+
+namespace {
+
 class Matcher {
  public:
   Matcher(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
-          const CorrespondenceOptions& options)
-      : rig_(rig), geometry_(geometry), frame_(frame), options_(options) {
-    by_x_.resize(frame.views.size());
-    for (size_t c = 0; c < frame.views.size(); ++c) by_x_[c].Build(frame.views[c].pixels);
+          const CorrespondenceOptions& options, FullMatcher::Buffers* buffers)
+      : rig_(rig), geometry_(geometry), frame_(frame), options_(options), b_(*buffers) {
+    b_.by_x.resize(frame.views.size());
+    for (size_t c = 0; c < frame.views.size(); ++c) b_.by_x[c].Build(frame.views[c].pixels);
   }
 
   std::vector<FramePoint> Run();
@@ -55,13 +83,28 @@ class Matcher {
   // fewer than two views remain or the RMS bound fails.
   bool Evaluate(Candidate* candidate);
   FramePoint ToFramePoint(const Candidate& candidate) const;
+  // The buffers sized for this frame, cleared.
+  void Reset();
+  char& Covered(int a, int i, int b, int j) {
+    const size_t n = frame_.views.size();
+    return b_
+        .covered[b_.covered_start[a * n + b] + static_cast<size_t>(i) * frame_.views[b].size() + j];
+  }
+  void Push(Candidate&& candidate) {
+    b_.queue.push_back(std::move(candidate));
+    std::push_heap(b_.queue.begin(), b_.queue.end(), WorseCandidate());
+  }
+  // The seeds: every epipolar pair gathered, verified and queued (or kept as a two-view seed).
+  void Seed();
+  // Greedy selection into *points; a candidate that lost centroids to a better one is
+  // re-evaluated without them.
+  void Select(std::vector<FramePoint>* points);
 
   const Rig& rig_;
   const RigGeometry& geometry_;
   const FrameViews& frame_;
   const CorrespondenceOptions& options_;
-  std::vector<PixelIndex> by_x_;        // per camera
-  std::vector<PointView> point_views_;  // Evaluate's buffer
+  FullMatcher::Buffers& b_;
 };
 
 std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) const {
@@ -89,7 +132,7 @@ int Matcher::NearestCentroid(int c, const Eigen::Vector3d& point) const {
   if (!(p.z() > options_.triangulation.min_depth_m)) return -1;
   Eigen::Vector2d pixel;
   ProjectPointInCamera(rig_.cameras[c].intrinsics.data(), p.data(), pixel.data());
-  return by_x_[c].Nearest(pixel, options_.support_radius_px);
+  return b_.by_x[c].Nearest(pixel, options_.support_radius_px);
 }
 
 void Matcher::Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::Vector3d& point,
@@ -109,7 +152,7 @@ void Matcher::Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::
 }
 
 bool Matcher::Evaluate(Candidate* candidate) {
-  return VerifyViews(rig_, geometry_, frame_, options_, &candidate->views, &point_views_,
+  return VerifyViews(rig_, geometry_, frame_, options_, &candidate->views, &b_.point_views,
                      &candidate->point);
 }
 
@@ -122,115 +165,119 @@ FramePoint Matcher::ToFramePoint(const Candidate& candidate) const {
   return out;
 }
 
-// Orders candidates for the greedy selection: more views first, then lower RMS.
-struct WorseCandidate {
-  bool operator()(const Candidate& x, const Candidate& y) const {
-    if (x.views.size() != y.views.size()) return x.views.size() < y.views.size();
-    return x.point.rms_px > y.point.rms_px;
+void Matcher::Reset() {
+  const size_t n = frame_.views.size();
+  b_.covered_start.assign(n * n, 0);
+  size_t size = 0;
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n; ++b) {
+      b_.covered_start[a * n + b] = size;
+      size += static_cast<size_t>(frame_.views[a].size()) * frame_.views[b].size();
+    }
+  b_.covered.assign(size, 0);
+  // Homogeneous normalised coordinates, for the epipolar prefilter.
+  b_.homogeneous.resize(n);
+  b_.used.resize(n);
+  for (size_t c = 0; c < n; ++c) {
+    b_.homogeneous[c].clear();
+    for (const Eigen::Vector2d& x : frame_.views[c].normalized)
+      b_.homogeneous[c].emplace_back(x.x(), x.y(), 1.0);
+    b_.used[c].assign(frame_.views[c].size(), 0);
   }
-};
+  b_.queue.clear();
+  b_.two_view_seeds.clear();
+}
 
-std::vector<FramePoint> Matcher::Run() {
+void Matcher::Seed() {
   const int n = static_cast<int>(rig_.cameras.size());
-  // covered[a][b][i * nb + j]: the pair is already part of a gathered candidate.
-  std::vector<std::vector<std::vector<char>>> covered(n, std::vector<std::vector<char>>(n));
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b)
-      covered[a][b].assign(static_cast<size_t>(frame_.views[a].size()) * frame_.views[b].size(), 0);
+  // Pairs of a candidate's views are covered: no seed of them again.
   auto cover = [&](const std::vector<std::pair<int, int>>& views) {
     for (size_t x = 0; x < views.size(); ++x)
-      for (size_t y = x + 1; y < views.size(); ++y) {
-        const auto [a, i] = views[x];
-        const auto [b, j] = views[y];
-        covered[a][b][static_cast<size_t>(i) * frame_.views[b].size() + j] = 1;
-      }
+      for (size_t y = x + 1; y < views.size(); ++y)
+        Covered(views[x].first, views[x].second, views[y].first, views[y].second) = 1;
   };
-  // Homogeneous normalised coordinates, for the epipolar prefilter.
-  std::vector<std::vector<Eigen::Vector3d>> homogeneous(n);
-  for (int c = 0; c < n; ++c)
-    for (const Eigen::Vector2d& x : frame_.views[c].normalized)
-      homogeneous[c].emplace_back(x.x(), x.y(), 1.0);
-
-  std::priority_queue<Candidate, std::vector<Candidate>, WorseCandidate> queue;
-  // Pairs that no third camera supports: evaluated only if their centroids stay unused.
-  std::vector<std::array<int, 4>> two_view_seeds;
   std::set<std::vector<std::pair<int, int>>> seen;
-  {
-    // Reused from seed to seed: most seeds are chance crossings that gather no third view.
-    Candidate candidate;
-    std::vector<std::pair<int, int>> seed(2);
-    for (int a = 0; a < n; ++a) {
-      for (int b = a + 1; b < n; ++b) {
-        const int na = frame_.views[a].size(), nb = frame_.views[b].size();
-        const Eigen::Matrix3d& e = geometry_.Essential(a, b);
-        // Generous: the ray test below is the real gate (its pixels average both views).
-        const double line_gate = 2.0 * options_.pair_max_px / rig_.cameras[b].fx();
-        for (int i = 0; i < na; ++i) {
-          const Eigen::Vector3d line = e * homogeneous[a][i];
-          // Not std::hypot: this prefilter needs no overflow guard and hypot is slow in this loop.
-          const double line_norm = std::sqrt(line.x() * line.x() + line.y() * line.y());
-          if (!(line_norm > 0.0)) continue;
-          const double bound = line_gate * line_norm;
-          for (int j = 0; j < nb; ++j) {
-            if (!(std::abs(line.dot(homogeneous[b][j])) <= bound)) continue;
-            if (covered[a][b][static_cast<size_t>(i) * nb + j]) continue;
-            const std::optional<Eigen::Vector3d> midpoint = RayPair(a, i, b, j);
-            if (!midpoint) continue;
-            seed[0] = {a, i};
-            seed[1] = {b, j};
-            Gather(seed, *midpoint, &candidate.views);
-            bool accepted = false;
-            if (candidate.views.size() > 2 && Evaluate(&candidate)) {
-              // A second gathering from the refined point picks up views the midpoint missed.
-              Candidate again;
-              Gather({}, candidate.point.point_in_world, &again.views);
-              if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
-                  again.views.size() > candidate.views.size())
-                candidate = again;
-              accepted = candidate.views.size() > 2;
-            }
-            covered[a][b][static_cast<size_t>(i) * nb + j] = 1;
-            if (!accepted) {
-              two_view_seeds.push_back({a, i, b, j});
-              continue;
-            }
-            cover(candidate.views);
-            if (seen.insert(candidate.views).second) queue.push(std::move(candidate));
-            candidate = Candidate();
+  // Reused from seed to seed: most seeds are chance crossings that gather no third view.
+  Candidate& candidate = b_.candidate;
+  Candidate& again = b_.again;
+  std::vector<std::pair<int, int>> seed(2);
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const int na = frame_.views[a].size(), nb = frame_.views[b].size();
+      const Eigen::Matrix3d& e = geometry_.Essential(a, b);
+      // Generous: the ray test below is the real gate (its pixels average both views).
+      const double line_gate = 2.0 * options_.pair_max_px / rig_.cameras[b].fx();
+      const std::vector<Eigen::Vector3d>& xa = b_.homogeneous[a];
+      const std::vector<Eigen::Vector3d>& xb = b_.homogeneous[b];
+      for (int i = 0; i < na; ++i) {
+        const Eigen::Vector3d line = e * xa[i];
+        // Not std::hypot: this prefilter needs no overflow guard and hypot is slow in this loop.
+        const double line_norm = std::sqrt(line.x() * line.x() + line.y() * line.y());
+        if (!(line_norm > 0.0)) continue;
+        const double bound = line_gate * line_norm;
+        for (int j = 0; j < nb; ++j) {
+          if (!(std::abs(line.dot(xb[j])) <= bound)) continue;
+          char& covered = Covered(a, i, b, j);
+          if (covered) continue;
+          const std::optional<Eigen::Vector3d> midpoint = RayPair(a, i, b, j);
+          if (!midpoint) continue;
+          seed[0] = {a, i};
+          seed[1] = {b, j};
+          Gather(seed, *midpoint, &candidate.views);
+          bool accepted = false;
+          if (candidate.views.size() > 2 && Evaluate(&candidate)) {
+            // A second gathering from the refined point picks up views the midpoint missed.
+            Gather({}, candidate.point.point_in_world, &again.views);
+            if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
+                again.views.size() > candidate.views.size())
+              candidate = again;
+            accepted = candidate.views.size() > 2;
           }
+          covered = 1;
+          if (!accepted) {
+            b_.two_view_seeds.push_back({a, i, b, j});
+            continue;
+          }
+          cover(candidate.views);
+          if (seen.insert(candidate.views).second) Push(std::move(candidate));
+          candidate = Candidate();
         }
       }
     }
   }
+}
 
-  // Greedy selection; a candidate that lost centroids to a better one is re-evaluated without them.
-  std::vector<std::vector<char>> used(n);
-  for (int c = 0; c < n; ++c) used[c].assign(frame_.views[c].size(), 0);
-  std::vector<FramePoint> points;
-  const auto select = [&]() {
-    while (!queue.empty()) {
-      Candidate candidate = queue.top();
-      queue.pop();
-      const size_t before = candidate.views.size();
-      std::erase_if(candidate.views,
-                    [&](const std::pair<int, int>& v) { return used[v.first][v.second] != 0; });
-      if (candidate.views.size() != before) {
-        if (candidate.views.size() >= 2 && Evaluate(&candidate)) queue.push(std::move(candidate));
-        continue;
-      }
-      for (const auto& [c, k] : candidate.views) used[c][k] = 1;
-      points.push_back(ToFramePoint(candidate));
+void Matcher::Select(std::vector<FramePoint>* points) {
+  std::vector<Candidate>& queue = b_.queue;
+  while (!queue.empty()) {
+    std::pop_heap(queue.begin(), queue.end(), WorseCandidate());
+    Candidate candidate = std::move(queue.back());
+    queue.pop_back();
+    const size_t before = candidate.views.size();
+    std::erase_if(candidate.views,
+                  [&](const std::pair<int, int>& v) { return b_.used[v.first][v.second] != 0; });
+    if (candidate.views.size() != before) {
+      if (candidate.views.size() >= 2 && Evaluate(&candidate)) Push(std::move(candidate));
+      continue;
     }
-  };
-  select();
+    for (const auto& [c, k] : candidate.views) b_.used[c][k] = 1;
+    points->push_back(ToFramePoint(candidate));
+  }
+}
+
+std::vector<FramePoint> Matcher::Run() {
+  Reset();
+  Seed();
+  std::vector<FramePoint> points;
+  Select(&points);
   if (options_.min_views <= 2) {
-    for (const auto& [a, i, b, j] : two_view_seeds) {
-      if (used[a][i] || used[b][j]) continue;
+    for (const auto& [a, i, b, j] : b_.two_view_seeds) {
+      if (b_.used[a][i] || b_.used[b][j]) continue;
       Candidate candidate;
       candidate.views = {{a, i}, {b, j}};
-      if (Evaluate(&candidate)) queue.push(std::move(candidate));
+      if (Evaluate(&candidate)) Push(std::move(candidate));
     }
-    select();
+    Select(&points);
   }
   return points;
 }
@@ -257,11 +304,22 @@ bool VerifyViews(const Rig& rig, const RigGeometry& geometry, const FrameViews& 
   return false;
 }
 
+FullMatcher::FullMatcher() : buffers_(std::make_unique<Buffers>()) {}
+FullMatcher::~FullMatcher() = default;
+FullMatcher::FullMatcher(FullMatcher&&) noexcept = default;
+FullMatcher& FullMatcher::operator=(FullMatcher&&) noexcept = default;
+
+std::vector<FramePoint> FullMatcher::Find(const Rig& rig, const RigGeometry& geometry,
+                                          const FrameViews& frame,
+                                          const CorrespondenceOptions& options) {
+  Matcher matcher(rig, geometry, frame, options, buffers_.get());
+  return matcher.Run();
+}
+
 std::vector<FramePoint> FindCorrespondences(const Rig& rig, const RigGeometry& geometry,
                                             const FrameViews& frame,
                                             const CorrespondenceOptions& options) {
-  Matcher matcher(rig, geometry, frame, options);
-  return matcher.Run();
+  return FullMatcher().Find(rig, geometry, frame, options);
 }
 
 std::vector<FramePoint> FindCorrespondences(const Rig& rig, const FrameViews& frame,

@@ -8,6 +8,7 @@
 // most one marker. Ghosts (chance ray crossings) rarely gather a third view, and merged centroids
 // lose their view to the marker that explains them best.
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,6 +56,22 @@ std::vector<FramePoint> FindCorrespondences(const Rig& rig, const FrameViews& fr
 std::vector<FramePoint> FindCorrespondences(const Rig& rig, const RigGeometry& geometry,
                                             const FrameViews& frame,
                                             const CorrespondenceOptions& options = {});
+
+// The full matcher with its buffers kept from call to call (one per thread): Find gives exactly
+// what FindCorrespondences gives, without allocating them again for every frame.
+class FullMatcher {
+ public:
+  FullMatcher();
+  ~FullMatcher();
+  FullMatcher(FullMatcher&&) noexcept;
+  FullMatcher& operator=(FullMatcher&&) noexcept;
+  std::vector<FramePoint> Find(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
+                               const CorrespondenceOptions& options = {});
+  struct Buffers;  // defined in correspondence.cpp
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
 
 // The verification of one candidate, as FindCorrespondences does it: triangulates `views`
 // ((camera, centroid) of `frame`, sorted by camera), dropping the view of the largest residual

@@ -136,7 +136,7 @@ void PredictedMatcher::MatchLeftovers(const Rig& rig, const RigGeometry& geometr
     if (left.size() > 0) ++cameras_with_leftovers;
   }
   if (cameras_with_leftovers < 2) return;
-  for (FramePoint& point : FindCorrespondences(rig, geometry, leftovers_, correspondence_)) {
+  for (FramePoint& point : full_matcher_.Find(rig, geometry, leftovers_, correspondence_)) {
     for (auto& [c, k] : point.views) k = leftover_index_[c][k];
     points->push_back(std::move(point));
     ++summary_.full_points;

@@ -103,6 +103,7 @@ class PredictedMatcher {
   std::vector<PointView> point_views_;
   std::vector<std::vector<int>> leftover_index_;  // [camera][leftover centroid]: its index
   FrameViews leftovers_;
+  FullMatcher full_matcher_;  // the leftovers' matcher, its buffers kept
 };
 
 }  // namespace hamilton

@@ -50,7 +50,8 @@ PredictedMatchingSummary FindStretchPoints(const std::vector<RigEpoch>& epochs,
                                            std::vector<std::vector<FramePoint>>* frames,
                                            std::vector<int>* ghosts_per_frame) {
   PredictedMatcher matcher(options.correspondence, options.ghosts, options.predicted_matching);
-  FrameViews views;  // reused from frame to frame
+  FullMatcher full_matcher;  // without predictions: the full matcher on every frame
+  FrameViews views;          // reused from frame to frame
   std::vector<const std::vector<Centroid>*> lists(centroids.size());
   for (int f = first; f < last; ++f) {
     size_t e = epochs.size() - 1;
@@ -61,7 +62,7 @@ PredictedMatchingSummary FindStretchPoints(const std::vector<RigEpoch>& epochs,
     if (options.predicted_matching.enabled) {
       (*frames)[f] = matcher.Next(epoch.rig, epoch.geometry, views, &(*ghosts_per_frame)[f]);
     } else {
-      (*frames)[f] = FindCorrespondences(epoch.rig, epoch.geometry, views, options.correspondence);
+      (*frames)[f] = full_matcher.Find(epoch.rig, epoch.geometry, views, options.correspondence);
       (*ghosts_per_frame)[f] = DropGhostPoints(epoch.rig, options.ghosts, &(*frames)[f]);
     }
     on_frame();

@@ -162,6 +162,34 @@ TEST(Correspondence, GhostsAndMergedCentroids) {
   }
 }
 
+// One FullMatcher over frames of different sizes (its buffers grow and shrink) gives every frame
+// exactly what a fresh FindCorrespondences gives.
+TEST(Correspondence, ReusedFullMatcherGivesTheSamePoints) {
+  const Rig rig = testing::RingRig(8);
+  const RigGeometry geometry = ComputeRigGeometry(rig);
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> px(0.0, 1279.0), py(0.0, 1023.0);
+  FullMatcher matcher;
+  for (int frame = 0; frame < 8; ++frame) {
+    const std::vector<Eigen::Vector3d> points = MarkerCloud(frame % 2 ? 40 : 12, 0.04, &rng);
+    std::vector<std::vector<Centroid>> centroids =
+        testing::ProjectPoints(rig, points, 0.2, 0.1, &rng, nullptr);
+    for (std::vector<Centroid>& camera : centroids)
+      for (int g = 0; g < frame % 3; ++g)
+        camera.push_back({Eigen::Vector2d(px(rng), py(rng)), 3.0});
+    const FrameViews views = Undistort(rig, centroids);
+    const std::vector<FramePoint> fresh = FindCorrespondences(rig, geometry, views);
+    const std::vector<FramePoint> reused = matcher.Find(rig, geometry, views);
+    ASSERT_EQ(reused.size(), fresh.size()) << "frame " << frame;
+    EXPECT_GE(fresh.size(), points.size() - 2) << "frame " << frame;
+    for (size_t i = 0; i < fresh.size(); ++i) {
+      EXPECT_EQ(reused[i].views, fresh[i].views) << "frame " << frame;
+      EXPECT_EQ(reused[i].position, fresh[i].position) << "frame " << frame;
+      EXPECT_EQ(reused[i].rms_px, fresh[i].rms_px) << "frame " << frame;
+    }
+  }
+}
+
 TEST(Correspondence, OptionsAreChecked) {
   CorrespondenceOptions options;
   EXPECT_EQ(options.Check(), "");
