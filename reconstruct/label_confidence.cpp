@@ -33,29 +33,61 @@ std::vector<LabelStretch> ApplyRepairsToStretches(std::vector<LabelStretch> stre
 
 namespace {
 
+// Every `stride`-th frame of the stretch from its first is summed in a bound's pass: the sum over
+// those frames is at most the sum over all of them (nonnegative terms: also in floating point).
+constexpr int kBoundStride = 8;
+
+// The sum of the squared mismatches of the stretch's valid samples as label k over the frames
+// s.first_frame + i * stride, in frame order (stride 1: every frame, the RMS's sum).
+double SquaredMismatchSum(const LabelFit& fit, const MarkerTrajectories& t, const LabelStretch& s,
+                          int k, int stride) {
+  double sum = 0.0;
+  for (int f = s.first_frame; f <= s.last_frame; f += stride) {
+    if (!t.Valid(f, s.label)) continue;
+    const std::optional<double> e = fit.Mismatch(t, f, k, t.At(f, s.label), s.label);
+    if (e) sum += *e * *e;
+  }
+  return sum;
+}
+
+// The frames of the stretch where its sample has a mismatch as label k.
+int MeasuredFrames(const LabelFit& fit, const MarkerTrajectories& t, const LabelStretch& s, int k) {
+  int count = 0;
+  for (int f = s.first_frame; f <= s.last_frame; ++f)
+    if (t.Valid(f, s.label) && fit.Measured(t, f, k, s.label)) ++count;
+  return count;
+}
+
+// min over k != s.label of the RMS mismatch as label k (infinity: no k measured). Each k's RMS
+// has a lower bound from every kBoundStride-th frame; the k are summed over every frame in the
+// order of their bounds until a bound exceeds the best RMS found, so the minimum is exact (the
+// same sums as over every k) at a fraction of the cost.
+double BestAlternative(const LabelFit& fit, const MarkerTrajectories& t, const LabelStretch& s) {
+  std::vector<std::pair<double, int>> bounds;  // (bound, k)
+  std::vector<int> counts(fit.num_labels(), 0);
+  for (int k = 0; k < fit.num_labels(); ++k) {
+    if (k == s.label) continue;
+    counts[k] = MeasuredFrames(fit, t, s, k);
+    if (counts[k] == 0) continue;
+    bounds.emplace_back(std::sqrt(SquaredMismatchSum(fit, t, s, k, kBoundStride) / counts[k]), k);
+  }
+  std::sort(bounds.begin(), bounds.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [bound, k] : bounds) {
+    if (bound > best) break;
+    best = std::min(best, std::sqrt(SquaredMismatchSum(fit, t, s, k, 1) / counts[k]));
+  }
+  return best;
+}
+
 // The confidence of one stretch (label_confidence.h); false when nothing measures it.
 bool StretchConfidence(const LabelFit& fit, const MarkerTrajectories& t, const LabelStretch& s,
                        double* confidence) {
-  const int labels = fit.num_labels();
-  std::vector<double> sum(labels, 0.0);
-  std::vector<int> count(labels, 0);
-  for (int f = s.first_frame; f <= s.last_frame; ++f) {
-    if (!t.Valid(f, s.label)) continue;
-    const Eigen::Vector3d& p = t.At(f, s.label);
-    for (int k = 0; k < labels; ++k) {
-      const std::optional<double> e = fit.Mismatch(t, f, k, p, s.label);
-      if (!e) continue;
-      sum[k] += *e * *e;
-      ++count[k];
-    }
-  }
-  if (count[s.label] == 0) return false;
-  double best_alternative = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < labels; ++k)
-    if (k != s.label && count[k] > 0)
-      best_alternative = std::min(best_alternative, std::sqrt(sum[k] / count[k]));
+  const int count = MeasuredFrames(fit, t, s, s.label);
+  if (count == 0) return false;
+  const double best_alternative = BestAlternative(fit, t, s);
   if (!std::isfinite(best_alternative)) return false;
-  const double own = std::sqrt(sum[s.label] / count[s.label]);
+  const double own = std::sqrt(SquaredMismatchSum(fit, t, s, s.label, 1) / count);
   *confidence = best_alternative > 0.0 ? std::clamp(1.0 - own / best_alternative, 0.0, 1.0) : 0.0;
   return true;
 }

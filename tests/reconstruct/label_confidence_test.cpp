@@ -1,8 +1,14 @@
 // The confidence of labelled stretches (labels.csv) and the splitting of stretches at repairs.
 #include "reconstruct/label_confidence.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
 #include <gtest/gtest.h>
 
+#include "reconstruct/label_fit.h"
 #include "tests/reconstruct/label_testing.h"
 
 namespace hamilton {
@@ -75,6 +81,63 @@ TEST(LabelConfidence, StretchesAreTrimmedToValidSamplesAndUnverifiedWithoutMates
   EXPECT_EQ(records[0].last_frame, 19);
   EXPECT_EQ(records[0].confidence, 0.0);
   EXPECT_TRUE(records[0].HasFlag(kUnverifiedFlag));
+}
+
+// The confidence by its definition (label_confidence.h), every label's RMS computed: the bounds
+// LabelConfidences skips labels with must give the same figure, to the bit.
+double DefinedConfidence(const Skeleton& skeleton, const MarkerTrajectories& t, int label,
+                         int first, int last) {
+  const LabelFit fit(skeleton);
+  std::vector<double> sum(skeleton.markers.size(), 0.0);
+  std::vector<int> count(skeleton.markers.size(), 0);
+  for (int f = first; f <= last; ++f) {
+    if (!t.Valid(f, label)) continue;
+    for (int k = 0; k < fit.num_labels(); ++k)
+      if (const std::optional<double> e = fit.Mismatch(t, f, k, t.At(f, label), label)) {
+        sum[k] += *e * *e;
+        ++count[k];
+      }
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < fit.num_labels(); ++k)
+    if (k != label && count[k] > 0) best = std::min(best, std::sqrt(sum[k] / count[k]));
+  const double own = std::sqrt(sum[label] / count[label]);
+  return std::clamp(1.0 - own / best, 0.0, 1.0);
+}
+
+TEST(LabelConfidence, EqualsTheDefinitionOverEveryLabel) {
+  const testing::LabelledWalk walk = testing::MakeLabelledWalk(100, kNoiseM, 6);
+  const Skeleton& skeleton = walk.humanoid.skeleton;
+  MarkerTrajectories t = walk.truth;
+  // A swap in the middle (confidences near 0 there), and gaps: every 7th sample of every
+  // marker missing, shifted by marker.
+  ExchangeColumns(walk.label_a, walk.label_b, 40, 69, &t);
+  for (int f = 0; f < t.num_frames; ++f)
+    for (int m = 0; m < t.num_markers(); ++m)
+      if ((f + m) % 7 == 0) t.residuals[t.Index(f, m)] = -1.0f;
+  std::vector<LabelStretch> stretches;
+  for (int m = 0; m < t.num_markers(); ++m) {
+    stretches.push_back({m, 1, 39, false});
+    stretches.push_back({m, 40, 69, false});
+    stretches.push_back({m, 70, 98, false});
+  }
+  const std::vector<LabelRecord> records = LabelConfidences(skeleton, t, stretches);
+  ASSERT_EQ(records.size(), stretches.size());
+  int checked = 0, uncertain = 0;
+  for (const LabelStretch& s : stretches) {
+    int first = s.first_frame, last = s.last_frame;  // trimmed to valid samples, as the records
+    while (!t.Valid(first, s.label)) ++first;
+    while (!t.Valid(last, s.label)) --last;
+    const LabelRecord* record = Find(records, skeleton.markers[s.label].name, first);
+    ASSERT_NE(record, nullptr);
+    if (record->HasFlag(kUnverifiedFlag)) continue;
+    EXPECT_EQ(record->confidence, DefinedConfidence(skeleton, t, s.label, first, last))
+        << skeleton.markers[s.label].name << " from frame " << first;
+    ++checked;
+    uncertain += record->confidence < 0.5;
+  }
+  EXPECT_GT(checked, static_cast<int>(stretches.size()) / 2);
+  EXPECT_GE(uncertain, 2);  // the swapped stretches of a and b
 }
 
 }  // namespace
