@@ -1,6 +1,7 @@
 #include "reconstruct/leave_one_out.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -17,19 +18,21 @@ std::string LeaveOneOutOptions::Check() const {
 
 int UnambiguousNearest(const std::vector<Centroid>& pixels, const Eigen::Vector2d& projected,
                        double radius_px, double ambiguity_ratio) {
-  double best = std::numeric_limits<double>::infinity(), second = best;
+  // Squared distances in the scan (no square root per centroid), the bounds on the distances.
+  double best2 = std::numeric_limits<double>::infinity(), second2 = best2;
   int best_index = -1;
   for (int k = 0; k < static_cast<int>(pixels.size()); ++k) {
-    const double d = (pixels[k].pixel - projected).norm();
-    if (d < best) {
-      second = best;
-      best = d;
+    const double d2 = (pixels[k].pixel - projected).squaredNorm();
+    if (d2 < best2) {
+      second2 = best2;
+      best2 = d2;
       best_index = k;
-    } else if (d < second) {
-      second = d;
+    } else if (d2 < second2) {
+      second2 = d2;
     }
   }
-  if (!(best <= radius_px) || second < ambiguity_ratio * best) return -1;
+  const double best = std::sqrt(best2);
+  if (!(best <= radius_px) || std::sqrt(second2) < ambiguity_ratio * best) return -1;
   return best_index;
 }
 
@@ -74,6 +77,8 @@ std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
   const FrameViews views = options.retriangulate ? UndistortFrame(rig, centroids) : FrameViews{};
   const int n = static_cast<int>(rig.cameras.size());
   std::vector<std::vector<LeaveOneOutSample>> samples(n);
+  for (int c = 0; c < n; ++c)
+    if (only_camera < 0 || c == only_camera) samples[c].reserve(points.size());
   const std::vector<Centroid> none;
   for (const FramePoint& point : points) {
     for (int c = 0; c < n; ++c) {
