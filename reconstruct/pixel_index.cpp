@@ -27,10 +27,11 @@ void PixelIndex::Build(const std::vector<Eigen::Vector2d>& pixels) {
   if (!any) return;
   y0_ = y_min;
   row_height_ = std::max(kRowHeightPx, (y_max - y_min) / (kMaxRows - 1));
-  rows_ = static_cast<int>((y_max - y_min) / row_height_) + 1;
+  inverse_row_height_ = 1.0 / row_height_;
+  rows_ = static_cast<int>((y_max - y_min) * inverse_row_height_) + 1;
   starts_.assign(rows_ + 1, 0);
   const auto row = [&](const Eigen::Vector2d& p) {
-    return std::min(rows_ - 1, static_cast<int>((p.y() - y0_) / row_height_));
+    return std::min(rows_ - 1, static_cast<int>((p.y() - y0_) * inverse_row_height_));
   };
   for (const Eigen::Vector2d& p : pixels)
     if (p.allFinite()) ++starts_[row(p) + 1];
@@ -46,8 +47,9 @@ void PixelIndex::Build(const std::vector<Eigen::Vector2d>& pixels) {
 int PixelIndex::Nearest(const Eigen::Vector2d& query, double radius, int* count) const {
   if (count) *count = 0;
   if (rows_ == 0 || !query.allFinite() || !(radius >= 0.0)) return -1;
-  const double top = (query.y() - radius - y0_) / row_height_;
-  const double bottom = (query.y() + radius - y0_) / row_height_;
+  // Rows by the same monotone map as Build's: every pixel within the radius lies in [first, last].
+  const double top = (query.y() - radius - y0_) * inverse_row_height_;
+  const double bottom = (query.y() + radius - y0_) * inverse_row_height_;
   if (bottom < 0.0 || top >= rows_) return -1;
   const int first = std::max(0, static_cast<int>(std::floor(top)));
   const int last = std::min(rows_ - 1, static_cast<int>(std::floor(bottom)));

@@ -24,6 +24,7 @@ class PixelIndex {
   const std::vector<Eigen::Vector2d>* pixels_ = nullptr;
   double y0_ = 0.0;          // y of the first row's top
   double row_height_ = 8.0;  // pixels (more when the pixels spread over more than 4096 rows)
+  double inverse_row_height_ = 1.0 / 8.0;  // rows a pixel: a product, not a division, per query
   int rows_ = 0;
   std::vector<int> starts_;  // row r holds order_[starts_[r], starts_[r + 1])
   std::vector<int> order_;   // centroid indices by row
