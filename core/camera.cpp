@@ -39,8 +39,13 @@ Eigen::Vector2d DistortWithJacobian(const double* k, const Eigen::Vector2d& x, E
   const double den = 1.0 + r2 * (k[kK4] + r2 * (k[kK5] + r2 * k[kK6]));
   const double d_num = k[kK1] + r2 * (2.0 * k[kK2] + 3.0 * r2 * k[kK3]);  // d num / d r2
   const double d_den = k[kK4] + r2 * (2.0 * k[kK5] + 3.0 * r2 * k[kK6]);
-  const double radial = num / den;
-  const double d_radial = (d_num * den - num * d_den) / (den * den);  // d radial / d r2
+  // Without the rational terms (k4 = k5 = k6 = 0, the usual lens) den is exactly 1 and d_den
+  // exactly 0: the quotients below are then num and d_num, bit for bit, without two divisions.
+  double radial = num, d_radial = d_num;  // d radial / d r2
+  if (!(den == 1.0 && d_den == 0.0 && std::isfinite(num))) {
+    radial = num / den;
+    d_radial = (d_num * den - num * d_den) / (den * den);
+  }
   const double p1 = k[kP1], p2 = k[kP2];
   const Eigen::Vector2d distorted(u * radial + 2.0 * p1 * u * v + p2 * (r2 + 2.0 * u * u),
                                   v * radial + p1 * (r2 + 2.0 * v * v) + 2.0 * p2 * u * v);
