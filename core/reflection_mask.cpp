@@ -13,6 +13,13 @@ namespace {
 
 int64_t Key(int64_t x, int64_t y) { return (x << 32) ^ (y & 0xffffffff); }
 
+// static_cast<int64_t>(std::floor(v)) for |v| < 2^53, without the call to libm's floor that the
+// compiler emits for it here (it runs for every centroid of a take).
+int64_t FloorToInt(double v) {
+  const int64_t truncated = static_cast<int64_t>(v);  // toward zero
+  return static_cast<double>(truncated) > v ? truncated - 1 : truncated;
+}
+
 }  // namespace
 
 std::string ReflectionMaskOptions::Check() const {
@@ -31,6 +38,7 @@ bool ReflectionMask::Masks(const Eigen::Vector2d& pixel) const {
 
 std::vector<Centroid> ReflectionMask::Apply(const std::vector<Centroid>& frame) const {
   std::vector<Centroid> kept;
+  kept.reserve(frame.size());
   for (const Centroid& c : frame)
     if (!Masks(c.pixel)) kept.push_back(c);
   return kept;
@@ -52,8 +60,8 @@ void StaticSpotGrid::Add(int first_frame, const CameraCentroids& frames) {
   for (size_t i = 0; i < frames.frames.size(); ++i) {
     const int f = first_frame + static_cast<int>(i);
     for (const Centroid& c : frames.frames[i]) {
-      const int64_t x = static_cast<int64_t>(std::floor(c.pixel.x() / options_.cell_px));
-      const int64_t y = static_cast<int64_t>(std::floor(c.pixel.y() / options_.cell_px));
+      const int64_t x = FloorToInt(c.pixel.x() / options_.cell_px);
+      const int64_t y = FloorToInt(c.pixel.y() / options_.cell_px);
       Cell& cell = cells_[Key(x, y)];
       if (cell.last_frame != f) ++cell.frames;
       cell.last_frame = f;
@@ -75,8 +83,8 @@ ReflectionMask StaticSpotGrid::Mask(int num_frames) const {
     const Cell& cell = cells_.at(key);
     if (cell.blobs == 0) continue;
     const Eigen::Vector2d center = cell.sum / cell.blobs;
-    const int64_t x = static_cast<int64_t>(std::floor(center.x() / options_.cell_px));
-    const int64_t y = static_cast<int64_t>(std::floor(center.y() / options_.cell_px));
+    const int64_t x = FloorToInt(center.x() / options_.cell_px);
+    const int64_t y = FloorToInt(center.y() / options_.cell_px);
     // The 3 x 3 block around the cell: a reflection's noise may spread it over a cell border.
     int frames = 0;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
