@@ -37,9 +37,15 @@
 #include "core/io/text_io.h"
 #include "core/io/trc.h"
 #include "core/session.h"
+#include "reconstruct/bump_check.h"
+#include "reconstruct/capture_reflections.h"
 #include "reconstruct/correspondence.h"
+#include "reconstruct/label_confidence.h"
+#include "reconstruct/labelling.h"
 #include "reconstruct/predicted_matching.h"
 #include "reconstruct/reconstruct_session.h"
+#include "reconstruct/track_rays.h"
+#include "reconstruct/tracking.h"
 #include "reconstruct/undistort.h"
 #include "solve/solve_session.h"
 #include "solve/solve_take.h"
@@ -207,6 +213,43 @@ void ComparePoints(const std::vector<std::vector<FramePoint>>& predicted,
       same, full.size(), points, missing, extra, max_m);
 }
 
+// The stages of "rest" timed one by one, each as Reconstruct calls it on this take (the label
+// confidences over one stretch per label, the take's whole extent: Reconstruct's stretches are
+// its tracks, about as many).
+struct RestTimes {
+  double reflections = 0.0, bump_check = 0.0, tracking = 0.0, labelling = 0.0, confidences = 0.0;
+};
+
+RestTimes TimeRest(const Rig& rig, const std::vector<CameraCentroids>& centroids,
+                   const std::vector<std::vector<FramePoint>>& points, const Skeleton& skeleton,
+                   const MarkerTrajectories& labelled, double rate_hz,
+                   const ReconstructOptions& options, int repeats) {
+  RestTimes times;
+  std::vector<CameraCentroids> masked;
+  times.reflections = MedianSeconds(repeats, [&] {
+    masked = ApplyReflectionMasks(
+        centroids, FindCaptureReflections(rig, centroids, options.reflections), nullptr);
+  });
+  BumpCheckOptions bump_check = options.bump_check;
+  bump_check.num_threads = 1;
+  times.bump_check =
+      MedianSeconds(repeats, [&] { CheckBumpedCameras(rig, {}, {}, masked, points, bump_check); });
+  std::vector<Track> tracks;
+  times.tracking = MedianSeconds(repeats, [&] {
+    tracks = ApplyTrackRayRules(TrackPoints(points, rate_hz, options.tracking), points,
+                                options.track_rays);
+  });
+  times.labelling = MedianSeconds(
+      repeats, [&] { LabelTracks(skeleton, points, tracks, rate_hz, options.labelling); });
+  std::vector<LabelStretch> stretches;
+  for (int m = 0; m < labelled.num_markers(); ++m)
+    if (m < static_cast<int>(skeleton.markers.size()))
+      stretches.push_back({m, 0, labelled.num_frames - 1, false});
+  times.confidences =
+      MedianSeconds(repeats, [&] { LabelConfidences(skeleton, labelled, stretches); });
+  return times;
+}
+
 void Bench(const std::string& preset, const std::filesystem::path& dir, uint64_t seed,
            int repeats) {
   SyntheticSessionOptions synthetic = SyntheticPreset(preset);
@@ -268,6 +311,8 @@ void Bench(const std::string& preset, const std::filesystem::path& dir, uint64_t
   const SolveOptions solve_options = SolveSessionOptions{}.solve;
   const double solve =
       MedianSeconds(repeats, [&] { SolveTake(skeleton, trajectories, solve_options); });
+  const RestTimes rest = TimeRest(rig, centroids, predicted_points, skeleton, trajectories,
+                                  session.rate_hz, predicted_options, repeats);
   const std::vector<PeerCamera> peer_cameras = PeerCameras(rig);
   double sum_m2 = 0.0;
   long peer_points = 0;
@@ -288,6 +333,11 @@ void Bench(const std::string& preset, const std::filesystem::path& dir, uint64_t
   PrintRow("correspondence full + ghost filter", full, frames);
   PrintRow("correspondence predicted + ghost filter", predicted, frames);
   PrintRow("rest (reflections, tracking, labelling...)", whole - undistort - predicted, frames);
+  PrintRow("  of which reflection masks", rest.reflections, frames);
+  PrintRow("  of which bump check (one round)", rest.bump_check, frames);
+  PrintRow("  of which tracking", rest.tracking, frames);
+  PrintRow("  of which labelling", rest.labelling, frames);
+  PrintRow("  of which label confidences", rest.confidences, frames);
   PrintRow("Reconstruct, full matcher", whole_full, frames);
   PrintRow("Reconstruct, predicted (default)", whole, frames);
   PrintRow("write markers.c3d + .trc", write, frames);
