@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
+#include <utility>
 
 #include "core/error.h"
 
@@ -75,16 +77,31 @@ ReflectionMask StaticSpotGrid::Mask(int num_frames) const {
   ReflectionMask mask;
   mask.radius_px = options_.mask_radius_px;
   const double min_frames = options_.min_share * static_cast<double>(num_frames);
-  // Cells in key order, so that the mask does not depend on the hash map's order.
+  // A 3 x 3 block holds min_frames only if one of its cells holds a ninth of them ("heavy"): the
+  // blocks that hold no heavy cell are not summed, they could not pass.
+  std::unordered_set<int64_t> near_heavy;  // the cells within one of a heavy cell
+  for (const auto& [key, cell] : cells_) {
+    if (!(9.0 * cell.frames >= min_frames)) continue;
+    const int64_t x = key >> 32, y = static_cast<int32_t>(key & 0xffffffff);  // Key's inverse
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t dy = -1; dy <= 1; ++dy) near_heavy.insert(Key(x + dx, y + dy));
+  }
+  const auto block_cell = [&](const Cell& cell) {
+    const Eigen::Vector2d center = cell.sum / cell.blobs;
+    return std::pair(FloorToInt(center.x() / options_.cell_px),
+                     FloorToInt(center.y() / options_.cell_px));
+  };
+  // The cells whose block may pass, in key order, so that the mask does not depend on the hash
+  // map's order (the others change nothing below).
   std::vector<int64_t> keys;
-  for (const auto& entry : cells_) keys.push_back(entry.first);
+  for (const auto& [key, cell] : cells_) {
+    if (cell.blobs == 0) continue;
+    const auto [x, y] = block_cell(cell);
+    if (near_heavy.count(Key(x, y))) keys.push_back(key);
+  }
   std::sort(keys.begin(), keys.end());
   for (const int64_t key : keys) {
-    const Cell& cell = cells_.at(key);
-    if (cell.blobs == 0) continue;
-    const Eigen::Vector2d center = cell.sum / cell.blobs;
-    const int64_t x = FloorToInt(center.x() / options_.cell_px);
-    const int64_t y = FloorToInt(center.y() / options_.cell_px);
+    const auto [x, y] = block_cell(cells_.at(key));
     // The 3 x 3 block around the cell: a reflection's noise may spread it over a cell border.
     int frames = 0;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();

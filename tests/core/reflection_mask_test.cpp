@@ -65,5 +65,29 @@ TEST(ReflectionMask, SpotGridInPiecesIsTheWholeTakesMask) {
   EXPECT_EQ(pieces.radius_px, whole.radius_px);
 }
 
+// A spot spread evenly over a 3 x 3 block of cells (a ninth of its frames in each) is found when
+// the block holds min_share of the frames and not one frame less; a spot at negative pixels (cells
+// left of and above the image's first) too.
+TEST(ReflectionMask, ASpotSpreadOverItsBlockCountsEveryCell) {
+  const ReflectionMaskOptions options;  // min_share 0.3 of 300 frames: 90
+  for (const int frames_with_spot : {90, 89}) {
+    CameraCentroids take;
+    for (int f = 0; f < 300; ++f) {
+      std::vector<Centroid>& frame = take.frames.emplace_back();
+      frame.push_back({Eigen::Vector2d(3.0 * f, 2.0 * f + 10.0), 2.0});
+      if (f < frames_with_spot)  // cell centres of the block around cell (100, 75)
+        frame.push_back(
+            {Eigen::Vector2d(4.0 * (99 + f % 3) + 2.0, 4.0 * (74 + f / 3 % 3) + 2.0), 2.5});
+      if (f % 2 == 0) frame.push_back({Eigen::Vector2d(-1.9, -2.3), 2.5});
+    }
+    const ReflectionMask mask = FindStaticReflections(take, options);
+    const bool spread_found = std::any_of(mask.centers.begin(), mask.centers.end(),
+                                          [](const Eigen::Vector2d& c) { return c.x() > 0.0; });
+    EXPECT_EQ(spread_found, frames_with_spot == 90) << frames_with_spot << " frames";
+    ASSERT_FALSE(mask.centers.empty());
+    EXPECT_LT((mask.centers.front() - Eigen::Vector2d(-1.9, -2.3)).norm(), 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace hamilton
