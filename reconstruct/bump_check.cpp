@@ -51,6 +51,23 @@ namespace {
 
 // samples[c][i]: camera c's leave-one-out samples of frame frame_list[i].
 using SampleTable = std::vector<std::vector<std::vector<LeaveOneOutSample>>>;
+// [camera][listed frame]: the camera's median residual in the frame (nullopt: too few samples).
+using MedianTable = std::vector<std::vector<std::optional<Eigen::Vector2d>>>;
+
+// The median of the samples' residuals, axis by axis (nullopt: fewer than min_points).
+std::optional<Eigen::Vector2d> MedianResidual(const std::vector<LeaveOneOutSample>& samples,
+                                              int min_points) {
+  if (static_cast<int>(samples.size()) < min_points) return std::nullopt;
+  Eigen::Vector2d median;
+  std::vector<double> values(samples.size());
+  for (int axis = 0; axis < 2; ++axis) {
+    for (size_t i = 0; i < samples.size(); ++i) values[i] = samples[i].residual_px[axis];
+    const auto middle = values.begin() + values.size() / 2;
+    std::nth_element(values.begin(), middle, values.end());
+    median[axis] = *middle;
+  }
+  return median;
+}
 
 class BumpChecker {
  public:
@@ -74,8 +91,9 @@ class BumpChecker {
   // only_camera >= 0: that camera's samples alone; `exact`: leave-one-out points triangulated
   // again (LeaveOneOutOptions::retriangulate).
   SampleTable Sample(const std::vector<int>& frame_list, int only_camera, bool exact) const;
-  // The camera's median residual in each listed frame (nullopt: too few samples).
-  std::vector<std::optional<Eigen::Vector2d>> Medians(const SampleTable& table, int c) const;
+  // The median residuals of the listed frames (of the points as found, not triangulated again),
+  // each frame's samples dropped once its medians are taken: the series holds no samples.
+  MedianTable SampleMedians(const std::vector<int>& frame_list, int only_camera) const;
   // The exact first frame of a step found between two sampled frames (exclusive, inclusive].
   int LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const;
   // Re-solves camera c from its samples in [begin, end), starting from `previous`.
@@ -114,7 +132,7 @@ class BumpChecker {
   const std::vector<std::vector<FramePoint>>& frames_;
   const BumpCheckOptions& options_;
   std::vector<int> sampled_;  // the sampled frames
-  SampleTable table_;         // their samples
+  MedianTable medians_;       // their median residuals
 };
 
 SampleTable BumpChecker::Sample(const std::vector<int>& frame_list, int only_camera,
@@ -135,32 +153,29 @@ SampleTable BumpChecker::Sample(const std::vector<int>& frame_list, int only_cam
   return table;
 }
 
-std::optional<Eigen::Vector2d> MedianResidual(const std::vector<LeaveOneOutSample>& samples,
-                                              int min_points) {
-  if (static_cast<int>(samples.size()) < min_points) return std::nullopt;
-  Eigen::Vector2d median;
-  std::vector<double> values(samples.size());
-  for (int axis = 0; axis < 2; ++axis) {
-    for (size_t i = 0; i < samples.size(); ++i) values[i] = samples[i].residual_px[axis];
-    const auto middle = values.begin() + values.size() / 2;
-    std::nth_element(values.begin(), middle, values.end());
-    median[axis] = *middle;
-  }
-  return median;
-}
-
-std::vector<std::optional<Eigen::Vector2d>> BumpChecker::Medians(const SampleTable& table,
-                                                                 int c) const {
-  std::vector<std::optional<Eigen::Vector2d>> out;
-  for (const std::vector<LeaveOneOutSample>& samples : table[c])
-    out.push_back(MedianResidual(samples, options_.min_points));
-  return out;
+MedianTable BumpChecker::SampleMedians(const std::vector<int>& frame_list, int only_camera) const {
+  LeaveOneOutOptions leave_one_out = options_.leave_one_out;
+  leave_one_out.retriangulate = false;
+  const int n = static_cast<int>(rig_.cameras.size());
+  MedianTable table(n, std::vector<std::optional<Eigen::Vector2d>>(frame_list.size()));
+  const long jobs = static_cast<long>(frame_list.size());
+  ParallelFor(jobs, ThreadCount(options_.num_threads, jobs / 16), [&](long i, int) {
+    const int f = frame_list[i];
+    std::vector<const std::vector<Centroid>*> views(n);
+    for (int c = 0; c < n; ++c) views[c] = &centroids_[c].frames[f];
+    const std::vector<std::vector<LeaveOneOutSample>> samples =
+        LeaveOneOutResiduals(RigAt(f), f, views, frames_[f], leave_one_out, only_camera);
+    for (int c = 0; c < n; ++c)
+      if (only_camera < 0 || c == only_camera)
+        table[c][i] = MedianResidual(samples[c], options_.min_points);
+  });
+  return table;
 }
 
 int BumpChecker::LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const {
   std::vector<int> window;
   for (int f = after_frame + 1; f <= at_frame; ++f) window.push_back(f);
-  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(Sample(window, c, false), c);
+  const std::vector<std::optional<Eigen::Vector2d>> medians = SampleMedians(window, c)[c];
   // Two levels (before, after) fitted to the window: the split with the least squared error.
   int best_frame = at_frame;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -310,7 +325,7 @@ std::vector<SeriesStep> BumpChecker::FindCameraSteps(int c, std::vector<int>* se
                                                      double* noise_floor_px) const {
   // The series over the frames where the camera saw enough markers.
   std::vector<Eigen::Vector2d> series;
-  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(table_, c);
+  const std::vector<std::optional<Eigen::Vector2d>>& medians = medians_[c];
   for (size_t i = 0; i < medians.size(); ++i)
     if (medians[i]) {
       series.push_back(*medians[i]);
@@ -353,7 +368,7 @@ BumpCheckSummary BumpChecker::Run() {
   const int n = static_cast<int>(rig_.cameras.size());
   const int num_frames = static_cast<int>(frames_.size());
   for (int f = 0; f < num_frames; f += options_.frame_stride) sampled_.push_back(f);
-  table_ = Sample(sampled_, -1, false);
+  medians_ = SampleMedians(sampled_, -1);
   BumpCheckSummary summary;
   summary.ran = true;
   summary.rounds = 1;
