@@ -99,6 +99,7 @@ bool ProjectWithJacobian(const Camera& camera, const Eigen::Matrix3d& rotation,
 bool Refine(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
             const TriangulationOptions& options, Eigen::Vector3d* point_in_world) {
   Eigen::Vector3d x = *point_in_world;
+  double previous_step_m = 0.0;  // none yet: no extrapolation from the first step
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
     Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
@@ -119,7 +120,12 @@ bool Refine(const Rig& rig, const Poses& poses, const std::vector<PointView>& vi
     const Eigen::Vector3d step = -(jtj.inverse() * jtr);
     if (!step.allFinite()) return false;
     x += step;
-    if (step.norm() < options.step_tolerance_m) break;
+    const double step_m = step.norm();
+    if (step_m < options.step_tolerance_m) break;
+    if (options.stop_on_extrapolated_step &&
+        step_m * step_m < options.step_tolerance_m * previous_step_m)
+      break;  // the next step would be below the tolerance
+    previous_step_m = step_m;
   }
   *point_in_world = x;
   return true;

@@ -25,7 +25,12 @@ struct PointView {
 struct TriangulationOptions {
   int max_iterations = 10;         // Gauss-Newton steps
   double step_tolerance_m = 1e-9;  // stop when a step moves the point less than this
-  double min_depth_m = 0.05;       // the point must lie this far in front of every camera
+  // Also stop when the next step, extrapolated from the last two (Gauss-Newton converges at
+  // least linearly: about step * step / previous step), would move the point less than
+  // step_tolerance_m: the step that only confirms convergence is not computed. False: every
+  // step is computed until one is below the tolerance (the results differ by less than it).
+  bool stop_on_extrapolated_step = true;
+  double min_depth_m = 0.05;  // the point must lie this far in front of every camera
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };

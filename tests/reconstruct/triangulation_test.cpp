@@ -45,6 +45,28 @@ TEST(Triangulation, ExactWithoutNoise) {
   }
 }
 
+// Stopping where the extrapolated next step is below the tolerance skips the step that only
+// confirms convergence: the point moves less than the tolerance from the fully refined one.
+TEST(Triangulation, ExtrapolatedStopAgreesWithEveryStep) {
+  const Rig rig = testing::RingRig(8);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  TriangulationOptions every_step;
+  every_step.stop_on_extrapolated_step = false;
+  const TriangulationOptions extrapolated;
+  ASSERT_TRUE(extrapolated.stop_on_extrapolated_step);  // the default
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d point(u(rng), u(rng), 1.0 + u(rng));
+    std::vector<PointView> views = Views(rig, point, 0.2, &rng);  // a centroid's noise
+    views.resize(2 + i % 7);                                      // 2 to 8 views
+    const std::optional<TriangulatedPoint> a = Triangulate(rig, views, every_step);
+    const std::optional<TriangulatedPoint> b = Triangulate(rig, views, extrapolated);
+    ASSERT_TRUE(a && b);
+    EXPECT_LT((a->point_in_world - b->point_in_world).norm(), extrapolated.step_tolerance_m);
+    EXPECT_NEAR(a->rms_px, b->rms_px, 1e-6);
+  }
+}
+
 TEST(Triangulation, TwoViewsSuffice) {
   const Rig rig = testing::RingRig(8);
   std::mt19937 rng(2);
