@@ -213,9 +213,10 @@ void ComparePoints(const std::vector<std::vector<FramePoint>>& predicted,
       same, full.size(), points, missing, extra, max_m);
 }
 
-// The stages of "rest" timed one by one, each as Reconstruct calls it on this take (the label
-// confidences over one stretch per label, the take's whole extent: Reconstruct's stretches are
-// its tracks, about as many).
+// The stages of "rest" timed one by one, each as Reconstruct calls it on this take, on the points
+// of MatchTake (the predicted matcher without the reflection masks); the label confidences over
+// one stretch per label, the take's whole extent (Reconstruct's stretches are its tracks, about as
+// many).
 struct RestTimes {
   double reflections = 0.0, bump_check = 0.0, tracking = 0.0, labelling = 0.0, confidences = 0.0;
 };
@@ -232,8 +233,9 @@ RestTimes TimeRest(const Rig& rig, const std::vector<CameraCentroids>& centroids
   });
   BumpCheckOptions bump_check = options.bump_check;
   bump_check.num_threads = 1;
-  times.bump_check =
-      MedianSeconds(repeats, [&] { CheckBumpedCameras(rig, {}, {}, masked, points, bump_check); });
+  // On the centroids the bench's points index (matched without the reflection masks).
+  times.bump_check = MedianSeconds(
+      repeats, [&] { CheckBumpedCameras(rig, {}, {}, centroids, points, bump_check); });
   std::vector<Track> tracks;
   times.tracking = MedianSeconds(repeats, [&] {
     tracks = ApplyTrackRayRules(TrackPoints(points, rate_hz, options.tracking), points,
