@@ -168,7 +168,7 @@ std::string Numbered(char prefix, int i) {
   return name;
 }
 
-// Writes the samples of `track_ids` into column m.
+// Writes the samples of `track_ids` into column m, counting them per frame in *counts (if given).
 void WriteColumn(const std::vector<std::vector<FramePoint>>& frames,
                  const std::vector<Track>& tracks, const std::vector<int>& track_ids, int m,
                  MarkerTrajectories* out, std::vector<FramePointCounts>* counts) {
@@ -180,7 +180,7 @@ void WriteColumn(const std::vector<std::vector<FramePoint>>& frames,
       // C3D's residual: > 0 for a measured sample, in metres here.
       const float residual = std::max(1e-7f, static_cast<float>(p.rms_ray_distance_m));
       out->Set(f, m, p.position, residual, CameraMask(p));
-      ++(*counts)[f].samples;
+      if (counts != nullptr) ++(*counts)[f].samples;
     }
   }
 }
@@ -194,9 +194,8 @@ MarkerTrajectories UnlabelledTracks(const std::vector<std::vector<FramePoint>>& 
   out.rate_hz = rate_hz;
   for (size_t u = 0; u < unlabelled.size(); ++u) out.labels.push_back(Numbered('U', u + 1));
   out.Resize(static_cast<int>(frames.size()));
-  long samples = 0;
   for (size_t u = 0; u < unlabelled.size(); ++u)
-    WriteColumn(frames, tracks, unlabelled[u], static_cast<int>(u), &out, &samples);
+    WriteColumn(frames, tracks, unlabelled[u], static_cast<int>(u), &out, nullptr);
   SmoothTrajectories(&out, smoothing);
   return out;
 }
