@@ -49,6 +49,7 @@ void WriteRigChangesToml(const std::filesystem::path& path, const std::vector<Ri
     out << "rotation = " << toml_util::FloatArray(rotation.data(), 3) << "\n";
     out << "translation = " << toml_util::FloatArray(change.cam_from_world.translation.data(), 3)
         << "\n";
+    if (change.lens) out << LensParameterLines(*change.lens);
   }
   const std::string text = out.str();
   WriteFileAtomically(path, [&](std::ostream& stream) { stream << text; });
@@ -70,6 +71,7 @@ std::vector<RigChange> ReadRigChangesToml(const std::filesystem::path& path) {
         Vector3(table, "rotation", "a Rodrigues vector [rx, ry, rz] (cam_from_world, radians)"));
     change.cam_from_world.translation =
         Vector3(table, "translation", "[tx, ty, tz] (cam_from_world, metres)");
+    if (table.Has("matrix") || table.Has("distortions")) change.lens = ReadLensParameters(table);
     changes.push_back(change);
   }
   return changes;

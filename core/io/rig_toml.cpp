@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/intrinsics_toml.h"
 #include "core/io/text_io.h"
 #include "core/io/toml_util.h"
 #include "core/rotation/conversions.h"
@@ -30,24 +31,7 @@ Camera ReadCamera(const Table& table, const std::string& key) {
   camera.width = static_cast<int>(size[0]);
   camera.height = static_cast<int>(size[1]);
 
-  const std::vector<std::vector<double>> rows = table.DoubleRows("matrix");
-  if (rows.size() != 3 || rows[0].size() != 3 || rows[1].size() != 3 || rows[2].size() != 3)
-    table.Fail("matrix", "expected a 3x3 matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]]");
-  if (!(rows[0][0] > 0.0 && rows[1][1] > 0.0))
-    table.Fail("matrix", "the focal lengths fx and fy must be positive");
-  if (rows[0][1] != 0.0 || rows[1][0] != 0.0)
-    table.Fail("matrix", "skew is not supported: matrix[0][1] and matrix[1][0] must be 0");
-  if (rows[2][0] != 0.0 || rows[2][1] != 0.0 || rows[2][2] != 1.0)
-    table.Fail("matrix", "the last row must be [0, 0, 1]");
-  Eigen::Matrix3d K;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) K(r, c) = rows[r][c];
-
-  const std::vector<double> distortion = table.Doubles("distortions");
-  if (distortion.size() != 4 && distortion.size() != 5 && distortion.size() != 8)
-    table.Fail("distortions",
-               "expected 4, 5 or 8 OpenCV coefficients (k1, k2, p1, p2[, k3[, k4, k5, k6]]), got " +
-                   std::to_string(distortion.size()));
+  const LensParameters lens = ReadLensParameters(table);
 
   const std::vector<double> rotation = table.Doubles("rotation");
   if (rotation.size() != 3)
@@ -64,18 +48,8 @@ Camera ReadCamera(const Table& table, const std::string& key) {
   const Rigid3d cam_from_world(
       QuaternionExp(Eigen::Vector3d(rotation[0], rotation[1], rotation[2])),
       Eigen::Vector3d(translation[0], translation[1], translation[2]));
-  camera = MakeCamera(camera.name, camera.width, camera.height, K, distortion, cam_from_world);
-  return camera;
-}
-
-// The number of coefficients to write: the camera's own, widened so that no non-zero one is lost,
-// and at least 4 (what anipose and Pose2Sim expect).
-int DistortionCountToWrite(const Camera& camera) {
-  int last_nonzero = 0;  // one past the last non-zero coefficient
-  for (int i = 0; i < 8; ++i)
-    if (camera.intrinsics[kK1 + i] != 0.0) last_nonzero = i + 1;
-  const int needed = std::max(camera.num_distortion, last_nonzero);
-  return needed <= 4 ? 4 : needed <= 5 ? 5 : 8;
+  camera.cam_from_world = cam_from_world;
+  return WithLens(camera, lens);
 }
 
 }  // namespace
@@ -138,13 +112,10 @@ void WriteRigToml(const std::filesystem::path& path, const Rig& rig) {
                   camera.cam_from_world.translation.allFinite();
     for (double value : camera.intrinsics) finite = finite && std::isfinite(value);
     CheckArgument(finite, "WriteRigToml: camera " + camera.name + " has non-finite parameters");
-    const double* k = camera.intrinsics.data();
     out << "[" << toml_util::Key(camera.name) << "]\n";
     out << "name = " << toml_util::Quote(camera.name) << "\n";
     out << "size = [" << camera.width << ", " << camera.height << "]\n";
-    out << "matrix = [[" << Float(k[kFx]) << ", 0.0, " << Float(k[kCx]) << "], [0.0, "
-        << Float(k[kFy]) << ", " << Float(k[kCy]) << "], [0.0, 0.0, 1.0]]\n";
-    out << "distortions = " << FloatArray(k + kK1, DistortionCountToWrite(camera)) << "\n";
+    out << LensParameterLines(LensOf(camera));
     const Eigen::Vector3d rotation = QuaternionLog(camera.cam_from_world.rotation);
     out << "rotation = " << FloatArray(rotation.data(), 3) << "\n";
     out << "translation = " << FloatArray(camera.cam_from_world.translation.data(), 3) << "\n";
