@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "reconstruct/reprojection_residual.h"
 
 namespace hamilton {
 
@@ -25,38 +26,8 @@ std::string ResectionOptions::Check() const {
   return "";
 }
 
-namespace {
-
-// The residual above; the intrinsics are constants of the functor.
-class PointReprojectionError {
- public:
-  PointReprojectionError(const double* intrinsics, const Eigen::Vector3d& point_in_world,
-                         const Eigen::Vector2d& pixel)
-      : intrinsics_(intrinsics), point_in_world_(point_in_world), pixel_(pixel) {}
-
-  template <typename T>
-  bool operator()(const T* rotation, const T* center, T* residuals) const {
-    const Eigen::Map<const Eigen::Quaternion<T>> q_cw(rotation);
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> center_in_world(center);
-    const Eigen::Matrix<T, 3, 1> point_in_cam =
-        q_cw * (point_in_world_.cast<T>() - center_in_world);
-    T intrinsics[kNumIntrinsics];
-    for (int i = 0; i < kNumIntrinsics; ++i) intrinsics[i] = T(intrinsics_[i]);
-    T pixel[2];
-    ProjectPointInCamera(intrinsics, point_in_cam.data(), pixel);
-    residuals[0] = pixel[0] - T(pixel_.x());
-    residuals[1] = pixel[1] - T(pixel_.y());
-    return true;
-  }
-
- private:
-  const double* intrinsics_;
-  const Eigen::Vector3d point_in_world_;
-  const Eigen::Vector2d pixel_;
-};
-
-double RmsPx(const Camera& camera, const std::vector<Eigen::Vector3d>& points,
-             const std::vector<Eigen::Vector2d>& pixels) {
+double ReprojectionRmsPx(const Camera& camera, const std::vector<Eigen::Vector3d>& points,
+                         const std::vector<Eigen::Vector2d>& pixels) {
   double sum = 0.0;
   int n = 0;
   for (size_t i = 0; i < points.size(); ++i) {
@@ -67,6 +38,8 @@ double RmsPx(const Camera& camera, const std::vector<Eigen::Vector3d>& points,
   }
   return n > 0 ? std::sqrt(sum / n) : 0.0;
 }
+
+namespace {
 
 // One robust solve from `start`, the centre held fixed or free; the pose and Ceres' final cost
 // (half the sum of the robustified squared residuals), or nullopt when Ceres fails.
@@ -79,8 +52,8 @@ std::optional<std::pair<Rigid3d, double>> Solve(const Camera& camera, const Rigi
   ceres::Problem problem;
   for (size_t i = 0; i < points.size(); ++i)
     problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<PointReprojectionError, 2, 4, 3>(
-            new PointReprojectionError(camera.intrinsics.data(), points[i], pixels[i])),
+        new ceres::AutoDiffCostFunction<PoseReprojectionError, 2, 4, 3>(
+            new PoseReprojectionError(camera.intrinsics.data(), points[i], pixels[i])),
         new ceres::HuberLoss(options.huber_px), rotation.coeffs().data(), center.data());
   problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   if (!center_free) problem.SetParameterBlockConstant(center.data());
@@ -123,7 +96,7 @@ Rigid3d ResectCamera(const Camera& camera, const std::vector<Eigen::Vector3d>& p
       // Noise variance per residual component from the free fit; 2 * cost is the sum of squares.
       Camera solved = camera;
       solved.cam_from_world = free->first;
-      const double rms = RmsPx(solved, points_in_world, pixels);
+      const double rms = ReprojectionRmsPx(solved, points_in_world, pixels);
       const double variance = std::max(1e-12, 0.5 * rms * rms);
       const double gain = fixed ? 2.0 * (fixed->second - free->second) / variance : 0.0;
       if (!fixed || gain > options.translation_chi2) {
@@ -134,7 +107,7 @@ Rigid3d ResectCamera(const Camera& camera, const std::vector<Eigen::Vector3d>& p
   }
   Camera solved = camera;
   solved.cam_from_world = pose;
-  s.rms_px = RmsPx(solved, points_in_world, pixels);
+  s.rms_px = ReprojectionRmsPx(solved, points_in_world, pixels);
   if (summary) *summary = s;
   return pose;
 }

@@ -10,9 +10,8 @@
 // 6-DoF residuals). Over a few hundred markers the free centre trades against the rotation (a
 // sideways shift looks like a turn), so a needless 6-DoF fit costs rotation accuracy.
 //
-// Residual (pixels), per point X_world and centroid u (distorted, pixel-centre convention):
-//   r = ProjectPointInCamera(intrinsics, R_cw (X_world - C_world)) - u,
-// with R_cw on ceres::EigenQuaternionManifold and C_world the camera centre.
+// Residual: reconstruct/reprojection_residual.h (R_cw on ceres::EigenQuaternionManifold, C_world
+// the camera centre). With the intrinsics re-solved too: reconstruct/intrinsics_resection.h.
 
 #include <string>
 #include <vector>
@@ -48,5 +47,10 @@ struct ResectionSummary {
 Rigid3d ResectCamera(const Camera& camera, const std::vector<Eigen::Vector3d>& points_in_world,
                      const std::vector<Eigen::Vector2d>& pixels,
                      const ResectionOptions& options = {}, ResectionSummary* summary = nullptr);
+
+// RMS reprojection error (pixels, per point) of points_in_world[i] against pixels[i] through
+// `camera` (points behind it left out; none: 0).
+double ReprojectionRmsPx(const Camera& camera, const std::vector<Eigen::Vector3d>& points_in_world,
+                         const std::vector<Eigen::Vector2d>& pixels);
 
 }  // namespace hamilton
