@@ -38,7 +38,7 @@ struct SynthFlags {
   std::string merge;
   int long_occlusions = -1;
   bool fast_gait = false;
-  std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES
+  std::vector<std::string> bumps;  // --bump CAMERA:TIME:DEGREES[:FOCAL_PERCENT]
   // The wand of the wand take (0: the preset's three-marker wand).
   int wand_markers = 0;
   // Two subjects (docs/two_subjects.md).
@@ -230,8 +230,9 @@ void RunSynth(const SynthFlags& flags) {
         session.functional_poses.size(), options.functional_take.DurationS(),
         options.functional_take.take.c_str());
   for (const CameraBump& bump : options.capture.bumps)
-    std::printf("  %s bumped by %g deg (about its x axis) from frame %d: truth/bumps.toml\n",
-                session.rig.cameras[bump.camera].name.c_str(), bump.degrees, bump.from_frame);
+    std::printf("  %s bumped by %g deg (about its x axis)%s from frame %d: truth/bumps.toml\n",
+                session.rig.cameras[bump.camera].name.c_str(), bump.degrees,
+                bump.focal_percent != 0.0 ? ", its focal length changed" : "", bump.from_frame);
   std::printf("  %zu session files%s, %.1f MB, generated in %.2f s, written in %.2f s\n",
               written.files, flags.images ? " besides the images" : "", written.bytes / 1e6,
               generate_s, write_s);
@@ -295,10 +296,12 @@ void RegisterSynth(CLI::App& app) {
   cmd->add_flag(
       "--fast-gait", flags->fast_gait,
       "The hard preset's fast procedural gait (1.3 strides/s of 1.6 m, arm swing 30 deg)");
-  cmd->add_option("--bump", flags->bumps,
-                  "CAMERA:TIME:DEGREES (repeatable): from TIME seconds on, the camera (name or\n"
-                  "number from 1) is turned by DEGREES about its own x axis through its centre;\n"
-                  "the capture sees the bumped pose, rig.toml never does (truth/bumps.toml)")
+  cmd->add_option(
+         "--bump", flags->bumps,
+         "CAMERA:TIME:DEGREES[:FOCAL_PERCENT] (repeatable): from TIME seconds on, the\n"
+         "camera (name or number from 1) is turned by DEGREES about its own x axis through\n"
+         "its centre, and its focal length changed by FOCAL_PERCENT (a lens knocked);\n"
+         "the capture sees the bumped camera, rig.toml never does (truth/bumps.toml)")
       ->take_all();
   cmd->add_option("--subjects", flags->subjects,
                   "Subjects in the volume at once: 2 puts a second performer (its own body and\n"

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "core/io/intrinsics_toml.h"
 
 namespace hamilton {
 
@@ -36,6 +37,18 @@ std::optional<double> ParseNumber(const std::string& text) {
   return value;
 }
 
+// The fields of CAMERA:TIME:DEGREES[:FOCAL_PERCENT], split at every ':'.
+std::vector<std::string> SplitFields(const std::string& text) {
+  std::vector<std::string> fields(1);
+  for (const char ch : text) {
+    if (ch == ':')
+      fields.emplace_back();
+    else
+      fields.back() += ch;
+  }
+  return fields;
+}
+
 int CameraIndex(const std::string& text, const Rig& rig, const std::string& flag) {
   if (const std::optional<int> index = rig.Find(text)) return *index;
   const std::optional<double> number = ParseNumber(text);
@@ -52,14 +65,16 @@ int CameraIndex(const std::string& text, const Rig& rig, const std::string& flag
 CameraBump ParseCameraBump(const std::string& text, const Rig& rig, double rate_hz,
                            int num_frames) {
   CheckArgument(!rig.cameras.empty() && rate_hz > 0.0, "ParseCameraBump: needs a rig and a rate");
-  const size_t first = text.find(':');
-  const size_t second = first == std::string::npos ? first : text.find(':', first + 1);
-  if (second == std::string::npos || text.find(':', second + 1) != std::string::npos)
-    throw InputError("", "--bump " + text, "expected CAMERA:TIME:DEGREES, e.g. cam_03:1.0:0.1");
+  const std::vector<std::string> fields = SplitFields(text);
+  if (fields.size() != 3 && fields.size() != 4)
+    throw InputError("", "--bump " + text,
+                     "expected CAMERA:TIME:DEGREES[:FOCAL_PERCENT], e.g. cam_03:1.0:0.1 or "
+                     "cam_03:1.0:0.5:0.5");
   CameraBump bump;
-  bump.camera = CameraIndex(text.substr(0, first), rig, text);
-  const std::optional<double> time = ParseNumber(text.substr(first + 1, second - first - 1));
-  const std::optional<double> degrees = ParseNumber(text.substr(second + 1));
+  bump.camera = CameraIndex(fields[0], rig, text);
+  const std::optional<double> time = ParseNumber(fields[1]);
+  const std::optional<double> degrees = ParseNumber(fields[2]);
+  const std::optional<double> focal = fields.size() == 4 ? ParseNumber(fields[3]) : 0.0;
   if (!time || *time < 0.0)
     throw InputError("", "--bump " + text, "TIME must be a number of seconds, at least 0");
   if (!degrees || !(std::abs(*degrees) <= 10.0))
@@ -72,7 +87,10 @@ CameraBump ParseCameraBump(const std::string& text, const Rig& rig, double rate_
     throw InputError("", "--bump " + text,
                      std::string("TIME is past the end of the capture (") + take + ")");
   }
+  if (!focal || !(std::abs(*focal) <= 10.0))
+    throw InputError("", "--bump " + text, "FOCAL_PERCENT must be a number within [-10, 10]");
   bump.degrees = *degrees;
+  bump.focal_percent = *focal;
   return bump;
 }
 
@@ -83,6 +101,8 @@ std::string CheckCameraBumps(const std::vector<CameraBump>& bumps, int num_camer
     if (bump.from_frame < 0) return "bump from_frame must not be negative";
     // Beyond a few degrees the bump is no longer a knock (and leaves most markers' images).
     if (!(std::abs(bump.degrees) <= 10.0)) return "bump degrees must be within [-10, 10]";
+    if (!(std::abs(bump.focal_percent) <= 10.0))
+      return "bump focal_percent must be within [-10, 10]";
   }
   return "";
 }
@@ -103,6 +123,17 @@ Rigid3d PoseAtFrame(const Rig& rig, const std::vector<CameraBump>& bumps, int ca
   return pose;
 }
 
+Camera CameraAtFrame(const Rig& rig, const std::vector<CameraBump>& bumps, int camera, int frame) {
+  Camera out = rig.cameras.at(camera);
+  out.cam_from_world = PoseAtFrame(rig, bumps, camera, frame);
+  for (const CameraBump& bump : bumps)
+    if (bump.camera == camera && bump.from_frame <= frame) {
+      out.intrinsics[kFx] *= 1.0 + bump.focal_percent / 100.0;
+      out.intrinsics[kFy] *= 1.0 + bump.focal_percent / 100.0;
+    }
+  return out;
+}
+
 std::vector<RigChange> TrueRigChanges(const Rig& rig, const std::vector<CameraBump>& bumps) {
   const std::string problem = CheckCameraBumps(bumps, static_cast<int>(rig.cameras.size()));
   CheckArgument(problem.empty(), "TrueRigChanges: " + problem);
@@ -111,7 +142,9 @@ std::vector<RigChange> TrueRigChanges(const Rig& rig, const std::vector<CameraBu
     RigChange change;
     change.camera = rig.cameras[bump.camera].name;
     change.from_frame = bump.from_frame;
-    change.cam_from_world = PoseAtFrame(rig, bumps, bump.camera, bump.from_frame);
+    const Camera camera = CameraAtFrame(rig, bumps, bump.camera, bump.from_frame);
+    change.cam_from_world = camera.cam_from_world;
+    if (camera.intrinsics != rig.cameras[bump.camera].intrinsics) change.lens = LensOf(camera);
     changes.push_back(change);
   }
   return changes;

@@ -227,7 +227,7 @@ CaptureTake GenerateCaptureTake(const Rig& rig, const std::vector<Performer>& pe
     const BodyInWorld body(performers, frame);
     for (int c = 0; c < num_cameras; ++c) {
       Camera camera = rig.cameras[c];
-      if (!options.bumps.empty()) camera.cam_from_world = PoseAtFrame(rig, options.bumps, c, frame);
+      if (!options.bumps.empty()) camera = CameraAtFrame(rig, options.bumps, c, frame);
       std::vector<Blob> blobs = VisibleBlobs(camera, c, frame, body, options, &dropout, occlusions);
       if (!options.merge_overlapping)
         blobs = MergeBlobs(std::move(blobs), options.merge_distance_px);

@@ -347,9 +347,12 @@ void WriteTrueBumps(const fs::path& path, const Rig& rig, const std::vector<Came
       "truth: the cameras bumped during the capture (hamilton synth --bump), each turned about\n"
       "its own x axis through its centre; the pose after each bump in rig.toml's convention.";
   for (const CameraBump& bump : bumps) {
-    char line[160];
+    char line[200];
     std::snprintf(line, sizeof(line), "\n%s turned %.6g deg from frame %d",
                   rig.cameras.at(bump.camera).name.c_str(), bump.degrees, bump.from_frame);
+    header += line;
+    if (bump.focal_percent == 0.0) continue;
+    std::snprintf(line, sizeof(line), ", focal length %+.6g %%", bump.focal_percent);
     header += line;
   }
   WriteRigChangesToml(path, TrueRigChanges(rig, bumps), header);

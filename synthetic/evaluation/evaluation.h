@@ -110,6 +110,13 @@ struct RigChangeEvaluation {
   // the previous found change's) against the true turn (relative to truth/rig.toml's or the
   // previous true change's): the repair's own error, free of the calibration's.
   double turn_error_deg_max = 0.0;
+  // The focal length (mean of fx and fy) after the change, found against true, percent of the
+  // true one: a change's `matrix` (hamilton reconstruct --bump-intrinsics; synth --bump's
+  // FOCAL_PERCENT), else rig.toml's (truth/rig.toml's). Includes the calibration's own error.
+  double focal_error_percent_max = 0.0;
+  // The change of the focal length itself: found (against rig.toml's or the previous found
+  // change's) against true (against truth/rig.toml's or the previous true change's), percent.
+  double focal_change_error_percent_max = 0.0;
 };
 
 // The calibrated skeleton (DIR/skeleton.toml) against truth/skeleton.toml.

@@ -30,6 +30,31 @@ Rigid3d PoseBefore(const std::vector<RigChange>& changes, size_t i, const Rig& r
 
 double Degrees(double radians) { return radians * 180.0 / M_PI; }
 
+// The camera's focal length (mean of fx and fy, pixels) after changes[i], or before it (the
+// previous change of that camera, else the rig's): its `matrix` when it has one, else rig.toml's
+// (a change without intrinsics keeps the rig's).
+double FocalAfter(const RigChange& change, const Rig& rig, const std::string& file) {
+  if (change.lens) return 0.5 * (change.lens->intrinsics[kFx] + change.lens->intrinsics[kFy]);
+  const std::optional<int> index = rig.Find(change.camera);
+  CheckInput(index.has_value(), file, "[[change]] camera",
+             "camera '" + change.camera + "' is not in the rig");
+  return 0.5 * (rig.cameras[*index].fx() + rig.cameras[*index].fy());
+}
+
+double FocalBefore(const std::vector<RigChange>& changes, size_t i, const Rig& rig,
+                   const std::string& file) {
+  const RigChange* previous = nullptr;
+  for (const RigChange& other : changes)
+    if (&other != &changes[i] && other.camera == changes[i].camera &&
+        other.from_frame < changes[i].from_frame &&
+        (!previous || other.from_frame > previous->from_frame))
+      previous = &other;
+  if (previous) return FocalAfter(*previous, rig, file);
+  RigChange unchanged = changes[i];
+  unchanged.lens.reset();
+  return FocalAfter(unchanged, rig, file);
+}
+
 }  // namespace
 
 RigChangeEvaluation EvaluateRigChanges(const std::vector<RigChange>& found,
@@ -72,6 +97,16 @@ RigChangeEvaluation EvaluateRigChanges(const std::vector<RigChange>& found,
         PoseBefore(truth, t, true_rig, "truth/bumps.toml").rotation.conjugate();
     e.turn_error_deg_max =
         std::max(e.turn_error_deg_max, Degrees(AngularDistance(found_turn, true_turn)));
+    const std::string found_file = "results/rig_changes.toml";
+    const std::string true_file = "truth/bumps.toml";
+    const double found_focal = FocalAfter(a, estimated, found_file);
+    const double true_focal = FocalAfter(b, true_rig, true_file);
+    e.focal_error_percent_max =
+        std::max(e.focal_error_percent_max, 100.0 * std::abs(found_focal / true_focal - 1.0));
+    const double found_change = found_focal / FocalBefore(found, best, estimated, found_file);
+    const double true_change = true_focal / FocalBefore(truth, t, true_rig, true_file);
+    e.focal_change_error_percent_max = std::max(e.focal_change_error_percent_max,
+                                                100.0 * std::abs(found_change / true_change - 1.0));
   }
   for (char u : used) e.false_changes += u ? 0 : 1;
   e.frame_error_max_s = rate_hz > 0.0 ? e.frame_error_max / rate_hz : 0.0;

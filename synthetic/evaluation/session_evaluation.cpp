@@ -111,7 +111,10 @@ std::string RigChangesJson(const std::optional<RigChangeEvaluation>& e) {
          ", \"frame_error_max_s\": " + value(e->frame_error_max_s, 4) +
          ", \"rotation_error_deg_max\": " + value(e->rotation_error_deg_max, 5) +
          ", \"turn_error_deg_max\": " + value(e->turn_error_deg_max, 5) +
-         ", \"position_error_mm_max\": " + value(e->position_error_mm_max, 4) + "}";
+         ", \"position_error_mm_max\": " + value(e->position_error_mm_max, 4) +
+         ", \"focal_error_percent_max\": " + value(e->focal_error_percent_max, 5) +
+         ", \"focal_change_error_percent_max\": " + value(e->focal_change_error_percent_max, 5) +
+         "}";
 }
 
 void RigChangesTable(const std::optional<RigChangeEvaluation>& e,
@@ -126,6 +129,8 @@ void RigChangesTable(const std::optional<RigChangeEvaluation>& e,
   row("bumped pose error (deg) turn/absolute",
       Number(e->turn_error_deg_max, 5) + " / " + Number(e->rotation_error_deg_max, 5));
   row("bumped camera centre error max (mm)", Number(e->position_error_mm_max, 3));
+  row("bumped focal error (%) change/absolute",
+      Number(e->focal_change_error_percent_max, 4) + " / " + Number(e->focal_error_percent_max, 4));
 }
 
 // The first rows of a reconstruction's table (the whole take's and each subject's).

@@ -56,6 +56,31 @@ TEST(CameraBumps, LaterBumpsCompose) {
   EXPECT_NE(CheckCameraBumps({{0, 0, 45.0}}), "");
 }
 
+// A knocked lens: fx and fy scaled from the bump on (composing), the principal point and the
+// distortion kept; the true change carries the intrinsics only while they differ from the rig's.
+TEST(CameraBumps, AFocalChangeScalesTheFocalLengths) {
+  const Rig rig = GenerateSyntheticRig({}, 3);
+  const std::vector<CameraBump> bumps = {{1, 10, 0.1, 0.5}, {1, 50, 0.2, 1.0}, {0, 30, 0.1}};
+  EXPECT_EQ(CheckCameraBumps(bumps, 3), "");
+  const Camera& start = rig.cameras[1];
+  EXPECT_EQ(CameraAtFrame(rig, bumps, 1, 9).intrinsics, start.intrinsics);
+  const Camera after = CameraAtFrame(rig, bumps, 1, 60);
+  EXPECT_NEAR(after.fx(), start.fx() * 1.005 * 1.01, 1e-9);
+  EXPECT_NEAR(after.fy(), start.fy() * 1.005 * 1.01, 1e-9);
+  EXPECT_EQ(after.cx(), start.cx());
+  EXPECT_EQ(after.intrinsics[kK1], start.intrinsics[kK1]);
+  EXPECT_LT(AngularDistance(after.cam_from_world.rotation, PoseAtFrame(rig, bumps, 1, 60).rotation),
+            1e-15);
+  const std::vector<RigChange> changes = TrueRigChanges(rig, bumps);
+  ASSERT_EQ(changes.size(), 3u);
+  ASSERT_TRUE(changes[0].lens.has_value());
+  EXPECT_NEAR(changes[0].lens->intrinsics[kFx], start.fx() * 1.005, 1e-9);
+  EXPECT_FALSE(changes[1].lens.has_value());  // camera 0: a pure turn
+  ASSERT_TRUE(changes[2].lens.has_value());
+  EXPECT_EQ(changes[2].lens->intrinsics, after.intrinsics);
+  EXPECT_NE(CheckCameraBumps({{0, 0, 0.1, 20.0}}), "");
+}
+
 TEST(CameraBumps, ParsesTheFlag) {
   const Rig rig = GenerateSyntheticRig({}, 3);
   const CameraBump named = ParseCameraBump("cam_03:1.0:0.1", rig, 240.0, 480);
@@ -65,8 +90,14 @@ TEST(CameraBumps, ParsesTheFlag) {
   const CameraBump numbered = ParseCameraBump("8:0.501:-0.2", rig, 240.0, 480);
   EXPECT_EQ(numbered.camera, 7);
   EXPECT_EQ(numbered.from_frame, 121);  // the first frame at or after 0.501 s
+  EXPECT_EQ(numbered.focal_percent, 0.0);
+  const CameraBump lens = ParseCameraBump("cam_02:1.0:0.5:-0.25", rig, 240.0, 480);
+  EXPECT_EQ(lens.camera, 1);
+  EXPECT_DOUBLE_EQ(lens.degrees, 0.5);
+  EXPECT_DOUBLE_EQ(lens.focal_percent, -0.25);
   for (const char* bad : {"cam_03:1.0", "cam_99:1.0:0.1", "0:1.0:0.1", "cam_03:-1:0.1",
-                          "cam_03:2.0:0.1", "cam_03:1.0:x", "cam_03:1.0:20", "a:b:c:d"}) {
+                          "cam_03:2.0:0.1", "cam_03:1.0:x", "cam_03:1.0:20", "a:b:c:d",
+                          "cam_03:1.0:0.1:x", "cam_03:1.0:0.1:15", "cam_03:1.0:0.1:0.5:1"}) {
     try {
       ParseCameraBump(bad, rig, 240.0, 480);
       ADD_FAILURE() << bad << ": no error";

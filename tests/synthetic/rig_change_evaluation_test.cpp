@@ -51,6 +51,29 @@ TEST(EvaluateRigChanges, ConstructedErrors) {
   EXPECT_EQ(none.matched, 0);
 }
 
+// The focal length after a change: its `matrix`, else the rig's; against the truth's (absolute)
+// and as a change against the one before it.
+TEST(EvaluateRigChanges, FocalErrors) {
+  const Rig truth_rig = GenerateSyntheticRig({}, 5);
+  const std::vector<RigChange> truth = TrueRigChanges(truth_rig, {{3, 240, 0.1, 0.5}});
+  ASSERT_TRUE(truth[0].lens.has_value());
+  // The calibrated focal length 0.1 % long; the change found scales it by 1.004 (0.1 % short of
+  // the true 1.005).
+  Rig estimated = truth_rig;
+  estimated.cameras[3].intrinsics[kFx] *= 1.001;
+  estimated.cameras[3].intrinsics[kFy] *= 1.001;
+  RigChange found = truth[0];
+  found.lens->intrinsics[kFx] = estimated.cameras[3].fx() * 1.004;
+  found.lens->intrinsics[kFy] = estimated.cameras[3].fy() * 1.004;
+  const RigChangeEvaluation e = EvaluateRigChanges({found}, truth, estimated, truth_rig, 240.0);
+  EXPECT_NEAR(e.focal_error_percent_max, 100.0 * std::abs(1.001 * 1.004 / 1.005 - 1.0), 1e-9);
+  EXPECT_NEAR(e.focal_change_error_percent_max, 100.0 * std::abs(1.004 / 1.005 - 1.0), 1e-9);
+  // Found without intrinsics: the rig's focal length is taken (the change missed entirely).
+  found.lens.reset();
+  const RigChangeEvaluation kept = EvaluateRigChanges({found}, truth, estimated, truth_rig, 240.0);
+  EXPECT_NEAR(kept.focal_change_error_percent_max, 100.0 * std::abs(1.0 / 1.005 - 1.0), 1e-9);
+}
+
 TEST(EvaluateRigChanges, JsonUnderReconstruction) {
   SessionEvaluation e;
   e.reconstruction = ReconstructionEvaluation{};
