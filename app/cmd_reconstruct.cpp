@@ -42,10 +42,22 @@ struct ReconstructArgs {
   bool no_ghost_filter = false;
   bool no_swap_repair = false;
   bool no_bump_check = false;
+  bool bump_intrinsics = false;  // a bumped camera's intrinsics re-solved too
   bool full_matcher =
       false;             // the full epipolar matcher on every frame (docs/predicted_matching.md)
   WindowOptions window;  // long takes window by window (docs/streaming.md)
 };
+
+// A change's re-solved intrinsics (--bump-intrinsics).
+void PrintResolvedIntrinsics(const CameraChange& c) {
+  const auto& k = c.lens->intrinsics;
+  const auto& se = c.intrinsics.standard_error;
+  std::printf(
+      "    intrinsics re-solved: focal %+.3f %%, fx %.2f (sd %.2f), fy %.2f (sd %.2f), cx %.2f "
+      "(sd %.2f), cy %.2f (sd %.2f) px; k1, k2 %s\n",
+      c.focal_change_percent, k[kFx], se[0], k[kFy], se[1], k[kCx], se[2], k[kCy], se[3],
+      c.intrinsics.distortion_freed ? "re-solved" : "kept (not determined by the data)");
+}
 
 // The bumped-camera check: the cameras found to move and their re-solved poses.
 void PrintBumpCheck(const ReconstructSummary& s) {
@@ -61,12 +73,14 @@ void PrintBumpCheck(const ReconstructSummary& s) {
     std::printf(
         "bumped cameras         %zu changes in %d rounds (%d frames sampled each, %.3f s)\n",
         b.changes.size(), b.rounds, b.frames_sampled, b.seconds);
-  for (const CameraChange& c : b.changes)
+  for (const CameraChange& c : b.changes) {
     std::printf(
         "  %s from frame %d: turned %.4f deg, centre moved %.2f mm "
         "(residual step %.2f px, %.0f x its noise; re-solved from %d points, %.3f px RMS)\n",
         c.name.c_str(), c.from_frame, c.turn_deg, c.shift_mm, c.step_px.norm(), c.z, c.points,
         c.rms_px);
+    if (c.lens) PrintResolvedIntrinsics(c);
+  }
   for (const CameraChange& c : b.unrepaired)
     std::printf(
         "warning: %s seems to move at frame %d (residual step %.2f px, %.0f x its noise) but no "
@@ -176,6 +190,7 @@ void Run(const ReconstructArgs& args) {
   options.ghosts.enabled = !args.no_ghost_filter;
   options.swaps.enabled = !args.no_swap_repair;
   options.bump_check.enabled = !args.no_bump_check;
+  options.bump_check.resolve_intrinsics = args.bump_intrinsics;
   options.predicted_matching.enabled = !args.full_matcher;
   CheckOptions(options);
   ReconstructProgress progress;
@@ -282,6 +297,9 @@ void RegisterReconstruct(CLI::App& app) {
   cmd->add_flag("--no-bump-check", args->no_bump_check,
                 "do not look for cameras that moved during the take (by default they are found,\n"
                 "re-solved and listed in results/rig_changes.toml; rig.toml is never changed)");
+  cmd->add_flag("--bump-intrinsics", args->bump_intrinsics,
+                "re-solve a moved camera's intrinsics too (fx, fy, cx, cy; k1, k2 when the data\n"
+                "determine them), written to results/rig_changes.toml (docs/bumped_cameras.md)");
   cmd->add_option("--window", args->window.window_s,
                   "takes longer than this (seconds) are reconstructed window by window in bounded\n"
                   "memory, with skeleton.toml's marker set (docs/streaming.md)")

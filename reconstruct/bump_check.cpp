@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -23,8 +24,8 @@ std::string BumpCheckOptions::Check() const {
   if (max_solve_frames < 1) return "bump_check.max_solve_frames must be at least 1";
   if (!(min_inlier_share >= 0.0 && min_inlier_share <= 1.0))
     return "bump_check.min_inlier_share must be in [0, 1]";
-  for (const std::string& problem :
-       {leave_one_out.Check(), steps.Check(), resection.Check(), wide_search.Check()})
+  for (const std::string& problem : {leave_one_out.Check(), steps.Check(), resection.Check(),
+                                     wide_search.Check(), intrinsics.Check()})
     if (!problem.empty()) return problem;
   return "";
 }
@@ -35,7 +36,9 @@ Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int fra
   for (const CameraChange& change : changes)
     if (change.from_frame <= frame && change.from_frame >= latest.at(change.camera)) {
       latest[change.camera] = change.from_frame;
-      out.cameras[change.camera].cam_from_world = change.cam_from_world;
+      Camera& camera = out.cameras[change.camera];
+      camera = WithLens(camera, change.lens.value_or(LensOf(rig.cameras[change.camera])));
+      camera.cam_from_world = change.cam_from_world;
     }
   return out;
 }
@@ -43,7 +46,8 @@ Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int fra
 std::vector<RigChange> ToRigChanges(const Rig& rig, const std::vector<CameraChange>& changes) {
   std::vector<RigChange> out;
   for (const CameraChange& change : changes)
-    out.push_back({rig.cameras.at(change.camera).name, change.from_frame, change.cam_from_world});
+    out.push_back({rig.cameras.at(change.camera).name, change.from_frame, change.cam_from_world,
+                   change.lens});
   return out;
 }
 
@@ -79,10 +83,10 @@ class BumpChecker {
   // The exact first frame of a step found between two sampled frames (exclusive, inclusive].
   int LocateStep(int c, int after_frame, int at_frame, const SeriesStep& step) const;
   // Re-solves camera c from its samples in [begin, end), starting from `previous`.
-  CameraChange Resolve(int c, int begin, int end, const Rigid3d& previous) const;
+  CameraChange Resolve(int c, int begin, int end, const Camera& previous) const;
   // The same beyond the search radius (reconstruct/bump_search.h), from the markers that the
   // other cameras alone triangulated in those frames.
-  CameraChange ResolveWide(int c, int begin, int end, const Rigid3d& previous) const;
+  CameraChange ResolveWide(int c, int begin, int end, const Camera& previous) const;
   // The frames of [begin, end) a re-solve uses (at most max_solve_frames, evenly spread).
   std::vector<int> SolveFrames(int begin, int end) const;
   // Whether a re-solved pose explains the step (BumpCheckOptions::min_inlier_share).
@@ -202,16 +206,13 @@ void CollectPairs(const SampleTable& table, const std::vector<int>& sampled, int
   }
 }
 
-// How far the points' images move from camera pose a to pose b, pixels (mean).
-double MeanImageMove(Camera camera, const Rigid3d& a, const Rigid3d& b,
-                     const std::vector<Eigen::Vector3d>& points) {
+// How far the points' images move from camera a to camera b, pixels (mean).
+double MeanImageMove(const Camera& a, const Camera& b, const std::vector<Eigen::Vector3d>& points) {
   double sum = 0.0;
   int n = 0;
   for (const Eigen::Vector3d& point : points) {
-    camera.cam_from_world = a;
-    const std::optional<Eigen::Vector2d> from = camera.Project(point);
-    camera.cam_from_world = b;
-    const std::optional<Eigen::Vector2d> to = camera.Project(point);
+    const std::optional<Eigen::Vector2d> from = a.Project(point);
+    const std::optional<Eigen::Vector2d> to = b.Project(point);
     if (!from || !to) continue;
     sum += (*to - *from).norm();
     ++n;
@@ -235,29 +236,69 @@ std::vector<int> BumpChecker::SolveFrames(int begin, int end) const {
   return frames;
 }
 
-// The change of camera `c` from `begin` on: from `previous` to `camera`'s pose, solved from
-// `points` by `summary`.
-CameraChange ChangeOf(const Camera& original, const Camera& camera, int c, int begin,
-                      const Rigid3d& previous, const std::vector<Eigen::Vector3d>& points,
-                      const ResectionSummary& summary, double inlier_share) {
+// The change of camera `c` from `begin` on: from `previous` to `camera`, solved from `points` by
+// `summary` (and `intrinsics` when they were re-solved).
+CameraChange ChangeOf(const Camera& previous, const Camera& camera, int c, int begin,
+                      const std::vector<Eigen::Vector3d>& points, const ResectionSummary& summary,
+                      const std::optional<IntrinsicsResectionSummary>& intrinsics,
+                      double inlier_share) {
   CameraChange change;
   change.camera = c;
-  change.name = original.name;
+  change.name = camera.name;
   change.from_frame = begin;
   change.cam_from_world = camera.cam_from_world;
+  if (intrinsics) {
+    change.lens = LensOf(camera);
+    change.intrinsics = *intrinsics;
+    change.focal_change_percent =
+        50.0 * (camera.fx() / previous.fx() + camera.fy() / previous.fy()) - 100.0;
+  }
   change.turn_deg =
-      AngularDistance(previous.rotation, camera.cam_from_world.rotation) * 180.0 / M_PI;
-  change.shift_mm = 1000.0 * (camera.CenterInWorld() - previous.InverseTranslation()).norm();
+      AngularDistance(previous.cam_from_world.rotation, camera.cam_from_world.rotation) * 180.0 /
+      M_PI;
+  change.shift_mm = 1000.0 * (camera.CenterInWorld() - previous.CenterInWorld()).norm();
   change.points = summary.points;
   change.inlier_share = inlier_share;
-  change.image_move_px = MeanImageMove(original, previous, camera.cam_from_world, points);
+  change.image_move_px = MeanImageMove(previous, camera, points);
   change.rms_px = summary.rms_px;
   return change;
 }
 
-CameraChange BumpChecker::ResolveWide(int c, int begin, int end, const Rigid3d& previous) const {
-  Camera camera = rig_.cameras[c];
-  camera.cam_from_world = previous;
+// Two passes of the intrinsics' re-solve (reconstruct/intrinsics_resection.h), each from the
+// pairs `collect` matches through the camera as it is; nullopt (and the camera untouched) when
+// the first cannot solve.
+std::optional<IntrinsicsResectionSummary> RefineIntrinsics(
+    const BumpCheckOptions& options, const Camera& previous,
+    const std::function<void(const Camera&, std::vector<Eigen::Vector3d>*,
+                             std::vector<Eigen::Vector2d>*)>& collect,
+    Camera* camera) {
+  // Each pass starts from the last rotation and the centre before the step: a fit with the centre
+  // free mimics a focal change by a move along the optical axis, so the fixed-centre fits of the
+  // re-solve must start where the centre was; it frees the centre itself when the data say it
+  // moved.
+  const auto at_previous_centre = [&](Camera c) {
+    c.cam_from_world.translation = -(c.cam_from_world.rotation * previous.CenterInWorld());
+    return c;
+  };
+  Camera start = *camera;
+  std::optional<IntrinsicsResectionSummary> out;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector2d> pixels;
+  for (int pass = 0; pass < 2; ++pass) {
+    collect(start, &points, &pixels);
+    IntrinsicsResectionSummary summary;
+    const Camera solved = ResectCameraAndIntrinsics(
+        at_previous_centre(start), points, pixels, options.resection, options.intrinsics, &summary);
+    if (!summary.pose.solved) break;
+    start = solved;
+    out = summary;
+  }
+  if (out) *camera = start;
+  return out;
+}
+
+CameraChange BumpChecker::ResolveWide(int c, int begin, int end, const Camera& previous) const {
+  Camera camera = previous;
   std::vector<SearchFrame> frames;
   std::vector<Eigen::Vector3d> points;  // all of them, for the image movement
   for (const int f : SolveFrames(begin, end)) {
@@ -272,38 +313,62 @@ CameraChange BumpChecker::ResolveWide(int c, int begin, int end, const Rigid3d& 
     }
   }
   WideSearchSummary wide;
-  camera.cam_from_world =
-      WideSearchResection(camera, frames, options_.wide_search, options_.resection, &wide);
+  const WideSearchOptions& search = options_.wide_search;
+  camera.cam_from_world = WideSearchResection(camera, frames, search, options_.resection, &wide);
+  std::optional<IntrinsicsResectionSummary> intrinsics;
+  if (wide.found && options_.resolve_intrinsics) {
+    const auto collect = [&](const Camera& through, std::vector<Eigen::Vector3d>* p,
+                             std::vector<Eigen::Vector2d>* u) {
+      MatchPairs(through, frames, search.second_radius_px, search.ambiguity_ratio, p, u);
+    };
+    intrinsics = RefineIntrinsics(options_, previous, collect, &camera);
+    if (intrinsics) {
+      std::vector<Eigen::Vector3d> p;
+      std::vector<Eigen::Vector2d> u;
+      wide.matched =
+          MatchPairs(camera, frames, search.second_radius_px, search.ambiguity_ratio, &p, &u);
+      wide.resection = intrinsics->pose;
+    }
+  }
   const double share =
       wide.found && wide.centroids > 0 ? static_cast<double>(wide.matched) / wide.centroids : 0.0;
-  return ChangeOf(rig_.cameras[c], camera, c, begin, previous, points, wide.resection, share);
+  return ChangeOf(previous, camera, c, begin, points, wide.resection, intrinsics, share);
 }
 
-CameraChange BumpChecker::Resolve(int c, int begin, int end, const Rigid3d& previous) const {
-  Camera camera = rig_.cameras[c];
-  camera.cam_from_world = previous;
+CameraChange BumpChecker::Resolve(int c, int begin, int end, const Camera& previous) const {
+  Camera camera = previous;
   const std::vector<int> frames = SolveFrames(begin, end);
   const SampleTable table = Sample(frames, c, true);
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> pixels;
   const double ratio = options_.leave_one_out.ambiguity_ratio;
+  const double radius = options_.rematch_radius_px;
+  // The camera's centroids matched again within the rematch radius of the projections through
+  // `through`.
+  const auto collect = [&](const Camera& through, std::vector<Eigen::Vector3d>* p,
+                           std::vector<Eigen::Vector2d>* u) {
+    CollectPairs(table, frames, c, begin, end, &through, centroids_, radius, ratio, p, u);
+  };
   CollectPairs(table, frames, c, begin, end, nullptr, centroids_, 0.0, ratio, &points, &pixels);
   ResectionSummary summary;
   camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
   size_t samples = 0;
   for (const std::vector<LeaveOneOutSample>& frame : table[c]) samples += frame.size();
   double inlier_share = 0.0;
+  std::optional<IntrinsicsResectionSummary> intrinsics;
   if (summary.solved) {
-    CollectPairs(table, frames, c, begin, end, &camera, centroids_, options_.rematch_radius_px,
-                 ratio, &points, &pixels);
+    collect(camera, &points, &pixels);
     camera.cam_from_world = ResectCamera(camera, points, pixels, options_.resection, &summary);
-    // The share of the markers the final pose matches (the same test as the pairs just used).
-    CollectPairs(table, frames, c, begin, end, &camera, centroids_, options_.rematch_radius_px,
-                 ratio, &points, &pixels);
+    if (summary.solved && options_.resolve_intrinsics) {
+      intrinsics = RefineIntrinsics(options_, previous, collect, &camera);
+      if (intrinsics) summary = intrinsics->pose;
+    }
+    // The share of the markers the final camera matches (the same test as the pairs just used).
+    collect(camera, &points, &pixels);
     if (summary.solved && samples > 0)
       inlier_share = static_cast<double>(points.size()) / static_cast<double>(samples);
   }
-  return ChangeOf(rig_.cameras[c], camera, c, begin, previous, points, summary, inlier_share);
+  return ChangeOf(previous, camera, c, begin, points, summary, intrinsics, inlier_share);
 }
 
 std::vector<SeriesStep> BumpChecker::FindCameraSteps(int c, std::vector<int>* series_frames,
@@ -332,7 +397,7 @@ void BumpChecker::RepairSteps(int c, const std::vector<SeriesStep>& steps,
   for (size_t s = 0; s < steps.size(); ++s) {
     int end = NextKnownChange(c, starts[s]);
     if (s + 1 < starts.size()) end = std::min(end, starts[s + 1]);
-    const Rigid3d previous = RigAtFrame(rig_, timeline, starts[s] - 1).cameras[c].cam_from_world;
+    const Camera previous = RigAtFrame(rig_, timeline, starts[s] - 1).cameras[c];
     CameraChange change = Resolve(c, starts[s], end, previous);
     bool explained = Explained(change);
     if (!explained && options_.wide_search.enabled) {

@@ -6,7 +6,8 @@
 // vector, robust to the odd wrong match), finds steps in that series relative to the camera's own
 // noise floor (reconstruct/step_detection.h), places each step at the exact frame from the
 // frames around it, and re-solves the camera's pose after the step from the other cameras' points
-// and its centroids of them (reconstruct/camera_resection.h, intrinsics fixed).
+// and its centroids of them (reconstruct/camera_resection.h, intrinsics fixed; with
+// resolve_intrinsics its intrinsics too, reconstruct/intrinsics_resection.h).
 //
 // One call is one round: it re-solves the steps of the one camera whose step is the most
 // significant (the others are not re-solved). A moved camera whose views the correspondence kept (a
@@ -17,6 +18,7 @@
 // beyond the leave-one-out search radius) is tried again with the wide search
 // (reconstruct/bump_search.h). See docs/bumped_cameras.md.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@
 #include "reconstruct/bump_search.h"
 #include "reconstruct/camera_resection.h"
 #include "reconstruct/correspondence.h"
+#include "reconstruct/intrinsics_resection.h"
 #include "reconstruct/leave_one_out.h"
 #include "reconstruct/step_detection.h"
 
@@ -57,6 +60,11 @@ struct BumpCheckOptions {
   // A step whose re-solve fails the inlier test is tried again with the wide search (a knock
   // beyond leave_one_out.search_radius_px; reconstruct/bump_search.h).
   WideSearchOptions wide_search;
+  // The re-solve after a step refines the camera's intrinsics too (fx, fy, cx, cy; k1, k2 when
+  // the data determine them: reconstruct/intrinsics_resection.h), for a lens knocked with the
+  // camera (hamilton reconstruct --bump-intrinsics). False: the intrinsics stay rig.toml's.
+  bool resolve_intrinsics = false;
+  IntrinsicsResectionOptions intrinsics;
   int num_threads = 0;  // 0: all hardware threads
   int max_rounds = 8;   // rounds of check, repair and reconstruction (each repairs one camera)
   // A round that repairs a step of a camera leaves that camera's other steps of the round that no
@@ -72,10 +80,15 @@ struct BumpCheckOptions {
 
 // A camera found to move.
 struct CameraChange {
-  int camera = 0;                                     // rig camera index
-  std::string name;                                   // its name
-  int from_frame = 0;                                 // first frame with the new pose
-  Rigid3d cam_from_world;                             // the re-solved pose from from_frame on
+  int camera = 0;          // rig camera index
+  std::string name;        // its name
+  int from_frame = 0;      // first frame with the new pose
+  Rigid3d cam_from_world;  // the re-solved pose from from_frame on
+  // The re-solved intrinsics from from_frame on (BumpCheckOptions::resolve_intrinsics); nullopt:
+  // rig.toml's.
+  std::optional<LensParameters> lens;
+  IntrinsicsResectionSummary intrinsics;  // how they were solved (when lens is set)
+  double focal_change_percent = 0.0;  // mean of fx and fy against the previous ones, when re-solved
   Eigen::Vector2d step_px = Eigen::Vector2d::Zero();  // residual level after minus before, pixels
   double z = 0.0;              // significance of the step (StepDetectionOptions::min_z)
   double turn_deg = 0.0;       // rotation between the previous pose and the new one, degrees
@@ -101,7 +114,8 @@ struct BumpCheckSummary {
   double seconds = 0.0;  // the check, the repairs and the reconstruction of frames again
 };
 
-// The rig valid in `frame`: each camera with the pose of its last change at or before it.
+// The rig valid in `frame`: each camera with the pose of its last change at or before it, and that
+// change's intrinsics (rig.toml's when the change has none).
 Rig RigAtFrame(const Rig& rig, const std::vector<CameraChange>& changes, int frame);
 
 // One round. `known` are the changes found in earlier rounds, `skip` cameras not to look at again

@@ -10,10 +10,6 @@
 
 namespace hamilton {
 
-namespace {
-
-// Pairs of the frames' points and the camera's centroids matched within `radius_px` of the
-// projections through `camera`; returns how many.
 int MatchPairs(const Camera& camera, const std::vector<SearchFrame>& frames, double radius_px,
                double ambiguity_ratio, std::vector<Eigen::Vector3d>* points,
                std::vector<Eigen::Vector2d>* pixels) {
@@ -30,8 +26,6 @@ int MatchPairs(const Camera& camera, const std::vector<SearchFrame>& frames, dou
     }
   return static_cast<int>(points->size());
 }
-
-}  // namespace
 
 std::string WideSearchOptions::Check() const {
   if (!(max_shift_px > 0.0 && bin_px > 0.0 && bin_px < max_shift_px))

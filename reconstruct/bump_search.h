@@ -41,6 +41,13 @@ struct SearchFrame {
   const std::vector<Centroid>* centroids = nullptr;
 };
 
+// The pairs of the frames' points and the camera's centroids: each projection through `camera`
+// with its nearest centroid within radius_px whose runner-up is ambiguity_ratio times farther.
+// Returns how many were matched.
+int MatchPairs(const Camera& camera, const std::vector<SearchFrame>& frames, double radius_px,
+               double ambiguity_ratio, std::vector<Eigen::Vector3d>* points,
+               std::vector<Eigen::Vector2d>* pixels);
+
 // The mode of the displacements (centroid - projection through `camera`) within max_shift_px,
 // refined to the mean of the displacements near it; nullopt when the peak holds less than
 // min_peak_share of the projections.

@@ -10,8 +10,10 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/rig_changes_toml.h"
+#include "core/io/text_io.h"
 #include "core/rotation/conversions.h"
 #include "reconstruct/reconstruct_session.h"
+#include "synthetic/camera_bumps.h"
 #include "synthetic/evaluation/evaluation.h"
 #include "synthetic/synthetic_session.h"
 #include "tests/testing.h"
@@ -184,6 +186,105 @@ TEST(BumpCheck, SpuriousStepsBesideARepairedKnockAreNotListed) {
   std::printf("2 deg: %zu unrepaired steps listed at once, %zu with them left to the next round\n",
               listed.summary.bump_check.unrepaired.size(),
               deferred.summary.bump_check.unrepaired.size());
+}
+
+// |solved - true| of fx, fy, cx, cy of a re-solved change against the true camera after the
+// knock, in units of the re-solve's standard errors (a parameter kept, standard error 0: 0 when
+// it is the true value, else infinite) (sigma^2 (J^T J)^-1 with sigma from its
+// residuals: the injected centroid noise and the other cameras' triangulation noise; the unit test
+// tests/reconstruct/intrinsics_resection_test.cpp checks them against an independent derivation).
+Eigen::Vector4d IntrinsicErrorsInSd(const CameraChange& change, const Camera& truth) {
+  Eigen::Vector4d out;
+  for (int i = 0; i < 4; ++i) {
+    const double error = std::abs(change.lens->intrinsics[i] - truth.intrinsics[i]);
+    const double sd = change.intrinsics.standard_error[i];
+    out[i] = sd > 0.0 ? error / sd : error == 0.0 ? 0.0 : INFINITY;
+  }
+  return out;
+}
+
+Camera TrueCameraAfter(const Outcome& out, const std::vector<CameraBump>& bumps, int camera,
+                       int frame) {
+  return CameraAtFrame(ReadRigToml(out.dir / "truth" / "rig.toml"), bumps, camera, frame);
+}
+
+// A lens knocked with the camera (0.3 deg and +0.5 % focal length), repaired with
+// resolve_intrinsics (--bump-intrinsics): the step within 0.1 s, the pose within 0.01 deg, the
+// focal length within 4 standard errors of the re-solve, the markers within 1.02 x the RMSE of the
+// capture without the bump; the change in rig_changes.toml carries the intrinsics. Without the
+// option the pose is repaired alone and the markers pay for the focal length left wrong.
+TEST(BumpCheck, AKnockedLensIsRepairedWithItsIntrinsics) {
+  const std::vector<CameraBump> bumps = {{2, 60, 0.3, 0.5}};
+  ReconstructOptions with;
+  with.bump_check.resolve_intrinsics = true;
+  // TempDir() empties the test's folder: the session read last is made last.
+  const Outcome plain = ReconstructTiny(5, {}, "lens_plain");
+  const Outcome pose_only = ReconstructTiny(5, bumps, "lens_pose_only");
+  const Outcome repaired = ReconstructTiny(5, bumps, "lens_repaired", with);
+  ASSERT_EQ(repaired.summary.bump_check.changes.size(), 1u);
+  const CameraChange& change = repaired.summary.bump_check.changes[0];
+  EXPECT_EQ(change.camera, 2);
+  ExpectFoundAndRepaired(repaired, 1);
+  ASSERT_TRUE(change.lens.has_value());
+  const Camera truth = TrueCameraAfter(repaired, bumps, 2, 60);
+  const Eigen::Vector4d errors = IntrinsicErrorsInSd(change, truth);
+  EXPECT_LT(errors.maxCoeff(), 4.0) << errors.transpose();
+  const RigChangeEvaluation& e = repaired.evaluation.rig_changes.value();
+  EXPECT_LT(e.focal_error_percent_max,
+            400.0 * change.intrinsics.standard_error[0] / truth.fx() + 1e-9);
+  const std::vector<RigChange> file =
+      ReadRigChangesToml(repaired.dir / "results" / "rig_changes.toml");
+  ASSERT_EQ(file.size(), 1u);
+  ASSERT_TRUE(file[0].lens.has_value());
+  EXPECT_EQ(file[0].lens->intrinsics, change.lens->intrinsics);
+
+  ASSERT_TRUE(plain.evaluation.reconstruction && repaired.evaluation.reconstruction &&
+              pose_only.evaluation.reconstruction);
+  const double rmse_plain = plain.evaluation.reconstruction->marker_rmse_mm;
+  const double rmse_repaired = repaired.evaluation.reconstruction->marker_rmse_mm;
+  const double rmse_pose_only = pose_only.evaluation.reconstruction->marker_rmse_mm;
+  EXPECT_LE(rmse_repaired, 1.02 * rmse_plain);
+  ASSERT_EQ(pose_only.summary.bump_check.changes.size(), 1u);
+  EXPECT_FALSE(pose_only.summary.bump_check.changes[0].lens.has_value());
+  // The pose alone mimics the focal change by moving the centre along the optical axis (a dolly
+  // looks like a zoom on a volume far from the camera): its images fit nearly as well, its centre
+  // is off, its turn no better.
+  const CameraChange& alone = pose_only.summary.bump_check.changes[0];
+  const RigChangeEvaluation& e_alone = pose_only.evaluation.rig_changes.value();
+  EXPECT_GT(e_alone.position_error_mm_max, e.position_error_mm_max);
+  EXPECT_GE(alone.rms_px, change.rms_px);
+  std::printf(
+      "pose only: centre moved %.2f mm (error %.2f mm), turn error %.5f deg, re-solve RMS %.4f px "
+      "(%.4f px with the intrinsics, centre error %.2f mm)\n",
+      alone.shift_mm, e_alone.position_error_mm_max, e_alone.turn_error_deg_max, alone.rms_px,
+      change.rms_px, e.position_error_mm_max);
+  std::printf(
+      "0.3 deg + 0.5 %% focal: found at frame %d (true 60), turn error %.5f deg, focal error "
+      "%.4f %% (fx %.2f sd %.2f, fy %.2f sd %.2f, true %.2f; errors in sd %.2f %.2f %.2f %.2f), "
+      "RMSE %.4f mm with the intrinsics, %.4f mm pose only, %.4f mm without the bump\n",
+      change.from_frame, e.turn_error_deg_max, e.focal_error_percent_max,
+      change.lens->intrinsics[kFx], change.intrinsics.standard_error[0],
+      change.lens->intrinsics[kFy], change.intrinsics.standard_error[1], truth.fx(), errors[0],
+      errors[1], errors[2], errors[3], rmse_repaired, rmse_pose_only, rmse_plain);
+}
+
+// resolve_intrinsics on a pure turn: the intrinsics re-solved stay within 4 standard errors of
+// the true (unchanged) ones, and the pose is repaired as without the option.
+TEST(BumpCheck, ResolvedIntrinsicsOfAPureTurnStayWithinTheirNoise) {
+  const std::vector<CameraBump> bumps = {{2, 60, 0.1}};
+  ReconstructOptions with;
+  with.bump_check.resolve_intrinsics = true;
+  const Outcome out = ReconstructTiny(5, bumps, "lens_pure_turn", with);
+  ASSERT_EQ(out.summary.bump_check.changes.size(), 1u);
+  const CameraChange& change = out.summary.bump_check.changes[0];
+  ExpectFoundAndRepaired(out, 1);
+  ASSERT_TRUE(change.lens.has_value());
+  const Camera truth = TrueCameraAfter(out, bumps, 2, 60);
+  const Eigen::Vector4d errors = IntrinsicErrorsInSd(change, truth);
+  EXPECT_LT(errors.maxCoeff(), 4.0) << errors.transpose();
+  std::printf("pure 0.1 deg turn: focal %+.4f %% (sd %.4f %%), errors in sd %.2f %.2f %.2f %.2f\n",
+              change.focal_change_percent, 100.0 * change.intrinsics.standard_error[0] / truth.fx(),
+              errors[0], errors[1], errors[2], errors[3]);
 }
 
 }  // namespace
