@@ -52,11 +52,15 @@ struct ReconstructArgs {
 void PrintResolvedIntrinsics(const CameraChange& c) {
   const auto& k = c.lens->intrinsics;
   const auto& se = c.intrinsics.standard_error;
+  char principal_point[96] = "cx, cy kept";
+  if (c.intrinsics.principal_point_freed)
+    std::snprintf(principal_point, sizeof(principal_point), "cx %.2f (sd %.2f), cy %.2f (sd %.2f)",
+                  k[kCx], se[2], k[kCy], se[3]);
   std::printf(
-      "    intrinsics re-solved: focal %+.3f %%, fx %.2f (sd %.2f), fy %.2f (sd %.2f), cx %.2f "
-      "(sd %.2f), cy %.2f (sd %.2f) px; k1, k2 %s\n",
-      c.focal_change_percent, k[kFx], se[0], k[kFy], se[1], k[kCx], se[2], k[kCy], se[3],
-      c.intrinsics.distortion_freed ? "re-solved" : "kept (not determined by the data)");
+      "    intrinsics re-solved: focal %+.3f %%, fx %.2f (sd %.2f), fy %.2f (sd %.2f) px; %s; "
+      "k1, k2 %s\n",
+      c.focal_change_percent, k[kFx], se[0], k[kFy], se[1], principal_point,
+      c.intrinsics.distortion_freed ? "re-solved" : "kept");
 }
 
 // The bumped-camera check: the cameras found to move and their re-solved poses.

@@ -71,10 +71,11 @@ std::array<double, 6> StandardErrors(ceres::Problem* problem, const double* intr
 }
 
 // One robust solve from `start`: rotation, fx, fy, and the intrinsics `freed` and the centre
-// when asked; nullopt when Ceres fails.
+// when asked, with the freed intrinsics' standard errors when asked; nullopt when Ceres fails.
 std::optional<Fit> Solve(const Camera& start, const std::vector<Eigen::Vector3d>& points,
                          const std::vector<Eigen::Vector2d>& pixels,
-                         const ResectionOptions& options, bool center_free, const Freed& freed) {
+                         const ResectionOptions& options, bool center_free, const Freed& freed,
+                         bool standard_errors = false) {
   Eigen::Quaterniond rotation = start.cam_from_world.rotation.normalized();
   Eigen::Vector3d center = start.CenterInWorld();
   std::array<double, kNumIntrinsics> intrinsics = start.intrinsics;
@@ -108,8 +109,9 @@ std::optional<Fit> Solve(const Camera& start, const std::vector<Eigen::Vector3d>
   rotation.normalize();
   fit.camera.cam_from_world = Rigid3d(rotation, -(rotation * center));
   fit.cost = summary.final_cost;
-  fit.standard_error =
-      StandardErrors(&problem, intrinsics.data(), freed, Variance(fit.camera, points, pixels));
+  if (standard_errors)
+    fit.standard_error =
+        StandardErrors(&problem, intrinsics.data(), freed, Variance(fit.camera, points, pixels));
   return fit;
 }
 
@@ -165,7 +167,12 @@ Camera ResectCameraAndIntrinsics(const Camera& camera,
   s.pose.center_moved = try_more(resection.translation_chi2, freed, true, &center_gain);
   s.pose.solved = best.has_value();
   const Camera out = best ? best->camera : camera;
-  if (best) s.standard_error = best->standard_error;
+  // The standard errors of the fit taken (a solve from its own solution: Ceres stops at once).
+  if (best) {
+    const std::optional<Fit> again =
+        Solve(best->camera, points_in_world, pixels, resection, s.pose.center_moved, freed, true);
+    if (again) s.standard_error = again->standard_error;
+  }
   s.pose.rms_px = ReprojectionRmsPx(out, points_in_world, pixels);
   if (summary) *summary = s;
   return out;
