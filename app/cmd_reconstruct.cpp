@@ -78,11 +78,16 @@ void PrintBumpCheck(const ReconstructSummary& s) {
         "bumped cameras         %zu changes in %d rounds (%d frames sampled each, %.3f s)\n",
         b.changes.size(), b.rounds, b.frames_sampled, b.seconds);
   for (const CameraChange& c : b.changes) {
+    char found[96];
+    if (c.lost_views)
+      std::snprintf(found, sizeof(found), "its matches vanished");
+    else
+      std::snprintf(found, sizeof(found), "residual step %.2f px, %.0f x its noise",
+                    c.step_px.norm(), c.z);
     std::printf(
         "  %s from frame %d: turned %.4f deg, centre moved %.2f mm "
-        "(residual step %.2f px, %.0f x its noise; re-solved from %d points, %.3f px RMS)\n",
-        c.name.c_str(), c.from_frame, c.turn_deg, c.shift_mm, c.step_px.norm(), c.z, c.points,
-        c.rms_px);
+        "(%s; re-solved from %d points, %.3f px RMS)\n",
+        c.name.c_str(), c.from_frame, c.turn_deg, c.shift_mm, found, c.points, c.rms_px);
     if (c.lens) PrintResolvedIntrinsics(c);
   }
   for (const CameraChange& c : b.unrepaired)

@@ -107,6 +107,15 @@ class BumpChecker {
                         [frame](const auto& e) { return e.first <= frame; })
         ->second;
   }
+  // The first frame from which camera c's leave-one-out matches vanish for at least
+  // steps.min_segment sampled frames in which the others see markers, after as many with them:
+  // a move beyond the search radius leaves no centroid within it, hence no residual series and
+  // no step to find. nullopt: none.
+  std::optional<int> LostFrom(int c) const;
+  // The first camera (not skipped) whose matches vanish and whose wide search (6a) explains it:
+  // its change appended to `repaired`. Candidates that no pose explains are dropped silently (a
+  // camera that simply sees no marker for a while).
+  void RepairLostCamera(std::vector<CameraChange>* repaired) const;
   // The first frame after `frame` at which camera c has a known change (else the take's end).
   int NextKnownChange(int c, int frame) const;
 
@@ -413,6 +422,49 @@ void BumpChecker::RepairSteps(int c, const std::vector<SeriesStep>& steps,
   }
 }
 
+std::optional<int> BumpChecker::LostFrom(int c) const {
+  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(table_, c);
+  const int need = options_.steps.min_segment;
+  const int count = static_cast<int>(medians.size());
+  int present = 0;  // sampled frames with a median so far
+  for (int j = 0; j + need <= count; ++j) {
+    if (medians[j]) {
+      ++present;
+      continue;
+    }
+    if (present < need || !medians[j - 1]) continue;
+    bool lost = true;  // `need` sampled frames without a median, the others seeing markers in each
+    for (int k = j; k < j + need && lost; ++k) {
+      int points = 0;
+      for (const FramePoint& point : frames_[sampled_[k]]) points += point.num_views() >= 2;
+      lost = !medians[k] && points >= options_.min_points;
+    }
+    if (!lost) continue;
+    // The first frame since the last sampled one with a median where the camera matches too few.
+    std::vector<int> window;
+    for (int f = sampled_[j - 1] + 1; f <= sampled_[j]; ++f) window.push_back(f);
+    const SampleTable table = Sample(window, c, false);
+    for (size_t i = 0; i < window.size(); ++i)
+      if (static_cast<int>(table[c][i].size()) < options_.min_points) return window[i];
+    return sampled_[j];
+  }
+  return std::nullopt;
+}
+
+void BumpChecker::RepairLostCamera(std::vector<CameraChange>* repaired) const {
+  for (int c = 0; c < static_cast<int>(rig_.cameras.size()); ++c) {
+    if (std::find(skip_.begin(), skip_.end(), c) != skip_.end()) continue;
+    const std::optional<int> from = LostFrom(c);
+    if (!from) continue;
+    const Camera previous = RigAtFrame(rig_, known_, *from - 1).cameras[c];
+    CameraChange change = ResolveWide(c, *from, NextKnownChange(c, *from), previous);
+    if (!Explained(change)) continue;  // no move explains it (the camera saw nothing there)
+    change.lost_views = true;
+    repaired->push_back(change);
+    return;
+  }
+}
+
 BumpCheckSummary BumpChecker::Run() {
   const auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(rig_.cameras.size());
@@ -442,6 +494,7 @@ BumpCheckSummary BumpChecker::Run() {
       }
   }
   if (best >= 0) RepairSteps(best, best_steps, best_frames, &summary.changes, &summary.unrepaired);
+  if (best < 0 && options_.wide_search.enabled) RepairLostCamera(&summary.changes);
   if (options_.defer_beside_repair && !summary.changes.empty()) {
     summary.deferred = std::move(summary.unrepaired);
     summary.unrepaired.clear();

@@ -97,6 +97,9 @@ struct CameraChange {
   double rms_px = 0.0;         // their RMS reprojection error after it
   double inlier_share = 0.0;   // see BumpCheckOptions::min_inlier_share
   double image_move_px = 0.0;  // mean movement of the markers' images from the old pose, pixels
+  // Found by the camera's leave-one-out matches vanishing (a move beyond the search radius, no
+  // residual step to see) rather than by a step: step_px and z are 0.
+  bool lost_views = false;
 };
 
 struct BumpCheckSummary {

@@ -208,13 +208,14 @@ Camera TrueCameraAfter(const Outcome& out, const std::vector<CameraBump>& bumps,
   return CameraAtFrame(ReadRigToml(out.dir / "truth" / "rig.toml"), bumps, camera, frame);
 }
 
-// A lens knocked with the camera (0.3 deg and +0.5 % focal length), repaired with
+// A lens knocked with the camera (0.5 deg and +0.5 % focal length: ~10 px, beyond the 8 px search
+// radius, found by its matches vanishing and the wide search), repaired with
 // resolve_intrinsics (--bump-intrinsics): the step within 0.1 s, the pose within 0.01 deg, the
 // focal length within 4 standard errors of the re-solve, the markers within 1.02 x the RMSE of the
 // capture without the bump; the change in rig_changes.toml carries the intrinsics. Without the
 // option the pose is repaired alone and the markers pay for the focal length left wrong.
 TEST(BumpCheck, AKnockedLensIsRepairedWithItsIntrinsics) {
-  const std::vector<CameraBump> bumps = {{2, 60, 0.3, 0.5}};
+  const std::vector<CameraBump> bumps = {{2, 60, 0.5, 0.5}};
   ReconstructOptions with;
   with.bump_check.resolve_intrinsics = true;
   // TempDir() empties the test's folder: the session read last is made last.
@@ -224,6 +225,7 @@ TEST(BumpCheck, AKnockedLensIsRepairedWithItsIntrinsics) {
   ASSERT_EQ(repaired.summary.bump_check.changes.size(), 1u);
   const CameraChange& change = repaired.summary.bump_check.changes[0];
   EXPECT_EQ(change.camera, 2);
+  EXPECT_TRUE(change.lost_views);  // beyond the search radius: no residual step to see
   ExpectFoundAndRepaired(repaired, 1);
   ASSERT_TRUE(change.lens.has_value());
   const Camera truth = TrueCameraAfter(repaired, bumps, 2, 60);
@@ -259,7 +261,7 @@ TEST(BumpCheck, AKnockedLensIsRepairedWithItsIntrinsics) {
       alone.shift_mm, e_alone.position_error_mm_max, e_alone.turn_error_deg_max, alone.rms_px,
       change.rms_px, e.position_error_mm_max);
   std::printf(
-      "0.3 deg + 0.5 %% focal: found at frame %d (true 60), turn error %.5f deg, focal error "
+      "0.5 deg + 0.5 %% focal: found at frame %d (true 60), turn error %.5f deg, focal error "
       "%.4f %% (fx %.2f sd %.2f, fy %.2f sd %.2f, true %.2f; errors in sd %.2f %.2f %.2f %.2f), "
       "RMSE %.4f mm with the intrinsics, %.4f mm pose only, %.4f mm without the bump\n",
       change.from_frame, e.turn_error_deg_max, e.focal_error_percent_max,
