@@ -26,6 +26,18 @@ std::string ResectionOptions::Check() const {
   return "";
 }
 
+std::optional<double> SolveResectionProblem(ceres::Problem* problem, int max_iterations) {
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = max_iterations;
+  solver.logging_type = ceres::SILENT;
+  solver.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, problem, &summary);
+  if (!summary.IsSolutionUsable()) return std::nullopt;
+  return summary.final_cost;
+}
+
 double ReprojectionRmsPx(const Camera& camera, const std::vector<Eigen::Vector3d>& points,
                          const std::vector<Eigen::Vector2d>& pixels) {
   double sum = 0.0;
@@ -57,17 +69,10 @@ std::optional<std::pair<Rigid3d, double>> Solve(const Camera& camera, const Rigi
         new ceres::HuberLoss(options.huber_px), rotation.coeffs().data(), center.data());
   problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   if (!center_free) problem.SetParameterBlockConstant(center.data());
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.logging_type = ceres::SILENT;
-  solver.num_threads = 1;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
-  if (!summary.IsSolutionUsable() || !rotation.coeffs().allFinite() || !center.allFinite())
-    return std::nullopt;
+  const std::optional<double> cost = SolveResectionProblem(&problem, options.max_iterations);
+  if (!cost || !rotation.coeffs().allFinite() || !center.allFinite()) return std::nullopt;
   rotation.normalize();
-  return std::make_pair(Rigid3d(rotation, -(rotation * center)), summary.final_cost);
+  return std::make_pair(Rigid3d(rotation, -(rotation * center)), *cost);
 }
 
 }  // namespace

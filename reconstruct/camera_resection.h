@@ -13,12 +13,17 @@
 // Residual: reconstruct/reprojection_residual.h (R_cw on ceres::EigenQuaternionManifold, C_world
 // the camera centre). With the intrinsics re-solved too: reconstruct/intrinsics_resection.h.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "core/camera.h"
+
+namespace ceres {
+class Problem;
+}  // namespace ceres
 
 namespace hamilton {
 
@@ -38,7 +43,13 @@ struct ResectionSummary {
   bool solved = false;  // enough points and Ceres reported a usable solution
   int points = 0;
   bool center_moved = false;  // the 6-DoF solution was taken
-  double rms_px = 0.0;        // RMS reprojection error over the points after the solve
+  double rms_px = 0.0;  // Runs Ceres on a re-solve's problem as every re-solve does (dense QR, at
+                        // most max_iterations,
+  // silent, one thread); Ceres' final cost (half the sum of the robustified squared residuals) when
+  // it reports a usable solution, else nullopt.
+  std::optional<double> SolveResectionProblem(ceres::Problem* problem, int max_iterations);
+
+  // RMS reprojection error over the points after the solve
 };
 
 // The pose of `camera` (its intrinsics; its cam_from_world is the starting point) that best
@@ -47,6 +58,11 @@ struct ResectionSummary {
 Rigid3d ResectCamera(const Camera& camera, const std::vector<Eigen::Vector3d>& points_in_world,
                      const std::vector<Eigen::Vector2d>& pixels,
                      const ResectionOptions& options = {}, ResectionSummary* summary = nullptr);
+
+// Runs Ceres on a re-solve's problem as every re-solve does (dense QR, at most max_iterations,
+// silent, one thread); Ceres' final cost (half the sum of the robustified squared residuals) when
+// it reports a usable solution, else nullopt.
+std::optional<double> SolveResectionProblem(ceres::Problem* problem, int max_iterations);
 
 // RMS reprojection error (pixels, per point) of points_in_world[i] against pixels[i] through
 // `camera` (points behind it left out; none: 0).

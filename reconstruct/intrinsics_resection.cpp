@@ -9,7 +9,6 @@
 #include <ceres/loss_function.h>
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
-#include <ceres/solver.h>
 
 #include <Eigen/Geometry>
 
@@ -92,23 +91,16 @@ std::optional<Fit> Solve(const Camera& start, const std::vector<Eigen::Vector3d>
     if (!freed.Has(i)) held.push_back(i);
   problem.SetManifold(intrinsics.data(), new ceres::SubsetManifold(kNumIntrinsics, held));
   if (!center_free) problem.SetParameterBlockConstant(center.data());
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.logging_type = ceres::SILENT;
-  solver.num_threads = 1;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
+  const std::optional<double> cost = SolveResectionProblem(&problem, options.max_iterations);
   bool finite = rotation.coeffs().allFinite() && center.allFinite();
   for (double value : intrinsics) finite = finite && std::isfinite(value);
-  if (!summary.IsSolutionUsable() || !finite || !(intrinsics[kFx] > 0.0 && intrinsics[kFy] > 0.0))
-    return std::nullopt;
+  if (!cost || !finite || !(intrinsics[kFx] > 0.0 && intrinsics[kFy] > 0.0)) return std::nullopt;
   Fit fit;
   fit.camera = start;
   fit.camera.intrinsics = intrinsics;
   rotation.normalize();
   fit.camera.cam_from_world = Rigid3d(rotation, -(rotation * center));
-  fit.cost = summary.final_cost;
+  fit.cost = *cost;
   if (standard_errors)
     fit.standard_error =
         StandardErrors(&problem, intrinsics.data(), freed, Variance(fit.camera, points, pixels));

@@ -4,6 +4,7 @@
 // against truth/bumps.toml.
 #include "reconstruct/bump_check.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -165,6 +166,9 @@ TEST(BumpCheck, OffMeansNoFileAndNoCheck) {
   BumpCheckOptions bad;
   bad.frame_stride = 0;
   EXPECT_NE(bad.Check(), "");
+  BumpCheckOptions bad_intrinsics;
+  bad_intrinsics.intrinsics.principal_point_chi2 = std::nan("");
+  EXPECT_NE(bad_intrinsics.Check(), "");
 }
 
 // A 2 deg knock (tiny seed 5: beyond the search radius, repaired by the wide search): the round's

@@ -10,22 +10,6 @@
 namespace hamilton {
 namespace {
 
-// Points in the capture volume (a 2 m box around (0, 0, 1)), their pixels in `camera` with
-// Gaussian noise.
-void Observe(const Camera& camera, int n, double noise_px, uint32_t seed,
-             std::vector<Eigen::Vector3d>* points, std::vector<Eigen::Vector2d>* pixels) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  std::normal_distribution<double> noise(0.0, noise_px);
-  while (static_cast<int>(points->size()) < n) {
-    const Eigen::Vector3d p(uniform(rng), uniform(rng), 1.0 + uniform(rng));
-    const std::optional<Eigen::Vector2d> pixel = camera.Project(p);
-    if (!pixel || !camera.InImage(*pixel)) continue;
-    points->push_back(p);
-    pixels->push_back(*pixel + Eigen::Vector2d(noise(rng), noise(rng)));
-  }
-}
-
 // The standard deviations of the rotation (rad, norm over the three axes) and the centre (m)
 // that `noise_px` leaves on the pose solved from these points: sqrt(trace) of the blocks of
 // sigma^2 (J^T J)^-1, with J the pixels' numeric Jacobian with respect to a left rotation vector
@@ -57,7 +41,7 @@ TEST(CameraResection, RecoversAKnockedPose) {
   const Camera truth = testing::RingRig(4).cameras[1];
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> pixels;
-  Observe(truth, 2000, 0.2, 1, &points, &pixels);
+  testing::ObserveInVolume(truth, 2000, 0.2, 1, &points, &pixels);
   // Start from the pose 0.3 deg and 5 mm away.
   Camera start = truth;
   start.cam_from_world.rotation =
@@ -86,7 +70,7 @@ TEST(CameraResection, TooFewPointsKeepThePose) {
   const Camera camera = testing::RingRig(4).cameras[0];
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> pixels;
-  Observe(camera, 5, 0.2, 2, &points, &pixels);
+  testing::ObserveInVolume(camera, 5, 0.2, 2, &points, &pixels);
   ResectionSummary summary;
   const Rigid3d pose = ResectCamera(camera, points, pixels, {}, &summary);
   EXPECT_FALSE(summary.solved);

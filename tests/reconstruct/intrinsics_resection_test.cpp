@@ -15,22 +15,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Points in the capture volume (a 2 m box around (0, 0, 1)), their pixels in `camera` with
-// Gaussian noise.
-void Observe(const Camera& camera, int n, double noise_px, uint32_t seed,
-             std::vector<Eigen::Vector3d>* points, std::vector<Eigen::Vector2d>* pixels) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  std::normal_distribution<double> noise(0.0, noise_px);
-  while (static_cast<int>(points->size()) < n) {
-    const Eigen::Vector3d p(uniform(rng), uniform(rng), 1.0 + uniform(rng));
-    const std::optional<Eigen::Vector2d> pixel = camera.Project(p);
-    if (!pixel || !camera.InImage(*pixel)) continue;
-    points->push_back(p);
-    pixels->push_back(*pixel + Eigen::Vector2d(noise(rng), noise(rng)));
-  }
-}
-
 // Standard deviations that `noise_px` leaves on the first `count` of fx, fy, cx, cy (pixels; the
 // rest 0) and on the rotation (rad, sqrt of the trace of its block, last) when the rotation and
 // those are solved with the centre fixed: sigma^2 (J^T J)^-1, J the numeric Jacobian of the
@@ -101,17 +85,29 @@ Camera TurnedStart(const Camera& before, const std::vector<Eigen::Vector3d>& poi
   return start;
 }
 
+// Pairs of `truth` in the volume and the start of their re-solve from the camera `before`.
+struct Scene {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector2d> pixels;
+  Camera start;
+};
+
+Scene Observed(const Camera& before, const Camera& truth, int n, double noise_px, uint32_t seed) {
+  Scene scene;
+  testing::ObserveInVolume(truth, n, noise_px, seed, &scene.points, &scene.pixels);
+  scene.start = TurnedStart(before, scene.points, scene.pixels);
+  return scene;
+}
+
 // A 0.5 % focal change with a 0.3 deg knock, started from the camera before it (the rotation
 // re-solved first, as the bumped-camera check does): every parameter within 4 standard
 // deviations of the truth, and the solver's own standard errors agree with the independent ones.
 TEST(IntrinsicsResection, RecoversAKnockedLens) {
   const Camera before = testing::RingRig(4).cameras[1];
   const Camera truth = Knocked(before, 0.3, 0.5);
-  std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector2d> pixels;
   const double noise_px = 0.2;
-  Observe(truth, 3000, noise_px, 3, &points, &pixels);
-  const Camera start = TurnedStart(before, points, pixels);
+  const Scene scene = Observed(before, truth, 3000, noise_px, 3);
+  const auto& [points, pixels, start] = scene;
   IntrinsicsResectionSummary summary;
   const Camera solved = ResectCameraAndIntrinsics(start, points, pixels, {}, {}, &summary);
   ASSERT_TRUE(summary.pose.solved);
@@ -137,10 +133,8 @@ TEST(IntrinsicsResection, RecoversAKnockedLens) {
 TEST(IntrinsicsResection, APureTurnLeavesTheIntrinsics) {
   const Camera before = testing::RingRig(4).cameras[2];
   const Camera truth = Knocked(before, 0.2, 0.0);
-  std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector2d> pixels;
-  Observe(truth, 2000, 0.2, 4, &points, &pixels);
-  const Camera start = TurnedStart(before, points, pixels);
+  const Scene scene = Observed(before, truth, 2000, 0.2, 4);
+  const auto& [points, pixels, start] = scene;
   IntrinsicsResectionSummary summary;
   const Camera solved = ResectCameraAndIntrinsics(start, points, pixels, {}, {}, &summary);
   ASSERT_TRUE(summary.pose.solved);
@@ -159,10 +153,8 @@ TEST(IntrinsicsResection, FreesTheDistortionWhenTheDataDetermineIt) {
   const Camera before = testing::RingRig(4).cameras[0];
   Camera truth = Knocked(before, 0.2, 0.5);
   truth.intrinsics[kK1] += 0.03;
-  std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector2d> pixels;
-  Observe(truth, 3000, 0.2, 5, &points, &pixels);
-  const Camera start = TurnedStart(before, points, pixels);
+  const Scene scene = Observed(before, truth, 3000, 0.2, 5);
+  const auto& [points, pixels, start] = scene;
   IntrinsicsResectionSummary freed;
   const Camera solved = ResectCameraAndIntrinsics(start, points, pixels, {}, {}, &freed);
   ASSERT_TRUE(freed.pose.solved);
@@ -186,12 +178,10 @@ TEST(IntrinsicsResection, FreesThePrincipalPointWhenTheDataDetermineIt) {
   Camera truth = Knocked(before, 0.2, 0.5);
   truth.intrinsics[kCx] += 4.0;
   truth.intrinsics[kCy] -= 3.0;
-  std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector2d> pixels;
-  Observe(truth, 3000, 0.2, 7, &points, &pixels);
+  const Scene scene = Observed(before, truth, 3000, 0.2, 7);
+  const auto& [points, pixels, start] = scene;
   IntrinsicsResectionSummary summary;
-  const Camera solved = ResectCameraAndIntrinsics(TurnedStart(before, points, pixels), points,
-                                                  pixels, {}, {}, &summary);
+  const Camera solved = ResectCameraAndIntrinsics(start, points, pixels, {}, {}, &summary);
   ASSERT_TRUE(summary.pose.solved);
   EXPECT_TRUE(summary.principal_point_freed);
   EXPECT_GT(summary.principal_point_gain, 13.8);
@@ -208,7 +198,7 @@ TEST(IntrinsicsResection, TooFewPointsOrBadOptions) {
   const Camera camera = testing::RingRig(4).cameras[0];
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> pixels;
-  Observe(camera, 5, 0.2, 6, &points, &pixels);
+  testing::ObserveInVolume(camera, 5, 0.2, 6, &points, &pixels);
   IntrinsicsResectionSummary summary;
   const Camera out = ResectCameraAndIntrinsics(camera, points, pixels, {}, {}, &summary);
   EXPECT_FALSE(summary.pose.solved);

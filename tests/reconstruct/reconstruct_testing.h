@@ -3,6 +3,7 @@
 // it with noise, and a comparison of trajectories with truth.
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -47,6 +48,23 @@ inline Rig RingRig(int n = 8) {
                                        {-0.08, 0.02, 0.0005, -0.0003, 0.0}));
   }
   return rig;
+}
+
+// `n` random points in the capture volume (a 2 m box around (0, 0, 1)) that `camera` sees in its
+// image, and their pixels with Gaussian noise: 2D-3D pairs for a camera's re-solve.
+inline void ObserveInVolume(const Camera& camera, int n, double noise_px, uint32_t seed,
+                            std::vector<Eigen::Vector3d>* points,
+                            std::vector<Eigen::Vector2d>* pixels) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::normal_distribution<double> noise(0.0, noise_px);
+  while (static_cast<int>(points->size()) < n) {
+    const Eigen::Vector3d p(uniform(rng), uniform(rng), 1.0 + uniform(rng));
+    const std::optional<Eigen::Vector2d> pixel = camera.Project(p);
+    if (!pixel || !camera.InImage(*pixel)) continue;
+    points->push_back(p);
+    pixels->push_back(*pixel + Eigen::Vector2d(noise(rng), noise(rng)));
+  }
 }
 
 // The centroids of `points` in every camera of `rig`, with Gaussian pixel noise; each view is
