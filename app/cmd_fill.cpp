@@ -20,6 +20,7 @@ struct FillArgs {
   std::vector<double> max_gap_s = {0.1};
   std::vector<std::string> segments;
   double spread_mm = 3.0;
+  double rate_window_s = GapFillOptions{}.rigid_rate_window_s;
 };
 
 void Run(const FillArgs& args) {
@@ -49,6 +50,7 @@ void Run(const FillArgs& args) {
   for (const std::string& segment : args.segments)
     options.segments.push_back(ParseSegmentOption(segment, "--segment"));
   options.gap_fill.rigid_auto_spread_m = args.spread_mm / 1000.0;
+  options.gap_fill.rigid_rate_window_s = args.rate_window_s;
   CheckOptions(options);
   const FillFileSummary s = FillMarkerFile(args.input, args.output, options);
   std::printf("markers                %d, %d frames at %.6g Hz\n", s.markers, s.frames, s.rate_hz);
@@ -110,6 +112,12 @@ void RegisterFill(CLI::App& app) {
                   "at most this (RMS) form its body")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--rigid-rate-window", args->rate_window_s,
+                  "rigid: seconds on each side of a gap over which the rates of the marker's "
+                  "position in the segment's frame are measured; 0: that position goes linearly "
+                  "across the gap (Nexus)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { Run(*args); });
 }
 

@@ -48,6 +48,8 @@ struct Take {
 using ModelFn = std::function<MarkerTrajectories(const MarkerTrajectories&)>;
 
 int g_context = 5;
+GapFillOptions g_defaults;  // the rigid and model fills' options (flags below)
+bool g_no_model = false;
 
 // The Plug-in Gait trial's markers (not its virtual points).
 const std::vector<std::string> kPigMarkers = {
@@ -150,9 +152,9 @@ void FillEveryWay(const MarkerTrajectories& truth, const MarkerTrajectories& exa
       p = NaturalSpline(cut, m, first, last);
     } else {
       const FillMethod fill = static_cast<FillMethod>(method - 1);
-      if (fill == FillMethod::kModel && !model) continue;  // no skeleton: "-"
+      if (fill == FillMethod::kModel && (!model || g_no_model)) continue;  // no skeleton: "-"
       MarkerTrajectories x = cut;
-      GapFillOptions options;
+      GapFillOptions options = g_defaults;
       options.steps = {{fill, last - first + 1}};
       options.segments = take.segments;
       options.context_frames = g_context;
@@ -305,7 +307,7 @@ void BenchTake(const Take& take, const std::filesystem::path& data, int trials, 
   }
   std::printf("\nrigid per segment (first marker named), 0.1 / 0.25 / 0.5 / 1 s:\n");
   for (const std::string& line : rigid_lines) std::printf("  %s\n", line.c_str());
-  if (!loaded.model) return;
+  if (!loaded.model || g_no_model) return;
   std::printf("model per segment (first marker named), 0.1 / 0.25 / 0.5 / 1 s:\n");
   for (const std::string& line : model_lines) std::printf("  %s\n", line.c_str());
 }
@@ -327,6 +329,16 @@ int main(int argc, char** argv) {
   app.add_option("--context", hamilton::g_context,
                  "spline, quintic: samples each side for the end derivatives")
       ->capture_default_str();
+  app.add_option("--rigid-rate-window", hamilton::g_defaults.rigid_rate_window_s,
+                 "rigid: seconds each side for the local rates (0: linear)")
+      ->capture_default_str();
+  app.add_option("--rigid-weight-floor", hamilton::g_defaults.rigid_weight_floor_m,
+                 "rigid: weight floor of the body markers, metres (0: equal weights)")
+      ->capture_default_str();
+  app.add_option("--model-rate-window", hamilton::g_defaults.model_rate_window_s,
+                 "model: seconds each side for the offset's rates (0: linear)")
+      ->capture_default_str();
+  app.add_flag("--no-model", hamilton::g_no_model, "skip the model method (its solves are slow)");
   CLI11_PARSE(app, argc, argv);
   std::printf("RMSE of the filled samples against the cut-out truth (%d gaps per cell, seed %u)\n",
               trials, seed);

@@ -38,6 +38,12 @@ std::string GapFillOptions::Check() const {
   if (context_frames < 1) return "gap_fill.context_frames must be at least 1";
   if (selection_frames < 2) return "gap_fill.selection_frames must be at least 2";
   if (!(rigid_auto_spread_m > 0.0)) return "gap_fill.rigid_auto_spread_m must be positive";
+  for (const auto& [window, name] : {std::pair{rigid_rate_window_s, "rigid_rate_window_s"},
+                                     std::pair{model_rate_window_s, "model_rate_window_s"}})
+    if (!(window >= 0.0) || !std::isfinite(window))
+      return std::string("gap_fill.") + name + " must be finite and not negative";
+  if (!(rigid_weight_floor_m >= 0.0) || !std::isfinite(rigid_weight_floor_m))
+    return "gap_fill.rigid_weight_floor_m must be finite and not negative";
   for (const std::vector<std::string>& segment : segments)
     if (segment.size() < 3) return "gap_fill: a rigid segment needs at least three markers";
   return "";
@@ -66,6 +72,11 @@ std::vector<std::vector<int>> Bodies(const MarkerTrajectories& x,
   return bodies;
 }
 
+// A window in seconds as frames at rate_hz; 0 without a rate.
+int RateFrames(double window_s, double rate_hz) {
+  return rate_hz > 0.0 ? static_cast<int>(std::lround(window_s * rate_hz)) : 0;
+}
+
 // The positions step `method` gives the gap a+1 .. b-1 of marker m, empty when it cannot fill it.
 std::vector<Eigen::Vector3d> FillOne(const MarkerTrajectories& x, int m, int a, int b,
                                      FillMethod method, const GapFillOptions& options, int donor,
@@ -80,11 +91,14 @@ std::vector<Eigen::Vector3d> FillOne(const MarkerTrajectories& x, int m, int a, 
       return gap_fill::FillPattern(x, m, a, b, donor, options.selection_frames);
     case FillMethod::kRigid:
       if (!options.segments.empty() && body.empty()) return {};  // on no listed segment
-      return gap_fill::FillRigid(x, m, a, b, body, options.selection_frames,
-                                 options.rigid_auto_spread_m);
+      return gap_fill::FillRigid(
+          x, m, a, b, body,
+          {options.selection_frames, options.rigid_auto_spread_m,
+           RateFrames(options.rigid_rate_window_s, x.rate_hz), options.rigid_weight_floor_m});
     case FillMethod::kModel:
       if (model == nullptr) return {};
-      return gap_fill::FollowSource(x, m, a, b, *model, m);
+      return gap_fill::FollowSource(x, m, a, b, *model, m,
+                                    RateFrames(options.model_rate_window_s, x.rate_hz));
   }
   return {};
 }

@@ -17,9 +17,12 @@
 //    moves most rigidly with it).
 //  - rigid: the marker moves with the rigid body of three or more markers of its segment (the
 //    groups of `segments`; without groups, the markers whose distance to it stays within
-//    `rigid_auto_spread_m` over the selection window). For each gap frame the body's Kabsch fit
-//    (core/rigid_fit.h) from the frame before the gap and from the frame after carries the
-//    marker's position there into the gap frame; the two are blended linearly across the gap.
+//    `rigid_auto_spread_m` over the selection window). The body's frame in each frame is its
+//    Kabsch fit (core/rigid_fit.h) from its shape at the frame before the gap (optionally
+//    weighted: rigid_weight_floor_m); the gapped marker's
+//    position in that frame goes from its value before the gap to its value after it (linearly,
+//    as Vicon Nexus interpolates the local position, or along its rates at both ends:
+//    rigid_rate_window_s), carried into the world by each gap frame's body frame.
 //  - model: the gap follows where the solved skeleton puts the marker (the IK pose of each frame,
 //    solved without the gapped samples: solve/model_fill.h), plus the offset between the measured
 //    and the model position, going linearly from its value at the gap's first end to its value at
@@ -67,6 +70,24 @@ struct GapFillOptions {
   std::vector<std::vector<std::string>> segments;
   // rigid without groups: largest RMS change of a marker's distance to the gapped one, metres.
   double rigid_auto_spread_m = 0.003;
+  // rigid: the marker's position in the body frame goes across the gap along the cubic Hermite
+  // curve whose end rates are least-squares lines through that position over this long on each
+  // side (seconds, rounded to frames), each shrunk toward the straight line's rate by how little
+  // it stands out of its samples' noise; 0: the straight line (Nexus' linear interpolation of
+  // the local position). The rates follow skin that slides over a segment (a pelvis: 9.3 -> 5.3
+  // mm at 0.5 s on a real walk) but extrapolate a slide too far over a whole gait cycle (1 s
+  // gaps: worse; docs/gap_filling.md).
+  double rigid_rate_window_s = 0.2;
+  // rigid: > 0, each body marker weighs 1 / (s^2 + floor^2) in the fit, s the RMS change of its
+  // distance to the gapped marker over the selection window (the markers that move most rigidly
+  // with it count most), metres; 0: every marker weighs the same. Off by default: better on
+  // every real take of the bench (docs/gap_filling.md), but a synthetic check (one sliding body
+  // marker of four) came out worse weighted, which is not understood yet.
+  double rigid_weight_floor_m = 0.0;
+  // model: the offset to the model interpolated across the gap as the rigid fill's local position
+  // (a cubic Hermite curve with rates over this window; 0: linear). The model positions must hold
+  // the model without the marker over that window (ModelFillOptions::refit_window_s).
+  double model_rate_window_s = 0.0;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };

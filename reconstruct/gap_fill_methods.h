@@ -16,21 +16,42 @@ namespace hamilton::gap_fill {
 std::vector<Eigen::Vector3d> FillHermite(const MarkerTrajectories& x, int m, int a, int b,
                                          int degree, int context);
 
+// A slowly varying quantity across the gap (a local position, an offset): the cubic Hermite curve
+// from its values at a and b with end rates from least-squares lines through up to `rate_frames`
+// valid samples on each side, each rate shrunk toward the straight line's by how little it stands
+// out of its samples' noise; with rate_frames < 2 the straight line from a to b.
+std::vector<Eigen::Vector3d> Interpolate(const MarkerTrajectories& x, int m, int a, int b,
+                                         int rate_frames);
+
 // Pattern fill from `donor`; donor < 0: the best donor over `window` samples on each side.
 std::vector<Eigen::Vector3d> FillPattern(const MarkerTrajectories& x, int m, int a, int b,
                                          int donor, int window);
 
 // The gap following column `column` of `source` (same frames as x), offset so that it meets x's
-// marker m at a and b: source(g) + (1 - s) (x_m(a) - source(a)) + s (x_m(b) - source(b)),
-// s = (g - a) / (b - a). Empty when `source` is not valid in that column over a .. b.
+// marker m at a and b: source(g) + o(g), the offset o = x_m - source interpolated across the gap
+// from its values at a and b (Interpolate with `rate_frames`: for rate_frames < 2,
+// (1 - s) o(a) + s o(b), s = (g - a) / (b - a)). Empty when `source` is not valid in that column
+// over a .. b.
 std::vector<Eigen::Vector3d> FollowSource(const MarkerTrajectories& x, int m, int a, int b,
-                                          const MarkerTrajectories& source, int column);
+                                          const MarkerTrajectories& source, int column,
+                                          int rate_frames = 0);
+
+// How rigid-body fill finds its body and moves the marker with it (GapFillOptions::rigid_*).
+struct RigidFill {
+  int window = 100;              // selection_frames: samples each side for spreads
+  double auto_spread_m = 0.003;  // an empty body: the markers within this spread
+  int rate_frames = 0;           // samples each side for the local rates (a line); < 2: linear
+  double weight_floor_m = 0.0;   // weights 1 / (spread^2 + floor^2); 0: equal weights
+};
 
 // Rigid-body fill from the markers of `body` (m itself and invalid ones are skipped); an empty
-// body: the markers whose distance to m keeps an RMS change below auto_spread_m over `window`.
+// body: the markers whose distance to m keeps an RMS change below rigid.auto_spread_m over
+// rigid.window. Each frame's body frame is the weighted fit of the body's shape at a; the
+// marker's local position goes from its value at a to its value at b (cubic Hermite with the
+// rates of lines through rigid.rate_frames local samples each side, or linearly), carried by
+// that frame.
 std::vector<Eigen::Vector3d> FillRigid(const MarkerTrajectories& x, int m, int a, int b,
-                                       const std::vector<int>& body, int window,
-                                       double auto_spread_m);
+                                       const std::vector<int>& body, const RigidFill& rigid);
 
 // RMS change of the distance |x_m - x_c| about its mean over up to `window` samples on each side
 // of the gap where both are valid; infinity when c is not valid at a, b and throughout the gap,

@@ -1,6 +1,7 @@
 // Pattern gap filling: the gap follows a donor marker (reconstruct/gap_fill.h), the donor choice
 // shared with the rigid-body fill, and the offset blend shared with the model fill.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -49,17 +50,21 @@ std::vector<Eigen::Vector3d> FillPattern(const MarkerTrajectories& x, int m, int
 }
 
 std::vector<Eigen::Vector3d> FollowSource(const MarkerTrajectories& x, int m, int a, int b,
-                                          const MarkerTrajectories& source, int column) {
+                                          const MarkerTrajectories& source, int column,
+                                          int rate_frames) {
   for (int f = a; f <= b; ++f)
     if (!source.Valid(f, column)) return {};
-  const Eigen::Vector3d offset_a = x.At(a, m) - source.At(a, column);
-  const Eigen::Vector3d offset_b = x.At(b, m) - source.At(b, column);
+  MarkerTrajectories offset;  // x_m - source at a, b and up to rate_frames samples beyond each
+  offset.labels = {x.labels[m]};
+  offset.Resize(x.num_frames);
+  for (const auto& [end, side] : {std::pair{a, -1}, std::pair{b, +1}})
+    for (int k = 0, f = end; k < std::max(rate_frames, 1) && f >= 0 && f < x.num_frames &&
+                             x.Valid(f, m) && source.Valid(f, column);
+         ++k, f += side)
+      offset.Set(f, 0, x.At(f, m) - source.At(f, column), 0.0f);
+  const std::vector<Eigen::Vector3d> inside = Interpolate(offset, 0, a, b, rate_frames);
   std::vector<Eigen::Vector3d> out;
-  const double span = b - a;
-  for (int g = a + 1; g < b; ++g) {
-    const double s = (g - a) / span;
-    out.push_back(source.At(g, column) + (1.0 - s) * offset_a + s * offset_b);
-  }
+  for (int g = a + 1; g < b; ++g) out.push_back(source.At(g, column) + inside[g - a - 1]);
   return out;
 }
 

@@ -68,4 +68,61 @@ std::vector<Eigen::Vector3d> FillHermite(const MarkerTrajectories& x, int m, int
   return out;
 }
 
+namespace {
+
+// How far a rate must stand out of its noise to count (Interpolate): a rate k standard errors
+// from the chord keeps k^2 / (k^2 + 100) of its difference. Chosen on bench/gap_fill_bench.cpp
+// among 3, 10, 30 and 100 (docs/gap_filling.md): the larger, the less noise on rigid clusters.
+constexpr double kRateSignificance = 100.0;
+
+// The rate (per frame) at frame `end` of the least-squares line through up to `frames`
+// consecutive valid samples end, end + side, ..., shrunk toward `chord` by its significance:
+// chord + d |d|^2 / (|d|^2 + kRateSignificance se^2), d = rate - chord, se^2 the line's slope
+// variance from its residuals, summed over the axes; the chord with fewer than three samples.
+Eigen::Vector3d SignificantRate(const MarkerTrajectories& x, int m, int end, int side, int frames,
+                                const Eigen::Vector3d& chord) {
+  std::vector<int> f;
+  for (int g = end;
+       g >= 0 && g < x.num_frames && x.Valid(g, m) && static_cast<int>(f.size()) < frames;
+       g += side)
+    f.push_back(g);
+  const int n = static_cast<int>(f.size());
+  if (n < 3) return chord;
+  double tm = 0.0;
+  Eigen::Vector3d pm = Eigen::Vector3d::Zero();
+  for (int g : f) tm += g, pm += x.At(g, m);
+  tm /= n, pm /= n;
+  double stt = 0.0;
+  Eigen::Vector3d stp = Eigen::Vector3d::Zero();
+  for (int g : f) stt += (g - tm) * (g - tm), stp += (g - tm) * (x.At(g, m) - pm);
+  const Eigen::Vector3d v = stp / stt;
+  double rss = 0.0;
+  for (int g : f) rss += (x.At(g, m) - pm - (g - tm) * v).squaredNorm();
+  const Eigen::Vector3d d = v - chord;
+  const double d2 = d.squaredNorm(), noise2 = kRateSignificance * rss / (n - 2) / stt;
+  if (!(d2 + noise2 > 0.0)) return chord;
+  return chord + d * (d2 / (d2 + noise2));
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> Interpolate(const MarkerTrajectories& x, int m, int a, int b,
+                                         int rate_frames) {
+  const double span = b - a;
+  const Eigen::Vector3d pa = x.At(a, m), pb = x.At(b, m);
+  const Eigen::Vector3d chord = (pb - pa) / span;  // the straight line's rate
+  Eigen::Vector3d va = chord * span, vb = chord * span;
+  if (rate_frames > 1) {
+    va = SignificantRate(x, m, a, -1, rate_frames, chord) * span;
+    vb = SignificantRate(x, m, b, +1, rate_frames, chord) * span;
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (int g = a + 1; g < b; ++g) {
+    const double s = (g - a) / span, s2 = s * s, s3 = s2 * s;
+    out.push_back((2 * s3 - 3 * s2 + 1) * pa + (s3 - 2 * s2 + s) * va + (-2 * s3 + 3 * s2) * pb +
+                  (s3 - s2) * vb);
+  }
+  return out;
+}
+
 }  // namespace hamilton::gap_fill

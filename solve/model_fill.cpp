@@ -1,5 +1,7 @@
 #include "solve/model_fill.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/error.h"
@@ -12,7 +14,11 @@
 
 namespace hamilton {
 
-std::string ModelFillOptions::Check() const { return solve.Check(); }
+std::string ModelFillOptions::Check() const {
+  if (!(refit_window_s >= 0.0) || !std::isfinite(refit_window_s))
+    return "model_fill.refit_window_s must be finite and not negative";
+  return solve.Check();
+}
 
 namespace {
 
@@ -33,10 +39,14 @@ MarkerTrajectories PositionsOf(const Skeleton& skeleton, const MarkerTrajectorie
   return out;
 }
 
-// True when marker column m is measured at f and missing at a neighbouring frame: f ends a gap.
-bool EndsAGap(const MarkerTrajectories& t, int f, int m) {
-  return t.Valid(f, m) &&
-         ((f > 0 && !t.Valid(f - 1, m)) || (f + 1 < t.num_frames && !t.Valid(f + 1, m)));
+// True when marker column m is measured at f and missing within `reach` frames of it: f ends a
+// gap or lies within reach - 1 frames of its end.
+bool NearAGap(const MarkerTrajectories& t, int f, int m, int reach) {
+  if (!t.Valid(f, m)) return false;
+  for (int k = 1; k <= reach; ++k)
+    if ((f - k >= 0 && !t.Valid(f - k, m)) || (f + k < t.num_frames && !t.Valid(f + k, m)))
+      return true;
+  return false;
 }
 
 // At the frames that end a gap of a marker, its model position from the pose solved without it,
@@ -46,14 +56,16 @@ bool EndsAGap(const MarkerTrajectories& t, int f, int m) {
 // offset blend would carry into the whole gap.
 void RefitGapEnds(const Skeleton& skeleton, const MarkerTrajectories& t,
                   const std::vector<int>& match, const TakeSolution& solution,
-                  const SolveOptions& options, MarkerTrajectories* out) {
+                  const SolveOptions& options, double refit_window_s, MarkerTrajectories* out) {
   IkProblem ik(skeleton, options.ik);
+  const int reach = std::max(
+      1, static_cast<int>(std::lround(t.rate_hz > 0.0 ? refit_window_s * t.rate_hz : 0.0)));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<Eigen::Vector3d> observed(skeleton.markers.size());
   for (int f = 0; f < t.num_frames; ++f) {
     if (!solution.frames[f].solved) continue;
     for (int m = 0; m < t.num_markers(); ++m) {
-      if (match[m] < 0 || !EndsAGap(t, f, m)) continue;
+      if (match[m] < 0 || !NearAGap(t, f, m, reach)) continue;
       std::fill(observed.begin(), observed.end(), Eigen::Vector3d(nan, nan, nan));
       for (int i = 0; i < t.num_markers(); ++i)
         if (i != m && match[i] >= 0 && t.Valid(f, i)) observed[match[i]] = t.At(f, i);
@@ -79,7 +91,8 @@ ModelPositions SolveModelPositions(const Skeleton& skeleton, const MarkerTraject
   const TakeSolution solution = SolveTake(skeleton, trajectories, options.solve, progress);
   ModelPositions out;
   out.positions = PositionsOf(skeleton, trajectories, match, solution);
-  RefitGapEnds(skeleton, trajectories, match, solution, options.solve, &out.positions);
+  RefitGapEnds(skeleton, trajectories, match, solution, options.solve, options.refit_window_s,
+               &out.positions);
   out.solve = solution.summary;
   for (int m : match) out.model_markers += m >= 0 ? 1 : 0;
   return out;

@@ -21,6 +21,10 @@ namespace hamilton {
 
 struct ModelFillOptions {
   SolveOptions solve;  // the IK of the take (hamilton solve's defaults)
+  // The samples within this long of a gap's end (seconds; at least the end itself) are solved
+  // again without the marker, so that the offset between measured and model position has its
+  // rate there (GapFillOptions::model_rate_window_s, which should not exceed it).
+  double refit_window_s = 0.0;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };

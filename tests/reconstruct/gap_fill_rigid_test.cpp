@@ -1,5 +1,6 @@
 // Rigid-body gap filling: exact on a rigid body, and the bar of issue 10 on real walking.
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -17,15 +18,20 @@ namespace {
 using testing::CutGap;
 using testing::MakeTrajectories;
 
+// The body's motion: world from body at time t (seconds), turning and travelling.
+Eigen::Vector3d Carried(const Eigen::Vector3d& local, double t) {
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(1.5 * t, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.7 * std::sin(2 * t), Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  return r * local + Eigen::Vector3d(0.9 * t, 0.1 * std::sin(5 * t), 1.0);
+}
+
 // S1..S4 on a body that turns and travels; X moves on its own.
 Eigen::Vector3d Path(int m, double t) {
   const Eigen::Vector3d local[4] = {
       {0.1, 0.0, 0.0}, {0.0, 0.08, 0.0}, {0.0, 0.0, 0.12}, {-0.05, -0.04, 0.03}};
   if (m == 4) return Eigen::Vector3d(std::sin(3 * t), std::cos(2 * t), 0.5 * t);
-  const Eigen::Matrix3d r = (Eigen::AngleAxisd(1.5 * t, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(0.7 * std::sin(2 * t), Eigen::Vector3d::UnitX()))
-                                .toRotationMatrix();
-  return r * local[m] + Eigen::Vector3d(0.9 * t, 0.1 * std::sin(5 * t), 1.0);
+  return Carried(local[m], t);
 }
 
 MarkerTrajectories Body() {
@@ -56,6 +62,55 @@ TEST(GapFillRigid, NeedsThreeVisibleMarkersOfTheSegment) {
   FillGaps(&x, options);
   EXPECT_FALSE(x.Valid(130, 0));
   EXPECT_FALSE(x.Valid(122, 1));  // S2's own gap: S1 is missing then, S3 and S4 are two
+}
+
+// The body of Path (S2, S3, S4 on it), turning and travelling, and X whose position in the
+// body's frame is `local(t)`: skin sliding over the segment.
+MarkerTrajectories SlidingMarker(const std::function<Eigen::Vector3d(double)>& local) {
+  return MakeTrajectories({"X", "S2", "S3", "S4"}, 300, 100.0, [&](int m, double t) {
+    return m > 0 ? Path(m, t) : Carried(local(t), t);
+  });
+}
+
+// RMS error (metres) of X's rigid fill over frames 100 .. 149 (0.5 s) with the given rate window.
+double SlidingGapRms(const MarkerTrajectories& truth, double rate_window_s) {
+  MarkerTrajectories x = truth;
+  CutGap(&x, 0, 100, 149);
+  GapFillOptions options;
+  options.steps = {{FillMethod::kRigid, 50}};
+  options.segments = {{"X", "S2", "S3", "S4"}};
+  options.rigid_rate_window_s = rate_window_s;
+  EXPECT_EQ(FillGaps(&x, options).samples_filled, 50);
+  double sum = 0.0;
+  for (int f = 100; f <= 149; ++f) sum += (x.At(f, 0) - truth.At(f, 0)).squaredNorm();
+  return std::sqrt(sum / 50);
+}
+
+// Nexus' rigid fill: the gapped marker's position in the body's frame goes from its value before
+// the gap to its value after it. A marker sliding over its segment at a steady rate (20 mm/s) is
+// therefore filled exactly, whether the local position is interpolated linearly or along its
+// rates (a line's rates are the line's).
+TEST(GapFillRigid, AMarkerSlidingAtASteadyRateIsFilledExactly) {
+  const MarkerTrajectories truth =
+      SlidingMarker([](double t) { return Eigen::Vector3d(0.1 + 0.02 * t, 0.01 * t, -0.015 * t); });
+  for (double window : {0.0, 0.2}) EXPECT_LT(SlidingGapRms(truth, window), 1e-9) << window;
+}
+
+// A marker whose slide turns back during the gap (local position quadratic in time, 12 mm out and
+// back over the 0.5 s): the linear interpolation misses the whole excursion, the cubic Hermite
+// curve through the local rates follows most of it. Each end's rate is a least-squares line
+// through 0.2 s of local samples, i.e. the rate at the middle of that window (0.095 s from the
+// end); for a parabola that leaves about w / T = 0.19 / 0.51 of the linear interpolation's error
+// (both errors have the shape s (1 - s)), a little less as the curvature's residuals shrink the
+// rates toward the chord.
+TEST(GapFillRigid, ASlideThatTurnsBackIsFollowedAlongItsRates) {
+  const double mid = 1.245;  // frames 100 .. 149: t = 1.00 .. 1.49
+  const MarkerTrajectories truth = SlidingMarker(
+      [mid](double t) { return Eigen::Vector3d(0.1, 0.05 * (t - mid) * (t - mid), 0.0); });
+  const double linear = SlidingGapRms(truth, 0.0), hermite = SlidingGapRms(truth, 0.2);
+  EXPECT_GT(linear, 0.002);  // the excursion is there
+  EXPECT_LT(hermite, 0.4 * linear);
+  EXPECT_GT(hermite, 0.25 * linear);  // the rates of the window's middle, not of the end
 }
 
 // Issue 10's bar: 0.5 s gaps cut at random into the markers of the real walk's marker clusters
