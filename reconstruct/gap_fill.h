@@ -74,7 +74,7 @@ struct GapFillOptions {
   // curve whose end rates are least-squares lines through that position over this long on each
   // side (seconds, rounded to frames), each shrunk toward the straight line's rate by how little
   // it stands out of its samples' noise; 0: the straight line (Nexus' linear interpolation of
-  // the local position). The rates follow skin that slides over a segment (a pelvis: 9.3 -> 5.3
+  // the local position). The rates follow skin that slides over a segment (a pelvis: 9.3 -> 5.6
   // mm at 0.5 s on a real walk) but extrapolate a slide too far over a whole gait cycle (1 s
   // gaps: worse; docs/gap_filling.md).
   double rigid_rate_window_s = 0.2;

@@ -1,5 +1,5 @@
 // Rigid-body gap filling: the marker moves with three or more markers of its segment
-// (reconstruct/gap_fill.h). The body's frame in every frame is its weighted Kabsch fit
+// (reconstruct/gap_fill.h). The body's frame in every frame is its (optionally weighted) Kabsch fit
 // (core/rigid_fit.h) from its shape at the gap's first end; the gapped marker's position in that
 // frame is interpolated across the gap (as Vicon Nexus does), by a cubic Hermite curve through its
 // local positions and their rates at the two ends, or linearly.
