@@ -438,7 +438,7 @@ void BumpChecker::RepairSteps(int c, const std::vector<SeriesStep>& steps,
 }
 
 std::optional<int> BumpChecker::LostFrom(int c) const {
-  const std::vector<std::optional<Eigen::Vector2d>> medians = Medians(table_, c);
+  const std::vector<std::optional<Eigen::Vector2d>>& medians = medians_[c];
   const int need = options_.steps.min_segment;
   const int count = static_cast<int>(medians.size());
   int present = 0;  // sampled frames with a median so far
