@@ -188,12 +188,12 @@ double ModelLabellingStep(const fs::path& dir, const GapFillOptions& fill, bool*
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const ModelLabellingSummary& l = s.labelling;
   std::printf(
-      "labels       from the solved pose (%d rounds, %d frames, %.3f mm RMS): %d of %d stretches "
-      "took a label (%d unlabelled tracks, %d relabelled, %d confirmed; %ld samples), %d beyond "
-      "the gate, %d unsure; %d of %d exchanges kept; %.2f s -> "
+      "labels       from the solved pose (%d round%s, %d frames, %.3f mm RMS): %d stretches "
+      "reconsidered, %d confirmed, %d relabelled, %d unlabelled tracks labelled (%ld samples), "
+      "%d beyond the gate, %d unsure; %d of %d exchanges kept; %.2f s -> "
       "results/{markers.c3d,markers.trc,labels.csv}\n",
-      s.rounds, s.solved_frames, s.marker_rmse_mm, l.labelled + l.relabelled + l.kept, l.candidates,
-      l.labelled, l.relabelled, l.kept, l.samples, l.outside_gate, l.ambiguous, s.swaps_repaired,
+      s.rounds, s.rounds == 1 ? "" : "s", s.solved_frames, s.marker_rmse_mm, l.candidates, l.kept,
+      l.relabelled, l.labelled, l.samples, l.outside_gate, l.ambiguous, s.swaps_repaired,
       s.swap_hypotheses, seconds);
   *changed = s.Changed();
   return seconds;
