@@ -83,10 +83,11 @@ Chart GhostChart(const ReconstructionFigures& f) {
 
 Table RigChangesTable(const std::vector<RigChange>& changes, const Rig& rig, double rate_hz) {
   Table table{"Cameras that moved during the capture (results/rig_changes.toml)",
-              {"camera", "from frame", "from time", "turn", "centre moved"},
+              {"camera", "from frame", "from time", "turn", "centre moved", "focal length"},
               {}};
   for (const RigChange& change : changes) {
-    std::string turn = "-", shift = "-";
+    // "kept": the change carries no intrinsics (rig.toml's stay); else fx's change in percent.
+    std::string turn = "-", shift = "-", focal = change.lens ? "-" : "kept";
     if (const std::optional<int> c = rig.Find(change.camera)) {
       const Camera& before = rig.cameras[*c];
       turn = Format("%.4f deg", AngularDistance(before.cam_from_world.rotation,
@@ -94,10 +95,12 @@ Table RigChangesTable(const std::vector<RigChange>& changes, const Rig& rig, dou
                                     180.0 / M_PI);
       const Eigen::Vector3d after = change.cam_from_world.InverseTranslation();
       shift = Format("%.2f mm", 1000.0 * (after - before.CenterInWorld()).norm());
+      if (change.lens)
+        focal = Format("%+.3f %%", 100.0 * (change.lens->intrinsics[kFx] / before.fx() - 1.0));
     }
     table.rows.push_back({change.camera, std::to_string(change.from_frame),
                           rate_hz > 0.0 ? Format("%.3f s", change.from_frame / rate_hz) : "-", turn,
-                          shift});
+                          shift, focal});
   }
   return table;
 }

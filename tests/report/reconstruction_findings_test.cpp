@@ -85,9 +85,28 @@ TEST(ReconstructionFindings, RigChangeShowsTheTurnAgainstRigToml) {
   unknown.camera = "cam_09";
   const Table t = RigChangesTable({change, unknown}, rig, 240.0);
   ASSERT_EQ(t.rows.size(), 2u);
-  EXPECT_EQ(t.rows[0],
-            (std::vector<std::string>{"cam_03", "240", "1.000 s", "0.1000 deg", "0.00 mm"}));
+  EXPECT_EQ(t.rows[0], (std::vector<std::string>{"cam_03", "240", "1.000 s", "0.1000 deg",
+                                                 "0.00 mm", "kept"}));
   EXPECT_EQ(t.rows[1][3], "-");
+}
+
+TEST(ReconstructionFindings, RigChangeShowsAResolvedFocalLengthAgainstRigToml) {
+  Rig rig;
+  rig.cameras.resize(1);
+  rig.cameras[0].name = "cam_03";
+  rig.cameras[0].intrinsics[kFx] = 1200.0;
+  rig.cameras[0].intrinsics[kFy] = 1200.0;
+  RigChange change;
+  change.camera = "cam_03";
+  change.lens = LensParameters{};
+  change.lens->intrinsics = rig.cameras[0].intrinsics;
+  change.lens->intrinsics[kFx] = 1206.0;  // a lens knocked: 0.5 % longer
+  RigChange unknown = change;
+  unknown.camera = "cam_09";
+  const Table t = RigChangesTable({change, unknown}, rig, 240.0);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][5], "+0.500 %");
+  EXPECT_EQ(t.rows[1][5], "-");
 }
 
 TEST(ReconstructionFindings, NoteCountsReflectionsGhostsSwapsAndMoves) {
