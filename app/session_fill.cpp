@@ -59,8 +59,8 @@ void RemoveFills(const std::vector<FillRecord>& fills, const fs::path& fills_pat
   }
 }
 
-}  // namespace
-
+// reconstruction.toml's fill counts and coverage after `t` was filled again (`s`), when the file
+// exists.
 void UpdateReconstructionFillFigures(const fs::path& path, const MarkerTrajectories& t,
                                      const GapFillSummary& s) {
   if (!fs::exists(path)) return;
@@ -71,6 +71,16 @@ void UpdateReconstructionFillFigures(const fs::path& path, const MarkerTrajector
       std::count_if(t.residuals.begin(), t.residuals.end(), [](float r) { return r >= 0.0f; });
   figures.coverage = t.residuals.empty() ? 0.0 : static_cast<double>(valid) / t.residuals.size();
   WriteReconstructionToml(path, figures);
+}
+
+}  // namespace
+
+void WriteRefilledMarkers(const SessionPaths& paths, const MarkerTrajectories& t,
+                          const GapFillSummary& s) {
+  WriteC3dTrajectories(paths.markers_c3d(), t);
+  WriteTrc(paths.markers_trc(), t);
+  WriteFillsCsv(paths.fills_csv(), s.fills);
+  UpdateReconstructionFillFigures(paths.results() / "reconstruction.toml", t, s);
 }
 
 SessionModelFillSummary FillSessionGapsWithModel(const fs::path& dir, const GapFillOptions& options,
@@ -89,10 +99,7 @@ SessionModelFillSummary FillSessionGapsWithModel(const fs::path& dir, const GapF
   summary.first_pass_runs = static_cast<int>(first_pass.size());
   summary.model = SolveModelPositions(paths.skeleton_toml(), t, progress);
   summary.gap_fill = FillGaps(&t, options, &summary.model.positions);
-  WriteC3dTrajectories(paths.markers_c3d(), t);
-  WriteTrc(paths.markers_trc(), t);
-  WriteFillsCsv(paths.fills_csv(), summary.gap_fill.fills);
-  UpdateReconstructionFillFigures(paths.results() / "reconstruction.toml", t, summary.gap_fill);
+  WriteRefilledMarkers(paths, t, summary.gap_fill);
   return summary;
 }
 

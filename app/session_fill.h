@@ -31,10 +31,11 @@ GapFillOptions SessionGapFillOptions(const SessionConfig& session,
 // True when a step of `options` is the model's.
 bool HasModelStep(const GapFillOptions& options);
 
-// results/reconstruction.toml's fill counts and coverage after `t` was filled again (`s`), when
-// the file exists.
-void UpdateReconstructionFillFigures(const std::filesystem::path& path, const MarkerTrajectories& t,
-                                     const GapFillSummary& s);
+// The session's markers `t` after their gaps were filled again (`s`): results/markers.c3d,
+// markers.trc and fills.csv rewritten (atomically), and reconstruction.toml's fill counts and
+// coverage updated when the file exists.
+void WriteRefilledMarkers(const SessionPaths& paths, const MarkerTrajectories& t,
+                          const GapFillSummary& s);
 
 struct SessionModelFillSummary {
   GapFillSummary gap_fill;  // every fill of the take (the first pass's recomputed)

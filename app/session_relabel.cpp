@@ -5,10 +5,8 @@
 #include "app/session_fill.h"
 #include "core/error.h"
 #include "core/io/c3d.h"
-#include "core/io/fills_csv.h"
 #include "core/io/labels_csv.h"
 #include "core/io/text_io.h"
-#include "core/io/trc.h"
 #include "core/session.h"
 #include "core/subjects.h"
 #include "solve/model_fill.h"
@@ -113,15 +111,12 @@ MarkerTrajectories ReadUnlabelled(const SessionPaths& paths, const MarkerTraject
 void WriteResults(const SessionPaths& paths, const MarkerTrajectories& markers,
                   const MarkerTrajectories& unlabelled, const std::vector<LabelRecord>& labels,
                   const GapFillSummary& fill) {
-  WriteC3dTrajectories(paths.markers_c3d(), markers);
-  WriteTrc(paths.markers_trc(), markers);
-  WriteFillsCsv(paths.fills_csv(), fill.fills);
+  WriteRefilledMarkers(paths, markers, fill);
   WriteLabelsCsv(paths.labels_csv(), labels);
   if (unlabelled.num_markers() > 0)
     WriteC3dTrajectories(paths.unlabelled_c3d(), unlabelled);
   else
     fs::remove(paths.unlabelled_c3d());
-  UpdateReconstructionFillFigures(paths.results() / "reconstruction.toml", markers, fill);
 }
 
 }  // namespace
