@@ -144,7 +144,10 @@ GapFillSummary FillGaps(MarkerTrajectories* trajectories, const GapFillOptions& 
         filled = true;
         break;
       }
-      if (!filled) ++summary.gaps_left;
+      if (!filled) {
+        ++summary.gaps_left;
+        summary.left_frames.push_back(x.first_frame + a + 1);
+      }
     }
   }
   return summary;

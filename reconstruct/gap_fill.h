@@ -97,7 +97,8 @@ struct GapFillSummary {
   int samples_filled = 0;
   int gaps_by_method[kNumFillMethods] = {};
   int samples_by_method[kNumFillMethods] = {};
-  int gaps_left = 0;  // interior gaps no step filled (too long, or no donor or body)
+  int gaps_left = 0;             // interior gaps no step filled (too long, or no donor or body)
+  std::vector<int> left_frames;  // each such gap's first missing frame (as the fills' frames)
   // Every filled run, frames counted from trajectories.first_frame.
   std::vector<FillRecord> fills;
 };

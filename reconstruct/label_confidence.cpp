@@ -128,10 +128,10 @@ std::vector<LabelRecord> RepairSwapsAndRateLabels(const Skeleton& skeleton,
                                                   const SwapRepairOptions& options,
                                                   const std::vector<LabelStretch>& stretches,
                                                   MarkerTrajectories* trajectories,
-                                                  int* swaps_repaired) {
-  const std::vector<SwapRepair> repairs = RepairSwaps(skeleton, options, trajectories);
-  if (swaps_repaired) *swaps_repaired = static_cast<int>(repairs.size());
-  return LabelConfidences(skeleton, *trajectories, ApplyRepairsToStretches(stretches, repairs));
+                                                  std::vector<SwapRepair>* repairs) {
+  const std::vector<SwapRepair> found = RepairSwaps(skeleton, options, trajectories);
+  if (repairs) *repairs = found;
+  return LabelConfidences(skeleton, *trajectories, ApplyRepairsToStretches(stretches, found));
 }
 
 }  // namespace hamilton

@@ -41,11 +41,11 @@ std::vector<LabelRecord> LabelConfidences(const Skeleton& skeleton,
                                           const std::vector<LabelStretch>& stretches);
 
 // RepairSwaps on `trajectories`, then the stretches after the repairs, then their records;
-// *swaps_repaired (when given) receives the number of repairs.
+// *repairs (when given) receives the repairs.
 std::vector<LabelRecord> RepairSwapsAndRateLabels(const Skeleton& skeleton,
                                                   const SwapRepairOptions& options,
                                                   const std::vector<LabelStretch>& stretches,
                                                   MarkerTrajectories* trajectories,
-                                                  int* swaps_repaired = nullptr);
+                                                  std::vector<SwapRepair>* repairs = nullptr);
 
 }  // namespace hamilton

@@ -332,8 +332,10 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
     for (size_t u = 0; u < unlabelled.size(); ++u)
       WriteColumn(frames, tracks, unlabelled[u], static_cast<int>(columns.size() + u), &out,
                   &s.frame_points);
-    s.labels =
-        RepairSwapsAndRateLabels(*skeleton, options.swaps, stretches, &out, &s.swaps_repaired);
+    std::vector<SwapRepair> repairs;
+    s.labels = RepairSwapsAndRateLabels(*skeleton, options.swaps, stretches, &out, &repairs);
+    s.swaps_repaired = static_cast<int>(repairs.size());
+    for (const SwapRepair& r : repairs) s.swap_repair_frames.push_back(r.first_frame);
   } else {
     if (progress) progress("linking", 0.0);
     const std::vector<std::vector<int>> columns =

@@ -100,7 +100,8 @@ struct ReconstructSummary {
   // tracks; `labelling` above is then the first subject's.
   SubjectLabellingSummary subject_labelling;
   int swaps_repaired = 0;
-  std::vector<LabelRecord> labels;  // labelled stretches with their confidence (labels.csv)
+  std::vector<int> swap_repair_frames;  // each repair's first frame (swaps_repaired of them)
+  std::vector<LabelRecord> labels;      // labelled stretches with their confidence (labels.csv)
   // With a marker set and drop_unlabelled: the tracks (of min_track_frames or more) no label took,
   // one per column U001, ..., smoothed as the output (results/unlabelled.c3d, for the relabelling
   // from the solved skeleton, reconstruct/model_labelling.h).

@@ -41,14 +41,14 @@ struct Piece {
 
 std::vector<Piece> SplitAtBreaks(const Track& track,
                                  const std::vector<std::vector<FramePoint>>& frames,
-                                 const TrackRayOptions& options, long* dropped) {
+                                 const TrackRayOptions& options, std::vector<int>* dropped) {
   std::vector<Piece> pieces(1);
   pieces.back().track.first_frame = track.first_frame;
   for (int f = track.first_frame; f <= track.last_frame(); ++f) {
     const int p = track.PointAt(f);
     const int rays = p >= 0 ? frames[f][p].num_views() : 0;
     if (p >= 0 && rays < options.min_rays_to_continue) {
-      ++*dropped;
+      dropped->push_back(f);
       pieces.emplace_back().track.first_frame = f + 1;
       continue;
     }
@@ -59,6 +59,12 @@ std::vector<Piece> SplitAtBreaks(const Track& track,
     if (piece.start < 0 && rays >= options.min_rays_to_start) piece.start = f;
   }
   return pieces;
+}
+
+// Appends the frames of `track`'s points before frame `end`.
+void AddPointFrames(const Track& track, int end, std::vector<int>* frames) {
+  for (int f = track.first_frame; f < end; ++f)
+    if (track.PointAt(f) >= 0) frames->push_back(f);
 }
 
 }  // namespace
@@ -72,23 +78,25 @@ std::vector<Track> ApplyTrackRayRules(const std::vector<Track>& tracks,
   TrackRaySummary s;
   for (const Track& track : tracks) {
     int started = 0;
-    for (Piece& piece : SplitAtBreaks(track, frames, options, &s.points_dropped)) {
+    for (Piece& piece : SplitAtBreaks(track, frames, options, &s.dropped_point_frames)) {
       if (piece.start < 0) {
-        s.points_dropped += piece.points;
+        AddPointFrames(piece.track, piece.track.last_frame() + 1, &s.dropped_point_frames);
         continue;
       }
-      ++started;
+      if (++started > 1) s.split_frames.push_back(piece.track.first_frame);
       if (!options.keep_history_before_start) {
+        AddPointFrames(piece.track, piece.start, &s.dropped_point_frames);
         const int skip = piece.start - piece.track.first_frame;
-        for (int k = 0; k < skip; ++k) s.points_dropped += piece.track.points[k] >= 0 ? 1 : 0;
         piece.track.points.erase(piece.track.points.begin(), piece.track.points.begin() + skip);
         piece.track.first_frame = piece.start;
       }
       Emit(std::move(piece.track), &out);
     }
-    if (started == 0) ++s.tracks_dropped;
-    if (started > 1) s.tracks_split += started - 1;
+    if (started == 0) s.dropped_track_frames.push_back(track.first_frame);
   }
+  s.points_dropped = static_cast<long>(s.dropped_point_frames.size());
+  s.tracks_dropped = static_cast<int>(s.dropped_track_frames.size());
+  s.tracks_split = static_cast<int>(s.split_frames.size());
   std::stable_sort(out.begin(), out.end(),
                    [](const Track& a, const Track& b) { return a.first_frame < b.first_frame; });
   if (summary) *summary = s;

@@ -29,6 +29,9 @@ struct TrackRaySummary {
   long points_dropped = 0;  // points that left every track
   int tracks_dropped = 0;   // tracks with no point that may start one
   int tracks_split = 0;     // tracks ended by the continue rule and begun again
+  // The frame of each of those events (a dropped point's, a dropped track's first, the first of
+  // a piece begun again), so that a window counts only the events in its core.
+  std::vector<int> dropped_point_frames, dropped_track_frames, split_frames;
 };
 
 // The tracks after the rules, ordered by first frame. frames[f] are the points the tracks refer

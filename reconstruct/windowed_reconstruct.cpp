@@ -32,10 +32,11 @@ struct PointTotals {
   long valid = 0, slots = 0;  // output samples present / all, over the cores
 };
 
-// The window's tracks (first frames in window frames) that start in its core: a track that
-// crosses a boundary is counted once, by the window where it starts.
-int CountCoreTracks(const std::vector<int>& first_frames, int core_offset, int core_frames) {
-  return static_cast<int>(std::count_if(first_frames.begin(), first_frames.end(), [&](int f) {
+// The window's events (frames in window frames) in its core: an event seen by two windows, in
+// one's core and the other's overlap, is counted once, by the window whose core holds it (a track
+// that crosses a boundary by the window where it starts).
+int CountInCore(const std::vector<int>& frames, int core_offset, int core_frames) {
+  return static_cast<int>(std::count_if(frames.begin(), frames.end(), [&](int f) {
     return f >= core_offset && f < core_offset + core_frames;
   }));
 }
@@ -49,15 +50,16 @@ void AddCounts(const ReconstructSummary& w, int core_offset, int core_frames,
     points->residual += counts.residual_px;
     points->samples += counts.samples;
   }
-  total->track_rays.points_dropped += w.track_rays.points_dropped;
-  total->track_rays.tracks_dropped += w.track_rays.tracks_dropped;
-  total->track_rays.tracks_split += w.track_rays.tracks_split;
-  total->tracks += CountCoreTracks(w.track_first_frames, core_offset, core_frames);
-  total->labelled_tracks +=
-      CountCoreTracks(w.labelled_track_first_frames, core_offset, core_frames);
-  total->swaps_repaired += w.swaps_repaired;
-  GapFillSummary& fill = total->gap_fill;
-  fill.gaps_left += w.gap_fill.gaps_left;
+  const auto in_core = [&](const std::vector<int>& frames) {
+    return CountInCore(frames, core_offset, core_frames);
+  };
+  total->track_rays.points_dropped += in_core(w.track_rays.dropped_point_frames);
+  total->track_rays.tracks_dropped += in_core(w.track_rays.dropped_track_frames);
+  total->track_rays.tracks_split += in_core(w.track_rays.split_frames);
+  total->tracks += in_core(w.track_first_frames);
+  total->labelled_tracks += in_core(w.labelled_track_first_frames);
+  total->swaps_repaired += in_core(w.swap_repair_frames);
+  total->gap_fill.gaps_left += in_core(w.gap_fill.left_frames);
 }
 
 void AddBumpCheck(const BumpCheckSummary& w, const WindowSpan& span, BumpCheckSummary* total) {

@@ -61,7 +61,8 @@ using TrajectoryChunkSink = std::function<void(const MarkerTrajectories& chunk)>
 // (FramePointCounts of the core frames); the reflections are the take's; a track (and a labelled
 // one) is counted by the window whose core holds its first frame, so a track that crosses a
 // boundary counts once (the per-frame and per-track lists themselves are left empty: they grow
-// with the take). The track-ray, swap and gap counts add the windows' (overlaps included).
+// with the take); so are the track-ray rules' events, the swaps repaired and the gaps left, each
+// by the window whose core holds its frame (a dropped point's, a repair's first, a gap's first).
 // Labels, fills and camera changes are in take frames, stitched; labelling is the first window's;
 // seconds and frames_per_second are the whole run's, reading included.
 ReconstructSummary ReconstructWindowed(const Rig& rig, int num_frames, double rate_hz,

@@ -48,10 +48,11 @@ TEST(LabelConfidence, RepairedStretchesAreSplitAndFlagged) {
   MarkerTrajectories t = walk.truth;
   const int a = walk.label_a, b = walk.label_b;
   ExchangeColumns(a, b, 40, 79, &t);
-  int repaired = 0;
+  std::vector<SwapRepair> repaired;
   const std::vector<LabelRecord> records = RepairSwapsAndRateLabels(
       skeleton, {}, {{a, 0, 119, false}, {b, 0, 119, false}}, &t, &repaired);
-  EXPECT_EQ(repaired, 1);
+  ASSERT_EQ(repaired.size(), 1u);
+  EXPECT_EQ(repaired[0].first_frame, 40);
   ASSERT_EQ(records.size(), 6u);
   const LabelRecord* inside = Find(records, skeleton.markers[a].name, 40);
   ASSERT_TRUE(inside);

@@ -40,7 +40,8 @@ Take TinyTake(int hidden = -1, int hide_first = 0, int hide_end = 0) {
 
 // The windowed run, its chunks joined.
 MarkerTrajectories Windowed(const Take& take, const WindowOptions& window,
-                            ReconstructSummary* summary, std::vector<int>* chunk_firsts) {
+                            ReconstructSummary* summary, std::vector<int>* chunk_firsts,
+                            const ReconstructOptions& options = {}) {
   const int frames = static_cast<int>(take.centroids[0].frames.size());
   MarkerTrajectories joined;
   const OpenCentroids open = [&]() -> CentroidRange {
@@ -64,8 +65,8 @@ MarkerTrajectories Windowed(const Take& take, const WindowOptions& window,
     joined.camera_masks.insert(joined.camera_masks.end(), chunk.camera_masks.begin(),
                                chunk.camera_masks.end());
   };
-  *summary =
-      ReconstructWindowed(take.rig, frames, take.rate_hz, take.skeleton, open, sink, {}, window);
+  *summary = ReconstructWindowed(take.rig, frames, take.rate_hz, take.skeleton, open, sink, options,
+                                 window);
   return joined;
 }
 
@@ -126,6 +127,12 @@ TEST(WindowedReconstruct, SmallWindowsGiveTheWholeTakesLabelsAndPoints) {
   EXPECT_NEAR(summary.mean_residual_px, whole_summary.mean_residual_px, 1e-12);
   EXPECT_NEAR(summary.labelled_share, whole_summary.labelled_share, 1e-12);
   EXPECT_EQ(summary.ghost_points, whole_summary.ghost_points);
+  // The events of the track-ray rules, the swaps and the gaps left, each by its frame.
+  EXPECT_EQ(summary.track_rays.points_dropped, whole_summary.track_rays.points_dropped);
+  EXPECT_EQ(summary.track_rays.tracks_dropped, whole_summary.track_rays.tracks_dropped);
+  EXPECT_EQ(summary.track_rays.tracks_split, whole_summary.track_rays.tracks_split);
+  EXPECT_EQ(summary.swaps_repaired, whole_summary.swaps_repaired);
+  EXPECT_EQ(summary.gap_fill.gaps_left, whole_summary.gap_fill.gaps_left);
 }
 
 TEST(WindowedReconstruct, MarkerHiddenAcrossABoundaryKeepsItsLabel) {
@@ -140,6 +147,29 @@ TEST(WindowedReconstruct, MarkerHiddenAcrossABoundaryKeepsItsLabel) {
   const MarkerTrajectories windowed = Windowed(take, SmallWindows(), &summary, &firsts);
   ExpectSameTrajectories(whole, windowed);
   EXPECT_EQ(Stretches(summary.labels), Stretches(whole_summary.labels));
+}
+
+TEST(WindowedReconstruct, EventsInAnOverlapAreCountedOnce) {
+  // Marker 10 unseen in frames 40..55, across the boundary at 48, and longer than the one fill
+  // step asked for; points seen by two cameras end their tracks (a stricter continue rule),
+  // so both counts have events in the overlaps that two windows see.
+  const Take take = TinyTake(10, 40, 56);
+  ReconstructOptions options;
+  options.gap_fill.steps = {{FillMethod::kSpline, 4}};
+  options.track_rays.min_rays_to_continue = 3;
+  ReconstructSummary whole_summary, summary;
+  const MarkerTrajectories whole =
+      Reconstruct(take.rig, take.centroids, take.rate_hz, &take.skeleton, options, &whole_summary);
+  std::vector<int> firsts;
+  const MarkerTrajectories windowed = Windowed(take, SmallWindows(), &summary, &firsts, options);
+  ExpectSameTrajectories(whole, windowed);
+  ASSERT_GE(whole_summary.gap_fill.gaps_left, 1);
+  ASSERT_GT(whole_summary.track_rays.points_dropped, 0);
+  EXPECT_EQ(summary.gap_fill.gaps_left, whole_summary.gap_fill.gaps_left);
+  EXPECT_EQ(summary.track_rays.points_dropped, whole_summary.track_rays.points_dropped);
+  EXPECT_EQ(summary.track_rays.tracks_dropped, whole_summary.track_rays.tracks_dropped);
+  EXPECT_EQ(summary.track_rays.tracks_split, whole_summary.track_rays.tracks_split);
+  EXPECT_EQ(summary.gap_fill.gaps_filled, whole_summary.gap_fill.gaps_filled);
 }
 
 TEST(WindowedReconstruct, AWindowLongerThanTheTakeIsTheWholeTakeRun) {
