@@ -215,10 +215,10 @@ void Run(const ReconstructArgs& args) {
   ClearProgressLine();
   PrintDetected(windowed.reconstruct.images);
   if (windowed.windows > 1)
-    std::printf("windows                %d of %.0f s (%.1f s read on each side)\n",
-                windowed.windows, args.window.window_s, args.window.overlap_s);
+    std::printf("windows                %d of %g s (%g s read on each side)\n", windowed.windows,
+                args.window.window_s, args.window.overlap_s);
   else if (!windowed.whole_take_reason.empty())
-    std::printf("note: a take longer than --window %.0f s, reconstructed whole in memory (%s)\n",
+    std::printf("note: a take longer than --window %g s, reconstructed whole in memory (%s)\n",
                 args.window.window_s, windowed.whole_take_reason.c_str());
   PrintSummary(windowed.reconstruct);
 }

@@ -23,6 +23,7 @@
 #include "core/error.h"
 #include "core/io/text_io.h"
 #include "reconstruct/reconstruct_session.h"
+#include "reconstruct/windowed_session.h"
 #include "solve/solve_session.h"
 #include "synthetic/evaluation/evaluation.h"
 
@@ -37,6 +38,8 @@ struct RunArgs {
   bool keep_rig = false;            // use an existing rig.toml instead of calibrating
   bool no_report = false;           // skip results/report/index.html
   bool no_model_labelling = false;  // skip the labelling from the solved pose
+  bool bump_intrinsics = false;     // a bumped camera's intrinsics re-solved too
+  WindowOptions window;             // long takes window by window (docs/streaming.md)
 };
 
 double Calibrate(const fs::path& dir) {
@@ -56,8 +59,9 @@ double Calibrate(const fs::path& dir) {
   return summary.time_s;
 }
 
-// Returns the seconds taken; `frames` gets the take's length (session.toml may leave it out).
-double Reconstruct(const fs::path& dir, const GapFillOptions& fill, int* frames) {
+// Returns the seconds taken; `frames` gets the take's length (session.toml may leave it out),
+// `windows` the number of windows it went through (1: the whole take at once).
+double Reconstruct(const RunArgs& args, const GapFillOptions& fill, int* frames, int* windows) {
   ReconstructProgress progress;
   if (ShowProgress())
     progress = [](const std::string& stage, double fraction) {
@@ -66,7 +70,11 @@ double Reconstruct(const fs::path& dir, const GapFillOptions& fill, int* frames)
   const auto start = std::chrono::steady_clock::now();
   ReconstructOptions options;
   options.gap_fill = fill;
-  const ReconstructSummary summary = ReconstructSession(dir, options, progress);
+  options.bump_check.resolve_intrinsics = args.bump_intrinsics;
+  const WindowedSessionSummary windowed =
+      ReconstructSessionWindowed(args.dir, options, args.window, progress);
+  const ReconstructSummary& summary = windowed.reconstruct;
+  *windows = windowed.windows;
   ClearProgressLine();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -75,6 +83,14 @@ double Reconstruct(const fs::path& dir, const GapFillOptions& fill, int* frames)
       "frames/s) -> results/markers.{c3d,trc}\n",
       summary.frames, summary.markers, summary.labelled ? "labelled" : "unlabelled",
       100.0 * summary.coverage, seconds, summary.frames / seconds);
+  if (windowed.windows > 1)
+    std::printf("             %d windows of %g s (%g s read on each side)\n", windowed.windows,
+                args.window.window_s, args.window.overlap_s);
+  else if (!windowed.whole_take_reason.empty())
+    std::printf(
+        "             note: a take longer than --window %g s, reconstructed whole in "
+        "memory (%s)\n",
+        args.window.window_s, windowed.whole_take_reason.c_str());
   PrintFillsByMethod(summary.gap_fill);
   if (!summary.subject_labelling.subjects.empty())
     std::printf(
@@ -261,7 +277,8 @@ void Run(const RunArgs& args) {
     CalibrateSubjectStep(args.dir);
   }
   const GapFillOptions fill = SessionGapFillOptions(session, paths.session_toml());
-  timing.reconstruct_s = Reconstruct(args.dir, fill, &timing.frames);
+  int windows = 1;
+  timing.reconstruct_s = Reconstruct(args, fill, &timing.frames, &windows);
   if (!session.subjects.empty()) {
     timing.solve_s = SolveSubjects(args.dir, session);
   } else if (fs::exists(paths.skeleton_toml())) {
@@ -270,7 +287,11 @@ void Run(const RunArgs& args) {
     std::printf("solve        skipped: no skeleton.toml\n");
   }
   bool relabelled = false;
-  if (timing.solve_s && !args.no_model_labelling && fs::exists(paths.markers_c3d()))
+  if (timing.solve_s && !args.no_model_labelling && windows > 1)
+    std::printf(
+        "relabel      skipped: a windowed take (the labelling from the solved pose needs "
+        "the whole take; docs/model_labelling.md)\n");
+  else if (timing.solve_s && !args.no_model_labelling && fs::exists(paths.markers_c3d()))
     *timing.reconstruct_s += ModelLabellingStep(args.dir, fill, &relabelled);
   if (relabelled)
     *timing.solve_s +=
@@ -302,6 +323,18 @@ void RegisterRun(CLI::App& app) {
   cmd->add_flag("--no-model-labelling", args->no_model_labelling,
                 "do not label the unlabelled and unsure stretches from the solved pose after\n"
                 "solve (docs/model_labelling.md)");
+  cmd->add_flag("--bump-intrinsics", args->bump_intrinsics,
+                "re-solve a moved camera's intrinsics too, as hamilton reconstruct\n"
+                "--bump-intrinsics (docs/bumped_cameras.md)");
+  cmd->add_option("--window", args->window.window_s,
+                  "takes longer than this (seconds) are reconstructed window by window in bounded\n"
+                  "memory, as hamilton reconstruct --window (docs/streaming.md)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--overlap", args->window.overlap_s,
+                  "seconds read on each side of a window (hamilton reconstruct --overlap)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { Run(*args); });
 }
 

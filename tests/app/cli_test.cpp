@@ -215,6 +215,28 @@ TEST(Cli, FillByTheModelOfACalibratedSubject) {
   EXPECT_LT(std::sqrt(sum / 50.0), 0.005);
 }
 
+// `hamilton run` reconstructs a take longer than --window window by window, as `hamilton
+// reconstruct` does (the same bytes), and says that the labelling from the solved pose, which
+// needs the whole take, is left out.
+TEST(Cli, RunGoesWindowByWindowAsReconstructDoes) {
+  const fs::path dir = testing::TempDir() / "run_windows";
+  fs::remove_all(dir);
+  const Result synth = Hamilton("synth --preset tiny --out " + dir.string());
+  ASSERT_EQ(synth.status, 0) << synth.output;
+  const std::string windows = " --window 0.4 --overlap 0.25";
+  const Result run = Hamilton("run " + dir.string() + windows + " --no-report");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("3 windows of 0.4 s"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("relabel      skipped: a windowed take"), std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("solve        120 frames"), std::string::npos) << run.output;
+  const std::string c3d = ReadFileToString(dir / "results" / "markers.c3d");
+  ASSERT_FALSE(c3d.empty());
+  const Result reconstruct = Hamilton("reconstruct " + dir.string() + windows);
+  ASSERT_EQ(reconstruct.status, 0) << reconstruct.output;
+  EXPECT_EQ(ReadFileToString(dir / "results" / "markers.c3d"), c3d);
+}
+
 TEST(Cli, InfoOnASessionFolder) {
   HAMILTON_REQUIRE_SHARED(session, "sessions/ballet-8cam");
   const Result r = Hamilton("info " + session.string());
