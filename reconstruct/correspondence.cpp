@@ -79,6 +79,9 @@ class Matcher {
   // Into *views (cleared first, its capacity kept: a reused buffer allocates nothing).
   void Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::Vector3d& point,
               std::vector<std::pair<int, int>>* views) const;
+  // Gather without a seed from an evaluated candidate's refined point: in its views' cameras from
+  // the projections its triangulation made (the pixels a new projection would give).
+  void Regather(const Candidate& candidate, std::vector<std::pair<int, int>>* views) const;
   // Triangulates the views, dropping the worst while it is beyond the residual bound. False when
   // fewer than two views remain or the RMS bound fails.
   bool Evaluate(Candidate* candidate);
@@ -147,6 +150,19 @@ void Matcher::Gather(const std::vector<std::pair<int, int>>& seed, const Eigen::
       continue;
     }
     const int k = NearestCentroid(c, point);
+    if (k >= 0) views->emplace_back(c, k);
+  }
+}
+
+void Matcher::Regather(const Candidate& candidate, std::vector<std::pair<int, int>>* views) const {
+  views->clear();
+  const int n = static_cast<int>(rig_.cameras.size());
+  size_t v = 0;
+  for (int c = 0; c < n; ++c) {
+    const bool has_view = v < candidate.views.size() && candidate.views[v].first == c;
+    const int k = has_view
+                      ? b_.by_x[c].Nearest(candidate.point.pixels[v++], options_.support_radius_px)
+                      : NearestCentroid(c, candidate.point.point_in_world);
     if (k >= 0) views->emplace_back(c, k);
   }
 }
@@ -227,7 +243,7 @@ void Matcher::Seed() {
           bool accepted = false;
           if (candidate.views.size() > 2 && Evaluate(&candidate)) {
             // A second gathering from the refined point picks up views the midpoint missed.
-            Gather({}, candidate.point.point_in_world, &again.views);
+            Regather(candidate, &again.views);
             if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
                 again.views.size() > candidate.views.size())
               candidate = again;

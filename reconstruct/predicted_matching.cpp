@@ -82,7 +82,7 @@ void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
 bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
                               Prediction* prediction, FramePoint* point) {
   if (static_cast<int>(prediction->views.size()) < options_.min_views) return false;
-  TriangulatedPoint triangulated;
+  TriangulatedPoint& triangulated = triangulated_;
   if (!VerifyViews(rig, geometry, frame, correspondence_, &prediction->views, &point_views_,
                    &triangulated) ||
       static_cast<int>(prediction->views.size()) < options_.min_views) {
@@ -91,14 +91,17 @@ bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const
   }
   // The refined point's projection must find its views as the full matcher's gathering would
   // (the nearest centroid within the support radius), and no centroid in the other cameras: else
-  // the full matcher, which weighs every candidate, decides.
+  // the full matcher, which weighs every candidate, decides. In the views' cameras the
+  // triangulation's own projections of the point are the pixels a new projection would give.
   size_t v = 0;
   const std::vector<std::pair<int, int>>& views = prediction->views;
   for (int c = 0; c < static_cast<int>(frame.views.size()); ++c) {
     int count = 0;
-    const int k = Lookup(rig, geometry, c, triangulated.point_in_world,
-                         correspondence_.support_radius_px, &count);
     const bool has_view = v < views.size() && views[v].first == c;
+    const int k = has_view ? index_[c].Nearest(triangulated.pixels[v],
+                                               correspondence_.support_radius_px, &count)
+                           : Lookup(rig, geometry, c, triangulated.point_in_world,
+                                    correspondence_.support_radius_px, &count);
     const int expected = has_view ? views[v].second : kNone;
     if (has_view) ++v;
     if (k != expected) {

@@ -101,6 +101,7 @@ class PredictedMatcher {
   std::vector<std::vector<int>> owner_;  // [camera][centroid]: prediction, -1, -2 (two)
   std::vector<Prediction> predictions_;
   std::vector<PointView> point_views_;
+  TriangulatedPoint triangulated_;                // Verify's
   std::vector<std::vector<int>> leftover_index_;  // [camera][leftover centroid]: its index
   FrameViews leftovers_;
   FullMatcher full_matcher_;  // the leftovers' matcher, its buffers kept

@@ -137,6 +137,7 @@ bool Evaluate(const Rig& rig, const Poses& poses, const std::vector<PointView>& 
               TriangulatedPoint* result) {
   result->point_in_world = point_in_world;
   result->residuals_px.clear();
+  result->pixels.clear();
   double sum_px = 0.0, sum_m = 0.0;
   for (const PointView& view : views) {
     const Camera& camera = rig.cameras[view.camera];
@@ -147,6 +148,7 @@ bool Evaluate(const Rig& rig, const Poses& poses, const std::vector<PointView>& 
     ProjectPointInCamera(camera.intrinsics.data(), p.data(), pixel.data());
     const double e = (pixel - view.pixel).norm();
     result->residuals_px.push_back(e);
+    result->pixels.push_back(pixel);
     sum_px += e * e;
     // Distance to the ray through the normalised coordinates, in the camera frame.
     const Eigen::Vector3d ray =

@@ -38,7 +38,10 @@ struct TriangulationOptions {
 struct TriangulatedPoint {
   Eigen::Vector3d point_in_world = Eigen::Vector3d::Zero();
   std::vector<double> residuals_px;  // reprojection error per view, pixels (in the views' order)
-  double rms_px = 0.0;               // RMS of residuals_px
+  // The point's projection into each view's camera, pixels (in the views' order): what a lookup
+  // of the centroids near the point's image in those cameras needs, without projecting again.
+  std::vector<Eigen::Vector2d> pixels;
+  double rms_px = 0.0;  // RMS of residuals_px
   // RMS distance of the point to the views' rays, metres (what C3D stores as the residual).
   double rms_ray_distance_m = 0.0;
 };

@@ -120,6 +120,28 @@ TEST(Triangulation, ErrorConsistentWithNoise) {
   EXPECT_NEAR(sigma_hat, sigma, 0.02 * sigma);
 }
 
+// The projections a triangulation reports are the refined point's pixels in its views' cameras,
+// and its residuals their distances to the measured pixels.
+TEST(Triangulation, PixelsAreTheRefinedPointsProjections) {
+  const Rig rig = testing::RingRig(8);
+  const RigGeometry geometry = ComputeRigGeometry(rig);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  TriangulatedPoint p;
+  for (int i = 0; i < 50; ++i) {
+    std::vector<PointView> views =
+        Views(rig, Eigen::Vector3d(u(rng), u(rng), 1.0 + u(rng)), 0.3, &rng);
+    views.resize(2 + i % 7);
+    ASSERT_TRUE(Triangulate(rig, geometry, views, {}, &p));  // reused: its buffers refilled
+    ASSERT_EQ(p.pixels.size(), views.size());
+    for (size_t v = 0; v < views.size(); ++v) {
+      const Eigen::Vector2d projected = *rig.cameras[views[v].camera].Project(p.point_in_world);
+      EXPECT_LT((p.pixels[v] - projected).norm(), 1e-9);
+      EXPECT_DOUBLE_EQ(p.residuals_px[v], (p.pixels[v] - views[v].pixel).norm());
+    }
+  }
+}
+
 TEST(Triangulation, BehindTheCamerasFails) {
   const Rig rig = testing::RingRig(2);
   std::mt19937 rng(4);
