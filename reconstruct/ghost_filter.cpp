@@ -30,17 +30,14 @@ bool Explains(const Camera& camera, const Eigen::Vector3d& center, const FramePo
   return off_ray_m * camera.fx() / depth <= radius_px;
 }
 
-}  // namespace
-
-int DropGhostPoints(const Rig& rig, const GhostFilterOptions& options,
-                    std::vector<FramePoint>* points) {
+// The ghosts of `points` dropped, the camera centres given.
+int DropGhosts(const Rig& rig, const std::vector<Eigen::Vector3d>& centers,
+               const GhostFilterOptions& options, std::vector<FramePoint>* points) {
   if (!options.enabled || points->size() < 2) return 0;
   std::vector<int> order(points->size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return Better((*points)[a], (*points)[b]); });
-  std::vector<Eigen::Vector3d> centers;
-  for (const Camera& camera : rig.cameras) centers.push_back(camera.CenterInWorld());
   std::vector<char> dropped(points->size(), 0);
   std::vector<int> kept;  // indices of kept points, best first
   for (int i : order) {
@@ -61,17 +58,30 @@ int DropGhostPoints(const Rig& rig, const GhostFilterOptions& options,
     }
     kept.push_back(i);
   }
-  int removed = 0;
-  std::vector<FramePoint> out;
+  // The kept points moved forward in place, in their order.
+  size_t out = 0;
   for (size_t i = 0; i < points->size(); ++i) {
-    if (dropped[i]) {
-      ++removed;
-    } else {
-      out.push_back(std::move((*points)[i]));
-    }
+    if (dropped[i]) continue;
+    if (out != i) (*points)[out] = std::move((*points)[i]);
+    ++out;
   }
-  *points = std::move(out);
+  const int removed = static_cast<int>(points->size() - out);
+  points->resize(out);
   return removed;
+}
+
+}  // namespace
+
+int DropGhostPoints(const Rig& rig, const GhostFilterOptions& options,
+                    std::vector<FramePoint>* points) {
+  std::vector<Eigen::Vector3d> centers;
+  for (const Camera& camera : rig.cameras) centers.push_back(camera.CenterInWorld());
+  return DropGhosts(rig, centers, options, points);
+}
+
+int DropGhostPoints(const Rig& rig, const RigGeometry& geometry, const GhostFilterOptions& options,
+                    std::vector<FramePoint>* points) {
+  return DropGhosts(rig, geometry.centers_in_world, options, points);
 }
 
 }  // namespace hamilton

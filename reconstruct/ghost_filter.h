@@ -13,6 +13,7 @@
 
 #include "core/rig.h"
 #include "reconstruct/correspondence.h"
+#include "reconstruct/rig_geometry.h"
 
 namespace hamilton {
 
@@ -30,6 +31,10 @@ struct GhostFilterOptions {
 // Removes the ghosts from one frame's points (the order of the others is kept); returns how many
 // were removed.
 int DropGhostPoints(const Rig& rig, const GhostFilterOptions& options,
+                    std::vector<FramePoint>* points);
+// The same with the camera centres of the rig's geometry computed once for many frames
+// (ComputeRigGeometry(rig)).
+int DropGhostPoints(const Rig& rig, const RigGeometry& geometry, const GhostFilterOptions& options,
                     std::vector<FramePoint>* points);
 
 }  // namespace hamilton

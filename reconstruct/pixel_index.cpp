@@ -70,4 +70,44 @@ int PixelIndex::Nearest(const Eigen::Vector2d& query, double radius, int* count)
   return best_index;
 }
 
+PixelIndex::Neighbourhood PixelIndex::Around(const Eigen::Vector2d& query, double radius,
+                                             double search_radius) const {
+  Neighbourhood out;
+  if (!query.allFinite() || !(radius >= 0.0) || !(search_radius >= radius)) return out;
+  out.clearance_px = out.clearance_other_px = search_radius;
+  if (rows_ == 0) return out;
+  // The rows search_radius reaches, by the map of Build and Nearest: they hold the rows radius
+  // reaches, so the nearest and the count are Nearest's.
+  const double top = (query.y() - search_radius - y0_) * inverse_row_height_;
+  const double bottom = (query.y() + search_radius - y0_) * inverse_row_height_;
+  if (bottom < 0.0 || top >= rows_) return out;
+  const int first = std::max(0, static_cast<int>(std::floor(top)));
+  const int last = std::min(rows_ - 1, static_cast<int>(std::floor(bottom)));
+  const double radius2 = radius * radius;
+  double best = radius2;
+  // The two smallest squared distances of the rows' pixels (equal when two pixels tie).
+  double first2 = search_radius * search_radius, second2 = first2;
+  int best_index = -1, within = 0;
+  for (int i = starts_[first]; i < starts_[last + 1]; ++i) {
+    const int k = order_[i];
+    const double d2 = ((*pixels_)[k] - query).squaredNorm();
+    if (d2 < second2) {
+      second2 = d2 < first2 ? first2 : d2;
+      first2 = std::min(first2, d2);
+    }
+    if (!(d2 <= radius2)) continue;
+    ++within;
+    if (d2 < best || (d2 == best && k > best_index)) {
+      best = d2;
+      best_index = k;
+    }
+  }
+  out.nearest = best_index;
+  out.count = within;
+  out.clearance_px = std::sqrt(first2);
+  // The nearest within the radius is the nearest of all: the others lie at the second distance.
+  out.clearance_other_px = std::sqrt(best_index >= 0 ? second2 : first2);
+  return out;
+}
+
 }  // namespace hamilton

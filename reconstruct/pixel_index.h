@@ -20,6 +20,18 @@ class PixelIndex {
   // pixels lie within `radius`.
   int Nearest(const Eigen::Vector2d& query, double radius, int* count = nullptr) const;
 
+  // What lies around a query: Nearest's answer within `radius`, and how far from the query every
+  // pixel lies (clearance_px) and every pixel but that nearest one (clearance_other_px), found
+  // within `search_radius` (>= radius): no pixel is closer than these (to rounding), which are at
+  // most search_radius. Zero clearances (nothing known) for a non-finite query or bad radii.
+  struct Neighbourhood {
+    int nearest = -1;  // as Nearest(query, radius)
+    int count = 0;     // pixels within radius
+    double clearance_px = 0.0;
+    double clearance_other_px = 0.0;
+  };
+  Neighbourhood Around(const Eigen::Vector2d& query, double radius, double search_radius) const;
+
  private:
   const std::vector<Eigen::Vector2d>* pixels_ = nullptr;
   double y0_ = 0.0;          // y of the first row's top

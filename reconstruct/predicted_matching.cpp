@@ -31,14 +31,12 @@ PredictedMatcher::PredictedMatcher(const CorrespondenceOptions& correspondence,
                                    const PredictedMatchingOptions& options)
     : correspondence_(correspondence), ghosts_(ghosts), options_(options) {}
 
-int PredictedMatcher::Lookup(const Rig& rig, const RigGeometry& geometry, int c,
-                             const Eigen::Vector3d& point, double radius, int* count) const {
-  *count = 0;
+bool PredictedMatcher::Project(const Rig& rig, const RigGeometry& geometry, int c,
+                               const Eigen::Vector3d& point, Eigen::Vector2d* pixel) const {
   const Eigen::Vector3d p = geometry.rotations[c] * point + geometry.translations[c];
-  if (!(p.z() > correspondence_.triangulation.min_depth_m)) return kNone;
-  Eigen::Vector2d pixel;
-  ProjectPointInCamera(rig.cameras[c].intrinsics.data(), p.data(), pixel.data());
-  return index_[c].Nearest(pixel, radius, count);
+  if (!(p.z() > correspondence_.triangulation.min_depth_m)) return false;
+  ProjectPointInCamera(rig.cameras[c].intrinsics.data(), p.data(), pixel->data());
+  return true;
 }
 
 void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
@@ -55,7 +53,10 @@ void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
     const Eigen::Vector3d predicted = markers_[m].position + markers_[m].velocity;
     for (int c = 0; c < n && !prediction.rejected; ++c) {
       int count = 0;
-      const int k = Lookup(rig, geometry, c, predicted, options_.gate_px, &count);
+      Eigen::Vector2d pixel;
+      const int k = Project(rig, geometry, c, predicted, &pixel)
+                        ? index_[c].Nearest(pixel, options_.gate_px, &count)
+                        : kNone;
       if (count > 1) prediction.rejected = true;
       if (k >= 0) prediction.views.emplace_back(c, k);
     }
@@ -95,13 +96,14 @@ bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const
   // triangulation's own projections of the point are the pixels a new projection would give.
   size_t v = 0;
   const std::vector<std::pair<int, int>>& views = prediction->views;
+  const double radius = correspondence_.support_radius_px;
   for (int c = 0; c < static_cast<int>(frame.views.size()); ++c) {
-    int count = 0;
     const bool has_view = v < views.size() && views[v].first == c;
-    const int k = has_view ? index_[c].Nearest(triangulated.pixels[v],
-                                               correspondence_.support_radius_px, &count)
-                           : Lookup(rig, geometry, c, triangulated.point_in_world,
-                                    correspondence_.support_radius_px, &count);
+    Eigen::Vector2d pixel;
+    const int k = has_view ? index_[c].Nearest(triangulated.pixels[v], radius)
+                  : Project(rig, geometry, c, triangulated.point_in_world, &pixel)
+                      ? index_[c].Nearest(pixel, radius)
+                      : kNone;
     const int expected = has_view ? views[v].second : kNone;
     if (has_view) ++v;
     if (k != expected) {
@@ -147,9 +149,12 @@ void PredictedMatcher::MatchLeftovers(const Rig& rig, const RigGeometry& geometr
 }
 
 void PredictedMatcher::Remember(const std::vector<FramePoint>& points) {
-  std::vector<Marker> next(points.size());
-  std::vector<char> continued(markers_.size(), 0);
-  std::vector<int> unlinked;
+  std::vector<Marker>& next = next_markers_;
+  next.assign(points.size(), Marker());
+  std::vector<char>& continued = continued_;
+  continued.assign(markers_.size(), 0);
+  std::vector<int>& unlinked = unlinked_;
+  unlinked.clear();
   for (size_t i = 0; i < points.size(); ++i) {
     next[i].position = points[i].position;
     const auto [c, k] = points[i].views.front();
@@ -180,7 +185,7 @@ void PredictedMatcher::Remember(const std::vector<FramePoint>& points) {
     next[i].velocity = points[i].position - markers_[best].position;
     next[i].has_velocity = true;
   }
-  markers_ = std::move(next);
+  markers_.swap(next);  // the previous markers' buffer is the next frame's
 }
 
 std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry& geometry,
@@ -194,7 +199,9 @@ std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry
   }
   Predict(rig, geometry, frame);
   std::vector<FramePoint> points;
-  std::vector<int> kept;  // prediction of each point
+  points.reserve(markers_.size() + 8);  // the predictions' points and a few new ones
+  std::vector<int>& kept = kept_;       // prediction of each point
+  kept.clear();
   for (int p = 0; p < static_cast<int>(predictions_.size()); ++p) {
     Prediction& prediction = predictions_[p];
     if (prediction.rejected) continue;
@@ -210,7 +217,8 @@ std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry
   for (std::vector<int>& owners : owner_) std::fill(owners.begin(), owners.end(), kNone);
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     for (const auto& [c, k] : points[i].views) owner_[c][k] = owner_[c][k] == kNone ? i : kTwo;
-  std::vector<char> drop(points.size(), 0);
+  std::vector<char>& drop = drop_;
+  drop.assign(points.size(), 0);
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     for (const auto& [c, k] : points[i].views) drop[i] |= owner_[c][k] == kTwo;
   for (std::vector<int>& owners : owner_) std::fill(owners.begin(), owners.end(), kNone);
@@ -227,7 +235,7 @@ std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry
   points.resize(out);
   summary_.predicted_points += static_cast<long>(out);
   MatchLeftovers(rig, geometry, frame, &points);
-  const int dropped = DropGhostPoints(rig, ghosts_, &points);
+  const int dropped = DropGhostPoints(rig, geometry, ghosts_, &points);
   if (ghosts) *ghosts = dropped;
   Remember(points);
   return points;

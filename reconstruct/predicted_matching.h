@@ -76,15 +76,23 @@ class PredictedMatcher {
     int marker = -1;
     std::vector<std::pair<int, int>> views;
     bool rejected = false;
+    // Per camera: the prediction's pixel and what lies around it (the nearest within gate_px, the
+    // clearances within gate_px + support_radius_px; zero where it projects behind the camera).
+    std::vector<Eigen::Vector2d> pixels;
+    std::vector<PixelIndex::Neighbourhood> around;
   };
   void Predict(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame);
   // Triangulates and verifies the prediction; fills *point when it is kept.
   bool Verify(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
               Prediction* prediction, FramePoint* point);
-  // The nearest centroid within `radius` of the point's projection in camera c (-1: none);
-  // *count: how many lie within it.
-  int Lookup(const Rig& rig, const RigGeometry& geometry, int c, const Eigen::Vector3d& point,
-             double radius, int* count) const;
+  // The point's pixel in camera c; false when it lies closer than min_depth_m in front of it.
+  bool Project(const Rig& rig, const RigGeometry& geometry, int c, const Eigen::Vector3d& point,
+               Eigen::Vector2d* pixel) const;
+  // The nearest centroid of camera c within the support radius of the refined point's `pixel`:
+  // `expected` (-1: none) when the prediction's clearances there prove it without a search (the
+  // pixel moved from the prediction's by less than they leave), else from the index.
+  int NearestAtRefined(const Prediction& prediction, const FrameViews& frame, int c,
+                       const Eigen::Vector2d& pixel, int expected) const;
   // The full matcher on the centroids no kept prediction uses; appends its points.
   void MatchLeftovers(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
                       std::vector<FramePoint>* points);
@@ -102,6 +110,11 @@ class PredictedMatcher {
   std::vector<Prediction> predictions_;
   std::vector<PointView> point_views_;
   TriangulatedPoint triangulated_;                // Verify's
+  std::vector<int> kept_;                         // Next's: the prediction of each kept point
+  std::vector<char> drop_;                        // Next's: kept points that share a centroid
+  std::vector<Marker> next_markers_;              // Remember's
+  std::vector<char> continued_;                   // Remember's: previous markers continued
+  std::vector<int> unlinked_;                     // Remember's: points no prediction continued
   std::vector<std::vector<int>> leftover_index_;  // [camera][leftover centroid]: its index
   FrameViews leftovers_;
   FullMatcher full_matcher_;  // the leftovers' matcher, its buffers kept

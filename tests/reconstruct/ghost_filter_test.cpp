@@ -54,6 +54,29 @@ TEST(GhostFilter, ThreeRaysNeedTwoExplainedAndManyRaysAreNeverJudged) {
   EXPECT_EQ(DropGhostPoints(rig, {}, &duplicate), 1);
 }
 
+// With the rig's geometry computed once the same points are dropped, the others kept in order.
+TEST(GhostFilter, RigGeometryGivesTheSamePoints) {
+  const Rig rig = testing::RingRig(8);
+  const RigGeometry geometry = ComputeRigGeometry(rig);
+  const Eigen::Vector3d a(0.1, 0.2, 1.0), b(-0.3, 0.1, 0.8);
+  const std::vector<FramePoint> points = {
+      Point(OnRayBeyond(rig, 2, a, 0.4), {2, 5}, 0.1),  // a ghost
+      Point(a, {0, 1, 2, 3, 4, 6}, 0.3),
+      Point(a, {2, 3, 7}, 0.1),  // a duplicate: dropped
+      Point(b, {0, 1, 3, 4, 5, 6}, 0.3),
+      Point(OnRayBeyond(rig, 2, a, 0.3), {2, 6, 7}, 0.1),  // one explained ray: kept
+  };
+  std::vector<FramePoint> plain = points, with_geometry = points;
+  const int dropped = DropGhostPoints(rig, {}, &plain);
+  EXPECT_EQ(dropped, 2);
+  EXPECT_EQ(DropGhostPoints(rig, geometry, {}, &with_geometry), dropped);
+  ASSERT_EQ(with_geometry.size(), plain.size());
+  for (size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(with_geometry[i].views, plain[i].views);
+    EXPECT_EQ(with_geometry[i].position, plain[i].position);
+  }
+}
+
 TEST(GhostFilter, DisabledKeepsEverythingAndOptionsAreChecked) {
   const Rig rig = testing::RingRig(8);
   const Eigen::Vector3d marker(0.1, 0.2, 1.0);

@@ -58,6 +58,48 @@ TEST(PixelIndex, AgreesWithAScan) {
   EXPECT_EQ(count, 0);
 }
 
+// Around gives Nearest's answer, and clearances that no pixel beats: the exact distance of the
+// nearest pixel (and of the nearest but the answer) when it lies within the search radius, the
+// search radius otherwise.
+TEST(PixelIndex, AroundAgreesWithAScan) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<Eigen::Vector2d> pixels;
+  for (int i = 0; i < 200; ++i) pixels.emplace_back(u(rng), u(rng));
+  pixels.push_back(pixels[7]);     // a tie: the other pixel is as near as the answer
+  pixels.emplace_back(NAN, 40.0);  // matches nothing
+  PixelIndex index;
+  index.Build(pixels);
+  for (int q = 0; q < 3000; ++q) {
+    const Eigen::Vector2d query = q == 0 ? pixels[7] : Eigen::Vector2d(u(rng), u(rng));
+    const double radius = q % 3 == 0 ? 2.0 : 0.1 * u(rng), search = radius + 0.05 * u(rng);
+    const PixelIndex::Neighbourhood around = index.Around(query, radius, search);
+    int expected_count = 0;
+    const int expected = Scan(pixels, query, radius, &expected_count);
+    ASSERT_EQ(around.nearest, expected);
+    EXPECT_EQ(around.count, expected_count);
+    double all = search, other = search;  // the scan's clearances
+    for (int k = 0; k < static_cast<int>(pixels.size()); ++k) {
+      if (!pixels[k].allFinite()) continue;
+      const double d = (pixels[k] - query).norm();
+      all = std::min(all, d);
+      if (k != expected) other = std::min(other, d);
+    }
+    EXPECT_NEAR(around.clearance_px, all, 1e-12);
+    EXPECT_NEAR(around.clearance_other_px, other, 1e-12);
+  }
+  EXPECT_EQ(index.Around(pixels[7], 0.5, 1.0).clearance_other_px, 0.0);  // the tie
+  // Nothing near, nothing indexed, nothing known.
+  EXPECT_EQ(index.Around(Eigen::Vector2d(-50.0, -50.0), 2.0, 4.0).clearance_px, 4.0);
+  EXPECT_EQ(index.Around(Eigen::Vector2d(NAN, 5.0), 2.0, 4.0).clearance_px, 0.0);
+  EXPECT_EQ(index.Around(Eigen::Vector2d(5.0, 5.0), 2.0, 1.0).clearance_px, 0.0);
+  const std::vector<Eigen::Vector2d> none;
+  index.Build(none);
+  const PixelIndex::Neighbourhood empty = index.Around(Eigen::Vector2d(5.0, 5.0), 2.0, 4.0);
+  EXPECT_EQ(empty.nearest, -1);
+  EXPECT_EQ(empty.clearance_other_px, 4.0);
+}
+
 // Pixels spread far beyond an image (a diverged undistortion, a far reflection) and frames with
 // no pixel at all.
 TEST(PixelIndex, WideSpreadAndEmpty) {
