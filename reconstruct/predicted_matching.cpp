@@ -1,6 +1,7 @@
 #include "reconstruct/predicted_matching.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hamilton {
 
@@ -23,6 +24,9 @@ namespace {
 
 constexpr int kNone = -1;
 constexpr int kTwo = -2;  // two centroids in a gate, or two predictions on one centroid
+// What a clearance must exceed beyond the distances it is compared with (pixels): the rounding
+// of the distances (about 1e-13 px at image coordinates) never decides.
+constexpr double kClearanceMarginPx = 1e-6;
 
 }  // namespace
 
@@ -50,15 +54,18 @@ void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
     prediction.marker = m;
     prediction.views.clear();
     prediction.rejected = false;
+    prediction.pixels.assign(n, Eigen::Vector2d::Zero());
+    prediction.around.assign(n, PixelIndex::Neighbourhood());
     const Eigen::Vector3d predicted = markers_[m].position + markers_[m].velocity;
+    // The clearances reach the support radius beyond the gate: where the refined point's pixel
+    // moved less than that, they settle the verification's lookups (NearestAtRefined).
+    const double search = options_.gate_px + correspondence_.support_radius_px;
     for (int c = 0; c < n && !prediction.rejected; ++c) {
-      int count = 0;
-      Eigen::Vector2d pixel;
-      const int k = Project(rig, geometry, c, predicted, &pixel)
-                        ? index_[c].Nearest(pixel, options_.gate_px, &count)
-                        : kNone;
-      if (count > 1) prediction.rejected = true;
-      if (k >= 0) prediction.views.emplace_back(c, k);
+      PixelIndex::Neighbourhood& around = prediction.around[c];
+      if (Project(rig, geometry, c, predicted, &prediction.pixels[c]))
+        around = index_[c].Around(prediction.pixels[c], options_.gate_px, search);
+      if (around.count > 1) prediction.rejected = true;
+      if (around.nearest >= 0) prediction.views.emplace_back(c, around.nearest);
     }
     if (prediction.rejected) {
       ++summary_.ambiguous;
@@ -80,6 +87,25 @@ void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
   }
 }
 
+int PredictedMatcher::NearestAtRefined(const Prediction& prediction, const FrameViews& frame, int c,
+                                       const Eigen::Vector2d& pixel, int expected) const {
+  const double radius = correspondence_.support_radius_px;
+  const PixelIndex::Neighbourhood& around = prediction.around[c];
+  const double moved_px = (pixel - prediction.pixels[c]).norm();
+  // Every centroid but the prediction's nearest lies at least this far from `pixel`.
+  if (expected == kNone) {
+    // None within the radius: every centroid is farther.
+    if (around.clearance_px - moved_px > radius + kClearanceMarginPx) return kNone;
+  } else if (expected == around.nearest) {
+    // The expected centroid within the radius (Nearest's own test) and every other farther.
+    const double d2 = (frame.views[c].pixels[expected] - pixel).squaredNorm();
+    if (d2 <= radius * radius &&
+        around.clearance_other_px - moved_px > std::sqrt(d2) + kClearanceMarginPx)
+      return expected;
+  }
+  return index_[c].Nearest(pixel, radius);
+}
+
 bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
                               Prediction* prediction, FramePoint* point) {
   if (static_cast<int>(prediction->views.size()) < options_.min_views) return false;
@@ -96,15 +122,15 @@ bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const
   // triangulation's own projections of the point are the pixels a new projection would give.
   size_t v = 0;
   const std::vector<std::pair<int, int>>& views = prediction->views;
-  const double radius = correspondence_.support_radius_px;
   for (int c = 0; c < static_cast<int>(frame.views.size()); ++c) {
     const bool has_view = v < views.size() && views[v].first == c;
-    Eigen::Vector2d pixel;
-    const int k = has_view ? index_[c].Nearest(triangulated.pixels[v], radius)
-                  : Project(rig, geometry, c, triangulated.point_in_world, &pixel)
-                      ? index_[c].Nearest(pixel, radius)
-                      : kNone;
     const int expected = has_view ? views[v].second : kNone;
+    Eigen::Vector2d pixel;
+    const int k = has_view
+                      ? NearestAtRefined(*prediction, frame, c, triangulated.pixels[v], expected)
+                  : Project(rig, geometry, c, triangulated.point_in_world, &pixel)
+                      ? NearestAtRefined(*prediction, frame, c, pixel, expected)
+                      : kNone;
     if (has_view) ++v;
     if (k != expected) {
       ++summary_.unverified;
