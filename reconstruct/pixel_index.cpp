@@ -10,6 +10,18 @@ namespace {
 constexpr double kRowHeightPx = 8.0;
 constexpr int kMaxRows = 4096;
 
+// The rows [*first, *last] of an index (rows of height 1 / inverse_row_height from y0) that hold
+// every pixel within `radius` of `query`, by the monotone map of Build; false when there are none.
+bool RowsWithin(const Eigen::Vector2d& query, double radius, double y0, double inverse_row_height,
+                int rows, int* first, int* last) {
+  const double top = (query.y() - radius - y0) * inverse_row_height;
+  const double bottom = (query.y() + radius - y0) * inverse_row_height;
+  if (bottom < 0.0 || top >= rows) return false;
+  *first = std::max(0, static_cast<int>(std::floor(top)));
+  *last = std::min(rows - 1, static_cast<int>(std::floor(bottom)));
+  return true;
+}
+
 }  // namespace
 
 void PixelIndex::Build(const std::vector<Eigen::Vector2d>& pixels) {
@@ -47,12 +59,8 @@ void PixelIndex::Build(const std::vector<Eigen::Vector2d>& pixels) {
 int PixelIndex::Nearest(const Eigen::Vector2d& query, double radius, int* count) const {
   if (count) *count = 0;
   if (rows_ == 0 || !query.allFinite() || !(radius >= 0.0)) return -1;
-  // Rows by the same monotone map as Build's: every pixel within the radius lies in [first, last].
-  const double top = (query.y() - radius - y0_) * inverse_row_height_;
-  const double bottom = (query.y() + radius - y0_) * inverse_row_height_;
-  if (bottom < 0.0 || top >= rows_) return -1;
-  const int first = std::max(0, static_cast<int>(std::floor(top)));
-  const int last = std::min(rows_ - 1, static_cast<int>(std::floor(bottom)));
+  int first = 0, last = 0;
+  if (!RowsWithin(query, radius, y0_, inverse_row_height_, rows_, &first, &last)) return -1;
   const double radius2 = radius * radius;
   double best = radius2;
   int best_index = -1, within = 0;
@@ -76,13 +84,10 @@ PixelIndex::Neighbourhood PixelIndex::Around(const Eigen::Vector2d& query, doubl
   if (!query.allFinite() || !(radius >= 0.0) || !(search_radius >= radius)) return out;
   out.clearance_px = out.clearance_other_px = search_radius;
   if (rows_ == 0) return out;
-  // The rows search_radius reaches, by the map of Build and Nearest: they hold the rows radius
-  // reaches, so the nearest and the count are Nearest's.
-  const double top = (query.y() - search_radius - y0_) * inverse_row_height_;
-  const double bottom = (query.y() + search_radius - y0_) * inverse_row_height_;
-  if (bottom < 0.0 || top >= rows_) return out;
-  const int first = std::max(0, static_cast<int>(std::floor(top)));
-  const int last = std::min(rows_ - 1, static_cast<int>(std::floor(bottom)));
+  // The rows search_radius reaches hold those radius reaches: the nearest and the count are
+  // Nearest's.
+  int first = 0, last = 0;
+  if (!RowsWithin(query, search_radius, y0_, inverse_row_height_, rows_, &first, &last)) return out;
   const double radius2 = radius * radius;
   double best = radius2;
   // The two smallest squared distances of the rows' pixels (equal when two pixels tie).
