@@ -82,7 +82,7 @@ PixelIndex::Neighbourhood PixelIndex::Around(const Eigen::Vector2d& query, doubl
                                              double search_radius) const {
   Neighbourhood out;
   if (!query.allFinite() || !(radius >= 0.0) || !(search_radius >= radius)) return out;
-  out.clearance_px = out.clearance_other_px = search_radius;
+  out.clearance2 = out.clearance_other2 = search_radius * search_radius;
   if (rows_ == 0) return out;
   // The rows search_radius reaches hold those radius reaches: the nearest and the count are
   // Nearest's.
@@ -109,9 +109,9 @@ PixelIndex::Neighbourhood PixelIndex::Around(const Eigen::Vector2d& query, doubl
   }
   out.nearest = best_index;
   out.count = within;
-  out.clearance_px = std::sqrt(first2);
+  out.clearance2 = first2;
   // The nearest within the radius is the nearest of all: the others lie at the second distance.
-  out.clearance_other_px = std::sqrt(best_index >= 0 ? second2 : first2);
+  out.clearance_other2 = best_index >= 0 ? second2 : first2;
   return out;
 }
 

@@ -21,14 +21,15 @@ class PixelIndex {
   int Nearest(const Eigen::Vector2d& query, double radius, int* count = nullptr) const;
 
   // What lies around a query: Nearest's answer within `radius`, and how far from the query every
-  // pixel lies (clearance_px) and every pixel but that nearest one (clearance_other_px), found
-  // within `search_radius` (>= radius): no pixel is closer than these (to rounding), which are at
-  // most search_radius. Zero clearances (nothing known) for a non-finite query or bad radii.
+  // pixel lies (clearance2: the squared distance) and every pixel but that nearest one
+  // (clearance_other2), found within `search_radius` (>= radius): no pixel is closer than these
+  // (to rounding), which are at most search_radius^2. Zero (nothing known) for a non-finite query
+  // or bad radii. Squared: the callers compare them with squares, no root is taken per query.
   struct Neighbourhood {
-    int nearest = -1;  // as Nearest(query, radius)
-    int count = 0;     // pixels within radius
-    double clearance_px = 0.0;
-    double clearance_other_px = 0.0;
+    int nearest = -1;               // as Nearest(query, radius)
+    int count = 0;                  // pixels within radius
+    double clearance2 = 0.0;        // pixels^2
+    double clearance_other2 = 0.0;  // pixels^2
   };
   Neighbourhood Around(const Eigen::Vector2d& query, double radius, double search_radius) const;
 

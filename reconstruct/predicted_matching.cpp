@@ -92,16 +92,17 @@ int PredictedMatcher::NearestAtRefined(const Prediction& prediction, const Frame
   const double radius = correspondence_.support_radius_px;
   const PixelIndex::Neighbourhood& around = prediction.around[c];
   const double moved_px = (pixel - prediction.pixels[c]).norm();
-  // Every centroid but the prediction's nearest lies at least this far from `pixel`.
+  // Every centroid lies at least sqrt(clearance2) - moved_px from `pixel`, every centroid but the
+  // prediction's nearest sqrt(clearance_other2) - moved_px (the triangle inequality).
   if (expected == kNone) {
     // None within the radius: every centroid is farther.
-    if (around.clearance_px - moved_px > radius + kClearanceMarginPx) return kNone;
+    const double beyond_px = radius + kClearanceMarginPx + moved_px;
+    if (around.clearance2 > beyond_px * beyond_px) return kNone;
   } else if (expected == around.nearest) {
     // The expected centroid within the radius (Nearest's own test) and every other farther.
     const double d2 = (frame.views[c].pixels[expected] - pixel).squaredNorm();
-    if (d2 <= radius * radius &&
-        around.clearance_other_px - moved_px > std::sqrt(d2) + kClearanceMarginPx)
-      return expected;
+    const double beyond_px = std::sqrt(d2) + kClearanceMarginPx + moved_px;
+    if (d2 <= radius * radius && around.clearance_other2 > beyond_px * beyond_px) return expected;
   }
   return index_[c].Nearest(pixel, radius);
 }

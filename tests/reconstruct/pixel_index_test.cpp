@@ -85,19 +85,19 @@ TEST(PixelIndex, AroundAgreesWithAScan) {
       all = std::min(all, d);
       if (k != expected) other = std::min(other, d);
     }
-    EXPECT_NEAR(around.clearance_px, all, 1e-12);
-    EXPECT_NEAR(around.clearance_other_px, other, 1e-12);
+    EXPECT_NEAR(std::sqrt(around.clearance2), all, 1e-12);
+    EXPECT_NEAR(std::sqrt(around.clearance_other2), other, 1e-12);
   }
-  EXPECT_EQ(index.Around(pixels[7], 0.5, 1.0).clearance_other_px, 0.0);  // the tie
+  EXPECT_EQ(index.Around(pixels[7], 0.5, 1.0).clearance_other2, 0.0);  // the tie
   // Nothing near, nothing indexed, nothing known.
-  EXPECT_EQ(index.Around(Eigen::Vector2d(-50.0, -50.0), 2.0, 4.0).clearance_px, 4.0);
-  EXPECT_EQ(index.Around(Eigen::Vector2d(NAN, 5.0), 2.0, 4.0).clearance_px, 0.0);
-  EXPECT_EQ(index.Around(Eigen::Vector2d(5.0, 5.0), 2.0, 1.0).clearance_px, 0.0);
+  EXPECT_EQ(index.Around(Eigen::Vector2d(-50.0, -50.0), 2.0, 4.0).clearance2, 16.0);
+  EXPECT_EQ(index.Around(Eigen::Vector2d(NAN, 5.0), 2.0, 4.0).clearance2, 0.0);
+  EXPECT_EQ(index.Around(Eigen::Vector2d(5.0, 5.0), 2.0, 1.0).clearance2, 0.0);
   const std::vector<Eigen::Vector2d> none;
   index.Build(none);
   const PixelIndex::Neighbourhood empty = index.Around(Eigen::Vector2d(5.0, 5.0), 2.0, 4.0);
   EXPECT_EQ(empty.nearest, -1);
-  EXPECT_EQ(empty.clearance_other_px, 4.0);
+  EXPECT_EQ(empty.clearance_other2, 16.0);
 }
 
 // Pixels spread far beyond an image (a diverged undistortion, a far reflection) and frames with
