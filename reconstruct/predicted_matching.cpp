@@ -1,6 +1,7 @@
 #include "reconstruct/predicted_matching.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hamilton {
 
@@ -23,6 +24,9 @@ namespace {
 
 constexpr int kNone = -1;
 constexpr int kTwo = -2;  // two centroids in a gate, or two predictions on one centroid
+// What a clearance must exceed beyond the distances it is compared with (pixels): the rounding
+// of the distances (about 1e-13 px at image coordinates) never decides.
+constexpr double kClearanceMarginPx = 1e-6;
 
 }  // namespace
 
@@ -31,14 +35,12 @@ PredictedMatcher::PredictedMatcher(const CorrespondenceOptions& correspondence,
                                    const PredictedMatchingOptions& options)
     : correspondence_(correspondence), ghosts_(ghosts), options_(options) {}
 
-int PredictedMatcher::Lookup(const Rig& rig, const RigGeometry& geometry, int c,
-                             const Eigen::Vector3d& point, double radius, int* count) const {
-  *count = 0;
+bool PredictedMatcher::Project(const Rig& rig, const RigGeometry& geometry, int c,
+                               const Eigen::Vector3d& point, Eigen::Vector2d* pixel) const {
   const Eigen::Vector3d p = geometry.rotations[c] * point + geometry.translations[c];
-  if (!(p.z() > correspondence_.triangulation.min_depth_m)) return kNone;
-  Eigen::Vector2d pixel;
-  ProjectPointInCamera(rig.cameras[c].intrinsics.data(), p.data(), pixel.data());
-  return index_[c].Nearest(pixel, radius, count);
+  if (!(p.z() > correspondence_.triangulation.min_depth_m)) return false;
+  ProjectPointInCamera(rig.cameras[c].intrinsics.data(), p.data(), pixel->data());
+  return true;
 }
 
 void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
@@ -52,12 +54,18 @@ void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
     prediction.marker = m;
     prediction.views.clear();
     prediction.rejected = false;
+    prediction.pixels.assign(n, Eigen::Vector2d::Zero());
+    prediction.around.assign(n, PixelIndex::Neighbourhood());
     const Eigen::Vector3d predicted = markers_[m].position + markers_[m].velocity;
+    // The clearances reach the support radius beyond the gate: where the refined point's pixel
+    // moved less than that, they settle the verification's lookups (NearestAtRefined).
+    const double search = options_.gate_px + correspondence_.support_radius_px;
     for (int c = 0; c < n && !prediction.rejected; ++c) {
-      int count = 0;
-      const int k = Lookup(rig, geometry, c, predicted, options_.gate_px, &count);
-      if (count > 1) prediction.rejected = true;
-      if (k >= 0) prediction.views.emplace_back(c, k);
+      PixelIndex::Neighbourhood& around = prediction.around[c];
+      if (Project(rig, geometry, c, predicted, &prediction.pixels[c]))
+        around = index_[c].Around(prediction.pixels[c], options_.gate_px, search);
+      if (around.count > 1) prediction.rejected = true;
+      if (around.nearest >= 0) prediction.views.emplace_back(c, around.nearest);
     }
     if (prediction.rejected) {
       ++summary_.ambiguous;
@@ -79,10 +87,30 @@ void PredictedMatcher::Predict(const Rig& rig, const RigGeometry& geometry,
   }
 }
 
+int PredictedMatcher::NearestAtRefined(const Prediction& prediction, const FrameViews& frame, int c,
+                                       const Eigen::Vector2d& pixel, int expected) const {
+  const double radius = correspondence_.support_radius_px;
+  const PixelIndex::Neighbourhood& around = prediction.around[c];
+  const double moved_px = (pixel - prediction.pixels[c]).norm();
+  // Every centroid lies at least sqrt(clearance2) - moved_px from `pixel`, every centroid but the
+  // prediction's nearest sqrt(clearance_other2) - moved_px (the triangle inequality).
+  if (expected == kNone) {
+    // None within the radius: every centroid is farther.
+    const double beyond_px = radius + kClearanceMarginPx + moved_px;
+    if (around.clearance2 > beyond_px * beyond_px) return kNone;
+  } else if (expected == around.nearest) {
+    // The expected centroid within the radius (Nearest's own test) and every other farther.
+    const double d2 = (frame.views[c].pixels[expected] - pixel).squaredNorm();
+    const double beyond_px = std::sqrt(d2) + kClearanceMarginPx + moved_px;
+    if (d2 <= radius * radius && around.clearance_other2 > beyond_px * beyond_px) return expected;
+  }
+  return index_[c].Nearest(pixel, radius);
+}
+
 bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
                               Prediction* prediction, FramePoint* point) {
   if (static_cast<int>(prediction->views.size()) < options_.min_views) return false;
-  TriangulatedPoint triangulated;
+  TriangulatedPoint& triangulated = triangulated_;
   if (!VerifyViews(rig, geometry, frame, correspondence_, &prediction->views, &point_views_,
                    &triangulated) ||
       static_cast<int>(prediction->views.size()) < options_.min_views) {
@@ -91,15 +119,19 @@ bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const
   }
   // The refined point's projection must find its views as the full matcher's gathering would
   // (the nearest centroid within the support radius), and no centroid in the other cameras: else
-  // the full matcher, which weighs every candidate, decides.
+  // the full matcher, which weighs every candidate, decides. In the views' cameras the
+  // triangulation's own projections of the point are the pixels a new projection would give.
   size_t v = 0;
   const std::vector<std::pair<int, int>>& views = prediction->views;
   for (int c = 0; c < static_cast<int>(frame.views.size()); ++c) {
-    int count = 0;
-    const int k = Lookup(rig, geometry, c, triangulated.point_in_world,
-                         correspondence_.support_radius_px, &count);
     const bool has_view = v < views.size() && views[v].first == c;
     const int expected = has_view ? views[v].second : kNone;
+    Eigen::Vector2d pixel;
+    const int k = has_view
+                      ? NearestAtRefined(*prediction, frame, c, triangulated.pixels[v], expected)
+                  : Project(rig, geometry, c, triangulated.point_in_world, &pixel)
+                      ? NearestAtRefined(*prediction, frame, c, pixel, expected)
+                      : kNone;
     if (has_view) ++v;
     if (k != expected) {
       ++summary_.unverified;
@@ -144,9 +176,12 @@ void PredictedMatcher::MatchLeftovers(const Rig& rig, const RigGeometry& geometr
 }
 
 void PredictedMatcher::Remember(const std::vector<FramePoint>& points) {
-  std::vector<Marker> next(points.size());
-  std::vector<char> continued(markers_.size(), 0);
-  std::vector<int> unlinked;
+  std::vector<Marker>& next = next_markers_;
+  next.assign(points.size(), Marker());
+  std::vector<char>& continued = continued_;
+  continued.assign(markers_.size(), 0);
+  std::vector<int>& unlinked = unlinked_;
+  unlinked.clear();
   for (size_t i = 0; i < points.size(); ++i) {
     next[i].position = points[i].position;
     const auto [c, k] = points[i].views.front();
@@ -177,7 +212,7 @@ void PredictedMatcher::Remember(const std::vector<FramePoint>& points) {
     next[i].velocity = points[i].position - markers_[best].position;
     next[i].has_velocity = true;
   }
-  markers_ = std::move(next);
+  markers_.swap(next);  // the previous markers' buffer is the next frame's
 }
 
 std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry& geometry,
@@ -191,7 +226,9 @@ std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry
   }
   Predict(rig, geometry, frame);
   std::vector<FramePoint> points;
-  std::vector<int> kept;  // prediction of each point
+  points.reserve(markers_.size() + 8);  // the predictions' points and a few new ones
+  std::vector<int>& kept = kept_;       // prediction of each point
+  kept.clear();
   for (int p = 0; p < static_cast<int>(predictions_.size()); ++p) {
     Prediction& prediction = predictions_[p];
     if (prediction.rejected) continue;
@@ -207,7 +244,8 @@ std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry
   for (std::vector<int>& owners : owner_) std::fill(owners.begin(), owners.end(), kNone);
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     for (const auto& [c, k] : points[i].views) owner_[c][k] = owner_[c][k] == kNone ? i : kTwo;
-  std::vector<char> drop(points.size(), 0);
+  std::vector<char>& drop = drop_;
+  drop.assign(points.size(), 0);
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     for (const auto& [c, k] : points[i].views) drop[i] |= owner_[c][k] == kTwo;
   for (std::vector<int>& owners : owner_) std::fill(owners.begin(), owners.end(), kNone);
@@ -224,7 +262,7 @@ std::vector<FramePoint> PredictedMatcher::Next(const Rig& rig, const RigGeometry
   points.resize(out);
   summary_.predicted_points += static_cast<long>(out);
   MatchLeftovers(rig, geometry, frame, &points);
-  const int dropped = DropGhostPoints(rig, ghosts_, &points);
+  const int dropped = DropGhostPoints(rig, geometry, ghosts_, &points);
   if (ghosts) *ghosts = dropped;
   Remember(points);
   return points;
