@@ -184,8 +184,10 @@ void CheckInputs(const MarkerTrajectories& predictions, const ModelLabellingOpti
                 "LabelFromModel: the unlabelled tracks need the markers' frames");
 }
 
+}  // namespace
+
 // The unlabelled columns that still hold a sample.
-void DropEmptyColumns(MarkerTrajectories* unlabelled) {
+void DropEmptyTracks(MarkerTrajectories* unlabelled) {
   std::vector<int> keep;
   for (int u = 0; u < unlabelled->num_markers(); ++u)
     if (!ValidFrames(*unlabelled, u, 0, unlabelled->num_frames - 1).empty()) keep.push_back(u);
@@ -193,7 +195,7 @@ void DropEmptyColumns(MarkerTrajectories* unlabelled) {
     *unlabelled = SelectMarkers(*unlabelled, keep);
 }
 
-void SortRecords(const MarkerTrajectories& markers, std::vector<LabelRecord>* labels) {
+void SortLabelRecords(const MarkerTrajectories& markers, std::vector<LabelRecord>* labels) {
   auto column = [&markers](const LabelRecord& r) {
     return std::find(markers.labels.begin(), markers.labels.end(), r.marker) -
            markers.labels.begin();
@@ -203,8 +205,6 @@ void SortRecords(const MarkerTrajectories& markers, std::vector<LabelRecord>* la
     return ca != cb ? ca < cb : a.first_frame < b.first_frame;
   });
 }
-
-}  // namespace
 
 void RemoveFilledSamples(MarkerTrajectories* t) {
   const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -261,9 +261,9 @@ ModelLabellingSummary LabelFromModel(const MarkerTrajectories& predictions,
     if (std::find(replaced.begin(), replaced.end(), static_cast<int>(r)) == replaced.end())
       records.push_back((*labels)[r]);
   records.insert(records.end(), decided.begin(), decided.end());
-  SortRecords(*markers, &records);
+  SortLabelRecords(*markers, &records);
   *labels = std::move(records);
-  DropEmptyColumns(unlabelled);
+  DropEmptyTracks(unlabelled);
   return summary;
 }
 

@@ -61,6 +61,12 @@ struct ModelLabellingSummary {
 // Filled samples (residual 0) made missing: the measured samples alone.
 void RemoveFilledSamples(MarkerTrajectories* trajectories);
 
+// The columns of the unlabelled tracks that still hold a sample (the others dropped).
+void DropEmptyTracks(MarkerTrajectories* unlabelled);
+
+// labels.csv records sorted by their marker's column in `markers`, then by first frame.
+void SortLabelRecords(const MarkerTrajectories& markers, std::vector<LabelRecord>* labels);
+
 // `markers` holds the labelled columns, `unlabelled` the unlabelled tracks (one per column; may be
 // empty), `labels` the labels.csv records of `markers` (frames counted from markers.first_frame
 // = 0). `predictions` has markers' labels and frames (missing where the skeleton has no such

@@ -94,6 +94,11 @@ ModelPositions SolveModelPositions(const Skeleton& skeleton, const MarkerTraject
   RefitGapEnds(skeleton, trajectories, match, solution, options.solve, options.refit_window_s,
                &out.positions);
   out.solve = solution.summary;
+  out.skeleton = skeleton;
+  out.segment_poses.resize(trajectories.num_frames);
+  for (int f = 0; f < trajectories.num_frames; ++f)
+    if (solution.frames[f].solved)
+      out.segment_poses[f] = ForwardKinematics(skeleton, solution.poses[f]);
   for (int m : match) out.model_markers += m >= 0 ? 1 : 0;
   return out;
 }

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/skeleton.h"
 #include "core/trajectories.h"
@@ -36,6 +37,11 @@ struct ModelPositions {
   MarkerTrajectories positions;
   SolveSummary solve;     // the IK of the take
   int model_markers = 0;  // trajectories whose label the skeleton knows
+  // The skeleton solved (labels without a subject prefix) and world_from_segment of every segment
+  // in every frame of the take (empty where the frame was not solved): where a hidden segment's
+  // joint centre is (its parent's pose) and how the IK held it (reconstruct/segment_return.h).
+  Skeleton skeleton;
+  std::vector<std::vector<Rigid3d>> segment_poses;
 };
 
 // Throws std::invalid_argument for invalid options or skeleton.
