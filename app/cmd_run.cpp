@@ -37,6 +37,7 @@ struct RunArgs {
   bool keep_rig = false;            // use an existing rig.toml instead of calibrating
   bool no_report = false;           // skip results/report/index.html
   bool no_model_labelling = false;  // skip the labelling from the solved pose
+  bool no_group_labelling = false;  // of it, skip the group assignment of returning segments
 };
 
 double Calibrate(const fs::path& dir) {
@@ -181,9 +182,12 @@ std::optional<double> SolveSubjects(const fs::path& dir, const SessionConfig& se
 
 // The labelling from the solved pose (app/session_relabel.h); the seconds it took, and in
 // *changed whether a stretch took a label.
-double ModelLabellingStep(const fs::path& dir, const GapFillOptions& fill, bool* changed) {
+double ModelLabellingStep(const fs::path& dir, const GapFillOptions& fill, bool group_segments,
+                          bool* changed) {
   const auto start = std::chrono::steady_clock::now();
-  const SessionRelabelSummary s = RelabelSessionFromModel(dir, fill);
+  SessionRelabelOptions options;
+  options.group_segments = group_segments;
+  const SessionRelabelSummary s = RelabelSessionFromModel(dir, fill, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const ModelLabellingSummary& l = s.labelling;
@@ -195,6 +199,11 @@ double ModelLabellingStep(const fs::path& dir, const GapFillOptions& fill, bool*
       s.rounds, s.rounds == 1 ? "" : "s", s.solved_frames, s.marker_rmse_mm, l.candidates, l.kept,
       l.relabelled, l.labelled, l.samples, l.outside_gate, l.ambiguous, s.swaps_repaired,
       s.swap_hypotheses, seconds);
+  const SegmentReturnSummary& g = s.segments;
+  std::printf(
+      "labels       returning segments as a group: %d stretches, %d assigned, %d tracks labelled "
+      "(%ld samples), %d beyond the bound, %d unsure\n",
+      g.stretches, g.assigned, g.tracks_labelled, g.samples, g.outside_bound, g.ambiguous);
   *changed = s.Changed();
   return seconds;
 }
@@ -271,7 +280,8 @@ void Run(const RunArgs& args) {
   }
   bool relabelled = false;
   if (timing.solve_s && !args.no_model_labelling && fs::exists(paths.markers_c3d()))
-    *timing.reconstruct_s += ModelLabellingStep(args.dir, fill, &relabelled);
+    *timing.reconstruct_s +=
+        ModelLabellingStep(args.dir, fill, !args.no_group_labelling, &relabelled);
   if (relabelled)
     *timing.solve_s +=
         session.subjects.empty() ? Solve(args.dir) : SolveSubjects(args.dir, session).value_or(0.0);
@@ -302,6 +312,9 @@ void RegisterRun(CLI::App& app) {
   cmd->add_flag("--no-model-labelling", args->no_model_labelling,
                 "do not label the unlabelled and unsure stretches from the solved pose after\n"
                 "solve (docs/model_labelling.md)");
+  cmd->add_flag("--no-group-labelling", args->no_group_labelling,
+                "of the labelling from the solved pose, leave out the group assignment of the\n"
+                "tracks of a segment that comes back with none of its markers labelled");
   cmd->callback([args] { Run(*args); });
 }
 

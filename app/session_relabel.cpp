@@ -9,6 +9,7 @@
 #include "core/io/text_io.h"
 #include "core/session.h"
 #include "core/subjects.h"
+#include "solve/marker_frame.h"
 #include "solve/model_fill.h"
 
 namespace hamilton {
@@ -34,16 +35,58 @@ void AddRound(const ModelLabellingSummary& round, ModelLabellingSummary* total) 
   total->ambiguous = round.ambiguous;
 }
 
+// The segments of the solved skeleton with markers in the take: `columns[i]` is the take's column
+// of model column i (labels matched without their subject prefix).
+void AddSegments(const ModelPositions& model, const std::vector<int>& columns,
+                 std::vector<SegmentModel>* out) {
+  const Skeleton& skeleton = model.skeleton;
+  std::vector<SegmentModel> segments(skeleton.segments.size());
+  for (size_t i = 0; i < columns.size(); ++i) {
+    const std::optional<int> k =
+        skeleton.FindMarker(std::string(BareMarkerLabel(model.positions.labels[i])));
+    if (!k) continue;
+    const MarkerAttachment& marker = skeleton.markers[*k];
+    segments[marker.segment].columns.push_back(columns[i]);
+    segments[marker.segment].offsets.push_back(marker.offset_in_segment);
+  }
+  for (size_t g = 0; g < segments.size(); ++g) {
+    if (segments[g].columns.empty()) continue;
+    segments[g].name = skeleton.segments[g].name;
+    for (const std::vector<Rigid3d>& poses : model.segment_poses)
+      segments[g].world_from_segment.push_back(poses.empty() ? std::nullopt
+                                                             : std::optional<Rigid3d>(poses[g]));
+    out->push_back(std::move(segments[g]));
+  }
+}
+
+std::vector<int> Identity(int n) {
+  std::vector<int> columns(n);
+  for (int i = 0; i < n; ++i) columns[i] = i;
+  return columns;
+}
+
+void AddGroups(const SegmentReturnSummary& round, SegmentReturnSummary* total) {
+  if (total->stretches == 0) total->stretches = round.stretches;
+  total->assigned += round.assigned;
+  total->tracks_labelled += round.tracks_labelled;
+  total->samples += round.samples;
+  total->outside_bound = round.outside_bound;
+  total->ambiguous = round.ambiguous;
+}
+
 // Every marker's predicted position (missing where no skeleton knows it): one skeleton.toml, or
-// each [[subject]]'s skeleton file on its own columns (labels without their prefix).
+// each [[subject]]'s skeleton file on its own columns (labels without their prefix); and, when
+// `segments` is given, every skeleton's segments with markers in the take.
 MarkerTrajectories Predictions(const SessionPaths& paths, const SessionConfig& session,
                                const MarkerTrajectories& measured, const SolveProgress& progress,
-                               SessionRelabelSummary* s) {
+                               SessionRelabelSummary* s,
+                               std::vector<SegmentModel>* segments = nullptr) {
   if (session.subjects.empty()) {
     CheckInput(fs::exists(paths.skeleton_toml()), paths.skeleton_toml().string(), "",
                "labelling from the model needs the subject's skeleton.toml");
     ModelPositions model = SolveModelPositions(paths.skeleton_toml(), measured, progress);
     AddSolve(model, 0, s);
+    if (segments) AddSegments(model, Identity(measured.num_markers()), segments);
     return std::move(model.positions);
   }
   MarkerTrajectories predictions = measured;
@@ -58,6 +101,7 @@ MarkerTrajectories Predictions(const SessionPaths& paths, const SessionConfig& s
         SolveModelPositions(paths.subject_skeleton(subject),
                             SelectSubjectUnprefixed(measured, subject.prefix), progress);
     AddSolve(model, solved++, s);
+    if (segments) AddSegments(model, columns, segments);
     for (int f = 0; f < measured.num_frames; ++f)
       for (size_t i = 0; i < columns.size(); ++i)
         if (model.positions.Valid(f, static_cast<int>(i)))
@@ -123,8 +167,9 @@ void WriteResults(const SessionPaths& paths, const MarkerTrajectories& markers,
 
 std::string SessionRelabelOptions::Check() const {
   if (max_rounds < 1) return "max_rounds must be at least 1";
-  const std::string problem = swaps.Check();
-  return problem.empty() ? labelling.Check() : problem;
+  for (const std::string& problem : {swaps.Check(), segments.Check(), labelling.Check()})
+    if (!problem.empty()) return problem;
+  return "";
 }
 
 SessionRelabelSummary RelabelSessionFromModel(const fs::path& dir, const GapFillOptions& fill,
@@ -145,14 +190,24 @@ SessionRelabelSummary RelabelSessionFromModel(const fs::path& dir, const GapFill
   SessionRelabelSummary summary;
   while (summary.rounds < options.max_rounds) {
     ++summary.rounds;
-    MarkerTrajectories predictions = Predictions(paths, session, markers, progress, &summary);
+    std::vector<SegmentModel> segments;
+    MarkerTrajectories predictions =
+        Predictions(paths, session, markers, progress, &summary, &segments);
     if (summary.rounds == 1)
       predictions = RepairSwapsFromModel(paths, session, options.swaps, std::move(predictions),
                                          progress, &markers, &labels, &summary);
+    int grouped = 0;
+    if (options.group_segments) {
+      const SegmentReturnSummary group =
+          AssignReturningSegments(segments, 1e-3 * summary.marker_rmse_mm, options.segments,
+                                  &markers, &unlabelled, &labels);
+      AddGroups(group, &summary.segments);
+      grouped = group.tracks_labelled;
+    }
     const ModelLabellingSummary round =
         LabelFromModel(predictions, options.labelling, &markers, &unlabelled, &labels);
     AddRound(round, &summary.labelling);
-    if (round.labelled + round.relabelled == 0) break;
+    if (round.labelled + round.relabelled + grouped == 0) break;
   }
   summary.gap_fill = FillGaps(&markers, fill);
   WriteResults(paths, markers, unlabelled, labels, summary.gap_fill);

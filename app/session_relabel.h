@@ -14,7 +14,10 @@
 //      markers labelled pin its pose, so that the others' predictions are closer the next time;
 //      before the first labelling, pairs of labels that came back together and misfit the
 //      predictions are exchanged when the IK of the exchanged take fits them clearly better
-//      (reconstruct/model_swap_check.h: a swap the rigidity test cannot see);
+//      (reconstruct/model_swap_check.h: a swap the rigidity test cannot see); before each
+//      labelling, a segment with none of its labels measured (or only unverified ones) over a
+//      stretch takes the unlabelled tracks near its joint as a group
+//      (reconstruct/segment_return.h);
 //   3. the gaps filled again with the session's [fill] steps but `model` (which `hamilton run`
 //      runs after this, app/session_fill.h), and results/markers.c3d, markers.trc, fills.csv,
 //      labels.csv, unlabelled.c3d and reconstruction.toml's fill figures rewritten (atomically).
@@ -26,6 +29,7 @@
 #include "reconstruct/gap_fill.h"
 #include "reconstruct/model_labelling.h"
 #include "reconstruct/model_swap_check.h"
+#include "reconstruct/segment_return.h"
 #include "solve/solve_take.h"
 
 namespace hamilton {
@@ -33,7 +37,9 @@ namespace hamilton {
 struct SessionRelabelOptions {
   ModelLabellingOptions labelling;
   ModelSwapOptions swaps;
-  int max_rounds = 3;  // solve-and-label rounds at most (each one IK of the take)
+  SegmentReturnOptions segments;
+  bool group_segments = true;  // the group assignment of returning segments
+  int max_rounds = 3;          // solve-and-label rounds at most (each one IK of the take)
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
@@ -48,8 +54,14 @@ struct SessionRelabelSummary {
   int subjects = 0;             // skeletons that predicted
   int solved_frames = 0;        // frames the IK solved (the first subject's, last round)
   double marker_rmse_mm = 0.0;  // its marker residual
-  GapFillSummary gap_fill;      // the gaps filled again
-  bool Changed() const { return labelling.labelled + labelling.relabelled + swaps_repaired > 0; }
+  // Every round's group assignments added up; stretches of the first round, outside_bound and
+  // ambiguous of the last.
+  SegmentReturnSummary segments;
+  GapFillSummary gap_fill;  // the gaps filled again
+  bool Changed() const {
+    return labelling.labelled + labelling.relabelled + swaps_repaired + segments.tracks_labelled >
+           0;
+  }
 };
 
 // The steps above on the session `dir`; `fill` is SessionGapFillOptions's. InputError naming the

@@ -1,6 +1,7 @@
 // Labelling from the solved pose in a session (app/session_relabel.h), on a synthetic walk whose
 // markers are hidden and come back as reconstruct leaves them: exchanged, or as unlabelled
-// tracks beside a spurious one. With two subjects, each subject's skeleton labels its own points.
+// tracks beside a spurious one, or a whole foot back unlabelled (assigned as a group about its
+// joint). With two subjects, each subject's skeleton labels its own points.
 #include "app/session_relabel.h"
 
 #include <filesystem>
@@ -136,6 +137,46 @@ TEST(SessionRelabel, ReturningForearmPutRightGhostNotTaken) {
   const MarkerTrajectories left = ReadC3dTrajectories(dir / "results" / "unlabelled.c3d");
   ASSERT_EQ(left.num_markers(), 1);
   EXPECT_EQ(left.labels[0], "U002");
+}
+
+// The left foot hidden for a second and back with none of its markers labelled, as three
+// unlabelled tracks (reverse order): the IK held the foot where it was relative to the shank, so
+// its markers' predictions are beyond the gate (nothing labelled without the group assignment);
+// assigned as a group about the ankle the shank puts, each track takes its own label.
+TEST(SessionRelabel, ReturningFootTakesItsLabelsAsAGroup) {
+  const testing::SyntheticWalk walk = testing::MakeSyntheticWalk(kFrames, 120.0, 0.0005, 14);
+  const std::vector<std::string> foot = {"LHEE", "LTOE", "LMT5"};
+  std::vector<int> hidden;
+  for (const std::string& name : foot) hidden.push_back(LabelIndex(walk.measured, name));
+  const Take take = HideAndReturn(walk.measured, hidden);
+  const fs::path without = testing::TempDir(), with = testing::TempDir();
+  for (const fs::path& dir : {without, with}) {
+    WriteTake(dir, Session(), take);
+    WriteSkeletonToml(dir / "skeleton.toml", walk.humanoid.skeleton);
+  }
+  SessionRelabelOptions options;
+  options.group_segments = false;
+  const SessionRelabelSummary alone = RelabelSessionFromModel(without, {}, options);
+  EXPECT_EQ(alone.labelling.labelled, 0);
+  EXPECT_EQ(alone.labelling.outside_gate, 3);
+  EXPECT_FALSE(alone.Changed());
+
+  const SessionRelabelSummary s = RelabelSessionFromModel(with, {});
+  EXPECT_EQ(s.segments.assigned, 1);
+  EXPECT_EQ(s.segments.tracks_labelled, 3);
+  EXPECT_EQ(s.segments.samples, 3L * (kFrames - kBackAt));
+  EXPECT_TRUE(s.Changed());
+  const MarkerTrajectories out = ReadC3dTrajectories(with / "results" / "markers.c3d");
+  for (const std::string& name : foot) ExpectReturned(out, walk.measured, name);
+  EXPECT_FALSE(fs::exists(with / "results" / "unlabelled.c3d"));
+  int model_labelled = 0;
+  for (const LabelRecord& r : ReadLabelsCsv(with / "results" / "labels.csv"))
+    if (r.HasFlag(kModelLabelledFlag)) {
+      ++model_labelled;
+      EXPECT_EQ(r.first_frame, kBackAt) << r.marker;
+      EXPECT_GE(r.confidence, 0.5) << r.marker;
+    }
+  EXPECT_EQ(model_labelled, 3);
 }
 
 TEST(SessionRelabel, EachSubjectLabelsItsOwnPoints) {
