@@ -52,9 +52,14 @@ void AddSegments(const ModelPositions& model, const std::vector<int>& columns,
   for (size_t g = 0; g < segments.size(); ++g) {
     if (segments[g].columns.empty()) continue;
     segments[g].name = skeleton.segments[g].name;
-    for (const std::vector<Rigid3d>& poses : model.segment_poses)
-      segments[g].world_from_segment.push_back(poses.empty() ? std::nullopt
-                                                             : std::optional<Rigid3d>(poses[g]));
+    const int parent = skeleton.segments[g].parent;
+    for (const std::vector<Rigid3d>& poses : model.segment_poses) {
+      auto pose_of = [&poses](int i) {
+        return poses.empty() ? std::nullopt : std::optional<Rigid3d>(poses[i]);
+      };
+      segments[g].world_from_segment.push_back(pose_of(static_cast<int>(g)));
+      if (parent >= 0) segments[g].world_from_parent.push_back(pose_of(parent));
+    }
     out->push_back(std::move(segments[g]));
   }
 }

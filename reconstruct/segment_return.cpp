@@ -119,7 +119,7 @@ bool FreeFor(const MarkerTrajectories& markers, int c, const MarkerTrajectories&
 }
 
 // The RMS of the assignment's points about the joint after the rotation fit, or kInf when the
-// rotation is undetermined or turns too far from the held one.
+// rotation is undetermined or turns too far from the expected one (held.rotation).
 double FitAssignment(const SegmentModel& s, const Rigid3d& held,
                      const std::vector<Eigen::Vector3d>& points, const std::vector<int>& track_of,
                      double max_turn_rad) {
@@ -154,16 +154,32 @@ void Enumerate(size_t i, int count, std::vector<int>* track_of, std::vector<char
   }
 }
 
-// The best and the next best assignment of the seen candidates at frame f.
-std::pair<Assignment, double> BestAssignment(const SegmentModel& s, int f,
+// The segment's rotation at frame f as it was relative to its parent in the last frame before
+// the stretch (where its markers were seen), or nullopt when there is no such frame.
+std::optional<Eigen::Quaterniond> ExpectedRotation(const SegmentModel& s, const Stretch& st,
+                                                   int f) {
+  const int before = st.first - 1;
+  if (before < 0 || !s.world_from_segment[before]) return std::nullopt;
+  const Eigen::Quaterniond seen = s.world_from_segment[before]->rotation;
+  if (s.world_from_parent.empty()) return seen;  // the root
+  if (!s.world_from_parent[before] || !s.world_from_parent[f]) return std::nullopt;
+  return (s.world_from_parent[f]->rotation * s.world_from_parent[before]->rotation.conjugate() *
+          seen)
+      .normalized();
+}
+
+// The best and the next best assignment of `count` of the seen candidates at frame f, the
+// segment expected to turn as `expected` says.
+std::pair<Assignment, double> BestAssignment(const SegmentModel& s, int f, int count,
+                                             const Eigen::Quaterniond& expected,
                                              const std::vector<int>& seen,
                                              const MarkerTrajectories& markers,
                                              const MarkerTrajectories& unlabelled,
                                              const SegmentReturnOptions& options) {
   std::vector<Eigen::Vector3d> points;
   for (int u : seen) points.push_back(unlabelled.At(f, u));
-  const int count = std::min(static_cast<int>(seen.size()), static_cast<int>(s.columns.size()));
   const double max_turn = options.max_turn_deg * std::numbers::pi / 180.0;
+  const Rigid3d held(expected, s.world_from_segment[f]->translation);
   Assignment best;
   double next = kInf;
   std::vector<int> track_of(s.columns.size(), -1);
@@ -171,13 +187,32 @@ std::pair<Assignment, double> BestAssignment(const SegmentModel& s, int f,
   Enumerate(0, count, &track_of, &used, [&](const std::vector<int>& a) {
     for (size_t i = 0; i < a.size(); ++i)
       if (a[i] >= 0 && !FreeFor(markers, s.columns[i], unlabelled, seen[a[i]])) return;
-    const double rms = FitAssignment(s, *s.world_from_segment[f], points, a, max_turn);
+    const double rms = FitAssignment(s, held, points, a, max_turn);
     if (rms < best.rms)
       next = best.rms, best = {a, rms};
     else
       next = std::min(next, rms);
   });
   return {best, next};
+}
+
+// The assignment of the most candidates that fits within the bound (a candidate that is no
+// marker of the segment, a ghost or a neighbour's marker, is left out by a smaller count), or
+// the best of min(candidates, markers) when none does; and the next best of the same count.
+std::pair<Assignment, double> ChooseAssignment(const SegmentModel& s, int f,
+                                               const Eigen::Quaterniond& expected,
+                                               const std::vector<int>& seen, double bound,
+                                               const MarkerTrajectories& markers,
+                                               const MarkerTrajectories& unlabelled,
+                                               const SegmentReturnOptions& options) {
+  const int most = std::min(static_cast<int>(seen.size()), static_cast<int>(s.columns.size()));
+  std::pair<Assignment, double> first;
+  for (int count = most; count >= options.min_markers; --count) {
+    auto chosen = BestAssignment(s, f, count, expected, seen, markers, unlabelled, options);
+    if (chosen.first.rms <= bound) return chosen;
+    if (count == most) first = std::move(chosen);
+  }
+  return first;
 }
 
 // Moves the samples of column `from` of `source` over [first, last] to column `to` of `target`.
@@ -302,7 +337,9 @@ void CheckInputs(const std::vector<SegmentModel>& segments, const SegmentReturnO
                 "AssignReturningSegments: the unlabelled tracks need the markers' frames");
   for (const SegmentModel& s : segments) {
     CheckArgument(s.columns.size() == s.offsets.size() &&
-                      static_cast<int>(s.world_from_segment.size()) == markers.num_frames,
+                      static_cast<int>(s.world_from_segment.size()) == markers.num_frames &&
+                      (s.world_from_parent.empty() ||
+                       static_cast<int>(s.world_from_parent.size()) == markers.num_frames),
                   "AssignReturningSegments: segment " + s.name +
                       " needs one offset per column and one pose per frame");
     for (int c : s.columns)
@@ -321,7 +358,10 @@ void AssignStretch(const SegmentModel& s, const Stretch& st, const SegmentReturn
   std::vector<int> seen;
   const int f = ReferenceFrame(s, st, *unlabelled, candidates, options, &seen);
   if (f < 0 || static_cast<int>(seen.size()) < options.min_markers) return;
-  const auto [best, next] = BestAssignment(s, f, seen, *markers, *unlabelled, options);
+  const std::optional<Eigen::Quaterniond> expected = ExpectedRotation(s, st, f);
+  if (!expected) return;
+  const auto [best, next] =
+      ChooseAssignment(s, f, *expected, seen, bound, *markers, *unlabelled, options);
   if (!(best.rms <= bound)) return void(++summary->outside_bound);
   const double confidence = std::isfinite(next) && next > 0.0 ? 1.0 - best.rms / next : 1.0;
   if (confidence < options.min_confidence) return void(++summary->ambiguous);

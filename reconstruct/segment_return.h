@@ -12,9 +12,13 @@
 //      min(candidates, markers) of them to distinct markers of the segment (few: enumerated) is
 //      fitted by the rotation about the joint centre (core/rigid_fit.h, the joint weighted so that
 //      it stays put) and scored by the RMS distance of the assigned points to j + R * offset;
-//      assignments whose rotation turns more than max_turn_deg from the held one are left out (a
-//      head's near-rectangle of markers fits turned by 180 degrees too; no joint turns that far
-//      in the seconds of an occlusion);
+//      when none fits within the bound, assignments of one candidate fewer are tried (down to
+//      min_markers: a candidate that is a ghost or a neighbour's marker is left out);
+//      assignments whose rotation turns more than max_turn_deg from the expected one are left out:
+//      the segment's rotation relative to its parent in the last frame before the stretch, carried
+//      by the parent's pose (a head's near-rectangle of markers fits turned by 180 degrees too; no
+//      joint turns that far in the seconds of an occlusion; the IK's own held rotation is no
+//      guide: on the walks tested it drifts by up to 135 degrees while the markers are absent);
 //   3. the best assignment is taken when its RMS is within the bound (rms_factor times the IK's
 //      marker residual on the take, which holds both the noise and the offsets' calibration
 //      spread, at least min_bound_m and at most max_bound_m) and its confidence
@@ -42,8 +46,10 @@ struct SegmentModel {
   std::vector<int> columns;              // its markers' columns in the labelled trajectories
   std::vector<Eigen::Vector3d> offsets;  // their offsets in the segment's frame, from its joint
   // world_from_segment in every frame of the take (nullopt: not solved): its translation is the
-  // joint centre, its rotation the one the IK held.
+  // joint centre (where the parent puts it), its rotation the one the IK found or held.
   std::vector<std::optional<Rigid3d>> world_from_segment;
+  // The parent segment's world_from_segment in every frame; empty for the root.
+  std::vector<std::optional<Rigid3d>> world_from_parent;
 };
 
 struct SegmentReturnOptions {
@@ -52,7 +58,7 @@ struct SegmentReturnOptions {
   double min_bound_m = 0.004;    // ... but at least this ...
   double max_bound_m = 0.015;    // ... and at most this (metres)
   double min_confidence = 0.5;   // 1 - d_best / d_next
-  double max_turn_deg = 90.0;    // fitted rotation against the held one
+  double max_turn_deg = 90.0;    // fitted rotation against the expected one
   int min_markers = 2;           // assigned markers at least (the rotation needs two)
   int min_track_frames = 3;      // shorter tracks are no candidates (ghosts are short)
   int max_candidates = 6;        // the nearest to the joint are enumerated, at most this many

@@ -1,9 +1,11 @@
 // The group assignment of a returning segment (reconstruct/segment_return.h): a three-marker
-// segment turning about a joint that moves, hidden and back as unlabelled tracks (in shuffled
-// order, with noise), while the held pose is turned 30 degrees away from the truth. The noise and
-// the held error are known, so what the bound, the margin and the turn limit must do is known.
+// segment on a swinging parent, hidden, turning relative to the parent meanwhile, and back as
+// unlabelled tracks (in shuffled order, with noise), while the pose the IK held is far off. The
+// noise and the held error are known, so what the bound, the margin and the turn limit must do is
+// known.
 #include "reconstruct/segment_return.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -18,11 +20,19 @@ namespace {
 constexpr int kFrames = 120, kHiddenFrom = 20, kBackAt = 80;
 constexpr double kNoise = 0.0005;  // metres, per coordinate
 
-// The segment's true pose: the joint moves along y at 1 m/s, the segment swings about x.
-Rigid3d TruePose(int f) {
+// The parent's pose: its joint with the segment moves along y at 1 m/s, and it swings about x.
+Rigid3d ParentPose(int f) {
   const double angle = 0.8 * std::sin(f / 20.0);
   return Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX())),
                  Eigen::Vector3d(0.3, f / 120.0, 0.5));
+}
+
+// The segment turns relative to its parent by `turn_rad` about z while it is hidden.
+Rigid3d TruePose(int f, double turn_rad) {
+  const double share = std::clamp((f - kHiddenFrom) / double(kBackAt - kHiddenFrom), 0.0, 1.0);
+  const Rigid3d parent = ParentPose(f);
+  return Rigid3d(parent.rotation * Eigen::AngleAxisd(share * turn_rad, Eigen::Vector3d::UnitZ()),
+                 parent.translation);
 }
 
 // Markers A, B (another segment's), and F1, F2, F3 on the segment: the foot-like offsets.
@@ -36,9 +46,10 @@ struct Scene {
 };
 
 // The segment's markers labelled before kHiddenFrom, back as tracks U1..U3 (F3, F1, F2) from
-// kBackAt on; the held pose turned by `held_error_rad` about z from the truth; a ghost track U4
-// `ghost_offset` from the joint when given.
-Scene MakeScene(double held_error_rad, const Eigen::Vector3d* ghost_offset = nullptr) {
+// kBackAt on, the segment turned by `turn_rad` relative to its parent meanwhile; the pose the IK
+// held while it was hidden 135 degrees off (the IK's drift with no marker of it in view); a ghost
+// track U4 `ghost_offset` from the joint when given.
+Scene MakeScene(double turn_rad, const Eigen::Vector3d* ghost_offset = nullptr) {
   std::mt19937 rng(5);
   std::normal_distribution<double> noise(0.0, kNoise);
   auto noisy = [&](const Eigen::Vector3d& p) {
@@ -54,11 +65,13 @@ Scene MakeScene(double held_error_rad, const Eigen::Vector3d* ghost_offset = nul
   s.segment.name = "foot";
   s.segment.columns = {2, 3, 4};
   s.segment.offsets = kOffsets;
-  const Eigen::Quaterniond held_error(Eigen::AngleAxisd(held_error_rad, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond drift(Eigen::AngleAxisd(135.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()));
   const int track_of_marker[] = {1, 2, 0};
   for (int f = 0; f < kFrames; ++f) {
-    const Rigid3d pose = TruePose(f);
-    s.segment.world_from_segment.push_back(Rigid3d(held_error * pose.rotation, pose.translation));
+    const Rigid3d pose = TruePose(f, turn_rad);
+    s.segment.world_from_segment.push_back(
+        f < kHiddenFrom ? pose : Rigid3d(drift * pose.rotation, pose.translation));
+    s.segment.world_from_parent.push_back(ParentPose(f));
     s.markers.Set(f, 0, noisy(pose.translation + Eigen::Vector3d(0, 0, 0.4)), 0.0005f, 3);
     s.markers.Set(f, 1, noisy(pose.translation + Eigen::Vector3d(0.1, 0, 0.4)), 0.0005f, 3);
     for (int i = 0; i < 3; ++i) {
@@ -105,8 +118,9 @@ TEST(SegmentReturn, OptionsAreChecked) {
 }
 
 TEST(SegmentReturn, TracksTakeTheirLabelsAsAGroupDespiteTheHeldPose) {
-  // Held 30 degrees off: the predictions from it are centimetres from the returning points (the
-  // 5 cm gate of model_labelling), but the joint and the offsets decide.
+  // Turned 30 degrees relative to the parent, held 135 degrees off: the predictions from the held
+  // pose are centimetres from the returning points (the 5 cm gate of model_labelling), but the
+  // joint and the offsets decide.
   const Scene before = MakeScene(30.0 * M_PI / 180.0);
   Scene after = before;
   const SegmentReturnSummary summary = AssignReturningSegments(
@@ -191,7 +205,8 @@ TEST(SegmentReturn, BeyondTheBoundOrTurnedTooFarNothingIsLabelled) {
   EXPECT_EQ(summary.tracks_labelled, 0);
   EXPECT_EQ(summary.outside_bound, 1);
   EXPECT_EQ(s.unlabelled.num_markers(), 3);
-  // Held 120 degrees away: the right assignment turns too far from it and is not taken.
+  // Turned 120 degrees relative to the parent while hidden: the right assignment turns too far
+  // from where the parent carried the segment and is not taken.
   s = MakeScene(120.0 * M_PI / 180.0);
   summary =
       AssignReturningSegments({s.segment}, kResidual, {}, &s.markers, &s.unlabelled, &s.labels);
@@ -203,7 +218,7 @@ TEST(SegmentReturn, AMeasuredLabelLeavesTheSegmentAlone) {
   // F2 measured throughout: the segment is never without a label, no stretch is considered.
   const Scene clean = MakeScene(0.5);
   Scene s = clean;
-  for (int f = 0; f < kFrames; ++f) s.markers.Set(f, 3, TruePose(f) * kOffsets[1], 0.0005f, 3);
+  for (int f = 0; f < kFrames; ++f) s.markers.Set(f, 3, TruePose(f, 0.5) * kOffsets[1], 0.0005f, 3);
   for (int f = kBackAt; f < kFrames; ++f)
     s.unlabelled.Set(f, 2, Eigen::Vector3d::Constant(NAN), -1);
   const SegmentReturnSummary summary =
