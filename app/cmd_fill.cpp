@@ -21,6 +21,8 @@ struct FillArgs {
   std::vector<std::string> segments;
   double spread_mm = 3.0;
   double rate_window_s = GapFillOptions{}.rigid_rate_window_s;
+  double peer_window_s = GapFillOptions{}.peer_window_s;
+  std::string peers = GapFillOptions{}.peer_all_markers ? "all" : "segment";
 };
 
 void Run(const FillArgs& args) {
@@ -51,6 +53,8 @@ void Run(const FillArgs& args) {
     options.segments.push_back(ParseSegmentOption(segment, "--segment"));
   options.gap_fill.rigid_auto_spread_m = args.spread_mm / 1000.0;
   options.gap_fill.rigid_rate_window_s = args.rate_window_s;
+  options.gap_fill.peer_window_s = args.peer_window_s;
+  options.gap_fill.peer_all_markers = args.peers == "all";
   CheckOptions(options);
   const FillFileSummary s = FillMarkerFile(args.input, args.output, options);
   std::printf("markers                %d, %d frames at %.6g Hz\n", s.markers, s.frames, s.rate_hz);
@@ -118,6 +122,18 @@ void RegisterFill(CLI::App& app) {
                   "across the gap (Nexus)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--peer-window", args->peer_window_s,
+                  "rigid, model: seconds on each side of a gap over which the marker's position "
+                  "in its segment's frame (model: its offset to the model) is regressed on its "
+                  "peers', so that a slide of the skin with "
+                  "the posture is followed into the gap; 0: off")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--peers", args->peers,
+                  "rigid, model: the peers of that regression: all (every marker seen throughout "
+                  "the gap) or segment (the other markers of the gapped marker's segments)")
+      ->check(CLI::IsMember({"all", "segment"}))
+      ->capture_default_str();
   cmd->callback([args] { Run(*args); });
 }
 

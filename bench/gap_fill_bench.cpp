@@ -50,6 +50,7 @@ using ModelFn = std::function<MarkerTrajectories(const MarkerTrajectories&)>;
 int g_context = 5;
 GapFillOptions g_defaults;  // the rigid and model fills' options (flags below)
 bool g_no_model = false;
+double g_refit_window_s = 0.0;  // ModelFillOptions::refit_window_s
 
 // The Plug-in Gait trial's markers (not its virtual points).
 const std::vector<std::string> kPigMarkers = {
@@ -212,7 +213,9 @@ TakeData LoadTake(const Take& take, const std::filesystem::path& data) {
     out.truth = walk.measured;
     out.exact = walk.truth;
     out.model = [skeleton = walk.humanoid.skeleton](const MarkerTrajectories& cut) {
-      return SolveModelPositions(skeleton, cut).positions;
+      ModelFillOptions options;
+      options.refit_window_s = g_refit_window_s;
+      return SolveModelPositions(skeleton, cut, options).positions;
     };
     return out;
   }
@@ -223,7 +226,7 @@ TakeData LoadTake(const Take& take, const std::filesystem::path& data) {
         std::filesystem::temp_directory_path() / "gap_fill_bench_skeleton.toml";
     CalibrateSubject(data / take.model, std::nullopt, skeleton);
     out.model = [skeleton](const MarkerTrajectories& cut) {
-      return SolveModelPositions(skeleton, cut).positions;
+      return SolveModelPositions(skeleton, cut, {}, g_refit_window_s).positions;
     };
   }
   return out;
@@ -338,8 +341,23 @@ int main(int argc, char** argv) {
   app.add_option("--model-rate-window", hamilton::g_defaults.model_rate_window_s,
                  "model: seconds each side for the offset's rates (0: linear)")
       ->capture_default_str();
+  app.add_option("--model-refit-window", hamilton::g_refit_window_s,
+                 "model: seconds near a gap's ends solved again without the marker")
+      ->capture_default_str();
+  app.add_option(
+         "--peer-window", hamilton::g_defaults.peer_window_s,
+         "rigid, model: seconds each side over which the peer regression is fitted (0: off)")
+      ->capture_default_str();
+  app.add_option("--peer-ridge", hamilton::g_defaults.peer_ridge,
+                 "rigid, model: the peer regression's ridge penalty")
+      ->capture_default_str();
+  std::string peers = "all";
+  app.add_option("--peers", peers, "rigid, model: the peers of the regression, all or segment")
+      ->check(CLI::IsMember({"all", "segment"}))
+      ->capture_default_str();
   app.add_flag("--no-model", hamilton::g_no_model, "skip the model method (its solves are slow)");
   CLI11_PARSE(app, argc, argv);
+  hamilton::g_defaults.peer_all_markers = peers == "all";
   std::printf("RMSE of the filled samples against the cut-out truth (%d gaps per cell, seed %u)\n",
               trials, seed);
   for (const hamilton::Take& take : hamilton::Takes())

@@ -44,6 +44,10 @@ std::string GapFillOptions::Check() const {
       return std::string("gap_fill.") + name + " must be finite and not negative";
   if (!(rigid_weight_floor_m >= 0.0) || !std::isfinite(rigid_weight_floor_m))
     return "gap_fill.rigid_weight_floor_m must be finite and not negative";
+  if (!(peer_window_s >= 0.0) || !std::isfinite(peer_window_s))
+    return "gap_fill.peer_window_s must be finite and not negative";
+  if (!(peer_ridge > 0.0) || !std::isfinite(peer_ridge))
+    return "gap_fill.peer_ridge must be positive and finite";
   for (const std::vector<std::string>& segment : segments)
     if (segment.size() < 3) return "gap_fill: a rigid segment needs at least three markers";
   return "";
@@ -77,6 +81,22 @@ int RateFrames(double window_s, double rate_hz) {
   return rate_hz > 0.0 ? static_cast<int>(std::lround(window_s * rate_hz)) : 0;
 }
 
+// The peer regression of the options at rate_hz.
+gap_fill::PeerRegression Regression(const GapFillOptions& options, double rate_hz) {
+  gap_fill::PeerRegression regression;
+  regression.window = RateFrames(options.peer_window_s, rate_hz);
+  regression.ridge = options.peer_ridge;
+  return regression;
+}
+
+// Every marker of x but m.
+std::vector<int> AllBut(const MarkerTrajectories& x, int m) {
+  std::vector<int> out;
+  for (int c = 0; c < x.num_markers(); ++c)
+    if (c != m) out.push_back(c);
+  return out;
+}
+
 // The positions step `method` gives the gap a+1 .. b-1 of marker m, empty when it cannot fill it.
 std::vector<Eigen::Vector3d> FillOne(const MarkerTrajectories& x, int m, int a, int b,
                                      FillMethod method, const GapFillOptions& options, int donor,
@@ -94,11 +114,13 @@ std::vector<Eigen::Vector3d> FillOne(const MarkerTrajectories& x, int m, int a, 
       return gap_fill::FillRigid(
           x, m, a, b, body,
           {options.selection_frames, options.rigid_auto_spread_m,
-           RateFrames(options.rigid_rate_window_s, x.rate_hz), options.rigid_weight_floor_m});
+           RateFrames(options.rigid_rate_window_s, x.rate_hz), options.rigid_weight_floor_m,
+           Regression(options, x.rate_hz), options.peer_all_markers});
     case FillMethod::kModel:
       if (model == nullptr) return {};
-      return gap_fill::FollowSource(x, m, a, b, *model, m,
-                                    RateFrames(options.model_rate_window_s, x.rate_hz));
+      return gap_fill::FollowModel(
+          x, m, a, b, *model, options.peer_all_markers ? AllBut(x, m) : body,
+          RateFrames(options.model_rate_window_s, x.rate_hz), Regression(options, x.rate_hz));
   }
   return {};
 }

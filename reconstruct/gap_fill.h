@@ -88,6 +88,22 @@ struct GapFillOptions {
   // (a cubic Hermite curve with rates over this window; 0: linear). The model positions must hold
   // the model without the marker over that window (ModelFillOptions::refit_window_s).
   double model_rate_window_s = 0.0;
+  // rigid and model: > 0, the marker's local position (in its body's frame; model: its offset to
+  // its model position) is predicted from its peers' (every marker seen throughout the gap, or
+  // the markers of its segments: peer_all_markers) by a ridge regression fitted over this long
+  // on each side of the gap (seconds), and only the offset between the marker and the
+  // prediction is interpolated across the gap: skin that slides over a segment with the posture
+  // slides as the rest of the body moves (a walk's pelvis at 0.5 s: 5.6 -> 2.6 mm; 1 s gaps no
+  // longer overshoot; docs/gap_filling.md). 0: off (the local position interpolated alone).
+  // Chosen on the bench's seed 10 among 0.5, 1 and 2 s.
+  double peer_window_s = 1.0;
+  // The regression's ridge penalty, a fraction of the peers' mean variance per coordinate; > 0.
+  // Chosen on the bench's seed 10 among 0.01, 0.1, 0.3 and 1 (1: no cell of a rigid head or
+  // dance materially worse than without peers).
+  double peer_ridge = 1.0;
+  // The peers: every marker seen at both ends and throughout the gap (true) or only the other
+  // markers of the gapped marker's segments (false; the body found without segments for rigid).
+  bool peer_all_markers = true;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };

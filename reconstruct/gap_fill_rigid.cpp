@@ -62,23 +62,42 @@ std::optional<Rigid3d> BodyFrame(const MarkerTrajectories& x, const std::vector<
   return FitRigid(from, to, fit);
 }
 
-// Marker m in the body frame: at a and b, and (for the rates) at up to `context` consecutive
-// samples beyond each end where m and the whole body are seen. False for a degenerate body.
-bool LocalEnds(const MarkerTrajectories& x, int m, int a, int b, const std::vector<int>& markers,
-               const RigidFitOptions& fit, int context, MarkerTrajectories* local) {
-  context = std::max(context, 1);
+// The peers of the regression (RigidFill::peers): the body, or with all_peers every marker but m
+// seen at a, b and throughout the gap.
+std::vector<int> Peers(const MarkerTrajectories& x, int m, int a, int b,
+                       const std::vector<int>& markers, const RigidFill& rigid) {
+  if (!rigid.all_peers) return markers;
+  std::vector<int> peers;
+  for (int c = 0; c < x.num_markers(); ++c) {
+    bool valid = c != m;
+    for (int f = a; f <= b && valid; ++f) valid = x.Valid(f, c);
+    if (valid) peers.push_back(c);
+  }
+  return peers;
+}
+
+// Marker m (column 0) and its peers (columns 1..) in the body frame, at every frame within
+// `reach` of a and b and throughout the gap where the body is seen (m only where it is measured).
+// False when the body frame at a or b is degenerate.
+bool LocalPositions(const MarkerTrajectories& x, int m, int a, int b,
+                    const std::vector<int>& markers, const std::vector<int>& peers,
+                    const RigidFitOptions& fit, int reach, MarkerTrajectories* local) {
+  reach = std::max(reach, 1);
   local->labels = {x.labels[m]};
+  for (int c : peers) local->labels.push_back(x.labels[c]);
+  local->rate_hz = x.rate_hz;
   local->Resize(x.num_frames);
-  for (const auto& [end, side] : {std::pair{a, -1}, std::pair{b, +1}}) {
-    for (int k = 0, f = end; k < context && f >= 0 && f < x.num_frames && x.Valid(f, m);
-         ++k, f += side) {
-      const std::optional<Rigid3d> frame = BodyFrame(x, markers, fit, a, f);
-      if (!frame) {
-        if (f == end) return false;
-        break;
-      }
-      local->Set(f, 0, frame->Inverse() * x.At(f, m), 0.0f);
+  for (int f = std::max(0, a - reach + 1); f <= std::min(x.num_frames - 1, b + reach - 1); ++f) {
+    const std::optional<Rigid3d> frame = BodyFrame(x, markers, fit, a, f);
+    if (!frame) {
+      if (f == a || f == b) return false;
+      continue;
     }
+    const Rigid3d inverse = frame->Inverse();
+    if (x.Valid(f, m)) local->Set(f, 0, inverse * x.At(f, m), 0.0f);
+    for (size_t i = 0; i < peers.size(); ++i)
+      if (x.Valid(f, peers[i]))
+        local->Set(f, 1 + static_cast<int>(i), inverse * x.At(f, peers[i]), 0.0f);
   }
   return true;
 }
@@ -91,9 +110,14 @@ std::vector<Eigen::Vector3d> FillRigid(const MarkerTrajectories& x, int m, int a
   if (markers.size() < 3) return {};
   RigidFitOptions fit;
   fit.weights = BodyWeights(x, m, a, b, markers, rigid);
+  const std::vector<int> peers =
+      rigid.peers.window > 1 ? Peers(x, m, a, b, markers, rigid) : std::vector<int>{};
   MarkerTrajectories local;
-  if (!LocalEnds(x, m, a, b, markers, fit, rigid.rate_frames, &local)) return {};
-  const std::vector<Eigen::Vector3d> inside = Interpolate(local, 0, a, b, rigid.rate_frames);
+  if (!LocalPositions(x, m, a, b, markers, peers, fit,
+                      std::max(rigid.rate_frames, rigid.peers.window), &local))
+    return {};
+  const std::vector<Eigen::Vector3d> inside =
+      InterpolateWithPeers(local, a, b, rigid.rate_frames, rigid.peers);
   std::vector<Eigen::Vector3d> out;
   for (int g = a + 1; g < b; ++g) {
     const std::optional<Rigid3d> frame = BodyFrame(x, markers, fit, a, g);

@@ -100,14 +100,18 @@ ModelPositions SolveModelPositions(const Skeleton& skeleton, const MarkerTraject
 
 ModelPositions SolveModelPositions(const std::filesystem::path& skeleton_toml,
                                    const MarkerTrajectories& trajectories,
-                                   const SolveProgress& progress) {
-  if (!SkeletonModelName(skeleton_toml))
-    return SolveModelPositions(ReadSkeletonToml(skeleton_toml), trajectories, {}, progress);
+                                   const SolveProgress& progress, double refit_window_s) {
+  if (!SkeletonModelName(skeleton_toml)) {
+    ModelFillOptions options;
+    options.refit_window_s = refit_window_s;
+    return SolveModelPositions(ReadSkeletonToml(skeleton_toml), trajectories, options, progress);
+  }
   const Cgm1SkeletonFile subject = ReadCgm1SkeletonToml(skeleton_toml);
   CheckInput(!subject.rigid.skeleton.segments.empty(), skeleton_toml.string(), "[[segment]]",
              "no rigid skeleton to fill gaps from: calibrate the subject again (hamilton "
              "calibrate-subject)");
   ModelFillOptions options;
+  options.refit_window_s = refit_window_s;
   options.solve = Cgm1IkSolveOptions();
   options.solve.ik.joint_limits = Cgm1JointLimits(LoadModel(subject.model), subject.rigid);
   MarkerTrajectories bare = trajectories;  // labels without their subject prefix

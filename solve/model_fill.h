@@ -47,8 +47,9 @@ ModelPositions SolveModelPositions(const Skeleton& skeleton, const MarkerTraject
 // subject of a model (docs/models.md), whose rigid skeleton of the static pose is solved with the
 // model's joint limits (solve/cgm1_ik.h), labels matched without their subject prefix. InputError
 // naming the file for an unreadable skeleton or a calibrated subject without its rigid skeleton.
+// refit_window_s: ModelFillOptions::refit_window_s.
 ModelPositions SolveModelPositions(const std::filesystem::path& skeleton_toml,
                                    const MarkerTrajectories& trajectories,
-                                   const SolveProgress& progress = {});
+                                   const SolveProgress& progress = {}, double refit_window_s = 0.0);
 
 }  // namespace hamilton
