@@ -22,6 +22,7 @@ struct FillArgs {
   double spread_mm = 3.0;
   double rate_window_s = GapFillOptions{}.rigid_rate_window_s;
   double peer_window_s = GapFillOptions{}.peer_window_s;
+  double weight_floor_mm = 1000.0 * GapFillOptions{}.rigid_weight_floor_m;
   std::string peers = GapFillOptions{}.peer_all_markers ? "all" : "segment";
 };
 
@@ -54,6 +55,7 @@ void Run(const FillArgs& args) {
   options.gap_fill.rigid_auto_spread_m = args.spread_mm / 1000.0;
   options.gap_fill.rigid_rate_window_s = args.rate_window_s;
   options.gap_fill.peer_window_s = args.peer_window_s;
+  options.gap_fill.rigid_weight_floor_m = args.weight_floor_mm / 1000.0;
   options.gap_fill.peer_all_markers = args.peers == "all";
   CheckOptions(options);
   const FillFileSummary s = FillMarkerFile(args.input, args.output, options);
@@ -120,6 +122,11 @@ void RegisterFill(CLI::App& app) {
                   "rigid: seconds on each side of a gap over which the rates of the marker's "
                   "position in the segment's frame are measured; 0: that position goes linearly "
                   "across the gap (Nexus)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rigid-weight-floor-mm", args->weight_floor_mm,
+                  "rigid: each marker of the segment weighs 1 / (s^2 + floor^2) in the fit, s the "
+                  "RMS change of its distance to the gapped marker; 0: equal weights")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--peer-window", args->peer_window_s,

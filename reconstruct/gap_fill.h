@@ -80,10 +80,10 @@ struct GapFillOptions {
   double rigid_rate_window_s = 0.2;
   // rigid: > 0, each body marker weighs 1 / (s^2 + floor^2) in the fit, s the RMS change of its
   // distance to the gapped marker over the selection window (the markers that move most rigidly
-  // with it count most), metres; 0: every marker weighs the same. Off by default: better on
-  // every real take of the bench (docs/gap_filling.md), but a synthetic check (one sliding body
-  // marker of four) came out worse weighted, which is not understood yet.
-  double rigid_weight_floor_m = 0.0;
+  // with it count most), metres; 0: every marker weighs the same. On by default: with the peer
+  // regression no cell of the bench is worse than with equal weights by more than 0.01 mm and
+  // most are better (docs/gap_filling.md).
+  double rigid_weight_floor_m = 0.001;
   // model: the offset to the model interpolated across the gap as the rigid fill's local position
   // (a cubic Hermite curve with rates over this window; 0: linear). The model positions must hold
   // the model without the marker over that window (ModelFillOptions::refit_window_s).

@@ -115,10 +115,10 @@ TEST(GapFillRigid, ASlideThatTurnsBackIsFollowedAlongItsRates) {
 
 // Issue 10's bar: 0.5 s gaps cut at random into the markers of the real walk's marker clusters
 // (OpenSim's Rajagopal walk, 100 Hz; four markers on a shell over the right shank and the left
-// thigh), the three others staying visible. The pelvis markers are not a cluster: skin moves their
-// ASIS-PSIS distances by up to 18 mm in this take, and the rigid fill of the pelvis markers is off
-// by about 9 mm RMS at 0.5 s (bench/gap_fill_bench.cpp, docs/gap_filling.md), which no rigid-body
-// method can undo.
+// thigh) and of its pelvis (five markers), the others staying visible. The pelvis markers are not
+// a cluster: skin moves their ASIS-PSIS distances by up to 18 mm in this take, and the rigid fill
+// of the body's frame alone is off by 5.6 mm RMS at 0.5 s; with the peer regression (the
+// defaults) the slide is followed (bench/gap_fill_bench.cpp, docs/gap_filling.md).
 bool Visible(const MarkerTrajectories& x, const std::vector<std::string>& segment, int first,
              int last) {
   for (const std::string& label : segment) {
@@ -164,7 +164,8 @@ TEST(GapFillRigid, RealWalkClustersWithinFiveMillimetresAtHalfASecond) {
   const MarkerTrajectories truth = ReadTrc(path);
   for (const std::vector<std::string>& cluster :
        {std::vector<std::string>{"R.SH1", "R.SH2", "R.SH3", "R.SH4"},
-        std::vector<std::string>{"L.TH1", "L.TH2", "L.TH3", "L.TH4"}}) {
+        std::vector<std::string>{"L.TH1", "L.TH2", "L.TH3", "L.TH4"},
+        std::vector<std::string>{"R.ASIS", "L.ASIS", "R.PSIS", "S2", "L.PSIS"}}) {
     const double rms_mm = ClusterRmsMm(truth, cluster);
     EXPECT_LT(rms_mm, 5.0) << cluster[0];
     RecordProperty(cluster[0] + "_rms_mm", std::to_string(rms_mm));
@@ -177,6 +178,52 @@ TEST(GapFillRigid, ViconHeadWithinFiveMillimetresAtHalfASecond) {
   const double rms_mm = ClusterRmsMm(ReadC3dTrajectories(path), {"LFHD", "RFHD", "LBHD", "RBHD"});
   EXPECT_LT(rms_mm, 5.0);
   RecordProperty("head_rms_mm", std::to_string(rms_mm));
+}
+
+}  // namespace
+}  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// The rigidity weights (GapFillOptions::rigid_weight_floor_m): a body of four markers (S1..S4)
+// of which S4 slides 5 mm back and forth over the segment, X rigid on it. Equal weights let S4's
+// slide tilt the fitted frame by a quarter of its share; weighted by the spread of their distance
+// to X, the three rigid markers hold the frame (S4's spread, about 1.2 mm RMS, weighs it
+// 1 / (1.2^2 + 1) of theirs), and X follows the segment within a fraction of the equal weights'
+// error. (A synthetic check of an earlier session reported the opposite, 0.93 against 0.19 mm;
+// it is not in the repository, and this re-creation, steady or back-and-forth slides, bodies of
+// three or four markers, with or without noise, came out better weighted every time.)
+Eigen::Vector3d OneSliding(int m, double t) {
+  const Eigen::Vector3d local[5] = {{0.05, 0.06, 0.02},
+                                    {0.1, 0.0, 0.0},
+                                    {0.0, 0.08, 0.0},
+                                    {0.0, 0.0, 0.12},
+                                    {-0.05, -0.04, 0.03}};
+  const double slide = m == 4 ? 0.005 * std::sin(2 * M_PI * 0.8 * t) : 0.0;
+  return Carried(local[m] + slide * Eigen::Vector3d::UnitX(), t);
+}
+
+double WeightedGapRms(double floor_m) {
+  const MarkerTrajectories truth =
+      MakeTrajectories({"X", "S1", "S2", "S3", "S4"}, 300, 100.0, OneSliding);
+  MarkerTrajectories x = truth;
+  CutGap(&x, 0, 100, 149);
+  GapFillOptions options;
+  options.steps = {{FillMethod::kRigid, 50}};
+  options.segments = {{"X", "S1", "S2", "S3", "S4"}};
+  options.rigid_weight_floor_m = floor_m;
+  options.peer_window_s = 0.0;  // the frame alone
+  EXPECT_EQ(FillGaps(&x, options).samples_filled, 50);
+  double sum = 0.0;
+  for (int f = 100; f < 150; ++f) sum += (x.At(f, 0) - truth.At(f, 0)).squaredNorm();
+  return std::sqrt(sum / 50);
+}
+
+TEST(GapFillRigid, ASlidingBodyMarkerWeighsLess) {
+  const double equal = WeightedGapRms(0.0), weighted = WeightedGapRms(0.001);
+  EXPECT_GT(equal, 2e-5);  // S4's slide shows in X's fill
+  EXPECT_LT(weighted, 0.3 * equal);
 }
 
 }  // namespace

@@ -9,8 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/io/marker_file.h"
 #include "reconstruct/gap_fill.h"
+#include "solve/calibrate_subject.h"
+#include "solve/cgm1_skeleton_toml.h"
 #include "tests/solve/model_fill_testing.h"
+#include "tests/testing.h"
 
 namespace hamilton {
 namespace {
@@ -110,6 +114,52 @@ TEST(ModelFill, LabelsTheSkeletonDoesNotKnowHaveNoModel) {
     EXPECT_FALSE(model.positions.Valid(f, 0));
     EXPECT_TRUE(model.positions.Valid(f, 1));
   }
+}
+
+// Issue 10's bar on a lab's trial: Plug-in Gait's subject calibrated from its static trial, 0.5 s
+// gaps cut into its four pelvis markers (a segment with three other markers; skin over the
+// pelvis, whose markers slide against each other), filled by the model with the peer regression
+// (GapFillOptions defaults), within 5 mm RMS. Two takes, four staggered gaps each, so that every
+// gap keeps the three other pelvis markers. The Plug-in Gait outputs of the file (joint centres,
+// computed by Nexus from the very markers a gap is cut into) are left out: only the skeleton's
+// markers are kept.
+TEST(ModelFill, PlugInGaitPelvisWithinFiveMillimetresAtHalfASecond) {
+  HAMILTON_REQUIRE_SHARED(static_trial, "c3d/btk-pig/PiG_Calibration-FlatFoot-Full.c3d");
+  HAMILTON_REQUIRE_SHARED(motion, "c3d/btk-pig/PiG_Motion-FlatFoot-Full.c3d");
+  const std::filesystem::path skeleton = testing::TempDir() / "skeleton.toml";
+  CalibrateSubject(static_trial, std::nullopt, skeleton);
+  const MarkerTrajectories all = ReadMarkerFile(motion).trajectories;
+  MarkerTrajectories truth;
+  truth.rate_hz = all.rate_hz;
+  for (const MarkerAttachment& marker : ReadCgm1SkeletonToml(skeleton).rigid.skeleton.markers)
+    if (LabelIndex(all, marker.name) >= 0) truth.labels.push_back(marker.name);
+  truth.Resize(all.num_frames);
+  for (int f = 0; f < all.num_frames; ++f)
+    for (int m = 0; m < truth.num_markers(); ++m)
+      if (const int c = LabelIndex(all, truth.labels[m]); all.Valid(f, c))
+        truth.Set(f, m, all.At(f, c), 0.0005f, 3);
+  const std::vector<std::string> pelvis = {"LASI", "RASI", "LPSI", "RPSI"};
+  double sum = 0.0;
+  int samples = 0;
+  for (int shift : {0, 30}) {
+    MarkerTrajectories x = truth;
+    for (size_t i = 0; i < pelvis.size(); ++i)
+      Cut(&x, LabelIndex(x, pelvis[i]), 10 + shift + 70 * static_cast<int>(i),
+          10 + shift + 70 * static_cast<int>(i) + 49);
+    const ModelPositions model = SolveModelPositions(skeleton, x);
+    GapFillOptions options;
+    options.steps = {{FillMethod::kModel, 50}};
+    options.segments = {pelvis};
+    EXPECT_EQ(FillGaps(&x, options, &model.positions).gaps_filled, 4) << shift;
+    for (size_t i = 0; i < pelvis.size(); ++i) {
+      const int m = LabelIndex(x, pelvis[i]);
+      for (int f = 10 + shift + 70 * static_cast<int>(i), k = 0; k < 50; ++f, ++k, ++samples)
+        sum += (x.At(f, m) - truth.At(f, m)).squaredNorm();
+    }
+  }
+  const double rms_mm = 1000.0 * std::sqrt(sum / samples);
+  EXPECT_LT(rms_mm, 5.0);
+  RecordProperty("pelvis_rms_mm", std::to_string(rms_mm));
 }
 
 }  // namespace
