@@ -22,12 +22,15 @@
 //    weighted: rigid_weight_floor_m); the gapped marker's
 //    position in that frame goes from its value before the gap to its value after it (linearly,
 //    as Vicon Nexus interpolates the local position, or along its rates at both ends:
-//    rigid_rate_window_s), carried into the world by each gap frame's body frame.
+//    rigid_rate_window_s), carried into the world by each gap frame's body frame. With the peer
+//    regression (peer_window_s) the local position is first predicted from the peers' local
+//    positions in each gap frame, and only the rest is interpolated so.
 //  - model: the gap follows where the solved skeleton puts the marker (the IK pose of each frame,
 //    solved without the gapped samples: solve/model_fill.h), plus the offset between the measured
 //    and the model position, going linearly from its value at the gap's first end to its value at
 //    the other (pattern fill with the model as the donor), so that the filled curve meets the
-//    measured samples at both ends. The model positions come from the caller (reconstruct does
+//    measured samples at both ends; with the peer regression, the offset is first predicted from
+//    the peers' offsets to their model positions. The model positions come from the caller (reconstruct does
 //    not solve): without them, or where the model does not hold the marker at a, b and every gap
 //    frame (a label the skeleton does not know, an unsolved frame), the step cannot fill the gap.
 //
