@@ -22,12 +22,15 @@
 //    weighted: rigid_weight_floor_m); the gapped marker's
 //    position in that frame goes from its value before the gap to its value after it (linearly,
 //    as Vicon Nexus interpolates the local position, or along its rates at both ends:
-//    rigid_rate_window_s), carried into the world by each gap frame's body frame.
+//    rigid_rate_window_s), carried into the world by each gap frame's body frame. With the peer
+//    regression (peer_window_s) the local position is first predicted from the peers' local
+//    positions in each gap frame, and only the rest is interpolated so.
 //  - model: the gap follows where the solved skeleton puts the marker (the IK pose of each frame,
 //    solved without the gapped samples: solve/model_fill.h), plus the offset between the measured
 //    and the model position, going linearly from its value at the gap's first end to its value at
 //    the other (pattern fill with the model as the donor), so that the filled curve meets the
-//    measured samples at both ends. The model positions come from the caller (reconstruct does
+//    measured samples at both ends; with the peer regression, the offset is first predicted from
+//    the peers' offsets to their model positions. The model positions come from the caller (reconstruct does
 //    not solve): without them, or where the model does not hold the marker at a, b and every gap
 //    frame (a label the skeleton does not know, an unsolved frame), the step cannot fill the gap.
 //
@@ -80,14 +83,30 @@ struct GapFillOptions {
   double rigid_rate_window_s = 0.2;
   // rigid: > 0, each body marker weighs 1 / (s^2 + floor^2) in the fit, s the RMS change of its
   // distance to the gapped marker over the selection window (the markers that move most rigidly
-  // with it count most), metres; 0: every marker weighs the same. Off by default: better on
-  // every real take of the bench (docs/gap_filling.md), but a synthetic check (one sliding body
-  // marker of four) came out worse weighted, which is not understood yet.
-  double rigid_weight_floor_m = 0.0;
+  // with it count most), metres; 0: every marker weighs the same. On by default: with the peer
+  // regression no cell of the bench is worse than with equal weights by more than 0.01 mm and
+  // most are better (docs/gap_filling.md).
+  double rigid_weight_floor_m = 0.001;
   // model: the offset to the model interpolated across the gap as the rigid fill's local position
   // (a cubic Hermite curve with rates over this window; 0: linear). The model positions must hold
   // the model without the marker over that window (ModelFillOptions::refit_window_s).
   double model_rate_window_s = 0.0;
+  // rigid and model: > 0, the marker's local position (in its body's frame; model: its offset to
+  // its model position) is predicted from its peers' (every marker seen throughout the gap, or
+  // the markers of its segments: peer_all_markers) by a ridge regression fitted over this long
+  // on each side of the gap (seconds), and only the offset between the marker and the
+  // prediction is interpolated across the gap: skin that slides over a segment with the posture
+  // slides as the rest of the body moves (a walk's pelvis at 0.5 s: 5.6 -> 2.6 mm; 1 s gaps no
+  // longer overshoot; docs/gap_filling.md). 0: off (the local position interpolated alone).
+  // Chosen on the bench's seed 10 among 0.5, 1 and 2 s.
+  double peer_window_s = 1.0;
+  // The regression's ridge penalty, a fraction of the peers' mean variance per coordinate; > 0.
+  // Chosen on the bench's seed 10 among 0.01, 0.1, 0.3 and 1 (1: no cell of a rigid head or
+  // dance materially worse than without peers).
+  double peer_ridge = 1.0;
+  // The peers: every marker seen at both ends and throughout the gap (true) or only the other
+  // markers of the gapped marker's segments (false; the body found without segments for rigid).
+  bool peer_all_markers = true;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
