@@ -47,13 +47,28 @@ class StaticSpotGrid {
 
  private:
   struct Cell {
-    int frames = 0;  // frames with a blob in the cell
+    int64_t x = 0, y = 0;  // cell coordinates
+    int frames = 0;        // frames with a blob in the cell
     int last_frame = -1;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int blobs = 0;
   };
+  // Index into cells_ of cell (x, y), or -1 when it holds no blob.
+  int Find(int64_t x, int64_t y) const;
+  // The cell (x, y), made when new.
+  Cell& At(int64_t x, int64_t y);
+  // Widens the dense index to cover cells [x_min, x_max] x [y_min, y_max] as far as
+  // kMaxDenseCells allows (cells outside it go to overflow_).
+  void Cover(int64_t x_min, int64_t x_max, int64_t y_min, int64_t y_max);
+
   ReflectionMaskOptions options_;
-  std::unordered_map<int64_t, Cell> cells_;
+  std::vector<Cell> cells_;  // in the order first seen
+  // A dense index over a box of cells (the blobs' extent: the image), -1 where no cell; cells
+  // outside the box (stray pixels far off the image) in the overflow map.
+  int64_t x0_ = 0, y0_ = 0;
+  int64_t cols_ = 0, rows_ = 0;
+  std::vector<int32_t> index_;
+  std::unordered_map<int64_t, int32_t> overflow_;
 };
 
 }  // namespace hamilton

@@ -89,5 +89,27 @@ TEST(ReflectionMask, ASpotSpreadOverItsBlockCountsEveryCell) {
   }
 }
 
+// Blobs far off the image (stray values: beyond the dense index, in its overflow) change nothing
+// of the spots on it, and a static spot far off is found as well as one on the image.
+TEST(ReflectionMask, StrayBlobsFarOffTheImage) {
+  CameraCentroids take;
+  for (int f = 0; f < 200; ++f) {
+    std::vector<Centroid>& frame = take.frames.emplace_back();
+    frame.push_back({Eigen::Vector2d(5.0 * f, 2.0 * f + 10.0), 2.0});
+    frame.push_back({Eigen::Vector2d(400.3 + 0.01 * (f % 5), 300.8), 2.5});
+  }
+  const ReflectionMask clean = FindStaticReflections(take, {});
+  ASSERT_EQ(clean.centers.size(), 1u);
+  for (int f = 0; f < 200; ++f) {
+    take.frames[f].push_back({Eigen::Vector2d(1e7 + 9.0 * f, -3e5), 2.0});  // moving, far off
+    take.frames[f].push_back({Eigen::Vector2d(-2e6, 4e6 + 0.01 * (f % 3)), 2.0});  // static
+  }
+  const ReflectionMask stray = FindStaticReflections(take, {});
+  ASSERT_EQ(stray.centers.size(), 2u);
+  const bool far_first = stray.centers[0].x() < 0.0;  // the centres come in order of their cells
+  EXPECT_EQ(stray.centers[far_first ? 1 : 0], clean.centers[0]);
+  EXPECT_LT((stray.centers[far_first ? 0 : 1] - Eigen::Vector2d(-2e6, 4e6 + 0.01)).norm(), 0.01);
+}
+
 }  // namespace
 }  // namespace hamilton
