@@ -226,10 +226,10 @@ RestTimes TimeRest(const Rig& rig, const std::vector<CameraCentroids>& centroids
                    const MarkerTrajectories& labelled, double rate_hz,
                    const ReconstructOptions& options, int repeats) {
   RestTimes times;
-  std::vector<CameraCentroids> masked;
+  std::vector<CameraCentroids> masked;  // as Reconstruct masks: a copy only where a spot is
   times.reflections = MedianSeconds(repeats, [&] {
-    masked = ApplyReflectionMasks(
-        centroids, FindCaptureReflections(rig, centroids, options.reflections), nullptr);
+    MaskedCentroids(centroids, FindCaptureReflections(rig, centroids, options.reflections), &masked,
+                    nullptr);
   });
   BumpCheckOptions bump_check = options.bump_check;
   bump_check.num_threads = 1;

@@ -1,5 +1,7 @@
 #include "reconstruct/capture_reflections.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "reconstruct/triangulation.h"
 
@@ -93,6 +95,24 @@ std::vector<CameraCentroids> ApplyReflectionMasks(const std::vector<CameraCentro
     summary->camera_masked_centroids = std::move(camera_masked);
   }
   return kept;
+}
+
+const std::vector<CameraCentroids>& MaskedCentroids(const std::vector<CameraCentroids>& centroids,
+                                                    const std::vector<ReflectionMask>& masks,
+                                                    std::vector<CameraCentroids>* storage,
+                                                    CaptureReflectionSummary* summary) {
+  CheckArgument(masks.size() == centroids.size(), "MaskedCentroids: one mask per camera is needed");
+  const bool any = std::any_of(masks.begin(), masks.end(),
+                               [](const ReflectionMask& m) { return !m.centers.empty(); });
+  if (any) {
+    *storage = ApplyReflectionMasks(centroids, masks, summary);
+    return *storage;
+  }
+  if (summary) {
+    summary->masked_centroids = 0;
+    summary->camera_masked_centroids.assign(centroids.size(), 0);
+  }
+  return centroids;
 }
 
 }  // namespace hamilton

@@ -55,4 +55,12 @@ std::vector<CameraCentroids> ApplyReflectionMasks(const std::vector<CameraCentro
                                                   const std::vector<ReflectionMask>& masks,
                                                   CaptureReflectionSummary* summary = nullptr);
 
+// The same without a copy where there is nothing to mask: `centroids` itself when no mask holds a
+// spot, else ApplyReflectionMasks' result, kept in *storage. The summary's counts as
+// ApplyReflectionMasks gives them.
+const std::vector<CameraCentroids>& MaskedCentroids(const std::vector<CameraCentroids>& centroids,
+                                                    const std::vector<ReflectionMask>& masks,
+                                                    std::vector<CameraCentroids>* storage,
+                                                    CaptureReflectionSummary* summary = nullptr);
+
 }  // namespace hamilton

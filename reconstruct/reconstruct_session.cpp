@@ -277,8 +277,9 @@ MarkerTrajectories Reconstruct(const Rig& rig, const std::vector<CameraCentroids
 
   const std::vector<ReflectionMask> masks =
       FindCaptureReflections(rig, centroids, options.reflections, &s.reflections);
-  const std::vector<CameraCentroids> masked =
-      ApplyReflectionMasks(centroids, masks, &s.reflections);
+  std::vector<CameraCentroids> masked_copy;  // only when a mask holds a spot
+  const std::vector<CameraCentroids>& masked =
+      MaskedCentroids(centroids, masks, &masked_copy, &s.reflections);
   std::vector<std::vector<FramePoint>> frames(num_frames);
   std::vector<int> ghosts_per_frame(num_frames, 0);
   s.predicted_matching =

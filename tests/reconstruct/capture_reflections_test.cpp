@@ -62,6 +62,29 @@ TEST(CaptureReflections, ReflectionsAreMaskedAndAStillMarkerIsKept) {
     for (const std::vector<Centroid>& frame : camera.frames) EXPECT_EQ(frame.size(), 2u);
 }
 
+// MaskedCentroids copies only when a mask holds a spot: else the centroids themselves, with the
+// counts ApplyReflectionMasks gives.
+TEST(CaptureReflections, MaskedCentroidsCopiesOnlyWhatIsMasked) {
+  const Take take = MakeTake();
+  const std::vector<ReflectionMask> masks = FindCaptureReflections(take.rig, take.centroids, {});
+  std::vector<CameraCentroids> storage;
+  CaptureReflectionSummary summary;
+  const std::vector<CameraCentroids>& kept =
+      MaskedCentroids(take.centroids, masks, &storage, &summary);
+  EXPECT_EQ(&kept, &storage);
+  EXPECT_EQ(summary.masked_centroids, take.reflection_centroids);
+  const std::vector<ReflectionMask> none(take.rig.cameras.size());
+  CaptureReflectionSummary nothing;
+  const std::vector<CameraCentroids>& same =
+      MaskedCentroids(take.centroids, none, &storage, &nothing);
+  EXPECT_EQ(&same, &take.centroids);
+  EXPECT_EQ(nothing.masked_centroids, 0);
+  EXPECT_EQ(nothing.camera_masked_centroids, std::vector<long>(take.rig.cameras.size(), 0));
+  CaptureReflectionSummary applied;
+  ApplyReflectionMasks(take.centroids, none, &applied);
+  EXPECT_EQ(applied.camera_masked_centroids, nothing.camera_masked_centroids);
+}
+
 TEST(CaptureReflections, DisabledMasksNothingAndOptionsAreChecked) {
   const Take take = MakeTake();
   CaptureReflectionOptions options;
