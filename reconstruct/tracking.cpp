@@ -40,21 +40,53 @@ struct Pair {
   double ratio = 0.0;  // distance / gate
 };
 
-// Frames of at most this many (points x queries) are searched exhaustively: for a body's markers
-// that is several times faster than building a k-d tree per frame, with the same result.
+// Frames of at most this many (points x queries) are searched by the x-sorted scan below, larger
+// ones with a k-d tree (which breaks ties of equal distances its own way).
 constexpr size_t kExhaustiveSearchMax = 8192;
 
-// The k nearest points of `frame` to `query`, nearest first (equal distances: lower index
-// first), by exhaustive search; into (*indices, *squared_distances), resized to k.
-void NearestExhaustive(const std::vector<FramePoint>& frame, const Eigen::Vector3d& query, int k,
-                       std::vector<int>* indices, std::vector<double>* squared_distances) {
+// The points a prediction may take lie within its gate: only they are looked at, found in a
+// window of the points sorted by x. Candidates are kept within the gate widened by this factor,
+// so that rounding never drops one that the gate test (distance / gate <= 1) would accept.
+constexpr double kGateSlack = 1.0 + 1e-6;
+
+// The frame's points in order of x (non-finite x left out: they are never the nearest).
+void SortByX(const std::vector<FramePoint>& frame, std::vector<int>* order,
+             std::vector<double>* xs) {
+  order->clear();
+  for (int i = 0; i < static_cast<int>(frame.size()); ++i)
+    if (std::isfinite(frame[i].position.x())) order->push_back(i);
+  std::sort(order->begin(), order->end(), [&](int a, int b) {
+    const double xa = frame[a].position.x(), xb = frame[b].position.x();
+    return xa < xb || (xa == xb && a < b);
+  });
+  xs->resize(order->size());
+  for (size_t j = 0; j < order->size(); ++j) (*xs)[j] = frame[(*order)[j]].position.x();
+}
+
+// The k nearest points of `frame` to `query` within `radius` of it, nearest first (equal
+// distances: lower index first), from the window of the x-sorted points (order, xs) within
+// `radius` of the query's x; into (*indices, *squared_distances), resized to k, -1 / infinity in
+// the slots beyond the points found. Within the radius these are the exhaustive search's k nearest
+// (a point nearer than one within the radius lies within it too).
+void NearestWithin(const std::vector<FramePoint>& frame, const std::vector<int>& order,
+                   const std::vector<double>& xs, const Eigen::Vector3d& query, double radius,
+                   int k, std::vector<int>* indices, std::vector<double>* squared_distances) {
   indices->assign(k, -1);
   squared_distances->assign(k, std::numeric_limits<double>::infinity());
-  for (int i = 0; i < static_cast<int>(frame.size()); ++i) {
+  const double max_d2 = radius * radius;
+  const auto first = std::lower_bound(xs.begin(), xs.end(), query.x() - radius);
+  for (size_t j = first - xs.begin(); j < xs.size() && xs[j] <= query.x() + radius; ++j) {
+    const int i = order[j];
     const double d2 = (frame[i].position - query).squaredNorm();
-    if (!(d2 < squared_distances->back())) continue;
+    if (!(d2 <= max_d2)) continue;
+    // Before slot s when nearer, or as near with a lower index (the exhaustive scan's order);
+    // empty slots hold infinity.
+    const auto before = [&](int s) {
+      return d2 < (*squared_distances)[s] || (d2 == (*squared_distances)[s] && i < (*indices)[s]);
+    };
+    if (!before(k - 1)) continue;
     int slot = k - 1;  // insertion into the sorted k best
-    while (slot > 0 && d2 < (*squared_distances)[slot - 1]) {
+    while (slot > 0 && before(slot - 1)) {
       (*squared_distances)[slot] = (*squared_distances)[slot - 1];
       (*indices)[slot] = (*indices)[slot - 1];
       --slot;
@@ -64,17 +96,25 @@ void NearestExhaustive(const std::vector<FramePoint>& frame, const Eigen::Vector
   }
 }
 
-// Nearest points of `frame` to `queries`, k per query: exhaustive for small frames, else a FLANN
-// k-d tree with exact search.
+// Scratch of NearestPoints, kept from frame to frame.
+struct NearestScratch {
+  std::vector<int> order;
+  std::vector<double> xs;
+};
+
+// Nearest points of `frame` to `queries` within each query's gate, k per query: an x-sorted scan
+// for small frames, else a FLANN k-d tree with exact search (all k nearest, the caller gates).
 void NearestPoints(const std::vector<FramePoint>& frame,
-                   const std::vector<Eigen::Vector3d>& queries, int k,
-                   std::vector<std::vector<int>>* indices,
+                   const std::vector<Eigen::Vector3d>& queries, const std::vector<double>& gates,
+                   int k, NearestScratch* scratch, std::vector<std::vector<int>>* indices,
                    std::vector<std::vector<double>>* squared_distances) {
   if (frame.size() * queries.size() <= kExhaustiveSearchMax) {
     indices->resize(queries.size());
     squared_distances->resize(queries.size());
+    SortByX(frame, &scratch->order, &scratch->xs);
     for (size_t q = 0; q < queries.size(); ++q)
-      NearestExhaustive(frame, queries[q], k, &(*indices)[q], &(*squared_distances)[q]);
+      NearestWithin(frame, scratch->order, scratch->xs, queries[q], kGateSlack * gates[q], k,
+                    &(*indices)[q], &(*squared_distances)[q]);
     return;
   }
   std::vector<double> data(frame.size() * 3);
@@ -103,6 +143,7 @@ std::vector<Track> TrackPoints(const std::vector<std::vector<FramePoint>>& frame
   std::vector<ActiveTrack> active;
   std::vector<std::vector<int>> indices;  // nearest points of each prediction, reused
   std::vector<std::vector<double>> d2;
+  NearestScratch scratch;
   for (int f = 0; f < static_cast<int>(frames.size()); ++f) {
     const std::vector<FramePoint>& points = frames[f];
     // Tracks that coasted too long end.
@@ -124,8 +165,8 @@ std::vector<Track> TrackPoints(const std::vector<std::vector<FramePoint>>& frame
           gates.push_back(options.min_gate_m + options.max_speed_mps * elapsed);
         }
       }
-      NearestPoints(points, predictions, std::min<int>(4, static_cast<int>(points.size())),
-                    &indices, &d2);
+      NearestPoints(points, predictions, gates, std::min<int>(4, static_cast<int>(points.size())),
+                    &scratch, &indices, &d2);
       // Established tracks (with a velocity) choose first, then newborn ones.
       for (int pass = 0; pass < 2; ++pass) {
         std::vector<Pair> pairs;

@@ -114,6 +114,32 @@ TEST(Tracking, EveryPointInOneTrack) {
     for (int n : frame) EXPECT_EQ(n, 1);
 }
 
+// The search looks only within each prediction's gate: a point exactly at the gate of a newborn
+// track (min_gate_m + max_speed_mps / rate) joins it, one a hair beyond starts a track of its own;
+// of two points as near, the lower index is taken.
+TEST(Tracking, GateBoundaryAndTiesAsTheExhaustiveSearch) {
+  const TrackingOptions options;
+  const double gate = options.min_gate_m + options.max_speed_mps * (1.0 / 240.0);
+  for (const double x : {gate, gate * (1.0 + 1e-9)}) {
+    std::vector<std::vector<FramePoint>> frames(2);
+    frames[0].resize(1);
+    frames[0][0].position = Eigen::Vector3d(0.3, -0.2, 1.0);
+    frames[1].resize(1);
+    frames[1][0].position = frames[0][0].position + Eigen::Vector3d(x, 0.0, 0.0);
+    const std::vector<Track> tracks = TrackPoints(frames, 240.0, options);
+    EXPECT_EQ(tracks.size(), x == gate ? 1u : 2u) << x;
+  }
+  std::vector<std::vector<FramePoint>> frames(2);
+  frames[0].resize(1);
+  frames[1].resize(3);
+  frames[1][0].position = Eigen::Vector3d(0.5, 0.0, 0.0);  // far: a track of its own
+  frames[1][1].position = Eigen::Vector3d(0.0, 0.01, 0.0);
+  frames[1][2].position = Eigen::Vector3d(0.0, -0.01, 0.0);  // as near as point 1
+  const std::vector<Track> tracks = TrackPoints(frames, 240.0, options);
+  ASSERT_EQ(tracks.size(), 3u);
+  EXPECT_EQ(tracks[0].PointAt(1), 1);
+}
+
 TEST(Tracking, OptionsAreChecked) {
   TrackingOptions options;
   EXPECT_EQ(options.Check(), "");
