@@ -23,6 +23,8 @@ class LabelFit {
   explicit LabelFit(const Skeleton& skeleton);
 
   int num_labels() const { return static_cast<int>(mates_.size()); }
+  // The other markers of label's segment with their rest distances (metres).
+  const std::vector<std::pair<int, double>>& Mates(int label) const { return mates_[label]; }
 
   // RMS mismatch (metres) of point `p` as label `label` in frame `frame` of `trajectories`:
   // over the label's segment mates valid in that frame, other than columns skip_a and skip_b

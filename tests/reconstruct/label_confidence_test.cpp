@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -105,31 +106,37 @@ double DefinedConfidence(const Skeleton& skeleton, const MarkerTrajectories& t, 
   return std::clamp(1.0 - own / best, 0.0, 1.0);
 }
 
-TEST(LabelConfidence, EqualsTheDefinitionOverEveryLabel) {
-  const testing::LabelledWalk walk = testing::MakeLabelledWalk(100, kNoiseM, 6);
+// LabelConfidences on a walk of `frames` frames with labels a and b exchanged in [swap_first,
+// swap_last] and the samples `missing(frame, marker)` dropped, over three stretches per marker
+// split at the swap: every measured record equals DefinedConfidence to the bit. Returns how many
+// records are below 0.5.
+int CheckAgainstDefinition(int frames, int seed, int swap_first, int swap_last,
+                           const std::function<bool(int, int)>& missing) {
+  const testing::LabelledWalk walk = testing::MakeLabelledWalk(frames, kNoiseM, seed);
   const Skeleton& skeleton = walk.humanoid.skeleton;
   MarkerTrajectories t = walk.truth;
-  // A swap in the middle (confidences near 0 there), and gaps: every 7th sample of every
-  // marker missing, shifted by marker.
-  ExchangeColumns(walk.label_a, walk.label_b, 40, 69, &t);
+  ExchangeColumns(walk.label_a, walk.label_b, swap_first, swap_last, &t);
   for (int f = 0; f < t.num_frames; ++f)
     for (int m = 0; m < t.num_markers(); ++m)
-      if ((f + m) % 7 == 0) t.residuals[t.Index(f, m)] = -1.0f;
+      if (missing(f, m)) t.residuals[t.Index(f, m)] = -1.0f;
   std::vector<LabelStretch> stretches;
   for (int m = 0; m < t.num_markers(); ++m) {
-    stretches.push_back({m, 1, 39, false});
-    stretches.push_back({m, 40, 69, false});
-    stretches.push_back({m, 70, 98, false});
+    stretches.push_back({m, 1, swap_first - 1, false});
+    stretches.push_back({m, swap_first, swap_last, false});
+    stretches.push_back({m, swap_last + 1, frames - 2, false});
   }
   const std::vector<LabelRecord> records = LabelConfidences(skeleton, t, stretches);
-  ASSERT_EQ(records.size(), stretches.size());
+  EXPECT_EQ(records.size(), stretches.size());
   int checked = 0, uncertain = 0;
   for (const LabelStretch& s : stretches) {
     int first = s.first_frame, last = s.last_frame;  // trimmed to valid samples, as the records
     while (!t.Valid(first, s.label)) ++first;
     while (!t.Valid(last, s.label)) --last;
     const LabelRecord* record = Find(records, skeleton.markers[s.label].name, first);
-    ASSERT_NE(record, nullptr);
+    if (record == nullptr) {
+      ADD_FAILURE() << skeleton.markers[s.label].name << " from frame " << first;
+      continue;
+    }
     if (record->HasFlag(kUnverifiedFlag)) continue;
     EXPECT_EQ(record->confidence, DefinedConfidence(skeleton, t, s.label, first, last))
         << skeleton.markers[s.label].name << " from frame " << first;
@@ -137,7 +144,23 @@ TEST(LabelConfidence, EqualsTheDefinitionOverEveryLabel) {
     uncertain += record->confidence < 0.5;
   }
   EXPECT_GT(checked, static_cast<int>(stretches.size()) / 2);
+  return uncertain;
+}
+
+// A swap in the middle (confidences near 0 there), and gaps: every 7th sample of every marker
+// missing, shifted by marker.
+TEST(LabelConfidence, EqualsTheDefinitionOverEveryLabel) {
+  const int uncertain =
+      CheckAgainstDefinition(100, 6, 40, 69, [](int f, int m) { return (f + m) % 7 == 0; });
   EXPECT_GE(uncertain, 2);  // the swapped stretches of a and b
+}
+
+// The same over long stretches (several 64-frame words of the frame bits, several coarse-bound
+// frames), with runs of 5 missing samples.
+TEST(LabelConfidence, EqualsTheDefinitionOverLongStretches) {
+  const int uncertain =
+      CheckAgainstDefinition(300, 7, 130, 199, [](int f, int m) { return (f / 5 + m) % 9 == 0; });
+  EXPECT_GE(uncertain, 2);
 }
 
 }  // namespace
