@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/fill_summary.h"
 #include "app/session_fill.h"
+#include "app/window_flags.h"
 #include "core/error.h"
 #include "core/io/frame_source.h"
 #include "core/io/text_io.h"
@@ -309,16 +310,7 @@ void RegisterReconstruct(CLI::App& app) {
   cmd->add_flag("--bump-intrinsics", args->bump_intrinsics,
                 "re-solve a moved camera's intrinsics too (fx, fy, cx, cy; k1, k2 when the data\n"
                 "determine them), written to results/rig_changes.toml (docs/bumped_cameras.md)");
-  cmd->add_option("--window", args->window.window_s,
-                  "takes longer than this (seconds) are reconstructed window by window in bounded\n"
-                  "memory, with skeleton.toml's marker set (docs/streaming.md)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--overlap", args->window.overlap_s,
-                  "seconds read before and after each window (tracking and labelling look past\n"
-                  "its boundaries)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  AddWindowFlags(cmd, &args->window);
   cmd->callback([args] { Run(*args); });
 }
 

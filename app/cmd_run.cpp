@@ -18,6 +18,7 @@
 #include "app/session_fill.h"
 #include "app/session_relabel.h"
 #include "app/session_subject.h"
+#include "app/window_flags.h"
 #include "calib/calibrate_rig.h"
 #include "calib/session_corners.h"
 #include "core/error.h"
@@ -339,15 +340,7 @@ void RegisterRun(CLI::App& app) {
   cmd->add_flag("--bump-intrinsics", args->bump_intrinsics,
                 "re-solve a moved camera's intrinsics too, as hamilton reconstruct\n"
                 "--bump-intrinsics (docs/bumped_cameras.md)");
-  cmd->add_option("--window", args->window.window_s,
-                  "takes longer than this (seconds) are reconstructed window by window in bounded\n"
-                  "memory, as hamilton reconstruct --window (docs/streaming.md)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--overlap", args->window.overlap_s,
-                  "seconds read on each side of a window (hamilton reconstruct --overlap)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  AddWindowFlags(cmd, &args->window);
   cmd->callback([args] { Run(*args); });
 }
 
