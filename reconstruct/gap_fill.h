@@ -30,9 +30,10 @@
 //    and the model position, going linearly from its value at the gap's first end to its value at
 //    the other (pattern fill with the model as the donor), so that the filled curve meets the
 //    measured samples at both ends; with the peer regression, the offset is first predicted from
-//    the peers' offsets to their model positions. The model positions come from the caller (reconstruct does
-//    not solve): without them, or where the model does not hold the marker at a, b and every gap
-//    frame (a label the skeleton does not know, an unsolved frame), the step cannot fill the gap.
+//    the peers' offsets to their model positions. The model positions come from the caller
+//    (reconstruct does not solve): without them, or where the model does not hold the marker at a,
+//    b and every gap frame (a label the skeleton does not know, an unsolved frame), the step cannot
+//    fill the gap.
 //
 // Steps are tried in order for every gap: the first whose max_gap_frames admits the gap and that
 // can fill it does; no gap longer than every step's maximum is ever touched. Fills read the
