@@ -174,7 +174,7 @@ std::vector<std::vector<FramePoint>> MatchTake(const Rig& rig, const std::vector
         frames[f] = matcher.Next(rig, geometry, views[f], &ghosts);
       } else {
         frames[f] = FindCorrespondences(rig, geometry, views[f], options.correspondence);
-        DropGhostPoints(rig, options.ghosts, &frames[f]);
+        DropGhostPoints(rig, geometry, options.ghosts, &frames[f]);
       }
     }
     summary->Add(matcher.summary());

@@ -43,13 +43,7 @@ struct ResectionSummary {
   bool solved = false;  // enough points and Ceres reported a usable solution
   int points = 0;
   bool center_moved = false;  // the 6-DoF solution was taken
-  double rms_px = 0.0;  // Runs Ceres on a re-solve's problem as every re-solve does (dense QR, at
-                        // most max_iterations,
-  // silent, one thread); Ceres' final cost (half the sum of the robustified squared residuals) when
-  // it reports a usable solution, else nullopt.
-  std::optional<double> SolveResectionProblem(ceres::Problem* problem, int max_iterations);
-
-  // RMS reprojection error over the points after the solve
+  double rms_px = 0.0;        // RMS reprojection error over the points after the solve
 };
 
 // The pose of `camera` (its intrinsics; its cam_from_world is the starting point) that best

@@ -38,14 +38,12 @@ std::string GapFillOptions::Check() const {
   if (context_frames < 1) return "gap_fill.context_frames must be at least 1";
   if (selection_frames < 2) return "gap_fill.selection_frames must be at least 2";
   if (!(rigid_auto_spread_m > 0.0)) return "gap_fill.rigid_auto_spread_m must be positive";
-  for (const auto& [window, name] : {std::pair{rigid_rate_window_s, "rigid_rate_window_s"},
-                                     std::pair{model_rate_window_s, "model_rate_window_s"}})
-    if (!(window >= 0.0) || !std::isfinite(window))
+  for (const auto& [value, name] : {std::pair{rigid_rate_window_s, "rigid_rate_window_s"},
+                                    std::pair{model_rate_window_s, "model_rate_window_s"},
+                                    std::pair{rigid_weight_floor_m, "rigid_weight_floor_m"},
+                                    std::pair{peer_window_s, "peer_window_s"}})
+    if (!(value >= 0.0) || !std::isfinite(value))
       return std::string("gap_fill.") + name + " must be finite and not negative";
-  if (!(rigid_weight_floor_m >= 0.0) || !std::isfinite(rigid_weight_floor_m))
-    return "gap_fill.rigid_weight_floor_m must be finite and not negative";
-  if (!(peer_window_s >= 0.0) || !std::isfinite(peer_window_s))
-    return "gap_fill.peer_window_s must be finite and not negative";
   if (!(peer_ridge > 0.0) || !std::isfinite(peer_ridge))
     return "gap_fill.peer_ridge must be positive and finite";
   for (const std::vector<std::string>& segment : segments)

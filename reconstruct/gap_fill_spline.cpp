@@ -41,6 +41,15 @@ EndDerivatives Derivatives(const MarkerTrajectories& x, int m, int end, int side
   return d;
 }
 
+// The cubic Hermite curve from pa (rate va) at s = 0 to pb (rate vb) at s = 1, the rates per
+// unit of s.
+Eigen::Vector3d CubicHermite(const Eigen::Vector3d& pa, const Eigen::Vector3d& va,
+                             const Eigen::Vector3d& pb, const Eigen::Vector3d& vb, double s) {
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * pa + (s3 - 2 * s2 + s) * va + (-2 * s3 + 3 * s2) * pb +
+         (s3 - s2) * vb;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> FillHermite(const MarkerTrajectories& x, int m, int a, int b,
@@ -61,8 +70,7 @@ std::vector<Eigen::Vector3d> FillHermite(const MarkerTrajectories& x, int m, int
                     (0.5 * s3 - s4 + 0.5 * s5) * ab + (-4 * s3 + 7 * s4 - 3 * s5) * vb +
                     (10 * s3 - 15 * s4 + 6 * s5) * pb);
     } else {
-      out.push_back((2 * s3 - 3 * s2 + 1) * pa + (s3 - 2 * s2 + s) * va + (-2 * s3 + 3 * s2) * pb +
-                    (s3 - s2) * vb);
+      out.push_back(CubicHermite(pa, va, pb, vb, s));
     }
   }
   return out;
@@ -118,9 +126,7 @@ std::vector<Eigen::Vector3d> Interpolate(const MarkerTrajectories& x, int m, int
   }
   std::vector<Eigen::Vector3d> out;
   for (int g = a + 1; g < b; ++g) {
-    const double s = (g - a) / span, s2 = s * s, s3 = s2 * s;
-    out.push_back((2 * s3 - 3 * s2 + 1) * pa + (s3 - 2 * s2 + s) * va + (-2 * s3 + 3 * s2) * pb +
-                  (s3 - s2) * vb);
+    out.push_back(CubicHermite(pa, va, pb, vb, (g - a) / span));
   }
   return out;
 }

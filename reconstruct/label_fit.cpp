@@ -27,11 +27,4 @@ std::optional<double> LabelFit::Mismatch(const MarkerTrajectories& trajectories,
   return std::sqrt(sum / count);
 }
 
-bool LabelFit::Measured(const MarkerTrajectories& trajectories, int frame, int label, int skip_a,
-                        int skip_b) const {
-  for (const auto& [mate, distance] : mates_[label])
-    if (mate != skip_a && mate != skip_b && trajectories.Valid(frame, mate)) return true;
-  return false;
-}
-
 }  // namespace hamilton

@@ -31,10 +31,6 @@ class LabelFit {
   // (-1: none). nullopt when no mate is valid.
   std::optional<double> Mismatch(const MarkerTrajectories& trajectories, int frame, int label,
                                  const Eigen::Vector3d& p, int skip_a = -1, int skip_b = -1) const;
-  // Whether Mismatch(trajectories, frame, label, any point, skip_a, skip_b) has a value (a mate
-  // valid in that frame), without computing it.
-  bool Measured(const MarkerTrajectories& trajectories, int frame, int label, int skip_a = -1,
-                int skip_b = -1) const;
 
  private:
   // mates_[label]: the other markers of its segment with their rest distances (metres).

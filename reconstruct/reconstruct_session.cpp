@@ -63,7 +63,8 @@ PredictedMatchingSummary FindStretchPoints(const std::vector<RigEpoch>& epochs,
       (*frames)[f] = matcher.Next(epoch.rig, epoch.geometry, views, &(*ghosts_per_frame)[f]);
     } else {
       (*frames)[f] = full_matcher.Find(epoch.rig, epoch.geometry, views, options.correspondence);
-      (*ghosts_per_frame)[f] = DropGhostPoints(epoch.rig, options.ghosts, &(*frames)[f]);
+      (*ghosts_per_frame)[f] =
+          DropGhostPoints(epoch.rig, epoch.geometry, options.ghosts, &(*frames)[f]);
     }
     on_frame();
   }

@@ -156,7 +156,7 @@ Cgm1Kinematics Cgm1IkStream::Kinematics(const std::vector<SkeletonPose>& poses,
 Cgm1Kinematics Cgm1IkStream::Solve(const MarkerTrajectories& chunk) {
   std::vector<SkeletonPose> poses;
   std::vector<IkFrameSummary> frames;
-  solver_.Solve(Bare(chunk), &poses, &frames);
+  solver_.Solve(chunk, &poses, &frames);  // the labels were matched when solver_ was made
   return Kinematics(poses, frames);
 }
 
