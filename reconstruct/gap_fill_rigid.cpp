@@ -77,11 +77,13 @@ std::vector<int> Peers(const MarkerTrajectories& x, int m, int a, int b,
 }
 
 // Marker m (column 0) and its peers (columns 1..) in the body frame, at every frame within
-// `reach` of a and b and throughout the gap where the body is seen (m only where it is measured).
-// False when the body frame at a or b is degenerate.
+// `reach` of a and b and throughout the gap where the body is seen (m only where it is measured);
+// gap_frames[g - a - 1]: the body frame at gap frame g, for the fill. False when the body frame
+// at a, b or a gap frame is degenerate.
 bool LocalPositions(const MarkerTrajectories& x, int m, int a, int b,
                     const std::vector<int>& markers, const std::vector<int>& peers,
-                    const RigidFitOptions& fit, int reach, MarkerTrajectories* local) {
+                    const RigidFitOptions& fit, int reach, MarkerTrajectories* local,
+                    std::vector<Rigid3d>* gap_frames) {
   reach = std::max(reach, 1);
   local->labels = {x.labels[m]};
   for (int c : peers) local->labels.push_back(x.labels[c]);
@@ -90,9 +92,10 @@ bool LocalPositions(const MarkerTrajectories& x, int m, int a, int b,
   for (int f = std::max(0, a - reach + 1); f <= std::min(x.num_frames - 1, b + reach - 1); ++f) {
     const std::optional<Rigid3d> frame = BodyFrame(x, markers, fit, a, f);
     if (!frame) {
-      if (f == a || f == b) return false;
+      if (f >= a && f <= b) return false;
       continue;
     }
+    if (f > a && f < b) gap_frames->push_back(*frame);
     const Rigid3d inverse = frame->Inverse();
     if (x.Valid(f, m)) local->Set(f, 0, inverse * x.At(f, m), 0.0f);
     for (size_t i = 0; i < peers.size(); ++i)
@@ -113,17 +116,14 @@ std::vector<Eigen::Vector3d> FillRigid(const MarkerTrajectories& x, int m, int a
   const std::vector<int> peers =
       rigid.peers.window > 1 ? Peers(x, m, a, b, markers, rigid) : std::vector<int>{};
   MarkerTrajectories local;
+  std::vector<Rigid3d> gap_frames;
   if (!LocalPositions(x, m, a, b, markers, peers, fit,
-                      std::max(rigid.rate_frames, rigid.peers.window), &local))
+                      std::max(rigid.rate_frames, rigid.peers.window), &local, &gap_frames))
     return {};
   const std::vector<Eigen::Vector3d> inside =
       InterpolateWithPeers(local, a, b, rigid.rate_frames, rigid.peers);
   std::vector<Eigen::Vector3d> out;
-  for (int g = a + 1; g < b; ++g) {
-    const std::optional<Rigid3d> frame = BodyFrame(x, markers, fit, a, g);
-    if (!frame) return {};
-    out.push_back(*frame * inside[g - a - 1]);
-  }
+  for (int g = a + 1; g < b; ++g) out.push_back(gap_frames[g - a - 1] * inside[g - a - 1]);
   return out;
 }
 
