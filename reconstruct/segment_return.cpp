@@ -118,6 +118,17 @@ bool FreeFor(const MarkerTrajectories& markers, int c, const MarkerTrajectories&
   return true;
 }
 
+// free[i][k]: FreeFor the segment's marker i and candidate seen[k], once for every enumeration.
+std::vector<std::vector<char>> FreeTable(const SegmentModel& s, const std::vector<int>& seen,
+                                         const MarkerTrajectories& markers,
+                                         const MarkerTrajectories& unlabelled) {
+  std::vector<std::vector<char>> free(s.columns.size(), std::vector<char>(seen.size(), 0));
+  for (size_t i = 0; i < s.columns.size(); ++i)
+    for (size_t k = 0; k < seen.size(); ++k)
+      free[i][k] = FreeFor(markers, s.columns[i], unlabelled, seen[k]) ? 1 : 0;
+  return free;
+}
+
 // The RMS of the assignment's points about the joint after the rotation fit, or kInf when the
 // rotation is undetermined or turns too far from the expected one (held.rotation).
 double FitAssignment(const SegmentModel& s, const Rigid3d& held,
@@ -173,7 +184,7 @@ std::optional<Eigen::Quaterniond> ExpectedRotation(const SegmentModel& s, const 
 std::pair<Assignment, double> BestAssignment(const SegmentModel& s, int f, int count,
                                              const Eigen::Quaterniond& expected,
                                              const std::vector<int>& seen,
-                                             const MarkerTrajectories& markers,
+                                             const std::vector<std::vector<char>>& free,
                                              const MarkerTrajectories& unlabelled,
                                              const SegmentReturnOptions& options) {
   std::vector<Eigen::Vector3d> points;
@@ -186,7 +197,7 @@ std::pair<Assignment, double> BestAssignment(const SegmentModel& s, int f, int c
   std::vector<char> used(seen.size(), 0);
   Enumerate(0, count, &track_of, &used, [&](const std::vector<int>& a) {
     for (size_t i = 0; i < a.size(); ++i)
-      if (a[i] >= 0 && !FreeFor(markers, s.columns[i], unlabelled, seen[a[i]])) return;
+      if (a[i] >= 0 && !free[i][a[i]]) return;
     const double rms = FitAssignment(s, held, points, a, max_turn);
     if (rms < best.rms)
       next = best.rms, best = {a, rms};
@@ -206,9 +217,10 @@ std::pair<Assignment, double> ChooseAssignment(const SegmentModel& s, int f,
                                                const MarkerTrajectories& unlabelled,
                                                const SegmentReturnOptions& options) {
   const int most = std::min(static_cast<int>(seen.size()), static_cast<int>(s.columns.size()));
+  const std::vector<std::vector<char>> free = FreeTable(s, seen, markers, unlabelled);
   std::pair<Assignment, double> first;
   for (int count = most; count >= options.min_markers; --count) {
-    auto chosen = BestAssignment(s, f, count, expected, seen, markers, unlabelled, options);
+    auto chosen = BestAssignment(s, f, count, expected, seen, free, unlabelled, options);
     if (chosen.first.rms <= bound) return chosen;
     if (count == most) first = std::move(chosen);
   }
