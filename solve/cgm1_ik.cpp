@@ -1,5 +1,9 @@
 #include "solve/cgm1_ik.h"
 
+#include <utility>
+
+#include "solve/marker_frame.h"
+
 namespace hamilton {
 
 namespace {
@@ -45,13 +49,8 @@ SegmentFrames FittedFrames(const Model& model, const Cgm1Subject& subject,
 
 // The trajectories with their labels' subject prefixes removed.
 MarkerTrajectories Bare(MarkerTrajectories t) {
-  for (std::string& label : t.labels) label = std::string(BareMarkerLabel(label));
+  t.labels = BareMarkerLabels(std::move(t.labels));
   return t;
-}
-
-std::vector<std::string> BareLabels(std::vector<std::string> labels) {
-  for (std::string& label : labels) label = std::string(BareMarkerLabel(label));
-  return labels;
 }
 
 SolveOptions Limited(const Model& model, const Cgm1RigidSkeleton& rigid, SolveOptions options) {
@@ -139,7 +138,7 @@ Cgm1IkStream::Cgm1IkStream(const Model& model, const Cgm1Subject& subject,
       rigid_(rigid),
       progression_(progression),
       centres_(JointCentreSegments(model, rigid)),
-      solver_(rigid.skeleton, BareLabels(labels), Limited(model, rigid, options)),
+      solver_(rigid.skeleton, BareMarkerLabels(labels), Limited(model, rigid, options)),
       previous_(model.angles.size(), Eigen::Vector3d::Zero()) {}
 
 Cgm1Kinematics Cgm1IkStream::Kinematics(const std::vector<SkeletonPose>& poses,

@@ -9,6 +9,11 @@ std::string_view BareMarkerLabel(std::string_view label) {
   return colon == std::string_view::npos ? label : label.substr(colon + 1);
 }
 
+std::vector<std::string> BareMarkerLabels(std::vector<std::string> labels) {
+  for (std::string& label : labels) label = std::string(BareMarkerLabel(label));
+  return labels;
+}
+
 MarkerIndex::MarkerIndex(const MarkerTrajectories& trajectories) {
   for (int m = 0; m < trajectories.num_markers(); ++m)
     columns_.emplace(std::string(BareMarkerLabel(trajectories.labels[m])), m);

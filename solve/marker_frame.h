@@ -17,6 +17,8 @@ namespace hamilton {
 
 // The label without a "Subject:" prefix (the text after the last ':').
 std::string_view BareMarkerLabel(std::string_view label);
+// Every label without its prefix.
+std::vector<std::string> BareMarkerLabels(std::vector<std::string> labels);
 
 // Column of each bare label in a MarkerTrajectories.
 class MarkerIndex {

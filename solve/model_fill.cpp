@@ -120,7 +120,7 @@ ModelPositions SolveModelPositions(const std::filesystem::path& skeleton_toml,
   options.solve = Cgm1IkSolveOptions();
   options.solve.ik.joint_limits = Cgm1JointLimits(LoadModel(subject.model), subject.rigid);
   MarkerTrajectories bare = trajectories;  // labels without their subject prefix
-  for (std::string& label : bare.labels) label = std::string(BareMarkerLabel(label));
+  bare.labels = BareMarkerLabels(bare.labels);
   ModelPositions out = SolveModelPositions(subject.rigid.skeleton, bare, options, progress);
   out.positions.labels = trajectories.labels;
   return out;

@@ -47,11 +47,6 @@ MarkerTrajectories Shape(const MarkerTrajectories& chunk) {
   return shape;
 }
 
-std::vector<std::string> BareLabels(std::vector<std::string> labels) {
-  for (std::string& label : labels) label = std::string(BareMarkerLabel(label));
-  return labels;
-}
-
 // What the first pass over the trial finds: what the second pass needs before its first frame.
 struct TrialScan {
   MarkerTrajectories shape;  // the trial's columns, rate and first frame; no frames
@@ -248,7 +243,7 @@ LabSolveSummary SolveLabFile(const std::filesystem::path& motion,
   SolveAndWrite(motion, scan, options, solver, writers, summary);
   summary.direct.frames = scan.frames;
   MarkerTrajectories listed = scan.shape;  // IK mode lists the labels without their prefixes
-  if (options.method == "ik") listed.labels = BareLabels(listed.labels);
+  if (options.method == "ik") listed.labels = BareMarkerLabels(listed.labels);
   ListModelMarkers(model_file, listed, index, &summary.direct);
   writers.Finish();
   return summary;
