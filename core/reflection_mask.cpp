@@ -147,20 +147,29 @@ ReflectionMask StaticSpotGrid::Mask(int num_frames) const {
   const double min_frames = options_.min_share * static_cast<double>(num_frames);
   // A 3 x 3 block holds min_frames only if one of its cells holds a ninth of them ("heavy"): the
   // blocks that hold no heavy cell are not summed, they could not pass.
-  const auto heavy = [&](const Cell& cell) { return 9.0 * cell.frames >= min_frames; };
-  if (std::none_of(cells_.begin(), cells_.end(), heavy)) return mask;  // no block can pass
+  std::vector<std::pair<int64_t, int64_t>> heavy;  // their cell coordinates
+  for (const Cell& cell : cells_)
+    if (9.0 * cell.frames >= min_frames) heavy.emplace_back(cell.x, cell.y);
+  if (heavy.empty()) return mask;  // no block can pass
   const auto block_cell = [&](const Cell& cell) {
     const Eigen::Vector2d center = cell.sum / cell.blobs;
     return std::pair(FloorToInt(center.x() / options_.cell_px),
                      FloorToInt(center.y() / options_.cell_px));
   };
-  // Whether the block around cell (x, y) holds a heavy cell (nine lookups in the dense index).
+  // Whether the block around cell (x, y) holds a heavy cell: a scan of the few heavy cells, or of
+  // the block's nine when there are many (a static trial's markers).
+  constexpr size_t kFewHeavy = 32;
   const auto near_heavy = [&](int64_t x, int64_t y) {
-    for (int64_t dx = -1; dx <= 1; ++dx)
-      for (int64_t dy = -1; dy <= 1; ++dy) {
-        const int i = Find(x + dx, y + dy);
-        if (i >= 0 && heavy(cells_[i])) return true;
-      }
+    if (heavy.size() > kFewHeavy) {
+      for (int64_t dx = -1; dx <= 1; ++dx)
+        for (int64_t dy = -1; dy <= 1; ++dy) {
+          const int i = Find(x + dx, y + dy);
+          if (i >= 0 && 9.0 * cells_[i].frames >= min_frames) return true;
+        }
+      return false;
+    }
+    for (const auto& [hx, hy] : heavy)
+      if (hx - x <= 1 && x - hx <= 1 && hy - y <= 1 && y - hy <= 1) return true;
     return false;
   };
   // The cells whose block may pass, in key order, so that the mask does not depend on the order
