@@ -59,11 +59,14 @@ void RigUndistorter::Undistort(const std::vector<const std::vector<Centroid>*>& 
     view.pixels.resize(n);
     view.normalized.resize(n);
     view.rays_in_world.resize(n);
+    if (n == 0) continue;
+    const Centroid* in = centroids[c]->data();
+    for (size_t k = 0; k < n; ++k) view.pixels[k] = in[k].pixel;
+    tables_[c].UndistortBatch(in, static_cast<int>(n), view.normalized.data());
+    // (A norm from x and y alone, which the rotation keeps, was no faster and changed the rays in
+    // the last bits.)
     for (size_t k = 0; k < n; ++k) {
-      const Eigen::Vector2d& pixel = (*centroids[c])[k].pixel;
-      const Eigen::Vector2d x = tables_[c].Undistort(pixel);
-      view.pixels[k] = pixel;
-      view.normalized[k] = x;
+      const Eigen::Vector2d& x = view.normalized[k];
       view.rays_in_world[k] =
           (world_from_cam_[c] * Eigen::Vector3d(x.x(), x.y(), 1.0)).normalized();
     }

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "core/camera.h"
+#include "core/centroids.h"
 
 namespace hamilton {
 
@@ -34,8 +35,19 @@ class UndistortTable {
   // does not come back to the pixel when distorted again (within 1e-3 px: far outside the lens'
   // valid field, where the model folds over).
   Eigen::Vector2d Undistort(const Eigen::Vector2d& pixel) const;
+  // Undistort(centroids[k].pixel) into out[k] for k < n, the same iteration for a batch: every
+  // pixel on the table takes two Newton steps in a loop without branches (which the compiler
+  // vectorises), then those whose residual before the second step was not yet below
+  // converged_residual (or that are off the table, or not finite) go on alone as Undistort does.
+  // Agrees with Undistort to rounding (~1e-15 of normalised coordinates: a converged pixel may
+  // take one step more than Undistort gives it, a step of the order of rounding).
+  void UndistortBatch(const Centroid* centroids, int n, Eigen::Vector2d* out) const;
 
  private:
+  // Row r of the nodes, the rows above it done.
+  void BuildRow(int r);
+  // Up to kBatch pixels of UndistortBatch.
+  void UndistortBlock(const Centroid* centroids, int n, Eigen::Vector2d* out) const;
   // Bilinear start from the grid; false off the grid (or for a non-finite pixel).
   bool Start(const Eigen::Vector2d& pixel, Eigen::Vector2d* x) const;
   // Newton from *x on distort(x) = target, at most max_steps; false when it does not converge.
@@ -45,6 +57,7 @@ class UndistortTable {
 
   Camera camera_;
   UndistortTableOptions options_;
+  bool rational_ = false;       // k4, k5 or k6 non-zero: the radial factor is a quotient
   double x0_ = 0.0, y0_ = 0.0;  // pixel of node (0, 0)
   int cols_ = 0, rows_ = 0;
   std::vector<Eigen::Vector2d> nodes_;  // row-major, normalised coordinates
