@@ -172,15 +172,25 @@ MedianTable BumpChecker::SampleMedians(const std::vector<int>& frame_list, int o
   const int n = static_cast<int>(rig_.cameras.size());
   MedianTable table(n, std::vector<std::optional<Eigen::Vector2d>>(frame_list.size()));
   const long jobs = static_cast<long>(frame_list.size());
-  ParallelFor(jobs, ThreadCount(options_.num_threads, jobs / 16), [&](long i, int) {
+  const int threads = ThreadCount(options_.num_threads, jobs / 16);
+  // Per thread, reused from frame to frame: the frame's samples (only their medians are kept) and
+  // the leave-one-out buffers.
+  struct Scratch {
+    std::vector<const std::vector<Centroid>*> views;
+    std::vector<std::vector<LeaveOneOutSample>> samples;
+    LeaveOneOutBuffers buffers;
+  };
+  std::vector<Scratch> scratch(threads);
+  ParallelFor(jobs, threads, [&](long i, int thread) {
     const int f = frame_list[i];
-    std::vector<const std::vector<Centroid>*> views(n);
-    for (int c = 0; c < n; ++c) views[c] = &centroids_[c].frames[f];
-    const std::vector<std::vector<LeaveOneOutSample>> samples =
-        LeaveOneOutResiduals(RigAt(f), f, views, frames_[f], leave_one_out, only_camera);
+    Scratch& s = scratch[thread];
+    s.views.resize(n);
+    for (int c = 0; c < n; ++c) s.views[c] = &centroids_[c].frames[f];
+    LeaveOneOutResiduals(RigAt(f), f, s.views, frames_[f], leave_one_out, only_camera, &s.buffers,
+                         &s.samples);
     for (int c = 0; c < n; ++c)
       if (only_camera < 0 || c == only_camera)
-        table[c][i] = MedianResidual(samples[c], options_.min_points);
+        table[c][i] = MedianResidual(s.samples[c], options_.min_points);
   });
   return table;
 }

@@ -57,11 +57,35 @@ std::optional<Eigen::Vector3d> PointWithout(const Rig& rig, const FrameViews& vi
   return again->point_in_world;
 }
 
+// camera.Project(point, min_depth) with the rotation as a matrix (cam_from_world's, computed
+// once a call): the same pixel to rounding (~1e-12 px), without a quaternion product per point.
+std::optional<Eigen::Vector2d> ProjectThrough(const Camera& camera, const Eigen::Matrix3d& rotation,
+                                              const Eigen::Vector3d& point, double min_depth) {
+  const Eigen::Vector3d in_cam = rotation * point + camera.cam_from_world.translation;
+  if (!(in_cam.z() > min_depth)) return std::nullopt;
+  Eigen::Vector2d pixel;
+  ProjectPointInCamera(camera.intrinsics.data(), in_cam.data(), pixel.data());
+  return pixel;
+}
+
 // Camera c's centroid of the point: its own view, else an unambiguous one near the projection.
+// UnambiguousNearest answers -1 unless a centroid lies within the search radius: where the
+// camera's index finds none within a hair more (1e-9 relative, far above the rounding of the
+// distances), the scan is skipped with the same answer.
 int CentroidOf(const FramePoint& point, int c, const std::vector<Centroid>& centroids,
-               const Eigen::Vector2d& projected, const LeaveOneOutOptions& options) {
+               const Eigen::Vector2d& projected, const LeaveOneOutOptions& options,
+               LeaveOneOutBuffers* buffers) {
   for (const auto& [camera, k] : point.views)
     if (camera == c) return k;
+  if (!buffers->indexed[c]) {
+    std::vector<Eigen::Vector2d>& pixels = buffers->pixels[c];
+    pixels.resize(centroids.size());
+    for (size_t k = 0; k < centroids.size(); ++k) pixels[k] = centroids[k].pixel;
+    buffers->indexes[c].Build(pixels);
+    buffers->indexed[c] = 1;
+  }
+  if (buffers->indexes[c].Nearest(projected, options.search_radius_px * (1.0 + 1e-9)) < 0)
+    return -1;
   return UnambiguousNearest(centroids, projected, options.search_radius_px,
                             options.ambiguity_ratio);
 }
@@ -71,14 +95,33 @@ int CentroidOf(const FramePoint& point, int c, const std::vector<Centroid>& cent
 std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
     const Rig& rig, int frame, const std::vector<const std::vector<Centroid>*>& centroids,
     const std::vector<FramePoint>& points, const LeaveOneOutOptions& options, int only_camera) {
+  LeaveOneOutBuffers buffers;
+  std::vector<std::vector<LeaveOneOutSample>> samples;
+  LeaveOneOutResiduals(rig, frame, centroids, points, options, only_camera, &buffers, &samples);
+  return samples;
+}
+
+void LeaveOneOutResiduals(const Rig& rig, int frame,
+                          const std::vector<const std::vector<Centroid>*>& centroids,
+                          const std::vector<FramePoint>& points, const LeaveOneOutOptions& options,
+                          int only_camera, LeaveOneOutBuffers* buffers,
+                          std::vector<std::vector<LeaveOneOutSample>>* samples) {
   CheckArgument(centroids.size() == rig.cameras.size(),
                 "LeaveOneOutResiduals: one centroid list per rig camera is needed");
   // Undistorted views only for the triangulations again.
   const FrameViews views = options.retriangulate ? UndistortFrame(rig, centroids) : FrameViews{};
   const int n = static_cast<int>(rig.cameras.size());
-  std::vector<std::vector<LeaveOneOutSample>> samples(n);
+  samples->resize(n);
+  for (int c = 0; c < n; ++c) {
+    (*samples)[c].clear();
+    if (only_camera < 0 || c == only_camera) (*samples)[c].reserve(points.size());
+  }
+  buffers->pixels.resize(n);
+  buffers->indexes.resize(n);
+  buffers->indexed.assign(n, 0);
+  buffers->rotations.resize(n);
   for (int c = 0; c < n; ++c)
-    if (only_camera < 0 || c == only_camera) samples[c].reserve(points.size());
+    buffers->rotations[c] = rig.cameras[c].cam_from_world.RotationMatrix();
   const std::vector<Centroid> none;
   for (const FramePoint& point : points) {
     for (int c = 0; c < n; ++c) {
@@ -89,15 +132,14 @@ std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
           PointWithout(rig, views, point, c, options.retriangulate, options.triangulation);
       if (!position) continue;
       const Camera& camera = rig.cameras[c];
-      const std::optional<Eigen::Vector2d> projected =
-          camera.Project(*position, options.triangulation.min_depth_m);
+      const std::optional<Eigen::Vector2d> projected = ProjectThrough(
+          camera, buffers->rotations[c], *position, options.triangulation.min_depth_m);
       if (!projected || !camera.InImage(*projected)) continue;
-      const int k = CentroidOf(point, c, own, *projected, options);
+      const int k = CentroidOf(point, c, own, *projected, options, buffers);
       if (k < 0) continue;
-      samples[c].push_back({frame, *position, own[k].pixel, own[k].pixel - *projected});
+      (*samples)[c].push_back({frame, *position, own[k].pixel, own[k].pixel - *projected});
     }
   }
-  return samples;
 }
 
 }  // namespace hamilton

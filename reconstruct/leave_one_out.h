@@ -15,6 +15,7 @@
 #include "core/centroids.h"
 #include "core/rig.h"
 #include "reconstruct/correspondence.h"
+#include "reconstruct/pixel_index.h"
 #include "reconstruct/triangulation.h"
 
 namespace hamilton {
@@ -48,6 +49,18 @@ struct LeaveOneOutSample {
 int UnambiguousNearest(const std::vector<Centroid>& pixels, const Eigen::Vector2d& projected,
                        double radius_px, double ambiguity_ratio);
 
+// What LeaveOneOutResiduals keeps from call to call (one per thread): each camera's centroid
+// index, through which the search for a centroid near a projection skips the scan of all the
+// camera's centroids where none lies within the search radius (most points a camera has no view
+// of are hidden from it), and the cameras' rotations as matrices (the projections' rotation: the
+// residuals are Camera::Project's to ~1e-12 px).
+struct LeaveOneOutBuffers {
+  std::vector<std::vector<Eigen::Vector2d>> pixels;  // per camera, the centroids' pixels
+  std::vector<PixelIndex> indexes;                   // per camera, over `pixels`
+  std::vector<char> indexed;                         // per camera: built for this call
+  std::vector<Eigen::Matrix3d> rotations;            // per camera, cam_from_world's
+};
+
 // samples[c] lists camera c's samples of `frame`. centroids[c] is camera c's centroid list of the
 // frame (the one `points` index into); points come from FindCorrespondences with `rig`.
 // only_camera >= 0: that camera's samples alone (the others' lists stay empty).
@@ -55,5 +68,11 @@ std::vector<std::vector<LeaveOneOutSample>> LeaveOneOutResiduals(
     const Rig& rig, int frame, const std::vector<const std::vector<Centroid>*>& centroids,
     const std::vector<FramePoint>& points, const LeaveOneOutOptions& options = {},
     int only_camera = -1);
+// The same into *samples (its vectors reused), with the buffers of earlier calls.
+void LeaveOneOutResiduals(const Rig& rig, int frame,
+                          const std::vector<const std::vector<Centroid>*>& centroids,
+                          const std::vector<FramePoint>& points, const LeaveOneOutOptions& options,
+                          int only_camera, LeaveOneOutBuffers* buffers,
+                          std::vector<std::vector<LeaveOneOutSample>>* samples);
 
 }  // namespace hamilton
