@@ -46,7 +46,7 @@ class UndistortTable {
  private:
   // Row r of the nodes, the rows above it done.
   void BuildRow(int r);
-  // Up to kBatch pixels of UndistortBatch.
+  // A block of UndistortBatch: at most kBatch (64, undistort_table.cpp) pixels.
   void UndistortBlock(const Centroid* centroids, int n, Eigen::Vector2d* out) const;
   // Bilinear start from the grid; false off the grid (or for a non-finite pixel).
   bool Start(const Eigen::Vector2d& pixel, Eigen::Vector2d* x) const;
