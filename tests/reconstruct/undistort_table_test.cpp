@@ -189,7 +189,9 @@ TEST(UndistortTable, BatchWithOneStepIsUndistort) {
   for (size_t i = 0; i < centroids.size(); ++i) {
     const Eigen::Vector2d single = table.Undistort(centroids[i].pixel);
     ASSERT_EQ(batch[i].allFinite(), single.allFinite());
-    if (single.allFinite()) EXPECT_EQ(batch[i], single);
+    if (single.allFinite()) {
+      EXPECT_EQ(batch[i], single);
+    }
   }
 }
 
