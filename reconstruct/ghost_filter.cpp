@@ -1,7 +1,6 @@
 #include "reconstruct/ghost_filter.h"
 
 #include <algorithm>
-#include <numeric>
 
 namespace hamilton {
 
@@ -30,34 +29,38 @@ bool Explains(const Camera& camera, const Eigen::Vector3d& center, const FramePo
   return off_ray_m * camera.fx() / depth <= radius_px;
 }
 
-// The ghosts of `points` dropped, the camera centres given.
+// Fewer than two of p's rays left unexplained by the kept points better than p. Every point better
+// than p has been judged before it (its judged points sorted, best first; a point of more rays
+// than judged is never dropped), so *dropped already holds their verdicts.
+bool AllButOneRayExplained(const Rig& rig, const std::vector<Eigen::Vector3d>& centers,
+                           const GhostFilterOptions& options, const std::vector<FramePoint>& points,
+                           const std::vector<char>& dropped, const FramePoint& p) {
+  int unexplained = 0;
+  for (const auto& [camera, centroid] : p.views) {
+    bool explained = false;
+    for (size_t k = 0; k < points.size() && !explained; ++k)
+      explained =
+          !dropped[k] && Better(points[k], p) &&
+          Explains(rig.cameras[camera], centers[camera], points[k], p, options.explained_radius_px);
+    if (!explained && ++unexplained >= 2) return false;
+  }
+  return true;
+}
+
+// The ghosts of `points` dropped, the camera centres given. Only the points of few rays are
+// judged; a frame without one (most frames: every marker seen by many cameras) costs a scan.
 int DropGhosts(const Rig& rig, const std::vector<Eigen::Vector3d>& centers,
                const GhostFilterOptions& options, std::vector<FramePoint>* points) {
   if (!options.enabled || points->size() < 2) return 0;
-  std::vector<int> order(points->size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
+  std::vector<int> judged;
+  for (size_t i = 0; i < points->size(); ++i)
+    if ((*points)[i].num_views() <= options.max_judged_rays) judged.push_back(static_cast<int>(i));
+  if (judged.empty()) return 0;
+  std::sort(judged.begin(), judged.end(),
             [&](int a, int b) { return Better((*points)[a], (*points)[b]); });
   std::vector<char> dropped(points->size(), 0);
-  std::vector<int> kept;  // indices of kept points, best first
-  for (int i : order) {
-    const FramePoint& p = (*points)[i];
-    if (p.num_views() <= options.max_judged_rays) {
-      int unexplained = 0;
-      for (const auto& [camera, centroid] : p.views) {
-        const bool explained = std::any_of(kept.begin(), kept.end(), [&](int k) {
-          return Better((*points)[k], p) && Explains(rig.cameras[camera], centers[camera],
-                                                     (*points)[k], p, options.explained_radius_px);
-        });
-        if (!explained) ++unexplained;
-      }
-      if (unexplained < 2) {
-        dropped[i] = 1;
-        continue;
-      }
-    }
-    kept.push_back(i);
-  }
+  for (int i : judged)
+    dropped[i] = AllButOneRayExplained(rig, centers, options, *points, dropped, (*points)[i]);
   // The kept points moved forward in place, in their order.
   size_t out = 0;
   for (size_t i = 0; i < points->size(); ++i) {
