@@ -6,7 +6,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <set>
 
 #include "reconstruct/pixel_index.h"
 
@@ -40,6 +39,12 @@ struct WorseCandidate {
 
 }  // namespace
 
+// A gathering the seed loop evaluated: its views as gathered, and whether they gave a candidate.
+struct Gathering {
+  std::vector<std::pair<int, int>> views;
+  bool accepted = false;
+};
+
 // Everything a frame's matching needs besides its input, kept from frame to frame.
 struct FullMatcher::Buffers {
   std::vector<PixelIndex> by_x;        // per camera
@@ -52,6 +57,11 @@ struct FullMatcher::Buffers {
   // A max-heap by WorseCandidate (std::push_heap / std::pop_heap, as std::priority_queue).
   std::vector<Candidate> queue;
   std::vector<std::array<int, 4>> two_view_seeds;
+  // Every gathering of more than two views the seed loop evaluated, and what came of it (an
+  // evaluation is a function of the gathered views alone: a seed that gathers the same views again
+  // gets the same verdict without a second triangulation).
+  std::vector<Gathering> evaluated;  // [0, num_evaluated): this frame's (the rest: capacity)
+  size_t num_evaluated = 0;
   std::vector<std::vector<char>> used;  // [camera][centroid]
   Candidate candidate, again;           // the seed loop's scratch
 };
@@ -97,6 +107,14 @@ class Matcher {
     b_.queue.push_back(std::move(candidate));
     std::push_heap(b_.queue.begin(), b_.queue.end(), WorseCandidate());
   }
+  // What a seed's gathering (more than two views, in *candidate) gives: evaluated, then gathered
+  // again from the refined point (views the midpoint missed); kept when more than two views remain.
+  // A gathering evaluated before gets its verdict again without a triangulation (kRepeated: its
+  // candidate was covered and queued then).
+  enum class Outcome { kRejected, kAccepted, kRepeated };
+  Outcome Grow(Candidate* candidate);
+  // True when a queued candidate has these views (during the seed loop nothing leaves the queue).
+  bool Queued(const std::vector<std::pair<int, int>>& views) const;
   // The seeds: every epipolar pair gathered, verified and queued (or kept as a two-view seed).
   void Seed();
   // Greedy selection into *points; a candidate that lost centroids to a better one is
@@ -131,6 +149,7 @@ std::optional<Eigen::Vector3d> Matcher::RayPair(int a, int i, int b, int j) cons
 }
 
 int Matcher::NearestCentroid(int c, const Eigen::Vector3d& point) const {
+  if (frame_.views[c].size() == 0) return -1;  // nothing to find: no projection
   const Eigen::Vector3d p = geometry_.rotations[c] * point + geometry_.translations[c];
   if (!(p.z() > options_.triangulation.min_depth_m)) return -1;
   Eigen::Vector2d pixel;
@@ -202,6 +221,30 @@ void Matcher::Reset() {
   }
   b_.queue.clear();
   b_.two_view_seeds.clear();
+  b_.num_evaluated = 0;
+}
+
+Matcher::Outcome Matcher::Grow(Candidate* candidate) {
+  for (size_t g = 0; g < b_.num_evaluated; ++g)
+    if (b_.evaluated[g].views == candidate->views)
+      return b_.evaluated[g].accepted ? Outcome::kRepeated : Outcome::kRejected;
+  if (b_.evaluated.size() <= b_.num_evaluated) b_.evaluated.emplace_back();
+  Gathering& gathering = b_.evaluated[b_.num_evaluated++];
+  gathering.views.assign(candidate->views.begin(), candidate->views.end());
+  gathering.accepted = false;
+  if (!Evaluate(candidate)) return Outcome::kRejected;
+  Candidate& again = b_.again;
+  Regather(*candidate, &again.views);
+  if (again.views.size() > candidate->views.size() && Evaluate(&again) &&
+      again.views.size() > candidate->views.size())
+    *candidate = again;
+  gathering.accepted = candidate->views.size() > 2;
+  return gathering.accepted ? Outcome::kAccepted : Outcome::kRejected;
+}
+
+bool Matcher::Queued(const std::vector<std::pair<int, int>>& views) const {
+  return std::any_of(b_.queue.begin(), b_.queue.end(),
+                     [&](const Candidate& queued) { return queued.views == views; });
 }
 
 void Matcher::Seed() {
@@ -212,10 +255,8 @@ void Matcher::Seed() {
       for (size_t y = x + 1; y < views.size(); ++y)
         Covered(views[x].first, views[x].second, views[y].first, views[y].second) = 1;
   };
-  std::set<std::vector<std::pair<int, int>>> seen;
   // Reused from seed to seed: most seeds are chance crossings that gather no third view.
   Candidate& candidate = b_.candidate;
-  Candidate& again = b_.again;
   std::vector<std::pair<int, int>> seed(2);
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
@@ -240,22 +281,13 @@ void Matcher::Seed() {
           seed[0] = {a, i};
           seed[1] = {b, j};
           Gather(seed, *midpoint, &candidate.views);
-          bool accepted = false;
-          if (candidate.views.size() > 2 && Evaluate(&candidate)) {
-            // A second gathering from the refined point picks up views the midpoint missed.
-            Regather(candidate, &again.views);
-            if (again.views.size() > candidate.views.size() && Evaluate(&again) &&
-                again.views.size() > candidate.views.size())
-              candidate = again;
-            accepted = candidate.views.size() > 2;
-          }
           covered = 1;
-          if (!accepted) {
-            b_.two_view_seeds.push_back({a, i, b, j});
-            continue;
-          }
+          const Outcome outcome =
+              candidate.views.size() > 2 ? Grow(&candidate) : Outcome::kRejected;
+          if (outcome == Outcome::kRejected) b_.two_view_seeds.push_back({a, i, b, j});
+          if (outcome != Outcome::kAccepted) continue;
           cover(candidate.views);
-          if (seen.insert(candidate.views).second) Push(std::move(candidate));
+          if (!Queued(candidate.views)) Push(std::move(candidate));
           candidate = Candidate();
         }
       }
