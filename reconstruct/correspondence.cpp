@@ -64,6 +64,8 @@ struct FullMatcher::Buffers {
   size_t num_evaluated = 0;
   std::vector<std::vector<char>> used;  // [camera][centroid]
   Candidate candidate, again;           // the seed loop's scratch
+  // Candidates done with (selected or dropped), their vectors' capacity kept for the next ones.
+  std::vector<Candidate> spare;
 };
 
 namespace {
@@ -106,6 +108,13 @@ class Matcher {
   void Push(Candidate&& candidate) {
     b_.queue.push_back(std::move(candidate));
     std::push_heap(b_.queue.begin(), b_.queue.end(), WorseCandidate());
+  }
+  // A candidate to fill (every field is overwritten before it is read): a spare one when there is.
+  Candidate Fresh() {
+    if (b_.spare.empty()) return Candidate();
+    Candidate candidate = std::move(b_.spare.back());
+    b_.spare.pop_back();
+    return candidate;
   }
   // What a seed's gathering (more than two views, in *candidate) gives: evaluated, then gathered
   // again from the refined point (views the midpoint missed); kept when more than two views remain.
@@ -288,7 +297,7 @@ void Matcher::Seed() {
           if (outcome != Outcome::kAccepted) continue;
           cover(candidate.views);
           if (!Queued(candidate.views)) Push(std::move(candidate));
-          candidate = Candidate();
+          candidate = Fresh();
         }
       }
     }
@@ -305,11 +314,15 @@ void Matcher::Select(std::vector<FramePoint>* points) {
     std::erase_if(candidate.views,
                   [&](const std::pair<int, int>& v) { return b_.used[v.first][v.second] != 0; });
     if (candidate.views.size() != before) {
-      if (candidate.views.size() >= 2 && Evaluate(&candidate)) Push(std::move(candidate));
+      if (candidate.views.size() >= 2 && Evaluate(&candidate))
+        Push(std::move(candidate));
+      else
+        b_.spare.push_back(std::move(candidate));
       continue;
     }
     for (const auto& [c, k] : candidate.views) b_.used[c][k] = 1;
     points->push_back(ToFramePoint(candidate));
+    b_.spare.push_back(std::move(candidate));
   }
 }
 
@@ -321,9 +334,12 @@ std::vector<FramePoint> Matcher::Run() {
   if (options_.min_views <= 2) {
     for (const auto& [a, i, b, j] : b_.two_view_seeds) {
       if (b_.used[a][i] || b_.used[b][j]) continue;
-      Candidate candidate;
-      candidate.views = {{a, i}, {b, j}};
-      if (Evaluate(&candidate)) Push(std::move(candidate));
+      Candidate candidate = Fresh();
+      candidate.views.assign({{a, i}, {b, j}});
+      if (Evaluate(&candidate))
+        Push(std::move(candidate));
+      else
+        b_.spare.push_back(std::move(candidate));
     }
     Select(&points);
   }
