@@ -25,6 +25,7 @@ bool RowsWithin(const Eigen::Vector2d& query, double radius, double y0, double i
 }  // namespace
 
 void PixelIndex::Build(const std::vector<Eigen::Vector2d>& pixels) {
+  pixels_ = &pixels;
   double y_min = 0.0, y_max = 0.0;
   bool any = false;
   for (const Eigen::Vector2d& p : pixels) {
@@ -53,8 +54,6 @@ void PixelIndex::Build(const std::vector<Eigen::Vector2d>& pixels) {
   next.assign(starts_.begin(), starts_.end() - 1);
   for (size_t k = 0; k < pixels.size(); ++k)
     if (pixels[k].allFinite()) order_[next[row(pixels[k])]++] = static_cast<int>(k);
-  sorted_.resize(order_.size());
-  for (size_t i = 0; i < order_.size(); ++i) sorted_[i] = pixels[order_[i]];
 }
 
 int PixelIndex::Nearest(const Eigen::Vector2d& query, double radius, int* count) const {
@@ -66,9 +65,9 @@ int PixelIndex::Nearest(const Eigen::Vector2d& query, double radius, int* count)
   double best = radius2;
   int best_index = -1, within = 0;
   for (int i = starts_[first]; i < starts_[last + 1]; ++i) {
-    const double d2 = (sorted_[i] - query).squaredNorm();
-    if (!(d2 <= radius2)) continue;
     const int k = order_[i];
+    const double d2 = ((*pixels_)[k] - query).squaredNorm();
+    if (!(d2 <= radius2)) continue;
     ++within;
     if (d2 < best || (d2 == best && k > best_index)) {
       best = d2;
@@ -95,14 +94,14 @@ PixelIndex::Neighbourhood PixelIndex::Around(const Eigen::Vector2d& query, doubl
   double first2 = search_radius * search_radius, second2 = first2;
   int best_index = -1, within = 0;
   for (int i = starts_[first]; i < starts_[last + 1]; ++i) {
-    const double d2 = (sorted_[i] - query).squaredNorm();
+    const int k = order_[i];
+    const double d2 = ((*pixels_)[k] - query).squaredNorm();
     if (d2 < second2) {
       second2 = d2 < first2 ? first2 : d2;
       first2 = std::min(first2, d2);
     }
     if (!(d2 <= radius2)) continue;
     ++within;
-    const int k = order_[i];
     if (d2 < best || (d2 == best && k > best_index)) {
       best = d2;
       best_index = k;

@@ -12,7 +12,8 @@ namespace hamilton {
 
 class PixelIndex {
  public:
-  // Indexes `pixels` (copied in row order); non-finite pixels match nothing, as in a scan.
+  // Indexes `pixels` (kept by reference until the next Build); non-finite pixels match nothing,
+  // as in a scan.
   void Build(const std::vector<Eigen::Vector2d>& pixels);
   // The index of the nearest pixel within `radius` of `query` (ties: the highest index, as a scan
   // in index order keeping the last best would choose), or -1. *count (when given): how many
@@ -33,14 +34,13 @@ class PixelIndex {
   Neighbourhood Around(const Eigen::Vector2d& query, double radius, double search_radius) const;
 
  private:
+  const std::vector<Eigen::Vector2d>* pixels_ = nullptr;
   double y0_ = 0.0;          // y of the first row's top
   double row_height_ = 8.0;  // pixels (more when the pixels spread over more than 4096 rows)
   double inverse_row_height_ = 1.0 / 8.0;  // rows a pixel: a product, not a division, per query
   int rows_ = 0;
   std::vector<int> starts_;  // row r holds order_[starts_[r], starts_[r + 1])
   std::vector<int> order_;   // centroid indices by row
-  // The pixels in order_'s order: a query reads its rows' pixels in sequence, not through order_.
-  std::vector<Eigen::Vector2d> sorted_;
   std::vector<int> cursor_;  // Build's scratch
 };
 
