@@ -1,7 +1,6 @@
 #include "reconstruct/pixel_index.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace hamilton {
 
@@ -16,9 +15,11 @@ bool RowsWithin(const Eigen::Vector2d& query, double radius, double y0, double i
                 int rows, int* first, int* last) {
   const double top = (query.y() - radius - y0) * inverse_row_height;
   const double bottom = (query.y() + radius - y0) * inverse_row_height;
-  if (bottom < 0.0 || top >= rows) return false;
-  *first = std::max(0, static_cast<int>(std::floor(top)));
-  *last = std::min(rows - 1, static_cast<int>(std::floor(bottom)));
+  if (!(bottom >= 0.0) || !(top < rows)) return false;
+  // Truncations, not std::floor (a quarter of a query's time without SSE4.1): they are the floor
+  // here, as a top below 0 is row 0 either way and bottom is at least 0 (clamped before the cast).
+  *first = top > 0.0 ? static_cast<int>(top) : 0;
+  *last = static_cast<int>(std::min(bottom, rows - 1.0));
   return true;
 }
 

@@ -100,6 +100,35 @@ TEST(PixelIndex, AroundAgreesWithAScan) {
   EXPECT_EQ(empty.clearance_other2, 16.0);
 }
 
+// Queries whose radius ends exactly on a row's edge (rows of 8 px from the lowest pixel, y = 0
+// here), pixels exactly at the radius, queries above and below every row, and an infinite radius:
+// the rows a query reads are those a floor would give, so every answer is the scan's.
+TEST(PixelIndex, RowEdgesAndUnboundedRadii) {
+  std::vector<Eigen::Vector2d> pixels;
+  for (int row = 0; row < 12; ++row)
+    for (int x = 0; x < 5; ++x) pixels.emplace_back(3.0 * x, 8.0 * row + (x == 4 ? 7.5 : 0.0));
+  PixelIndex index;
+  index.Build(pixels);
+  for (int edge = -3; edge <= 14; ++edge)
+    for (const double radius : {0.5, 2.0, 4.0, 8.0, 12.5})
+      for (const double sign : {-1.0, 1.0})
+        for (const double x : {0.0, 1.5, 3.0, 12.0}) {
+          const Eigen::Vector2d query(x, 8.0 * edge + sign * radius);
+          int count = 0, expected_count = 0;
+          const int expected = Scan(pixels, query, radius, &expected_count);
+          EXPECT_EQ(index.Nearest(query, radius, &count), expected) << query.transpose();
+          EXPECT_EQ(count, expected_count);
+          const PixelIndex::Neighbourhood around = index.Around(query, radius, radius);
+          EXPECT_EQ(around.nearest, expected) << query.transpose();
+          EXPECT_EQ(around.count, expected_count);
+        }
+  int count = 0;
+  EXPECT_EQ(index.Nearest(Eigen::Vector2d(0.0, 0.0), INFINITY, &count),
+            Scan(pixels, Eigen::Vector2d(0.0, 0.0), INFINITY, &count));
+  EXPECT_EQ(count, static_cast<int>(pixels.size()));
+  EXPECT_EQ(index.Around(Eigen::Vector2d(5.0, 1e9), 2.0, INFINITY).count, 0);
+}
+
 // Pixels spread far beyond an image (a diverged undistortion, a far reflection) and frames with
 // no pixel at all.
 TEST(PixelIndex, WideSpreadAndEmpty) {
