@@ -237,8 +237,10 @@ Matcher::Outcome Matcher::Grow(Candidate* candidate) {
   for (size_t g = 0; g < b_.num_evaluated; ++g)
     if (b_.evaluated[g].views == candidate->views)
       return b_.evaluated[g].accepted ? Outcome::kRepeated : Outcome::kRejected;
+  // Without reuse the gathering is not kept: every seed evaluates its own.
   if (b_.evaluated.size() <= b_.num_evaluated) b_.evaluated.emplace_back();
-  Gathering& gathering = b_.evaluated[b_.num_evaluated++];
+  Gathering& gathering = b_.evaluated[b_.num_evaluated];
+  if (options_.reuse_evaluations) ++b_.num_evaluated;
   gathering.views.assign(candidate->views.begin(), candidate->views.end());
   gathering.accepted = false;
   if (!Evaluate(candidate)) return Outcome::kRejected;

@@ -35,6 +35,10 @@ struct CorrespondenceOptions {
   // Points seen by exactly two cameras have no independent check: a tighter RMS bound (pixels).
   double two_view_max_rms_px = 0.6;
   int min_views = 2;  // at least 2
+  // A seed that gathers the views an earlier seed of the frame gathered gets that verdict again
+  // instead of a second triangulation (an evaluation is a function of the gathered views). False:
+  // every gathering is evaluated (the matcher before; the same points, tested).
+  bool reuse_evaluations = true;
   TriangulationOptions triangulation;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;

@@ -190,6 +190,47 @@ TEST(Correspondence, ReusedFullMatcherGivesTheSamePoints) {
   }
 }
 
+// Reusing an evaluated gathering's verdict (the default) gives exactly the points of evaluating
+// every seed's gathering (reuse_evaluations false, the matcher before), on random frames made to
+// repeat gatherings: markers 15 mm apart, views pushed 1 to 3 px off (the evaluation drops them,
+// so their pairs stay uncovered and seed the same gathering again), merged blobs, spurious blobs.
+TEST(Correspondence, ReusedEvaluationsGiveTheSamePoints) {
+  const Rig rig = testing::RingRig(8);
+  const RigGeometry geometry = ComputeRigGeometry(rig);
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), px(0.0, 1279.0), py(0.0, 1023.0);
+  CorrespondenceOptions every;
+  every.reuse_evaluations = false;
+  long points_found = 0;
+  for (int frame = 0; frame < 40; ++frame) {
+    const std::vector<Eigen::Vector3d> points = MarkerCloud(10 + frame % 4 * 10, 0.015, &rng);
+    std::vector<std::vector<Centroid>> centroids =
+        testing::ProjectPoints(rig, points, 0.2, 0.1, &rng, nullptr);
+    for (std::vector<Centroid>& camera : centroids) {
+      for (Centroid& centroid : camera)
+        if (unit(rng) < 0.1)
+          centroid.pixel.x() += (unit(rng) < 0.5 ? -1.0 : 1.0) * (1 + 2 * unit(rng));
+      if (camera.size() > 3 && unit(rng) < 0.3) {  // two centroids merged into one blob
+        camera[0].pixel = 0.5 * (camera[0].pixel + camera[1].pixel);
+        camera.erase(camera.begin() + 1);
+      }
+      for (int g = 0; g < frame % 3; ++g)
+        camera.push_back({Eigen::Vector2d(px(rng), py(rng)), 3.0});
+    }
+    const FrameViews views = Undistort(rig, centroids);
+    const std::vector<FramePoint> reused = FindCorrespondences(rig, geometry, views);
+    const std::vector<FramePoint> evaluated = FindCorrespondences(rig, geometry, views, every);
+    ASSERT_EQ(reused.size(), evaluated.size()) << "frame " << frame;
+    for (size_t i = 0; i < reused.size(); ++i) {
+      EXPECT_EQ(reused[i].views, evaluated[i].views) << "frame " << frame;
+      EXPECT_EQ(reused[i].position, evaluated[i].position) << "frame " << frame;
+      EXPECT_EQ(reused[i].rms_px, evaluated[i].rms_px) << "frame " << frame;
+    }
+    points_found += static_cast<long>(reused.size());
+  }
+  EXPECT_GT(points_found, 40 * 20);  // the frames are matched, not empty
+}
+
 TEST(Correspondence, OptionsAreChecked) {
   CorrespondenceOptions options;
   EXPECT_EQ(options.Check(), "");
