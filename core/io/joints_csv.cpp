@@ -35,23 +35,18 @@ JointsTake ReadJointsCsv(const std::filesystem::path& path) {
   std::unordered_map<std::string, int> segment_index;  // by name, in order of first appearance
   std::vector<FrameRows> frames;
   while (reader.Next()) {
-    if (reader.size() != 5 && reader.size() != 6)
-      reader.Fail("expected 6 fields (frame,joint,w,x,y,z) or 5 (frame,root,tx,ty,tz), got " +
-                  std::to_string(reader.size()));
-    const long long frame = reader.Int(0, "frame", 0, max_frame);
+    const JointsCsvRow row = ParseJointsCsvRow(reader, max_frame);
+    const long long frame = row.frame;
     if (static_cast<size_t>(frame) >= frames.size()) frames.resize(frame + 1);
     FrameRows& rows = frames[frame];
-    if (reader.size() == 5) {
-      if (reader.field(1) != "root") reader.Fail("a 5-field row must be 'frame,root,tx,ty,tz'");
+    if (row.root) {
       if (rows.has_translation)
         reader.Fail("a second root translation for frame " + std::to_string(frame));
       rows.has_translation = true;
-      rows.pose.root_translation = {reader.Double(2, "tx"), reader.Double(3, "ty"),
-                                    reader.Double(4, "tz")};
+      rows.pose.root_translation = row.translation;
       continue;
     }
-    const std::string name(reader.field(1));
-    if (name.empty()) reader.Fail("the joint name is empty");
+    const std::string& name = row.joint;
     auto [it, inserted] = segment_index.emplace(name, static_cast<int>(take.segments.size()));
     if (inserted) take.segments.push_back(name);
     const int index = it->second;
@@ -61,15 +56,8 @@ JointsTake ReadJointsCsv(const std::filesystem::path& path) {
     }
     if (rows.has_rotation[index])
       reader.Fail("a second rotation of '" + name + "' for frame " + std::to_string(frame));
-    Eigen::Quaterniond q(reader.Double(2, "w"), reader.Double(3, "x"), reader.Double(4, "y"),
-                         reader.Double(5, "z"));
-    const double norm = q.norm();
-    if (std::abs(norm - 1.0) > 1e-3)
-      reader.Fail("the quaternion (w,x,y,z) must be a unit quaternion, its norm is " +
-                  std::to_string(norm));
-    if (std::abs(norm - 1.0) > 1e-12) q.normalize();
     rows.has_rotation[index] = true;
-    rows.pose.rotations[index] = q;
+    rows.pose.rotations[index] = row.rotation;
   }
   const size_t num_segments = take.segments.size();
   take.poses.reserve(frames.size());

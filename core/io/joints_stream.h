@@ -1,10 +1,13 @@
 #pragma once
 // results/joints.csv written a chunk of frames at a time (docs/streaming.md): byte for byte what
 // WriteJointsCsv (core/io/text_io.h) writes of the same poses, through a temporary file beside the
-// target that Finish() renames over it (core/io/atomic_file.h).
+// target that Finish() renames over it (core/io/atomic_file.h). And read a chunk of frames at a
+// time: the poses ReadJointsCsv reads of the same file.
 
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/io/atomic_file.h"
@@ -33,5 +36,56 @@ class JointsCsvStreamWriter {
   std::string buffer_;
   long long frames_ = 0;
 };
+
+namespace csv {
+class CsvReader;
+class CsvBlockReader;
+}  // namespace csv
+
+// One row of joints.csv, checked: `frame,root,tx,ty,tz` or `frame,joint,w,x,y,z` with a unit
+// quaternion (renormalised). Throws InputError naming the file's line.
+struct JointsCsvRow {
+  long long frame = 0;
+  bool root = false;
+  std::string joint;            // empty for a root row
+  Eigen::Vector3d translation;  // root rows, metres
+  Eigen::Quaterniond rotation;  // joint rows
+  int line = 0;                 // 1-based line of the file
+};
+JointsCsvRow ParseJointsCsvRow(const csv::CsvReader& reader, long long max_frame);
+
+// Reads joints.csv a chunk of frames at a time. The rows of a frame must come together and the
+// frames in order from 0, as Hamilton writes them (ReadJointsCsv also takes them in any order);
+// the segments are those of frame 0, in the order of its rows.
+class JointsCsvStreamReader {
+ public:
+  // Reads the header and frame 0. Throws InputError naming the file and the line.
+  explicit JointsCsvStreamReader(const std::filesystem::path& path);
+  ~JointsCsvStreamReader();
+  JointsCsvStreamReader(const JointsCsvStreamReader&) = delete;
+  JointsCsvStreamReader& operator=(const JointsCsvStreamReader&) = delete;
+
+  const std::vector<std::string>& segments() const { return segments_; }
+  // The next min(max_frames, frames left) poses (rotations in segments() order); empty at the
+  // end of the file.
+  std::vector<SkeletonPose> Read(int max_frames);
+
+ private:
+  bool NextRow();                      // the next row into row_; false at the end
+  bool ReadFrame(SkeletonPose* pose);  // the frame whose first row is row_
+
+  std::string file_;
+  std::unique_ptr<csv::CsvBlockReader> reader_;
+  std::vector<std::string> segments_;
+  std::unordered_map<std::string, int> segment_index_;
+  JointsCsvRow row_;
+  bool have_row_ = false;
+  long long next_frame_ = 0;
+  SkeletonPose first_;  // frame 0, read by the constructor
+  bool has_first_ = false;
+};
+
+// The frames of a joints.csv (its root rows), counted a block at a time.
+long long CountJointsCsvFrames(const std::filesystem::path& path);
 
 }  // namespace hamilton

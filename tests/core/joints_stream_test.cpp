@@ -1,12 +1,14 @@
 // JointsCsvStreamWriter: chunk by chunk, WriteJointsCsv's bytes; nothing at the target until
-// Finish.
+// Finish. JointsCsvStreamReader: chunk by chunk, ReadJointsCsv's poses; bad rows named by line.
 
 #include "core/io/joints_stream.h"
 
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "core/io/text_io.h"
 #include "tests/core/text_io_test_util.h"
 #include "tests/testing.h"
@@ -68,6 +70,63 @@ TEST(JointsCsvStream, RefusesAPoseOfOtherSegments) {
   take.poses[1].rotations.pop_back();
   JointsCsvStreamWriter writer(testing::TempDir() / "joints.csv", take.segments);
   EXPECT_THROW(writer.Append(take.poses), std::invalid_argument);
+}
+
+void ExpectSamePoses(const std::vector<SkeletonPose>& a, const std::vector<SkeletonPose>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t f = 0; f < a.size(); ++f) {
+    EXPECT_EQ(a[f].root_translation, b[f].root_translation) << f;
+    ASSERT_EQ(a[f].rotations.size(), b[f].rotations.size());
+    for (size_t s = 0; s < a[f].rotations.size(); ++s)
+      EXPECT_EQ(a[f].rotations[s].coeffs(), b[f].rotations[s].coeffs()) << f << " " << s;
+  }
+}
+
+TEST(JointsCsvStreamReader, ChunksGiveReadJointsCsvsPoses) {
+  const fs::path path = testing::TempDir() / "joints.csv";
+  WriteJointsCsv(path, RandomTake(23));
+  const JointsTake whole = ReadJointsCsv(path);
+  EXPECT_EQ(CountJointsCsvFrames(path), 23);
+  for (int chunk : {1, 5, 23, 100}) {
+    JointsCsvStreamReader reader(path);
+    EXPECT_EQ(reader.segments(), whole.segments);
+    std::vector<SkeletonPose> poses;
+    for (std::vector<SkeletonPose> part; !(part = reader.Read(chunk)).empty();)
+      poses.insert(poses.end(), part.begin(), part.end());
+    ExpectSamePoses(poses, whole.poses);
+  }
+}
+
+// A file whose line `line` (1-based) is replaced by `text`; the reader's error names `expected`.
+void ExpectError(int line, const std::string& text, const std::string& expected) {
+  const fs::path path = testing::TempDir() / "joints.csv";
+  WriteJointsCsv(path, RandomTake(4));
+  std::vector<std::string> lines;
+  std::istringstream in(testing::ReadText(path));
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  lines[line - 1] = text;
+  std::string joined;
+  for (const std::string& l : lines) joined += l + "\n";
+  testing::WriteText(path, joined);
+  try {
+    JointsCsvStreamReader reader(path);
+    while (!reader.Read(2).empty()) {
+    }
+    FAIL() << "no InputError for " << text;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
+TEST(JointsCsvStreamReader, NamesTheLineOfABadRow) {
+  // Line 1 the header, then 4 lines a frame (root, pelvis, thigh_l, shank_l).
+  ExpectError(1, "frame,joint,w,x,y", "line 1");
+  ExpectError(7, "1,thigh_l,1,0,0", "line 7");
+  ExpectError(8, "1,thigh_l,2,0,0,0", "line 8: the quaternion");
+  ExpectError(10, "3,root,0,0,0", "line 10: frame 3 where frame 2 was expected");
+  ExpectError(11, "2,knee,1,0,0,0", "line 11: joint 'knee' is not in frame 0");
+  ExpectError(12, "", "frame 2: no rotation of joint 'thigh_l'");
+  ExpectError(4, "0,pelvis,1,0,0,0", "line 4: a second rotation of 'pelvis' for frame 0");
 }
 
 }  // namespace
