@@ -73,6 +73,10 @@ void RegisterReport(CLI::App& app) {
   cmd->add_option("--chart-points", args->options.chart_points,
                   "points per series of the overview charts (the 3D view keeps every frame)")
       ->capture_default_str();
+  cmd->add_option("--scene-frames", args->options.scene_max_frames,
+                  "frames of the 3D view at most: a longer take is shown at every k-th frame "
+                  "(the page says so); the charts and tables use every frame")
+      ->capture_default_str();
   cmd->callback([args] {
     CheckOptions(args->options);
     const auto start = std::chrono::steady_clock::now();

@@ -1,12 +1,12 @@
 #include "report/angles_csv.h"
 
-#include <limits>
 #include <map>
 #include <string>
+#include <utility>
 
-#include "core/io/atomic_file.h"
-#include "core/io/csv.h"
-#include "report/charts.h"
+#include "core/error.h"
+#include "core/io/csv_blocks.h"
+#include "report/chart_builder.h"
 
 namespace hamilton::report {
 
@@ -18,8 +18,9 @@ struct AngleColumns {
   std::vector<size_t> columns;          // CSV column of each component
 };
 
-std::vector<AngleColumns> GroupColumns(csv::CsvReader& reader) {
-  if (!reader.Next()) reader.Fail("no header");
+std::vector<AngleColumns> GroupColumns(csv::CsvBlockReader& rows) {
+  if (!rows.Next()) throw InputError(rows.file(), "line 1", "no header");
+  const csv::CsvReader& reader = rows.row();
   if (reader.size() < 2 || reader.field(0) != "frame" || reader.field(1) != "time_s")
     reader.Fail("header must start with frame,time_s");
   std::vector<AngleColumns> groups;
@@ -41,26 +42,32 @@ std::vector<AngleColumns> GroupColumns(csv::CsvReader& reader) {
 
 std::vector<Chart> ReadAnglesCsvCharts(const std::filesystem::path& path, double rate_hz,
                                        int max_points) {
-  const std::string text = ReadFileToString(path);
-  csv::CsvReader reader(path.string(), text);
-  const std::vector<AngleColumns> groups = GroupColumns(reader);
-  const size_t width = reader.size();
-  std::vector<std::vector<float>> columns(width);
-  while (reader.Next()) {
+  // The rows first (a chart's layout needs the frame count), then the values, a block at a time.
+  csv::CsvBlockReader counter(path);
+  int frames = -1;  // the header is not a frame
+  while (counter.Next()) ++frames;
+  csv::CsvBlockReader rows(path);
+  const std::vector<AngleColumns> groups = GroupColumns(rows);
+  const size_t width = rows.row().size();
+  std::vector<ChartBuilder> charts;
+  std::vector<std::pair<int, int>> chart_of(width, {-1, -1});  // column: chart, series
+  for (const AngleColumns& group : groups) {
+    for (size_t i = 0; i < group.columns.size(); ++i)
+      chart_of[group.columns[i]] = {static_cast<int>(charts.size()), static_cast<int>(i)};
+    charts.emplace_back(group.angle, "deg", rate_hz, frames, max_points, group.components);
+  }
+  for (int frame = 0; rows.Next(); ++frame) {
+    const csv::CsvReader& reader = rows.row();
     reader.ExpectFields(width);
     for (size_t c = 2; c < width; ++c) {
-      double value = std::numeric_limits<double>::quiet_NaN();
-      if (!reader.field(c).empty()) value = reader.Double(c, "angle");
-      columns[c].push_back(static_cast<float>(value));
+      if (reader.field(c).empty()) continue;
+      const double value = reader.Double(c, "angle");
+      charts[chart_of[c].first].Add(chart_of[c].second, frame, static_cast<float>(value));
     }
   }
-  std::vector<Chart> charts;
-  for (const AngleColumns& group : groups) {
-    std::vector<std::vector<float>> series;
-    for (const size_t c : group.columns) series.push_back(columns[c]);
-    charts.push_back(MakeChart(group.angle, "deg", rate_hz, max_points, group.components, series));
-  }
-  return charts;
+  std::vector<Chart> out;
+  for (const ChartBuilder& chart : charts) out.push_back(chart.Finish());
+  return out;
 }
 
 }  // namespace hamilton::report

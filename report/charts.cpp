@@ -19,38 +19,15 @@ int FramesPerBin(int frames, int max_points) {
   return (frames + max_points - 1) / max_points;
 }
 
-std::vector<float> BinMeans(const std::vector<float>& values, int frames_per_bin) {
-  const size_t step = static_cast<size_t>(std::max(1, frames_per_bin));
-  std::vector<float> means;
-  means.reserve(values.size() / step + 1);
-  for (size_t begin = 0; begin < values.size(); begin += step) {
-    const size_t end = std::min(values.size(), begin + step);
-    double sum = 0.0;
-    int count = 0;
-    for (size_t i = begin; i < end; ++i) {
-      if (!std::isfinite(values[i])) continue;
-      sum += values[i];
-      ++count;
-    }
-    means.push_back(count > 0 ? static_cast<float>(sum / count) : kNaN);
-  }
-  return means;
-}
-
 Chart MakeChart(std::string title, std::string unit, double rate_hz, int max_points,
                 std::vector<std::string> names, const std::vector<std::vector<float>>& series) {
-  Chart chart;
-  chart.title = std::move(title);
-  chart.unit = std::move(unit);
-  chart.names = std::move(names);
   const int frames = series.empty() ? 0 : static_cast<int>(series.front().size());
-  const int step = FramesPerBin(frames, max_points);
-  for (int begin = 0; begin < frames; begin += step) {
-    const double centre = begin + 0.5 * (std::min(frames, begin + step) - begin - 1);
-    chart.time_s.push_back(static_cast<float>(rate_hz > 0 ? centre / rate_hz : centre));
-  }
-  for (const std::vector<float>& s : series) chart.series.push_back(BinMeans(s, step));
-  return chart;
+  ChartBuilder chart(std::move(title), std::move(unit), rate_hz, frames, max_points,
+                     std::move(names));
+  for (size_t s = 0; s < series.size(); ++s)
+    for (int f = 0; f < static_cast<int>(series[s].size()); ++f)
+      chart.Add(static_cast<int>(s), f, series[s][f]);
+  return chart.Finish();
 }
 
 StatusGrid MakeStatusGrid(const MarkerTrajectories& markers, int max_bins) {
@@ -107,27 +84,42 @@ Chart RaysChart(const MarkerTrajectories& markers, int max_points) {
                    markers.rate_hz, max_points, markers.labels, series);
 }
 
-std::vector<Chart> JointAngleCharts(const JointsTake& joints, double rate_hz, int max_points) {
+JointAngleDigest::JointAngleDigest(const std::vector<std::string>& segments, double rate_hz,
+                                   int frames, int max_points)
+    : unwrap_(segments.size()) {
+  for (size_t s = 0; s < segments.size(); ++s)
+    charts_.emplace_back(segments[s] + (s == 0 ? " (relative to the world)" : ""), "deg", rate_hz,
+                         frames, max_points, std::vector<std::string>{"x", "y", "z"});
+}
+
+void JointAngleDigest::Add(const std::vector<SkeletonPose>& poses, int first_frame) {
   const EulerSequence sequence = EulerSequence::Parse("XYZ");
-  const int frames = static_cast<int>(joints.poses.size());
-  std::vector<Chart> charts;
-  for (size_t s = 0; s < joints.segments.size(); ++s) {
-    std::vector<std::vector<float>> xyz(3, std::vector<float>(frames, kNaN));
-    Eigen::Vector3d previous = Eigen::Vector3d::Zero();
-    bool started = false;  // unwrap from the first frame with a rotation
-    for (int f = 0; f < frames; ++f) {
-      const Eigen::Quaterniond& q = joints.poses[f].rotations[s];
+  for (size_t s = 0; s < charts_.size(); ++s) {
+    Unwrap& u = unwrap_[s];
+    for (size_t i = 0; i < poses.size(); ++i) {
+      const Eigen::Quaterniond& q = poses[i].rotations[s];
       if (!q.coeffs().allFinite()) continue;  // a frame the solver did not solve
-      previous = started ? EulerFromQuaternionNear(q, sequence, previous)
-                         : EulerFromQuaternion(q, sequence);
-      started = true;
+      u.previous = u.started ? EulerFromQuaternionNear(q, sequence, u.previous)
+                             : EulerFromQuaternion(q, sequence);
+      u.started = true;
       for (int k = 0; k < 3; ++k)
-        xyz[k][f] = static_cast<float>(previous[k] * 180.0 / std::numbers::pi);
+        charts_[s].Add(k, first_frame + static_cast<int>(i),
+                       static_cast<float>(u.previous[k] * 180.0 / std::numbers::pi));
     }
-    charts.push_back(MakeChart(joints.segments[s] + (s == 0 ? " (relative to the world)" : ""),
-                               "deg", rate_hz, max_points, {"x", "y", "z"}, xyz));
   }
+}
+
+std::vector<Chart> JointAngleDigest::Finish() const {
+  std::vector<Chart> charts;
+  for (const ChartBuilder& chart : charts_) charts.push_back(chart.Finish());
   return charts;
+}
+
+std::vector<Chart> JointAngleCharts(const JointsTake& joints, double rate_hz, int max_points) {
+  JointAngleDigest digest(joints.segments, rate_hz, static_cast<int>(joints.poses.size()),
+                          max_points);
+  digest.Add(joints.poses, 0);
+  return digest.Finish();
 }
 
 }  // namespace hamilton::report

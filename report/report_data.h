@@ -75,11 +75,15 @@ struct CameraGlyph {
   std::array<std::array<float, 3>, 4> corners{};
 };
 
-// The 3D viewer's content at full frame rate. Sample (frame f, marker m) sits at
-// (f * markers + m) * 3 in marker_positions and f * markers + m in marker_residuals_mm.
+// The 3D viewer's content: every frame_step-th frame of the take (every frame when 1; see
+// SceneFrameStep in report/scene.h). Scene frame f is take frame f * frame_step; sample (scene
+// frame f, marker m) sits at (f * markers + m) * 3 in marker_positions and f * markers + m in
+// marker_residuals_mm.
 struct Scene {
-  double rate_hz = 0.0;
-  int num_frames = 0;
+  double rate_hz = 0.0;  // of the take
+  int num_frames = 0;    // scene frames
+  int frame_step = 1;
+  int take_frames = 0;  // frames of the take when frame_step > 1
   std::vector<std::string> marker_labels;
   std::vector<int> marker_segments;        // per marker: index into segment_names, -1 none
   std::vector<float> marker_positions;     // metres, NaN when missing

@@ -99,7 +99,14 @@ void WriteTracks(JsonWriter& json, std::string_view key, const std::vector<float
 
 void WriteScene(JsonWriter& json, const Scene& scene) {
   const TrackCodecOptions codec;
-  json.BeginObject().Field("rate_hz", scene.rate_hz).Field("num_frames", scene.num_frames);
+  // A decimated scene (report/scene.h, SceneFrameStep) plays at its own rate; the page says which
+  // frames of the take it shows. A scene of every frame has the fields it always had.
+  const int step = std::max(1, scene.frame_step);
+  json.BeginObject().Field("rate_hz", scene.rate_hz / step).Field("num_frames", scene.num_frames);
+  if (step > 1)
+    json.Field("frame_step", step)
+        .Field("take_frames", scene.take_frames)
+        .Field("take_rate_hz", scene.rate_hz);
   json.Field("track_step_m", codec.step_m).Field("residual_step_mm", codec.residual_step_mm);
   json.Strings("marker_labels", scene.marker_labels).Ints("marker_segments", scene.marker_segments);
   json.Strings("segment_names", scene.segment_names).Ints("segment_parents", scene.segment_parents);

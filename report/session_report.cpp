@@ -1,10 +1,10 @@
 #include "report/session_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
-#include "core/io/markers_io.h"
 #include "core/io/reconstruction_toml.h"
 #include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
@@ -12,12 +12,11 @@
 #include "report/angles_csv.h"
 #include "report/calibration_figures.h"
 #include "report/charts.h"
-#include "report/fill_status.h"
 #include "report/format.h"
 #include "report/label_table.h"
 #include "report/reconstruction_findings.h"
 #include "report/scene.h"
-#include "report/solve_residuals.h"
+#include "report/take_digest.h"
 
 namespace hamilton::report {
 
@@ -31,19 +30,35 @@ std::string Join(const std::vector<std::string>& items, const std::string& separ
   return out;
 }
 
-// The results a session holds, read once.
+// The results a session holds: the small files read once, the per-frame ones (markers,
+// joints.csv) digested a chunk at a time (report/take_digest.h).
 struct SessionFiles {
   SessionPaths paths;
   SessionConfig session;
   std::optional<Rig> rig;
   std::optional<Skeleton> skeleton;
-  std::optional<MarkerTrajectories> markers;
-  std::optional<JointsTake> joints;
   fs::path joints_csv, angles_csv, timing_toml;
+  TakeDigest take;
 };
 
-SessionFiles ReadSessionFiles(const fs::path& dir) {
-  SessionFiles files{SessionPaths(dir), {}, {}, {}, {}, {}, {}, {}, {}};
+TakeDigest DigestSessionTake(const SessionFiles& files, const ReportOptions& options) {
+  TakeFiles take;
+  if (fs::exists(files.paths.markers())) take.markers = files.paths.markers();
+  if (fs::exists(files.joints_csv)) take.joints = files.joints_csv;
+  take.skeleton = files.skeleton ? &*files.skeleton : nullptr;
+  if (!take.markers.empty() && fs::exists(files.paths.fills_csv()))
+    take.fills = ReadFillsCsv(files.paths.fills_csv());
+  take.joint_angle_charts = !fs::exists(files.angles_csv);
+  take.rate_hz = files.session.rate_hz;
+  TakeDigestOptions digest;
+  digest.chart_points = options.chart_points;
+  digest.status_bins = options.status_bins;
+  digest.scene_max_frames = options.scene_max_frames;
+  return DigestTake(take, digest);
+}
+
+SessionFiles ReadSessionFiles(const fs::path& dir, const ReportOptions& options) {
+  SessionFiles files{SessionPaths(dir), {}, {}, {}, {}, {}, {}, {}};
   const SessionPaths& paths = files.paths;
   CheckInput(fs::is_regular_file(paths.session_toml()), paths.session_toml().string(), "",
              "not a session folder (no session.toml)");
@@ -53,8 +68,7 @@ SessionFiles ReadSessionFiles(const fs::path& dir) {
   files.timing_toml = paths.results() / "timing.toml";
   if (fs::exists(paths.rig_toml())) files.rig = ReadRigToml(paths.rig_toml());
   if (fs::exists(paths.skeleton_toml())) files.skeleton = ReadSkeletonToml(paths.skeleton_toml());
-  if (fs::exists(paths.markers())) files.markers = ReadMarkerTrajectories(paths.markers());
-  if (fs::exists(files.joints_csv)) files.joints = ReadJointsCsv(files.joints_csv);
+  files.take = DigestSessionTake(files, options);
   return files;
 }
 
@@ -129,29 +143,6 @@ Section CalibrationSection(const SessionFiles& files) {
   return section;
 }
 
-Table MarkerTable(const MarkerTrajectories& markers) {
-  Table table{
-      "Markers",
-      {"marker", "present (%)", "filled (%)", "gaps", "longest gap (frames)", "mean residual (mm)"},
-      {}};
-  for (int m = 0; m < markers.num_markers(); ++m) {
-    int filled = 0, measured = 0;
-    double residual_sum = 0.0;
-    for (int f = 0; f < markers.num_frames; ++f) {
-      const float r = markers.residuals[markers.Index(f, m)];
-      filled += r == 0.0f;
-      if (r > 0.0f) residual_sum += r, ++measured;
-    }
-    const MarkerGaps gaps = CountGaps(markers, m);
-    const double n = std::max(1, markers.num_frames);
-    table.rows.push_back({markers.labels[m], Format("%.1f", 100.0 * (n - gaps.missing) / n),
-                          Format("%.1f", 100.0 * filled / n), std::to_string(gaps.runs),
-                          std::to_string(gaps.longest_run),
-                          measured ? Format("%.3f", 1000.0 * residual_sum / measured) : "-"});
-  }
-  return table;
-}
-
 // results/reconstruction.toml (reflections, ghosts, swaps) and results/rig_changes.toml.
 void AddFindings(const SessionFiles& files, Section* section) {
   const fs::path figures_toml = files.paths.results() / "reconstruction.toml";
@@ -177,27 +168,28 @@ void AddFindings(const SessionFiles& files, Section* section) {
 
 Section ReconstructionSection(const SessionFiles& files, const ReportOptions& options) {
   Section section{"reconstruction", "Reconstruction", {}, {}, {}, {}, {}, {}};
-  if (!files.markers) {
+  const TakeDigest& take = files.take;
+  if (!take.markers) {
     section.notes.push_back("No results/markers.c3d or markers.trc: reconstruction has not run.");
     return section;
   }
-  const MarkerTrajectories& markers = *files.markers;
-  section.notes.push_back(std::to_string(markers.num_markers()) + " markers, " +
-                          std::to_string(markers.num_frames) + " frames at " +
-                          Format("%g", markers.rate_hz) + " Hz (" +
+  section.notes.push_back(std::to_string(take.labels.size()) + " markers, " +
+                          std::to_string(take.marker_frames) + " frames at " +
+                          Format("%g", take.marker_rate_hz) + " Hz (" +
                           fs::relative(files.paths.markers(), files.paths.root).string() + ").");
-  section.grids.push_back(MakeStatusGrid(markers, options.status_bins));
-  if (fs::exists(files.paths.fills_csv())) {
-    AddFillMethods(markers, ReadFillsCsv(files.paths.fills_csv()), &section.grids.back());
+  section.grids.push_back(take.markers->Grid());
+  if (fs::exists(files.paths.fills_csv()))
     section.notes.push_back("Filled samples coloured by the method of results/fills.csv.");
-  }
-  section.charts.push_back(ResidualChart(markers, options.chart_points));
-  section.charts.push_back(RaysChart(markers, options.chart_points));
-  section.tables.push_back(MarkerTable(markers));
+  const std::string envelope =
+      EnvelopeNote(take.marker_frames, options.chart_points, take.marker_rate_hz);
+  if (!envelope.empty()) section.notes.push_back(envelope);
+  section.charts.push_back(take.markers->ResidualChart());
+  section.charts.push_back(take.markers->RaysChart());
+  section.tables.push_back(take.markers->MarkersTable());
   if (fs::exists(files.paths.labels_csv())) {
     const std::vector<LabelRecord> labels = ReadLabelsCsv(files.paths.labels_csv());
     section.notes.push_back(LabelNote(labels));
-    section.tables.push_back(LabelTable(labels, markers.rate_hz));
+    section.tables.push_back(LabelTable(labels, take.marker_rate_hz));
   }
   AddFindings(files, &section);
   return section;
@@ -205,7 +197,8 @@ Section ReconstructionSection(const SessionFiles& files, const ReportOptions& op
 
 Section SolveSection(const SessionFiles& files, const ReportOptions& options) {
   Section section{"solve", "Solve", {}, {}, {}, {}, {}, {}};
-  if (!files.joints || !files.skeleton) {
+  const TakeDigest& take = files.take;
+  if (!fs::exists(files.joints_csv) || !files.skeleton) {
     section.notes.push_back(files.skeleton ? "No results/joints.csv: solve has not run."
                                            : "No skeleton.toml: solve does not run without one.");
     return section;
@@ -218,11 +211,11 @@ Section SolveSection(const SessionFiles& files, const ReportOptions& options) {
     section.notes.push_back(
         "Joint angles: each joint's rotation relative to its parent (results/joints.csv) as "
         "intrinsic XYZ Euler angles, degrees.");
-    section.charts = JointAngleCharts(*files.joints, rate, options.chart_points);
+    section.charts = take.joint_angles->Finish();
   }
-  if (files.markers)
-    AddSolveResiduals(*files.skeleton, *files.joints, *files.markers, options.chart_points,
-                      &section);
+  const std::string envelope = EnvelopeNote(take.joint_frames, options.chart_points, rate);
+  if (!envelope.empty()) section.notes.push_back(envelope);
+  if (take.solve) take.solve->Finish(&section);
   return section;
 }
 
@@ -237,6 +230,11 @@ Section TruthSection(const SessionFiles& files, const ReportOptions& options) {
   else
     section.json = options.evaluation_json;
   const double rate = files.session.rate_hz;
+  const std::string envelope =
+      EnvelopeNote(static_cast<int>(std::max(options.truth_marker_error_mm.size(),
+                                             options.truth_joint_angle_error_deg.size())),
+                   options.chart_points, rate);
+  if (!envelope.empty()) section.notes.push_back(envelope);
   if (!options.truth_marker_error_mm.empty())
     section.charts.push_back(MakeChart("Marker error against truth/ per frame (RMS over markers)",
                                        "mm", rate, options.chart_points, {"marker error"},
@@ -253,6 +251,7 @@ Section TruthSection(const SessionFiles& files, const ReportOptions& options) {
 std::string ReportOptions::Check() const {
   if (chart_points < 10) return "chart_points must be >= 10";
   if (status_bins < 10) return "status_bins must be >= 10";
+  if (scene_max_frames < 1) return "scene_max_frames must be >= 1";
   if (!(frustum_depth_m > 0.0)) return "frustum_depth_m must be > 0";
   return volume.Check();
 }
@@ -260,18 +259,15 @@ std::string ReportOptions::Check() const {
 Report CollectSessionReport(const fs::path& dir, const ReportOptions& options) {
   const std::string problem = options.Check();
   if (!problem.empty()) throw std::invalid_argument("ReportOptions: " + problem);
-  const SessionFiles files = ReadSessionFiles(dir);
+  SessionFiles files = ReadSessionFiles(dir, options);
   Report report;
   report.title = "Hamilton report: " + files.session.name;
   report.subtitle = fs::absolute(dir).lexically_normal().string();
   report.sections = {SessionSection(files), CalibrationSection(files),
                      ReconstructionSection(files, options), SolveSection(files, options),
                      TruthSection(files, options)};
-  if (files.markers) report.scene = SceneFromTrajectories(*files.markers);
-  report.scene.rate_hz = files.session.rate_hz;
+  report.scene = std::move(files.take.scene);
   if (files.skeleton) AddSkeletonModel(*files.skeleton, &report.scene);
-  if (files.skeleton && files.joints)
-    AddSkeletonMotion(*files.skeleton, *files.joints, files.joints_csv.string(), &report.scene);
   if (files.rig) {
     AddCameras(*files.rig, options.frustum_depth_m, &report.scene);
     const CaptureVolume volume = FindCaptureVolume(*files.rig, options.volume);

@@ -1,7 +1,9 @@
 #pragma once
 // `hamilton report DIR`: the report of a session folder, collected from its result files only
 // (rig.toml, skeleton.toml, results/markers.c3d or .trc, results/joints.csv, results/angles.csv,
-// results/timing.toml). A section whose inputs do not exist says so instead of failing.
+// results/timing.toml). A section whose inputs do not exist says so instead of failing. The
+// per-frame files are read a chunk of frames at a time (report/take_digest.h): memory does not
+// grow with the take.
 
 #include <filesystem>
 #include <string>
@@ -13,8 +15,11 @@
 namespace hamilton::report {
 
 struct ReportOptions {
-  int chart_points = 2000;        // points per series of an overview chart (the 3D keeps all)
-  int status_bins = 1500;         // time bins of the marker x time picture
+  int chart_points = 2000;  // points per series of an overview chart (the 3D keeps all)
+  int status_bins = 1500;   // time bins of the marker x time picture
+  // Frames of the 3D view at most: a longer take is shown at every k-th frame, k =
+  // ceil(frames / scene_max_frames), and the page says so. 14,400 is a minute at 240 Hz.
+  int scene_max_frames = 14400;
   double frustum_depth_m = 0.25;  // how far in front of a camera its image plane is drawn
   CaptureVolumeOptions volume;    // the capture volume stated and drawn (report/capture_volume.h)
   // `hamilton evaluate DIR --json` of the session (its figures against DIR/truth), made by the

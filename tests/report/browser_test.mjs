@@ -176,6 +176,23 @@ try {
     renameSync(`${session}-away`, session);
   }
 
+  // A take longer than the 3D view's budget and the charts' points (tiny's 120 frames against
+  // 50 and 40): the view shows one frame in 3 and says so, the charts are min/max envelopes.
+  hamilton('report', session, '--scene-frames', '50', '--chart-points', '40');
+  const decimated = await openPage(browser, report, 'decimated report');
+  await checkViewer(decimated, 'decimated report', { markers: true });
+  await checkCharts(decimated, 'decimated report', { minimum: 3 });
+  const shown = await decimated.evaluate(() => {
+    const v = window.__hamiltonViewer;
+    v.setFrame(v.frames - 1);
+    const note = document.getElementById('viewer-rate');
+    return { frames: v.frames, step: v.step, readout: v.readout.textContent, note: note ? note.textContent : '' };
+  });
+  check(shown.frames === 40 && shown.step === 3 && shown.readout.startsWith('frame 117 / 117') && /one frame in 3 of the take's 120 frames/.test(shown.note),
+    `decimated report: the 3D view shows one frame in 3 and says so (${JSON.stringify(shown)})`);
+  await checkSelection(decimated, 'decimated report');
+  await decimated.close();
+
   // A wand-calibrated take whose gaps are filled: the wand-length histogram, the wand coverage
   // pictures and the filled samples by method.
   const wand = join(out, 'tiny-wand');

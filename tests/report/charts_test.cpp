@@ -18,23 +18,32 @@ TEST(FramesPerBin, KeepsShortSeriesWhole) {
   EXPECT_EQ(FramesPerBin(2001, 2000), 2);
 }
 
-TEST(BinMeans, AveragesFiniteValuesOnly) {
+TEST(MakeChart, KeepsEveryFrameOfAShortSeries) {
   const float nan = std::nanf("");
-  const std::vector<float> means = BinMeans({1, 3, nan, nan, 5}, 2);
-  ASSERT_EQ(means.size(), 3u);
-  EXPECT_FLOAT_EQ(means[0], 2.0f);
-  EXPECT_TRUE(std::isnan(means[1]));
-  EXPECT_FLOAT_EQ(means[2], 5.0f);
+  const Chart chart = MakeChart("t", "mm", 10.0, 10, {"a"}, {{1, 3, nan, 5}});
+  ASSERT_EQ(chart.time_s.size(), 4u);
+  EXPECT_FLOAT_EQ(chart.time_s[3], 0.3f);
+  EXPECT_FLOAT_EQ(chart.series[0][1], 3.0f);
+  EXPECT_TRUE(std::isnan(chart.series[0][2]));
 }
 
-TEST(MakeChart, TimeIsTheBinCentre) {
-  const Chart chart = MakeChart("t", "mm", 10.0, 10, {"a"}, {std::vector<float>(25, 1.0f)});
-  // 25 frames in at most 10 points: 3 frames a bin, 9 bins, the last holding frame 24 alone.
-  ASSERT_EQ(chart.time_s.size(), 9u);
-  EXPECT_FLOAT_EQ(chart.time_s[0], 0.1f);
-  EXPECT_FLOAT_EQ(chart.time_s[8], 2.4f);
-  ASSERT_EQ(chart.series.size(), 1u);
-  EXPECT_EQ(chart.series[0].size(), 9u);
+TEST(MakeChart, ALongSeriesIsAMinMaxEnvelopeAtTheSpansEnds) {
+  std::vector<float> values(25, 1.0f);
+  values[7] = 9.0f;  // a one-frame peak, which a mean per span would flatten
+  values[6] = -2.0f;
+  const Chart chart = MakeChart("t", "mm", 10.0, 10, {"a"}, {values});
+  // 25 frames in at most 10 points: 5 spans of 5 frames, each its minimum and maximum in the
+  // order they occur, at its first and last frame.
+  ASSERT_EQ(chart.time_s.size(), 10u);
+  EXPECT_FLOAT_EQ(chart.time_s[0], 0.0f);
+  EXPECT_FLOAT_EQ(chart.time_s[1], 0.4f);
+  EXPECT_FLOAT_EQ(chart.time_s[2], 0.5f);
+  EXPECT_FLOAT_EQ(chart.time_s[9], 2.4f);
+  ASSERT_EQ(chart.series[0].size(), 10u);
+  EXPECT_FLOAT_EQ(chart.series[0][2], -2.0f);  // frame 6 before frame 7
+  EXPECT_FLOAT_EQ(chart.series[0][3], 9.0f);
+  EXPECT_FLOAT_EQ(chart.series[0][0], 1.0f);
+  EXPECT_FLOAT_EQ(chart.series[0][1], 1.0f);
 }
 
 TEST(MakeStatusGrid, TellsMeasuredFilledAndMissing) {

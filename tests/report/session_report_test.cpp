@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/io/atomic_file.h"
 #include "core/io/reconstruction_toml.h"
 #include "core/io/rig_changes_toml.h"
 #include "core/io/text_io.h"
+#include "report/report_html.h"
 #include "tests/report/report_testing.h"
 #include "tests/testing.h"
 
@@ -209,6 +211,37 @@ TEST(CollectSessionReport, ShowsReflectionsGhostsAndCamerasThatMoved) {
   for (const std::string& note : section.notes)
     noted |= note.find("4 static spots masked (180 centroids); ghosts: 7") != std::string::npos;
   EXPECT_TRUE(noted);
+}
+
+// The page of the test session (50 frames) with the given budgets, written with a stand-in
+// script.
+std::string Page(const fs::path& dir, int scene_max_frames, int chart_points) {
+  const fs::path web = dir / "web";
+  fs::create_directories(web);
+  std::ofstream(web / "report.js") << "main();";
+  std::ofstream(web / "report.css") << "body{}";
+  ReportOptions options;
+  options.scene_max_frames = scene_max_frames;
+  options.chart_points = chart_points;
+  WriteReportHtml(dir / "index.html", CollectSessionReport(dir, options), web);
+  return ReadFileToString(dir / "index.html");
+}
+
+TEST(CollectSessionReport, ATakeWithinTheBudgetsGivesTheSamePageWhateverTheBudgets) {
+  const fs::path dir = testing::TempDir();
+  testing::WriteReportSession(dir);
+  const std::string page = Page(dir, testing::kReportFrames, testing::kReportFrames);
+  EXPECT_EQ(Page(dir, 14400, 2000), page);
+  EXPECT_EQ(page.find("frame_step"), std::string::npos);
+  EXPECT_EQ(page.find("drawn as its minimum and maximum"), std::string::npos);
+  // One frame fewer in each budget: the 3D view shows every 2nd frame and the charts are
+  // envelopes, and the page says both.
+  const std::string decimated = Page(dir, testing::kReportFrames - 1, testing::kReportFrames - 1);
+  EXPECT_NE(decimated.find(R"("rate_hz":50,"num_frames":25,"frame_step":2,"take_frames":50,)"
+                           R"("take_rate_hz":100)"),
+            std::string::npos);
+  EXPECT_NE(decimated.find("each span of 3 frames (0.03 s) is drawn as its minimum and maximum"),
+            std::string::npos);
 }
 
 TEST(CollectSessionReport, RefusesAFolderWithoutSessionToml) {

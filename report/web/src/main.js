@@ -34,12 +34,20 @@ function residualSeries(viewer, m) {
   return { time, values };
 }
 
+// What a decimated 3D view shows (report/scene.h, SceneFrameStep).
+function decimationNote(scene) {
+  const hz = (v) => `${Number(v.toPrecision(4))} Hz`;
+  return `Shown at ${hz(scene.rate_hz)} of ${hz(scene.take_rate_hz)}: one frame in ${scene.frame_step} of the take's ` +
+    `${scene.take_frames} frames (${scene.num_frames} frames, the 3D view's budget). The charts and tables use every frame.`;
+}
+
 function viewerSection(app, scene) {
   const section = element('section', { id: 'viewer' }, element('h2', { text: '3D view' }));
   app.append(section);
   if (!scene.num_frames) {
     section.append(element('p', { class: 'note', text: 'Nothing to show in 3D: no markers, skeleton or cameras.' }));
   }
+  if (scene.frame_step > 1) section.append(element('p', { class: 'note', id: 'viewer-rate', text: decimationNote(scene) }));
   const viewer = createViewer(section, scene);
   const panel = element('div', { class: 'selection' });
   section.append(panel);

@@ -81,6 +81,9 @@ class Viewer {
     this.scene = scene;
     this.frames = Math.max(1, scene.num_frames);
     this.rate = scene.rate_hz > 0 ? scene.rate_hz : 100;
+    // A long take's scene holds every frame_step-th frame of the take (report/scene.h): scene
+    // frame f is take frame f * step, at time f / rate.
+    this.step = scene.frame_step || 1;
     this.labels = scene.marker_labels;
     this.M = this.labels.length;
     this.S = scene.segment_names.length;
@@ -236,6 +239,11 @@ class Viewer {
     this.world.add(this.trajectory);
   }
 
+  // The take's frame number of scene frame f.
+  takeFrame(f) {
+    return f * this.step;
+  }
+
   markerAt(f, m, out) {
     const k = (f * this.M + m) * 3;
     return out.set(this.positions[k], this.positions[k + 1], this.positions[k + 2]);
@@ -260,7 +268,7 @@ class Viewer {
     this.markers.instanceMatrix.needsUpdate = true;
     this.updateSkeleton();
     this.slider.value = this.frame;
-    this.readout.textContent = `frame ${this.frame} / ${this.frames - 1}, ${(this.frame / this.rate).toFixed(3)} s`;
+    this.readout.textContent = `frame ${this.takeFrame(this.frame)} / ${this.takeFrame(this.frames - 1)}, ${(this.frame / this.rate).toFixed(3)} s`;
     this.updateSelection();
   }
 
@@ -340,7 +348,7 @@ class Viewer {
     const p = this.markerAt(Math.min(this.frame, this.scene.num_frames - 1), m, new THREE.Vector3());
     const state = r === undefined || r < 0 ? 'missing' : r === 0 ? 'filled' : `residual ${r.toFixed(3)} mm`;
     const where = Number.isFinite(p.x) ? `(${p.x.toFixed(3)}, ${p.y.toFixed(3)}, ${p.z.toFixed(3)}) m` : '';
-    this.info.textContent = `${this.labels[m]}: frame ${this.frame}, ${state} ${where}`;
+    this.info.textContent = `${this.labels[m]}: frame ${this.takeFrame(this.frame)}, ${state} ${where}`;
   }
 
   toggle() {

@@ -1,0 +1,58 @@
+#pragma once
+// What the report shows of a take's markers (results/markers.c3d or .trc), computed a chunk of
+// frames at a time so that memory does not grow with the take (docs/report.md, "Long takes"):
+// the marker x time picture (with the fill methods of results/fills.csv), the table per marker
+// and the residual and rays charts. Fed a whole take, or the same take in chunks of any size, it
+// gives what MakeStatusGrid + AddFillMethods, MarkerTable, ResidualChart and RaysChart give of
+// the whole take (tests/report/marker_digest_test.cpp). AddFillMethods is this digest fed the
+// whole take.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/fills_csv.h"
+#include "core/trajectories.h"
+#include "report/chart_builder.h"
+#include "report/report_data.h"
+
+namespace hamilton::report {
+
+class MarkerDigest {
+ public:
+  // `frames`: the take's frame count (the chunks must add up to it); `fills`: the runs of
+  // results/fills.csv, or none.
+  MarkerDigest(const std::vector<std::string>& labels, double rate_hz, int frames, int chart_points,
+               int status_bins, const std::optional<std::vector<FillRecord>>& fills);
+
+  // The next frames of the take (the same labels), in order.
+  void Add(const MarkerTrajectories& chunk);
+
+  int frames_seen() const { return frames_seen_; }
+  StatusGrid Grid() const;
+  Table MarkersTable() const;
+  Chart ResidualChart() const { return residuals_.Finish(); }
+  Chart RaysChart() const { return rays_.Finish(); }
+
+ private:
+  struct Run {
+    int first, last, method;
+  };
+  struct MarkerCounts {
+    int filled = 0, measured = 0, missing = 0, runs = 0, longest = 0, current = 0;
+    double residual_sum = 0.0;  // metres, in frame order
+  };
+  int MethodOf(int marker, int frame) const;  // -1: no run of fills.csv covers it
+
+  std::vector<std::string> labels_;
+  int frames_;
+  int frames_seen_ = 0;
+  StatusGrid grid_;
+  std::vector<int> bin_missing_, bin_filled_;  // [marker * bins + bin]
+  std::vector<int> bin_method_;                // [(marker * bins + bin) * methods + method]
+  std::vector<std::vector<Run>> runs_;         // per marker, in the order of fills.csv
+  std::vector<MarkerCounts> counts_;
+  ChartBuilder residuals_, rays_;
+};
+
+}  // namespace hamilton::report
