@@ -71,7 +71,8 @@ void RegisterReport(CLI::App& app) {
       "cameras. `hamilton run` writes it too.");
   cmd->add_option("DIR", args->dir, "session folder")->required();
   cmd->add_option("--chart-points", args->options.chart_points,
-                  "points per series of the overview charts (the 3D view keeps every frame)")
+                  "points per series of the charts: every frame up to this many, else a min/max "
+                  "envelope (peaks kept)")
       ->capture_default_str();
   cmd->add_option("--scene-frames", args->options.scene_max_frames,
                   "frames of the 3D view at most: a longer take is shown at every k-th frame "

@@ -15,7 +15,7 @@
 namespace hamilton::report {
 
 struct ReportOptions {
-  int chart_points = 2000;  // points per series of an overview chart (the 3D keeps all)
+  int chart_points = 2000;  // points per series of a chart (every frame up to this many)
   int status_bins = 1500;   // time bins of the marker x time picture
   // Frames of the 3D view at most: a longer take is shown at every k-th frame, k =
   // ceil(frames / scene_max_frames), and the page says so. 14,400 is a minute at 240 Hz.
