@@ -8,8 +8,10 @@
 // another copy of itself: synthetic/ uses it too, and a shared bug would otherwise cancel out.
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -29,8 +31,18 @@ void DistortNormalized(const T* intrinsics, const T& x, const T& y, T* xd, T* yd
   const T r4 = r2 * r2;
   const T r6 = r4 * r2;
   const T* k = intrinsics;
-  const T radial = (T(1) + k[kK1] * r2 + k[kK2] * r4 + k[kK3] * r6) /
-                   (T(1) + k[kK4] * r2 + k[kK5] * r4 + k[kK6] * r6);
+  const T num = T(1) + k[kK1] * r2 + k[kK2] * r4 + k[kK3] * r6;
+  T radial;
+  if constexpr (std::is_same_v<T, double>) {
+    // Without the rational terms (k4 = k5 = k6 = 0, the usual lens) the denominator is exactly 1
+    // where num is finite (then so are r2, r4, r6): the quotient is num, bit for bit, without the
+    // division. Jets always divide, which keeps their derivatives.
+    radial = k[kK4] == 0.0 && k[kK5] == 0.0 && k[kK6] == 0.0 && std::isfinite(num)
+                 ? num
+                 : num / (T(1) + k[kK4] * r2 + k[kK5] * r4 + k[kK6] * r6);
+  } else {
+    radial = num / (T(1) + k[kK4] * r2 + k[kK5] * r4 + k[kK6] * r6);
+  }
   const T xy = x * y;
   *xd = x * radial + T(2) * k[kP1] * xy + k[kP2] * (r2 + T(2) * x * x);
   *yd = y * radial + k[kP1] * (r2 + T(2) * y * y) + T(2) * k[kP2] * xy;

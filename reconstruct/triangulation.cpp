@@ -1,5 +1,6 @@
 #include "reconstruct/triangulation.h"
 
+#include <array>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -96,8 +97,33 @@ bool ProjectWithJacobian(const Camera& camera, const Eigen::Matrix3d& rotation,
   return true;
 }
 
-bool Refine(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
-            const TriangulationOptions& options, Eigen::Vector3d* point_in_world) {
+// The 3 x 3 normal equations J^T J step = -J^T r by the closed-form inverse (cofactors): faster
+// than a factorisation at this size. False when J^T J is singular or indefinite.
+bool SolveNormalEquations(const Eigen::Matrix3d& jtj, const Eigen::Vector3d& jtr,
+                          Eigen::Vector3d* step) {
+  const double det = jtj.determinant();
+  if (!(det > 0.0)) return false;
+  *step = -(jtj.inverse() * jtr);
+  return step->allFinite();
+}
+
+// Applies a Gauss-Newton step to *x; true when the refinement has converged: the step, or the next
+// one extrapolated from the last two, is below the tolerance (TriangulationOptions).
+bool StepConverged(const Eigen::Vector3d& step, const TriangulationOptions& options,
+                   double* previous_step_m, Eigen::Vector3d* x) {
+  *x += step;
+  const double step_m = step.norm();
+  if (step_m < options.step_tolerance_m) return true;
+  if (options.stop_on_extrapolated_step &&
+      step_m * step_m < options.step_tolerance_m * *previous_step_m)
+    return true;  // the next step would be below the tolerance
+  *previous_step_m = step_m;
+  return false;
+}
+
+// Gauss-Newton through the full camera model: the pixel residuals and their analytic Jacobians.
+bool RefineInPixels(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
+                    const TriangulationOptions& options, Eigen::Vector3d* point_in_world) {
   Eigen::Vector3d x = *point_in_world;
   double previous_step_m = 0.0;  // none yet: no extrapolation from the first step
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
@@ -113,22 +139,96 @@ bool Refine(const Rig& rig, const Poses& poses, const std::vector<PointView>& vi
       jtj.noalias() += j.transpose() * j;
       jtr.noalias() += j.transpose() * r;
     }
-    // The 3 x 3 normal equations by the closed-form inverse (cofactors): faster than a
-    // factorisation at this size; a singular or indefinite J^T J fails.
-    const double det = jtj.determinant();
-    if (!(det > 0.0)) return false;
-    const Eigen::Vector3d step = -(jtj.inverse() * jtr);
-    if (!step.allFinite()) return false;
-    x += step;
-    const double step_m = step.norm();
-    if (step_m < options.step_tolerance_m) break;
-    if (options.stop_on_extrapolated_step &&
-        step_m * step_m < options.step_tolerance_m * previous_step_m)
-      break;  // the next step would be below the tolerance
-    previous_step_m = step_m;
+    Eigen::Vector3d step;
+    if (!SolveNormalEquations(jtj, jtr, &step)) return false;
+    if (StepConverged(step, options, &previous_step_m, &x)) break;
   }
   *point_in_world = x;
   return true;
+}
+
+// A view of the linearised refinement: the pose, the measured undistorted normalised point m and
+// the information of its normalised residual, M = W^T W with W = diag(fx, fy) D'(m) (the pixel
+// residual's Jacobian in normalised coordinates), symmetric: m00, m01, m11.
+struct WhitenedView {
+  const Eigen::Matrix3d* rotation;
+  const Eigen::Vector3d* translation;
+  double mx, my;
+  double m00, m01, m11;
+};
+
+WhitenedView Whiten(const Rig& rig, const Poses& poses, const PointView& view) {
+  const Camera& camera = rig.cameras[view.camera];
+  Eigen::Matrix2d d_distorted;
+  DistortWithJacobian(camera.intrinsics.data(), view.normalized, &d_distorted);
+  Eigen::Matrix2d w = d_distorted;
+  w.row(0) *= camera.fx();
+  w.row(1) *= camera.fy();
+  const Eigen::Matrix2d m = w.transpose() * w;
+  return {&poses.rotations[view.camera],
+          &poses.translations[view.camera],
+          view.normalized.x(),
+          view.normalized.y(),
+          m(0, 0),
+          m(0, 1),
+          m(1, 1)};
+}
+
+// Adds one view's whitened normalised residual to the normal equations at x. With p = R x + t,
+// n = (p_x, p_y) / p_z: d n / d x = (1 / p_z) B, rows b0 = r0 - n_x r2 and b1 = r1 - n_y r2 (r_i
+// the rows of R); J^T M J = B^T M B / p_z^2, J^T M (n - m) = B^T M (n - m) / p_z. False when the
+// point lies closer than min_depth in front of the camera.
+bool AddWhitenedView(const WhitenedView& v, const Eigen::Vector3d& x, double min_depth,
+                     Eigen::Matrix3d* jtj, Eigen::Vector3d* jtr) {
+  const Eigen::Matrix3d& r = *v.rotation;
+  const Eigen::Vector3d p = r * x + *v.translation;
+  if (!(p.z() > min_depth)) return false;
+  const double inv_z = 1.0 / p.z();
+  const double nx = p.x() * inv_z, ny = p.y() * inv_z;
+  const double dx = nx - v.mx, dy = ny - v.my;
+  const Eigen::Vector3d b0 = r.row(0).transpose() - nx * r.row(2).transpose();
+  const Eigen::Vector3d b1 = r.row(1).transpose() - ny * r.row(2).transpose();
+  // c_i = (M B)_i scaled by 1 / p_z: the rows of M J.
+  const Eigen::Vector3d c0 = inv_z * (v.m00 * b0 + v.m01 * b1);
+  const Eigen::Vector3d c1 = inv_z * (v.m01 * b0 + v.m11 * b1);
+  jtj->noalias() += inv_z * (b0 * c0.transpose() + b1 * c1.transpose());
+  jtr->noalias() += dx * c0 + dy * c1;
+  return true;
+}
+
+// Gauss-Newton on the whitened normalised residuals (TriangulationOptions::linearize_distortion):
+// the distortion's Jacobian once per view, the pinhole projection alone in the loop.
+bool RefineLinearized(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
+                      const TriangulationOptions& options, Eigen::Vector3d* point_in_world) {
+  // Rigs of up to kOnStack cameras need no allocation.
+  constexpr size_t kOnStack = 32;
+  std::array<WhitenedView, kOnStack> on_stack;
+  std::vector<WhitenedView> on_heap;
+  WhitenedView* whitened = on_stack.data();
+  if (views.size() > kOnStack) {
+    on_heap.resize(views.size());
+    whitened = on_heap.data();
+  }
+  for (size_t i = 0; i < views.size(); ++i) whitened[i] = Whiten(rig, poses, views[i]);
+  Eigen::Vector3d x = *point_in_world;
+  double previous_step_m = 0.0;  // none yet: no extrapolation from the first step
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < views.size(); ++i)
+      if (!AddWhitenedView(whitened[i], x, options.min_depth_m, &jtj, &jtr)) return false;
+    Eigen::Vector3d step;
+    if (!SolveNormalEquations(jtj, jtr, &step)) return false;
+    if (StepConverged(step, options, &previous_step_m, &x)) break;
+  }
+  *point_in_world = x;
+  return true;
+}
+
+bool Refine(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
+            const TriangulationOptions& options, Eigen::Vector3d* point_in_world) {
+  return options.linearize_distortion ? RefineLinearized(rig, poses, views, options, point_in_world)
+                                      : RefineInPixels(rig, poses, views, options, point_in_world);
 }
 
 // Pixel residuals and ray distances of the point into *result (its buffer reused).
@@ -150,10 +250,10 @@ bool Evaluate(const Rig& rig, const Poses& poses, const std::vector<PointView>& 
     result->residuals_px.push_back(e);
     result->pixels.push_back(pixel);
     sum_px += e * e;
-    // Distance to the ray through the normalised coordinates, in the camera frame.
-    const Eigen::Vector3d ray =
-        Eigen::Vector3d(view.normalized.x(), view.normalized.y(), 1.0).normalized();
-    sum_m += (p - p.dot(ray) * ray).squaredNorm();
+    // Distance to the ray through the normalised coordinates u = (m, 1), in the camera frame:
+    // |p x u| / |u| (no square root of |u| needed for the squared distance).
+    const Eigen::Vector3d u(view.normalized.x(), view.normalized.y(), 1.0);
+    sum_m += p.cross(u).squaredNorm() / u.squaredNorm();
   }
   const double n = static_cast<double>(views.size());
   result->rms_px = std::sqrt(sum_px / n);

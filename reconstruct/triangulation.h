@@ -1,7 +1,9 @@
 #pragma once
 // Triangulation of one 3D point from two or more calibrated views: a linear estimate in
 // normalised image coordinates (the DLT system solved in closed form), refined by Gauss-Newton on
-// the pixel reprojection error through the full camera model (distortion included).
+// the pixel reprojection error: by default with each view's distortion linearised at its
+// measurement (the pinhole projection alone inside the loop, see
+// TriangulationOptions::linearize_distortion), else through the full camera model.
 
 #include <optional>
 #include <string>
@@ -30,6 +32,14 @@ struct TriangulationOptions {
   // step_tolerance_m: the step that only confirms convergence is not computed. False: every
   // step is computed until one is below the tolerance (the results differ by less than it).
   bool stop_on_extrapolated_step = true;
+  // Refine on each view's normalised residual n(X) - n_measured whitened by W = d pixel /
+  // d normalised, the camera's distortion Jacobian (times the focal lengths) at the measured
+  // undistorted point, computed once per view: W (n(X) - n_measured) is the pixel residual to
+  // first order, and the loop projects through the pinhole alone. The minimum differs from the
+  // pixel-space one by second order in the residual (about |D''| |n - n_measured|^2 in normalised
+  // units: nanometres for a marker's 0.2 px noise and the synthetic lenses, bounded and tested in
+  // triangulation_test.cpp). False: Gauss-Newton through the full camera model.
+  bool linearize_distortion = true;
   double min_depth_m = 0.05;  // the point must lie this far in front of every camera
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
@@ -50,9 +60,9 @@ struct TriangulatedPoint {
 // there are fewer than two views or the system is degenerate.
 std::optional<Eigen::Vector3d> TriangulateDlt(const Rig& rig, const std::vector<PointView>& views);
 
-// Gauss-Newton refinement of `point_in_world` on the pixel reprojection error. Returns false (and
-// leaves the point as it was) when the point is behind a camera or the normal equations are
-// singular.
+// Gauss-Newton refinement of `point_in_world` on the pixel reprojection error (with the distortion
+// linearised at the measurements when options.linearize_distortion). Returns false (and leaves
+// the point as it was) when the point is behind a camera or the normal equations are singular.
 bool RefineTriangulation(const Rig& rig, const std::vector<PointView>& views,
                          const TriangulationOptions& options, Eigen::Vector3d* point_in_world);
 
