@@ -46,6 +46,36 @@ struct Poses {
   const Eigen::Vector3d* translations;
 };
 
+// A symmetric 3 x 3 system A x = b accumulated term by term (the upper triangle of A only) and
+// solved by the closed-form inverse (cofactors): faster than a factorisation at this size.
+struct Symmetric3 {
+  double a00 = 0.0, a01 = 0.0, a02 = 0.0, a11 = 0.0, a12 = 0.0, a22 = 0.0;
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  // A += the upper triangle of u v^T (a sum of such terms must be symmetric: u u^T, or
+  // b0 c0^T + b1 c1^T with c = M b, M symmetric).
+  void AddProduct(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+    a00 += u.x() * v.x();
+    a01 += u.x() * v.y();
+    a02 += u.x() * v.z();
+    a11 += u.y() * v.y();
+    a12 += u.y() * v.z();
+    a22 += u.z() * v.z();
+  }
+  // x = A^-1 b; false when A is singular or indefinite (det <= 0) or x not finite.
+  bool Solve(Eigen::Vector3d* x) const {
+    const double c00 = a11 * a22 - a12 * a12, c01 = a02 * a12 - a01 * a22,
+                 c02 = a01 * a12 - a02 * a11, c11 = a00 * a22 - a02 * a02,
+                 c12 = a01 * a02 - a00 * a12, c22 = a00 * a11 - a01 * a01;
+    const double det = a00 * c00 + a01 * c01 + a02 * c02;
+    if (!(det > 0.0)) return false;
+    const double inv_det = 1.0 / det;
+    *x = inv_det * Eigen::Vector3d(c00 * b.x() + c01 * b.y() + c02 * b.z(),
+                                   c01 * b.x() + c11 * b.y() + c12 * b.z(),
+                                   c02 * b.x() + c12 * b.y() + c22 * b.z());
+    return x->allFinite();
+  }
+};
+
 // Linear triangulation in closed form: the 2n x 4 DLT system A (X, 1) = 0 in normalised
 // coordinates solved for X by least squares (3 x 3 normal equations), instead of the 4 x 4
 // eigen-decomposition of TriangulateDlt. Both are starts for the Gauss-Newton refinement, which
@@ -53,24 +83,19 @@ struct Poses {
 bool TriangulateLinear(const Poses& poses, const std::vector<PointView>& views,
                        Eigen::Vector3d* point) {
   if (views.size() < 2) return false;
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  Symmetric3 normal;
   for (const PointView& view : views) {
     const Eigen::Matrix3d& r = poses.rotations[view.camera];
     const Eigen::Vector3d& t = poses.translations[view.camera];
     const Eigen::Vector2d& n = view.normalized;
     if (!n.allFinite()) return false;
     for (int axis = 0; axis < 2; ++axis) {
-      const Eigen::RowVector3d row = n[axis] * r.row(2) - r.row(axis);
-      const double rhs = t[axis] - n[axis] * t[2];
-      ata.noalias() += row.transpose() * row;
-      atb.noalias() += row.transpose() * rhs;
+      const Eigen::Vector3d row = n[axis] * r.row(2).transpose() - r.row(axis).transpose();
+      normal.AddProduct(row, row);
+      normal.b += (t[axis] - n[axis] * t[2]) * row;
     }
   }
-  const Eigen::LLT<Eigen::Matrix3d> llt(ata);
-  if (llt.info() != Eigen::Success) return false;
-  *point = llt.solve(atb);
-  return point->allFinite();
+  return normal.Solve(point);
 }
 
 // Pixel of `point_in_world` in `camera` and its analytic 2x3 Jacobian: d pixel / d normalised
@@ -97,16 +122,6 @@ bool ProjectWithJacobian(const Camera& camera, const Eigen::Matrix3d& rotation,
   return true;
 }
 
-// The 3 x 3 normal equations J^T J step = -J^T r by the closed-form inverse (cofactors): faster
-// than a factorisation at this size. False when J^T J is singular or indefinite.
-bool SolveNormalEquations(const Eigen::Matrix3d& jtj, const Eigen::Vector3d& jtr,
-                          Eigen::Vector3d* step) {
-  const double det = jtj.determinant();
-  if (!(det > 0.0)) return false;
-  *step = -(jtj.inverse() * jtr);
-  return step->allFinite();
-}
-
 // Applies a Gauss-Newton step to *x; true when the refinement has converged: the step, or the next
 // one extrapolated from the last two, is below the tolerance (TriangulationOptions).
 bool StepConverged(const Eigen::Vector3d& step, const TriangulationOptions& options,
@@ -127,8 +142,7 @@ bool RefineInPixels(const Rig& rig, const Poses& poses, const std::vector<PointV
   Eigen::Vector3d x = *point_in_world;
   double previous_step_m = 0.0;  // none yet: no extrapolation from the first step
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+    Symmetric3 normal;  // J^T J step = -J^T r
     for (const PointView& view : views) {
       Eigen::Vector2d pixel;
       Eigen::Matrix<double, 2, 3> j;
@@ -136,11 +150,12 @@ bool RefineInPixels(const Rig& rig, const Poses& poses, const std::vector<PointV
                                poses.translations[view.camera], x, options.min_depth_m, &pixel, &j))
         return false;
       const Eigen::Vector2d r = pixel - view.pixel;
-      jtj.noalias() += j.transpose() * j;
-      jtr.noalias() += j.transpose() * r;
+      for (int row = 0; row < 2; ++row)
+        normal.AddProduct(j.row(row).transpose(), j.row(row).transpose());
+      normal.b.noalias() -= j.transpose() * r;
     }
     Eigen::Vector3d step;
-    if (!SolveNormalEquations(jtj, jtr, &step)) return false;
+    if (!normal.Solve(&step)) return false;
     if (StepConverged(step, options, &previous_step_m, &x)) break;
   }
   *point_in_world = x;
@@ -174,25 +189,26 @@ WhitenedView Whiten(const Rig& rig, const Poses& poses, const PointView& view) {
           m(1, 1)};
 }
 
-// Adds one view's whitened normalised residual to the normal equations at x. With p = R x + t,
-// n = (p_x, p_y) / p_z: d n / d x = (1 / p_z) B, rows b0 = r0 - n_x r2 and b1 = r1 - n_y r2 (r_i
-// the rows of R); J^T M J = B^T M B / p_z^2, J^T M (n - m) = B^T M (n - m) / p_z. False when the
-// point lies closer than min_depth in front of the camera.
+// Adds one view's whitened normalised residual to the normal equations of the step at x. With
+// p = R x + t and n = (p_x, p_y) / p_z: the rows of J = d n / d x are (r0 - n_x r2) / p_z and
+// (r1 - n_y r2) / p_z (r_i the rows of R). False when the point lies closer than min_depth in
+// front of the camera.
 bool AddWhitenedView(const WhitenedView& v, const Eigen::Vector3d& x, double min_depth,
-                     Eigen::Matrix3d* jtj, Eigen::Vector3d* jtr) {
+                     Symmetric3* normal) {
   const Eigen::Matrix3d& r = *v.rotation;
   const Eigen::Vector3d p = r * x + *v.translation;
   if (!(p.z() > min_depth)) return false;
   const double inv_z = 1.0 / p.z();
   const double nx = p.x() * inv_z, ny = p.y() * inv_z;
   const double dx = nx - v.mx, dy = ny - v.my;
-  const Eigen::Vector3d b0 = r.row(0).transpose() - nx * r.row(2).transpose();
-  const Eigen::Vector3d b1 = r.row(1).transpose() - ny * r.row(2).transpose();
-  // c_i = (M B)_i scaled by 1 / p_z: the rows of M J.
-  const Eigen::Vector3d c0 = inv_z * (v.m00 * b0 + v.m01 * b1);
-  const Eigen::Vector3d c1 = inv_z * (v.m01 * b0 + v.m11 * b1);
-  jtj->noalias() += inv_z * (b0 * c0.transpose() + b1 * c1.transpose());
-  jtr->noalias() += dx * c0 + dy * c1;
+  // The rows of J = d n / d x and of M J.
+  const Eigen::Vector3d j0 = inv_z * (r.row(0).transpose() - nx * r.row(2).transpose());
+  const Eigen::Vector3d j1 = inv_z * (r.row(1).transpose() - ny * r.row(2).transpose());
+  const Eigen::Vector3d c0 = v.m00 * j0 + v.m01 * j1;
+  const Eigen::Vector3d c1 = v.m01 * j0 + v.m11 * j1;
+  normal->AddProduct(j0, c0);  // J^T M J = j0 c0^T + j1 c1^T
+  normal->AddProduct(j1, c1);
+  normal->b -= dx * c0 + dy * c1;  // -J^T M (n - m): the step solves J^T M J step = this
   return true;
 }
 
@@ -213,12 +229,11 @@ bool RefineLinearized(const Rig& rig, const Poses& poses, const std::vector<Poin
   Eigen::Vector3d x = *point_in_world;
   double previous_step_m = 0.0;  // none yet: no extrapolation from the first step
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+    Symmetric3 normal;
     for (size_t i = 0; i < views.size(); ++i)
-      if (!AddWhitenedView(whitened[i], x, options.min_depth_m, &jtj, &jtr)) return false;
+      if (!AddWhitenedView(whitened[i], x, options.min_depth_m, &normal)) return false;
     Eigen::Vector3d step;
-    if (!SolveNormalEquations(jtj, jtr, &step)) return false;
+    if (!normal.Solve(&step)) return false;
     if (StepConverged(step, options, &previous_step_m, &x)) break;
   }
   *point_in_world = x;
