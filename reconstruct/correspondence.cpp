@@ -302,12 +302,13 @@ std::vector<FramePoint> Matcher::Run() {
 
 bool VerifyViews(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
                  const CorrespondenceOptions& options, std::vector<std::pair<int, int>>* views,
-                 std::vector<PointView>* buffer, TriangulatedPoint* point) {
+                 std::vector<PointView>* buffer, TriangulatedPoint* point,
+                 const Eigen::Vector3d* start) {
   while (views->size() >= 2) {
     buffer->clear();
     for (const auto& [c, k] : *views)
       buffer->push_back({c, frame.views[c].pixels[k], frame.views[c].normalized[k]});
-    if (!Triangulate(rig, geometry, *buffer, options.triangulation, point)) return false;
+    if (!Triangulate(rig, geometry, *buffer, options.triangulation, point, start)) return false;
     const auto worst = std::max_element(point->residuals_px.begin(), point->residuals_px.end());
     if (*worst > options.max_view_residual_px) {
       if (views->size() == 2) return false;

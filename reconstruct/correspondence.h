@@ -76,9 +76,12 @@ class FullMatcher {
 // The verification of one candidate, as FindCorrespondences does it: triangulates `views`
 // ((camera, centroid) of `frame`, sorted by camera), dropping the view of the largest residual
 // while it exceeds max_view_residual_px; true when at least min_views remain within the RMS bound
-// (two_view_max_rms_px for two views). *point: the last triangulation; *buffer: scratch.
+// (two_view_max_rms_px for two views). *point: the last triangulation; *buffer: scratch. `start`:
+// where the triangulations' refinement starts (a prediction of the point), else from the linear
+// estimate (Triangulate).
 bool VerifyViews(const Rig& rig, const RigGeometry& geometry, const FrameViews& frame,
                  const CorrespondenceOptions& options, std::vector<std::pair<int, int>>* views,
-                 std::vector<PointView>* buffer, TriangulatedPoint* point);
+                 std::vector<PointView>* buffer, TriangulatedPoint* point,
+                 const Eigen::Vector3d* start = nullptr);
 
 }  // namespace hamilton

@@ -111,8 +111,11 @@ bool PredictedMatcher::Verify(const Rig& rig, const RigGeometry& geometry, const
                               Prediction* prediction, FramePoint* point) {
   if (static_cast<int>(prediction->views.size()) < options_.min_views) return false;
   TriangulatedPoint& triangulated = triangulated_;
+  // The refinement starts from the prediction (constant velocity): no linear estimate.
+  const Marker& marker = markers_[prediction->marker];
+  const Eigen::Vector3d predicted = marker.position + marker.velocity;
   if (!VerifyViews(rig, geometry, frame, correspondence_, &prediction->views, &point_views_,
-                   &triangulated) ||
+                   &triangulated, &predicted) ||
       static_cast<int>(prediction->views.size()) < options_.min_views) {
     ++summary_.unverified;
     return false;

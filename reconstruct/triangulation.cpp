@@ -136,26 +136,34 @@ bool StepConverged(const Eigen::Vector3d& step, const TriangulationOptions& opti
   return false;
 }
 
-// Gauss-Newton through the full camera model: the pixel residuals and their analytic Jacobians.
+// One Gauss-Newton step at x through the full camera model (the pixel residuals and their
+// analytic Jacobians) into *step.
+bool PixelStep(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
+               const TriangulationOptions& options, const Eigen::Vector3d& x,
+               Eigen::Vector3d* step) {
+  Symmetric3 normal;  // J^T J step = -J^T r
+  for (const PointView& view : views) {
+    Eigen::Vector2d pixel;
+    Eigen::Matrix<double, 2, 3> j;
+    if (!ProjectWithJacobian(rig.cameras[view.camera], poses.rotations[view.camera],
+                             poses.translations[view.camera], x, options.min_depth_m, &pixel, &j))
+      return false;
+    const Eigen::Vector2d r = pixel - view.pixel;
+    for (int row = 0; row < 2; ++row)
+      normal.AddProduct(j.row(row).transpose(), j.row(row).transpose());
+    normal.b.noalias() -= j.transpose() * r;
+  }
+  return normal.Solve(step);
+}
+
+// Gauss-Newton through the full camera model.
 bool RefineInPixels(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
                     const TriangulationOptions& options, Eigen::Vector3d* point_in_world) {
   Eigen::Vector3d x = *point_in_world;
   double previous_step_m = 0.0;  // none yet: no extrapolation from the first step
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    Symmetric3 normal;  // J^T J step = -J^T r
-    for (const PointView& view : views) {
-      Eigen::Vector2d pixel;
-      Eigen::Matrix<double, 2, 3> j;
-      if (!ProjectWithJacobian(rig.cameras[view.camera], poses.rotations[view.camera],
-                               poses.translations[view.camera], x, options.min_depth_m, &pixel, &j))
-        return false;
-      const Eigen::Vector2d r = pixel - view.pixel;
-      for (int row = 0; row < 2; ++row)
-        normal.AddProduct(j.row(row).transpose(), j.row(row).transpose());
-      normal.b.noalias() -= j.transpose() * r;
-    }
     Eigen::Vector3d step;
-    if (!normal.Solve(&step)) return false;
+    if (!PixelStep(rig, poses, views, options, x, &step)) return false;
     if (StepConverged(step, options, &previous_step_m, &x)) break;
   }
   *point_in_world = x;
@@ -277,9 +285,14 @@ bool Evaluate(const Rig& rig, const Poses& poses, const std::vector<PointView>& 
 }
 
 bool TriangulateWithPoses(const Rig& rig, const Poses& poses, const std::vector<PointView>& views,
-                          const TriangulationOptions& options, TriangulatedPoint* out) {
+                          const TriangulationOptions& options, const Eigen::Vector3d* start,
+                          TriangulatedPoint* out) {
   Eigen::Vector3d point;
-  return TriangulateLinear(poses, views, &point) && Refine(rig, poses, views, options, &point) &&
+  if (start && views.size() >= 2 && start->allFinite())
+    point = *start;
+  else if (!TriangulateLinear(poses, views, &point))
+    return false;
+  return Refine(rig, poses, views, options, &point) &&
          Evaluate(rig, poses, views, point, options, out);
 }
 
@@ -315,15 +328,16 @@ std::optional<TriangulatedPoint> EvaluatePoint(const Rig& rig, const std::vector
 std::optional<TriangulatedPoint> Triangulate(const Rig& rig, const std::vector<PointView>& views,
                                              const TriangulationOptions& options) {
   TriangulatedPoint result;
-  if (!TriangulateWithPoses(rig, PoseStore(rig).poses(), views, options, &result))
+  if (!TriangulateWithPoses(rig, PoseStore(rig).poses(), views, options, nullptr, &result))
     return std::nullopt;
   return result;
 }
 
 bool Triangulate(const Rig& rig, const RigGeometry& geometry, const std::vector<PointView>& views,
-                 const TriangulationOptions& options, TriangulatedPoint* out) {
+                 const TriangulationOptions& options, TriangulatedPoint* out,
+                 const Eigen::Vector3d* start) {
   return TriangulateWithPoses(rig, {geometry.rotations.data(), geometry.translations.data()}, views,
-                              options, out);
+                              options, start, out);
 }
 
 }  // namespace hamilton

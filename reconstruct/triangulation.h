@@ -76,9 +76,12 @@ std::optional<TriangulatedPoint> EvaluatePoint(const Rig& rig, const std::vector
 std::optional<TriangulatedPoint> Triangulate(const Rig& rig, const std::vector<PointView>& views,
                                              const TriangulationOptions& options = {});
 // The same with the rig's poses as matrices computed once (ComputeRigGeometry(rig)), into *out
-// (its residual buffer reused: no allocation once it is large enough). False on failure (*out is
-// then unspecified).
+// (its residual buffer reused: no allocation once it is large enough). The refinement starts from
+// `start` when given (a point near the minimum, e.g. a prediction: no linear estimate), else from
+// the linear estimate; either reaches the same minimum, to the step tolerance. False on failure
+// (*out is then unspecified).
 bool Triangulate(const Rig& rig, const RigGeometry& geometry, const std::vector<PointView>& views,
-                 const TriangulationOptions& options, TriangulatedPoint* out);
+                 const TriangulationOptions& options, TriangulatedPoint* out,
+                 const Eigen::Vector3d* start = nullptr);
 
 }  // namespace hamilton

@@ -45,6 +45,19 @@ std::map<Views, Eigen::Vector3d> ByViews(const std::vector<FramePoint>& points) 
   return out;
 }
 
+// The same points (views) at the same positions to the refinement's tolerance: a predicted point's
+// refinement starts from its prediction, the full matcher's from the linear estimate, and each
+// stops within the step tolerance of the same minimum.
+void ExpectSamePoints(const std::vector<FramePoint>& a, const std::vector<FramePoint>& b) {
+  const double tolerance = 2.0 * TriangulationOptions().step_tolerance_m;
+  const std::map<Views, Eigen::Vector3d> by_a = ByViews(a), by_b = ByViews(b);
+  ASSERT_EQ(by_a.size(), by_b.size());
+  for (auto x = by_a.begin(), y = by_b.begin(); x != by_a.end(); ++x, ++y) {
+    ASSERT_EQ(x->first, y->first);
+    EXPECT_LT((x->second - y->second).norm(), tolerance);
+  }
+}
+
 // On a walking take the predicted points are the full matcher's: the same views (a handful of
 // frames may differ where the greedy order of the full matcher and the prediction part ways),
 // the same positions to rounding, and every predicted point seen by three cameras or more that
@@ -172,7 +185,7 @@ TEST(PredictedMatching, GhostNextToAPredictionFallsBack) {
   EXPECT_GE(summary.ambiguous, 1);
   EXPECT_GE(summary.full_points, 1);
   EXPECT_EQ(summary.predicted_points + summary.ambiguous, 40);
-  EXPECT_EQ(ByViews(points), ByViews(FullPoints(scene.rig, Undistorted(scene.rig, third))));
+  ExpectSamePoints(points, FullPoints(scene.rig, Undistorted(scene.rig, third)));
 }
 
 // Two markers merged into one blob in one camera: both predictions claim it, both fall back.
@@ -195,7 +208,7 @@ TEST(PredictedMatching, MergedBlobFallsBack) {
   const std::vector<FramePoint> points = MatchThird(scene, third, &summary);
   EXPECT_GE(summary.ambiguous, 2);
   EXPECT_EQ(summary.predicted_points + summary.ambiguous, 41);
-  EXPECT_EQ(ByViews(points), ByViews(FullPoints(scene.rig, Undistorted(scene.rig, third))));
+  ExpectSamePoints(points, FullPoints(scene.rig, Undistorted(scene.rig, third)));
 }
 
 // Two samples agree: both missing (NaN), or within `tolerance` metres.

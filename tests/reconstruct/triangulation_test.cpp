@@ -218,6 +218,32 @@ TEST(Triangulation, DefaultRefinementNearThePixelOptimum) {
   }
 }
 
+// A refinement from a start near the minimum (a prediction: up to 5 mm off, more than a marker's
+// constant-velocity prediction misses by at 240 Hz) reaches the point the linear start reaches:
+// each stops within the step tolerance of the same minimum.
+TEST(Triangulation, StartNearTheMinimumReachesTheSamePoint) {
+  const Rig rig = GenerateSyntheticRig(SyntheticRigOptions(), 11);
+  const RigGeometry geometry = ComputeRigGeometry(rig);
+  const TriangulationOptions options;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  TriangulatedPoint from_linear, from_start;
+  int tested = 0;
+  for (int i = 0; i < 500; ++i) {
+    const Eigen::Vector3d truth(u(rng), u(rng), 1.0 + u(rng));
+    const std::vector<PointView> views = SafeViews(rig, truth, 0.3, &rng);
+    if (views.size() < 2) continue;
+    const Eigen::Vector3d start = truth + 0.005 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    ASSERT_TRUE(Triangulate(rig, geometry, views, options, &from_linear));
+    ASSERT_TRUE(Triangulate(rig, geometry, views, options, &from_start, &start));
+    EXPECT_LT((from_linear.point_in_world - from_start.point_in_world).norm(),
+              2.0 * options.step_tolerance_m);
+    EXPECT_NEAR(from_linear.rms_px, from_start.rms_px, 1e-6);
+    ++tested;
+  }
+  EXPECT_GT(tested, 400);
+}
+
 TEST(Triangulation, TwoViewsSuffice) {
   const Rig rig = testing::RingRig(8);
   std::mt19937 rng(2);
