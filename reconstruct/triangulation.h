@@ -36,9 +36,10 @@ struct TriangulationOptions {
   // d normalised, the camera's distortion Jacobian (times the focal lengths) at the measured
   // undistorted point, computed once per view: W (n(X) - n_measured) is the pixel residual to
   // first order, and the loop projects through the pinhole alone. The minimum differs from the
-  // pixel-space one by second order in the residual (about |D''| |n - n_measured|^2 in normalised
-  // units: nanometres for a marker's 0.2 px noise and the synthetic lenses, bounded and tested in
-  // triangulation_test.cpp). False: Gauss-Newton through the full camera model.
+  // pixel-space one by second order in the residual (the distortion's second derivative times the
+  // squared residual, through the Gauss-Newton matrix: at most 0.11 um at a marker's 0.2 px noise
+  // on the synthetic lenses; bounded and tested in triangulation_test.cpp, docs/triangulation.md).
+  // False: Gauss-Newton through the full camera model.
   bool linearize_distortion = true;
   double min_depth_m = 0.05;  // the point must lie this far in front of every camera
   // Empty when the options are usable, else what is wrong.
