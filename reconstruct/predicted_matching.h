@@ -38,8 +38,10 @@ struct PredictedMatchingOptions {
   // this distance (metres per frame: 6 m/s at 240 Hz), which gives it a velocity.
   double max_step_m = 0.025;
   // Frames matched in sequence from a fresh start (the first frame of a stretch has no prediction):
-  // stretches are independent, so threads share the take without changing its result.
-  int stretch_frames = 240;
+  // stretches are independent, so threads share the take without changing its result. A fresh
+  // start costs its first two frames the full matcher (300 to 500 us each on `small`): 4 s at
+  // 240 Hz keeps that under 1 us a frame and still gives a minute 15 stretches to share.
+  int stretch_frames = 960;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;
 };
