@@ -40,7 +40,7 @@ struct PredictedMatchingOptions {
   // Frames matched in sequence from a fresh start (the first frame of a stretch has no prediction):
   // stretches are independent, so threads share the take without changing its result. A fresh
   // start costs its first two frames the full matcher (300 to 500 us each on `small`): 4 s at
-  // 240 Hz keeps that under 1 us a frame and still gives a minute 15 stretches to share.
+  // 240 Hz keeps that at about 1 us a frame and still gives a minute 15 stretches to share.
   int stretch_frames = 960;
   // Empty when the options are usable, else what is wrong.
   std::string Check() const;

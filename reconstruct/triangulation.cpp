@@ -61,7 +61,8 @@ struct Symmetric3 {
     a12 += u.y() * v.z();
     a22 += u.z() * v.z();
   }
-  // x = A^-1 b; false when A is singular or indefinite (det <= 0) or x not finite.
+  // x = A^-1 b; false when det(A) <= 0 (A is a sum of positive semi-definite terms in every
+  // caller, so that means singular) or x is not finite.
   bool Solve(Eigen::Vector3d* x) const {
     const double c00 = a11 * a22 - a12 * a12, c01 = a02 * a12 - a01 * a22,
                  c02 = a01 * a12 - a02 * a11, c11 = a00 * a22 - a02 * a02,
@@ -288,10 +289,15 @@ bool TriangulateWithPoses(const Rig& rig, const Poses& poses, const std::vector<
                           const TriangulationOptions& options, const Eigen::Vector3d* start,
                           TriangulatedPoint* out) {
   Eigen::Vector3d point;
-  if (start && views.size() >= 2 && start->allFinite())
+  if (start && views.size() >= 2 && start->allFinite()) {
+    // The linear start checks that every view's normalised point is finite; a given start skips
+    // it, so the check is made here (a centroid off the lens's valid field undistorts to NaN).
+    for (const PointView& view : views)
+      if (!view.normalized.allFinite()) return false;
     point = *start;
-  else if (!TriangulateLinear(poses, views, &point))
+  } else if (!TriangulateLinear(poses, views, &point)) {
     return false;
+  }
   return Refine(rig, poses, views, options, &point) &&
          Evaluate(rig, poses, views, point, options, out);
 }

@@ -60,8 +60,10 @@ void ExpectSamePoints(const std::vector<FramePoint>& a, const std::vector<FrameP
 
 // On a walking take the predicted points are the full matcher's: the same views (a handful of
 // frames may differ where the greedy order of the full matcher and the prediction part ways),
-// the same positions to rounding, and every predicted point seen by three cameras or more that
-// the full matcher does not make is one true marker's centroids.
+// the same positions to the refinement's tolerance (each refinement stops within the step
+// tolerance of the same minimum, from the prediction or from the linear estimate: twice the
+// tolerance apart at most, as ExpectSamePoints says), and every predicted point seen by three
+// cameras or more that the full matcher does not make is one true marker's centroids.
 TEST(PredictedMatching, SamePointsAsTheFullMatcher) {
   const SyntheticSession& session = ShortSmall();
   const Rig& rig = session.rig;
@@ -82,7 +84,8 @@ TEST(PredictedMatching, SamePointsAsTheFullMatcher) {
       const auto it = full.find(p.views);
       if (it != full.end()) {
         ++shared;
-        EXPECT_LT((it->second - p.position).norm(), 1e-9) << "frame " << f;
+        EXPECT_LT((it->second - p.position).norm(), 2.0 * TriangulationOptions().step_tolerance_m)
+            << "frame " << f;
       }
       if (p.num_views() < 3 || it != full.end()) continue;
       // A point the full matcher does not make: one true marker's centroids (a blob merged with a

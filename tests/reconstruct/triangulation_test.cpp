@@ -1,5 +1,6 @@
 #include "reconstruct/triangulation.h"
 
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -242,6 +243,25 @@ TEST(Triangulation, StartNearTheMinimumReachesTheSamePoint) {
     ++tested;
   }
   EXPECT_GT(tested, 400);
+}
+
+// A view whose normalised point is not finite (a centroid off the lens's valid field) fails the
+// triangulation with a start as it does without one, in both refinements.
+TEST(Triangulation, NonFiniteViewFailsWithAStartToo) {
+  const Rig rig = GenerateSyntheticRig(SyntheticRigOptions(), 11);
+  const RigGeometry geometry = ComputeRigGeometry(rig);
+  std::mt19937 rng(12);
+  const Eigen::Vector3d truth(0.1, -0.2, 1.1);
+  std::vector<PointView> views = SafeViews(rig, truth, 0.3, &rng);
+  ASSERT_GE(views.size(), 3u);
+  views[1].normalized.x() = std::numeric_limits<double>::quiet_NaN();
+  TriangulatedPoint out;
+  for (const bool linearize : {true, false}) {
+    TriangulationOptions options;
+    options.linearize_distortion = linearize;
+    EXPECT_FALSE(Triangulate(rig, geometry, views, options, &out)) << linearize;
+    EXPECT_FALSE(Triangulate(rig, geometry, views, options, &out, &truth)) << linearize;
+  }
 }
 
 TEST(Triangulation, TwoViewsSuffice) {
