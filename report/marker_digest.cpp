@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <map>
+#include <set>
+#include <utility>
 
 #include "report/charts.h"
 #include "report/format.h"
@@ -32,6 +34,7 @@ MarkerDigest::MarkerDigest(const std::vector<std::string>& labels, double rate_h
   bin_missing_.assign(cells, 0);
   bin_filled_.assign(cells, 0);
   runs_.resize(labels.size());
+  cursor_.assign(labels.size(), 0);
   if (!fills) return;
   // Methods in the order of their first run on a marker of the take.
   std::map<std::string, int> marker_index;
@@ -45,15 +48,43 @@ MarkerDigest::MarkerDigest(const std::vector<std::string>& labels, double rate_h
     runs_[marker->second].push_back(
         {fill.first_frame, fill.last_frame, static_cast<int>(method - methods.begin())});
   }
+  for (std::vector<Run>& runs : runs_) runs = Disjoint(runs);
   bin_method_.assign(cells * grid_.fill_methods.size(), 0);
 }
 
-int MarkerDigest::MethodOf(int marker, int frame) const {
+std::vector<MarkerDigest::Run> MarkerDigest::Disjoint(const std::vector<Run>& runs) {
+  // A sweep over the runs' ends: between two ends the covering run latest in the file wins.
+  std::vector<std::pair<int, int>> ends;  // (frame, run + 1 where it starts, -(run + 1) after it)
+  for (size_t i = 0; i < runs.size(); ++i) {
+    ends.emplace_back(runs[i].first, static_cast<int>(i) + 1);
+    ends.emplace_back(runs[i].last + 1, -(static_cast<int>(i) + 1));
+  }
+  std::sort(ends.begin(), ends.end());
+  std::set<int> active;
+  std::vector<Run> out;
+  for (size_t e = 0; e < ends.size();) {
+    const int frame = ends[e].first;
+    for (; e < ends.size() && ends[e].first == frame; ++e) {
+      if (ends[e].second > 0)
+        active.insert(ends[e].second - 1);
+      else
+        active.erase(-ends[e].second - 1);
+    }
+    if (active.empty() || e == ends.size()) continue;
+    const int method = runs[*active.rbegin()].method, last = ends[e].first - 1;
+    if (!out.empty() && out.back().last == frame - 1 && out.back().method == method)
+      out.back().last = last;
+    else
+      out.push_back({frame, last, method});
+  }
+  return out;
+}
+
+int MarkerDigest::MethodOf(int marker, int frame) {
   const std::vector<Run>& runs = runs_[marker];
-  // A later run of the file over the same sample wins.
-  for (auto run = runs.rbegin(); run != runs.rend(); ++run)
-    if (frame >= run->first && frame <= run->last) return run->method;
-  return -1;
+  size_t& k = cursor_[marker];
+  while (k < runs.size() && runs[k].last < frame) ++k;
+  return k < runs.size() && runs[k].first <= frame ? runs[k].method : -1;
 }
 
 void MarkerDigest::Add(const MarkerTrajectories& chunk) {
@@ -82,6 +113,7 @@ void MarkerDigest::Add(const MarkerTrajectories& chunk) {
           if (const int k = MethodOf(m, frame); k >= 0) ++bin_method_[cell * methods + k];
         continue;
       }
+      if (!(r > 0.0f)) continue;  // a NaN residual: neither measured, missing nor filled
       c.residual_sum += r, ++c.measured;
       residuals_.Add(m, frame, 1000.0f * r);
       rays_.Add(m, frame, static_cast<float>(std::popcount(chunk.camera_masks[i])));

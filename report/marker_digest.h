@@ -3,9 +3,10 @@
 // frames at a time so that memory does not grow with the take (docs/report.md, "Long takes"):
 // the marker x time picture (with the fill methods of results/fills.csv), the table per marker
 // and the residual and rays charts. Fed a whole take, or the same take in chunks of any size, it
-// gives what MakeStatusGrid + AddFillMethods, MarkerTable, ResidualChart and RaysChart give of
-// the whole take (tests/report/marker_digest_test.cpp). AddFillMethods is this digest fed the
-// whole take.
+// gives what the whole-take status grid with its fill methods, marker table, residual and rays
+// charts gave of
+// the whole take (tests/report/marker_digest_test.cpp keeps those whole-take computations as its
+// reference).
 
 #include <optional>
 #include <string>
@@ -42,7 +43,12 @@ class MarkerDigest {
     int filled = 0, measured = 0, missing = 0, runs = 0, longest = 0, current = 0;
     double residual_sum = 0.0;  // metres, in frame order
   };
-  int MethodOf(int marker, int frame) const;  // -1: no run of fills.csv covers it
+  // Runs in the order of fills.csv -> disjoint runs sorted by frame, the later run winning where
+  // runs overlap.
+  static std::vector<Run> Disjoint(const std::vector<Run>& runs);
+  // The method of the fill at `frame` of `marker`, -1 where no run of fills.csv covers it; frames
+  // of a marker must come in increasing order (a cursor walks its runs).
+  int MethodOf(int marker, int frame);
 
   std::vector<std::string> labels_;
   int frames_;
@@ -50,7 +56,10 @@ class MarkerDigest {
   StatusGrid grid_;
   std::vector<int> bin_missing_, bin_filled_;  // [marker * bins + bin]
   std::vector<int> bin_method_;                // [(marker * bins + bin) * methods + method]
-  std::vector<std::vector<Run>> runs_;         // per marker, in the order of fills.csv
+  // Per marker, disjoint and sorted by frame: where runs of fills.csv overlap, the later run's
+  // method (as the file's order says).
+  std::vector<std::vector<Run>> runs_;
+  std::vector<size_t> cursor_;  // per marker: the first run of runs_ not wholly before the frame
   std::vector<MarkerCounts> counts_;
   ChartBuilder residuals_, rays_;
 };
