@@ -11,7 +11,8 @@
 namespace hamilton::report {
 
 // One chart per angle (columns grouped by the name before their last '_'), every frame up to
-// `max_points` frames, else a min/max envelope of at most `max_points` points (chart_builder.h). Throws InputError naming the file and the line on bad input.
+// `max_points` frames, else a min/max envelope of at most `max_points` points (chart_builder.h).
+// Throws InputError naming the file and the line on bad input.
 std::vector<Chart> ReadAnglesCsvCharts(const std::filesystem::path& path, double rate_hz,
                                        int max_points);
 

@@ -3,9 +3,9 @@
 // bounded by the chart's points (docs/report.md, "Long takes"). A take of at most `max_points`
 // frames keeps every frame (one point per frame). A longer one is cut into spans of
 // ceil(frames / (max_points / 2)) frames each (the last may be shorter: at most max_points / 2
-// spans, fewer where the division rounds up, e.g. 667 for 2,001 frames and 2,000 points), and each span gives two points, its minimum and its
-// maximum in the order they occur, at the span's first and last frame: a min/max envelope, so
-// that no peak is lost, unlike a mean per span.
+// spans, fewer where the division rounds up, e.g. 667 for 2,001 frames and 2,000 points), and each
+// span gives two points, its minimum and its maximum in the order they occur, at the span's first
+// and last frame: a min/max envelope, so that no peak is lost, unlike a mean per span.
 
 #include <string>
 #include <vector>
