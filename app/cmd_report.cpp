@@ -70,11 +70,11 @@ void RegisterReport(CLI::App& app) {
       "figures against truth/) as tables and charts, and a 3D viewer of markers, skeleton and\n"
       "cameras. `hamilton run` writes it too.");
   cmd->add_option("DIR", args->dir, "session folder")->required();
-  cmd->add_option("--chart-points", args->options.chart_points,
+  cmd->add_option("--chart-points", args->options.take.chart_points,
                   "points per series of the charts: every frame up to this many, else a min/max "
                   "envelope (peaks kept)")
       ->capture_default_str();
-  cmd->add_option("--scene-frames", args->options.scene_max_frames,
+  cmd->add_option("--scene-frames", args->options.take.scene_max_frames,
                   "frames of the 3D view at most: a longer take is shown at every k-th frame "
                   "(the page says so); the charts and tables use every frame")
       ->capture_default_str();

@@ -50,11 +50,7 @@ TakeDigest DigestSessionTake(const SessionFiles& files, const ReportOptions& opt
     take.fills = ReadFillsCsv(files.paths.fills_csv());
   take.joint_angle_charts = !fs::exists(files.angles_csv);
   take.rate_hz = files.session.rate_hz;
-  TakeDigestOptions digest;
-  digest.chart_points = options.chart_points;
-  digest.status_bins = options.status_bins;
-  digest.scene_max_frames = options.scene_max_frames;
-  return DigestTake(take, digest);
+  return DigestTake(take, options.take);
 }
 
 SessionFiles ReadSessionFiles(const fs::path& dir, const ReportOptions& options) {
@@ -181,7 +177,7 @@ Section ReconstructionSection(const SessionFiles& files, const ReportOptions& op
   if (fs::exists(files.paths.fills_csv()))
     section.notes.push_back("Filled samples coloured by the method of results/fills.csv.");
   const std::string envelope =
-      EnvelopeNote(take.marker_frames, options.chart_points, take.marker_rate_hz);
+      EnvelopeNote(take.marker_frames, options.take.chart_points, take.marker_rate_hz);
   if (!envelope.empty()) section.notes.push_back(envelope);
   section.charts.push_back(take.markers->ResidualChart());
   section.charts.push_back(take.markers->RaysChart());
@@ -206,14 +202,14 @@ Section SolveSection(const SessionFiles& files, const ReportOptions& options) {
   const double rate = files.session.rate_hz;
   if (fs::exists(files.angles_csv)) {
     section.notes.push_back("Joint angles from results/angles.csv (the model's angles).");
-    section.charts = ReadAnglesCsvCharts(files.angles_csv, rate, options.chart_points);
+    section.charts = ReadAnglesCsvCharts(files.angles_csv, rate, options.take.chart_points);
   } else {
     section.notes.push_back(
         "Joint angles: each joint's rotation relative to its parent (results/joints.csv) as "
         "intrinsic XYZ Euler angles, degrees.");
     section.charts = take.joint_angles->Finish();
   }
-  const std::string envelope = EnvelopeNote(take.joint_frames, options.chart_points, rate);
+  const std::string envelope = EnvelopeNote(take.joint_frames, options.take.chart_points, rate);
   if (!envelope.empty()) section.notes.push_back(envelope);
   if (take.solve) take.solve->Finish(&section);
   return section;
@@ -233,25 +229,23 @@ Section TruthSection(const SessionFiles& files, const ReportOptions& options) {
   const std::string envelope =
       EnvelopeNote(static_cast<int>(std::max(options.truth_marker_error_mm.size(),
                                              options.truth_joint_angle_error_deg.size())),
-                   options.chart_points, rate);
+                   options.take.chart_points, rate);
   if (!envelope.empty()) section.notes.push_back(envelope);
   if (!options.truth_marker_error_mm.empty())
     section.charts.push_back(MakeChart("Marker error against truth/ per frame (RMS over markers)",
-                                       "mm", rate, options.chart_points, {"marker error"},
+                                       "mm", rate, options.take.chart_points, {"marker error"},
                                        {options.truth_marker_error_mm}));
   if (!options.truth_joint_angle_error_deg.empty())
     section.charts.push_back(MakeChart(
         "Joint-angle error against truth/ per frame (RMS over observed segments)", "deg", rate,
-        options.chart_points, {"joint-angle error"}, {options.truth_joint_angle_error_deg}));
+        options.take.chart_points, {"joint-angle error"}, {options.truth_joint_angle_error_deg}));
   return section;
 }
 
 }  // namespace
 
 std::string ReportOptions::Check() const {
-  if (chart_points < 10) return "chart_points must be >= 10";
-  if (status_bins < 10) return "status_bins must be >= 10";
-  if (scene_max_frames < 1) return "scene_max_frames must be >= 1";
+  if (const std::string problem = take.Check(); !problem.empty()) return problem;
   if (!(frustum_depth_m > 0.0)) return "frustum_depth_m must be > 0";
   return volume.Check();
 }

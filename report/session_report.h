@@ -11,15 +11,15 @@
 
 #include "report/capture_volume.h"
 #include "report/report_data.h"
+#include "report/take_digest.h"
 
 namespace hamilton::report {
 
 struct ReportOptions {
-  int chart_points = 2000;  // points per series of a chart (every frame up to this many)
-  int status_bins = 1500;   // time bins of the marker x time picture
-  // Frames of the 3D view at most: a longer take is shown at every k-th frame, k =
-  // ceil(frames / scene_max_frames), and the page says so. 14,400 is a minute at 240 Hz.
-  int scene_max_frames = 14400;
+  // How the take's results are read and drawn: points per chart series (every frame up to
+  // chart_points), the marker x time picture's bins, and the 3D view's frames at most (a longer
+  // take is shown at every k-th frame, k = ceil(frames / scene_max_frames), and the page says so).
+  TakeDigestOptions take;
   double frustum_depth_m = 0.25;  // how far in front of a camera its image plane is drawn
   CaptureVolumeOptions volume;    // the capture volume stated and drawn (report/capture_volume.h)
   // `hamilton evaluate DIR --json` of the session (its figures against DIR/truth), made by the

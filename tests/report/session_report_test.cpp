@@ -221,8 +221,8 @@ std::string Page(const fs::path& dir, int scene_max_frames, int chart_points) {
   std::ofstream(web / "report.js") << "main();";
   std::ofstream(web / "report.css") << "body{}";
   ReportOptions options;
-  options.scene_max_frames = scene_max_frames;
-  options.chart_points = chart_points;
+  options.take.scene_max_frames = scene_max_frames;
+  options.take.chart_points = chart_points;
   WriteReportHtml(dir / "index.html", CollectSessionReport(dir, options), web);
   return ReadFileToString(dir / "index.html");
 }
@@ -251,7 +251,7 @@ TEST(CollectSessionReport, RefusesAFolderWithoutSessionToml) {
 TEST(ReportOptions, CheckNamesTheBadOption) {
   ReportOptions options;
   EXPECT_EQ(options.Check(), "");
-  options.chart_points = 2;
+  options.take.chart_points = 2;
   EXPECT_NE(options.Check().find("chart_points"), std::string::npos);
 }
 
